@@ -1,0 +1,54 @@
+"""What the cognitive models decide, read back from CLIPS as typed values.
+
+The Robot Task Manager applies `Adaptation`s to its plan, puts `Ask`s to the user and
+stops on a `Refuse`. Each carries the model and the rule that made it and why.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """A typed change to the plan.
+
+    kind, with the `args` it uses:
+      set-value        subtask, action (name), value     -- e.g. HandOver := "normally"
+      replace-action   subtask, action (old name), name  -- e.g. Grasp -> GraspCylinder
+      set-object       obj, state                        -- e.g. coke/glass -> coke/can
+      insert-subtask   before (subtask id), name, target, obj
+      remove-subtask   subtask
+      substitute       subtask, actions ("A=v;B=v")      -- a sub-task's actions replaced
+      set-preference   user, key, value                  -- user-model learning
+    """
+
+    model: str
+    rule: str
+    kind: str
+    change: str
+    why: str = ""
+    args: Mapping[str, str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Ask:
+    """A question for the user; `topic` says what the answer resolves (e.g. object-state)."""
+
+    model: str
+    rule: str
+    id: str
+    text: str
+    topic: str
+    why: str = ""
+    options: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Refuse:
+    model: str
+    rule: str
+    reason: str
+
+
+Decision = Adaptation | Ask | Refuse

@@ -1,0 +1,92 @@
+"""The seam between the Robot Task Manager and a body: `sim/` implements `Robot`."""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+
+@dataclass(frozen=True)
+class ActionRequest:
+    """One atomic action to execute, with its adapted value and its sub-task's parameters."""
+
+    action: str  # taxonomy name, e.g. "FindLocationFromVision"
+    value: str = ""  # the adapted value, e.g. "far-field", "cylinder", "normally"
+    subtask: str = ""  # sub-task type, e.g. "Find_object"
+    target: str = ""  # STARGET: a room, "user", an object or a place ("wastebasket")
+    obj: str = ""  # SHOBJECT: the object's kind ("coke") as the case names it
+    state: str = ""  # the object's state/container the plan expects ("can", "glass")
+    user: str = ""  # the current user's id (for "user" targets)
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """COMPLETION (ok=True) or FAILURE with a reason; percepts are what sensing found."""
+
+    ok: bool
+    reason: str = ""
+    percepts: Mapping[str, Any] = field(default_factory=dict)
+    sim_time: float = 0.0  # simulated seconds the action took
+
+
+@dataclass(frozen=True)
+class ObjectFact:
+    id: str  # body name, e.g. "coke_can"
+    kind: str  # canonical kind, e.g. "coke"
+    state: str  # container/state, e.g. "can", "glass"
+    shape: str  # cylinder | box | sphere
+    room: str
+    mass: float = 0.0
+    hot: bool = False
+    held: bool = False
+
+
+@dataclass(frozen=True)
+class DoorFact:
+    id: str
+    rooms: tuple[str, str]
+    open: bool
+
+
+@dataclass(frozen=True)
+class WorldFacts:
+    """What the robot's world model knows (FindLocationFromKB's source, and CLIPS facts)."""
+
+    rooms: tuple[str, ...]
+    objects: tuple[ObjectFact, ...]
+    doors: tuple[DoorFact, ...]
+    people: Mapping[str, str]  # user id -> room
+    robot_room: str
+
+
+@dataclass(frozen=True)
+class RobotStatus:
+    holding: str | None  # object id held, if any
+    arm_stowed: bool
+    moving: bool
+    room: str
+    pose: tuple[float, float, float]  # x, y, yaw
+    sim_time: float
+
+
+class Robot(Protocol):
+    def load_world(self, world: str | Mapping[str, Any], faults: Sequence[Mapping[str, Any]] = ()) -> None:
+        """Reset to a world (a name like "default" or a mapping) with faults to inject."""
+
+    def execute(self, request: ActionRequest) -> Outcome:
+        """Run one atomic action to COMPLETION or FAILURE; blocks; thread-safe."""
+
+    def world_facts(self) -> WorldFacts: ...
+
+    def status(self) -> RobotStatus: ...
+
+    def snapshot(self, path: str | None = None) -> Any:
+        """Render now (HxWx3 uint8 array); also write a PNG when `path` is given."""
+
+    def safe_stop(self) -> Outcome:
+        """Stop, put down what is held, stow the arm."""
+
+    def cancel(self) -> None:
+        """Interrupt the running action (it then fails with reason 'cancelled'); any thread."""
+
+    def close(self) -> None: ...
