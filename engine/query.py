@@ -1,0 +1,44 @@
+"""A new problem for retrieval: what the command asks, in its context."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Context:
+    """Where and when the command is given (the session's or the CLI's)."""
+
+    user: str = "father"  # a profile id from rules/users.yaml
+    location: str = ""  # the user's room
+    time: str = ""  # HH:MM, 24 h
+    noise: str = "calm"  # calm | normal | noisy
+
+
+@dataclass(frozen=True)
+class Query:
+    """Canonical values (lexicon/synonym-resolved); "" means unknown or not said."""
+
+    text: str
+    task_category: str
+    obj: str = ""  # object kind, e.g. "coke"
+    state: str = ""  # object state / container named in the command, e.g. "glass"
+    container: str = ""
+    target: str = ""  # where the task happens (a room or place), e.g. "kitchen"
+    destination: str = ""  # where to bring/put/guide to, when said
+    person: str = ""  # a person the command names ("guide the guest")
+    context: Context = field(default_factory=Context)
+    notes: tuple[str, ...] = ()  # how the text was read, e.g. "'brnig' read as 'bring'"
+
+    def features(self) -> dict[str, str]:
+        """The query's values for the feature model (cases/features.yaml)."""
+        c = self.context
+        return {
+            "Location": c.location,
+            "Identity": c.user,
+            "Time": c.time,
+            "TaskCategory": self.task_category,
+            "Target": self.target,
+            "Object": self.obj,
+            "State": self.state,
+            "Noise": c.noise,
+        }
