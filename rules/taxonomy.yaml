@@ -35,8 +35,6 @@ actions:
                        params: {value: "string"}, description: "Follow along a wall or a piece of furniture."}
   TurnToward:         {category: movement, verification: vision, kind: effector, executed_by: robot,
                        params: {value: "string"}, description: "Rotate the base to face the target."}
-  Dock:               {category: movement, verification: force-tactile, kind: effector, executed_by: robot,
-                       params: {}, description: "Return to the charging dock."}
   # ---- grasping and manipulation --------------------------------------------------------
   CalculateGraspType: {category: grasping, verification: vision, kind: perception, executed_by: robot,
                        params: {value: "enum(cylinder|box|sphere)"}, description: "Choose the grasp type from the object's shape."}
@@ -66,6 +64,8 @@ actions:
                        params: {value: "float"}, description: "Pull the object VALUE metres toward the robot."}
   SwingDoor:          {category: grasping, verification: force-tactile, kind: hybrid, executed_by: robot,
                        params: {value: "enum(open|close)"}, description: "Turn the door about its hinge until it is open (or closed)."}
+  Pour:               {category: grasping, verification: vision, kind: hybrid, executed_by: robot,
+                       params: {value: "string"}, description: "Tilt the held container over the target (a plant, a glass) and back, checked by vision."}
   # ---- cleaning -------------------------------------------------------------------------
   Vacuum:             {category: cleaning, verification: vision, kind: effector, executed_by: robot,
                        params: {value: "string"}, description: "Sweep the room's free floor area with the vacuum nozzle."}
@@ -119,6 +119,7 @@ subtasks:
   Get_command:      {description: "Get a command from the user", usual: [PromptToUserText, GetTextCommandFromUser]}
   Push_object:      {description: "Push an object", usual: [InvokeArmMotionPlanner, PushWithArm, StowArm]}
   Pull_object:      {description: "Pull an object", usual: [InvokeArmMotionPlanner, PullWithArm, StowArm]}
-  # Beyond Table 1: two sub-task types the seed library's vacuum and put-away tasks need.
+  # Beyond Table 1: three sub-task types the seed library's vacuum, put-away and watering tasks need.
   Clean_area:       {description: "Vacuum a room's floor", usual: [Vacuum, CheckCoverage]}
+  Pour_liquid:      {description: "Pour from the held container onto or into the target", usual: [InvokeArmMotionPlanner, Pour, CheckQuantityWater]}
   Place_object:     {description: "Put the held object down at a place", usual: [InvokeArmMotionPlanner, Release, CheckStability, StowArm]}
