@@ -5,8 +5,8 @@ stops on a `Refuse`. Each carries the model and the rule that made it and why.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Mapping
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,181 @@
+"""The working plan: a mutable copy of a retrieved case that the cognitive models adapt.
+
+Sub-task and action ids stay those of the case (recovery routes name them); inserted
+sub-tasks get fresh ids. `to_subtasks()` gives frozen RTDL sub-tasks again, renumbered.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from engine.decisions import Adaptation
+from engine.errors import IdroError
+from engine.model import AtomicAction, Case, Recovery, SubTask
+
+
+@dataclass
+class PlanAction:
+    id: int
+    name: str
+    value: str = ""
+    on_failure: Recovery | None = None
+
+
+@dataclass
+class PlanSubtask:
+    id: int
+    name: str
+    target: str = ""
+    obj: str = ""
+    actions: list[PlanAction] = field(default_factory=list)
+    inserted: bool = False
+
+    def frozen(self) -> SubTask:
+        return SubTask(
+            id=self.id,
+            name=self.name,
+            target=self.target,
+            obj=self.obj,
+            actions=tuple(AtomicAction(a.id, a.name, a.value, a.on_failure) for a in self.actions),
+        )
+
+    def action(self, name_or_id: str) -> PlanAction:
+        for a in self.actions:
+            if a.name == name_or_id or str(a.id) == name_or_id:
+                return a
+        raise LookupError(f"sub-task {self.id} {self.name} has no action {name_or_id!r}")
+
+
+@dataclass
+class Plan:
+    case_id: str
+    task_category: str
+    obj: str
+    state: str
+    container: str
+    subtasks: list[PlanSubtask]
+    removed: list[int] = field(default_factory=list)
+
+    @classmethod
+    def from_case(cls, case: Case, cases: dict[str, Case] | None = None) -> Plan:
+        """Copy a case; a sub-task with CASEREF is replaced by the referenced case's sub-tasks.
+
+        Without references the case's ids are kept; with them, sub-tasks are numbered 1..n
+        and each recovery target is remapped within the case it came from.
+        """
+        flat = _flatten(case, cases or {}, set())
+        nested = any(origin != case.id for origin, _ in flat)
+        new_id = {(o, st.id): (i + 1 if nested else st.id) for i, (o, st) in enumerate(flat)}
+        subtasks = []
+        for origin, st in flat:
+            actions = []
+            for a in st.actions:
+                rec = a.on_failure
+                if rec is not None and nested:
+                    s, _, x = rec.target.partition(".")
+                    rec = replace(rec, target=f"{new_id.get((origin, int(s)), s)}.{x}")
+                actions.append(PlanAction(a.id, a.name, a.value, rec))
+            subtasks.append(PlanSubtask(new_id[(origin, st.id)], st.name, st.target, st.obj, actions))
+        return cls(case.id, case.task_category, case.handling_object, case.object_state,
+                   case.container, subtasks)
+
+    def subtask(self, sid: int | str) -> PlanSubtask:
+        for st in self.subtasks:
+            if st.id == int(sid):
+                return st
+        raise LookupError(f"no sub-task {sid} in the plan")
+
+    def index(self, sid: int) -> int:
+        return next(i for i, st in enumerate(self.subtasks) if st.id == sid)
+
+    def apply(self, adaptation: Adaptation, default_actions: dict[str, list[str]]) -> None:
+        """Apply one typed change (kinds documented in engine/decisions.py)."""
+        a = dict(adaptation.args)
+        kind = adaptation.kind
+        if kind == "set-value":
+            self.subtask(a["subtask"]).action(a["action"]).value = a.get("value", "")
+        elif kind == "replace-action":
+            self.subtask(a["subtask"]).action(a["action"]).name = a["name"]
+        elif kind == "set-object":
+            old_obj, old_state = self.obj, self.state
+            self.obj = a.get("obj") or self.obj
+            self.state = a.get("state", self.state)
+            if "container" in a:
+                self.container = a["container"]
+            elif self.container == old_state:
+                self.container = self.state  # the container was the state ("glass")
+            for st in self.subtasks:
+                if st.obj == old_obj:
+                    st.obj = self.obj
+        elif kind == "insert-subtask":
+            before = int(a["before"])
+            name = a["name"]
+            new = PlanSubtask(
+                id=max(st.id for st in self.subtasks) + 1,
+                name=name,
+                target=a.get("target", ""),
+                obj=a.get("obj", ""),
+                actions=[
+                    PlanAction(i + 1, n, a.get("target", "") if _takes_target(n) else "")
+                    for i, n in enumerate(default_actions.get(name, []))
+                ],
+                inserted=True,
+            )
+            if "actions" in a:
+                new.actions = _parse_actions(a["actions"])
+            self.subtasks.insert(self.index(before), new)
+        elif kind == "remove-subtask":
+            sid = int(a["subtask"])
+            self.subtasks.pop(self.index(sid))
+            self.removed.append(sid)
+        elif kind == "substitute":
+            self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
+        elif kind == "set-preference":
+            pass  # the session persists it through the user store
+        else:
+            raise IdroError(f"rule {adaptation.rule} produced an unknown adaptation kind {kind!r}")
+
+    def to_subtasks(self) -> tuple[SubTask, ...]:
+        """Frozen, renumbered 1..n, with recovery targets renumbered to match."""
+        id_map = {st.id: i + 1 for i, st in enumerate(self.subtasks)}
+        out = []
+        for st in self.subtasks:
+            actions = []
+            for act in st.actions:
+                rec = act.on_failure
+                if rec is not None:
+                    s, _, x = rec.target.partition(".")
+                    if int(s) in id_map:
+                        rec = replace(rec, target=f"{id_map[int(s)]}.{x}")
+                    else:
+                        rec = None
+                actions.append(AtomicAction(act.id, act.name, act.value, rec))
+            out.append(SubTask(id_map[st.id], st.name, st.target, st.obj, tuple(actions)))
+        return tuple(out)
+
+
+def _takes_target(name: str) -> bool:
+    return name in {"InvokePathPlanner", "Navigation", "FindLocationFromKB", "SwingDoor",
+                    "InvokeArmMotionPlanner", "CheckDoorState"}
+
+
+def _parse_actions(spec: str) -> list[PlanAction]:
+    """'InvokePathPlanner=door;Navigation=door' -> actions numbered from 1."""
+    out = []
+    for i, part in enumerate(p for p in spec.split(";") if p.strip()):
+        name, _, value = part.partition("=")
+        out.append(PlanAction(i + 1, name.strip(), value.strip()))
+    return out
+
+
+def _flatten(case: Case, cases: dict[str, Case], seen: set[str]) -> list[tuple[str, SubTask]]:
+    out: list[tuple[str, SubTask]] = []
+    for st in case.subtasks:
+        if st.case_ref:
+            if st.case_ref in seen | {case.id} or st.case_ref not in cases:
+                raise IdroError(f"case {case.id}: sub-task {st.id} refers to case "
+                                f"{st.case_ref!r}, which is missing or forms a cycle; "
+                                "run `idro cases validate`")
+            out.extend(_flatten(cases[st.case_ref], cases, seen | {case.id}))
+        else:
+            out.append((case.id, st))
+    return out
