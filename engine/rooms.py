@@ -1,0 +1,128 @@
+"""Room-graph routing: which rooms the robot passes, through which doors.
+
+Rooms are nodes and doors are edges (engine/robot.py DoorFact). A route is the shortest
+sequence of rooms by door count (BFS). Ties break deterministically: neighbours are
+visited in room-name order, so among equally short routes the one whose rooms come first
+by name, compared from the start, wins. Closed doors are passable by default (the robot
+opens them; the planner inserts Open_door for `doors_on(route)` that are closed).
+"""
+from __future__ import annotations
+
+from collections import deque
+
+from engine.errors import IdroError
+from engine.robot import DoorFact, WorldFacts
+
+
+class RoomGraph:
+    """A world's rooms and doors as cached adjacency; BFS trees are cached per start room."""
+
+    def __init__(self, world: WorldFacts, *, through_closed: bool = True) -> None:
+        self.world = world
+        self.through_closed = through_closed
+        adjacency: dict[str, set[str]] = {room: set() for room in world.rooms}
+        self._doors: dict[frozenset[str], DoorFact] = {}
+        for door in world.doors:
+            a, b = door.rooms
+            for room in (a, b):
+                if room not in adjacency:
+                    raise IdroError(
+                        f"door {door.id!r} joins unknown room {room!r}; add it to the world's rooms",
+                        where="world",
+                    )
+            key = frozenset((a, b))
+            # With two doors between the same rooms keep an open one: routing needs one way through.
+            if key not in self._doors or (door.open and not self._doors[key].open):
+                self._doors[key] = door
+            if a != b and (door.open or through_closed):
+                adjacency[a].add(b)
+                adjacency[b].add(a)
+        self._adjacency = {room: tuple(sorted(n)) for room, n in adjacency.items()}
+        self._trees: dict[str, dict[str, str | None]] = {}
+
+    @property
+    def rooms(self) -> tuple[str, ...]:
+        return tuple(self._adjacency)
+
+    def neighbours(self, room: str) -> tuple[str, ...]:
+        self._check(room)
+        return self._adjacency[room]
+
+    def door(self, a: str, b: str) -> DoorFact | None:
+        """The door between two rooms, if any."""
+        return self._doors.get(frozenset((a, b)))
+
+    def distances(self, start: str) -> dict[str, int]:
+        """Door counts from `start` to every room it reaches."""
+        tree = self._tree(start)
+        out: dict[str, int] = {}
+        for room in tree:  # BFS order: a room's parent is always already measured
+            parent = tree[room]
+            out[room] = 0 if parent is None else out[parent] + 1
+        return out
+
+    def route(self, start: str, goal: str) -> tuple[str, ...]:
+        """Rooms from `start` to `goal`, both included; IdroError when unreachable."""
+        self._check(goal)
+        tree = self._tree(start)
+        if goal not in tree:
+            raise IdroError(
+                f"no way from {start!r} to {goal!r} through the world's doors; "
+                "add a door joining them (or open one)",
+                where="world",
+            )
+        rooms = [goal]
+        parent = tree[goal]
+        while parent is not None:
+            rooms.append(parent)
+            parent = tree[parent]
+        return tuple(reversed(rooms))
+
+    def doors_on(self, rooms: tuple[str, ...]) -> tuple[DoorFact, ...]:
+        """The doors a route passes, in order."""
+        out = []
+        for a, b in zip(rooms, rooms[1:], strict=False):
+            door = self.door(a, b)
+            if door is None:
+                raise IdroError(f"no door between {a!r} and {b!r}", where="route")
+            out.append(door)
+        return tuple(out)
+
+    def _check(self, room: str) -> None:
+        if room not in self._adjacency:
+            known = ", ".join(sorted(self._adjacency)[:12])
+            raise IdroError(f"unknown room {room!r}; known rooms: {known}", where="world")
+
+    def _tree(self, start: str) -> dict[str, str | None]:
+        tree = self._trees.get(start)
+        if tree is None:
+            self._check(start)
+            tree = {start: None}
+            frontier = deque((start,))
+            while frontier:
+                room = frontier.popleft()
+                for nxt in self._adjacency[room]:
+                    if nxt not in tree:
+                        tree[nxt] = room
+                        frontier.append(nxt)
+            self._trees[start] = tree
+        return tree
+
+
+# WorldFacts holds a dict, so it is unhashable: remember the last graph by identity instead.
+_last: RoomGraph | None = None
+
+
+def room_graph(world: WorldFacts) -> RoomGraph:
+    """The cached RoomGraph for `world` (rebuilt when a different WorldFacts object comes)."""
+    global _last
+    graph = _last
+    if graph is None or graph.world is not world:
+        graph = RoomGraph(world)
+        _last = graph
+    return graph
+
+
+def route(world: WorldFacts, start: str, goal: str) -> tuple[str, ...]:
+    """Rooms from `start` to `goal` inclusive via doors (BFS, name-ordered tie-breaks)."""
+    return room_graph(world).route(start, goal)
