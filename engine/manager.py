@@ -1,0 +1,240 @@
+"""The Robot Task Manager: runs an adapted plan atomic action by atomic action.
+
+It watches each action's COMPLETION or FAILURE, follows the case's recovery routes within
+their retry bounds, puts the cognitive models' questions to the user, and on a refusal,
+an unanswered question, exhausted routes or a cancel brings the robot to a safe stop.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from engine import events as ev
+from engine.decisions import Adaptation, Ask, Decision, Refuse
+from engine.interaction import Interaction
+from engine.model import AtomicAction
+from engine.plan import Plan, PlanAction, PlanSubtask
+from engine.query import Query
+from engine.robot import ActionRequest, Outcome, Robot
+
+# Verifications that make an outcome's percepts something the robot sensed, which the
+# cognitive models may react to; a world-model lookup (internal) is a belief, not a percept.
+SENSED = frozenset({"vision", "sound", "force-tactile"})
+# A route the user re-opens after it ran out gets this many more attempts, once per action.
+USER_GRANTED_RETRIES = 1
+
+
+class Stop(Exception):
+    """Ends a run: outcome is failed | aborted | refused."""
+
+    def __init__(self, outcome: str, reason: str) -> None:
+        super().__init__(reason)
+        self.outcome = outcome
+        self.reason = reason
+
+
+@dataclass
+class RunResult:
+    outcome: str
+    reason: str
+    plan: Plan
+    adaptations: list[Adaptation] = field(default_factory=list)
+    asked: int = 0
+    actions_run: int = 0
+
+
+class TaskManager:
+    def __init__(
+        self,
+        robot: Robot,
+        models: Any,  # engine.adapt.CognitiveModels
+        taxonomy: Any,  # engine.taxonomy.Taxonomy
+        interaction: Interaction,
+        emit: Callable[[ev.Event], None],
+        *,
+        on_preference: Callable[[Adaptation], None] = lambda a: None,
+        snapshot: Callable[[str], None] = lambda label: None,
+        interpret_yes: Callable[[str], bool | None] = lambda text: None,
+    ) -> None:
+        self.robot = robot
+        self.models = models
+        self.taxonomy = taxonomy
+        self.interaction = interaction
+        self.emit = emit
+        self.on_preference = on_preference
+        self.snapshot = snapshot
+        self.interpret_yes = interpret_yes
+        self.cancelled = threading.Event()
+        self._percepts: dict[str, Mapping[str, Any]] = {}
+
+    # ---- decisions ---------------------------------------------------------------------
+    def handle(self, decisions: Iterable[Decision], plan: Plan, result: RunResult) -> list[str]:
+        """Apply adaptations, ask questions, stop on refusals; returns the answers given."""
+        answers: list[str] = []
+        for d in decisions:
+            if isinstance(d, Adaptation):
+                if d.kind == "set-preference":
+                    self.on_preference(d)
+                else:
+                    try:
+                        plan.apply(d, self._default_actions())
+                    except LookupError as exc:  # a rule named a step the plan no longer has
+                        self.emit(ev.Reply(f"(rule {d.rule} did not apply: {exc})"))
+                        continue
+                result.adaptations.append(d)
+                self.emit(ev.Adapted(d.model, d.rule, d.change, d.kind, d.why))
+            elif isinstance(d, Ask):
+                result.asked += 1
+                self.emit(ev.Question(d.id, d.text, d.model, d.rule, d.options))
+                text = self.interaction.ask(ev.Question(d.id, d.text, d.model, d.rule, d.options))
+                if text is None:
+                    raise Stop("aborted", f"the robot asked {d.text!r} and got no answer")
+                self.emit(ev.Said(text, user="user"))
+                answers.append(text)
+                answers.extend(self.handle(self.models.answered(d, text), plan, result))
+            elif isinstance(d, Refuse):
+                self.emit(ev.Adapted(d.model, d.rule, f"refuse: {d.reason}", "refuse", d.reason))
+                raise Stop("refused", d.reason)
+        return answers
+
+    def _default_actions(self) -> dict[str, list[str]]:
+        return {name: list(spec.usual) for name, spec in self.taxonomy.subtasks.items()}
+
+    # ---- the run -----------------------------------------------------------------------
+    def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
+        result = RunResult("success", "", plan)
+        self.cancelled.clear()
+        moved = False
+        try:
+            self.handle(start, plan, result)
+            failures: dict[tuple[int, int], int] = {}
+            granted: set[tuple[int, int]] = set()
+            si, ai = 0, 0
+            entered: int | None = None
+            while si < len(plan.subtasks):
+                st = plan.subtasks[si]
+                if entered != st.id:
+                    if ai == 0:
+                        self.handle(self.models.before_subtask(st.frozen()), plan, result)
+                        if not any(x is st for x in plan.subtasks):  # the models removed it
+                            self.emit(ev.SubtaskEvent(st.id, st.name, "skipped", st.target, st.obj,
+                                                      len(plan.subtasks)))
+                            continue
+                        if plan.subtasks[si] is not st:  # the models inserted one before it
+                            continue
+                    entered = st.id
+                    self.emit(ev.SubtaskEvent(st.id, st.name, "started", st.target, st.obj,
+                                              len(plan.subtasks)))
+                if ai >= len(st.actions):
+                    self.emit(ev.SubtaskEvent(st.id, st.name, "completed", st.target, st.obj,
+                                              len(plan.subtasks)))
+                    self.snapshot(f"after sub-task {si + 1} {st.name}")
+                    si, ai, entered = si + 1, 0, None
+                    continue
+                act = st.actions[ai]
+                key = (st.id, act.id)
+                attempt = failures.get(key, 0) + 1
+                outcome = self._execute(plan, st, act, query, attempt)
+                result.actions_run += 1
+                moved = moved or self._is_robot_action(act.name)
+                if self.cancelled.is_set():
+                    raise Stop("aborted", "stopped by the user")
+                if outcome.ok:
+                    if outcome.percepts and self._sensed(act.name):
+                        self.handle(self.models.perceived(st.frozen(), _frozen(act), outcome.percepts),
+                                    plan, result)
+                    ai += 1
+                    continue
+                failures[key] = attempt
+                route = act.on_failure
+                limit = (route.retries if route else 0) + (USER_GRANTED_RETRIES if key in granted else 0)
+                if route is not None and attempt <= limit:
+                    to_s, _, to_a = route.target.partition(".")
+                    try:
+                        si2 = plan.index(int(to_s))
+                        ai2 = next(i for i, a in enumerate(plan.subtasks[si2].actions)
+                                   if a.id == int(to_a))
+                    except (StopIteration, ValueError):
+                        raise Stop("failed", f"{act.name} failed ({outcome.reason}) and its recovery "
+                                   f"route {route.target} is no longer in the plan") from None
+                    self.emit(ev.RecoveryEvent(st.id, act.name, route.target, attempt, outcome.reason))
+                    if si2 != si:
+                        entered = plan.subtasks[si2].id  # resuming an earlier sub-task mid-way
+                    si, ai = si2, ai2
+                    continue
+                # The route is exhausted (or there is none): the interaction model may ask.
+                before = result.asked
+                answers = self.handle(self.models.exhausted(st.frozen(), _frozen(act), outcome.reason),
+                                      plan, result)
+                agreed = any(self.interpret_yes(a) for a in answers)
+                if result.asked > before and agreed and key not in granted:
+                    granted.add(key)
+                    self.emit(ev.RecoveryEvent(st.id, act.name, f"{st.id}.{act.id}", attempt,
+                                               "the user asked to try again"))
+                    continue
+                raise Stop("failed", f"{act.name} failed: {outcome.reason}"
+                           + (" (recovery routes exhausted)" if route else ""))
+            self.handle(self.models.finished(True), plan, result)
+        except Stop as stop:
+            result.outcome, result.reason = stop.outcome, stop.reason
+            if moved or self.robot.status().holding:
+                self._make_safe()
+            try:
+                self.handle(self.models.finished(False), plan, RunResult("", "", plan))
+            except Stop:
+                pass
+        return result
+
+    def _make_safe(self) -> None:
+        out = self.robot.safe_stop()
+        msg = "I stopped, put down what I held and stowed my arm." if out.ok else (
+            f"I tried to stop safely but: {out.reason}")
+        self.emit(ev.Reply(msg))
+
+    def _execute(self, plan: Plan, st: PlanSubtask, act: PlanAction, query: Query, attempt: int) -> Outcome:
+        self.emit(ev.ActionEvent(st.id, act.name, "started", attempt, act.id, act.value))
+        t0 = time.perf_counter()
+        if self._is_robot_action(act.name):
+            req = ActionRequest(
+                action=act.name, value=act.value, subtask=st.name, target=st.target,
+                obj=st.obj or plan.obj, state=plan.state, user=query.context.user,
+            )
+            outcome = self.robot.execute(req)
+        else:
+            outcome = self._dialogue(act)
+        status = "completed" if outcome.ok else "failed"
+        self.emit(ev.ActionEvent(st.id, act.name, status, attempt, act.id, act.value, outcome.reason,
+                                 round(time.perf_counter() - t0, 4), round(outcome.sim_time, 3),
+                                 dict(outcome.percepts)))
+        return outcome
+
+    def _dialogue(self, act: PlanAction) -> Outcome:
+        """User-interaction actions run here, through the Interaction seam."""
+        if act.name in ("PromptToUserText", "PromptToUserVoice"):
+            self.emit(ev.Reply(act.value))
+            return Outcome(True)
+        text = act.value or "What should I do?"
+        q = ev.Question(f"action-{act.name}-{act.id}", text, "interaction", act.name)
+        self.emit(q)
+        answer = self.interaction.ask(q)
+        if answer is None:
+            raise Stop("aborted", f"the robot asked {text!r} and got no answer")
+        self.emit(ev.Said(answer, user="user"))
+        if act.name == "AskUserConfirmation" and self.interpret_yes(answer) is False:
+            return Outcome(False, "the user declined", {"answer": answer})
+        return Outcome(True, "", {"answer": answer})
+
+    def _is_robot_action(self, name: str) -> bool:
+        spec = self.taxonomy.actions.get(name)
+        return spec is None or spec.executed_by != "manager"
+
+    def _sensed(self, name: str) -> bool:
+        spec = self.taxonomy.actions.get(name)
+        return spec is not None and spec.verification in SENSED
+
+
+def _frozen(act: PlanAction) -> AtomicAction:
+    return AtomicAction(act.id, act.name, act.value, act.on_failure)

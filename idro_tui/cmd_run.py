@@ -1,0 +1,166 @@
+"""`idro run SCENARIO.yaml`: the scripted headless mode, driving the same Session as the app."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from engine import events as ev
+from engine.errors import IdroError
+from engine.paths import scenarios_dir
+from engine.query import Context
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser(
+        "run", help="run a scenario headless (see scenarios/)",
+        description="Run a scripted scenario headless: the same session as the app, with live "
+                    "progress on a terminal, plain lines when piped, or JSON lines with --json. "
+                    "Exit 0 when every command succeeded, 1 when a task failed, was refused or "
+                    "aborted (e.g. a question with no scripted answer), 2 for bad input.")
+    p.add_argument("scenario", help="a scenario YAML file, or the name of a shipped one (e.g. fig7_bring_coke)")
+    p.add_argument("--json", action="store_true", help="print one JSON object per event, one per line")
+    p.add_argument("--cases", dest="run_cases", metavar="DIR", help="the case base to use (default: yours)")
+    p.add_argument("--snapshots", metavar="DIR", help="write a PNG snapshot after each sub-task into DIR")
+    p.set_defaults(func=run)
+
+
+def resolve_scenario(name: str) -> Path:
+    path = Path(name)
+    if path.is_file():
+        return path
+    shipped = scenarios_dir() / (name if name.endswith(".yaml") else f"{name}.yaml")
+    if shipped.is_file():
+        return shipped
+    known = ", ".join(sorted(p.stem for p in scenarios_dir().glob("*.yaml")))
+    raise IdroError(f"no scenario file {name!r}; give a path or one of: {known}")
+
+
+def run(args: argparse.Namespace) -> int:
+    from engine.scenario import ScriptedInteraction, load_scenario
+    from engine.session import Session
+
+    scenario = load_scenario(resolve_scenario(args.scenario))
+    cases = args.run_cases or args.cases
+    printer = JsonPrinter() if args.json else LinePrinter()
+    from sim import SimRobot  # after the scenario validated: bad input fails fast
+
+    interaction = ScriptedInteraction(scenario.turns)
+    ctx = scenario.context
+    with SimRobot(scenario.world, faults=scenario.faults) as robot:
+        session = Session(
+            robot, cases_dir=Path(cases) if cases else None,
+            context=Context(user=scenario.user, location=ctx.location, time=ctx.time, noise=ctx.noise),
+            interaction=interaction, snapshots_dir=Path(args.snapshots) if args.snapshots else None,
+            world=scenario.world, faults=scenario.faults,
+        )
+        session.subscribe(printer)
+        outcomes: list[str] = []
+        while (text := interaction.next_command()) is not None:
+            done = session.command(text)
+            outcomes.append(done.outcome)
+            if interaction.unanswered is not None:
+                printer.note(f"the robot asked {interaction.unanswered.text!r} and the scenario "
+                             "has no answer for it")
+                break
+    printer.close()
+    return 0 if outcomes and all(o == "success" for o in outcomes) else 1
+
+
+class JsonPrinter:
+    def __call__(self, event: ev.Event) -> None:
+        sys.stdout.write(json.dumps(event.to_json(), default=str) + "\n")
+        sys.stdout.flush()
+
+    def note(self, text: str) -> None:
+        sys.stderr.write(f"idro: {text}\n")
+
+    def close(self) -> None:
+        pass
+
+
+class LinePrinter:
+    """Plain lines when piped; on a terminal, colour and a live line for the running action."""
+
+    def __init__(self) -> None:
+        from rich.console import Console
+
+        self.console = Console(highlight=False)
+        self.live = self.console.is_terminal
+        self.status: Any = None
+        self.total = 0
+
+    def _line(self, text: str, style: str = "") -> None:
+        self.console.print(text, style=style or None, markup=False, soft_wrap=True)
+
+    def __call__(self, e: ev.Event) -> None:  # noqa: C901 - one branch per event type
+        if isinstance(e, ev.Said):
+            self._line(f"{e.user}> {e.text}", "bold")
+        elif isinstance(e, ev.Understood):
+            q = e.query
+            parts = [q.get("TaskCategory", ""), q.get("Object", "")]
+            extra = ", ".join(f"{k.lower()} {v}" for k, v in q.items()
+                              if v and k in ("State", "Target", "Destination", "Person"))
+            self._line(f"  understood: {' '.join(p for p in parts if p)}" + (f" ({extra})" if extra else ""))
+            for note in e.notes:
+                self._line(f"  note: {note}", "dim")
+        elif isinstance(e, ev.Retrieved):
+            self._line(f"  retrieved case {e.case_id} (distance {e.distance:.3f})", "cyan")
+        elif isinstance(e, ev.Adapted):
+            self._line(f"  adapted by the {e.model} model [{e.rule}]: {e.change}", "magenta")
+        elif isinstance(e, ev.Question):
+            self._line(f"robot? {e.text}", "bold yellow")
+        elif isinstance(e, ev.Reply):
+            self._line(f"robot: {e.text}", "yellow")
+        elif isinstance(e, ev.SubtaskEvent):
+            self.total = e.total or self.total
+            if e.status in ("started", "skipped"):
+                self._line(f"  sub-task {e.subtask}/{self.total} {e.name}"
+                           + (f" → {e.target}" if e.target else "") + (" (skipped)" if e.status == "skipped" else ""),
+                           "bold blue")
+        elif isinstance(e, ev.ActionEvent):
+            self._action(e)
+        elif isinstance(e, ev.RecoveryEvent):
+            self._line(f"    ↩ recovery: {e.action} failed ({e.reason}); back to {e.to} (attempt {e.attempt})",
+                       "red")
+        elif isinstance(e, ev.Snapshot):
+            if e.path:
+                self._line(f"    snapshot {e.path}", "dim")
+        elif isinstance(e, ev.Retained):
+            verdict = "retained as a new case" if e.novel and e.path else "not retained (not novel)"
+            self._line(f"  {verdict}: {e.case_id} (distance {e.distance:.3f}; {e.reason})", "green")
+        elif isinstance(e, ev.Taught):
+            self._line(f"  learned a new case {e.case_id} from {len(e.steps)} taught steps", "green")
+        elif isinstance(e, ev.Done):
+            style = "bold green" if e.outcome == "success" else "bold red"
+            self._stop_status()
+            self._line(f"done: {e.outcome}" + (f" — {e.reason}" if e.reason else ""), style)
+
+    def _action(self, e: ev.ActionEvent) -> None:
+        label = f"{e.action}" + (f"({e.value})" if e.value else "")
+        if e.status == "started":
+            if self.live:
+                self._stop_status()
+                self.status = self.console.status(f"    {label} (attempt {e.attempt}) …")
+                self.status.start()
+            return
+        self._stop_status()
+        mark = "✓" if e.status == "completed" else "✗"
+        detail = f" — {e.reason}" if e.reason else ""
+        attempt = f" attempt {e.attempt}" if e.attempt > 1 else ""
+        self._line(f"    {mark} {label}{attempt} [{e.sim_time:.1f} s sim]{detail}",
+                   "green" if e.status == "completed" else "red")
+
+    def _stop_status(self) -> None:
+        if self.status is not None:
+            self.status.stop()
+            self.status = None
+
+    def note(self, text: str) -> None:
+        self._stop_status()
+        self.console.print(f"idro: {text}", style="bold red", markup=False)
+
+    def close(self) -> None:
+        self._stop_status()
