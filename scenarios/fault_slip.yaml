@@ -1,0 +1,12 @@
+# The can slips from the gripper once; the grasp is retried.
+name: fault_slip
+description: "The grasped can slips once and is grasped again"
+user: son
+context: {location: bedroom, time: "01:00", noise: calm}
+world: {base: default, people: {son: bedroom}}
+faults:
+  - {kind: slip, times: 1}
+turns:
+  - say: Bring me a coke
+  - answer: A can of coke is also O.K.
+expect: {outcome: success, asks: 1}

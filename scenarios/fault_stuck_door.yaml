@@ -1,0 +1,11 @@
+# The bedroom door sticks: opening it fails more often than the route allows.
+name: fault_stuck_door
+description: "A stuck door cannot be opened; the robot stops safely and says why"
+user: father
+context: {location: bedroom, time: "09:00", noise: calm}
+world: default
+faults:
+  - {kind: stuck_door, door: "door:bedroom", times: 5}
+turns:
+  - say: Open the bedroom door
+expect: {outcome: failed}

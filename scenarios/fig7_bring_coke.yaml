@@ -1,0 +1,11 @@
+# The paper's Fig. 7 reference run: the shipped case is for a *glass* of coke, the default
+# world has a *can* in the kitchen, so the robot asks; the son is 20, so no polite manner.
+name: fig7_bring_coke
+description: "Bring me a coke: glass case, can in the world, the user accepts a can (Fig. 7)"
+user: son
+context: {location: bedroom, time: "01:00", noise: calm}
+world: {base: default, people: {son: bedroom}}
+turns:
+  - say: Bring me a coke
+  - answer: A can of coke is also O.K.
+expect: {outcome: success, asks: 1, retained: true}

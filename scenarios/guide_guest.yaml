@@ -1,0 +1,9 @@
+# Guiding: take the guest from the living room to the kitchen.
+name: guide_guest
+description: "Guide the guest to the kitchen"
+user: guest
+context: {location: living_room, time: "18:30", noise: normal}
+world: {base: default, people: {guest: living_room}}
+turns:
+  - say: Guide me to the kitchen
+expect: {outcome: success}

@@ -1,0 +1,11 @@
+# The user model learns: after "a can is also O.K." once, the second request does not ask.
+name: learned_preference
+description: "Bring me a coke twice: the can preference is learned after the first answer"
+user: son
+context: {location: bedroom, time: "01:00", noise: calm}
+world: {base: default, people: {son: bedroom}}
+turns:
+  - say: Bring me a coke
+  - answer: A can of coke is also O.K.
+  - say: Bring me a coke
+expect: {outcome: success, asks: 1}

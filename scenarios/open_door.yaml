@@ -1,0 +1,9 @@
+# Opening a door (a sub-task of Table 1 as a whole task).
+name: open_door
+description: "Open the bedroom door"
+user: grandmother
+context: {location: living_room, time: "11:00", noise: calm}
+world: {base: default, people: {grandmother: living_room}}
+turns:
+  - say: Open the bedroom door
+expect: {outcome: success}

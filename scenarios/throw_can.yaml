@@ -1,0 +1,9 @@
+# Throwing: put an empty can into the wastebasket.
+name: throw_can
+description: "Throw the empty can into the wastebasket"
+user: father
+context: {location: kitchen, time: "21:00", noise: calm}
+world: default
+turns:
+  - say: Throw the can into the wastebasket
+expect: {outcome: success}
