@@ -7,7 +7,6 @@ demonstration. Every step is an `engine.events` event sent to the subscribers.
 from __future__ import annotations
 
 import threading
-
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from datetime import datetime
