@@ -113,7 +113,7 @@ subtasks:
   Move_to_location: {description: "Navigate to the location", usual: [InvokePathPlanner, Navigation, FindLocationFromVision]}
   Grasp_object:     {description: "Grasp an object", usual: [CalculateGraspType, InvokeArmMotionPlanner, MoveArm, PreshapeGripper, GraspCylinder]}
   Throw_object:     {description: "Release an object while moving the arm", usual: [InvokeArmMotionPlanner, ThrowObject, StowArm]}
-  Open_door:        {description: "Open a door", usual: [CheckDoorState, InvokeArmMotionPlanner, SwingDoor, StowArm]}
+  Open_door:        {description: "Open (or close: SwingDoor's value) a door", usual: [CheckDoorState, InvokeArmMotionPlanner, SwingDoor, StowArm]}
   Handover_object:  {description: "Hand over an object", usual: [IdentifyUser, HandOver, StowArm]}
   Wait:             {description: "Wait for a moment", usual: [Wait]}
   Get_command:      {description: "Get a command from the user", usual: [PromptToUserText, GetTextCommandFromUser]}

@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<CASE ID="pull-book-closer">
+  <DESCRIPTION>Pull the book closer</DESCRIPTION>
+  <CTASKCATEGORY>Pulling</CTASKCATEGORY>
+  <CHANDLINGOBJECT>book</CHANDLINGOBJECT>
+  <COBJECTSTATE>box</COBJECTSTATE>
+  <CONTAINER/>
+  <CONTEXTINFORMATION>
+    <FEATURE NAME="Location" TYPE="string">living_room</FEATURE>
+    <FEATURE NAME="Identity" TYPE="string">grandmother</FEATURE>
+    <FEATURE NAME="Time" TYPE="time">15:30</FEATURE>
+    <FEATURE NAME="Target" TYPE="string">living_room</FEATURE>
+    <FEATURE NAME="Noise" TYPE="string">calm</FEATURE>
+  </CONTEXTINFORMATION>
+  <PROVENANCE SOURCE="hand-written"/>
+  <NUMST>3</NUMST>
+  <SUBTASK ID="1" NAME="Find_object">
+    <STARGET>living_room</STARGET>
+    <SHOBJECT>book</SHOBJECT>
+    <NUMAT>2</NUMAT>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="book"/>
+    <ATOMICACTION ID="2" NAME="FindLocationFromVision" VALUE="far-field"/>
+  </SUBTASK>
+  <SUBTASK ID="2" NAME="Move_to_location">
+    <STARGET>book</STARGET>
+    <SHOBJECT/>
+    <NUMAT>3</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="book"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="book"/>
+    <ATOMICACTION ID="3" NAME="FindLocationFromVision" VALUE="near-field">
+      <ONFAILURE TARGET="2.1" RETRIES="2"/>
+    </ATOMICACTION>
+  </SUBTASK>
+  <SUBTASK ID="3" NAME="Pull_object">
+    <STARGET/>
+    <SHOBJECT>book</SHOBJECT>
+    <NUMAT>5</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="book"/>
+    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="book"/>
+    <ATOMICACTION ID="3" NAME="PullWithArm" VALUE="0.2">
+      <ONFAILURE TARGET="3.1" RETRIES="2"/>
+    </ATOMICACTION>
+    <ATOMICACTION ID="4" NAME="CheckStability" VALUE=""/>
+    <ATOMICACTION ID="5" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+</CASE>

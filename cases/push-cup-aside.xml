@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<CASE ID="push-cup-aside">
+  <DESCRIPTION>Push the cup aside</DESCRIPTION>
+  <CTASKCATEGORY>Pushing</CTASKCATEGORY>
+  <CHANDLINGOBJECT>cup</CHANDLINGOBJECT>
+  <COBJECTSTATE>cup</COBJECTSTATE>
+  <CONTAINER/>
+  <CONTEXTINFORMATION>
+    <FEATURE NAME="Location" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Identity" TYPE="string">son</FEATURE>
+    <FEATURE NAME="Time" TYPE="time">12:30</FEATURE>
+    <FEATURE NAME="Target" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Noise" TYPE="string">normal</FEATURE>
+  </CONTEXTINFORMATION>
+  <PROVENANCE SOURCE="hand-written"/>
+  <NUMST>3</NUMST>
+  <SUBTASK ID="1" NAME="Find_object">
+    <STARGET>kitchen</STARGET>
+    <SHOBJECT>cup</SHOBJECT>
+    <NUMAT>2</NUMAT>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="cup"/>
+    <ATOMICACTION ID="2" NAME="FindLocationFromVision" VALUE="far-field"/>
+  </SUBTASK>
+  <SUBTASK ID="2" NAME="Move_to_location">
+    <STARGET>cup</STARGET>
+    <SHOBJECT/>
+    <NUMAT>3</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="cup"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="cup"/>
+    <ATOMICACTION ID="3" NAME="FindLocationFromVision" VALUE="near-field">
+      <ONFAILURE TARGET="2.1" RETRIES="2"/>
+    </ATOMICACTION>
+  </SUBTASK>
+  <SUBTASK ID="3" NAME="Push_object">
+    <STARGET/>
+    <SHOBJECT>cup</SHOBJECT>
+    <NUMAT>5</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="cup"/>
+    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="cup"/>
+    <ATOMICACTION ID="3" NAME="PushWithArm" VALUE="0.15">
+      <ONFAILURE TARGET="3.1" RETRIES="2"/>
+    </ATOMICACTION>
+    <ATOMICACTION ID="4" NAME="CheckStability" VALUE=""/>
+    <ATOMICACTION ID="5" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+</CASE>

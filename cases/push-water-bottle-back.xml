@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<CASE ID="push-water-bottle-back">
+  <DESCRIPTION>Push the bottle back</DESCRIPTION>
+  <CTASKCATEGORY>Pushing</CTASKCATEGORY>
+  <CHANDLINGOBJECT>water</CHANDLINGOBJECT>
+  <COBJECTSTATE>bottle</COBJECTSTATE>
+  <CONTAINER/>
+  <CONTEXTINFORMATION>
+    <FEATURE NAME="Location" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Identity" TYPE="string">grandmother</FEATURE>
+    <FEATURE NAME="Time" TYPE="time">09:30</FEATURE>
+    <FEATURE NAME="Target" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Noise" TYPE="string">calm</FEATURE>
+  </CONTEXTINFORMATION>
+  <PROVENANCE SOURCE="hand-written"/>
+  <NUMST>3</NUMST>
+  <SUBTASK ID="1" NAME="Find_object">
+    <STARGET>kitchen</STARGET>
+    <SHOBJECT>water</SHOBJECT>
+    <NUMAT>2</NUMAT>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="water"/>
+    <ATOMICACTION ID="2" NAME="FindLocationFromVision" VALUE="far-field"/>
+  </SUBTASK>
+  <SUBTASK ID="2" NAME="Move_to_location">
+    <STARGET>water</STARGET>
+    <SHOBJECT/>
+    <NUMAT>3</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="water"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="water"/>
+    <ATOMICACTION ID="3" NAME="FindLocationFromVision" VALUE="near-field">
+      <ONFAILURE TARGET="2.1" RETRIES="2"/>
+    </ATOMICACTION>
+  </SUBTASK>
+  <SUBTASK ID="3" NAME="Push_object">
+    <STARGET/>
+    <SHOBJECT>water</SHOBJECT>
+    <NUMAT>5</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="water"/>
+    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="water"/>
+    <ATOMICACTION ID="3" NAME="PushWithArm" VALUE="0.1">
+      <ONFAILURE TARGET="3.1" RETRIES="2"/>
+    </ATOMICACTION>
+    <ATOMICACTION ID="4" NAME="CheckStability" VALUE=""/>
+    <ATOMICACTION ID="5" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+</CASE>

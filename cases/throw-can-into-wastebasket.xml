@@ -1,0 +1,72 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<CASE ID="throw-can-into-wastebasket">
+  <DESCRIPTION>Throw the can into the wastebasket</DESCRIPTION>
+  <CTASKCATEGORY>Throwing</CTASKCATEGORY>
+  <CHANDLINGOBJECT>coke</CHANDLINGOBJECT>
+  <COBJECTSTATE>can</COBJECTSTATE>
+  <CONTAINER/>
+  <CONTEXTINFORMATION>
+    <FEATURE NAME="Location" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Identity" TYPE="string">father</FEATURE>
+    <FEATURE NAME="Time" TYPE="time">21:00</FEATURE>
+    <FEATURE NAME="Target" TYPE="string">kitchen</FEATURE>
+    <FEATURE NAME="Noise" TYPE="string">calm</FEATURE>
+  </CONTEXTINFORMATION>
+  <PROVENANCE SOURCE="hand-written"/>
+  <NUMST>6</NUMST>
+  <SUBTASK ID="1" NAME="Find_object">
+    <STARGET>kitchen</STARGET>
+    <SHOBJECT>coke</SHOBJECT>
+    <NUMAT>2</NUMAT>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="coke"/>
+    <ATOMICACTION ID="2" NAME="FindLocationFromVision" VALUE="far-field"/>
+  </SUBTASK>
+  <SUBTASK ID="2" NAME="Move_to_location">
+    <STARGET>coke</STARGET>
+    <SHOBJECT/>
+    <NUMAT>3</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="coke"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="coke"/>
+    <ATOMICACTION ID="3" NAME="FindLocationFromVision" VALUE="near-field">
+      <ONFAILURE TARGET="2.1" RETRIES="2"/>
+    </ATOMICACTION>
+  </SUBTASK>
+  <SUBTASK ID="3" NAME="Grasp_object">
+    <STARGET/>
+    <SHOBJECT>coke</SHOBJECT>
+    <NUMAT>6</NUMAT>
+    <ATOMICACTION ID="1" NAME="CalculateGraspType" VALUE="cylinder"/>
+    <ATOMICACTION ID="2" NAME="InvokeArmMotionPlanner" VALUE="coke"/>
+    <ATOMICACTION ID="3" NAME="MoveArm" VALUE="coke"/>
+    <ATOMICACTION ID="4" NAME="PreshapeGripper" VALUE="cylinder">
+      <ONFAILURE TARGET="3.2" RETRIES="2"/>
+    </ATOMICACTION>
+    <ATOMICACTION ID="5" NAME="GraspCylinder" VALUE="coke"/>
+    <ATOMICACTION ID="6" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+  <SUBTASK ID="4" NAME="Find_object">
+    <STARGET>wastebasket</STARGET>
+    <SHOBJECT/>
+    <NUMAT>1</NUMAT>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="wastebasket"/>
+  </SUBTASK>
+  <SUBTASK ID="5" NAME="Move_to_location">
+    <STARGET>wastebasket</STARGET>
+    <SHOBJECT/>
+    <NUMAT>2</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="wastebasket"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="wastebasket">
+      <ONFAILURE TARGET="5.1" RETRIES="2"/>
+    </ATOMICACTION>
+  </SUBTASK>
+  <SUBTASK ID="6" NAME="Throw_object">
+    <STARGET>wastebasket</STARGET>
+    <SHOBJECT>coke</SHOBJECT>
+    <NUMAT>3</NUMAT>
+    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="wastebasket"/>
+    <ATOMICACTION ID="2" NAME="ThrowObject" VALUE="wastebasket">
+      <ONFAILURE TARGET="6.1" RETRIES="1"/>
+    </ATOMICACTION>
+    <ATOMICACTION ID="3" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+</CASE>
