@@ -1,0 +1,323 @@
+"""Planning time: IDRO's case-based planner against GTPyhop (HTN) and PDDL planners.
+
+Every system gets the same problems ("bring me a coke": the coke in room A, the user in the
+room B farthest from it) in houses of R rooms holding O objects, and every plan goes through
+the same validator (bench/planning/validate.py). Times are medians of several runs of the
+planning call alone: building the world model / state / PDDL problem is not timed (a robot
+holds its world model already). Fast Downward and pyperplan run in a child process each
+time, killed at the time bound (recorded as a timeout, i.e. unsolved).
+
+    .venv/bin/python -m bench.planners            # full run, writes docs/benchmarks.md and PNG
+    .venv/bin/python -m bench.planners --quick    # small sizes, short bound, prints only
+"""
+from __future__ import annotations
+
+import argparse
+import multiprocessing as mp
+import os
+import resource
+import signal
+import statistics
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+if __package__ in (None, ""):  # run as a script: make the repository importable
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from bench.planning.houses import COMMAND, USER, Problem, make_house  # noqa: E402
+from bench.planning.validate import Step, validate  # noqa: E402
+
+REPO = Path(__file__).resolve().parent.parent
+SECTION = "## Planning time vs HTN and PDDL"
+FULL_SIZES = [(r, o) for r in (5, 20, 100) for o in (10, 100, 1000)]
+QUICK_SIZES = [(5, 10), (20, 100)]
+SYSTEMS = ("idro", "gtpyhop", "fast-downward", "pyperplan")
+TITLES = {"idro": "IDRO", "gtpyhop": "GTPyhop (HTN)", "fast-downward": "Fast Downward lama-first",
+          "pyperplan": "pyperplan"}
+MEMORY_LIMIT = 8 << 30  # bytes of address space a PDDL child may take
+
+
+@dataclass
+class Cell:
+    """One system on one problem: each run's time (ms) and what came of it."""
+
+    system: str
+    size: tuple[int, int]
+    times_ms: list[float] = field(default_factory=list)
+    solved: int = 0
+    runs: int = 0
+    length: int | None = None
+    failure: str = ""  # timeout | invalid: ... | memout | unsolvable ...
+
+    @property
+    def median_ms(self) -> float | None:
+        return statistics.median(self.times_ms) if self.times_ms else None
+
+    def record(self, ms: float, steps: Sequence[Step] | None, problem: Problem, status: str = "") -> None:
+        self.runs += 1
+        if steps is None:
+            self.failure = status or "no plan"
+            return
+        verdict = validate(problem, steps)
+        if not verdict.ok:
+            self.failure = f"invalid: {verdict.reason}"
+            return
+        self.solved += 1
+        self.times_ms.append(ms)
+        self.length = verdict.length
+
+
+# ---- IDRO and GTPyhop run in this process -------------------------------------------------
+
+class IdroRunner:
+    def __init__(self, n_cases: int = 1000) -> None:
+        from bench.planning.idro_side import make_cases, make_planner
+
+        self.planner, self.label = make_planner(make_cases(n_cases))
+        self.cold_ms: dict[tuple[int, int], float] = {}
+
+    def run(self, problem: Problem, reps: int) -> Cell:
+        from bench.planning.idro_side import to_steps
+        from engine.query import Context
+
+        world = problem.world()
+        context = Context(user=USER, location=problem.user_room, time="13:00")
+        cell = Cell("idro", problem.size)
+        for i in range(reps):
+            t = time.perf_counter()
+            plan = self.planner.plan(COMMAND, context, world)
+            ms = (time.perf_counter() - t) * 1000
+            if i == 0:
+                self.cold_ms[problem.size] = ms
+            cell.record(ms, to_steps(plan, world, USER), problem)
+        return cell
+
+
+def run_gtpyhop(problem: Problem, reps: int) -> Cell:
+    from bench.planning import htn_domain
+
+    cell = Cell("gtpyhop", problem.size)
+    for _ in range(reps):
+        state, todo = htn_domain.load(problem)
+        t = time.perf_counter()
+        steps = htn_domain.solve(state, todo)
+        cell.record((time.perf_counter() - t) * 1000, steps, problem, "no plan")
+    return cell
+
+
+# ---- PDDL planners run in a child process each time, killed at the bound ------------------
+
+def _pddl_child(conn, problem: Problem, engine: str, timeout: float) -> None:
+    os.setsid()  # its own process group, so a kill takes Fast Downward's subprocess too
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+    import warnings
+
+    warnings.filterwarnings("ignore")
+    try:
+        from bench.planning import pddl_domain
+
+        up_problem = pddl_domain.build(problem)
+        t = time.perf_counter()
+        status, steps = pddl_domain.solve(up_problem, engine, timeout)
+        conn.send((status, (time.perf_counter() - t) * 1000, steps))
+    except MemoryError:
+        conn.send(("memout", 0.0, None))
+    except Exception as exc:  # a planner's crash is a result too: report it, don't die silently
+        conn.send((f"error: {type(exc).__name__}: {exc}"[:120], 0.0, None))
+
+
+def run_pddl(problem: Problem, engine: str, reps: int, timeout: float, budget: float) -> Cell:
+    """Up to `reps` runs; stops after a failure or once `budget` seconds are spent."""
+    ctx = mp.get_context("fork")
+    cell = Cell(engine, problem.size)
+    spent = 0.0
+    for _ in range(reps):
+        parent, child = ctx.Pipe(duplex=False)
+        proc = ctx.Process(target=_pddl_child, args=(child, problem, engine, timeout))
+        start = time.perf_counter()
+        proc.start()
+        child.close()
+        # building the UP problem is not timed but must not hang either
+        result = parent.recv() if parent.poll(timeout + 60) else None
+        if proc.is_alive():
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.join()
+        spent += time.perf_counter() - start
+        if result is None:
+            cell.record(0.0, None, problem, "timeout")
+            break
+        status, ms, steps = result
+        if steps is not None and ms > timeout * 1000:
+            steps, status = None, "timeout"
+        if status.startswith("timeout") or status == "timeout":
+            status = "timeout"
+        cell.record(ms, steps, problem, status)
+        if steps is None or spent > budget:
+            break
+    return cell
+
+
+# ---- the study ----------------------------------------------------------------------------
+
+def run_study(sizes: Sequence[tuple[int, int]], *, timeout: float, reps: int = 5,
+              systems: Sequence[str] = SYSTEMS, budget: float = 90.0,
+              log: Callable[[str], None] = print) -> tuple[list[Cell], IdroRunner | None]:
+    idro = IdroRunner() if "idro" in systems else None
+    cells = []
+    for r, o in sizes:
+        problem = make_house(r, o)
+        for system in systems:
+            if system == "idro":
+                cell = idro.run(problem, max(reps, 21))
+            elif system == "gtpyhop":
+                cell = run_gtpyhop(problem, max(reps, 7))
+            else:
+                cell = run_pddl(problem, system, reps, timeout, budget)
+            cells.append(cell)
+            med = f"{cell.median_ms:.2f} ms" if cell.median_ms is not None else cell.failure
+            log(f"R={r:<4} O={o:<5} {system:<14} {med} ({cell.solved}/{cell.runs} valid)")
+    return cells, idro
+
+
+def _fmt_ms(ms: float | None) -> str:
+    if ms is None:
+        return "—"
+    return f"{ms:.2f}" if ms < 10 else f"{ms:.0f}" if ms >= 100 else f"{ms:.1f}"
+
+
+def table(cells: Sequence[Cell], systems: Sequence[str], timeout: float) -> str:
+    sizes = sorted({c.size for c in cells})
+    by = {(c.system, c.size): c for c in cells}
+    head = ["R", "O"]
+    for s in systems:
+        head += [f"{TITLES[s]} ms", "solved", "length"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for size in sizes:
+        row = [str(size[0]), str(size[1])]
+        for s in systems:
+            c = by.get((s, size))
+            if c is None:
+                row += ["", "", ""]
+                continue
+            solved = f"{c.solved}/{c.runs}"
+            if c.failure:
+                solved += f" ({c.failure if c.failure != 'timeout' else f'timeout {timeout:g} s'})"
+            row += [_fmt_ms(c.median_ms) if c.solved else f"> {timeout * 1000:.0f}"
+                    if c.failure == "timeout" else "—", solved, str(c.length or "—")]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def plot(cells: Sequence[Cell], systems: Sequence[str], timeout: float, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sizes = sorted({c.size for c in cells}, key=lambda s: (s[0] * s[1], s))
+    x = {s: i for i, s in enumerate(sizes)}
+    by = {(c.system, c.size): c for c in cells}
+    fig, ax = plt.subplots(figsize=(9, 5), dpi=110)
+    markers = {"idro": "o", "gtpyhop": "s", "fast-downward": "^", "pyperplan": "D"}
+    for s in systems:
+        xs, ys, tx = [], [], []
+        for size in sizes:
+            c = by.get((s, size))
+            if c is None:
+                continue
+            if c.solved:
+                xs.append(x[size])
+                ys.append(c.median_ms)
+            else:
+                tx.append(x[size])
+        line = ax.plot(xs, ys, marker=markers[s], label=TITLES[s])[0]
+        if tx:
+            ax.scatter(tx, [timeout * 1000] * len(tx), marker="x", s=70, color=line.get_color(),
+                       label=f"{TITLES[s]}: unsolved within {timeout:g} s")
+    ax.axhline(timeout * 1000, color="grey", lw=0.8, ls="--")
+    ax.set_yscale("log")
+    ax.set_xticks(range(len(sizes)), [f"R={r}\nO={o}" for r, o in sizes], fontsize=8)
+    ax.set_xlabel("problem size (rooms R, objects O), ordered by R·O")
+    ax.set_ylabel("median planning time (ms, log scale)")
+    ax.set_title("Bring me a coke: planning time by problem size")
+    ax.grid(True, which="both", axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_section(doc: Path, body: str) -> None:
+    """Replace (or append) this study's section of docs/benchmarks.md, leaving others alone."""
+    text = doc.read_text() if doc.exists() else "# Benchmarks\n"
+    start = text.find(SECTION)
+    block = f"{SECTION}\n\n{body.strip()}\n"
+    if start < 0:
+        text = text.rstrip("\n") + "\n\n" + block
+    else:
+        end = text.find("\n## ", start + len(SECTION))
+        text = text[:start] + block + ("\n" + text[end + 1:] if end >= 0 else "")
+    doc.write_text(text)
+
+
+def report(cells: Sequence[Cell], idro: IdroRunner | None, systems: Sequence[str], timeout: float,
+           command: str, wall_s: float) -> str:
+    cold = ""
+    if idro is not None and idro.cold_ms:
+        worst = max(idro.cold_ms.values())
+        cold = (f" IDRO's first call per house (cold room-graph cache) took at most "
+                f"{worst:.2f} ms; the median is over 21 calls.")
+    return f"""
+`{command}` (wall time {wall_s / 60:.1f} min, {os.cpu_count()} CPUs, shared with other work).
+
+The task: "{COMMAND}" — the house's only coke is in room A, the user ({USER}) and the robot
+in the room B farthest from A (a BFS diameter pair), houses of R rooms joined by doors (a
+seeded random spanning tree plus R/10 extra doors) holding O objects. One validator checks
+every plan (right object picked, each move along a door, the user ends holding the coke);
+length counts moves + pick + handover. Median planning-call time in ms: building the world
+model, the HTN state or the PDDL problem is not timed; IDRO is timed from command text to
+an adapted, routed plan over a 1000-case base ({idro.label if idro else "—"}). PDDL planners
+run in a child process per run, bounded by {timeout:g} s (a timeout counts as unsolved),
+at most 5 runs or 90 s per cell; GTPyhop 7 runs.{cold}
+
+{table(cells, systems, timeout)}
+
+![planning time](planning_time.png)
+"""
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small sizes and a 10 s bound; prints only")
+    parser.add_argument("--timeout", type=float, default=None, help="per-problem bound in seconds (default 60, quick 10)")
+    parser.add_argument("--reps", type=int, default=5, help="runs per PDDL cell (IDRO 21, GTPyhop 7 at least)")
+    parser.add_argument("--systems", default=",".join(SYSTEMS), help="comma-separated subset of " + ",".join(SYSTEMS))
+    parser.add_argument("--write", action="store_true", help="write docs/benchmarks.md and docs/planning_time.png (default for a full run)")
+    args = parser.parse_args(argv)
+    timeout = args.timeout or (10.0 if args.quick else 60.0)
+    systems = [s for s in args.systems.split(",") if s]
+    unknown = set(systems) - set(SYSTEMS)
+    if unknown:
+        parser.error(f"unknown systems {sorted(unknown)}; choose from {', '.join(SYSTEMS)}")
+    sizes = QUICK_SIZES if args.quick else FULL_SIZES
+    t0 = time.perf_counter()
+    cells, idro = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
+    wall = time.perf_counter() - t0
+    command = "python -m bench.planners " + " ".join(argv if argv is not None else sys.argv[1:])
+    body = report(cells, idro, systems, timeout, command.strip(), wall)
+    print(body)
+    if args.write or not args.quick:
+        write_section(REPO / "docs" / "benchmarks.md", body)
+        plot(cells, systems, timeout, REPO / "docs" / "planning_time.png")
+        print("wrote docs/benchmarks.md and docs/planning_time.png")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
