@@ -91,16 +91,16 @@ def _no_dtd(kind: str) -> str:
     )
 
 
+_TOO_DEEP = etree.XPath("/*" + "/*" * MAX_DEPTH)  # any element below the bound
+
+
 def _check_depth(root: etree._Element, source: str) -> None:
-    stack = [(root, 1)]
-    while stack:
-        el, depth = stack.pop()
-        if depth > MAX_DEPTH:
-            raise IdroError(
-                f"elements nested deeper than {MAX_DEPTH} levels; RTDL needs at most 4",
-                where=f"{source}:{el.sourceline or 1}",
-            )
-        stack.extend((child, depth + 1) for child in el)
+    deep = _TOO_DEEP(root)
+    if deep:
+        raise IdroError(
+            f"elements nested deeper than {MAX_DEPTH} levels; RTDL needs at most 4",
+            where=f"{source}:{deep[0].sourceline or 1}",
+        )
 
 
 def parse_case(data: bytes | str | Path, *, source: str = "<string>") -> Case:
