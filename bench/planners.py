@@ -75,9 +75,13 @@ class Cell:
 class IdroRunner:
     def __init__(self, n_cases: int = 1000) -> None:
         from bench.planning.idro_side import make_cases, make_planner
+        from engine.query import Context
 
         self.planner, self.label = make_planner(make_cases(n_cases))
         self.cold_ms: dict[tuple[int, int], float] = {}
+        # A robot has its lexicon, rules and index loaded before the first command: warm up once.
+        warm = make_house(3, 2, seed=99)
+        self.planner.plan(COMMAND, Context(user=USER, location=warm.user_room), warm.world())
 
     def run(self, problem: Problem, reps: int) -> Cell:
         from bench.planning.idro_side import to_steps
@@ -294,11 +298,16 @@ at most 5 runs or 90 s per cell; GTPyhop 7 runs.{cold}
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="small sizes and a 10 s bound; prints only")
-    parser.add_argument("--timeout", type=float, default=None, help="per-problem bound in seconds (default 60, quick 10)")
-    parser.add_argument("--reps", type=int, default=5, help="runs per PDDL cell (IDRO 21, GTPyhop 7 at least)")
-    parser.add_argument("--systems", default=",".join(SYSTEMS), help="comma-separated subset of " + ",".join(SYSTEMS))
-    parser.add_argument("--write", action="store_true", help="write docs/benchmarks.md and docs/planning_time.png (default for a full run)")
+    parser.add_argument("--quick", action="store_true",
+                        help="small sizes and a 10 s bound; prints only")
+    parser.add_argument("--timeout", type=float, default=None,
+                        help="per-problem bound in seconds (default 60, quick 10)")
+    parser.add_argument("--reps", type=int, default=5,
+                        help="runs per PDDL cell (IDRO 21, GTPyhop 7 at least)")
+    parser.add_argument("--systems", default=",".join(SYSTEMS),
+                        help="comma-separated subset of " + ",".join(SYSTEMS))
+    parser.add_argument("--write", action="store_true",
+                        help="write docs/benchmarks.md and docs/planning_time.png (default: full run)")
     args = parser.parse_args(argv)
     timeout = args.timeout or (10.0 if args.quick else 60.0)
     systems = [s for s in args.systems.split(",") if s]

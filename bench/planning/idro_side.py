@@ -159,16 +159,13 @@ def _stand_in_retrieve(cases: dict[str, Case], query: Query) -> Case:
 
 
 def make_planner(cases: Sequence[Case]):
-    """(planner, label): engine.planner.Planner when it exists, else LocalPlanner."""
+    """(planner, label): engine.planner.Planner when it and its parts import, else LocalPlanner."""
     try:
         from engine.planner import Planner
-    except ModuleNotFoundError:
+    except ModuleNotFoundError as exc:
         planner = LocalPlanner(cases)
-        return planner, planner.label
-    try:
-        return Planner(list(cases)), "IDRO (engine.planner.Planner)"
-    except TypeError:
-        return Planner({c.id: c for c in cases}), "IDRO (engine.planner.Planner)"
+        return planner, f"{planner.label}; engine.planner unavailable: no module {exc.name}"
+    return Planner(list(cases)), "engine.planner.Planner"
 
 
 def to_steps(plan, world: WorldFacts, user: str = USER) -> list[Step]:

@@ -1,0 +1,120 @@
+"""The planning-time study at small sizes: same problems, one validator, every plan checked."""
+from __future__ import annotations
+
+from collections import deque
+
+import pytest
+
+pytest.importorskip("gtpyhop", reason="the bench extra is not installed")
+pytest.importorskip("unified_planning", reason="the bench extra is not installed")
+
+from bench import planners  # noqa: E402
+from bench.planning.houses import make_house  # noqa: E402
+from bench.planning.validate import validate  # noqa: E402
+
+
+def _bfs(adj, start):
+    dist = {start: 0}
+    q = deque([start])
+    while q:
+        r = q.popleft()
+        for n in adj[r]:
+            if n not in dist:
+                dist[n] = dist[r] + 1
+                q.append(n)
+    return dist
+
+
+@pytest.fixture(scope="module")
+def house():
+    return make_house(5, 10)
+
+
+def _good_plan(problem):
+    adj = problem.adjacency()
+    def path(a, b):
+        dist = _bfs(adj, b)
+        out, here = [], a
+        while here != b:
+            nxt = min((n for n in adj[here]), key=lambda n: (dist[n], n))
+            out.append(("move", here, nxt))
+            here = nxt
+        return out
+    return (path(problem.robot_room, problem.object_room) + [("pick", problem.target)]
+            + path(problem.object_room, problem.user_room) + [("handover", problem.target)])
+
+
+def test_houses_are_seeded_and_put_the_coke_and_user_a_diameter_apart():
+    a, b = make_house(20, 100, seed=3), make_house(20, 100, seed=3)
+    assert a == b
+    adj = a.adjacency()
+    longest = max(max(_bfs(adj, r).values()) for r in a.rooms)
+    assert _bfs(adj, a.object_room)[a.user_room] == longest
+    assert [o.id for o in a.objects if o.kind == "coke"] == [a.target]
+    assert {o.room for o in a.objects if o.id == a.target} == {a.object_room}
+    assert len(a.rooms) == 20 and len(a.objects) == 100
+
+
+def test_validator_accepts_a_plan_that_hands_the_coke_over(house):
+    verdict = validate(house, _good_plan(house))
+    assert verdict.ok, verdict.reason
+    assert verdict.length == len(_good_plan(house))
+
+
+def test_validator_rejects_a_move_through_a_wall(house):
+    doors = {frozenset(d) for d in house.doors}
+    wall = next(r for r in house.rooms
+                if r != house.robot_room and frozenset((house.robot_room, r)) not in doors)
+    verdict = validate(house, [("move", house.robot_room, wall)] + _good_plan(house))
+    assert not verdict.ok and "no door" in verdict.reason
+
+
+def test_validator_rejects_the_wrong_object(house):
+    other = next(o for o in house.objects if o.id != house.target)
+    plan = [(s[0], other.id) if s[0] in ("pick", "handover") else s for s in _good_plan(house)]
+    assert not validate(house, plan).ok
+
+
+def test_validator_rejects_a_handover_away_from_the_user(house):
+    plan = _good_plan(house)
+    pick = plan.index(("pick", house.target))
+    verdict = validate(house, plan[: pick + 1] + [("handover", house.target)])
+    assert not verdict.ok and "user is in" in verdict.reason
+
+
+def test_every_system_plans_the_same_valid_shortest_route(house):
+    cells, idro = planners.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
+    assert {c.system for c in cells} == set(planners.SYSTEMS)
+    shortest = len(_good_plan(house))
+    for cell in cells:
+        assert cell.solved == cell.runs >= 1, (cell.system, cell.failure)
+        assert cell.length == shortest, cell.system
+    assert idro is not None and idro.cold_ms
+
+
+def test_a_timeout_counts_as_unsolved_in_the_table():
+    problem = make_house(5, 10)
+    cell = planners.Cell("pyperplan", problem.size)
+    cell.record(0.0, None, problem, "timeout")
+    row = planners.table([cell], ["pyperplan"], 60).splitlines()[-1]
+    assert "0/1 (timeout 60 s)" in row and "> 60000" in row
+
+
+def test_an_invalid_plan_does_not_count_as_solved():
+    problem = make_house(5, 10)
+    cell = planners.Cell("gtpyhop", problem.size)
+    cell.record(1.0, [("handover", problem.target)], problem)
+    assert cell.solved == 0 and cell.median_ms is None and cell.failure.startswith("invalid")
+
+
+def test_writing_the_section_leaves_other_sections_alone(tmp_path):
+    doc = tmp_path / "benchmarks.md"
+    doc.write_text("# Benchmarks\n\n## Retrieval\n\nfast.\n")
+    planners.write_section(doc, "first")
+    planners.write_section(doc, "second")
+    text = doc.read_text()
+    assert "## Retrieval\n\nfast." in text
+    assert text.count(planners.SECTION) == 1 and "second" in text and "first" not in text
+    doc.write_text(text + "\n## Later\n\nkept.\n")
+    planners.write_section(doc, "third")
+    assert "## Later\n\nkept." in doc.read_text() and "third" in doc.read_text()
