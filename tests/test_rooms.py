@@ -114,3 +114,23 @@ def test_route_is_a_shortest_chain_of_doors(n, seed, data):
     assert len(rooms) - 1 == expected == graph.distances(names[s])[names[g]]
     for a, b in zip(rooms, rooms[1:], strict=False):
         assert graph.door(a, b) is not None
+
+
+def _all_shortest(adj: dict[str, tuple[str, ...]], s: str, g: str) -> list[tuple[str, ...]]:
+    paths = [(s,)]
+    while paths and not any(p[-1] == g for p in paths):
+        paths = [p + (n,) for p in paths for n in adj[p[-1]] if n not in p]
+    return [p for p in paths if p[-1] == g]
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(2, 9), st.integers(0, 10_000))
+def test_ties_break_to_the_route_first_by_room_names(n, seed):
+    rng = random.Random(seed)
+    names = [f"r{rng.randrange(100):02d}{i}" for i in range(n)]  # names not in index order
+    edges = [(names[i], names[rng.randrange(i)]) for i in range(1, n)]
+    edges += [tuple(rng.sample(names, 2)) for _ in range(rng.randrange(5))]
+    graph = RoomGraph(world(names, edges))
+    adj = {r: graph.neighbours(r) for r in names}
+    for g in names:
+        assert graph.route(names[0], g) == min(_all_shortest(adj, names[0], g))
