@@ -51,7 +51,7 @@ class SubtaskRule:
     name: str
     phrases: tuple[str, ...]
     noun: str  # obj | target | target_or_current | none
-    target: str  # obj | user | origin_or_tail | tail_or_wastebasket | "" (from the noun)
+    target: str  # obj | room_of_obj | user | origin_or_tail | tail_or_wastebasket | "" (the noun's)
     actions: tuple[tuple[str, str], ...]
     lead: Mapping[str, str] | None
 
@@ -254,7 +254,9 @@ class StepMapper:
             obj = state.held
         tail_place = self._place(" ".join(tail), state) if tail else ""
         if rule.target == "obj":
-            target = self.locations.get(obj, obj) if rule.name == "Grasp_object" else obj
+            target = obj
+        elif rule.target == "room_of_obj":  # as the shipped cases: Find_object's STARGET is the room
+            target = self.locations.get(obj, obj)
         elif rule.target == "user":
             target = "user"
         elif rule.target == "origin_or_tail":
@@ -264,8 +266,7 @@ class StepMapper:
             target = tail_place or "wastebasket"
         lead: tuple[MappedStep, ...] = ()
         if rule.lead:
-            lead_target = target if rule.lead.get("target") == "self" else (
-                self.locations.get(obj, obj) if rule.lead.get("target") == "obj" else rule.lead["target"])
+            lead_target = {"self": target, "obj": obj}.get(rule.lead["target"], rule.lead["target"])
             if lead_target and lead_target != state.here:
                 move = self.rules.subtasks[rule.lead["subtask"]]
                 lead = (MappedStep(text, move.name, target=lead_target, actions=move.actions,
@@ -314,27 +315,12 @@ class StepMapper:
 
 def _lexicon_nouns(lexicon: Any) -> dict[str, str]:
     """phrase -> canonical value from the command lexicon (objects, places, rooms, persons)."""
-    sections: dict[str, Any] = {}
+    sections = ("objects", "places", "rooms", "persons")
     if lexicon is None:
-        try:
-            data = yaml.safe_load((rules_dir() / "lexicon.yaml").read_text(encoding="utf-8"))
-        except (OSError, yaml.YAMLError):
-            data = {}
-        sections = {k: (data or {}).get(k) for k in ("objects", "places", "rooms", "persons")}
-    else:
-        sections = {k: getattr(lexicon, k, None) for k in ("objects", "places", "rooms", "persons")}
-    out: dict[str, str] = {}
-    for section in sections.values():
-        if not isinstance(section, Mapping):
-            continue
-        for key, value in section.items():
-            if isinstance(value, str):  # synonym -> canonical
-                out[str(key).lower().replace("_", " ")] = value
-            else:  # canonical -> synonyms
-                out[str(key).lower().replace("_", " ")] = str(key)
-                for syn in value or ():
-                    out[str(syn).lower().replace("-", " ").replace("_", " ")] = str(key)
-    return out
+        from engine.lexicon import Lexicon
+
+        lexicon = Lexicon.load()
+    return {p.replace("_", " "): c for p, c in lexicon.phrase_table(sections).items()}
 
 
 # ---- building the taught case ---------------------------------------------------------------

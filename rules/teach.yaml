@@ -32,7 +32,8 @@ places:
   user: [me, you, us]
 
 # Per sub-task type (rules/taxonomy.yaml): the phrases that name it, what its noun phrase
-# fills (obj: the handled object; target: STARGET), and its atomic actions with the values
+# fills (obj: the handled object; target: STARGET), the STARGET it gets (`target`: obj,
+# room_of_obj, user, origin_or_tail, tail_or_wastebasket, none; else the noun's), its atomic actions with the values
 # taught cases start with (the cognitive models adapt them). `lead` inserts a sub-task
 # before it when the robot is not already there (e.g. go to the user before handing over).
 # Without `actions`, the taxonomy's `usual` actions are used with empty values.
@@ -40,12 +41,12 @@ subtasks:
   Find_object:
     phrases: [find, look for, locate, search for, search, spot, look at, see where]
     noun: obj
-    target: obj            # FindLocationFromKB looks the object itself up
+    target: room_of_obj    # the room the object is in when the world is known, else the object
     actions: [[FindLocationFromKB, ""], [FindLocationFromVision, far-field]]
   Grasp_object:
     phrases: [grasp, grab, pick up, pick, take, hold, lift, get, seize, take hold of]
     noun: obj
-    target: obj
+    target: none           # the robot is at the object (the lead moved it there)
     lead: {subtask: Move_to_location, target: obj}
     actions: [[CalculateGraspType, ""], [InvokeArmMotionPlanner, ""], [MoveArm, ""],
               [PreshapeGripper, ""], [Grasp, ""], [StowArm, ""]]

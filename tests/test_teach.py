@@ -1,0 +1,166 @@
+"""Teaching by text demonstration: plain-words steps become sub-tasks, actions and a valid case."""
+from __future__ import annotations
+
+from datetime import datetime
+
+import pytest
+
+from engine.model import Case
+from engine.query import Context, Query
+from engine.rtdl import parse_case, write_case
+from engine.taxonomy import Taxonomy
+from engine.teach import (
+    TEACH_THRESHOLD,
+    MappedStep,
+    StepMapper,
+    Unmapped,
+    build_case,
+    category_for,
+    render_tree,
+)
+from engine.validate import validate_case
+
+WATERING = ["find the watering can", "grasp it", "go to the plant", "pour water", "put the can back"]
+
+
+@pytest.fixture(scope="module")
+def mapper() -> StepMapper:
+    return StepMapper(Taxonomy.load(), None, locations={"watering_can": "kitchen"})
+
+
+def _map_all(mapper: StepMapper, steps: list[str]) -> list[MappedStep]:
+    mapped: list[MappedStep] = []
+    for text in steps:
+        step = mapper.map_step(text, mapped)
+        assert isinstance(step, MappedStep), step
+        mapped.append(step)
+    return mapped
+
+
+def _names(step: MappedStep) -> list[str]:
+    return [name for name, _ in step.actions]
+
+
+def _watering_case(mapper: StepMapper) -> Case:
+    query = Query("water the plant", "", context=Context("father", "living_room", "10:00", "calm"))
+    return build_case("water the plant", query, _map_all(mapper, WATERING), "water-the-plant")
+
+
+def test_teach_threshold_is_the_documented_value() -> None:
+    assert TEACH_THRESHOLD == 0.45
+
+
+def test_find_step_maps_to_find_object_with_far_field_vision(mapper: StepMapper) -> None:
+    step = mapper.map_step("find the watering can", [])
+    assert isinstance(step, MappedStep)
+    assert (step.subtask, step.obj, step.target) == ("Find_object", "watering_can", "kitchen")
+    assert step.actions == (("FindLocationFromKB", ""), ("FindLocationFromVision", "far-field"))
+    assert step.score == 100
+
+
+def test_grasp_it_takes_the_previous_object_and_moves_there_first(mapper: StepMapper) -> None:
+    found = mapper.map_step("find the watering can", [])
+    assert isinstance(found, MappedStep)
+    step = mapper.map_step("grasp it", [found])
+    assert isinstance(step, MappedStep)
+    assert step.subtask == "Grasp_object" and step.obj == "watering_can"
+    assert _names(step) == ["CalculateGraspType", "InvokeArmMotionPlanner", "MoveArm",
+                            "PreshapeGripper", "Grasp", "StowArm"]
+    assert [(lead.subtask, lead.target) for lead in step.lead] == [("Move_to_location", "watering_can")]
+
+
+def test_pour_water_pours_the_held_can_where_the_robot_is(mapper: StepMapper) -> None:
+    *_, pour, back = _map_all(mapper, WATERING)
+    assert (pour.subtask, pour.target, pour.obj) == ("Pour_liquid", "plant", "watering_can")
+    assert _names(pour) == ["InvokeArmMotionPlanner", "Pour", "CheckQuantityWater"]
+    assert (back.subtask, back.obj, back.target) == ("Place_object", "watering_can", "kitchen")
+    assert [(lead.subtask, lead.target) for lead in back.lead] == [("Move_to_location", "kitchen")]
+
+
+def test_bring_it_to_me_goes_to_the_user_and_hands_over(mapper: StepMapper) -> None:
+    steps = _map_all(mapper, ["find the book", "grasp it", "bring it to me"])
+    bring = steps[-1]
+    assert (bring.subtask, bring.obj, bring.target) == ("Handover_object", "book", "user")
+    assert [(lead.subtask, lead.target) for lead in bring.lead] == [("Move_to_location", "user")]
+
+
+def test_no_lead_move_when_the_robot_is_already_there(mapper: StepMapper) -> None:
+    steps = _map_all(mapper, ["find the book", "grasp it", "go to the user", "give it to me"])
+    assert steps[-1].subtask == "Handover_object" and steps[-1].lead == ()
+
+
+def test_throw_it_away_goes_to_the_wastebasket(mapper: StepMapper) -> None:
+    steps = _map_all(mapper, ["grasp the cup", "throw it away"])
+    assert (steps[-1].subtask, steps[-1].target, steps[-1].obj) == ("Throw_object", "wastebasket", "cup")
+
+
+def test_named_place_after_the_object_is_the_target(mapper: StepMapper) -> None:
+    steps = _map_all(mapper, ["grasp the book", "put it on the bookshelf"])
+    assert (steps[-1].subtask, steps[-1].target) == ("Place_object", "shelf")
+
+
+def test_a_typo_in_the_verb_still_maps_with_a_lower_score(mapper: StepMapper) -> None:
+    step = mapper.map_step("grap the cup", [])
+    assert isinstance(step, MappedStep) and step.subtask == "Grasp_object"
+    assert 75 <= step.score < 100
+    assert step.alternatives and step.alternatives[0][0] != "Grasp_object"
+
+
+def test_room_door_and_synonym_targets_are_canonical(mapper: StepMapper) -> None:
+    door = mapper.map_step("open the bedroom door", [])
+    room = mapper.map_step("go to the living room", [])
+    assert isinstance(door, MappedStep) and door.target == "door:bedroom"
+    assert isinstance(room, MappedStep) and room.target == "living_room"
+
+
+def test_a_step_that_maps_to_nothing_suggests_three_phrases(mapper: StepMapper) -> None:
+    step = mapper.map_step("juggle the oranges", [])
+    assert isinstance(step, Unmapped)
+    assert step.text == "juggle the oranges" and len(step.suggestions) == 3
+    assert isinstance(mapper.map_step("   ", []), Unmapped)
+
+
+def test_taught_case_has_ids_recovery_context_and_provenance(mapper: StepMapper) -> None:
+    case = _watering_case(mapper)
+    assert [st.id for st in case.subtasks] == list(range(1, len(case.subtasks) + 1))
+    assert [st.name for st in case.subtasks] == [
+        "Find_object", "Move_to_location", "Grasp_object", "Move_to_location", "Pour_liquid",
+        "Move_to_location", "Place_object"]
+    grasp = case.subtasks[2]
+    preshape = next(a for a in grasp.actions if a.name == "PreshapeGripper")
+    planner = next(a for a in grasp.actions if a.name == "InvokeArmMotionPlanner")
+    assert preshape.on_failure is not None and preshape.on_failure.target == f"3.{planner.id}"
+    navigation = case.subtasks[1].actions[1]
+    assert navigation.name == "Navigation" and navigation.on_failure.target == "2.1"
+    assert case.task_category == "Watering" and case.handling_object == "watering_can"
+    assert case.feature("Target") == "plant" and case.feature("Identity") == "father"
+    assert case.feature("Time") == "10:00" and case.feature("Location") == "living_room"
+    assert case.provenance.source == "taught" and case.description == "water the plant"
+    datetime.fromisoformat(case.provenance.created or "")
+
+
+def test_taught_case_is_valid_rtdl_and_round_trips(mapper: StepMapper) -> None:
+    case = _watering_case(mapper)
+    assert validate_case(case, {}, Taxonomy.load()) == []
+    again = parse_case(write_case(case))
+    assert again.subtasks == case.subtasks and again.task_category == "Watering"
+
+
+def test_query_category_wins_and_unknown_verbs_get_a_gerund() -> None:
+    assert category_for("water the plant") == "Watering"
+    assert category_for("feed the cat") == "Feeding"
+    assert category_for("mop the floor") == "Mopping"
+    assert category_for("wipe the table") == "Wiping"
+    mapper = StepMapper()
+    steps = _map_all(mapper, ["find the coke", "grasp it", "bring it to me"])
+    case = build_case("fetch a coke", Query("fetch a coke", "Carrying", obj="coke"), steps, "t1")
+    assert case.task_category == "Carrying" and case.handling_object == "coke"
+
+
+def test_render_tree_shows_every_subtask_and_action(mapper: StepMapper) -> None:
+    case = _watering_case(mapper)
+    lines = render_tree(case)
+    assert lines[0].startswith("water-the-plant: Watering")
+    assert sum(1 for line in lines if line.lstrip()[:2].rstrip(".").isdigit() and ". " in line) == 7
+    assert any("Pour" in line for line in lines)
+    assert any("on failure: back to 3.2" in line for line in lines)
