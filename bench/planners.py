@@ -189,6 +189,25 @@ def run_study(sizes: Sequence[tuple[int, int]], *, timeout: float, reps: int = 5
     return cells, idro
 
 
+def time_rooms(rooms: int = 100, objects: int = 1000) -> str:
+    """engine/rooms.py alone on the biggest house: graph build, first and cached route."""
+    import timeit
+
+    from engine.rooms import RoomGraph
+
+    problem = make_house(rooms, objects)
+    world = problem.world()
+    a, b = problem.robot_room, problem.object_room
+    n = 2000
+    first = timeit.timeit(lambda: RoomGraph(world).route(a, b), number=n) / n * 1e6
+    graph = RoomGraph(world)
+    graph.route(a, b)
+    cached = timeit.timeit(lambda: graph.route(a, b), number=n * 10) / (n * 10) * 1e6
+    return (f"engine/rooms.py at R={rooms} ({len(problem.doors)} doors): building the RoomGraph "
+            f"and routing once {first:.0f} µs, a cached route {cached:.1f} µs "
+            f"({len(graph.route(a, b)) - 1} doors long).")
+
+
 def _fmt_ms(ms: float | None) -> str:
     if ms is None:
         return "—"
@@ -291,6 +310,8 @@ run in a child process per run, bounded by {timeout:g} s (a timeout counts as un
 at most 5 runs or 90 s per cell; GTPyhop 7 runs.{cold}
 
 {table(cells, systems, timeout)}
+
+{time_rooms()}
 
 ![planning time](planning_time.png)
 """
