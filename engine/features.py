@@ -1,0 +1,270 @@
+"""The retrieval feature model (cases/features.yaml) and its local distances, each in [0, 1]."""
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+from engine.errors import IdroError
+from engine.lexicon import Lexicon, normalise
+from engine.model import Case
+from engine.paths import shipped_cases_dir
+
+TYPES = ("string", "float", "integer", "boolean", "time")
+SOURCES = ("context", "task_category", "handling_object", "object_state")
+MISSING = ("max", "ignore")
+DAY_MINUTES = 1440
+_TIME = re.compile(r"^\s*(\d{1,2})(?::(\d{2}))?(?::\d{2}(?:\.\d+)?)?\s*([ap]\.?m\.?)?\s*$", re.I)
+_NAMED_TIMES = {"midnight": 0, "noon": 720, "midday": 720}
+_BOOL_SECTIONS = ("booleans",)
+
+
+@dataclass(frozen=True)
+class FeatureSpec:
+    name: str
+    type: str
+    weight: float
+    source: str = "context"
+    missing: str = "max"  # max: local distance 1 if either side is missing; ignore: weight dropped
+    range: float | None = None  # numbers: units; time: minutes
+    vocabulary: tuple[str, ...] = ()
+    similar: Mapping[frozenset[str], float] = field(default_factory=dict)
+
+    @property
+    def categorical(self) -> bool:
+        return self.type in ("string", "boolean")
+
+    def table_distance(self, a: str, b: str) -> float:
+        """Local distance of two canonical, present string values."""
+        if a == b:
+            return 0.0
+        return self.similar.get(frozenset((a, b)), 1.0)
+
+
+@dataclass(frozen=True)
+class Canonical:
+    """A raw value read for a feature: `value` ("" = missing), `known`, and how it was read."""
+
+    value: str
+    known: bool = True
+    note: str | None = None
+
+
+@dataclass(frozen=True)
+class FeatureExplanation:
+    """One feature's share of a match; contribution = weight * distance**2 (0 when ignored)."""
+
+    query: str
+    case: str
+    weight: float
+    distance: float
+    contribution: float
+
+
+@dataclass(frozen=True)
+class Match:
+    case_id: str
+    distance: float
+    features: dict[str, FeatureExplanation]
+
+
+class FeatureModel:
+    def __init__(self, features: Iterable[FeatureSpec], where: str = "features") -> None:
+        self.features: tuple[FeatureSpec, ...] = tuple(features)
+        self.where = where
+        if not self.features:
+            raise IdroError("no features defined; list at least one under `features:`", where=where)
+
+    @classmethod
+    def load(cls, path: Path | None = None, lexicon: Lexicon | None = None) -> FeatureModel:
+        """Read cases/features.yaml (or `path`, or DIR/features.yaml when `path` is a directory)."""
+        path = Path(path) if path else shipped_cases_dir() / "features.yaml"
+        if path.is_dir():
+            own = path / "features.yaml"
+            path = own if own.is_file() else shipped_cases_dir() / "features.yaml"
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        except OSError as exc:
+            raise IdroError(f"cannot read the feature model: {exc.strerror}", where=str(path)) from None
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            line = f":{mark.line + 1}" if mark else ""
+            problem = getattr(exc, "problem", exc)
+            raise IdroError(f"not valid YAML ({problem}); fix the syntax", where=f"{path}{line}") from None
+        lex = lexicon or Lexicon.load()
+        if not isinstance(data, dict) or not isinstance(data.get("features"), list):
+            raise IdroError("expected a top-level `features:` list", where=str(path))
+        specs = (_spec(item, i, str(path), lex) for i, item in enumerate(data["features"]))
+        return cls(specs, where=str(path))
+
+    def case_values(self, case: Case) -> dict[str, str]:
+        """Feature name -> the case's raw value ("" when the case has none)."""
+        out = {}
+        for f in self.features:
+            if f.source == "task_category":
+                out[f.name] = case.task_category
+            elif f.source == "handling_object":
+                out[f.name] = case.handling_object
+            elif f.source == "object_state":
+                out[f.name] = case.object_state
+            else:
+                out[f.name] = case.feature(f.name) or ""
+        return out
+
+    @property
+    def weights(self) -> dict[str, float]:
+        return {f.name: f.weight for f in self.features}
+
+
+def canonical(spec: FeatureSpec, raw: str, lexicon: Lexicon, known: Iterable[str] = ()) -> Canonical:
+    """Canonicalise a string/boolean value: lexicon synonyms and plurals, then a fuzzy match
+    (OSA similarity >= lexicon.value_similarity) against the lexicon, the similarity table
+    and `known` values; else the value stays as said (normalised) and is reported unknown."""
+    text = normalise(raw or "")
+    if not text:
+        return Canonical("")
+    sections = spec.vocabulary or (_BOOL_SECTIONS if spec.type == "boolean" else ())
+    hit = lexicon.lookup(text, sections) if sections else None
+    if hit is not None:
+        return Canonical(hit)
+    candidates: dict[str, str] = lexicon.phrase_table(sections) if sections else {}
+    for pair in spec.similar:
+        for v in pair:
+            candidates.setdefault(normalise(v), v)
+    for v in known:
+        if v:
+            candidates.setdefault(normalise(v), v)
+    if text in candidates:
+        return Canonical(candidates[text])
+    if len(text) >= lexicon.min_length and candidates:
+        best = process.extractOne(text, list(candidates), scorer=OSA.normalized_similarity,
+                                  score_cutoff=lexicon.value_similarity)
+        if best is not None:
+            value = candidates[best[0]]
+            return Canonical(value, True, f"{spec.name}: {raw!r} read as {value!r}")
+    value = text.replace(" ", "_")
+    return Canonical(value, False, f"{spec.name}: {raw!r} is not a known value; compared as said")
+
+
+def parse_time(raw: str) -> int | None:
+    """Minutes after midnight for "HH:MM", "H:MM AM/PM", "12 am", "noon"; None if unreadable."""
+    text = (raw or "").strip().lower()
+    if text in _NAMED_TIMES:
+        return _NAMED_TIMES[text]
+    m = _TIME.match(text)
+    if not m:
+        return None
+    hour, minute = int(m.group(1)), int(m.group(2) or 0)
+    ampm = (m.group(3) or "").replace(".", "")
+    if ampm:
+        if not 1 <= hour <= 12:
+            return None
+        hour = hour % 12 + (12 if ampm == "pm" else 0)
+    if hour > 23 or minute > 59:
+        return None
+    return hour * 60 + minute
+
+
+def time_distance(a: int, b: int, range_minutes: float) -> float:
+    """Cyclic time-of-day distance: 23:30 vs 00:30 is one hour; / range, clipped to 1."""
+    diff = abs(a - b) % DAY_MINUTES
+    return min(min(diff, DAY_MINUTES - diff) / range_minutes, 1.0)
+
+
+def parse_number(raw: str, type_: str) -> float | None:
+    try:
+        value = float(raw)
+    except (TypeError, ValueError):
+        return None
+    if math.isnan(value) or math.isinf(value):
+        return None
+    return float(round(value)) if type_ == "integer" else value
+
+
+def number_distance(a: float, b: float, range_: float) -> float:
+    return min(abs(a - b) / range_, 1.0)
+
+
+def local_distance(spec: FeatureSpec, a: str, b: str, lexicon: Lexicon) -> float | None:
+    """Local distance of two raw values; None when the pair is ignored (missing, `ignore`)."""
+    if spec.categorical:
+        ca, cb = canonical(spec, a, lexicon).value, canonical(spec, b, lexicon).value
+        present = bool(ca) and bool(cb)
+        pair = spec.table_distance(ca, cb) if present else None
+    elif spec.type == "time":
+        ta, tb = parse_time(a), parse_time(b)
+        present = ta is not None and tb is not None
+        pair = time_distance(ta, tb, spec.range or 720.0) if present else None
+    else:
+        na, nb = parse_number(a, spec.type), parse_number(b, spec.type)
+        present = na is not None and nb is not None
+        pair = number_distance(na, nb, spec.range or 1.0) if present else None
+    if pair is not None:
+        return pair
+    return None if spec.missing == "ignore" else 1.0
+
+
+def _spec(item: Any, i: int, where: str, lex: Lexicon) -> FeatureSpec:
+    at = f"{where} (feature {i + 1})"
+    if not isinstance(item, dict) or "name" not in item:
+        raise IdroError("each feature needs a mapping with at least name, type and weight", where=at)
+    name = str(item["name"])
+    at = f"{where} (feature {name})"
+    type_ = str(item.get("type", "string"))
+    if type_ not in TYPES:
+        raise IdroError(f"type {type_!r} is not one of {', '.join(TYPES)}", where=at)
+    try:
+        weight = float(item.get("weight", 1))
+    except (TypeError, ValueError):
+        raise IdroError(f"weight {item.get('weight')!r} is not a number", where=at) from None
+    if not weight > 0 or math.isinf(weight):
+        raise IdroError(f"weight must be a positive number, not {weight}", where=at)
+    source = str(item.get("source", "context"))
+    if source not in SOURCES:
+        raise IdroError(f"source {source!r} is not one of {', '.join(SOURCES)}", where=at)
+    missing = str(item.get("missing", "max"))
+    if missing not in MISSING:
+        raise IdroError(f"missing {missing!r} is not one of {', '.join(MISSING)}", where=at)
+    range_ = _range(item.get("range"), type_, at)
+    vocabulary = tuple(str(v) for v in item.get("vocabulary", ()) or ())
+    spec = FeatureSpec(name, type_, weight, source, missing, range_, vocabulary)
+    similar: dict[frozenset[str], float] = {}
+    for row in item.get("similar", ()) or ():
+        if not (isinstance(row, list) and len(row) == 3):
+            raise IdroError(f"similar entry {row!r} must be [a, b, distance]", where=at)
+        a, b = (canonical(spec, str(v), lex).value for v in row[:2])
+        try:
+            d = float(row[2])
+        except (TypeError, ValueError):
+            d = -1.0
+        if not 0.0 <= d <= 1.0:
+            raise IdroError(f"similar distance {row[2]!r} for {row[0]}~{row[1]} must be in [0, 1]", where=at)
+        similar[frozenset((a, b))] = d
+    return FeatureSpec(name, type_, weight, source, missing, range_, vocabulary, similar)
+
+
+def _range(raw: Any, type_: str, at: str) -> float | None:
+    if type_ == "time":
+        if raw is None:
+            return 720.0
+        # A bare number is minutes (which is also how YAML 1.1 reads an unquoted 12:00).
+        minutes = parse_time(str(raw)) if not isinstance(raw, (int, float)) else float(raw)
+        if not minutes:
+            raise IdroError(f"time range {raw!r} must be a positive HH:MM duration, e.g. '12:00'", where=at)
+        return float(minutes)
+    if type_ in ("float", "integer"):
+        try:
+            value = float(raw)
+        except (TypeError, ValueError):
+            raise IdroError(f"a {type_} feature needs a positive `range`, not {raw!r}", where=at) from None
+        if not value > 0:
+            raise IdroError(f"range must be positive, not {value}", where=at)
+        return value
+    return None

@@ -1,0 +1,216 @@
+"""The lexicon (rules/lexicon.yaml): the phrases a user may say and the canonical value each means."""
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+from engine.errors import IdroError
+from engine.paths import rules_dir
+
+# Sections whose phrases name a canonical value (a feature value or a task category).
+VALUE_SECTIONS = ("tasks", "objects", "states", "rooms", "places", "persons", "noise", "booleans")
+# Sections of words that carry structure, not a value.
+WORD_SECTIONS = ("polite", "fillers", "deictic")
+PREPOSITION_KINDS = ("destination", "source", "at")
+NEEDS = ("object", "person", "none", "object_or_person")
+
+_PUNCT = re.compile(r"[^\w\s]")
+_SPACE = re.compile(r"\s+")
+
+
+def normalise(text: str) -> str:
+    """Lower case, NFKC, '-' and '_' as spaces, apostrophes dropped, other punctuation a space."""
+    text = unicodedata.normalize("NFKC", text).lower()
+    text = text.replace("'", "").replace("\u2019", "").replace("-", " ").replace("_", " ")
+    return _SPACE.sub(" ", _PUNCT.sub(" ", text)).strip()
+
+
+def singulars(word: str) -> list[str]:
+    """Candidate singulars of an English plural, most likely first ("glasses" -> "glass")."""
+    out = []
+    if word.endswith("ies") and len(word) > 4:
+        out.append(word[:-3] + "y")
+    if word.endswith("es") and len(word) > 3:
+        out.append(word[:-2])
+    if word.endswith("s") and not word.endswith("ss") and len(word) > 2:
+        out.append(word[:-1])
+    return out
+
+
+@dataclass(frozen=True)
+class TaskSpec:
+    """How a task category is read from a command (rules/lexicon.yaml `tasks`)."""
+
+    name: str
+    verbs: tuple[str, ...]
+    needs: str = "object"
+    target: str = "source"  # source | destination: which named place fills Target
+    in_means: str = "target"  # target | destination: how "in/on/at PLACE" reads
+    destination_template: str = ""
+
+
+@dataclass(frozen=True)
+class Condition:
+    section: str
+    value: str | None
+    task: str
+
+
+@dataclass(frozen=True)
+class AmbiguousVerb:
+    default: str
+    when: tuple[Condition, ...] = ()
+
+
+class Lexicon:
+    """Phrase tables per section, the task specs and the fuzzy-matching thresholds."""
+
+    def __init__(self, data: dict[str, Any], where: str = "lexicon") -> None:
+        self.where = where
+        fuzzy = _mapping(data.get("fuzzy", {}), "fuzzy", where)
+        self.min_similarity = float(fuzzy.get("min_similarity", 0.75))
+        self.value_similarity = float(fuzzy.get("value_similarity", self.min_similarity))
+        self.min_length = int(fuzzy.get("min_length", 4))
+        self.max_command_chars = int(data.get("max_command_chars", 500))
+        # normalised phrase (tuple of tokens) -> [(section, canonical)]
+        self.phrases: dict[tuple[str, ...], list[tuple[str, str]]] = {}
+        self.tasks: dict[str, TaskSpec] = {}
+        self.ambiguous: dict[str, AmbiguousVerb] = {}
+        self._canonicals: dict[str, list[str]] = {s: [] for s in VALUE_SECTIONS}
+
+        for name, spec in _mapping(data.get("tasks", {}), "tasks", where).items():
+            spec = _mapping(spec, f"tasks.{name}", where)
+            task = TaskSpec(
+                name=str(name),
+                verbs=tuple(str(v) for v in spec.get("verbs", ())),
+                needs=str(spec.get("needs", "object")),
+                target=str(spec.get("target", "source")),
+                in_means=str(spec.get("in_means", "target")),
+                destination_template=str(spec.get("destination_template", "")),
+            )
+            if task.needs not in NEEDS:
+                raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
+                                where=where)
+            self.tasks[task.name] = task
+            self._canonicals["tasks"].append(task.name)
+            self._add(task.name, "tasks", task.name)
+            for verb in task.verbs:
+                self._add(verb, "tasks", task.name)
+
+        for verb, spec in _mapping(data.get("ambiguous_verbs", {}), "ambiguous_verbs", where).items():
+            spec = _mapping(spec, f"ambiguous_verbs.{verb}", where)
+            conds = []
+            for c in spec.get("when", ()) or ():
+                c = _mapping(c, f"ambiguous_verbs.{verb}.when", where)
+                conds.append(Condition(str(c["has"]), _opt(c.get("value")), str(c["task"])))
+            amb = AmbiguousVerb(str(spec.get("default", "")), tuple(conds))
+            for task in (amb.default, *(c.task for c in amb.when)):
+                if task not in self.tasks:
+                    raise IdroError(f"ambiguous_verbs.{verb} names unknown task {task!r}; add it to tasks",
+                                    where=where)
+            self.ambiguous[normalise(str(verb))] = amb
+            self._add(str(verb), "ambiguous", normalise(str(verb)))
+
+        for section in VALUE_SECTIONS[1:]:
+            for canon, synonyms in _mapping(data.get(section, {}), section, where).items():
+                canon = str(canon)
+                self._canonicals[section].append(canon)
+                self._add(canon, section, canon)
+                for syn in synonyms or ():
+                    self._add(str(syn), section, canon)
+        for section in WORD_SECTIONS:
+            for word in data.get(section, ()) or ():
+                self._add(str(word), section, normalise(str(word)))
+        preps = _mapping(data.get("prepositions", {}), "prepositions", where)
+        for kind in PREPOSITION_KINDS:
+            for word in preps.get(kind, ()) or ():
+                self._add(str(word), "prep:" + kind, kind)
+
+        self.max_phrase_len = max((len(p) for p in self.phrases), default=1)
+        self.known_words = sorted({w for p in self.phrases for w in p})
+
+    @classmethod
+    def load(cls, path: Path | None = None) -> Lexicon:
+        """Read rules/lexicon.yaml (or `path`); cached per path and modification time."""
+        path = Path(path) if path else rules_dir() / "lexicon.yaml"
+        try:
+            key = (str(path.resolve()), path.stat().st_mtime_ns)
+        except OSError as exc:
+            raise IdroError(f"cannot read the lexicon: {exc.strerror}; restore it", where=str(path)) from None
+        if key not in _CACHE:
+            try:
+                data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+            except yaml.YAMLError as exc:
+                mark = getattr(exc, "problem_mark", None)
+                line = f":{mark.line + 1}" if mark else ""
+                problem = getattr(exc, "problem", exc)
+                raise IdroError(f"not valid YAML ({problem}); fix the syntax",
+                                where=f"{path}{line}") from None
+            _CACHE[key] = cls(_mapping(data, "top level", str(path)), where=str(path))
+        return _CACHE[key]
+
+    def _add(self, phrase: str, section: str, canonical: str) -> None:
+        toks = tuple(normalise(phrase).split())
+        if not toks:
+            return
+        entry = self.phrases.setdefault(toks, [])
+        if (section, canonical) not in entry:
+            entry.append((section, canonical))
+
+    def canonicals(self, section: str) -> tuple[str, ...]:
+        return tuple(self._canonicals.get(section, ()))
+
+    def lookup(self, value: str, sections: Iterable[str]) -> str | None:
+        """The canonical value `value` names in one of `sections` (exact, or as a plural), else None."""
+        wanted = tuple(sections)
+        toks = normalise(value).split()
+        if not toks:
+            return None
+        candidates = [tuple(toks)] + [(*toks[:-1], s) for s in singulars(toks[-1])]
+        for cand in candidates:
+            for section, canon in self.phrases.get(cand, ()):
+                if section in wanted:
+                    return canon
+        return None
+
+    def phrase_table(self, sections: Iterable[str]) -> dict[str, str]:
+        """Every phrase of `sections`, normalised, -> its canonical value (first section wins)."""
+        wanted = tuple(sections)
+        out: dict[str, str] = {}
+        for toks, entries in self.phrases.items():
+            for section, canon in entries:
+                if section in wanted:
+                    out.setdefault(" ".join(toks), canon)
+        return out
+
+    def correct_word(self, word: str) -> str | None:
+        """The known word a misspelt `word` stands for (OSA similarity >= min_similarity), else None."""
+        if len(word) < self.min_length or not word.isalpha():
+            return None
+        hit = process.extractOne(word, self.known_words, scorer=OSA.normalized_similarity,
+                                 score_cutoff=self.min_similarity)
+        return hit[0] if hit else None
+
+
+_CACHE: dict[tuple[str, int], Lexicon] = {}
+
+
+def _mapping(value: Any, name: str, where: str) -> dict:
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        raise IdroError(f"{name} must be a mapping, not {type(value).__name__}; see the file's header",
+                        where=where)
+    return value
+
+
+def _opt(value: Any) -> str | None:
+    return None if value is None else str(value)

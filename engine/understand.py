@@ -1,0 +1,221 @@
+"""Command text + context -> Query: the task category, object, state, places and person named.
+
+Reading is by phrase lookup in rules/lexicon.yaml, not by grammar: politeness, filler and
+word order do not matter ("please, a coke, bring it"). Misspelt words are read as the
+nearest known word (rules/lexicon.yaml `fuzzy`) and each such reading is a note.
+
+Decisions a reader may look for:
+- A container named alone ("throw this can") is the object and its state: obj `can`,
+  state `can` (which drink the can held is unknowable from the words).
+- "the bedroom door": target `bedroom` (the room, like every other Target value), and
+  destination `door:bedroom` (the STARGET-style place), from the task's destination_template.
+- Target is "" when the command names no place; the session fills it from the world model.
+- A deictic command ("bring me that") gives obj "" and a note; the caller asks which.
+"""
+from __future__ import annotations
+
+import unicodedata
+from dataclasses import dataclass
+
+from engine.errors import IdroError
+from engine.lexicon import Lexicon, TaskSpec, normalise, singulars
+from engine.query import Context, Query
+
+_NOUN_SECTIONS = ("objects", "states", "rooms", "places", "persons")
+_STRUCTURE = ("polite", "fillers", "deictic", "prep:destination", "prep:source", "prep:at")
+
+
+@dataclass(frozen=True)
+class _Mention:
+    pos: int  # index of the first token
+    text: str  # the words as (corrected and) read
+    senses: tuple[tuple[str, str], ...]  # (section, canonical)
+
+    def sense(self, section: str) -> str | None:
+        return next((c for s, c in self.senses if s == section), None)
+
+
+def understand(text: str, context: Context, lexicon: Lexicon | None = None) -> Query:
+    """Read a command in its context; raises IdroError when no task or no needed object is named."""
+    lex = lexicon or Lexicon.load()
+    notes: list[str] = []
+    clean = _sanitise(text, lex.max_command_chars, notes)
+    shown = clean[:60] + ("..." if len(clean) > 60 else "")
+    tokens = normalise(clean).split()
+    if not tokens:
+        raise IdroError("empty command: say what to do, e.g. 'bring me a coke'")
+    tokens = _correct(tokens, lex, notes)
+    mentions = _mentions(tokens, lex)
+
+    task = _task(mentions, lex)
+    if task is None:
+        known = ", ".join(lex.tasks)
+        raise IdroError(f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
+                        f"open, guide, find, ...); known tasks: {known}")
+
+    def first(section: str, role: str | None = None) -> tuple[_Mention, str] | None:
+        for m in mentions:
+            canon = m.sense(section)
+            if canon is not None and (role is None or _role(m, mentions) == role):
+                return m, canon
+        return None
+
+    obj, state = _object_and_state(mentions)
+    person_hit = first("persons")
+    person = person_hit[1] if person_hit else ""
+    if not obj and task.needs == "object_or_person" and person:
+        pass  # "find dad": the person is what is searched for
+    elif not obj and task.needs in ("object", "object_or_person"):
+        deictic = next((m.text for m in mentions if m.sense("deictic")), None)
+        if deictic is None:
+            obj = _unknown_object(tokens, mentions, notes)
+        if not obj and deictic is not None:
+            notes.append(f"no object named ({deictic!r}): ask which one")
+        elif not obj:
+            raise IdroError(f"{shown!r} names nothing to {task.verbs[0] if task.verbs else 'handle'}: "
+                            f"say which object, e.g. '{task.verbs[0] if task.verbs else 'bring'} me a coke'")
+
+    target, destination = _places(mentions, task)
+    return Query(
+        text=clean,
+        task_category=task.name,
+        obj=obj,
+        state=state,
+        container=state,
+        target=target,
+        destination=destination,
+        person=person,
+        context=context,
+        notes=tuple(notes),
+    )
+
+
+def _sanitise(text: str, cap: int, notes: list[str]) -> str:
+    """Cut to `cap` characters and replace control/format characters (incl. RTL marks) by spaces."""
+    if not isinstance(text, str):
+        raise IdroError(f"a command must be text, not {type(text).__name__}")
+    if len(text) > cap:
+        notes.append(f"command cut to its first {cap} characters (it had {len(text)})")
+        text = text[:cap]
+    return " ".join("".join(" " if unicodedata.category(ch)[0] == "C" else ch for ch in text).split())
+
+
+def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
+    known = set(lex.known_words)
+    out = []
+    for tok in tokens:
+        if tok in known or any(s in known for s in _plural_forms(tok)):
+            out.append(tok)
+            continue
+        fixed = lex.correct_word(tok)
+        if fixed is not None:
+            notes.append(f"{tok!r} read as {fixed!r}")
+            out.append(fixed)
+        else:
+            out.append(tok)
+    return out
+
+
+def _plural_forms(tok: str) -> list[str]:
+    return singulars(tok)
+
+
+def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
+    """Greedy longest-phrase matching; a plural falls back to its singular."""
+    out: list[_Mention] = []
+    i = 0
+    while i < len(tokens):
+        for n in range(min(lex.max_phrase_len, len(tokens) - i), 0, -1):
+            toks = tuple(tokens[i:i + n])
+            senses = lex.phrases.get(toks)
+            if senses is None:
+                senses = next((lex.phrases[c] for c in ((*toks[:-1], s) for s in _plural_forms(toks[-1]))
+                               if c in lex.phrases), None)
+            if senses is not None:
+                out.append(_Mention(i, " ".join(toks), tuple(senses)))
+                i += n
+                break
+        else:
+            out.append(_Mention(i, tokens[i], ()))
+            i += 1
+    return out
+
+
+def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    for m in mentions:
+        name = m.sense("tasks")
+        if name is not None:
+            return lex.tasks[name]
+        verb = m.sense("ambiguous")
+        if verb is not None:
+            amb = lex.ambiguous[verb]
+            for cond in amb.when:
+                if any(x.sense(cond.section) is not None and cond.value in (None, x.sense(cond.section))
+                       for x in mentions):
+                    return lex.tasks[cond.task]
+            return lex.tasks[amb.default]
+    return None
+
+
+def _object_and_state(mentions: list[_Mention]) -> tuple[str, str]:
+    objects = [m for m in mentions if m.sense("objects") is not None and _role(m, mentions) is None]
+    states = [m.sense("states") for m in mentions if m.sense("states") is not None]
+    state = states[0] if states else ""
+    # Prefer an object that is not also a container: "a glass of coke" -> coke, state glass.
+    pure = [m for m in objects if m.sense("states") is None]
+    chosen = pure[0] if pure else (objects[0] if objects else None)
+    return (chosen.sense("objects") or "", state) if chosen else ("", state)
+
+
+def _role(m: _Mention, mentions: list[_Mention]) -> str | None:
+    """The preposition kind just before `m` (skipping filler), else None."""
+    idx = mentions.index(m)
+    for prev in reversed(mentions[:idx]):
+        for kind in ("destination", "source", "at"):
+            if prev.sense("prep:" + kind) is not None:
+                return kind
+        if prev.sense("fillers") is None and prev.sense("rooms") is None:
+            return None
+    return None
+
+
+def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
+    source = destination = room = ""
+    for m in mentions:
+        canon = m.sense("rooms") or m.sense("places")
+        if canon is None or m.sense("tasks") or m.sense("ambiguous"):
+            continue
+        role = _role(m, mentions)
+        if role == "at":
+            role = "destination" if task.in_means == "destination" else "source"
+        if m.sense("rooms"):
+            room = room or canon
+        if canon == "door" and task.destination_template:
+            continue
+        if role == "destination":
+            destination = destination or canon
+        else:
+            source = source or canon
+    if task.destination_template:
+        destination = task.destination_template.format(room=room).rstrip(":") if room else "door"
+    target = destination if task.target == "destination" and not task.destination_template else source
+    return target or (source if task.target == "destination" else ""), destination
+
+
+def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str]) -> str:
+    """The words after the verb that the lexicon does not know, taken as the object as said."""
+    words: list[str] = []
+    seen_verb = False
+    for m in mentions:
+        if m.sense("tasks") or m.sense("ambiguous"):
+            seen_verb = True
+            continue
+        if seen_verb and not m.senses and m.text.isalpha():
+            words.append(m.text)
+        elif words:
+            break
+    if not words:
+        return ""
+    value = "_".join(words[-2:])
+    notes.append(f"{' '.join(words[-2:])!r} is not a known object; used as said")
+    return value

@@ -1,0 +1,197 @@
+# IDRO's lexicon: the words a command may use and the canonical value each one means.
+# Read by engine/lexicon.py for understanding commands (engine/understand.py) and for
+# canonicalising feature values before retrieval (engine/similarity.py).
+#
+# Phrases are matched case-insensitively on whole words; "-" and "_" count as spaces, so
+# "coca-cola", "coca cola" and "coca_cola" are one phrase. The longest phrase wins. A plural
+# ("cokes", "glasses") falls back to its singular. Every canonical key is a phrase too.
+
+fuzzy:
+  # A word the lexicon does not know is read as the nearest known word when their
+  # normalised OSA (Damerau-Levenshtein) similarity is at least `min_similarity`
+  # (one typo in a five-letter word: 0.8; "brnig" -> "bring"), and only for words of at
+  # least `min_length` letters (short words have too many neighbours). Each such reading is
+  # reported as a note. Feature values use `value_similarity` the same way.
+  min_similarity: 0.75
+  value_similarity: 0.75
+  min_length: 4
+
+# Longer commands are cut (a note says so); nothing a user types reaches a regex or CLIPS uncut.
+max_command_chars: 500
+
+# Politeness and filler carry no meaning for the task; they are skipped.
+polite: [please, pls, plz, could you, can you, would you, will you, kindly, i want, i would like,
+         i'd like, id like, i need, i wish, for me, thanks, thank you, hey, robot, idro, now,
+         quickly, go and, go, ok, okay, and, then, just, also, right away]
+fillers: [me, us, a, an, the, some, my, our, your, his, her, of, up, here, there, with, over]
+# A command naming no object but one of these ("bring me that") is understood with an empty
+# object; the caller asks which.
+deictic: [that, this, it, those, these, them, one, something]
+
+prepositions:
+  destination: [to, into, onto, towards, toward, inside, "in to"]
+  source: [from, out of]
+  # "in/on/at" mean the destination for some tasks ("put the can in the bin") and where
+  # the task happens for others ("bring me the book in the kitchen"): see `in_means`.
+  at: [in, "on", at, near, by]
+
+# Task categories (docs/architecture.md). Per task:
+#   verbs     phrases that name it
+#   needs     object | person | none | object_or_person  -- what the command must name
+#   target    source | destination -- which named place fills the Target feature
+#             (Carrying: where the object is, as in Fig. 2; Guiding: where to go)
+#   in_means  target | destination -- how "in/on/at PLACE" is read
+#   destination_template  optional; "door:{room}" makes "the bedroom door" door:bedroom
+tasks:
+  Carrying:
+    verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me]
+    needs: object
+    target: source
+    in_means: target
+  Throwing:
+    verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck]
+    needs: object
+    target: source
+    in_means: destination
+  Vacuuming:
+    verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep]
+    needs: none
+    target: source
+    in_means: target
+  OpeningDoor:
+    verbs: [open]
+    needs: none
+    target: source
+    in_means: target
+    destination_template: "door:{room}"
+  ClosingDoor:
+    verbs: [close, shut]
+    needs: none
+    target: source
+    in_means: target
+    destination_template: "door:{room}"
+  Guiding:
+    verbs: [guide, lead, show the way, escort, accompany, show the guest, walk]
+    needs: none
+    target: destination
+    in_means: destination
+  Pushing:
+    verbs: [push, shove]
+    needs: object
+    target: source
+    in_means: destination
+  Pulling:
+    verbs: [pull, drag]
+    needs: object
+    target: source
+    in_means: destination
+  PuttingAway:
+    verbs: [put away, put back, tidy, tidy up, place, store, return]
+    needs: object
+    target: destination
+    in_means: destination
+  Searching:
+    verbs: [find, where is, where are, where's, look for, search for, search, locate, seek]
+    needs: object_or_person
+    target: source
+    in_means: target
+
+# A verb that means one task or another depending on what else the command names.
+# `when` is checked in order: `has` a section (any value, or `value`) -> `task`.
+ambiguous_verbs:
+  take:
+    default: Carrying
+    when:
+      - {has: persons, task: Guiding}
+      - {has: places, value: wastebasket, task: Throwing}
+  put:
+    default: PuttingAway
+    when:
+      - {has: places, value: wastebasket, task: Throwing}
+  show:
+    default: Guiding
+    when: []
+
+# Object kinds (CHANDLINGOBJECT). A container named alone ("throw this can") is both the
+# object and its state: object `can`, state `can` -- which drink it held is unknowable.
+objects:
+  coke: [cola, coca-cola, coca cola, soda, pepsi, soft drink]
+  water: [mineral water, still water, sparkling water]
+  juice: [orange juice, apple juice]
+  milk: []
+  coffee: []
+  tea: []
+  beer: []
+  cup: [mug]
+  glass: [tumbler]
+  can: [tin]
+  bottle: []
+  book: [novel, paperback]
+  remote: [remote control, tv remote, controller, clicker]
+  newspaper: [paper, news paper, magazine]
+  phone: [mobile, cellphone, cell phone, smartphone, telephone]
+  keys: [key, car keys]
+  glasses: [spectacles, reading glasses]
+  medicine: [pills, tablets, medication]
+  towel: []
+  blanket: []
+  apple: []
+  snack: [biscuit, cookie, cookies]
+  plate: [dish]
+  trash: [rubbish, garbage, litter, waste]
+  chair: []
+  box: [carton]
+  cart: [trolley]
+  toy: [toys]
+  ball: []
+  pillow: [cushion]
+  laundry: [clothes]
+
+# Object states / containers (COBJECTSTATE, CONTAINER).
+states:
+  can: [tin]
+  glass: [tumbler]
+  bottle: []
+  cup: [mug]
+  box: [carton]
+  plate: [dish]
+  bag: []
+
+rooms:
+  bedroom: [bed room, master bedroom]
+  kitchen: [kitchenette]
+  living_room: [living room, lounge, sitting room, family room, front room]
+  dining_room: [dining room]
+  bathroom: [bath room, toilet, restroom, washroom]
+  hallway: [hall, corridor, entrance, entryway]
+  study: [office]
+
+places:
+  wastebasket: [bin, trash can, dustbin, waste basket, wastebin, waste bin, trash bin,
+                garbage can, rubbish bin]
+  shelf: [bookshelf, book shelf, shelves, bookcase]
+  door: []
+  table: [dining table, coffee table, desk]
+  sofa: [couch, settee]
+  fridge: [refrigerator]
+  bed: []
+  cupboard: [cabinet, closet, wardrobe]
+  user: []
+
+persons:
+  father: [dad, daddy, papa, my father]
+  mother: [mom, mum, mummy, mommy, mama]
+  son: [boy]
+  daughter: [girl]
+  grandmother: [grandma, granny, nana, gran]
+  grandfather: [grandpa, granddad, grandad]
+  guest: [visitor, guests, visitors, friend]
+
+noise:
+  calm: [quiet, silent, still]
+  normal: [moderate, average]
+  noisy: [loud, busy]
+
+booleans:
+  "true": ["yes", "on", "1", "y"]
+  "false": ["no", "off", "0", "n"]
