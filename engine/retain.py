@@ -99,25 +99,17 @@ def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_
 
 
 def retain(casebase: Any, retriever: Any, performed: Case, novelty: Novelty) -> Path | None:
-    """Store a novel case; the case base notifies its subscribers (the retriever) at once.
+    """Store a novel case; retrieval sees it at once.
 
-    A retriever not subscribed to the case base (`casebase.subscribe(retriever.add)`) is
-    given the case here, so retrieval sees it either way.
+    A retriever subscribed to the case base (`Retriever.attach`) is told by `casebase.add`;
+    one that is not is given the case here.
     """
     if not novelty.novel:
         return None
     path = casebase.add(performed)
-    if not _subscribed(casebase, retriever):
+    if performed.id not in getattr(retriever, "ids", (performed.id,)):
         retriever.add(performed)
     return path
-
-
-def _subscribed(casebase: Any, retriever: Any) -> bool:
-    subscribers = getattr(casebase, "_subscribers", None)
-    if subscribers is None:
-        return True  # an unknown case base: trust that it notifies
-    add = getattr(retriever, "add", None)
-    return any(s == add or getattr(s, "__self__", None) is retriever for s in subscribers)
 
 
 def _record(a: Any) -> AdaptationRecord:
