@@ -112,13 +112,13 @@ class ScriptedInteraction:
 
     `next_command()` gives the next `say` (None at the end); `ask()` consumes the next turn
     only if it is an `answer`; `demonstrate()` only if it is a `teach`. A question with no
-    scripted answer is kept in `unanswered` so the runner can say which one it was.
+    scripted answer is kept in `unanswered` (the Question) so the runner can say which one it was.
     """
 
     def __init__(self, turns: Sequence[Turn]) -> None:
         self.turns = tuple(turns)
         self.cursor = 0
-        self.unanswered: str | None = None
+        self.unanswered: Question | None = None
         self.skipped: list[Turn] = []  # answer/teach turns no question consumed
 
     def next_command(self) -> str | None:
@@ -135,7 +135,7 @@ class ScriptedInteraction:
         if isinstance(turn, Answer):
             self.cursor += 1
             return turn.text
-        self.unanswered = question.text if isinstance(question, Question) else str(question)
+        self.unanswered = question if isinstance(question, Question) else Question("", str(question))
         return None
 
     def demonstrate(self, prompt: str) -> list[str] | None:
@@ -143,7 +143,7 @@ class ScriptedInteraction:
         if isinstance(turn, Teach):
             self.cursor += 1
             return list(turn.steps)
-        self.unanswered = prompt
+        self.unanswered = Question("teach", prompt, rule="ask-for-demonstration")
         return None
 
     @property

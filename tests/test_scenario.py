@@ -154,7 +154,7 @@ def test_scripted_interaction_answers_only_from_answer_turns() -> None:
     assert script.ask(Question(id="q1", text="A can?")) == "A can is O.K."
     assert script.next_command() == "teach: water"
     assert script.ask(Question(id="q2", text="Which room?")) is None
-    assert script.unanswered == "Which room?"
+    assert script.unanswered is not None and script.unanswered.text == "Which room?"
     assert script.demonstrate("show me") == ["grasp it"]
     assert script.next_command() is None and script.finished
 
