@@ -1,0 +1,499 @@
+"""`idro`: the Textual app. It drives one engine Session and shows its event stream in panes.
+
+Threads: the Session and the simulation are built in a background worker after the first
+frame (start-up stays fast); each command runs in an exclusive thread worker that blocks in
+`Session.command()`. Engine events and the Interaction's requests reach the UI thread only
+as posted messages; no worker touches a widget.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from collections import deque
+from collections.abc import Callable, Iterable
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+from textual import on, work
+from textual.app import App, ComposeResult
+from textual.binding import Binding
+from textual.command import DiscoveryHit, Hit, Hits, Provider
+from textual.containers import Horizontal, Vertical
+from textual.message import Message
+from textual.widgets import Footer, Header
+from textual.worker import Worker, WorkerState
+
+from engine import events
+from engine.errors import IdroError
+from engine.query import Context
+from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted, Request
+from idro_tui.widgets.case_browser import CaseBrowser
+from idro_tui.widgets.chat import ChatPane
+from idro_tui.widgets.context_bar import ContextBar
+from idro_tui.widgets.help import HelpScreen
+from idro_tui.widgets.retrieval import RetrievalPane
+from idro_tui.widgets.snapshot import SnapshotPane  # imports textual_image: before App.run()
+from idro_tui.widgets.trace import TracePane
+
+SessionFactory = Callable[[AppInteraction, Context], Any]
+
+
+def wall_clock() -> str:
+    return time.strftime("%H:%M")
+
+
+class IdroCommands(Provider):
+    """The command palette's IDRO entries: show case, replay, switch user, reset, snapshot, stop."""
+
+    def _commands(self) -> list[tuple[str, Callable[[], Any], str]]:
+        app = self.app
+        assert isinstance(app, IdroApp)
+        out: list[tuple[str, Callable[[], Any], str]] = [
+            ("Replay last run", app.action_replay, "show the last run's events again in the trace"),
+            ("Reset the world", app.action_reset_world, "put the house back as the world file says"),
+            ("Take snapshot", app.action_snapshot, "render the simulation now"),
+            ("Stop the run", app.action_stop, "cancel; the robot stops, puts down, stows its arm"),
+            ("Help", app.action_help, "what the panes show, the keys"),
+        ]
+        for cid in app.case_ids():
+            out.append((f"Show case {cid}", partial(app.show_case, cid), "open it in the case browser"))
+        for uid in app.user_ids():
+            out.append((f"Switch user to {uid}", partial(app.switch_user, uid), "the user speaking now"))
+        return out
+
+    async def discover(self) -> Hits:
+        for name, callback, help_text in self._commands():
+            if not name.startswith(("Show case", "Switch user")):
+                yield DiscoveryHit(name, callback, help=help_text)
+
+    async def search(self, query: str) -> Hits:
+        matcher = self.matcher(query)
+        for name, callback, help_text in self._commands():
+            if (score := matcher.match(name)) > 0:
+                yield Hit(score, matcher.highlight(name), callback, help=help_text)
+
+
+class IdroApp(App[int]):
+    CSS_PATH = "app.tcss"
+    TITLE = "IDRO"
+    SUB_TITLE = "home-service robot · case-based task planning"
+    COMMANDS = App.COMMANDS | {IdroCommands}
+    BINDINGS = [
+        Binding("escape,ctrl+s", "stop", "Stop run", priority=True),
+        Binding("f1,question_mark", "help", "Help"),
+        Binding("ctrl+t", "snapshot", "Snapshot"),
+        Binding("ctrl+r", "replay", "Replay last run"),
+        Binding("ctrl+w", "reset_world", "Reset world"),
+        Binding("ctrl+f", "focus_filter", "Find case"),
+        Binding("ctrl+l", "focus_chat", "Chat", show=False),
+        Binding("ctrl+q", "quit", "Quit"),
+    ]
+
+    class EngineEvent(Message):
+        def __init__(self, event: events.Event) -> None:
+            self.event = event
+            super().__init__()
+
+    class InteractionRequest(Message):
+        def __init__(self, request: Request) -> None:
+            self.request = request
+            super().__init__()
+
+    class SessionReady(Message):
+        def __init__(self, session: Any, rooms: tuple[str, ...], location: str) -> None:
+            self.session = session
+            self.rooms = rooms
+            self.location = location
+            super().__init__()
+
+    class SessionFailed(Message):
+        def __init__(self, error: str) -> None:
+            self.error = error
+            super().__init__()
+
+    class RunFinished(Message):
+        def __init__(self, done: events.Done | None, error: str = "") -> None:
+            self.done = done
+            self.error = error
+            super().__init__()
+
+    class CaseAdded(Message):
+        def __init__(self, case: Any) -> None:
+            self.case = case
+            super().__init__()
+
+    def __init__(self, *, cases_dir: Path | None = None, user: str = "father",
+                 world: str = "default", location: str = "bedroom", noise: str = "calm",
+                 clock: Callable[[], str] = wall_clock,
+                 session_factory: SessionFactory | None = None) -> None:
+        super().__init__()
+        self.cases_dir = cases_dir
+        self.world = world
+        self.context = Context(user=user, location=location, time="", noise=noise)
+        self.clock = clock
+        self.session: Any = None
+        self.running = False
+        self.interaction = AppInteraction(lambda req: self.post_message(self.InteractionRequest(req)))
+        self._factory = session_factory
+        self._queued: list[str] = []
+        self._echoed: deque[str] = deque(maxlen=20)  # texts the chat already shows (Said dedupe)
+        self._asked: set[str] = set()  # question ids already in the chat
+        self.last_done: events.Done | None = None
+        self.first_frame_at: float | None = None
+        self.ready_at: float | None = None
+
+    # ---- layout -------------------------------------------------------------------------
+    def compose(self) -> ComposeResult:
+        yield Header()
+        yield ContextBar(user=self.context.user, location=self.context.location,
+                         noise=self.context.noise, clock=self.clock, id="context")
+        with Horizontal(id="main"):
+            with Vertical(id="work"):
+                with Horizontal(id="top"):
+                    yield CaseBrowser(id="cases")
+                    yield ChatPane(id="chat")
+                yield TracePane(id="trace")
+            with Vertical(id="side"):
+                yield SnapshotPane(id="snapshot")
+                yield RetrievalPane(id="retrieval")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.query_one(ChatPane).input.focus()
+        self.call_after_refresh(self._first_frame)
+
+    def _first_frame(self) -> None:
+        self.first_frame_at = time.perf_counter()
+        self._load_session()
+
+    @property
+    def chat(self) -> ChatPane:
+        return self.query_one(ChatPane)
+
+    @property
+    def trace(self) -> TracePane:
+        return self.query_one(TracePane)
+
+    @property
+    def cases(self) -> CaseBrowser:
+        return self.query_one(CaseBrowser)
+
+    # ---- start-up: engine and sim in the background -------------------------------------
+    @work(thread=True, exclusive=True, exit_on_error=False, group="load")
+    def _load_session(self) -> None:
+        try:
+            if self._factory is not None:
+                session = self._factory(self.interaction, self.context)
+            else:
+                session = self._default_session()
+            robot = getattr(session, "robot", None)
+            rooms: tuple[str, ...] = ()
+            location = self.context.location
+            if robot is not None and hasattr(robot, "world_facts"):
+                facts = robot.world_facts()
+                rooms = tuple(facts.rooms)
+                location = facts.people.get(self.context.user, location)
+            session.subscribe(lambda ev: self.post_message(self.EngineEvent(ev)))
+            subscribe = getattr(session.casebase, "subscribe", None)
+            if subscribe is not None:
+                subscribe(lambda case: self.post_message(self.CaseAdded(case)))
+        except Exception as exc:  # noqa: BLE001 - shown to the user; the app stays usable
+            self.post_message(self.SessionFailed(f"{type(exc).__name__}: {exc}"))
+            return
+        self.post_message(self.SessionReady(session, rooms, location))
+
+    def _default_session(self) -> Any:
+        from engine.session import Session
+        from sim import SimRobot
+
+        robot = SimRobot(world=self.world)
+        return Session(robot, cases_dir=self.cases_dir, context=self.context,
+                       interaction=self.interaction, snapshots_dir=None, world=self.world)
+
+    @on(SessionReady)
+    def _session_ready(self, msg: SessionReady) -> None:
+        self.session = msg.session
+        self.ready_at = time.perf_counter()
+        bar = self.query_one(ContextBar)
+        users = getattr(msg.session, "users", None)
+        bar.set_users(users.ids() if users is not None else (), self.context.user)
+        if msg.rooms:
+            bar.set_rooms(msg.rooms, msg.location)
+        if msg.location != self.context.location:
+            self._set_context("location", msg.location)
+        self.refresh_cases()
+        bar.set_status("● ready", "ready")
+        self.chat.add("robot", f"Hello {self.context.user}. What can I do for you?")
+        for text in self._queued:
+            self._start(text)
+        self._queued.clear()
+
+    @on(SessionFailed)
+    def _failed(self, msg: SessionFailed) -> None:
+        self.query_one(ContextBar).set_status("✗ engine failed", "error")
+        self.chat.add("error", f"the engine could not start: {msg.error}")
+
+    def refresh_cases(self) -> None:
+        if self.session is None:
+            return
+        cb = self.session.casebase
+        self.cases.load(dict(cb.cases), getattr(cb, "problems", ()))
+
+    # ---- chat: commands, answers, demonstrations ------------------------------------------
+    @on(ChatPane.Submitted)
+    def _submitted(self, msg: ChatPane.Submitted) -> None:
+        self.submit(msg.text)
+
+    def submit(self, text: str) -> None:
+        """What typing `text` into the chat does now."""
+        pending = self.interaction.pending
+        if isinstance(pending, Asked):
+            self._echo("answer", text)
+            self.interaction.answer(text)
+            self._mode()
+        elif isinstance(pending, DemonstrationWanted):
+            self._echo("answer", text)
+            if self.interaction.add_step(text):
+                self.chat.add("note", f"{len(self.interaction.steps)} steps taken; mapping them…")
+            self._mode()
+        elif self.running:
+            self.chat.add("note", "I am busy with the current task: wait, or press Escape to stop it.")
+        elif self.session is None:
+            self._echo("user", text)
+            self._queued.append(text)
+            self.chat.add("note", "starting the engine and the simulation; I will do it then.")
+        else:
+            self._echo("user", text)
+            self._start(text, echo=False)
+
+    def _echo(self, kind: str, text: str) -> None:
+        self._echoed.append(text)
+        self.chat.add(kind, text)
+
+    def _start(self, text: str, echo: bool = False) -> None:
+        if echo:
+            self._echo("user", text)
+        self.running = True
+        self.trace.clear()
+        self.cases.clear_in_use()
+        self._asked.clear()
+        self.query_one(ContextBar).set_status("⟳ running", "busy")
+        self._run(text, self.query_one(ContextBar).time)
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="run")
+    def _run(self, text: str, at: str) -> None:
+        try:
+            self.session.set_context(time=at)
+            done = self.session.command(text)
+        except IdroError as exc:
+            self.post_message(self.RunFinished(None, str(exc)))
+            return
+        self.post_message(self.RunFinished(done))
+
+    def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
+        if event.state is WorkerState.ERROR and event.worker.group in ("run", "world", "snap"):
+            error = event.worker.error
+            self.post_message(self.RunFinished(None, f"{type(error).__name__}: {error}"))
+
+    @on(RunFinished)
+    def _finished(self, msg: RunFinished) -> None:
+        if msg.error:
+            self.chat.add("error", msg.error)
+        if msg.done is not None:
+            self._show_done(msg.done)
+        self.running = False
+        self.interaction.abort()
+        self._mode()
+
+    def _show_done(self, done: events.Done) -> None:
+        if done is self.last_done:
+            return
+        self.last_done = done
+        kind = "robot" if done.outcome == "success" else "error"
+        self.chat.add(kind, f"Done: {done.outcome}" + (f" — {done.reason}" if done.reason else ""))
+
+    def _mode(self) -> None:
+        pending = self.interaction.pending
+        bar = self.query_one(ContextBar)
+        if isinstance(pending, Asked):
+            opts = " / ".join(pending.question.options)
+            self.chat.set_mode(f"your answer{': ' + opts if opts else ''}", True)
+            bar.set_status("? your answer", "waiting")
+        elif isinstance(pending, DemonstrationWanted):
+            n = len(self.interaction.steps) + 1
+            self.chat.set_mode(f"step {n} in plain words, or 'done'", True)
+            bar.set_status("✎ teaching", "waiting")
+        else:
+            self.chat.set_mode("Tell IDRO what to do (e.g. Bring me a coke; teach: water the plant)", False)
+            if self.session is not None:
+                bar.set_status("⟳ running" if self.running else "● ready",
+                               "busy" if self.running else "ready")
+
+    @on(InteractionRequest)
+    def _request(self, msg: InteractionRequest) -> None:
+        req = msg.request
+        if isinstance(req, Asked):
+            self._show_question(req.question)
+        elif isinstance(req, DemonstrationWanted):
+            if req.prompt not in self.chat.texts("question")[-1:]:
+                self.chat.add("question", req.prompt)
+            self.chat.add("note", "type the steps one per line; 'done' ends the demonstration")
+        self._mode()
+
+    def _show_question(self, q: events.Question) -> None:
+        if q.id in self._asked:
+            return
+        self._asked.add(q.id)
+        opts = f"  [{' / '.join(q.options)}]" if q.options else ""
+        self.chat.add("question", q.text + opts)
+
+    # ---- the engine's event stream ----------------------------------------------------------
+    @on(EngineEvent)
+    def _engine_event(self, msg: EngineEvent) -> None:
+        self.show_event(msg.event)
+
+    def show_event(self, ev: events.Event, replay: bool = False) -> None:
+        """Route one engine event to its panes (also used to replay the last run)."""
+        self.trace.handle(ev)
+        if isinstance(ev, events.Said):
+            if ev.text in self._echoed:
+                self._echoed.remove(ev.text)
+            else:
+                self.chat.add("user", ev.text)
+        elif isinstance(ev, events.Understood):
+            what = " ".join(str(ev.query[k]) for k in ("TaskCategory", "Object", "State", "Target")
+                            if ev.query.get(k))
+            note = f"understood: {what}" if what else "understood"
+            self.chat.add("note", note + "".join(f"; {n}" for n in ev.notes))
+        elif isinstance(ev, events.Retrieved):
+            self.query_one(RetrievalPane).show(ev)
+            self.cases.mark(ev.case_id, "in-use")
+            self.chat.add("note", f"closest case {ev.case_id} (distance {ev.distance:.3f})")
+        elif isinstance(ev, events.Question):
+            if not replay:
+                self._show_question(ev)
+        elif isinstance(ev, events.Reply):
+            self.chat.add("robot", ev.text)
+        elif isinstance(ev, events.Snapshot):
+            self.query_one(SnapshotPane).show(ev.frame, ev.label)
+        elif isinstance(ev, events.Retained):
+            if ev.novel:
+                self._case_from_session(ev.case_id)
+                self.cases.mark(ev.case_id, "retained")
+                self.chat.add("note", f"★ retained the new case {ev.case_id}")
+            else:
+                self.chat.add("note", f"not retained: {ev.reason or 'not novel'}")
+        elif isinstance(ev, events.Taught):
+            self._case_from_session(ev.case_id)
+            self.cases.mark(ev.case_id, "taught")
+            self.chat.add("note", f"✎ learned the taught case {ev.case_id} ({len(ev.steps)} steps)")
+        elif isinstance(ev, events.Done) and not replay:
+            self._show_done(ev)
+
+    def _case_from_session(self, case_id: str) -> None:
+        if self.session is None:
+            return
+        case = self.session.casebase.cases.get(case_id)
+        if case is not None:
+            self.cases.add_case(case)
+
+    @on(CaseAdded)
+    def _case_added(self, msg: CaseAdded) -> None:
+        self.cases.add_case(msg.case)
+
+    @on(ContextBar.Changed)
+    def _context_changed(self, msg: ContextBar.Changed) -> None:
+        self._set_context(msg.field, msg.value)
+
+    def _set_context(self, field: str, value: str) -> None:
+        self.context = Context(**{**self.context.__dict__, field: value})
+        if self.session is not None and field != "time":
+            self.session.set_context(**{field: value})
+        if field == "user":
+            self.query_one(ContextBar).set_user(value)
+
+    @on(CaseBrowser.CaseSelected)
+    def _case_selected(self, msg: CaseBrowser.CaseSelected) -> None:
+        self.cases.border_subtitle = msg.case_id
+
+    # ---- actions (keys and the command palette) ------------------------------------------
+    def action_stop(self) -> None:
+        if isinstance(self.screen, HelpScreen):
+            self.screen.dismiss()
+            return
+        if not self.running:
+            return
+        self.chat.add("note", "stopping: the robot stops, puts down what it holds, stows its arm")
+        self.session.cancel()
+        self.interaction.abort()
+
+    def action_help(self) -> None:
+        if not isinstance(self.screen, HelpScreen):
+            self.push_screen(HelpScreen())
+
+    def action_snapshot(self) -> None:
+        if self.session is not None:
+            self._snapshot()
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="snap")
+    def _snapshot(self) -> None:
+        snap = self.session.snapshot()
+        self.post_message(self.EngineEvent(snap))
+
+    def action_replay(self) -> None:
+        if self.session is None or self.running:
+            return
+        past = list(self.session.last_events)
+        if not past:
+            self.chat.add("note", "no run to replay yet")
+            return
+        self.trace.clear()
+        self.chat.add("note", f"replaying the last run ({len(past)} events)")
+        for ev in past:
+            if not isinstance(ev, events.Said | events.Reply | events.Understood):
+                self.show_event(ev, replay=True)
+
+    def action_reset_world(self) -> None:
+        if self.running:
+            self.chat.add("note", "stop the run first (Escape)")
+        if self.session is None or self.running:
+            return
+        self.trace.clear()
+        self.chat.add("note", f"resetting the world '{self.world}'")
+        self._reset_world()
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="world")
+    def _reset_world(self) -> None:
+        self.session.reset_world(self.world)
+        self.post_message(self.RunFinished(events.Done("success", "world reset")))
+
+    def action_focus_filter(self) -> None:
+        self.query_one("#case-filter").focus()
+
+    def action_focus_chat(self) -> None:
+        self.chat.input.focus()
+
+    def show_case(self, case_id: str) -> None:
+        if not self.cases.show_case(case_id):
+            self.chat.add("note", f"no case {case_id} (is a filter hiding it?)")
+
+    def switch_user(self, user: str) -> None:
+        self._set_context("user", user)
+        self.chat.add("note", f"now talking with {user}")
+
+    def case_ids(self) -> Iterable[str]:
+        return sorted(self.cases.cases)
+
+    def user_ids(self) -> Iterable[str]:
+        users = getattr(self.session, "users", None)
+        return list(users.ids()) if users is not None else [self.context.user]
+
+
+def run_app(args: argparse.Namespace) -> int:
+    """Run the app; called by idro_tui.cli with args.cases, args.user and args.world."""
+    app = IdroApp(cases_dir=Path(args.cases) if getattr(args, "cases", None) else None,
+                  user=getattr(args, "user", None) or "father",
+                  world=getattr(args, "world", None) or "default")
+    app.run()
+    return app.return_code or 0

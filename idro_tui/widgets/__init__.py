@@ -1,0 +1,1 @@
+"""One widget per pane of the app."""

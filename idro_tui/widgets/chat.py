@@ -1,0 +1,99 @@
+"""The chat pane: the user's commands and answers, the robot's replies and questions."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Vertical, VerticalScroll
+from textual.message import Message
+from textual.widgets import Input, Static
+
+
+class HistoryInput(Input):
+    """An Input that recalls earlier entries with Up and Down."""
+
+    BINDINGS = [
+        Binding("up", "history(-1)", "Previous", show=False),
+        Binding("down", "history(1)", "Next", show=False),
+    ]
+
+    def __init__(self, *args, **kwargs) -> None:  # noqa: ANN002, ANN003 - Input's signature
+        super().__init__(*args, **kwargs)
+        self.history: list[str] = []
+        self._cursor = 0
+
+    def remember(self, text: str) -> None:
+        if text and (not self.history or self.history[-1] != text):
+            self.history.append(text)
+        self._cursor = len(self.history)
+
+    def action_history(self, step: int) -> None:
+        if not self.history:
+            return
+        self._cursor = max(0, min(len(self.history), self._cursor + step))
+        self.value = self.history[self._cursor] if self._cursor < len(self.history) else ""
+        self.cursor_position = len(self.value)
+
+
+@dataclass(frozen=True)
+class Line:
+    kind: str  # user | robot | question | answer | note | error
+    text: str
+
+
+_PREFIX = {"user": "you", "answer": "you", "robot": "IDRO", "question": "IDRO asks", "error": "!"}
+
+
+class ChatPane(Vertical):
+    """Messages above, the command Input below; posts `ChatPane.Submitted`."""
+
+    class Submitted(Message):
+        def __init__(self, text: str) -> None:
+            self.text = text
+            super().__init__()
+
+    def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(id=id)
+        self.lines: list[Line] = []
+        self.border_title = "Chat"
+
+    def compose(self) -> ComposeResult:
+        yield VerticalScroll(id="chat-log")
+        yield HistoryInput(placeholder="Tell IDRO what to do (e.g. Bring me a coke; teach: water the plant)",
+                           id="chat-input")
+
+    @property
+    def input(self) -> HistoryInput:
+        return self.query_one("#chat-input", HistoryInput)
+
+    def add(self, kind: str, text: str) -> None:
+        self.lines.append(Line(kind, text))
+        who = _PREFIX.get(kind, "")
+        body = Text()
+        if who:
+            body.append(f"{who}: ", style="bold")
+        body.append(text)
+        log = self.query_one("#chat-log", VerticalScroll)
+        log.mount(Static(body, classes=f"msg msg-{kind}"))
+        log.scroll_end(animate=False)
+
+    def texts(self, kind: str | None = None) -> list[str]:
+        return [ln.text for ln in self.lines if kind is None or ln.kind == kind]
+
+    def set_mode(self, placeholder: str, waiting: bool) -> None:
+        """Show what typing does now (a command, an answer, a step of a demonstration)."""
+        self.input.placeholder = placeholder
+        self.set_class(waiting, "-waiting")
+
+    @on(Input.Submitted, "#chat-input")
+    def _submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        text = event.value.strip()
+        if not text:
+            return
+        self.input.remember(text)
+        self.input.value = ""
+        self.post_message(self.Submitted(text))

@@ -1,0 +1,97 @@
+"""The context bar: who is speaking, where, when and how noisy it is."""
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+
+from textual import on
+from textual.app import ComposeResult
+from textual.containers import Horizontal
+from textual.message import Message
+from textual.widgets import Input, Label, Select
+
+# engine.query.Context documents these three levels; retrieval compares them as strings.
+NOISE_LEVELS = ("calm", "normal", "noisy")
+
+
+class ContextBar(Horizontal):
+    """Posts `ContextBar.Changed(field, value)` when the user changes one of the four."""
+
+    class Changed(Message):
+        def __init__(self, field: str, value: str) -> None:
+            self.field = field
+            self.value = value
+            super().__init__()
+
+    def __init__(self, *, user: str, location: str, noise: str, clock: Callable[[], str],
+                 users: Iterable[str] = (), rooms: Iterable[str] = (),
+                 id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(id=id)
+        self._clock = clock
+        self._user, self._location, self._noise = user, location, noise
+        self._users = list(dict.fromkeys([*users, user]))
+        self._rooms = list(dict.fromkeys([*rooms, location] if location else rooms))
+
+    def compose(self) -> ComposeResult:
+        yield Label("user", classes="ctx-label")
+        yield Select([(u, u) for u in self._users], value=self._user, allow_blank=False,
+                     compact=True, id="ctx-user")
+        yield Label("location", classes="ctx-label")
+        yield Select([(r, r) for r in self._rooms], value=self._location or Select.NULL,
+                     allow_blank=not self._location, compact=True, id="ctx-location")
+        yield Label("time", classes="ctx-label")
+        yield Input(placeholder=self._clock(), compact=True, id="ctx-time", max_length=5,
+                    tooltip="empty: the clock; or HH:MM to pretend it is another time")
+        yield Label("noise", classes="ctx-label")
+        yield Select([(n, n) for n in NOISE_LEVELS], value=self._noise, allow_blank=False,
+                     compact=True, id="ctx-noise")
+        yield Label("starting…", id="ctx-status")
+
+    def on_mount(self) -> None:
+        self.set_interval(15, self._tick)
+
+    def _tick(self) -> None:
+        self.query_one("#ctx-time", Input).placeholder = self._clock()
+
+    @property
+    def time(self) -> str:
+        """The time the user set, else the clock's."""
+        typed = self.query_one("#ctx-time", Input).value.strip()
+        return typed or self._clock()
+
+    def set_users(self, users: Iterable[str], current: str) -> None:
+        sel = self.query_one("#ctx-user", Select)
+        ids = list(dict.fromkeys([*users, current]))
+        with self.prevent(Select.Changed):
+            sel.set_options([(u, u) for u in ids])
+            sel.value = current
+
+    def set_user(self, user: str) -> None:
+        sel = self.query_one("#ctx-user", Select)
+        with self.prevent(Select.Changed):
+            sel.value = user
+
+    def set_rooms(self, rooms: Iterable[str], current: str) -> None:
+        sel = self.query_one("#ctx-location", Select)
+        names = list(dict.fromkeys([*rooms, current] if current else rooms))
+        with self.prevent(Select.Changed):
+            sel.set_options([(r, r) for r in names])
+            if current:
+                sel.value = current
+
+    def set_status(self, text: str, kind: str = "") -> None:
+        status = self.query_one("#ctx-status", Label)
+        status.update(text)
+        for k in ("ready", "busy", "waiting", "error"):
+            status.set_class(k == kind, f"-{k}")
+
+    @on(Select.Changed)
+    def _select(self, event: Select.Changed) -> None:
+        event.stop()
+        if event.value is Select.NULL or event.select.id is None:
+            return
+        self.post_message(self.Changed(event.select.id.removeprefix("ctx-"), str(event.value)))
+
+    @on(Input.Submitted, "#ctx-time")
+    def _time(self, event: Input.Submitted) -> None:
+        event.stop()
+        self.post_message(self.Changed("time", event.value.strip()))

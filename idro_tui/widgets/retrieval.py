@@ -1,0 +1,61 @@
+"""The retrieval explanation (the paper's Fig. 4): why this case was chosen, per feature."""
+from __future__ import annotations
+
+from typing import Any
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.widgets import DataTable, Label
+
+from engine.events import Retrieved
+
+COLUMNS = ("feature", "weight", "query", "case", "dist", "contrib")
+
+
+def _num(value: Any, fmt: str) -> str:
+    try:
+        return format(float(value), fmt)
+    except (TypeError, ValueError):
+        return "" if value is None else str(value)
+
+
+class RetrievalPane(Vertical):
+    """A table of each feature's weight, query value, case value and contribution."""
+
+    def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(id=id)
+        self.border_title = "Retrieval (Fig. 4)"
+        self.case_id: str | None = None
+
+    def compose(self) -> ComposeResult:
+        yield Label("no case retrieved yet", id="retrieval-summary")
+        yield DataTable(id="retrieval-table", cursor_type="none", zebra_stripes=True)
+        yield Label("", id="retrieval-alternatives")
+
+    def on_mount(self) -> None:
+        table = self.query_one("#retrieval-table", DataTable)
+        for col in COLUMNS:
+            table.add_column(col, key=col)
+
+    def rows(self) -> list[tuple[str, ...]]:
+        table = self.query_one("#retrieval-table", DataTable)
+        return [tuple(str(c) for c in table.get_row(k)) for k in table.rows]
+
+    def show(self, ev: Retrieved) -> None:
+        self.case_id = ev.case_id
+        self.query_one("#retrieval-summary", Label).update(
+            Text.assemble(("case ", "dim"), (ev.case_id, "bold"), ("  distance ", "dim"),
+                          (f"{ev.distance:.3f}", "bold cyan")))
+        table = self.query_one("#retrieval-table", DataTable)
+        table.clear()
+        for name, f in ev.features.items():
+            f = f if isinstance(f, dict) else {}
+            same = str(f.get("query", "")).lower() == str(f.get("case", "")).lower()
+            contrib = _num(f.get("contribution"), ".3f")
+            table.add_row(name, _num(f.get("weight"), "g"), str(f.get("query", "")),
+                          Text(str(f.get("case", "")), style="" if same else "bold yellow"),
+                          _num(f.get("distance"), ".2f"),
+                          Text(contrib, style="dim" if same else "bold"), key=name)
+        alts = ", ".join(f"{cid} {d:.3f}" for cid, d in ev.alternatives)
+        self.query_one("#retrieval-alternatives", Label).update(f"next: {alts}" if alts else "")

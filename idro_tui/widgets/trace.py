@@ -1,0 +1,128 @@
+"""The live execution trace: one row per atomic action attempt, adaptation and recovery."""
+from __future__ import annotations
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical
+from textual.widgets import DataTable, Label, ProgressBar
+
+from engine import events
+
+STATUS = {
+    "running": Text("⟳ running", style="bold cyan"),
+    "completed": Text("✓ done", style="bold green"),
+    "failed": Text("✗ failed", style="bold red"),
+    "retried": Text("↻ retry", style="bold yellow"),
+    "recovery": Text("↩ back", style="yellow"),
+    "adapted": Text("⚙ adapt", style="magenta"),
+    "skipped": Text("· skipped", style="dim"),
+}
+
+COLUMNS = ("status", "step", "action", "value", "try", "time", "note")
+
+
+class TracePane(Vertical):
+    """Sub-task progress above a DataTable of the run; fed events from the UI thread."""
+
+    def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(id=id)
+        self.border_title = "Execution trace"
+        self.statuses: dict[str, str] = {}  # row key -> status name (for tests and replay)
+        self._open_rows: dict[tuple[int, str], str] = {}  # (subtask, action) -> row key
+        self._subtask_names: dict[int, str] = {}
+        self._done_subtasks: set[int] = set()
+        self._total = 0
+        self._n = 0
+
+    def compose(self) -> ComposeResult:
+        with Horizontal(id="trace-progress"):
+            yield Label("idle", id="trace-subtask")
+            yield ProgressBar(total=None, show_eta=False, id="trace-bar")
+        table: DataTable[Text | str] = DataTable(id="trace-table", cursor_type="row", zebra_stripes=True)
+        yield table
+
+    def on_mount(self) -> None:
+        table = self.table
+        widths = {"status": 10, "step": 5, "action": 24, "value": 16, "try": 3, "time": 6}
+        for col in COLUMNS:
+            table.add_column(col, key=col, width=widths.get(col))
+
+    @property
+    def table(self) -> DataTable[Text | str]:
+        return self.query_one("#trace-table", DataTable)
+
+    def clear(self) -> None:
+        self.table.clear()
+        self.statuses.clear()
+        self._open_rows.clear()
+        self._subtask_names.clear()
+        self._done_subtasks.clear()
+        self._total = 0
+        self.query_one("#trace-subtask", Label).update("idle")
+        self.query_one("#trace-bar", ProgressBar).update(total=None, progress=0)
+
+    def rows(self) -> list[tuple[str, ...]]:
+        """The rows as plain strings (what a reader sees)."""
+        table = self.table
+        return [tuple(str(c) for c in table.get_row(key)) for key in table.rows]
+
+    def _add(self, status: str, step: str, action: str, value: str = "", attempt: str = "",
+             elapsed: str = "", note: str = "") -> str:
+        self._n += 1
+        key = f"r{self._n}"
+        self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key)
+        self.statuses[key] = status
+        self.table.move_cursor(row=self.table.row_count - 1, animate=False)
+        return key
+
+    def _set(self, key: str, status: str, elapsed: str = "", note: str = "") -> None:
+        table = self.table
+        table.update_cell(key, "status", STATUS[status])
+        if elapsed:
+            table.update_cell(key, "time", elapsed)
+        if note:
+            table.update_cell(key, "note", note)
+        self.statuses[key] = status
+
+    def _progress(self, current: int | None = None) -> None:
+        label = self.query_one("#trace-subtask", Label)
+        bar = self.query_one("#trace-bar", ProgressBar)
+        if self._total:
+            bar.update(total=self._total, progress=len(self._done_subtasks))
+        if current is not None:
+            name = self._subtask_names.get(current, "")
+            label.update(f"{current}/{self._total or '?'} {name}")
+
+    def handle(self, ev: events.Event) -> None:
+        if isinstance(ev, events.SubtaskEvent):
+            self._subtask_names[ev.subtask] = ev.name
+            if ev.total:
+                self._total = ev.total
+            if ev.status in ("completed", "skipped"):
+                self._done_subtasks.add(ev.subtask)
+            self._progress(ev.subtask)
+        elif isinstance(ev, events.ActionEvent):
+            self._action(ev)
+        elif isinstance(ev, events.Adapted):
+            self._add("adapted", "", ev.change, "", "", "", f"{ev.model}·{ev.rule}")
+        elif isinstance(ev, events.RecoveryEvent):
+            self._add("recovery", str(ev.subtask), ev.action, f"→ {ev.to}", str(ev.attempt), "",
+                      ev.reason)
+        elif isinstance(ev, events.Done):
+            label = self.query_one("#trace-subtask", Label)
+            label.update(f"{ev.outcome}" + (f": {ev.reason}" if ev.reason else ""))
+            if ev.outcome == "success" and self._total:
+                self.query_one("#trace-bar", ProgressBar).update(progress=self._total)
+
+    def _action(self, ev: events.ActionEvent) -> None:
+        step = f"{ev.subtask}.{ev.action_id}" if ev.action_id else str(ev.subtask)
+        slot = (ev.subtask, f"{ev.action_id}:{ev.action}")
+        elapsed = f"{ev.elapsed:.1f}s" if ev.elapsed else ""
+        if ev.status == "started":
+            status = "retried" if ev.attempt > 1 else "running"
+            self._open_rows[slot] = self._add(status, step, ev.action, ev.value, str(ev.attempt))
+            return
+        key = self._open_rows.pop(slot, None)
+        if key is None:
+            key = self._add("running", step, ev.action, ev.value, str(ev.attempt))
+        self._set(key, "completed" if ev.status == "completed" else "failed", elapsed, ev.reason)
