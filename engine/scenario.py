@@ -22,6 +22,9 @@ from engine.query import Context
 
 MAX_BYTES = 1 << 20  # a scenario is a short script; anything bigger is a mistake
 FAULT_KINDS = ("slip", "blocked_path", "moved_object", "missing_object", "stuck_door")
+# the field each kind of fault cannot do without, and what it holds (sim/faults.py reads them)
+_FAULT_NEEDS = {"moved_object": ("object", "OBJECT_ID"), "missing_object": ("object", "OBJECT_ID"),
+                "stuck_door": ("door", "DOOR_ID")}
 NOISE_LEVELS = ("calm", "normal", "noisy")
 OUTCOMES = ("success", "failed", "aborted", "refused")
 _TOP_KEYS = ("user", "context", "world", "faults", "turns", "name", "description", "expect")
@@ -252,10 +255,14 @@ class _Validator:
                 kind = fault["kind"]
                 if kind not in FAULT_KINDS:
                     self.fail(f"{here}.kind", f"{_show(kind)} is not one of {', '.join(FAULT_KINDS)}")
-            times = fault.get("times", 1)
-            if isinstance(times, bool) or not isinstance(times, int) or times < 1:
-                self.fail(f"{here}.times", f"must be a positive whole number, not {_show(times)}")
-            out.append({**fault, "times": times})
+                need = _FAULT_NEEDS.get(kind)
+                if need and not (isinstance(fault.get(need[0]), str) and fault[need[0]].strip()):
+                    self.fail(f"{here}.{need[0]}", f"a {kind} fault needs `{need[0]}: {need[1]}`")
+            if "times" in fault:  # absent: the sim's default (1; for lasting kinds, always)
+                times = fault["times"]
+                if isinstance(times, bool) or not isinstance(times, int) or times < 1:
+                    self.fail(f"{here}.times", f"must be a positive whole number, not {_show(times)}")
+            out.append(dict(fault))
         return tuple(out)
 
     def turns(self, turns: Any) -> tuple[Turn, ...]:

@@ -5,7 +5,7 @@ user: father
 context: {location: bedroom, time: "20:00", noise: calm}
 world: default
 faults:
-  - {kind: missing_object, object: coke}
+  - {kind: missing_object, object: coke_can}
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.

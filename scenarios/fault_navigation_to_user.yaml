@@ -1,11 +1,11 @@
-# Fig. 7 step 17: the way back to the user is blocked once; re-plan the path (16).
+# Fig. 7 step 17: navigating to the user fails once; re-plan the path (16).
 name: fault_navigation_to_user
-description: "Navigation to the user is blocked once; the path is re-planned"
+description: "Navigation to the user fails once; the path is re-planned"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
-world: {base: default, people: {son: bedroom}}
+world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
 faults:
-  - {kind: blocked_path, target: user, times: 1}
+  - {action: Navigation, value: user, times: 1}
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.

@@ -3,7 +3,7 @@ name: fault_preshape
 description: "Pre-shaping the gripper fails once; the arm motion is re-planned"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
-world: {base: default, people: {son: bedroom}}
+world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
 faults:
   - {action: PreshapeGripper, times: 1}
 turns:

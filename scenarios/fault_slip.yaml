@@ -3,7 +3,7 @@ name: fault_slip
 description: "The grasped can slips once and is grasped again"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
-world: {base: default, people: {son: bedroom}}
+world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
 faults:
   - {kind: slip, times: 1}
 turns:

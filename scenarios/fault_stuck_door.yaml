@@ -3,9 +3,9 @@ name: fault_stuck_door
 description: "A stuck door cannot be opened; the robot stops safely and says why"
 user: father
 context: {location: bedroom, time: "09:00", noise: calm}
-world: default
+world: closed_door
 faults:
-  - {kind: stuck_door, door: "door:bedroom", times: 5}
+  - {kind: stuck_door, door: bedroom}
 turns:
   - say: Open the bedroom door
 expect: {outcome: failed}

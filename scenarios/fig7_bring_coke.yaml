@@ -4,7 +4,7 @@ name: fig7_bring_coke
 description: "Bring me a coke: glass case, can in the world, the user accepts a can (Fig. 7)"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
-world: {base: default, people: {son: bedroom}}
+world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.

@@ -3,7 +3,7 @@ name: guide_guest
 description: "Guide the guest to the kitchen"
 user: guest
 context: {location: living_room, time: "18:30", noise: normal}
-world: {base: default, people: {guest: living_room}}
+world: {base: default, people: {guest: {room: living_room, position: [1.6, 1.6], yaw: 0}}}
 turns:
   - say: Guide me to the kitchen
 expect: {outcome: success}

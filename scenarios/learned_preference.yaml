@@ -3,7 +3,7 @@ name: learned_preference
 description: "Bring me a coke twice: the can preference is learned after the first answer"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
-world: {base: default, people: {son: bedroom}}
+world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.

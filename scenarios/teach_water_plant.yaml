@@ -2,7 +2,7 @@
 name: teach_water_plant
 description: "Teach the robot to water the plant, step by step"
 user: father
-context: {location: living_room, time: "10:00", noise: calm}
+context: {location: bedroom, time: "10:00", noise: calm}
 world: default
 turns:
   - say: "teach: water the plant"

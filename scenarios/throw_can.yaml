@@ -2,7 +2,7 @@
 name: throw_can
 description: "Throw the empty can into the wastebasket"
 user: father
-context: {location: kitchen, time: "21:00", noise: calm}
+context: {location: bedroom, time: "21:00", noise: calm}
 world: default
 turns:
   - say: Throw the can into the wastebasket

@@ -56,7 +56,7 @@ def test_fig7_scenario_is_the_son_asking_for_a_coke_and_accepting_a_can() -> Non
     assert s.user == "son" and s.context.user == "son"
     assert s.context.location == "bedroom" and s.context.time == "01:00"
     assert s.turns == (Say("Bring me a coke"), Answer("A can of coke is also O.K."))
-    assert s.world == {"base": "default", "people": {"son": "bedroom"}}
+    assert s.world["base"] == "default" and s.world["people"]["son"]["room"] == "bedroom"
     assert s.expect["outcome"] == "success"
 
 
@@ -67,10 +67,12 @@ def test_teach_scenario_carries_the_demonstration_steps() -> None:
                            "put the can back")
 
 
-def test_action_fault_keeps_its_extra_fields_and_defaults_times_to_one(tmp_path: Path) -> None:
+def test_faults_pass_their_extra_fields_through_unchanged(tmp_path: Path) -> None:
     s = load_scenario(_write(tmp_path, "user: son\nfaults:\n  - {action: FindLocationFromVision,"
-                             " value: near-field}\nturns: [say: Bring me a coke]\n"))
-    assert s.faults == ({"action": "FindLocationFromVision", "value": "near-field", "times": 1},)
+                             " value: near-field}\n  - {kind: stuck_door, door: bedroom}\n"
+                             "turns: [say: Bring me a coke]\n"))
+    assert s.faults == ({"action": "FindLocationFromVision", "value": "near-field"},
+                        {"kind": "stuck_door", "door": "bedroom"})
 
 
 def test_unquoted_yes_no_answers_are_read_as_words(tmp_path: Path) -> None:
@@ -101,6 +103,8 @@ def test_unquoted_yes_no_answers_are_read_as_words(tmp_path: Path) -> None:
         ("user: son\nfaults: [{action: Grasp, times: true}]\nturns: [say: hi]\n", "faults[0].times"),
         ("user: son\nfaults: [{kind: earthquake}]\nturns: [say: hi]\n", "faults[0].kind"),
         ("user: son\nfaults: [{times: 2}]\nturns: [say: hi]\n", "exactly one of"),
+        ("user: son\nfaults: [{kind: missing_object}]\nturns: [say: hi]\n", "faults[0].object"),
+        ("user: son\nfaults: [{kind: stuck_door, door: 3}]\nturns: [say: hi]\n", "faults[0].door"),
         ("user: son\nworld: 3\nturns: [say: hi]\n", "world: must be a world name"),
         ("user: son\nworld: {base: [x]}\nturns: [say: hi]\n", "world.base"),
         ("user: son\nexpect: {outcome: great}\nturns: [say: hi]\n", "expect.outcome"),
@@ -164,3 +168,17 @@ def test_next_command_skips_and_records_answers_nobody_asked_for() -> None:
     assert script.next_command() == "a"
     assert script.next_command() == "b"
     assert script.skipped == [Answer("unused")]
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_shipped_scenario_world_and_faults_load_in_the_sim(path: Path) -> None:
+    from sim import faults as sim_faults
+    from sim import world as sim_world
+
+    scenario = load_scenario(path)
+    world = sim_world.load(scenario.world)
+    sim_faults.parse(scenario.faults)
+    rooms = {p.id: p.room for p in world.people}
+    assert scenario.user in rooms, f"{scenario.user} is not in the scenario's world"
+    if scenario.context.location:
+        assert scenario.context.location == rooms[scenario.user]
