@@ -68,14 +68,10 @@ class CaseBase:
             problems.extend(found)
             if case is not None:
                 loaded.append((case, path))
-        # Dropping a case can leave another's CASEREF dangling: repeat until stable.
-        while True:
-            found = validate_casebase(loaded)
-            if not found:
-                break
-            problems.extend(found)
-            bad = {p.file for p in found}
-            loaded = [(c, p) for c, p in loaded if str(p) not in bad]
+        found = validate_casebase(loaded)
+        problems.extend(found)
+        bad = {p.file for p in found}
+        loaded = [(c, p) for c, p in loaded if str(p) not in bad]
         self._seen = seen
         before = set(self._cases)
         self._cases = {c.id: c for c, _ in sorted(loaded, key=lambda cp: cp[0].id)}

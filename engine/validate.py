@@ -227,7 +227,27 @@ def validate_casebase(
     cases_with_paths: Iterable[tuple[Case, Path | str]], *, also_known: Mapping[str, Case] | None = None
 ) -> list[Problem]:
     """Problems between cases: duplicate ids (the first file keeps it), CASEREFs that do not
-    resolve (to these cases or `also_known`) or that form a cycle."""
+    resolve (to these cases or `also_known`) or that form a cycle. A case that refers to an
+    invalid case is invalid too, so this repeats until no new problem appears."""
+    remaining = [(case, str(path)) for case, path in cases_with_paths]
+    problems: list[Problem] = []
+    invalid: set[str] = set()
+    while True:
+        found = _casebase_pass(remaining, also_known=also_known, invalid=invalid)
+        if not found:
+            return problems
+        problems.extend(found)
+        bad = {p.file for p in found}
+        invalid |= {c.id for c, p in remaining if p in bad}
+        remaining = [(c, p) for c, p in remaining if p not in bad]
+
+
+def _casebase_pass(
+    cases_with_paths: Iterable[tuple[Case, Path | str]],
+    *,
+    also_known: Mapping[str, Case] | None,
+    invalid: set[str],
+) -> list[Problem]:
     problems: list[Problem] = []
     first: dict[str, tuple[Case, str]] = {}
     for case, path in cases_with_paths:
@@ -248,12 +268,16 @@ def validate_casebase(
     for case, path in first.values():
         for st in case.subtasks:
             if st.case_ref and st.case_ref not in known:
+                why = (
+                    "which is invalid (see its problems)"
+                    if st.case_ref in invalid
+                    else "which is not in the case base; add it or fix CASEREF"
+                )
                 problems.append(
                     Problem(
                         path,
                         _line_of(path, f'CASEREF="{st.case_ref}"'),
-                        f"sub-task {st.id} refers to case {st.case_ref!r}, which is not in the case base; "
-                        "add it or fix CASEREF",
+                        f"sub-task {st.id} refers to case {st.case_ref!r}, {why}",
                     )
                 )
 
