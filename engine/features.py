@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -153,6 +154,7 @@ def canonical(spec: FeatureSpec, raw: str, lexicon: Lexicon, known: Iterable[str
     return Canonical(value, False, f"{spec.name}: {raw!r} is not a known value; compared as said")
 
 
+@lru_cache(maxsize=4096)
 def parse_time(raw: str) -> int | None:
     """Minutes after midnight for "HH:MM", "H:MM AM/PM", "12 am", "noon"; None if unreadable."""
     text = (raw or "").strip().lower()

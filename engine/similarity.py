@@ -162,6 +162,7 @@ class Retriever:
         self._bits: list[int] = []
         self._joint: list[np.ndarray] = []
         self._planned_bits: list[int] = []
+        self._missing = [0] * len(self._coded)  # per coded feature: rows with no value
         self._plan()
 
     @classmethod
@@ -197,8 +198,10 @@ class Retriever:
         """Index (or re-index, same id) one case; its values are canonicalised once, here."""
         values = self.model.case_values(case)
         codes = [c.encode(values[c.spec.name]) for c in self._coded]
-        if any(c.bits > b for c, b in zip(self._coded, self._planned_bits, strict=True)):
-            self._plan()
+        for c, b in zip(self._coded, self._planned_bits, strict=True):
+            if c.size > 1 << b:  # a new value no longer fits its bits: re-pack
+                self._plan()
+                break
         row = self._row.get(case.id)
         if row is None:
             row = self._n
@@ -206,6 +209,11 @@ class Retriever:
             self._ids.append(case.id)
             self._row[case.id] = row
             self._n += 1
+        else:  # re-indexed: forget the old row's missing values
+            for i, old in enumerate(self._codes_at(row)):
+                self._missing[i] -= old == 0
+        for i, code in enumerate(codes):
+            self._missing[i] += code == 0
         for g, members in enumerate(self._groups):
             joint = 0
             for idx, shift in zip(members, self._shifts[g], strict=True):
@@ -247,7 +255,7 @@ class Retriever:
                 rows[i] = (contrib, None)
                 continue
             contrib[: col.size] = spec.weight * d * d
-            if spec.missing == "ignore":
+            if spec.missing == "ignore" and self._missing[i]:
                 contrib[0] = 0.0
                 present = np.full(width, spec.weight, np.float32)
                 present[0] = 0.0
@@ -256,13 +264,16 @@ class Retriever:
             else:
                 const_w += spec.weight
                 rows[i] = (contrib, None)
-        score = np.zeros(n, np.float32)
+        score = np.empty(n, np.float32)
         weight = np.full(n, const_w, np.float32) if varying_w else None
         scratch = np.empty(n, np.float32)
         for g, members in enumerate(self._groups):
             table = _joint_table([rows[i][0] for i in members])
-            np.take(table, self._joint[g][:n], out=scratch, mode="clip")
-            score += scratch
+            if g == 0:
+                np.take(table, self._joint[g][:n], out=score, mode="clip")
+            else:
+                np.take(table, self._joint[g][:n], out=scratch, mode="clip")
+                score += scratch
             if weight is not None and any(rows[i][1] is not None for i in members):
                 wt = _joint_table([rows[i][1] if rows[i][1] is not None else np.zeros_like(rows[i][0])
                                    for i in members])
@@ -334,10 +345,20 @@ class Retriever:
         distance = math.sqrt(total / total_w) if total_w > 0 else 0.0
         return Match(self._ids[row], min(distance, 1.0), ordered)
 
+    def _codes_at(self, row: int) -> list[int]:
+        codes = [0] * len(self._coded)
+        for g, members in enumerate(self._groups):
+            joint = int(self._joint[g][row])
+            for idx, shift in zip(members, self._shifts[g], strict=True):
+                codes[idx] = (joint >> shift) & ((1 << self._planned_bits[idx]) - 1)
+        return codes
+
     def _plan(self) -> None:
         """(Re)pack the coded features into 16-bit joint columns; re-encode existing rows."""
         old = self._decode_all() if self._n else None
-        bits = [c.bits + 1 for c in self._coded]  # one spare bit: room to grow before re-packing
+        # Exact widths keep the per-query tables small; a value that outgrows its width
+        # re-packs (O(n), vectorised; log2(vocabulary) times per feature at most).
+        bits = [c.bits for c in self._coded]
         order = sorted(range(len(bits)), key=lambda i: -bits[i])
         groups: list[list[int]] = []
         used: list[int] = []
