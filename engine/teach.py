@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -136,28 +136,28 @@ TEACH_THRESHOLD: float = TeachRules.load().threshold
 
 @dataclass
 class _State:
-    """What the steps so far imply: where the robot is, what it holds, where things were."""
+    """What the steps so far imply: where the robot is, what it holds, what was named."""
 
     here: str = ""
     held: str = ""
     last_obj: str = ""
-    origins: dict[str, str] | None = None
+    known: list[str] = field(default_factory=list)
 
     @classmethod
     def replay(cls, previous: Sequence[MappedStep]) -> _State:
-        state = cls(origins={})
+        state = cls()
         for step in previous:
             for part in (*step.lead, step):
                 state.apply(part)
         return state
 
     def apply(self, step: MappedStep) -> None:
-        assert self.origins is not None
         if step.subtask == "Move_to_location":
             self.here = step.target
         if step.obj:
             self.last_obj = step.obj
-            self.origins.setdefault(step.obj, self.here if self.here else step.target)
+            if step.obj not in self.known:
+                self.known.append(step.obj)
         if step.subtask == "Grasp_object":
             self.held = step.obj
         elif step.subtask in ("Place_object", "Handover_object", "Throw_object"):
@@ -167,8 +167,8 @@ class _State:
 class StepMapper:
     """Maps one plain-words step to a sub-task by fuzzy matching its verb phrase.
 
-    `locations` (object kind -> room, e.g. from the robot's WorldFacts) lets "put the can
-    back" go back to the room the object was in; without it the object's kind is the target.
+    `locations` (object kind -> room, e.g. from the robot's WorldFacts) gives Find_object the
+    room as its STARGET, as the shipped cases have it; without it the object's kind is used.
     """
 
     def __init__(self, taxonomy: Any = None, lexicon: Any = None, *,
@@ -260,8 +260,9 @@ class StepMapper:
         elif rule.target == "user":
             target = "user"
         elif rule.target == "origin_or_tail":
-            origin = (state.origins or {}).get(obj, "")
-            target = tail_place or self.locations.get(obj, "") or origin or obj
+            # the object's own kind names where it was found: the robot resolves an object
+            # target to where it last saw the object, which for a held one is its old spot
+            target = tail_place or obj
         elif rule.target == "tail_or_wastebasket":
             target = tail_place or "wastebasket"
         lead: tuple[MappedStep, ...] = ()
@@ -278,7 +279,7 @@ class StepMapper:
         if not phrase or phrase in self.rules.pronouns:
             return state.held or state.last_obj
         words = set(phrase.split())
-        for known in (state.held, state.last_obj, *(state.origins or {})):
+        for known in (state.held, state.last_obj, *state.known):
             if known and words <= set(known.split("_")):  # "the can" -> watering_can
                 return known
         return self._canonical(phrase)

@@ -64,7 +64,8 @@ subtasks:
     phrases: [put back, put down, place, place back, put, set down, return, put away,
               leave, drop off, put on, put in, set, set on, take to, carry to, bring to]
     noun: obj
-    target: origin_or_tail    # "put the can back": where it was found; "put it on the shelf": shelf
+    target: origin_or_tail    # "put it on the shelf": shelf; "put the can back": the can's own
+                              # kind, which the robot resolves to where it last saw the can
     lead: {subtask: Move_to_location, target: self}
     actions: [[InvokeArmMotionPlanner, ""], [Release, ""], [CheckStability, ""], [StowArm, ""]]
   Handover_object:

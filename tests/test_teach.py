@@ -73,8 +73,9 @@ def test_pour_water_pours_the_held_can_where_the_robot_is(mapper: StepMapper) ->
     *_, pour, back = _map_all(mapper, WATERING)
     assert (pour.subtask, pour.target, pour.obj) == ("Pour_liquid", "plant", "watering_can")
     assert _names(pour) == ["InvokeArmMotionPlanner", "Pour", "CheckQuantityWater"]
-    assert (back.subtask, back.obj, back.target) == ("Place_object", "watering_can", "kitchen")
-    assert [(lead.subtask, lead.target) for lead in back.lead] == [("Move_to_location", "kitchen")]
+    # back to where it was found: the object's own kind (the robot goes where it saw it)
+    assert (back.subtask, back.obj, back.target) == ("Place_object", "watering_can", "watering_can")
+    assert [(lead.subtask, lead.target) for lead in back.lead] == [("Move_to_location", "watering_can")]
 
 
 def test_bring_it_to_me_goes_to_the_user_and_hands_over(mapper: StepMapper) -> None:
