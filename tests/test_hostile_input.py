@@ -124,3 +124,12 @@ def test_idro_run_on_a_bad_scenario_exits_2_with_one_stderr_line(tmp_path: Path,
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and field in lines[0] and "bad.yaml" in lines[0]
     assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.skipif(not _run_command_ready(), reason="`idro run` is not importable yet")
+def test_idro_run_on_a_missing_scenario_file_exits_2_without_traceback(tmp_path: Path) -> None:
+    env = {**os.environ, "IDRO_CASES": str(tmp_path / "cases"), "MUJOCO_GL": "osmesa"}
+    proc = subprocess.run([*_idro(), "run", str(tmp_path / "nowhere.yaml")], cwd=REPO, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+    assert "nowhere.yaml" in proc.stderr and "Traceback" not in proc.stderr
