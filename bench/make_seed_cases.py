@@ -377,6 +377,12 @@ def library() -> list[Case]:
             (K, "daughter", "17:30", L, "noisy"),
             coverage="0.8",
         ),
+        vacuuming(
+            "vacuum-living-room-for-father",
+            "Vacuum the living room tonight",
+            L,
+            (B, "father", "22:00", L, "calm"),
+        ),
         # ---- OpeningDoor / ClosingDoor --------------------------------------------------------
         door(
             "open-bedroom-door",
