@@ -12,11 +12,13 @@ similarity is 1 - D^2 and both rank alike (the run checks that the top-5 ids agr
 from __future__ import annotations
 
 import argparse
+import itertools
 import random
 import re
 import statistics
 import sys
 import time
+from functools import partial
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -108,6 +110,12 @@ def cbrkit_retriever(model: FeatureModel, k: int):
     return cbrkit.retrieval.build(sim, limit=k)
 
 
+def cycle(fn, args: list, *rest):
+    """A no-argument callable that calls fn(next query, *rest), round robin."""
+    it = itertools.cycle(args)
+    return lambda: fn(next(it), *rest)
+
+
 def median_ms(fn, repeats: int) -> float:
     times = []
     for _ in range(repeats):
@@ -135,8 +143,7 @@ def run(sizes: list[int], cbr_max: int, n_queries: int, k: int = 5) -> list[dict
         build_s = time.perf_counter() - t0
         for q in qs[:3]:  # warm the per-query caches, as in a running session
             retriever.retrieve(q, k)
-        it = iter(range(10**9))
-        ours = median_ms(lambda: retriever.retrieve(qs[next(it) % len(qs)], k), max(n_queries, 3))
+        ours = median_ms(cycle(retriever.retrieve, qs, k), max(n_queries, 3))
         row = {"n": n, "ours_ms": ours, "bytes_per_case": retriever.nbytes / n, "build_s": build_s,
                "cbrkit_ms": None, "ratio": None, "agree": None}
         if keep:
@@ -144,8 +151,8 @@ def run(sizes: list[int], cbr_max: int, n_queries: int, k: int = 5) -> list[dict
 
             cbr = cbrkit_retriever(model, k)
             reps = 3 if n >= 100_000 else (5 if n >= 10_000 else 11)
-            jt = iter(range(10**9))
-            row["cbrkit_ms"] = median_ms(lambda: cbrkit.retrieval.apply(values, qs[next(jt) % reps], cbr), reps)
+            apply = partial(cbrkit.retrieval.apply, values)
+            row["cbrkit_ms"] = median_ms(cycle(apply, qs[:reps], cbr), reps)
             row["ratio"] = row["cbrkit_ms"] / ours
             agree = 0
             for q in qs[:3]:
@@ -165,7 +172,8 @@ def _same_up_to_ties(theirs: list[str], mine: list[str], retriever: Retriever, q
     return int(d_theirs == d_mine)
 
 
-HEADER = "| cases | IDRO top-5 (median ms) | index bytes/case | build (s) | cbrkit top-5 (ms) | speed-up | same top-5 |"
+HEADER = ("| cases | IDRO top-5 (median ms) | index bytes/case | build (s) | cbrkit top-5 (ms) "
+          "| speed-up | same top-5 |")
 
 
 def _line(r: dict) -> str:
@@ -193,7 +201,10 @@ def write_docs(rows: list[dict], command: str) -> None:
     text = DOCS.read_text(encoding="utf-8") if DOCS.exists() else "# Benchmarks\n\n"
     section = "\n".join(body)
     pattern = re.compile(r"^## Retrieval\n.*?(?=^## |\Z)", re.S | re.M)
-    text = pattern.sub(lambda _: section + "\n", text) if pattern.search(text) else text.rstrip() + "\n\n" + section
+    if pattern.search(text):
+        text = pattern.sub(lambda _: section + "\n", text)
+    else:
+        text = text.rstrip() + "\n\n" + section
     DOCS.write_text(text.rstrip() + "\n", encoding="utf-8")
 
 

@@ -14,7 +14,7 @@
 #               cyclic: 23:30 and 00:30 are one hour apart)
 #   missing     max    -> local distance 1 when either side has no value
 #               ignore -> the feature's weight is dropped for that pair (a command that does
-#                         not say where is not a mismatch)
+#                         not say where, or in what, is not a mismatch: Target and State)
 #   vocabulary  strings: lexicon sections (rules/lexicon.yaml) that canonicalise the value
 #               (synonyms, plurals, spelling); a misspelt value maps to the nearest known one
 #   similar     strings: [a, b, distance] pairs in [0, 1] (symmetric); unlisted pairs of
@@ -99,7 +99,7 @@ features:
     type: string
     weight: 3
     source: object_state
-    missing: max
+    missing: ignore
     vocabulary: [states]
     similar:
       - [cup, glass, 0.2]

@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 

@@ -36,7 +36,7 @@ from engine.features import (
 from engine.lexicon import Lexicon
 from engine.model import Case
 
-__all__ = ["Retriever", "Match", "FeatureExplanation"]
+__all__ = ["Retriever", "Match", "FeatureExplanation", "global_distance"]
 
 _JOINT_BITS = 16
 _BLOCK = 1024
@@ -340,10 +340,8 @@ class Retriever:
                 d = min(abs(cv - float(qv)) / (spec.range or 1.0), 1.0)
             feats[spec.name] = _explanation(spec, qv, "" if math.isnan(cv) else f"{cv:g}", d)
         ordered = {f.name: feats[f.name] for f in self.model.features}
-        total_w = sum(e.weight for e in ordered.values())
-        total = sum(e.contribution for e in ordered.values())
-        distance = math.sqrt(total / total_w) if total_w > 0 else 0.0
-        return Match(self._ids[row], min(distance, 1.0), ordered)
+        distance = global_distance((e.weight, e.distance) for e in ordered.values())
+        return Match(self._ids[row], distance, ordered)
 
     def _codes_at(self, row: int) -> list[int]:
         codes = [0] * len(self._coded)
@@ -416,6 +414,15 @@ class Retriever:
             grown = np.full(new_cap, np.nan, np.float32)
             grown[: num.column.shape[0]] = num.column
             num.column = grown
+
+
+def global_distance(pairs: Iterable[tuple[float, float]]) -> float:
+    """sqrt(sum w d^2) / sqrt(sum w) over (weight, local distance) pairs; 0 when no weight counts."""
+    total_w = total = 0.0
+    for w, d in pairs:
+        total_w += w
+        total += w * d * d
+    return min(math.sqrt(total / total_w), 1.0) if total_w > 0 else 0.0
 
 
 def _joint_table(rows: list[np.ndarray]) -> np.ndarray:

@@ -158,8 +158,9 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
 
 
 def _object_and_state(mentions: list[_Mention]) -> tuple[str, str]:
-    objects = [m for m in mentions if m.sense("objects") is not None and _role(m, mentions) is None]
-    states = [m.sense("states") for m in mentions if m.sense("states") is not None]
+    nouns = [m for m in mentions if m.sense("tasks") is None and m.sense("ambiguous") is None]
+    objects = [m for m in nouns if m.sense("objects") is not None and _role(m, mentions) is None]
+    states = [m.sense("states") for m in nouns if m.sense("states") is not None]
     state = states[0] if states else ""
     # Prefer an object that is not also a container: "a glass of coke" -> coke, state glass.
     pure = [m for m in objects if m.sense("states") is None]

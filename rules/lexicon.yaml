@@ -146,6 +146,7 @@ objects:
   ball: []
   pillow: [cushion]
   laundry: [clothes]
+  door: []
 
 # Object states / containers (COBJECTSTATE, CONTAINER).
 states:
@@ -156,6 +157,9 @@ states:
   box: [carton]
   plate: [dish]
   bag: []
+  # a door's state (OpeningDoor/ClosingDoor cases)
+  open: [opened]
+  closed: [shut]
 
 rooms:
   bedroom: [bed room, master bedroom]

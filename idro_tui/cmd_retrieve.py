@@ -1,0 +1,122 @@
+"""`idro retrieve "TEXT"`: understand a command and show the closest cases, Fig. 4's way.
+
+Context defaults, until the session's world model is wired in here: the user is `father`,
+the location is `bedroom` (where the father is in the default world and in Fig. 4), the
+time is now, the noise `calm`. Target stays "" unless the command names a place.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+from engine.errors import IdroError
+from engine.features import FeatureModel, Match, parse_time
+from engine.lexicon import Lexicon
+from engine.query import Context, Query
+from engine.similarity import Retriever
+from engine.understand import understand
+
+DEFAULT_USER = "father"
+DEFAULT_LOCATION = "bedroom"
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser(
+        "retrieve",
+        help="understand a command and show the closest cases",
+        description="Understand a command in its context and list the closest cases in the case base, "
+        "with each feature's weight, values, local distance and contribution (the paper's Fig. 4).",
+    )
+    p.add_argument("text", metavar="TEXT", help='the command, e.g. "Bring me a coke"')
+    p.add_argument("--user", dest="sub_user", metavar="ID", help="the user's profile id (default: father)")
+    p.add_argument("--location", metavar="L", help=f"the user's room (default: {DEFAULT_LOCATION})")
+    p.add_argument("--time", metavar="HH:MM", help="the time of day (default: now)")
+    p.add_argument("--noise", metavar="N", default="calm", help="calm | normal | noisy (default: calm)")
+    p.add_argument("--k", type=int, default=5, metavar="N", help="how many cases to show (default: 5)")
+    p.add_argument("--json", action="store_true", help="print one JSON object: query and results")
+    p.add_argument("--cases", dest="sub_cases", metavar="DIR", help="the case base to use")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.k < 1:
+        raise IdroError(f"--k {args.k}: give a positive number of cases, e.g. --k 5")
+    time = args.time if args.time is not None else datetime.now().strftime("%H:%M")
+    minute = parse_time(time)
+    if minute is None:
+        raise IdroError(f"--time {time!r} is not a time of day; use HH:MM, e.g. --time 01:00")
+    context = Context(
+        user=getattr(args, "sub_user", None) or getattr(args, "user", None) or DEFAULT_USER,
+        location=args.location or DEFAULT_LOCATION,
+        time=f"{minute // 60:02d}:{minute % 60:02d}",
+        noise=args.noise,
+    )
+    lexicon = Lexicon.load()
+    query = understand(args.text, context, lexicon)
+    directory = getattr(args, "sub_cases", None) or getattr(args, "cases", None)
+    retriever = _retriever(Path(directory) if directory else None, lexicon)
+    matches = retriever.retrieve(query.features(), k=args.k)
+    notes = [*query.notes, *retriever.notes]
+    if args.json:
+        print(json.dumps(to_json(query, matches, notes), ensure_ascii=False))
+    else:
+        _print_tables(query, matches, notes)
+    return 0
+
+
+def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:
+    from engine.casebase import open_user_casebase
+
+    casebase = open_user_casebase(directory)
+    model = FeatureModel.load(casebase.directory if hasattr(casebase, "directory") else directory,
+                              lexicon=lexicon)
+    retriever = Retriever(model, lexicon)
+    for case in casebase.cases.values():
+        retriever.add(case)
+    return retriever
+
+
+def to_json(query: Query, matches: list[Match], notes: list[str]) -> dict[str, Any]:
+    return {
+        "query": query.features(),
+        "results": [
+            {
+                "case_id": m.case_id,
+                "distance": round(m.distance, 6),
+                "features": {
+                    name: {"query": e.query, "case": e.case, "weight": e.weight,
+                           "distance": round(e.distance, 6), "contribution": round(e.contribution, 6)}
+                    for name, e in m.features.items()
+                },
+            }
+            for m in matches
+        ],
+        "notes": notes,
+    }
+
+
+def _print_tables(query: Query, matches: list[Match], notes: list[str]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(file=sys.stdout, highlight=False)
+    said = ", ".join(f"{k}={v}" for k, v in query.features().items() if v)
+    console.print(f"[bold]Understood[/bold] {query.text!r}: {said}")
+    for note in notes:
+        console.print(f"  [dim]note:[/dim] {note}")
+    if not matches:
+        console.print("No cases in the case base.")
+        return
+    for rank, m in enumerate(matches, 1):
+        table = Table(title=f"{rank}. {m.case_id}   distance {m.distance:.4f}", title_justify="left")
+        for col, justify in (("feature", "left"), ("weight", "right"), ("query", "left"), ("case", "left"),
+                             ("local distance", "right"), ("contribution", "right")):
+            table.add_column(col, justify=justify)  # type: ignore[arg-type]
+        for name, e in m.features.items():
+            table.add_row(name, f"{e.weight:g}", e.query or "—", e.case or "—", f"{e.distance:.3f}",
+                          f"{e.contribution:.3f}")
+        console.print(table)
