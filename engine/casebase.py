@@ -74,10 +74,16 @@ class CaseBase:
         loaded = [(c, p) for c, p in loaded if str(p) not in bad]
         self._seen = seen
         before = set(self._cases)
-        self._cases = {c.id: c for c, _ in sorted(loaded, key=lambda cp: cp[0].id)}
+        self._replace({c.id: c for c, _ in loaded})
         self._paths = {c.id: p for c, p in loaded}
         self.problems = sorted(problems)
         return [c for cid, c in self._cases.items() if cid not in before]
+
+    def _replace(self, cases: dict[str, Case]) -> None:
+        # In place and in id order, so a `.cases` view handed out earlier stays current.
+        ordered = sorted(cases.items())
+        self._cases.clear()
+        self._cases.update(ordered)
 
     def reload(self) -> list[Case]:
         """Re-read the directory (e.g. after another process added cases); returns the new ones."""
@@ -149,7 +155,7 @@ class CaseBase:
                 error = IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in found))
             else:
                 _write_atomically(path, write_case(case))
-                self._cases = dict(sorted({**self._cases, case.id: case}.items()))
+                self._replace({**self._cases, case.id: case})
                 self._paths[case.id] = path
         if error is not None:
             self._notify(new)

@@ -62,6 +62,7 @@ def _derived(cb: CaseBase, new_id: str) -> Case:
 
 def test_add_writes_atomically_and_notifies_subscribers(case_dir: Path) -> None:
     cb = CaseBase(case_dir)
+    view = cb.cases
     seen: list[str] = []
     cb.subscribe(lambda c: seen.append(c.id))
     case = _derived(cb, cb.new_id("bring-can-of-coke"))
@@ -69,6 +70,7 @@ def test_add_writes_atomically_and_notifies_subscribers(case_dir: Path) -> None:
     assert path == case_dir / "bring-can-of-coke.xml"
     assert parse_case(path) == case and cb.get(case.id) == case
     assert seen == ["bring-can-of-coke"]
+    assert view[case.id] == case and list(view) == sorted(view)  # an earlier view stays current
     assert not [p for p in case_dir.iterdir() if p.name.endswith(".tmp")]  # the temp file was renamed
     assert CaseBase(case_dir).get(case.id) == case  # and another reader sees it
 
