@@ -1,0 +1,381 @@
+"""The physics state one sim thread owns: MjModel/MjData, servos, welds, motion primitives."""
+from __future__ import annotations
+
+import math
+import threading
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from sim import arm
+from sim.faults import Faults
+from sim.house import build_mjcf, door_geometry
+from sim.planning import CELL, Grid, build_grid
+from sim.world import World
+
+CONTROL_DT = 0.02  # 50 Hz control loop
+STEPS_PER_TICK = 10  # 10 x 0.002 s
+LINEAR_SPEED = 0.6  # m/s
+YAW_RATE = 1.0  # rad/s
+BLOCKED_ERR = 0.15  # m of set-point lag that counts as "not following"
+BLOCKED_TIME = 2.0  # s
+ARM_JOINTS = ("lift", "shoulder", "elbow", "wrist_pitch", "wrist_roll")
+
+
+class Cancelled(Exception):
+    """The running action was interrupted through SimRobot.cancel()."""
+
+
+class ActionFailed(Exception):
+    def __init__(self, reason: str, **percepts: object) -> None:
+        super().__init__(reason)
+        self.reason = reason
+        self.percepts = percepts
+
+
+def wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def quat_to_mat(q: np.ndarray) -> np.ndarray:
+    m = np.zeros(9)
+    mujoco.mju_quat2Mat(m, q)
+    return m.reshape(3, 3)
+
+
+class Sim:
+    """Everything the sim thread touches; methods block in simulated time and may raise."""
+
+    def __init__(self, world: World, faults: Faults, cancel: threading.Event) -> None:
+        self.world = world
+        self.faults = faults
+        self.cancel_flag = cancel
+        self.model = mujoco.MjModel.from_xml_string(build_mjcf(world))
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self.robot_bodies = {b for b in range(m.nbody) if self._is_robot_body(b)}
+        self.obj_ids = {o.id: m.body(o.id).id for o in world.objects}
+        self.objects = {o.id: o for o in world.objects}
+        self.pad_l = m.geom("pad_l").id
+        self.pad_r = m.geom("pad_r").id
+        self.holding: str | None = None
+        self.path: list[tuple[float, float]] | None = None
+        self.path_goal: tuple[float, float, float] | None = None  # x, y, final yaw
+        self.path_target = ""
+        self.perceived: dict[str, str] = {}  # kind -> object id last seen
+        self.located: str | None = None  # object the current manipulation is about
+        self.arm_plan: dict[str, dict[str, float]] | None = None
+        self.arm_goal: str = ""
+        self.belief = {o.id: world.room_at(o.position[0], o.position[1]) for o in world.objects}
+        self.seen_at = {o.id: np.array(o.position, dtype=float) for o in world.objects}
+        self.last_released: str | None = None
+        self.water = {o.id: o.water for o in world.objects if o.water is not None}
+        self.missing: set[str] = set()
+        self.covered: set[tuple[int, int]] = set()
+        self.cover_grid: Grid | None = None
+        self.pouring: tuple[str, str] | None = None
+        self.pour_flow = 0.0
+        self.on_tick: Callable[[], None] | None = None
+        x0 = min(r.rect[0] for r in world.rooms)
+        y0 = min(r.rect[1] for r in world.rooms)
+        x1 = max(r.rect[2] for r in world.rooms)
+        y1 = max(r.rect[3] for r in world.rooms)
+        self.bounds = (x0 - 0.3, y0 - 0.3, x1 + 0.3, y1 + 0.3)
+        self._reset()
+
+    def _is_robot_body(self, b: int) -> bool:
+        m = self.model
+        root = m.body_rootid[b]
+        return mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, root) == "base"
+
+    # ---- joints, actuators, poses --------------------------------------------------------
+    def q(self, joint: str) -> float:
+        return float(self.data.qpos[self.model.jnt_qposadr[self.model.joint(joint).id]])
+
+    def set_q(self, joint: str, value: float) -> None:
+        self.data.qpos[self.model.jnt_qposadr[self.model.joint(joint).id]] = value
+
+    def ctrl(self, actuator: str, value: float) -> None:
+        self.data.ctrl[self.model.actuator(actuator).id] = value
+
+    def ctrl_of(self, actuator: str) -> float:
+        return float(self.data.ctrl[self.model.actuator(actuator).id])
+
+    def base_pose(self) -> tuple[float, float, float]:
+        return (self.q("base_x"), self.q("base_y"), self.q("base_yaw"))
+
+    def body_pos(self, name: str) -> np.ndarray:
+        return self.data.body(name).xpos.copy()
+
+    def site_pos(self, name: str) -> np.ndarray:
+        return self.data.site(name).xpos.copy()
+
+    def obj_pos(self, obj: str) -> np.ndarray:
+        return self.data.xpos[self.obj_ids[obj]].copy()
+
+    def robot_room(self) -> str:
+        x, y, _ = self.base_pose()
+        return self.world.room_at(x, y)
+
+    @property
+    def sim_time(self) -> float:
+        return float(self.data.time)
+
+    def _reset(self) -> None:
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        rx, ry, ryaw = self.world.robot
+        for joint, value in (("base_x", rx), ("base_y", ry), ("base_yaw", math.radians(ryaw))):
+            self.set_q(joint, value)
+            self.ctrl(joint, value)
+        for joint, value in arm.STOW.items():
+            self.set_q(joint, value)
+            self.ctrl(joint, value)
+        for finger in ("finger_l", "finger_r"):
+            self.set_q(finger, 0.03)
+            self.ctrl(finger, 0.03)
+        for door in self.world.doors:
+            angle = door_geometry(door, self.world)["sign"] * math.pi / 2 if door.open else 0.0
+            self.set_q(f"door_{door.id}", angle)
+            self.ctrl(f"door_{door.id}", angle)
+            if door.stuck:
+                self.lock_door(door.id)
+        for f in self.faults.of("stuck_door"):
+            self.lock_door(f.door)
+        for f in self.faults.of("missing_object"):
+            self.remove_object(f.obj)
+        mujoco.mj_forward(m, d)
+        self.settle(0.3)
+        d.time = 0.0
+
+    def lock_door(self, door: str) -> None:
+        eq = self.model.equality(f"lock_{door}").id
+        self.model.eq_data[eq, 0] = self.q(f"door_{door}")
+        self.model.eq_data[eq, 1:5] = 0.0
+        self.data.eq_active[eq] = 1
+
+    def remove_object(self, obj: str) -> None:
+        """Take an object out of the world (a `missing_object` fault); the belief keeps it."""
+        if obj not in self.obj_ids:
+            return
+        self.missing.add(obj)
+        self.teleport(obj, (-30.0 - 2 * len(self.missing), -30.0, 1.0))
+        b = self.obj_ids[obj]
+        self.model.body_gravcomp[b] = 1.0
+        for g in range(self.model.ngeom):
+            if self.model.geom_bodyid[g] == b:
+                self.model.geom_contype[g] = 0
+                self.model.geom_conaffinity[g] = 0
+                self.model.geom_rgba[g, 3] = 0.0
+
+    def teleport(self, obj: str, pos: tuple[float, float, float]) -> None:
+        j = self.model.joint(obj).id
+        a = self.model.jnt_qposadr[j]
+        self.data.qpos[a:a + 3] = pos
+        self.data.qpos[a + 3:a + 7] = (1, 0, 0, 0)
+        v = self.model.jnt_dofadr[j]
+        self.data.qvel[v:v + 6] = 0
+        mujoco.mj_forward(self.model, self.data)
+
+    # ---- stepping --------------------------------------------------------------------------
+    def tick(self) -> None:
+        if self.cancel_flag.is_set():
+            raise Cancelled()
+        for _ in range(STEPS_PER_TICK):
+            mujoco.mj_step(self.model, self.data)
+        if self.cover_grid is not None:
+            self._mark_covered()
+        if self.pouring is not None:
+            self._pour_tick()
+        if self.on_tick is not None:
+            self.on_tick()
+
+    def settle(self, seconds: float) -> None:
+        for _ in range(max(1, int(round(seconds / CONTROL_DT)))):
+            self.tick()
+
+    # ---- grid ------------------------------------------------------------------------------
+    def grid(self, skip: tuple[str, ...] = ()) -> Grid:
+        skip_ids = set(self.robot_bodies)
+        if self.holding:
+            skip_ids.add(self.obj_ids[self.holding])
+        for name in skip:
+            skip_ids.add(self.model.body(name).id)
+        return build_grid(self.model, self.data, self.bounds, skip_ids)
+
+    # ---- base motion -----------------------------------------------------------------------
+    def turn_to(self, yaw: float) -> None:
+        """Rotate in place to `yaw`, the set-point rate-limited to YAW_RATE."""
+        sp = self.ctrl_of("base_yaw")
+        goal = sp + wrap(yaw - sp)
+        step = YAW_RATE * CONTROL_DT
+        while abs(goal - sp) > 1e-6:
+            sp += max(-step, min(step, goal - sp))
+            self.ctrl("base_yaw", sp)
+            self.tick()
+        for _ in range(50):
+            if abs(self.q("base_yaw") - goal) < 0.02:
+                break
+            self.tick()
+
+    def face(self, x: float, y: float) -> None:
+        bx, by, _ = self.base_pose()
+        self.turn_to(math.atan2(y - by, x - bx))
+
+    def drive(self, path: list[tuple[float, float]], final_yaw: float | None = None,
+              speed: float = LINEAR_SPEED, face_travel: bool = True) -> float:
+        """Follow waypoints with the base set-point; raise ActionFailed('blocked') when stuck."""
+        travelled = 0.0
+        for a, b in zip(path, path[1:], strict=False):
+            seg = math.hypot(b[0] - a[0], b[1] - a[1])
+            if seg < 1e-3:
+                continue
+            if face_travel:
+                self.turn_to(math.atan2(b[1] - a[1], b[0] - a[0]))
+            spx, spy = self.ctrl_of("base_x"), self.ctrl_of("base_y")
+            ux, uy = (b[0] - spx) / max(seg, 1e-9), (b[1] - spy) / max(seg, 1e-9)
+            remaining = math.hypot(b[0] - spx, b[1] - spy)
+            lag = 0.0
+            while remaining > 1e-6:
+                x, y, _ = self.base_pose()
+                err = math.hypot(spx - x, spy - y)
+                if err > BLOCKED_ERR:
+                    lag += CONTROL_DT
+                    if lag >= BLOCKED_TIME:
+                        self.ctrl("base_x", x)
+                        self.ctrl("base_y", y)
+                        self.settle(0.2)
+                        raise ActionFailed("blocked", at=[round(x, 2), round(y, 2)])
+                else:
+                    lag = 0.0
+                    d = min(speed * CONTROL_DT, remaining)
+                    spx, spy = spx + ux * d, spy + uy * d
+                    remaining -= d
+                    travelled += d
+                    self.ctrl("base_x", spx)
+                    self.ctrl("base_y", spy)
+                self.tick()
+        for _ in range(100):
+            x, y, _ = self.base_pose()
+            if math.hypot(self.ctrl_of("base_x") - x, self.ctrl_of("base_y") - y) < 0.02:
+                break
+            self.tick()
+        if final_yaw is not None:
+            self.turn_to(final_yaw)
+        return travelled
+
+    # ---- arm -------------------------------------------------------------------------------
+    def arm_q(self) -> dict[str, float]:
+        return {j: self.q(j) for j in ARM_JOINTS}
+
+    def move_arm(self, goal: dict[str, float], speed: float = 1.0, tol: float = 0.06,
+                 during: Callable[[float], None] | None = None) -> None:
+        """Interpolate the arm's set-points to `goal`; fail when the joints do not get there."""
+        start = {j: self.ctrl_of(j) for j in ARM_JOINTS}
+        goal = {**start, **goal}
+        span = max(abs(goal[j] - start[j]) / (0.4 if j == "lift" else 1.0) for j in ARM_JOINTS)
+        n = max(1, int(span / speed / CONTROL_DT))
+        for k in range(1, n + 1):
+            t = k / n
+            s = t * t * (3 - 2 * t)
+            for j in ARM_JOINTS:
+                self.ctrl(j, start[j] + (goal[j] - start[j]) * s)
+            self.tick()
+            if during is not None:
+                during(t)
+        for _ in range(75):
+            err = max(abs(self.q(j) - goal[j]) for j in ARM_JOINTS)
+            if err < tol:
+                return
+            self.tick()
+        worst = max(ARM_JOINTS, key=lambda j: abs(self.q(j) - goal[j]))
+        raise ActionFailed(f"arm did not reach the planned pose ({worst} off by "
+                           f"{abs(self.q(worst) - goal[worst]):.2f})")
+
+    def arm_stowed(self) -> bool:
+        return all(abs(self.q(j) - v) < 0.1 for j, v in arm.STOW.items())
+
+    def set_fingers(self, each: float, seconds: float = 0.4) -> None:
+        self.ctrl("finger_l", each)
+        self.ctrl("finger_r", each)
+        self.settle(seconds)
+
+    def finger_gap(self) -> float:
+        return self.q("finger_l") + self.q("finger_r")
+
+    def in_gripper_frame(self, point: np.ndarray) -> np.ndarray:
+        g = self.data.body("gripper")
+        return g.xmat.reshape(3, 3).T @ (point - g.xpos)
+
+    def grasp_point(self) -> np.ndarray:
+        return self.site_pos("grasp")
+
+    # ---- contacts and welds ----------------------------------------------------------------
+    def touching(self, geom: int, body: int) -> bool:
+        d, m = self.data, self.model
+        for i in range(d.ncon):
+            c = d.contact[i]
+            g1, g2 = c.geom[0], c.geom[1]
+            if (g1 == geom and m.geom_bodyid[g2] == body) or (g2 == geom and m.geom_bodyid[g1] == body):
+                return True
+        return False
+
+    def pads_touch(self, obj: str) -> tuple[bool, bool]:
+        b = self.obj_ids[obj]
+        return self.touching(self.pad_l, b), self.touching(self.pad_r, b)
+
+    def weld(self, name: str, body1: str, obj: str) -> None:
+        """Activate equality `name` holding `obj` at its current pose relative to `body1`."""
+        m, d = self.model, self.data
+        eq = m.equality(name).id
+        b1, b2 = d.body(body1), d.body(obj)
+        r1 = b1.xmat.reshape(3, 3)
+        rel_pos = r1.T @ (b2.xpos - b1.xpos)
+        q1inv = np.zeros(4)
+        mujoco.mju_negQuat(q1inv, b1.xquat)
+        rel_q = np.zeros(4)
+        mujoco.mju_mulQuat(rel_q, q1inv, b2.xquat)
+        m.eq_data[eq, 0:3] = 0.0
+        m.eq_data[eq, 3:6] = rel_pos
+        m.eq_data[eq, 6:10] = rel_q
+        m.eq_data[eq, 10] = 1.0
+        d.eq_active[eq] = 1
+
+    def unweld(self, name: str) -> None:
+        self.data.eq_active[self.model.equality(name).id] = 0
+
+    # ---- vacuum and pour bookkeeping -------------------------------------------------------
+    def _mark_covered(self) -> None:
+        grid = self.cover_grid
+        assert grid is not None
+        x, y, _ = self.base_pose()
+        ci, cj = grid.cell_of(x, y)
+        r = int(0.25 / CELL)
+        for i in range(ci - r, ci + r + 1):
+            for j in range(cj - r, cj + r + 1):
+                if (i - ci) ** 2 + (j - cj) ** 2 <= r * r:
+                    self.covered.add((i, j))
+
+    def _pour_tick(self) -> None:
+        container, target = self.pouring  # type: ignore[misc]
+        level = self.water.get(container, 0.0)
+        if level <= 0:
+            return
+        axis = quat_to_mat(self.data.body(container).xquat)[:, 2]
+        tilt = math.degrees(math.acos(max(-1.0, min(1.0, axis[2]))))
+        if tilt < 60:
+            return
+        mouth = self.site_pos(f"{container}_top")
+        place = next(p for p in self.world.places if p.id == target) if target in {
+            p.id for p in self.world.places} else None
+        if place is not None:
+            cx, cy = place.position
+            radius = max(place.size[0], place.size[1]) / 2
+        else:
+            pos = self.obj_pos(target)
+            cx, cy, radius = pos[0], pos[1], self.objects[target].size[0]
+        if math.hypot(mouth[0] - cx, mouth[1] - cy) <= radius + 0.05:
+            flow = min(level, 0.25 * CONTROL_DT)
+            self.water[container] = level - flow
+            self.pour_flow += flow

@@ -1,0 +1,164 @@
+"""Occupancy grid from the scene's geoms and A* with line-of-sight shortcutting."""
+from __future__ import annotations
+
+import heapq
+import math
+from collections.abc import Iterable
+
+import mujoco
+import numpy as np
+
+CELL = 0.05
+INFLATE = 0.32  # base radius 0.25 plus a margin
+_D = math.sqrt(2.0)
+_BOX, _SPHERE = int(mujoco.mjtGeom.mjGEOM_BOX), int(mujoco.mjtGeom.mjGEOM_SPHERE)
+_CYLINDER, _CAPSULE = int(mujoco.mjtGeom.mjGEOM_CYLINDER), int(mujoco.mjtGeom.mjGEOM_CAPSULE)
+
+
+class Grid:
+    """Cells a robot centre may occupy: True = blocked (obstacles inflated by the base radius)."""
+
+    def __init__(self, bounds: tuple[float, float, float, float], cell: float = CELL) -> None:
+        self.x0, self.y0, x1, y1 = bounds
+        self.cell = cell
+        self.nx = int(math.ceil((x1 - self.x0) / cell))
+        self.ny = int(math.ceil((y1 - self.y0) / cell))
+        self.blocked = np.zeros((self.nx, self.ny), dtype=bool)
+
+    def cell_of(self, x: float, y: float) -> tuple[int, int]:
+        return (int((x - self.x0) / self.cell), int((y - self.y0) / self.cell))
+
+    def centre(self, i: int, j: int) -> tuple[float, float]:
+        return (self.x0 + (i + 0.5) * self.cell, self.y0 + (j + 0.5) * self.cell)
+
+    def inside(self, i: int, j: int) -> bool:
+        return 0 <= i < self.nx and 0 <= j < self.ny
+
+    def free(self, x: float, y: float) -> bool:
+        i, j = self.cell_of(x, y)
+        return self.inside(i, j) and not self.blocked[i, j]
+
+    def mark_box(self, x0: float, y0: float, x1: float, y1: float, inflate: float) -> None:
+        i0, j0 = self.cell_of(x0 - inflate, y0 - inflate)
+        i1, j1 = self.cell_of(x1 + inflate, y1 + inflate)
+        self.blocked[max(i0, 0):max(i1 + 1, 0), max(j0, 0):max(j1 + 1, 0)] = True
+
+    def nearest_free(self, x: float, y: float, radius: float = 0.6) -> tuple[float, float] | None:
+        ci, cj = self.cell_of(x, y)
+        r = int(radius / self.cell)
+        best, best_d = None, math.inf
+        for i in range(ci - r, ci + r + 1):
+            for j in range(cj - r, cj + r + 1):
+                if self.inside(i, j) and not self.blocked[i, j]:
+                    d = (i - ci) ** 2 + (j - cj) ** 2
+                    if d < best_d:
+                        best, best_d = (i, j), d
+        return None if best is None else self.centre(*best)
+
+
+def geom_aabb(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> tuple[float, ...]:
+    """World-axis bounding box (x0, y0, z0, x1, y1, z1) of one geom at its current pose."""
+    t = int(model.geom_type[g])
+    size = model.geom_size[g]
+    pos = data.geom_xpos[g]
+    mat = data.geom_xmat[g].reshape(3, 3)
+    if t == _BOX:
+        half = np.abs(mat) @ size
+    elif t == _SPHERE:
+        half = np.full(3, size[0])
+    elif t in (_CYLINDER, _CAPSULE):
+        axis = mat[:, 2]
+        extra = size[0] if t == _CAPSULE else 0.0
+        half = np.abs(axis) * (size[1] + extra) + size[0] * np.sqrt(np.clip(1 - axis**2, 0, 1))
+    else:
+        half = np.full(3, model.geom_rbound[g])
+    return (*(pos - half), *(pos + half))
+
+
+def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, float, float, float],
+               skip_bodies: Iterable[int], inflate: float = INFLATE) -> Grid:
+    """Mark every colliding geom that reaches the base's height band (below 1.8 m, above 1 cm)."""
+    grid = Grid(bounds)
+    skip = set(skip_bodies)
+    for g in range(model.ngeom):
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE or model.geom_contype[g] == 0:
+            continue
+        if model.geom_bodyid[g] in skip or model.geom_contype[g] == 2:
+            continue
+        x0, y0, z0, x1, y1, z1 = geom_aabb(model, data, g)
+        if z1 < 0.01 or z0 > 1.8:
+            continue
+        grid.mark_box(x0, y0, x1, y1, inflate)
+    return grid
+
+
+Point = tuple[float, float]
+
+
+def astar(grid: Grid, start: Point, goal: Point) -> list[Point] | None:
+    """Shortest 8-connected path (no corner cutting) between two free points, shortcut by LOS."""
+    s, g = grid.cell_of(*start), grid.cell_of(*goal)
+    if not (grid.inside(*s) and grid.inside(*g)) or grid.blocked[g]:
+        return None
+    blocked = grid.blocked
+    steps = [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0),
+             (1, 1, _D), (1, -1, _D), (-1, 1, _D), (-1, -1, _D)]
+    gx, gy = g
+    came: dict[tuple[int, int], tuple[int, int]] = {}
+    cost = {s: 0.0}
+    heap = [(0.0, s)]
+    nx, ny = grid.nx, grid.ny
+    while heap:
+        _, cur = heapq.heappop(heap)
+        if cur == g:
+            break
+        ci, cj = cur
+        base = cost[cur]
+        for di, dj, c in steps:
+            ni, nj = ci + di, cj + dj
+            if not (0 <= ni < nx and 0 <= nj < ny) or blocked[ni, nj]:
+                continue
+            if di and dj and (blocked[ci + di, cj] or blocked[ci, cj + dj]):
+                continue
+            nc = base + c
+            nxt = (ni, nj)
+            if nc < cost.get(nxt, math.inf):
+                cost[nxt] = nc
+                came[nxt] = cur
+                h = math.hypot(ni - gx, nj - gy)
+                heapq.heappush(heap, (nc + h, nxt))
+    if g not in cost:
+        return None
+    cells = [g]
+    while cells[-1] != s:
+        cells.append(came[cells[-1]])
+    cells.reverse()
+    points = [start] + [grid.centre(*c) for c in cells[1:-1]] + [goal]
+    return shortcut(grid, points)
+
+
+def line_free(grid: Grid, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    n = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / (grid.cell * 0.5)))
+    for k in range(n + 1):
+        t = k / n
+        i, j = grid.cell_of(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+        if not grid.inside(i, j) or grid.blocked[i, j]:
+            return False
+    return True
+
+
+def shortcut(grid: Grid, points: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Greedy line-of-sight shortcutting: from each kept point, jump to the farthest visible one."""
+    out = [points[0]]
+    i = 0
+    while i < len(points) - 1:
+        j = len(points) - 1
+        while j > i + 1 and not line_free(grid, points[i], points[j]):
+            j -= 1
+        out.append(points[j])
+        i = j
+    return out
+
+
+def path_length(path: list[tuple[float, float]]) -> float:
+    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:], strict=False))

@@ -1,0 +1,130 @@
+"""Resolve an ActionRequest's target into something with a place in the house."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from engine.robot import ActionRequest
+from sim.core import ActionFailed, Sim
+from sim.house import door_geometry
+
+GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
+PERSON_STANDOFF = 0.6  # base centre to the person's hand
+PLACE_STANDOFF = 0.62
+
+
+@dataclass(frozen=True)
+class Target:
+    kind: str  # room | person | object | place | door
+    id: str
+    point: tuple[float, float, float]  # where the robot acts: object centre, hand, place, handle
+    standoff: float
+    room: str
+
+
+def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
+    people = {p.id for p in sim.world.people}
+    if name == "user":
+        if not req.user:
+            raise ActionFailed("no user given for target 'user'")
+        if req.user not in people:
+            raise ActionFailed(f"user {req.user} is not in the house")
+        return req.user
+    return name if name in people else None
+
+
+def choose_object(sim: Sim, kind: str, state: str = "", *, seen_only: bool = False) -> str | None:
+    """The object meant by a kind: the one last perceived, else the preferred state, nearest."""
+    if kind in sim.objects:
+        return kind
+    if kind in sim.perceived and (not state or sim.objects[sim.perceived[kind]].state == state):
+        return sim.perceived[kind]
+    cands = [o for o in sim.objects.values() if o.kind == kind]
+    if seen_only:
+        cands = [o for o in cands if o.id in sim.perceived.values()]
+    if not cands:
+        return None
+    if state and any(o.state == state for o in cands):
+        cands = [o for o in cands if o.state == state]
+    x, y, _ = sim.base_pose()
+    return min(cands, key=lambda o: (math.hypot(sim.seen_at[o.id][0] - x,
+                                                sim.seen_at[o.id][1] - y), o.id)).id
+
+
+def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
+            object_in_room: bool = False) -> Target:
+    """`name` (default: target, else obj). With `object_in_room`, a room holding `obj` means it."""
+    name = (name if name is not None else (req.target or req.obj)).strip()
+    world = sim.world
+    if not name:
+        raise ActionFailed(f"{req.action}: no target given")
+    pid = person_id(sim, req, name)
+    if pid is not None:
+        hand = sim.site_pos(f"hand_{pid}")
+        person = next(p for p in world.people if p.id == pid)
+        return Target("person", pid, tuple(hand), PERSON_STANDOFF, person.room)
+    if name.startswith("door:") or name in {f"door_{d.id}" for d in world.doors}:
+        ident = name.split(":", 1)[1] if ":" in name else name[5:]
+        door = next((d for d in world.doors if d.id == ident), None)
+        if door is None:
+            raise ActionFailed(f"no door {ident!r} in this house")
+        return Target("door", door.id, tuple(sim.site_pos(f"handle_{door.id}")), 0.75,
+                      door.rooms[0])
+    place = next((p for p in world.places if name in (p.id, p.kind)), None)
+    if place is not None:
+        return Target("place", place.id, (place.position[0], place.position[1], place.size[2]),
+                      PLACE_STANDOFF, place.room)
+    furniture = next((f for f in world.furniture if f.id == name), None)
+    if furniture is not None:
+        x0, y0, x1, y1 = furniture.rect
+        return Target("place", furniture.id, ((x0 + x1) / 2, (y0 + y1) / 2, furniture.height),
+                      max(x1 - x0, y1 - y0) / 2 + 0.45, furniture.room)
+    rooms = {r.name: r for r in world.rooms}
+    if name in rooms:
+        if object_in_room and req.obj:
+            obj = choose_object(sim, req.obj, req.state)
+            if obj is not None and sim.belief.get(obj) == name:
+                return object_target(sim, obj)
+        cx, cy = rooms[name].centre
+        return Target("room", name, (cx, cy, 0.0), 0.0, name)
+    obj = choose_object(sim, name, req.state)
+    if obj is not None:
+        return object_target(sim, obj)
+    raise ActionFailed(f"unknown target {name!r}")
+
+
+def object_target(sim: Sim, obj: str) -> Target:
+    p = sim.seen_at[obj]
+    return Target("object", obj, (float(p[0]), float(p[1]), float(p[2])), GRASP_STANDOFF,
+                  sim.belief.get(obj, ""))
+
+
+def located_object(sim: Sim, req: ActionRequest) -> str:
+    """The object a manipulation is about: the one located for this task, else `obj`."""
+    kind = req.obj or req.target
+    if sim.located and (not kind or kind in (sim.located, sim.objects[sim.located].kind)):
+        return sim.located
+    obj = choose_object(sim, kind, req.state) if kind else None
+    if obj is None:
+        raise ActionFailed(f"no object located{f' for {kind}' if kind else ''}")
+    return obj
+
+
+def door_side(sim: Sim, door_id: str) -> float:
+    """+1 when the robot stands on the closed panel's +y side (door frame), else -1."""
+    door = next(d for d in sim.world.doors if d.id == door_id)
+    g = door_geometry(door, sim.world)
+    x, y, _ = sim.base_pose()
+    dx, dy = x - g["hx"], y - g["hy"]
+    local_y = -math.sin(g["yaw"]) * dx + math.cos(g["yaw"]) * dy
+    return 1.0 if local_y > 0 else -1.0
+
+
+def in_base_frame(sim: Sim, point: np.ndarray | tuple[float, ...]) -> tuple[float, float, float]:
+    """(forward, lateral, height) of a world point relative to the robot base."""
+    x, y, yaw = sim.base_pose()
+    dx, dy = point[0] - x, point[1] - y
+    return (math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy,
+            float(point[2]))
