@@ -135,7 +135,11 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
             raise ActionFailed(f"no path to {target.id}: the robot is boxed in")
         prefix, start = [(x, y)], free
     tx, ty = target.point[0], target.point[1]
-    if target.standoff <= 0:
+    if target.approach is not None:
+        ax, ay = target.approach
+        goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
+        goals = [goal] if goal else []
+    elif target.standoff <= 0:
         goal = (tx, ty) if grid.free(tx, ty) else grid.nearest_free(tx, ty, 1.5)
         goals = [goal] if goal else []
     else:

@@ -8,7 +8,6 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
-from sim.house import door_geometry
 
 GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
 PERSON_STANDOFF = 0.6  # base centre to the person's hand
@@ -22,6 +21,7 @@ class Target:
     point: tuple[float, float, float]  # where the robot acts: object centre, hand, place, handle
     standoff: float
     room: str
+    approach: tuple[float, float] | None = None  # a fixed spot to stand (doors)
 
 
 def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
@@ -70,8 +70,9 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
         door = next((d for d in world.doors if d.id == ident), None)
         if door is None:
             raise ActionFailed(f"no door {ident!r} in this house")
-        return Target("door", door.id, tuple(sim.site_pos(f"handle_{door.id}")), 0.75,
-                      door.rooms[0])
+        handle = sim.site_pos(f"handle_{door.id}")
+        return Target("door", door.id, tuple(float(v) for v in handle), 0.6, door.rooms[0],
+                      door_approach(sim, door.id))
     place = next((p for p in world.places if name in (p.id, p.kind)), None)
     if place is not None:
         return Target("place", place.id, (place.position[0], place.position[1], place.size[2]),
@@ -113,13 +114,29 @@ def located_object(sim: Sim, req: ActionRequest) -> str:
 
 
 def door_side(sim: Sim, door_id: str) -> float:
-    """+1 when the robot stands on the closed panel's +y side (door frame), else -1."""
-    door = next(d for d in sim.world.doors if d.id == door_id)
-    g = door_geometry(door, sim.world)
+    """+1 when the robot stands on the panel's +y side (the door's current frame), else -1."""
+    body = sim.data.body(f"door_{door_id}")
     x, y, _ = sim.base_pose()
-    dx, dy = x - g["hx"], y - g["hy"]
-    local_y = -math.sin(g["yaw"]) * dx + math.cos(g["yaw"]) * dy
-    return 1.0 if local_y > 0 else -1.0
+    local = body.xmat.reshape(3, 3).T @ (np.array([x, y, 0.0]) - body.xpos)
+    return 1.0 if local[1] > 0 else -1.0
+
+
+def door_approach(sim: Sim, door_id: str) -> tuple[float, float]:
+    """Where to stand to swing the door: in front of the handle, on the side the panel leaves.
+
+    A closed door is pushed open away from the robot's side; an open one is pushed shut, so the
+    robot stands on the face that moves away from it.
+    """
+    body = sim.data.body(f"door_{door_id}")
+    normal = body.xmat.reshape(3, 3)[:, 1]
+    handle = sim.site_pos(f"handle_{door_id}")
+    angle = sim.q(f"door_{door_id}")
+    if abs(angle) > 0.5:
+        side = -math.copysign(1.0, 0.0 - angle)
+    else:
+        side = door_side(sim, door_id)
+    spot = handle + side * normal * 0.6
+    return (float(spot[0]), float(spot[1]))
 
 
 def in_base_frame(sim: Sim, point: np.ndarray | tuple[float, ...]) -> tuple[float, float, float]:
