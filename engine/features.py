@@ -144,7 +144,7 @@ def canonical(spec: FeatureSpec, raw: str, lexicon: Lexicon, known: Iterable[str
             candidates.setdefault(normalise(v), v)
     if text in candidates:
         return Canonical(candidates[text])
-    if len(text) >= lexicon.min_length and candidates:
+    if len(text) >= lexicon.min_length and candidates and text.replace(" ", "").isalpha():
         best = process.extractOne(text, list(candidates), scorer=OSA.normalized_similarity,
                                   score_cutoff=lexicon.value_similarity)
         if best is not None:

@@ -69,7 +69,9 @@ class _Coded:
             minute = parse_time(raw)
             code = 0 if minute is None else minute + 1
         else:
-            value = canonical(self.spec, raw, self.lexicon, self.values).value
+            # A case's value is read against the lexicon and the tables only: matching it to
+            # other cases' values would merge distinct unknowns ("thing102" into "thing1").
+            value = canonical(self.spec, raw, self.lexicon).value
             code = self.codes.get(value)
             if code is None:
                 code = self._new_code(value)
@@ -141,12 +143,13 @@ class _Number:
 
 
 class Retriever:
-    """k-NN over a case base; `notes` says how the last query's values were read."""
+    """k-NN over a case base; `notes` and `query_values` say how the last query was read."""
 
     def __init__(self, model: FeatureModel | None = None, lexicon: Lexicon | None = None) -> None:
         self.lexicon = lexicon or Lexicon.load()
         self.model = model or FeatureModel.load(lexicon=self.lexicon)
         self.notes: tuple[str, ...] = ()
+        self.query_values: dict[str, str] = {}  # the last query as canonicalised
         self._coded: list[_Coded] = []
         self._numbers: list[_Number] = []
         for spec in self.model.features:
@@ -312,6 +315,7 @@ class Retriever:
             np.divide(score, np.maximum(weight, np.float32(1e-30)), out=score)
         best = _top_k(score, k, self._ids)
         self.notes = tuple(notes)
+        self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
         return [self._explain(row, q_values) for row in best]
 
     def explain(self, case_id: str, query: Mapping[str, str]) -> Match:

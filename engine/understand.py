@@ -91,13 +91,16 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None) -> Q
 
 
 def _sanitise(text: str, cap: int, notes: list[str]) -> str:
-    """Cut to `cap` characters and replace control/format characters (incl. RTL marks) by spaces."""
+    """Cut to `cap` characters; drop control and format characters."""
     if not isinstance(text, str):
         raise IdroError(f"a command must be text, not {type(text).__name__}")
     if len(text) > cap:
         notes.append(f"command cut to its first {cap} characters (it had {len(text)})")
         text = text[:cap]
-    return " ".join("".join(" " if unicodedata.category(ch)[0] == "C" else ch for ch in text).split())
+    # Line breaks and tabs separate words; other control and format characters (NUL, ESC,
+    # RTL overrides, zero-width marks) are dropped, so they cannot split a word either.
+    kept = (" " if ch.isspace() else "" if unicodedata.category(ch)[0] == "C" else ch for ch in text)
+    return " ".join("".join(kept).split())
 
 
 def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:

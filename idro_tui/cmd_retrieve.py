@@ -49,22 +49,24 @@ def run(args: argparse.Namespace) -> int:
     minute = parse_time(time)
     if minute is None:
         raise IdroError(f"--time {time!r} is not a time of day; use HH:MM, e.g. --time 01:00")
-    context = Context(
-        user=getattr(args, "sub_user", None) or getattr(args, "user", None) or DEFAULT_USER,
-        location=args.location or DEFAULT_LOCATION,
-        time=f"{minute // 60:02d}:{minute % 60:02d}",
-        noise=args.noise,
-    )
     lexicon = Lexicon.load()
+    user = getattr(args, "sub_user", None) or getattr(args, "user", None) or DEFAULT_USER
+    location = args.location or DEFAULT_LOCATION
+    context = Context(
+        user=lexicon.lookup(user, ("persons",)) or user,
+        location=lexicon.lookup(location, ("rooms", "places")) or location,
+        time=f"{minute // 60:02d}:{minute % 60:02d}",
+        noise=lexicon.lookup(args.noise, ("noise",)) or args.noise,
+    )
     query = understand(args.text, context, lexicon)
     directory = getattr(args, "sub_cases", None) or getattr(args, "cases", None)
     retriever = _retriever(Path(directory) if directory else None, lexicon)
     matches = retriever.retrieve(query.features(), k=args.k)
     notes = [*query.notes, *retriever.notes]
     if args.json:
-        print(json.dumps(to_json(query, matches, notes), ensure_ascii=False))
+        print(json.dumps(to_json(retriever.query_values, matches, notes), ensure_ascii=False))
     else:
-        _print_tables(query, matches, notes)
+        _print_tables(query, retriever.query_values, matches, notes)
     return 0
 
 
@@ -80,9 +82,10 @@ def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:
     return retriever
 
 
-def to_json(query: Query, matches: list[Match], notes: list[str]) -> dict[str, Any]:
+def to_json(query: dict[str, str], matches: list[Match], notes: list[str]) -> dict[str, Any]:
+    """The contract's one object: the understood (canonical) features, results best first."""
     return {
-        "query": query.features(),
+        "query": query,
         "results": [
             {
                 "case_id": m.case_id,
@@ -99,12 +102,12 @@ def to_json(query: Query, matches: list[Match], notes: list[str]) -> dict[str, A
     }
 
 
-def _print_tables(query: Query, matches: list[Match], notes: list[str]) -> None:
+def _print_tables(query: Query, values: dict[str, str], matches: list[Match], notes: list[str]) -> None:
     from rich.console import Console
     from rich.table import Table
 
     console = Console(file=sys.stdout, highlight=False)
-    said = ", ".join(f"{k}={v}" for k, v in query.features().items() if v)
+    said = ", ".join(f"{k}={v}" for k, v in values.items() if v)
     console.print(f"[bold]Understood[/bold] {query.text!r}: {said}")
     for note in notes:
         console.print(f"  [dim]note:[/dim] {note}")

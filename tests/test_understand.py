@@ -1,0 +1,145 @@
+"""Understanding commands: text + context -> Query (engine/understand.py, rules/lexicon.yaml)."""
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from engine.errors import IdroError
+from engine.lexicon import Lexicon
+from engine.query import Context, Query
+from engine.understand import understand
+
+CTX = Context(user="father", location="bedroom", time="00:00")
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "obj", "state", "target", "destination", "person"),
+    [
+        ("Bring me a coke", "Carrying", "coke", "", "", "", ""),
+        ("could you fetch me a cola please", "Carrying", "coke", "", "", "", ""),
+        ("get me a glass of coke", "Carrying", "coke", "glass", "", "", ""),
+        ("brnig me a coke", "Carrying", "coke", "", "", "", ""),
+        ("throw this can into the wastebasket", "Throwing", "can", "can", "", "wastebasket", ""),
+        ("vacuum the living room", "Vacuuming", "", "", "living_room", "", ""),
+        ("guide the guest to the kitchen", "Guiding", "", "", "kitchen", "kitchen", "guest"),
+        ("open the bedroom door", "OpeningDoor", "door", "", "bedroom", "door:bedroom", ""),
+    ],
+)
+def test_example_commands_map_to_category_object_and_places(text, category, obj, state, target,
+                                                            destination, person):
+    q = understand(text, CTX)
+    assert (q.task_category, q.obj, q.state, q.target, q.destination, q.person) == (
+        category, obj, state, target, destination, person)
+    assert q.context == CTX
+    assert q.features()["Location"] == "bedroom"
+
+
+def test_word_order_and_politeness_do_not_matter():
+    q = understand("please, a coke, bring it", CTX)
+    assert (q.task_category, q.obj) == ("Carrying", "coke")
+    q = understand("Can you bring me a Coca-Cola?", CTX)
+    assert (q.task_category, q.obj) == ("Carrying", "coke")
+
+
+def test_typo_is_read_as_the_nearest_word_and_noted():
+    q = understand("brnig me a coke", CTX)
+    assert "'brnig' read as 'bring'" in q.notes
+
+
+def test_word_too_far_from_any_known_word_is_not_guessed():
+    with pytest.raises(IdroError, match="no known task verb"):
+        understand("xylophone me a coke", CTX)
+
+
+def test_synonyms_map_to_canonical_values():
+    q = understand("take the visitor to the lounge", CTX)
+    assert (q.task_category, q.person, q.target) == ("Guiding", "guest", "living_room")
+    q = understand("put the tin in the dustbin", CTX)
+    assert (q.task_category, q.obj, q.destination) == ("Throwing", "can", "wastebasket")
+
+
+def test_source_room_is_the_carrying_target():
+    q = understand("bring me a coke from the kitchen", CTX)
+    assert (q.target, q.destination) == ("kitchen", "")
+
+
+def test_deictic_command_has_no_object_and_a_note():
+    q = understand("bring me that", CTX)
+    assert q.task_category == "Carrying" and q.obj == ""
+    assert any("no object named" in n for n in q.notes)
+
+
+def test_unknown_object_is_kept_as_said_and_noted():
+    q = understand("bring me a sandwich", CTX)
+    assert q.obj == "sandwich"
+    assert any("not a known object" in n for n in q.notes)
+
+
+def test_command_without_a_known_verb_names_the_input_and_the_known_tasks():
+    with pytest.raises(IdroError) as exc:
+        understand("sing me a song", CTX)
+    msg = str(exc.value)
+    assert "'sing me a song'" in msg and "Carrying" in msg and "\n" not in msg
+
+
+def test_verb_needing_an_object_without_one_names_what_is_missing():
+    with pytest.raises(IdroError, match="names nothing to bring: say which object"):
+        understand("bring me", CTX)
+
+
+def test_empty_command_is_refused_clearly():
+    with pytest.raises(IdroError, match="empty command"):
+        understand("   \x00\u200f ", CTX)
+
+
+def test_huge_input_is_cut_and_still_understood():
+    q = understand("bring me a coke " + "x" * 100_000, CTX)
+    assert (q.task_category, q.obj) == ("Carrying", "coke")
+    assert any("cut to its first" in n for n in q.notes)
+    assert len(q.text) <= Lexicon.load().max_command_chars
+
+
+def test_control_characters_and_rtl_text_do_not_crash():
+    q = understand("bri\x00ng\x1b[31m me a \u202ecoke\u202c", CTX)
+    assert q.task_category in ("Carrying",) and "\x00" not in q.text and "\x1b" not in q.text
+    with pytest.raises(IdroError, match="no known task verb"):
+        understand("\u05d4\u05d1\u05d0 \u05dc\u05d9 \u05e7\u05d5\u05dc\u05d4", CTX)
+
+
+def test_a_lexicon_edit_changes_understanding(tmp_path):
+    src = Lexicon.load().where
+    text = open(src, encoding="utf-8").read().replace("  coke: [cola,", "  coke: [fizzy pop, cola,")
+    path = tmp_path / "lexicon.yaml"
+    path.write_text(text, encoding="utf-8")
+    q = understand("bring me a fizzy pop", CTX, Lexicon.load(path))
+    assert q.obj == "coke"
+
+
+def test_broken_lexicon_is_reported_with_file_and_line(tmp_path):
+    path = tmp_path / "lexicon.yaml"
+    path.write_text("tasks:\n  Carrying: [bring\n", encoding="utf-8")
+    with pytest.raises(IdroError, match=r"lexicon\.yaml:\d+"):
+        Lexicon.load(path)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=300))
+def test_any_text_gives_a_query_or_an_idro_error(text):
+    try:
+        q = understand(text, CTX)
+    except IdroError as exc:
+        assert str(exc) and "\n" not in str(exc)
+        return
+    assert isinstance(q, Query) and q.task_category in Lexicon.load().tasks
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.sampled_from(["bring", "me", "a", "coke", "please", "the", "kitchen", "glass", "of",
+                                 "to", "guest", "throw", "can", "bin", "that", "open", "door", "cola",
+                                 "vacuum", "lounge", "\u202e", "\x00", "brnig"]), max_size=12))
+def test_any_mix_of_known_words_gives_a_query_or_an_idro_error(words):
+    try:
+        understand(" ".join(words), CTX)
+    except IdroError:
+        pass
