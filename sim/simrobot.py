@@ -88,6 +88,8 @@ class SimRobot:
             if f.door and f.door not in {d.id for d in spec.doors}:
                 raise IdroError(f"fault stuck_door: no door {f.door!r} in world {spec.name}")
 
+        self._cancel.clear()
+
         def build() -> None:
             self._sim = Sim(spec, parsed, self._cancel)
             if self._renderer is not None:

@@ -1,0 +1,152 @@
+"""Navigation, doors, throwing, vacuuming and snapshots on the simulated house."""
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from engine.robot import ActionRequest
+from sim import SimRobot
+
+pytestmark = pytest.mark.sim
+REPO = Path(__file__).resolve().parent.parent
+
+
+def req(action: str, value: str = "", target: str = "", obj: str = "") -> ActionRequest:
+    return ActionRequest(action, value, "", target, obj, "", "father")
+
+
+@pytest.fixture(scope="module")
+def robot():
+    with SimRobot() as r:
+        yield r
+
+
+def run(robot: SimRobot, steps: list[ActionRequest]):
+    out = None
+    for step in steps:
+        out = robot.execute(step)
+        assert out.ok, f"{step.action} failed: {out.reason} {dict(out.percepts)}"
+    return out
+
+
+def test_navigation_plans_and_arrives_in_the_bedroom(robot):
+    robot.load_world("default")
+    plan = robot.execute(req("InvokePathPlanner", target="bedroom"))
+    assert plan.ok and plan.percepts["length"] > 2
+    arrived = robot.execute(req("Navigation", target="bedroom"))
+    assert arrived.ok and arrived.percepts["error"] < 0.05
+    assert robot.status().room == "bedroom"
+    assert robot.world_facts().robot_room == "bedroom"
+
+
+def test_navigation_without_a_plan_fails(robot):
+    robot.load_world("default")
+    out = robot.execute(req("Navigation"))
+    assert not out.ok and out.reason == "no path planned"
+
+
+def test_blocked_path_fault_blocks_then_replanning_succeeds(robot):
+    robot.load_world("default", faults=[{"kind": "blocked_path", "room": "living_room",
+                                         "times": 1}])
+    robot.execute(req("InvokePathPlanner", target="bedroom"))
+    blocked = robot.execute(req("Navigation", target="bedroom"))
+    assert not blocked.ok and blocked.reason == "blocked"
+    assert robot.status().room == "living_room"
+    run(robot, [req("InvokePathPlanner", target="bedroom"), req("Navigation", target="bedroom")])
+    assert robot.status().room == "bedroom"
+
+
+def test_closed_bedroom_door_leaves_no_path_until_it_is_opened(robot):
+    robot.load_world("closed_door")
+    assert not [d for d in robot.world_facts().doors if d.id == "bedroom"][0].open
+    none = robot.execute(req("InvokePathPlanner", target="bedroom"))
+    assert not none.ok and none.reason == "no path to bedroom"
+    run(robot, [req("InvokePathPlanner", target="door:bedroom"), req("Navigation"),
+                req("SwingDoor", "open", target="door:bedroom")])
+    angle = robot.sim.q("door_bedroom")
+    assert abs(angle) > math.radians(60)
+    assert [d for d in robot.world_facts().doors if d.id == "bedroom"][0].open
+    run(robot, [req("InvokePathPlanner", target="bedroom"), req("Navigation")])
+    assert robot.status().room == "bedroom"
+
+
+def test_stuck_door_does_not_swing(robot):
+    robot.load_world("closed_door", faults=[{"kind": "stuck_door", "door": "bedroom"}])
+    run(robot, [req("InvokePathPlanner", target="door:bedroom"), req("Navigation")])
+    out = robot.execute(req("SwingDoor", "open", target="door:bedroom"))
+    assert not out.ok and out.reason == "door stuck"
+    assert abs(robot.sim.q("door_bedroom")) < math.radians(5)
+
+
+def test_thrown_can_lands_in_the_wastebasket(robot):
+    robot.load_world({"base": "default", "robot": {"position": [3.4, 1.2], "yaw": 0},
+                      "objects": [{"id": "coke_can", "on": "coffee_table",
+                                   "position": [2.6, 2.35]}]})
+    grab = [req("InvokePathPlanner", target="coke", obj="coke"), req("Navigation"),
+            req("PreshapeGripper", "cylinder", obj="coke"), req("GraspCylinder", obj="coke")]
+    run(robot, grab)
+    out = run(robot, [req("InvokePathPlanner", target="wastebasket"), req("Navigation"),
+                      req("ThrowObject", target="wastebasket", obj="coke")])
+    assert out.percepts["in"] == "wastebasket"
+    pos = robot.sim.obj_pos("coke_can")
+    assert abs(pos[0] - 4.3) < 0.2 and abs(pos[1] - 0.6) < 0.2 and pos[2] < 0.35
+
+
+def test_vacuum_covers_the_bedroom(robot):
+    robot.load_world({"base": "default", "robot": {"position": [3.75, 5.4], "yaw": 90}})
+    out = run(robot, [req("Vacuum", "bedroom"), req("CheckCoverage", "0.8")])
+    assert out.percepts["coverage"] >= 0.8
+    strict = robot.execute(req("CheckCoverage", "0.999"))
+    assert not strict.ok and "below" in strict.reason
+
+
+def test_unknown_action_is_not_supported(robot):
+    robot.load_world("default")
+    out = robot.execute(req("Teleport"))
+    assert not out.ok and out.reason == "not supported by this robot: Teleport"
+
+
+def test_snapshot_png_is_written_and_not_blank(robot, tmp_path):
+    robot.load_world("default")
+    frame = robot.snapshot(str(tmp_path / "house.png"))
+    assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8
+    assert (tmp_path / "house.png").stat().st_size > 2000
+    assert frame.std() > 20  # rooms, walls and furniture, not one flat colour
+
+
+def test_cancel_interrupts_a_running_navigation(robot):
+    import threading
+
+    robot.load_world("default")
+    robot.execute(req("InvokePathPlanner", target="bedroom"))
+    timer = threading.Timer(0.15, robot.cancel)
+    timer.start()
+    out = robot.execute(req("Navigation"))
+    timer.cancel()
+    assert not out.ok and out.reason == "cancelled"
+
+
+def test_safe_stop_puts_down_what_is_held(robot):
+    robot.load_world("default")
+    run(robot, [req("InvokePathPlanner", target="coke", obj="coke"), req("Navigation"),
+                req("PreshapeGripper", "cylinder", obj="coke"), req("GraspCylinder", obj="coke")])
+    out = robot.safe_stop()
+    assert out.ok
+    status = robot.status()
+    assert status.holding is None and status.arm_stowed
+
+
+def test_process_that_snapshots_and_exits_prints_nothing_on_stderr(tmp_path):
+    code = ("from sim import SimRobot\n"
+            "r = SimRobot()\n"
+            f"r.snapshot({str(tmp_path / 'x.png')!r})\n")
+    done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0
+    assert done.stderr == ""
+    assert (tmp_path / "x.png").exists()
