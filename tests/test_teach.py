@@ -165,3 +165,20 @@ def test_render_tree_shows_every_subtask_and_action(mapper: StepMapper) -> None:
     assert sum(1 for line in lines if line.lstrip()[:2].rstrip(".").isdigit() and ". " in line) == 7
     assert any("Pour" in line for line in lines)
     assert any("on failure: back to 3.2" in line for line in lines)
+
+
+@pytest.mark.sim
+def test_taught_watering_case_runs_in_the_simulated_house_and_puts_the_can_back() -> None:
+    from engine.robot import ActionRequest
+    from sim import SimRobot
+
+    case = _watering_case(StepMapper())
+    with SimRobot("default") as robot:
+        for st in case.subtasks:
+            for a in st.actions:
+                out = robot.execute(ActionRequest(a.name, a.value, st.name, st.target, st.obj,
+                                                  user="father"))
+                assert out.ok, f"{st.id}.{a.id} {a.name}: {out.reason}"
+        can = next(o for o in robot.world_facts().objects if o.kind == "watering_can")
+        assert can.room == "kitchen" and not can.held
+        assert robot.status().holding is None
