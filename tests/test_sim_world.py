@@ -1,0 +1,71 @@
+"""World files and fault lists: overrides merge by id, bad data names the key."""
+from __future__ import annotations
+
+import pytest
+
+from engine.errors import IdroError
+from sim import SimRobot
+from sim import faults as faults_mod
+from sim import world as world_mod
+
+
+def test_default_world_has_the_fig7_setting():
+    w = world_mod.load("default")
+    can = next(o for o in w.objects if o.id == "coke_can")
+    assert (can.kind, can.state, can.shape) == ("coke", "can", "cylinder")
+    assert w.room_at(*can.position[:2]) == "kitchen"
+    assert can.position[2] == pytest.approx(0.9 + 0.06, abs=0.01)  # standing on the counter
+    assert {p.id: p.room for p in w.people} == {"father": "bedroom"}
+    assert all(d.open for d in w.doors)
+
+
+def test_shipped_variants_change_what_they_say():
+    party = world_mod.load("party")
+    assert {p.id for p in party.people} == {"father", "grandmother", "guest"}
+    assert any(o.kind == "coke" and o.state == "glass" for o in party.objects)
+    closed = world_mod.load("closed_door")
+    assert not next(d for d in closed.doors if d.id == "bedroom").open
+    assert next(d for d in closed.doors if d.id == "kitchen").open
+
+
+def test_overrides_move_remove_and_place_people():
+    w = world_mod.load({"base": "default",
+                        "objects": [{"id": "coke_can", "room": "living_room",
+                                     "position": [2.0, 2.0, 0.06]},
+                                    {"id": "cup", "remove": True}],
+                        "people": {"son": {"room": "living_room", "position": [1.0, 1.5]},
+                                   "father": None}})
+    can = next(o for o in w.objects if o.id == "coke_can")
+    assert w.room_at(*can.position[:2]) == "living_room" and can.position[2] == 0.06
+    assert "cup" not in {o.id for o in w.objects}
+    assert {p.id for p in w.people} == {"son"}
+
+
+@pytest.mark.parametrize("world, needle", [
+    ({"base": "nowhere"}, "unknown world 'nowhere'"),
+    ({"base": "default", "robots": {}}, "'robots'"),
+    ({"base": "default", "objects": [{"id": "x", "kind": "y", "shape": "cone", "size": [1]}]},
+     "objects[x].shape"),
+    ({"base": "default", "objects": [{"id": "x", "kind": "y", "shape": "box", "size": [0.1],
+                                      "position": [1, 1]}]}, "objects[x].size"),
+    ({"base": "default", "objects": [{"id": "x", "kind": "y", "shape": "sphere", "size": [0.1],
+                                      "on": "piano"}]}, "unknown furniture 'piano'"),
+    ({"base": "default", "people": {"son": {"room": "attic", "position": [1, 1]}}},
+     "people.son.room"),
+])
+def test_bad_world_data_names_the_key(world, needle):
+    with pytest.raises(IdroError) as err:
+        world_mod.load(world)
+    assert needle in str(err.value)
+
+
+def test_unknown_fault_kind_lists_the_known_ones():
+    with pytest.raises(IdroError) as err:
+        faults_mod.parse([{"kind": "earthquake"}])
+    assert "earthquake" in str(err.value) and "slip" in str(err.value)
+
+
+@pytest.mark.sim
+def test_fault_on_an_unknown_object_is_refused_at_load():
+    with pytest.raises(IdroError, match="no object 'pizza'"):
+        SimRobot(faults=[{"kind": "missing_object", "object": "pizza"}])
