@@ -147,13 +147,7 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
                 for a in np.linspace(0, 2 * math.pi, 32, endpoint=False)]
         goals = sorted((g for g in ring if grid.free(*g)),
                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
-    best: list[tuple[float, float]] | None = None
-    for goal in goals[:8]:
-        path = astar(grid, start, goal)
-        if path is not None and (best is None or path_length(path) < path_length(best) - 0.5):
-            best = path
-            if line_free(grid, start, goal):
-                break
+    best = astar(grid, start, goals[:12]) if goals else None
     if best is None:
         raise ActionFailed(f"no path to {target.id}")
     end = best[-1]

@@ -193,9 +193,11 @@ def build_mjcf(world: World) -> str:
     y1 = max(r.rect[3] for r in world.rooms)
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
     span = max(x1 - x0, (y1 - y0) * 4 / 3)
-    tilt = math.radians(12)
-    height = span * 0.95 + 2.0
-    cam = (cx, cy - height * math.tan(tilt), height)
+    # A high, narrow camera is nearly orthographic: walls read as lines, rooms as floors.
+    fovy = 24.0
+    tilt = math.radians(6)
+    height = ((y1 - y0) / 2 + 0.5) / math.tan(math.radians(fovy / 2)) + WALL_H
+    cam = (cx, cy - (height - WALL_H) * math.tan(tilt), height)
     parts: list[str] = []
     add = parts.append
     add(f'<geom name="floor" type="plane" size="{span} {span} 0.1" pos="{cx} {cy} 0" '
@@ -248,10 +250,12 @@ def build_mjcf(world: World) -> str:
     add(_robot(rx, ry, ryaw))
     return f"""<mujoco model="idro_house_{world.name}">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicitfast" cone="elliptic"/>
+  <option timestep="0.002" integrator="implicitfast" cone="elliptic" jacobian="sparse"
+          iterations="20" ls_iterations="8"/>
   <visual>
-    <global offwidth="1280" offheight="960" fovy="50"/>
+    <global offwidth="1280" offheight="960"/>
     <quality shadowsize="0" offsamples="0"/>
+    <map znear="0.05" zfar="60"/>
     <headlight ambient="0.25 0.25 0.25" diffuse="0.35 0.35 0.35" specular="0.02 0.02 0.02"/>
   </visual>
   <default><geom solref="0.01 1" solimp="0.95 0.99 0.001"/></default>
@@ -259,7 +263,7 @@ def build_mjcf(world: World) -> str:
     <light name="sun" pos="{cx} {cy} 12" dir="0 0 -1" directional="true"
            castshadow="false" diffuse="0.35 0.35 0.35" specular="0 0 0"/>
     <camera name="overview" pos="{cam[0]} {cam[1]} {cam[2]}"
-            xyaxes="1 0 0 0 {math.cos(tilt):.4f} {math.sin(tilt):.4f}" fovy="50"/>
+            xyaxes="1 0 0 0 {math.cos(tilt):.4f} {math.sin(tilt):.4f}" fovy="{fovy}"/>
     {''.join(parts)}
   </worldbody>
   <contact>{''.join(contacts)}</contact>

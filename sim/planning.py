@@ -95,22 +95,35 @@ def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, 
 Point = tuple[float, float]
 
 
-def astar(grid: Grid, start: Point, goal: Point) -> list[Point] | None:
-    """Shortest 8-connected path (no corner cutting) between two free points, shortcut by LOS."""
-    s, g = grid.cell_of(*start), grid.cell_of(*goal)
-    if not (grid.inside(*s) and grid.inside(*g)) or grid.blocked[g]:
+def astar(grid: Grid, start: Point, goal: Point | list[Point]) -> list[Point] | None:
+    """Shortest 8-connected path (no corner cutting) to the nearest of the goals, LOS-shortcut.
+
+    With several goals the heuristic is the distance to the closest one (still admissible), so
+    one search finds the best approach point.
+    """
+    goals = [goal] if isinstance(goal, tuple) else list(goal)
+    s = grid.cell_of(*start)
+    targets = {grid.cell_of(*g): g for g in goals}
+    targets = {c: g for c, g in targets.items() if grid.inside(*c) and not grid.blocked[c]}
+    if not grid.inside(*s) or not targets:
         return None
     blocked = grid.blocked
     steps = [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0),
              (1, 1, _D), (1, -1, _D), (-1, 1, _D), (-1, -1, _D)]
-    gx, gy = g
+    tcells = list(targets)
+
+    def h(i: int, j: int) -> float:
+        return min(math.hypot(i - gi, j - gj) for gi, gj in tcells)
+
     came: dict[tuple[int, int], tuple[int, int]] = {}
     cost = {s: 0.0}
-    heap = [(0.0, s)]
+    heap = [(h(*s), s)]
     nx, ny = grid.nx, grid.ny
+    reached = None
     while heap:
         _, cur = heapq.heappop(heap)
-        if cur == g:
+        if cur in targets:
+            reached = cur
             break
         ci, cj = cur
         base = cost[cur]
@@ -125,15 +138,14 @@ def astar(grid: Grid, start: Point, goal: Point) -> list[Point] | None:
             if nc < cost.get(nxt, math.inf):
                 cost[nxt] = nc
                 came[nxt] = cur
-                h = math.hypot(ni - gx, nj - gy)
-                heapq.heappush(heap, (nc + h, nxt))
-    if g not in cost:
+                heapq.heappush(heap, (nc + h(ni, nj), nxt))
+    if reached is None:
         return None
-    cells = [g]
+    cells = [reached]
     while cells[-1] != s:
         cells.append(came[cells[-1]])
     cells.reverse()
-    points = [start] + [grid.centre(*c) for c in cells[1:-1]] + [goal]
+    points = [start] + [grid.centre(*c) for c in cells[1:-1]] + [targets[reached]]
     return shortcut(grid, points)
 
 
