@@ -106,7 +106,7 @@ async def test_retrieval_explains_the_chosen_case_per_feature() -> None:
         pane = app.query_one(RetrievalPane)
         assert pane.case_id == "bring-coke-glass"
         state = [r for r in pane.rows() if r[0] == "State"][0]
-        assert state[1:4] == ("3", "", "glass")
+        assert state[1:5] == ("3", "", "glass", "0.750")
         assert app.cases.marks.get("bring-coke-glass") == "in-use"
         app.interaction.abort()
         await app.workers.wait_for_complete()

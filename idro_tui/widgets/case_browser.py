@@ -178,7 +178,7 @@ class CaseBrowser(Vertical):
             return False
         node.expand_all()
         self.tree.select_node(node)
-        self.tree.scroll_to_node(node)
+        self.tree.scroll_to_node(node, animate=False)
         self._detail(case_id)
         return True
 

@@ -10,7 +10,7 @@ from textual.widgets import DataTable, Label
 
 from engine.events import Retrieved
 
-COLUMNS = ("feature", "weight", "query", "case", "dist", "contrib")
+COLUMNS = ("feature", "w", "query", "case", "contrib")
 
 
 def _num(value: Any, fmt: str) -> str:
@@ -38,6 +38,14 @@ class RetrievalPane(Vertical):
         for col in COLUMNS:
             table.add_column(col, key=col)
 
+    def _columns(self, rows: list[tuple[str, ...]]) -> None:
+        """Size each column to its content (capped), so the table fits a narrow pane."""
+        table = self.query_one("#retrieval-table", DataTable)
+        table.clear(columns=True)
+        for i, col in enumerate(COLUMNS):
+            width = max([len(col), *(len(r[i]) for r in rows)])
+            table.add_column(col, key=col, width=min(width, 12))
+
     def rows(self) -> list[tuple[str, ...]]:
         table = self.query_one("#retrieval-table", DataTable)
         return [tuple(str(c) for c in table.get_row(k)) for k in table.rows]
@@ -47,15 +55,16 @@ class RetrievalPane(Vertical):
         self.query_one("#retrieval-summary", Label).update(
             Text.assemble(("case ", "dim"), (ev.case_id, "bold"), ("  distance ", "dim"),
                           (f"{ev.distance:.3f}", "bold cyan")))
-        table = self.query_one("#retrieval-table", DataTable)
-        table.clear()
+        plain = []
         for name, f in ev.features.items():
             f = f if isinstance(f, dict) else {}
-            same = str(f.get("query", "")).lower() == str(f.get("case", "")).lower()
-            contrib = _num(f.get("contribution"), ".3f")
-            table.add_row(name, _num(f.get("weight"), "g"), str(f.get("query", "")),
-                          Text(str(f.get("case", "")), style="" if same else "bold yellow"),
-                          _num(f.get("distance"), ".2f"),
+            plain.append((name, _num(f.get("weight"), "g"), str(f.get("query", "")),
+                          str(f.get("case", "")), _num(f.get("contribution"), ".3f")))
+        self._columns(plain)
+        table = self.query_one("#retrieval-table", DataTable)
+        for name, weight, query, case, contrib in plain:
+            same = query.lower() == case.lower()
+            table.add_row(name, weight, query, Text(case, style="" if same else "bold yellow"),
                           Text(contrib, style="dim" if same else "bold"), key=name)
         alts = ", ".join(f"{cid} {d:.3f}" for cid, d in ev.alternatives)
         self.query_one("#retrieval-alternatives", Label).update(f"next: {alts}" if alts else "")

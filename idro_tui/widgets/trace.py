@@ -43,7 +43,7 @@ class TracePane(Vertical):
 
     def on_mount(self) -> None:
         table = self.table
-        widths = {"status": 10, "step": 5, "action": 24, "value": 16, "try": 3, "time": 6}
+        widths = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
         for col in COLUMNS:
             table.add_column(col, key=col, width=widths.get(col))
 

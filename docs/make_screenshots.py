@@ -1,0 +1,134 @@
+"""Regenerate screenshots/: the app mid-run ("Bring me a coke") and the teach flow, SVG + PNG.
+
+    .venv/bin/python docs/make_screenshots.py [--out screenshots] [--size 160x48]
+
+Runs the real app (engine, CLIPS, MuJoCo) headless in a temporary case base, so the
+shipped cases/ are never written. PNGs come from the SVGs through `rsvg-convert`
+(Debian: apt-get install -y librsvg2-bin).
+"""
+from __future__ import annotations
+
+import argparse
+import asyncio
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "osmesa")
+os.environ.setdefault("IDRO_IMAGE", "halfcell")  # SVG export shows half-blocks only
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+from idro_tui.app import IdroApp  # noqa: E402
+from idro_tui.interaction_ui import Asked, DemonstrationWanted  # noqa: E402
+
+CELL = re.compile(r'(<text [^>]*?x=")([\d.]+)("[^>]*?textLength=")([\d.]+)("[^>]*>)((?:&#160;)+)')
+
+
+def fix_leading_spaces(svg: str) -> str:
+    """rsvg drops a text run's leading no-break spaces; move them into the run's x instead."""
+    cell = re.search(r'textLength="([\d.]+)"[^>]*>.</text>', svg)  # one character's width
+    width = float(cell.group(1)) if cell else 12.2
+
+    def shift(m: re.Match[str]) -> str:
+        n = m.group(6).count("&#160;")
+        return (f"{m.group(1)}{float(m.group(2)) + n * width:.1f}{m.group(3)}"
+                f"{max(float(m.group(4)) - n * width, width):.1f}{m.group(5)}")
+
+    return CELL.sub(shift, svg)
+
+
+def to_png(svg_path: Path) -> Path:
+    png = svg_path.with_suffix(".png")
+    if shutil.which("rsvg-convert") is None:
+        print("rsvg-convert not found (apt-get install -y librsvg2-bin): SVG only", file=sys.stderr)
+        return svg_path
+    fixed = svg_path.with_suffix(".fixed.svg")
+    fixed.write_text(fix_leading_spaces(svg_path.read_text(encoding="utf-8")), encoding="utf-8")
+    subprocess.run(["rsvg-convert", str(fixed), "-o", str(png)], check=True)
+    fixed.unlink()
+    return png
+
+
+async def until(pilot, predicate, timeout: float = 120.0) -> None:
+    for _ in range(int(timeout / 0.05)):
+        if predicate():
+            return
+        await pilot.pause(0.05)
+    raise TimeoutError("the app did not get there in time")
+
+
+async def say(app: IdroApp, text: str) -> None:
+    app.chat.input.value = text
+    await app.chat.input.action_submit()
+
+
+async def mid_run(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        await until(pilot, lambda: app.session is not None)
+        app.chat.input.cursor_blink = False
+        await say(app, "Bring me a coke")
+        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await pilot.pause(0.3)
+        shots = [Path(app.save_screenshot(f"question-{size[0]}x{size[1]}.svg", str(out)))]
+        await say(app, "A can of coke is also O.K.")
+        await until(pilot, lambda: any(r[2] == "GraspCylinder" for r in app.trace.rows()))
+        app.action_snapshot()
+        await pilot.pause(0.5)
+        shots.append(Path(app.save_screenshot(f"mid-run-{size[0]}x{size[1]}.svg", str(out))))
+        await until(pilot, lambda: not app.running)
+        await pilot.pause(0.3)
+        shots.append(Path(app.save_screenshot(f"done-{size[0]}x{size[1]}.svg", str(out))))
+    return shots
+
+
+async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        await until(pilot, lambda: app.session is not None)
+        app.chat.input.cursor_blink = False
+        await say(app, "teach: water the plant")
+        await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
+        for step in ("find the watering can", "grasp the watering can", "go to the plant",
+                     "pour the water on the plant", "done"):
+            await say(app, step)
+            await pilot.pause(0.1)
+        await until(pilot, lambda: isinstance(app.interaction.pending, Asked)
+                    or not app.running)
+        await pilot.pause(0.3)
+        shots = [Path(app.save_screenshot(f"teach-confirm-{size[0]}x{size[1]}.svg", str(out)))]
+        if isinstance(app.interaction.pending, Asked):
+            await say(app, "yes")
+        await until(pilot, lambda: not app.running)
+        await pilot.pause(0.3)
+        shots.append(Path(app.save_screenshot(f"teach-done-{size[0]}x{size[1]}.svg", str(out))))
+    return shots
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(REPO / "screenshots"))
+    parser.add_argument("--size", action="append", help="COLSxROWS (default 160x48 and 120x40)")
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    sizes = [tuple(int(v) for v in s.split("x")) for s in (args.size or ["160x48", "120x40"])]
+    for size in sizes:
+        for flow in (mid_run, teach):
+            with tempfile.TemporaryDirectory() as tmp:
+                cases = Path(tmp) / "cases"
+                shutil.copytree(REPO / "cases", cases)
+                for svg in asyncio.run(flow(out, size, cases)):
+                    print(svg, to_png(svg))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
