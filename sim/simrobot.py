@@ -92,6 +92,7 @@ class SimRobot:
 
         def build() -> None:
             self._sim = Sim(spec, parsed, self._cancel)
+            self._after(self._sim, "")  # moved_object faults without `after` fire at once
             if self._renderer is not None:
                 self._renderer.close()
             self._renderer = Renderer(self._sim.model, *self._render_size)

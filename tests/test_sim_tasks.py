@@ -1,0 +1,85 @@
+"""Household tasks beyond fetching: pour, push, put down, polite and careful hand-overs."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from engine.robot import ActionRequest
+from sim import SimRobot
+
+pytestmark = pytest.mark.sim
+
+
+def req(action: str, value: str = "", target: str = "", obj: str = "") -> ActionRequest:
+    return ActionRequest(action, value, "", target, obj, "", "father")
+
+
+def grab(kind: str) -> list[ActionRequest]:
+    return [req("InvokePathPlanner", target=kind, obj=kind), req("Navigation"),
+            req("InvokeArmMotionPlanner", obj=kind), req("MoveArm", obj=kind),
+            req("PreshapeGripper", "cylinder", obj=kind), req("GraspCylinder", obj=kind),
+            req("StowArm")]
+
+
+@pytest.fixture(scope="module")
+def robot():
+    with SimRobot() as r:
+        yield r
+
+
+def run(robot: SimRobot, steps: list[ActionRequest]):
+    out = None
+    for step in steps:
+        out = robot.execute(step)
+        assert out.ok, f"{step.action} failed: {out.reason} {dict(out.percepts)}"
+    return out
+
+
+def test_pouring_over_the_plant_lowers_the_water_level(robot):
+    robot.load_world({"base": "default", "robot": {"position": [1.8, 2.0], "yaw": 180},
+                      "objects": [{"id": "watering_can", "on": "coffee_table",
+                                   "position": [2.4, 2.6]}]})
+    run(robot, grab("watering_can"))
+    before = run(robot, [req("CheckQuantityWater", obj="watering_can")]).percepts["level"]
+    run(robot, [req("InvokePathPlanner", target="plant"), req("Navigation")])
+    poured = run(robot, [req("Pour", "plant", target="plant")])
+    after = run(robot, [req("CheckQuantityWater", obj="watering_can")]).percepts["level"]
+    assert poured.percepts["poured"] > 0 and after < before
+
+
+def test_pouring_from_afar_is_out_of_reach_and_keeps_the_water(robot):
+    robot.load_world({"base": "default", "robot": {"position": [1.8, 2.0], "yaw": 180},
+                      "objects": [{"id": "watering_can", "on": "coffee_table",
+                                   "position": [2.4, 2.6]}]})
+    run(robot, grab("watering_can"))
+    out = robot.execute(req("Pour", "plant", target="plant"))  # still at the coffee table
+    assert not out.ok and out.reason == "out of reach"
+    assert robot.execute(req("CheckQuantityWater", obj="watering_can")).percepts["level"] == 1.0
+
+
+def test_pushing_the_chair_moves_it(robot):
+    robot.load_world("default")
+    run(robot, [req("InvokePathPlanner", target="chair", obj="chair"), req("Navigation")])
+    start = robot.sim.obj_pos("chair")
+    out = run(robot, [req("PushWithArm", "0.4", obj="chair")])
+    assert out.percepts["moved"] >= 0.2
+    assert np.linalg.norm((robot.sim.obj_pos("chair") - start)[:2]) >= 0.2
+
+
+def test_can_put_down_on_the_table_stands_upright(robot):
+    robot.load_world("default")
+    run(robot, grab("coke"))
+    out = run(robot, [req("InvokePathPlanner", target="kitchen_table"), req("Navigation"),
+                      req("Release", target="kitchen_table"), req("CheckStability")])
+    assert out.percepts["stable"]
+    assert robot.sim.obj_pos("coke_can")[2] == pytest.approx(0.75 + 0.06, abs=0.02)
+
+
+@pytest.mark.parametrize("manner", ["politely", "carefully"])
+def test_slower_hand_overs_still_reach_the_hand(robot, manner):
+    robot.load_world({"base": "default", "robot": {"position": [3.75, 5.0], "yaw": 90},
+                      "objects": [{"id": "coke_can", "on": "bed", "position": [2.0, 6.6]}]})
+    run(robot, grab("coke"))
+    out = run(robot, [req("InvokePathPlanner", target="user"), req("Navigation"),
+                      req("HandOver", manner, target="user")])
+    assert out.percepts["at_hand"] < 0.1 and out.sim_time > 3
