@@ -293,9 +293,9 @@ def report(cells: Sequence[Cell], idro: IdroRunner | None, systems: Sequence[str
            command: str, wall_s: float) -> str:
     cold = ""
     if idro is not None and idro.cold_ms:
-        worst = max(idro.cold_ms.values())
-        cold = (f" IDRO's first call per house (cold room-graph cache) took at most "
-                f"{worst:.2f} ms; the median is over 21 calls.")
+        firsts = list(idro.cold_ms.values())
+        cold = (f" IDRO's first call on each house (its room graph not yet cached) took "
+                f"{statistics.median(firsts):.2f} ms median, {max(firsts):.2f} ms at most.")
     return f"""
 `{command}` (wall time {wall_s / 60:.1f} min, {os.cpu_count()} CPUs, shared with other work).
 
@@ -305,9 +305,10 @@ seeded random spanning tree plus R/10 extra doors) holding O objects. One valida
 every plan (right object picked, each move along a door, the user ends holding the coke);
 length counts moves + pick + handover. Median planning-call time in ms: building the world
 model, the HTN state or the PDDL problem is not timed; IDRO is timed from command text to
-an adapted, routed plan over a 1000-case base ({idro.label if idro else "—"}). PDDL planners
-run in a child process per run, bounded by {timeout:g} s (a timeout counts as unsolved),
-at most 5 runs or 90 s per cell; GTPyhop 7 runs.{cold}
+an adapted, routed plan over a 1000-case base, median of 21 calls
+(planner: {idro.label if idro else "—"}). PDDL planners run in a child process per run,
+bounded by {timeout:g} s (a timeout counts as unsolved), at most 5 runs or 90 s per cell;
+GTPyhop 7 runs.{cold}
 
 {table(cells, systems, timeout)}
 

@@ -77,10 +77,12 @@ class LocalPlan:
 
 def _understand():
     try:
+        from engine.lexicon import Lexicon
         from engine.understand import understand
     except ModuleNotFoundError:
         return None
-    return understand
+    lexicon = Lexicon.load()
+    return lambda text, context: understand(text, context, lexicon)
 
 
 def _retriever(cases: Sequence[Case]):
