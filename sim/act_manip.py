@@ -1,13 +1,15 @@
-"""Arm and gripper actions: plan, move, pre-shape, grasp, hand over, release, throw, doors, pour."""
+"""Arm and gripper actions: plan, move, pre-shape, grasp, hand over, put down, throw."""
 from __future__ import annotations
 
 import math
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
+from sim.act_move import RAY_GROUPS
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.targets import door_side, in_base_frame, located_object, resolve
 
@@ -17,7 +19,7 @@ HAND_TOLERANCE = 0.1
 
 
 # ---- arm planning -----------------------------------------------------------------------
-def _solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:
+def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:
     """Base yaw that puts `point` in the arm's plane, and joints reaching it (`back` m short)."""
     x, y, _ = sim.base_pose()
     yaw = math.atan2(point[1] - y, point[0] - x)
@@ -28,7 +30,7 @@ def _solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[f
     return yaw, q
 
 
-def _object_half_width(sim: Sim, obj: str) -> float:
+def half_width(sim: Sim, obj: str) -> float:
     """Half the object's extent across the gripper's closing axis (world-horizontal lateral)."""
     o = sim.objects[obj]
     if o.shape != "box":
@@ -52,12 +54,12 @@ def _arm_goal_for(sim: Sim, req: ActionRequest) -> tuple[str, tuple[float, float
             return "place", t.point, t.id
     if target_name.startswith("door:"):
         t = resolve(sim, req)
-        return "door", _handle_point(sim, t.id), t.id
+        return "door", handle_point(sim, t.id), t.id
     obj = located_object(sim, req)
     return "grasp", tuple(sim.seen_at[obj]), obj
 
 
-def _handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
+def handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
     """The handle's face on the robot's side of the panel."""
     handle = sim.site_pos(f"handle_{door}")
     rot = sim.data.body(f"door_{door}").xmat.reshape(3, 3)
@@ -68,8 +70,8 @@ def _handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
 
 def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     kind, point, ident = _arm_goal_for(sim, req)
-    yaw, goal = _solve_at(sim, point)
-    _, pre = _solve_at(sim, point, back=0.10)
+    yaw, goal = solve_at(sim, point)
+    _, pre = solve_at(sim, point, back=0.10)
     sim.arm_plan = {"yaw": {"yaw": yaw}, "pre": pre, "goal": goal}
     sim.arm_goal = kind
     if kind == "grasp":
@@ -100,7 +102,7 @@ def stow(sim: Sim, speed: float = 1.0) -> None:
     sim.move_arm(dict(arm.STOW), speed=speed)
 
 
-def _reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: Any) -> None:
+def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: Any) -> None:
     """From wherever the arm is: face `yaw`, come in via the retract pose, move to `q`."""
     forward, height = arm.forward_kinematics(sim.arm_q())
     sim.turn_to(yaw)
@@ -117,7 +119,7 @@ def move_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     _ensure_plan(sim, req)
     plan = sim.arm_plan
     assert plan is not None
-    _reach(sim, plan["yaw"]["yaw"], plan["pre"])
+    reach(sim, plan["yaw"]["yaw"], plan["pre"])
     return {"pose": "pre-" + sim.arm_goal}
 
 
@@ -135,7 +137,7 @@ def calculate_grasp_type(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 # ---- gripper ----------------------------------------------------------------------------
 def _straddles(sim: Sim, obj: str, opening: float) -> bool:
     p = sim.in_gripper_frame(sim.obj_pos(obj))
-    half = _object_half_width(sim, obj)
+    half = half_width(sim, obj)
     o = sim.objects[obj]
     lateral_ok = abs(p[1]) + half < opening - 0.002
     along_ok = 0.07 <= p[0] <= 0.17
@@ -150,12 +152,12 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     _ensure_plan(sim, req)
     plan = sim.arm_plan
     assert plan is not None
-    half = _object_half_width(sim, obj)
+    half = half_width(sim, obj)
     opening = half + 0.02
     if opening > MAX_OPEN:
         raise ActionFailed(f"{obj} is too wide for the gripper ({2 * half:.2f} m)")
     sim.set_fingers(opening, 0.4)
-    _reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
+    reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
     sim.settle(0.2)
     if not _straddles(sim, obj, sim.finger_gap() / 2):
         raise ActionFailed("gripper not aligned",
@@ -213,7 +215,7 @@ def _release_hold(sim: Sim) -> str:
     return obj
 
 
-def _need_holding(sim: Sim) -> str:
+def held_object(sim: Sim) -> str:
     if not sim.holding:
         raise ActionFailed("not holding anything")
     return sim.holding
@@ -224,17 +226,17 @@ MANNERS = {"normally": (1.0, 0.0, 0.0), "politely": (0.5, 1.0, 0.0), "carefully"
 
 
 def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    obj = _need_holding(sim)
+    obj = held_object(sim)
     t = resolve(sim, req, name=req.target if req.target else "user")
     if t.kind != "person":
         t = resolve(sim, req, name="user")
     speed, pause, below = MANNERS.get(req.value.strip().lower() or "normally", MANNERS["normally"])
     hand = np.array(t.point)
     if below:  # carefully: come up to the hand from below
-        yaw, q = _solve_at(sim, hand - np.array([0, 0, below]))
-        _reach(sim, yaw, q, speed=speed)
-    yaw, q = _solve_at(sim, hand)
-    _reach(sim, yaw, q, speed=speed)
+        yaw, q = solve_at(sim, hand - np.array([0, 0, below]))
+        reach(sim, yaw, q, speed=speed)
+    yaw, q = solve_at(sim, hand)
+    reach(sim, yaw, q, speed=speed)
     sim.settle(0.3 + pause)
     before = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
     if before > HAND_TOLERANCE:
@@ -257,11 +259,7 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     """Put the held object down on the surface in front of the robot (sensed by a ray)."""
-    obj = _need_holding(sim)
-    import mujoco
-
-    from sim.act_move import RAY_GROUPS
-
+    obj = held_object(sim)
     x, y, yaw = sim.base_pose()
     px, py = x + 0.58 * math.cos(yaw), y + 0.58 * math.sin(yaw)
     geomid = np.array([-1], dtype=np.int32)
@@ -270,11 +268,11 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
                          sim.obj_ids[obj], geomid)
     surface = 0.0 if dist < 0 else 2.5 - dist
     point = (px, py, surface + sim.objects[obj].half_height + 0.015)
-    yaw_, q = _solve_at(sim, point)
-    _reach(sim, yaw_, q, speed=0.5)
+    yaw_, q = solve_at(sim, point)
+    reach(sim, yaw_, q, speed=0.5)
     sim.settle(0.2)
     _release_hold(sim)
-    sim.set_fingers(min(_object_half_width(sim, obj) + 0.025, MAX_OPEN), 0.4)
+    sim.set_fingers(min(half_width(sim, obj) + 0.025, MAX_OPEN), 0.4)
     fwd, h = arm.forward_kinematics(sim.arm_q())
     back = arm.solve(fwd - 0.15, h + 0.03)
     if back is not None:
@@ -308,15 +306,15 @@ def check_stability(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def throw_object(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    obj = _need_holding(sim)
+    obj = held_object(sim)
     t = resolve(sim, req, name=req.target or "wastebasket")
     basket = next((p for p in sim.world.places if p.id == t.id and p.kind == "wastebasket"), None)
     if basket is None:
         raise ActionFailed(f"{t.id} is not a wastebasket")
     above = (basket.position[0], basket.position[1], basket.size[2] + 0.28)
-    yaw, pre = _solve_at(sim, above, back=0.15)
-    _, q = _solve_at(sim, above)
-    _reach(sim, yaw, pre)
+    yaw, pre = solve_at(sim, above, back=0.15)
+    _, q = solve_at(sim, above)
+    reach(sim, yaw, pre)
     released = []
 
     def let_go(frac: float) -> None:  # release while the arm is still moving
@@ -342,142 +340,8 @@ def throw_object(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return {"object": obj, "in": basket.id}
 
 
-# ---- push and pull ----------------------------------------------------------------------
-def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    return _push_pull(sim, req, +1.0)
-
-
-def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    return _push_pull(sim, req, -1.0)
-
-
-def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
-    from sim.act_move import _float
-
-    distance = _float(req.value, 0.3)
-    if sign < 0:
-        obj = _need_holding(sim)
-    else:
-        if sim.holding:
-            raise ActionFailed(f"holding {sim.holding}: put it down before pushing")
-        obj = located_object(sim, req)
-        o = sim.objects[obj]
-        pos = sim.obj_pos(obj)
-        fwd, _, _ = in_base_frame(sim, pos)
-        depth = o.size[0] if o.shape != "box" else _object_half_width(sim, obj)
-        face = fwd - depth - 0.13
-        x, y, _ = sim.base_pose()
-        yaw = math.atan2(pos[1] - y, pos[0] - x)
-        q = arm.solve(max(face, 0.3), max(float(pos[2]), 0.3))
-        if q is None:
-            raise ActionFailed("out of reach")
-        sim.set_fingers(0.0, 0.2)
-        _reach(sim, yaw, q, speed=0.6)
-    start = sim.obj_pos(obj)
-    x, y, yaw = sim.base_pose()
-    goal = (x + sign * distance * math.cos(yaw), y + sign * distance * math.sin(yaw))
-    try:
-        sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
-                  speed=0.25)
-    except ActionFailed:
-        pass  # the measured displacement below decides
-    sim.settle(0.3)
-    moved = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
-    sim.seen_at[obj] = sim.obj_pos(obj)
-    if sign > 0:
-        stow(sim)
-    if moved < 0.5 * distance:
-        raise ActionFailed(f"{obj} moved only {moved:.2f} m of {distance:.2f} m", moved=round(moved, 3))
-    return {"object": obj, "moved": round(moved, 3)}
-
-
-# ---- doors ------------------------------------------------------------------------------
-def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    want_open = req.value.strip().lower() not in ("close", "closed", "shut")
-    name = req.target if req.target.startswith("door:") else _nearest_door(sim)
-    t = resolve(sim, req, name=name)
-    joint = f"door_{t.id}"
-    handle = _handle_point(sim, t.id)
-    yaw, q = _solve_at(sim, handle)
-    _reach(sim, yaw, q, speed=0.7)
-    sim.settle(0.2)
-    if np.linalg.norm(sim.grasp_point() - np.array(handle)) > 0.1:
-        stow(sim)
-        raise ActionFailed(f"gripper not at the handle of door {t.id}")
-    start = sim.q(joint)
-    goal = -door_side(sim, t.id) * math.radians(90) if want_open else 0.0
-    sp = sim.ctrl_of(joint)
-    for _ in range(int(abs(goal - sp) / (0.8 * 0.02)) + 1):  # hinge driven only at the handle
-        sp += max(-0.016, min(0.016, goal - sp))
-        sim.ctrl(joint, sp)
-        sim.tick()
-    sim.settle(1.0)
-    angle = sim.q(joint)
-    sim.ctrl(joint, angle)
-    stow(sim)
-    done = abs(angle) > math.radians(60) if want_open else abs(angle) < math.radians(10)
-    info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5}
-    if not done:
-        if abs(angle - start) < math.radians(5):
-            raise ActionFailed("door stuck", **info)
-        raise ActionFailed(f"door {t.id} did not {'open' if want_open else 'close'} fully", **info)
-    return info
-
-
-def _nearest_door(sim: Sim) -> str:
-    x, y, _ = sim.base_pose()
-    door = min(sim.world.doors, key=lambda d: math.hypot(d.at[0] - x, d.at[1] - y))
-    return f"door:{door.id}"
-
-
-def check_door_state(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    name = req.target if req.target.startswith("door:") else _nearest_door(sim)
-    t = resolve(sim, req, name=name)
-    angle = sim.q(f"door_{t.id}")
-    is_open = abs(angle) > 0.5
-    info = {"door": t.id, "open": is_open, "angle_deg": round(math.degrees(angle), 1)}
-    want = req.value.strip().lower()
-    if want in ("open", "closed") and is_open != (want == "open"):
-        raise ActionFailed(f"door {t.id} is {'open' if is_open else 'closed'}", **info)
-    return info
-
-
-# ---- pouring and sensing ----------------------------------------------------------------
-def pour(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    container = _need_holding(sim)
-    if container not in sim.water:
-        raise ActionFailed(f"{container} holds no liquid")
-    target = resolve(sim, req, name=req.value or req.target or "plant")
-    above = (target.point[0], target.point[1], max(target.point[2] + 0.45, 0.75))
-    yaw, q = _solve_at(sim, above)
-    _reach(sim, yaw, q, speed=0.6)
-    level0 = sim.water[container]
-    sim.pour_flow = 0.0
-    sim.pouring = (container, target.id)
-    try:
-        sim.move_arm({"wrist_roll": 1.3}, speed=0.8, tol=0.15)
-        sim.settle(2.0)
-        sim.move_arm({"wrist_roll": 0.0}, speed=0.8, tol=0.15)
-    finally:
-        sim.pouring = None
-    stow(sim)
-    level = sim.water[container]
-    if level >= level0:
-        raise ActionFailed(f"nothing poured: the opening was not over {target.id}",
-                           level=round(level, 3))
-    return {"container": container, "into": target.id, "poured": round(level0 - level, 3),
-            "level": round(level, 3)}
-
-
-def check_quantity_water(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    container = sim.holding if sim.holding in sim.water else located_object(sim, req)
-    if container not in sim.water:
-        raise ActionFailed(f"{container} holds no liquid")
-    return {"container": container, "level": round(sim.water[container], 3)}
-
-
 def check_grip_force(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    obj = _need_holding(sim)
+    obj = held_object(sim)
     left, right = sim.pads_touch(obj)
     if not (left and right):
         raise ActionFailed("no grip: pads not both in contact", left=left, right=right)
@@ -509,12 +373,6 @@ HANDLERS = {
     "HandOver": hand_over,
     "Release": release,
     "ThrowObject": throw_object,
-    "PushWithArm": push_with_arm,
-    "PullWithArm": pull_with_arm,
-    "SwingDoor": swing_door,
-    "CheckDoorState": check_door_state,
-    "Pour": pour,
-    "CheckQuantityWater": check_quantity_water,
     "CheckStability": check_stability,
     "CheckGripForce": check_grip_force,
     "DetectContact": detect_contact,

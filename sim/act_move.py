@@ -23,7 +23,7 @@ RAY_GROUPS = np.array([1, 0, 1, 0, 0, 0], dtype=np.uint8)
 Handler = Callable[[Sim, ActionRequest], dict[str, Any]]
 
 
-def _float(value: str, default: float) -> float:
+def number(value: str, default: float) -> float:
     try:
         return float(value) if value.strip() else default
     except ValueError:
@@ -247,7 +247,7 @@ def turn_toward(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 def go_straight(sign: float) -> Handler:
     def run(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-        dist = _float(req.value, 0.5) * sign
+        dist = number(req.value, 0.5) * sign
         ensure_stowed(sim)
         x, y, yaw = sim.base_pose()
         goal = (x + dist * math.cos(yaw), y + dist * math.sin(yaw))
@@ -260,7 +260,7 @@ def go_straight(sign: float) -> Handler:
 
 def turn_by(sign: float) -> Handler:
     def run(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-        sim.turn_to(sim.ctrl_of("base_yaw") + sign * math.radians(_float(req.value, 90.0)))
+        sim.turn_to(sim.ctrl_of("base_yaw") + sign * math.radians(number(req.value, 90.0)))
         return {"yaw": round(math.degrees(sim.base_pose()[2]), 1)}
     return run
 
@@ -275,7 +275,7 @@ def stop(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def wait(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    seconds = _float(req.value, 1.0)
+    seconds = number(req.value, 1.0)
     sim.settle(max(seconds, 0.0))
     return {"waited": seconds}
 
@@ -334,7 +334,7 @@ def coverage(sim: Sim) -> float:
 
 
 def check_coverage(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    need = _float(req.value, 0.8)
+    need = number(req.value, 0.8)
     got = coverage(sim)
     if got < need:
         raise ActionFailed(f"coverage {got:.0%} below {need:.0%}", coverage=round(got, 3))

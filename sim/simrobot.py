@@ -13,13 +13,13 @@ import numpy as np
 
 from engine.errors import IdroError
 from engine.robot import ActionRequest, DoorFact, ObjectFact, Outcome, RobotStatus, WorldFacts
-from sim import act_manip, act_move
+from sim import act_household, act_manip, act_move
 from sim import faults as faults_mod
 from sim import world as world_mod
 from sim.core import ActionFailed, Cancelled, Sim
 from sim.render import Renderer
 
-HANDLERS = {**act_move.HANDLERS, **act_manip.HANDLERS}
+HANDLERS = {**act_move.HANDLERS, **act_manip.HANDLERS, **act_household.HANDLERS}
 _STOP = object()
 
 
