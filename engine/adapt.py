@@ -1,0 +1,260 @@
+"""The four cognitive models (task, interaction, needs, user) as CLIPS rules via clipspy.
+
+One `CognitiveModels` per session: the rules (rules/*.clp) load once; each task run resets
+the environment and asserts the run's facts. Python only asserts facts, slot value by slot
+value (Template.assert_fact), and reads `decision` facts back as engine/decisions.py values:
+user text and world names never become rule text.
+"""
+from __future__ import annotations
+
+import re
+from collections import Counter
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import clips
+import yaml
+
+from engine import paths
+from engine.answers import interpret, load_words
+from engine.decisions import Adaptation, Ask, Decision, Refuse
+from engine.errors import IdroError
+from engine.model import AtomicAction, Case, SubTask
+from engine.query import Query
+from engine.robot import WorldFacts
+from engine.users import UserStore
+
+RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user.clp")
+_RUN_LIMIT = 10_000  # a run that fires this many rules is looping: a bug in the rules
+_TRUE, _FALSE = clips.Symbol("TRUE"), clips.Symbol("FALSE")
+_TEMPLATES = ("query", "context", "case", "case-feature", "subtask", "action", "plan-object",
+              "user", "preference", "capability", "limit", "grasp-type", "room", "thing", "door",
+              "person", "robot", "memory", "current", "current-action", "percept", "failure",
+              "outcome", "answer")
+
+
+def load_capabilities(path: Path) -> dict[str, Any]:
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise IdroError(f"cannot read the robot's capabilities ({exc})", where=str(path)) from exc
+    if not isinstance(data, dict):
+        raise IdroError("expected a mapping (base, hands, limits, grasp_types, effectors)",
+                        where=str(path))
+    return data
+
+
+def capability_facts(caps: Mapping[str, Any]) -> tuple[list[tuple[str, str]],
+                                                        list[tuple[str, float]],
+                                                        list[tuple[str, str]]]:
+    """rules/robot.yaml -> (capability name/value, limit name/number, grasp-type shape/action)."""
+    def number(name: str, value: Any) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise IdroError(f"robot capability {name!r} must be a number, not {value!r}",
+                            where="robot.yaml")
+        return value  # an int stays an int: "2 grippers", not "2.0"
+
+    def dashed(name: str) -> str:
+        return str(name).replace("_", "-")
+
+    symbols: list[tuple[str, str]] = []
+    limits: list[tuple[str, float]] = []
+    if caps.get("base"):
+        symbols.append(("base", str(caps["base"])))
+    hands = caps.get("hands") or {}
+    if "grippers" in hands:
+        limits.append(("grippers", number("grippers", hands["grippers"])))
+    symbols.append(("multi-fingered-hand", "yes" if hands.get("multi_fingered") else "no"))
+    sensors = caps.get("sensors") or {}
+    if "ultrasonic" in sensors:
+        limits.append(("ultrasonic-sensors", number("ultrasonic", sensors["ultrasonic"])))
+    for name, value in (sensors.get("camera") or {}).items():
+        limits.append((dashed(name), number(name, value)))
+    for name, value in (caps.get("limits") or {}).items():
+        limits.append((dashed(name), number(name, value)))
+    grasps = [(str(shape), str(action)) for shape, action in (caps.get("grasp_types") or {}).items()]
+    symbols.extend(("effector", str(e)) for e in caps.get("effectors") or ())
+    return symbols, limits, grasps
+
+
+def minutes_of(hhmm: str) -> int:
+    """"01:00" -> 60; anything else -> -1 (unknown)."""
+    m = re.fullmatch(r"\s*(\d{1,2}):(\d{2})\s*", hhmm or "")
+    if not m or int(m[1]) > 23 or int(m[2]) > 59:
+        return -1
+    return int(m[1]) * 60 + int(m[2])
+
+
+class CognitiveModels:
+    def __init__(self, rules_dir: Path | None = None, users: UserStore | None = None,
+                 capabilities: Mapping | None = None) -> None:
+        self.rules_dir = Path(rules_dir) if rules_dir else paths.rules_dir()
+        self.users = users if users is not None else UserStore(self.rules_dir / "users.yaml")
+        caps = capabilities if capabilities is not None else load_capabilities(
+            self.rules_dir / "robot.yaml")
+        self._caps = capability_facts(caps)
+        self._words = load_words(self.rules_dir / "answers.yaml")
+        self._env = clips.Environment()
+        for name in RULE_FILES:
+            self._env.load(str(self.rules_dir / name))
+        self._t = {name: self._env.find_template(name) for name in _TEMPLATES}
+        self._returned: set[int] = set()
+        self._current: list[Any] = []
+        self._failures: Counter[tuple[int, str]] = Counter()
+        self._query: Query | None = None
+        self._case: Case | None = None
+        self._world: WorldFacts | None = None
+        self.rules_fired = 0  # in this run; explains and pins what the rules did
+
+    # ---- the run --------------------------------------------------------------------------
+
+    def start(self, query: Query, case: Case, world: WorldFacts, *,
+              memory: Mapping[str, tuple[str, float]] | None = None) -> list[Decision]:
+        profile = self.users.get(query.context.user)
+        env, t = self._env, self._t
+        env.reset()
+        self._returned.clear()
+        self._current = []
+        self._failures.clear()
+        self._query, self._case, self._world = query, case, world
+        self.rules_fired = 0
+        c = query.context
+        t["query"].assert_fact(text=query.text, category=query.task_category, obj=query.obj,
+                               state=query.state, container=query.container, target=query.target,
+                               destination=query.destination, person=query.person)
+        t["context"].assert_fact(user=c.user, location=c.location, time=c.time,
+                                 minutes=minutes_of(c.time), noise=c.noise)
+        t["case"].assert_fact(id=case.id, category=case.task_category, obj=case.handling_object,
+                              state=case.object_state, container=case.container)
+        for f in case.context:
+            t["case-feature"].assert_fact(name=f.name, value=f.value)
+        for st in case.subtasks:
+            t["subtask"].assert_fact(id=st.id, name=st.name, target=st.target, obj=st.obj,
+                                     **{"case-ref": st.case_ref or ""})
+            for a in st.actions:
+                t["action"].assert_fact(subtask=st.id, id=a.id, name=a.name, value=a.value)
+        t["plan-object"].assert_fact(kind=case.handling_object, state=case.object_state)
+        t["user"].assert_fact(id=profile.id, name=profile.name,
+                              age=-1 if profile.age is None else profile.age,
+                              relation=profile.relation, manner=profile.manner or "")
+        for key, value in sorted(profile.preferences.items()):
+            t["preference"].assert_fact(user=profile.id, key=key, value=value)
+        symbols, limits, grasps = self._caps
+        for name, value in symbols:
+            t["capability"].assert_fact(name=name, value=value)
+        for name, number in limits:
+            t["limit"].assert_fact(name=name, value=number)
+        for shape, action in grasps:
+            t["grasp-type"].assert_fact(shape=shape, action=action)
+        for room in world.rooms:
+            t["room"].assert_fact(id=room)
+        for o in world.objects:
+            t["thing"].assert_fact(id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
+                                   mass=float(o.mass), hot=_TRUE if o.hot else _FALSE)
+        for d in world.doors:
+            t["door"].assert_fact(id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
+                                  open=_TRUE if d.open else _FALSE)
+        for person, room in sorted(world.people.items()):
+            t["person"].assert_fact(id=person, room=room)
+        t["robot"].assert_fact(room=world.robot_room)
+        for kind, (room, age) in sorted((memory or {}).items()):
+            t["memory"].assert_fact(kind=kind, room=room, age=float(age))
+        return self._run()
+
+    def before_subtask(self, subtask: SubTask) -> list[Decision]:
+        """Grasp type and typed grasp before Grasp_object; hand-over manner before Handover."""
+        self._require_run()
+        for fact in self._current:
+            fact.retract()
+        t = self._t
+        self._current = [t["current"].assert_fact(subtask=subtask.id, name=subtask.name,
+                                                  target=subtask.target, obj=subtask.obj)]
+        self._current += [t["current-action"].assert_fact(subtask=subtask.id, id=a.id,
+                                                          name=a.name, value=a.value)
+                          for a in subtask.actions]
+        return self._run()
+
+    def perceived(self, subtask: SubTask, action: AtomicAction,
+                  percepts: Mapping[str, Any]) -> list[Decision]:
+        """What sensing found, e.g. a can where the plan expects a glass (Fig. 7, step 5)."""
+        self._require_run()
+        known = next((o for o in self._world.objects if o.id == percepts.get("object")), None)
+
+        def field(name: str) -> str:
+            value = percepts.get(name)
+            if value in (None, "") and known is not None:
+                value = getattr(known, name)
+            return "" if value is None else str(value)
+
+        self._t["percept"].assert_fact(
+            subtask=subtask.id, action=action.name,
+            found=_TRUE if percepts.get("found", True) else _FALSE,
+            object=str(percepts.get("object") or ""), kind=field("kind"), state=field("state"),
+            shape=field("shape"), room=field("room"))
+        return self._run()
+
+    def answered(self, ask: Ask, text: str) -> list[Decision]:
+        """The user's plain-words answer, understood (engine/answers.py), then decided on."""
+        self._require_run()
+        if ask.topic == "which-object":
+            vocabulary = {o.kind for o in self._world.objects}
+            vocabulary |= {self._case.handling_object, self._query.obj}
+        else:
+            vocabulary = {o.state for o in self._world.objects}
+        vocabulary.discard("")
+        reading = interpret(text, ask, sorted(vocabulary), words=self._words)
+        self._t["answer"].assert_fact(question=ask.id, topic=ask.topic, polarity=reading.polarity,
+                                      value=reading.value or "", text=text)
+        return self._run()
+
+    def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str) -> list[Decision]:
+        """A recovery route ran out: ask to try again, or give up after repeated failure."""
+        self._require_run()
+        self._failures[(subtask.id, action.name)] += 1
+        self._t["failure"].assert_fact(subtask=subtask.id, action=action.name, reason=reason,
+                                       count=self._failures[(subtask.id, action.name)],
+                                       **{"subtask-name": subtask.name})
+        return self._run()
+
+    def finished(self, success: bool) -> list[Decision]:
+        """User-model learning; set-preference decisions are persisted in the UserStore."""
+        self._require_run()
+        self._t["outcome"].assert_fact(success=_TRUE if success else _FALSE)
+        decisions = self._run()
+        for d in decisions:
+            if isinstance(d, Adaptation) and d.kind == "set-preference":
+                self.users.set_preference(d.args["user"], d.args["key"], d.args["value"])
+        return decisions
+
+    def facts(self) -> list[str]:
+        return [str(f) for f in self._env.facts()]
+
+    # ---- reading decisions back -----------------------------------------------------------
+
+    def _require_run(self) -> None:
+        if self._case is None:
+            raise RuntimeError("CognitiveModels.start() must begin a run first")
+
+    def _run(self) -> list[Decision]:
+        fired = self._env.run(_RUN_LIMIT)
+        if fired >= _RUN_LIMIT:
+            raise RuntimeError(f"the cognitive models fired {fired} rules: a loop in rules/*.clp")
+        self.rules_fired += fired
+        fresh = [f for f in self._env.facts()
+                 if f.template.name == "decision" and f.index not in self._returned]
+        fresh.sort(key=lambda f: (-f["priority"], f["rule"], f.index))
+        self._returned.update(f.index for f in fresh)
+        return [_decision(f) for f in fresh]
+
+
+def _decision(fact: Any) -> Decision:
+    pairs = list(fact["args"])
+    args = {str(k): str(v) for k, v in zip(pairs[::2], pairs[1::2], strict=True)}
+    model, rule, kind, change = fact["model"], fact["rule"], fact["kind"], fact["change"]
+    if kind == "ask":
+        return Ask(model=model, rule=rule, id=args["id"], text=change, topic=args["topic"],
+                   why=fact["why"], options=tuple(str(o) for o in fact["options"]))
+    if kind == "refuse":
+        return Refuse(model=model, rule=rule, reason=change)
+    return Adaptation(model=model, rule=rule, kind=kind, change=change, why=fact["why"], args=args)

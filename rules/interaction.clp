@@ -1,0 +1,143 @@
+;;; The interaction model (the paper's Table 3): when and what to ask or suggest to the user,
+;;; and what the user's answer means for the plan. Questions are `question` facts (what an
+;;; answer resolves) plus an ask `decision` (what Python shows); answers come back as
+;;; `answer` facts, already understood by engine/answers.py.
+
+;;; A question asked this many times without an understood answer ends the task.
+(defglobal ?*max-question-attempts* = 3)
+;;; How many times the robot offers to retry after a recovery route ran out.
+(defglobal ?*retry-questions* = 2)
+
+;;; Task categories whose command must name an object, and what to ask when it does not.
+(deftemplate handles-object (slot category) (slot question))
+(deffacts object-questions
+  (handles-object (category "Carrying") (question "What should I bring you?"))
+  (handles-object (category "Throwing") (question "What should I throw away?"))
+  (handles-object (category "PuttingAway") (question "What should I put away?"))
+  (handles-object (category "Pushing") (question "What should I push?"))
+  (handles-object (category "Pulling") (question "What should I pull?"))
+  (handles-object (category "Searching") (question "What should I look for?")))
+
+;;; ---- the command is ambiguous ---------------------------------------------------------------
+
+;;; "Bring me that": a deictic command names no object the robot can resolve.
+(defrule ask-which-object-for-deictic-command
+  (declare (salience 10))
+  (query (category ?c) (obj ""))
+  (handles-object (category ?c) (question ?text))
+  (not (decision (rule "ask-which-object-for-deictic-command")))
+  =>
+  (assert (question (id "which-object") (topic "which-object") (text ?text)))
+  (assert (decision (model "interaction") (rule "ask-which-object-for-deictic-command") (kind "ask")
+    (change ?text) (why "the command names no object (deictic: 'that', 'it')")
+    (args "id" "which-object" "topic" "which-object") (priority 10))))
+
+;;; Two objects of the kind the command names, in different states, and the command does not
+;;; say which.
+(defrule ask-which-state-when-ambiguous
+  (declare (salience 10))
+  (query (obj ?k&~"") (state ""))
+  (thing (kind ?k) (state ?s1&~""))
+  (thing (kind ?k) (state ?s2&:(> (str-compare ?s2 ?s1) 0)))
+  (not (decision (rule "ask-which-state-when-ambiguous") (key ?k)))
+  =>
+  (bind ?id (str-cat "which-state:" ?k))
+  (bind ?text (str-cat "There is a " ?s1 " and a " ?s2 " of " ?k ". Which one would you like?"))
+  (assert (question (id ?id) (topic "which-state") (text ?text) (obj ?k) (options ?s1 ?s2)))
+  (assert (decision (model "interaction") (rule "ask-which-state-when-ambiguous") (kind "ask")
+    (change ?text) (why (str-cat "two " ?k "s in different states; the command names none"))
+    (args "id" ?id "topic" "which-state") (options ?s1 ?s2) (key ?k) (priority 10))))
+
+;;; ---- perception disagrees with the plan (Fig. 7, step 5) -------------------------------------
+
+(defrule ask-when-object-state-differs
+  (declare (salience 10))
+  (percept (subtask ?st) (found TRUE) (kind ?k) (state ?s&~""))
+  (plan-object (kind ?k) (state ?p&~""&~?s))
+  (context (user ?u))
+  (not (preference (user ?u) (key ?key&:(eq ?key (str-cat "accept-state:" ?k ":" ?p))) (value ?s)))
+  (not (decision (rule "ask-when-object-state-differs") (key ?k ?p ?s)))
+  =>
+  (bind ?id (str-cat "object-state:" ?k ":" ?p ":" ?s))
+  (bind ?text (str-cat "I found a " ?s " of " ?k ", not a " ?p ". Is a " ?s " of " ?k " O.K.?"))
+  (assert (question (id ?id) (topic "object-state") (text ?text) (obj ?k) (offered ?s)
+    (alternative ?p) (subtask ?st) (options ?s ?p)))
+  (assert (decision (model "interaction") (rule "ask-when-object-state-differs") (kind "ask")
+    (change ?text)
+    (why (str-cat "vision sees a " ?s " where the case says " ?p "; the user's preference is unknown"))
+    (args "id" ?id "topic" "object-state") (options ?s ?p) (key ?k ?p ?s) (priority 10))))
+
+;;; ---- answers the robot did not understand ----------------------------------------------------
+
+(defrule ask-again-when-answer-unclear
+  (declare (salience 10))
+  (or (answer (question ?id) (polarity "unknown"))
+      (and (answer (question ?id) (topic "which-object"|"which-state") (value "")))
+      (and (answer (question ?id) (topic "which-state") (value ?v&~""))
+           (question (id ?id) (options $?o&:(not (member$ ?v ?o))))))
+  (question (id ?id) (topic ?t) (text ?text) (obj ?k) (offered ?off) (alternative ?alt)
+    (subtask ?st) (action ?a) (attempt ?n&:(< ?n ?*max-question-attempts*)) (options $?opts))
+  (not (decision (rule "ask-again-when-answer-unclear") (key ?id)))
+  =>
+  (bind ?new (str-cat ?id "#" (+ ?n 1)))
+  (bind ?say (str-cat "Sorry, I did not understand. " ?text))
+  (assert (question (id ?new) (topic ?t) (text ?text) (obj ?k) (offered ?off) (alternative ?alt)
+    (subtask ?st) (action ?a) (attempt (+ ?n 1)) (options ?opts)))
+  (assert (decision (model "interaction") (rule "ask-again-when-answer-unclear") (kind "ask")
+    (change ?say) (why "the answer did not say yes, no or which")
+    (args "id" ?new "topic" ?t) (options ?opts) (key ?id) (priority 10))))
+
+(defrule give-up-when-answers-unclear
+  (declare (salience 10))
+  (answer (question ?id) (polarity "unknown"))
+  (question (id ?id) (text ?text) (attempt ?n&:(>= ?n ?*max-question-attempts*)))
+  (not (decision (rule "give-up-when-answers-unclear")))
+  =>
+  (assert (decision (model "interaction") (rule "give-up-when-answers-unclear") (kind "refuse")
+    (change (str-cat "I did not understand the answers to: " ?text " I stopped."))
+    (key ?id) (priority 10))))
+
+;;; ---- a recovery route ran out ----------------------------------------------------------------
+
+(defrule ask-to-retry-when-recovery-exhausted
+  (declare (salience 10))
+  (failure (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r)
+    (count ?c&:(<= ?c ?*retry-questions*)))
+  (not (decision (rule "ask-to-retry-when-recovery-exhausted") (key ?st ?a ?c)))
+  =>
+  (bind ?id (str-cat "retry:" ?st ":" ?a ":" ?c))
+  (bind ?text (str-cat "I could not complete " ?a " in " ?sn
+                       (if (eq ?r "") then "" else (str-cat " (" ?r ")")) "; try again?"))
+  (assert (question (id ?id) (topic "retry") (text ?text) (subtask ?st) (action ?a)
+    (options "yes" "no")))
+  (assert (decision (model "interaction") (rule "ask-to-retry-when-recovery-exhausted") (kind "ask")
+    (change ?text) (why "the recovery route ran out of retries")
+    (args "id" ?id "topic" "retry") (options "yes" "no") (key ?st ?a ?c) (priority 10))))
+
+(defrule give-up-after-repeated-failure
+  (declare (salience 10))
+  (failure (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r)
+    (count ?c&:(> ?c ?*retry-questions*)))
+  (not (decision (rule "give-up-after-repeated-failure") (key ?st ?a)))
+  =>
+  (assert (decision (model "interaction") (rule "give-up-after-repeated-failure") (kind "refuse")
+    (change (str-cat "I could not complete " ?a " in " ?sn " after " ?c " tries"
+                     (if (eq ?r "") then "" else (str-cat " (" ?r ")")) "; I stopped safely."))
+    (key ?st ?a) (priority 10))))
+
+(defrule retry-when-user-agrees
+  (answer (question ?id) (topic "retry") (polarity "yes"))
+  (question (id ?id) (subtask ?st) (action ?a))
+  (not (decision (rule "retry-when-user-agrees") (key ?id)))
+  =>
+  (assert (decision (model "interaction") (rule "retry-when-user-agrees") (kind "retry")
+    (change (str-cat "retry " ?a " in sub-task " ?st)) (why "the user asked to try again")
+    (args "subtask" (str-cat ?st) "action" ?a) (key ?id))))
+
+(defrule stop-when-user-declines-retry
+  (answer (question ?id) (topic "retry") (polarity "no"))
+  (question (id ?id) (subtask ?st) (action ?a))
+  (not (decision (rule "stop-when-user-declines-retry") (key ?id)))
+  =>
+  (assert (decision (model "interaction") (rule "stop-when-user-declines-retry") (kind "refuse")
+    (change (str-cat "the user chose not to retry " ?a)) (key ?id))))

@@ -1,0 +1,119 @@
+;;; The needs model (the paper's Table 3): conditions that bound the robot's behaviour but
+;;; are not in the task model: common sense, safety, and the robot's own limits, which it
+;;; knows by introspecting its capabilities (rules/robot.yaml: IDRO has two grippers, no
+;;; multi-fingered hand, a payload limit, a fixed set of effectors).
+
+;;; Vacuuming is noisy from this hour until that one (minutes after midnight: 22:00-07:00).
+(defglobal ?*late-from* = 1320 ?*late-until* = 420)
+
+;;; The effector each sub-task type needs (capability "effector" in rules/robot.yaml).
+(deftemplate subtask-needs (slot subtask) (slot effector))
+(deffacts subtask-effectors
+  (subtask-needs (subtask "Move_to_location") (effector "navigate"))
+  (subtask-needs (subtask "Grasp_object") (effector "grasp"))
+  (subtask-needs (subtask "Throw_object") (effector "throw"))
+  (subtask-needs (subtask "Open_door") (effector "open-door"))
+  (subtask-needs (subtask "Handover_object") (effector "handover"))
+  (subtask-needs (subtask "Push_object") (effector "push"))
+  (subtask-needs (subtask "Pull_object") (effector "pull"))
+  (subtask-needs (subtask "Clean_area") (effector "vacuum"))
+  (subtask-needs (subtask "Pour_liquid") (effector "pour"))
+  (subtask-needs (subtask "Place_object") (effector "grasp")))
+
+;;; ---- the robot's own limits ------------------------------------------------------------------
+
+(defrule refuse-missing-effector
+  (declare (salience 30))
+  (subtask (id ?id) (name ?n))
+  (subtask-needs (subtask ?n) (effector ?e))
+  (not (capability (name "effector") (value ?e)))
+  (not (decision (rule "refuse-missing-effector")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-missing-effector") (kind "refuse")
+    (change (str-cat "I cannot do this: sub-task " ?id " " ?n " needs to " ?e
+                     ", and I have no effector for that."))
+    (key ?e) (priority 30))))
+
+;;; Only objects the plan lifts count: the case grasps them.
+(defrule refuse-over-payload
+  (declare (salience 30))
+  (subtask (name "Grasp_object"))
+  (plan-object (kind ?k&~""))
+  (limit (name "payload-kg") (value ?max))
+  (thing (kind ?k) (mass ?m&:(> ?m ?max)))
+  (not (thing (kind ?k) (mass ?m2&:(<= ?m2 ?max))))
+  (not (decision (rule "refuse-over-payload")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-over-payload") (kind "refuse")
+    (change (str-cat "I cannot lift the " ?k ": it weighs " ?m " kg and I can carry at most "
+                     ?max " kg."))
+    (key ?k) (priority 30))))
+
+;;; Introspect capability (Fig. 7, step 12): a generic Grasp needs a multi-fingered hand;
+;;; IDRO's two grippers perform a grasp typed by the object's shape.
+(defrule typed-grasp-for-two-grippers
+  (current (subtask ?st) (name "Grasp_object"))
+  (current-action (subtask ?st) (name "Grasp"))
+  (not (capability (name "multi-fingered-hand") (value "yes")))
+  (plan-object (kind ?k) (state ?s))
+  (known-shape (kind ?k) (state ?s) (shape ?sh))
+  (not (known-shape (kind ?k) (state ?s) (source "vision") (shape ~?sh)))
+  (grasp-type (shape ?sh) (action ?typed))
+  (limit (name "grippers") (value ?g))
+  (not (decision (rule "typed-grasp-for-two-grippers") (key ?st)))
+  =>
+  (assert (decision (model "needs") (rule "typed-grasp-for-two-grippers") (kind "replace-action")
+    (change (str-cat "Grasp -> " ?typed))
+    (why (str-cat "IDRO has only " ?g " grippers, no multi-fingered hand: a " ?sh
+                  " is grasped with " ?typed))
+    (args "subtask" (str-cat ?st) "action" "Grasp" "name" ?typed) (key ?st))))
+
+(defrule refuse-unsupported-grasp-type
+  (declare (salience 30))
+  (current (subtask ?st) (name "Grasp_object"))
+  (not (capability (name "multi-fingered-hand") (value "yes")))
+  (plan-object (kind ?k) (state ?s))
+  (known-shape (kind ?k) (state ?s) (shape ?sh))
+  (not (known-shape (kind ?k) (state ?s) (source "vision") (shape ~?sh)))
+  (not (grasp-type (shape ?sh)))
+  (not (decision (rule "refuse-unsupported-grasp-type") (key ?st)))
+  =>
+  (assert (decision (model "needs") (rule "refuse-unsupported-grasp-type") (kind "refuse")
+    (change (str-cat "I cannot grasp the " ?k ": my grippers hold no " ?sh "-shaped object."))
+    (key ?st) (priority 30))))
+
+;;; ---- safety and common sense -----------------------------------------------------------------
+
+(defrule refuse-hot-drink-for-child
+  (declare (salience 30))
+  (subtask (name "Handover_object"))
+  (plan-object (kind ?k&~""))
+  (thing (kind ?k) (hot TRUE))
+  (not (thing (kind ?k) (hot FALSE)))
+  (context (user ?u))
+  (age-group (user ?u) (group "child"))
+  (not (decision (rule "refuse-hot-drink-for-child")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-hot-drink-for-child") (kind "refuse")
+    (change (str-cat "I will not hand a hot " ?k " to a child; please ask an adult."))
+    (key ?k) (priority 30))))
+
+(defrule ask-before-vacuuming-late
+  (declare (salience 10))
+  (query (category "Vacuuming"))
+  (context (time ?t) (minutes ?m&:(and (>= ?m 0) (or (>= ?m ?*late-from*) (< ?m ?*late-until*)))))
+  (not (decision (rule "ask-before-vacuuming-late")))
+  =>
+  (bind ?text (str-cat "It is late (" ?t "); vacuuming is noisy. Vacuum anyway?"))
+  (assert (question (id "late-night") (topic "late-night") (text ?text) (options "yes" "no")))
+  (assert (decision (model "needs") (rule "ask-before-vacuuming-late") (kind "ask")
+    (change ?text) (why "vacuuming between 22:00 and 07:00 wakes the household")
+    (args "id" "late-night" "topic" "late-night") (options "yes" "no") (priority 10))))
+
+(defrule stop-vacuuming-when-user-declines
+  (answer (question ?id) (topic "late-night") (polarity "no"))
+  (question (id ?id))
+  (not (decision (rule "stop-vacuuming-when-user-declines")))
+  =>
+  (assert (decision (model "needs") (rule "stop-vacuuming-when-user-declines") (kind "refuse")
+    (change "the user decided not to vacuum at night"))))

@@ -1,0 +1,24 @@
+# IDRO's body as the needs model introspects it (the paper's robot: a wheeled base, two
+# grippers and no multi-fingered hand, a ring of 12 ultrasonic sensors, a camera).
+# engine/adapt.py turns this into CLIPS facts: capability (name value), limit (name number),
+# grasp-type (shape action).
+name: IDRO
+base: wheeled
+hands:
+  grippers: 2
+  multi_fingered: false
+sensors:
+  ultrasonic: 12
+  camera: {far_field_m: 6.0, near_field_m: 0.8}
+limits:
+  payload_kg: 1.5
+  reach_m: 0.8
+  lift_min_m: 0.3
+  lift_max_m: 1.2
+# The typed grasp the grippers perform for each object shape (Fig. 7: a can -> GraspCylinder).
+# A shape not listed here cannot be grasped.
+grasp_types:
+  cylinder: GraspCylinder
+  box: GraspBox
+# What the robot can do; a sub-task needing anything else is refused (rules/needs.clp).
+effectors: [navigate, grasp, push, pull, vacuum, open-door, handover, throw, pour]

@@ -1,0 +1,229 @@
+;;; The task model (the paper's Table 3): generates the details of the task procedure and
+;;; modifies the retrieved case from the command, the ongoing dialogue and what the robot
+;;; learns while doing the task (its world model, its recent percepts).
+
+;;; A location vision reported within this many seconds is fresh enough to skip Find_object.
+(defglobal ?*fresh-memory-seconds* = 300)
+
+;;; ---- the command adapts the retrieved case ----------------------------------------------------
+
+;;; The closest case may handle another object or state than the command names (Fig. 4: the
+;;; query says Coke/Can, the closest case Cup/Glass): adopt the command's.
+(defrule set-object-from-command
+  (declare (salience 70))
+  (query (obj ?qk) (state ?qs))
+  (case (obj ?ck) (state ?cs))
+  (test (or (and (neq ?qk "") (neq ?qk ?ck)) (and (neq ?qs "") (neq ?qs ?cs))))
+  (not (decision (rule "set-object-from-command")))
+  =>
+  (bind ?k (if (eq ?qk "") then ?ck else ?qk))
+  (bind ?s (if (eq ?qs "") then ?cs else ?qs))
+  (assert (decision (model "task") (rule "set-object-from-command") (kind "set-object")
+    (change (str-cat ?ck "/" ?cs " -> " ?k "/" ?s))
+    (why (str-cat "the command asks for " ?k (if (eq ?s "") then "" else (str-cat " (" ?s ")"))
+                  "; the case was written for " ?ck "/" ?cs))
+    (args "obj" ?k "state" ?s) (priority 70))))
+
+;;; ---- what the robot already knows: skip searching -------------------------------------------
+
+(defrule skip-find-when-location-fresh
+  (subtask (id ?id) (name "Find_object") (obj ?o&~""))
+  (case (obj ?o))
+  (plan-object (kind ?k&~""))
+  (memory (kind ?k) (room ?r) (age ?a&:(< ?a ?*fresh-memory-seconds*)))
+  (not (decision (rule "skip-find-when-location-fresh") (key ?id)))
+  =>
+  (assert (decision (model "task") (rule "skip-find-when-location-fresh") (kind "remove-subtask")
+    (change (str-cat "skip sub-task " ?id " Find_object (" ?k ")"))
+    (why (str-cat "vision saw the " ?k " in the " ?r " " ?a " s ago (fresh: under "
+                  ?*fresh-memory-seconds* " s)"))
+    (args "subtask" (str-cat ?id)) (key ?id))))
+
+;;; ---- the route: where each Move_to_location starts and ends, which doors it crosses --------
+
+(defrule passage-through-door
+  (declare (salience 60))
+  (door (id ?d) (room-a ?a) (room-b ?b))
+  =>
+  (assert (passage (door ?d) (from ?a) (to ?b)))
+  (assert (passage (door ?d) (from ?b) (to ?a))))
+
+(defrule leg-to-room
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target ?t))
+  (room (id ?t))
+  =>
+  (assert (leg-target (subtask ?id) (room ?t))))
+
+(defrule leg-to-user
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target "user"))
+  (context (user ?u))
+  (person (id ?u) (room ?r))
+  =>
+  (assert (leg-target (subtask ?id) (room ?r))))
+
+(defrule leg-to-user-where-the-context-says
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target "user"))
+  (context (user ?u) (location ?r&~""))
+  (not (person (id ?u)))
+  =>
+  (assert (leg-target (subtask ?id) (room ?r))))
+
+;;; A target naming the case's object means the plan's object (it may have been adapted).
+(defrule leg-to-handled-object
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target ?t))
+  (case (obj ?t&~""))
+  (plan-object (kind ?k) (state ?s))
+  (thing (kind ?k) (state ?s) (room ?r))
+  =>
+  (assert (leg-target (subtask ?id) (room ?r))))
+
+(defrule leg-to-other-object
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target ?t&~"user"&~""))
+  (not (case (obj ?t)))
+  (not (room (id ?t)))
+  (thing (kind ?t) (room ?r))
+  =>
+  (assert (leg-target (subtask ?id) (room ?r))))
+
+(defrule leg-starts-where-the-robot-is
+  (declare (salience 58))
+  (leg-target (subtask ?id) (room ?to))
+  (not (leg-target (subtask ?p&:(< ?p ?id))))
+  (robot (room ?from&~""))
+  =>
+  (assert (leg (subtask ?id) (from ?from) (to ?to))))
+
+(defrule leg-starts-where-the-last-leg-ended
+  (declare (salience 58))
+  (leg-target (subtask ?id) (room ?to))
+  (leg-target (subtask ?p&:(< ?p ?id)) (room ?from))
+  (not (leg-target (subtask ?q&:(and (< ?q ?id) (> ?q ?p)))))
+  =>
+  (assert (leg (subtask ?id) (from ?from) (to ?to))))
+
+(defrule door-on-a-direct-leg
+  (declare (salience 56))
+  (leg (subtask ?id) (from ?a) (to ?b&~?a))
+  (passage (door ?d) (from ?a) (to ?b))
+  =>
+  (assert (leg-door (subtask ?id) (door ?d) (hop 1))))
+
+;;; No door joins the two rooms: the route goes through a room between them (a hall).
+(defrule doors-on-a-leg-through-a-hall
+  (declare (salience 56))
+  (leg (subtask ?id) (from ?a) (to ?b&~?a))
+  (not (passage (from ?a) (to ?b)))
+  (passage (door ?d1) (from ?a) (to ?m&~?b))
+  (passage (door ?d2) (from ?m) (to ?b))
+  =>
+  (assert (leg-door (subtask ?id) (door ?d1) (hop 1)))
+  (assert (leg-door (subtask ?id) (door ?d2) (hop 2))))
+
+;;; A closed door on the way: open it first, once, before the first leg that crosses it,
+;;; and in the order the route meets the doors.
+(defrule insert-open-door-for-closed-door
+  (leg-door (subtask ?id) (door ?d) (hop ?h))
+  (door (id ?d) (open FALSE))
+  (not (leg-door (subtask ?e&:(< ?e ?id)) (door ?d)))
+  (not (and (leg-door (subtask ?id) (door ?d0) (hop ?h0&:(< ?h0 ?h)))
+            (door (id ?d0) (open FALSE))
+            (not (decision (rule "insert-open-door-for-closed-door") (key ?d0)))))
+  (not (decision (rule "insert-open-door-for-closed-door") (key ?d)))
+  (leg (subtask ?id) (from ?a) (to ?b))
+  =>
+  (assert (decision (model "task") (rule "insert-open-door-for-closed-door") (kind "insert-subtask")
+    (change (str-cat "insert Open_door door:" ?d " before sub-task " ?id))
+    (why (str-cat "the door " ?d " is closed on the way from the " ?a " to the " ?b))
+    (args "before" (str-cat ?id) "name" "Open_door" "target" (str-cat "door:" ?d) "obj" "")
+    (key ?d))))
+
+;;; ---- grasping: the grasp type follows the object's shape (Fig. 7, step 11) ---------------
+
+(defrule shape-from-vision
+  (declare (salience 50))
+  (percept (found TRUE) (kind ?k) (state ?s) (shape ?sh&~""))
+  =>
+  (assert (known-shape (kind ?k) (state ?s) (shape ?sh) (source "vision"))))
+
+(defrule shape-from-world-model
+  (declare (salience 50))
+  (thing (kind ?k) (state ?s) (shape ?sh&~""))
+  =>
+  (assert (known-shape (kind ?k) (state ?s) (shape ?sh) (source "world model"))))
+
+;;; Vision overrides the world model when they disagree.
+(defrule grasp-type-from-shape
+  (current (subtask ?st) (name "Grasp_object"))
+  (current-action (subtask ?st) (name "CalculateGraspType") (value ?v))
+  (plan-object (kind ?k) (state ?s))
+  (known-shape (kind ?k) (state ?s) (shape ?sh&~?v) (source ?src))
+  (not (known-shape (kind ?k) (state ?s) (source "vision") (shape ~?sh)))
+  (not (decision (rule "grasp-type-from-shape") (key ?st)))
+  =>
+  (assert (decision (model "task") (rule "grasp-type-from-shape") (kind "set-value")
+    (change (str-cat "CalculateGraspType := " ?sh))
+    (why (str-cat "the " ?s " of " ?k " is a " ?sh " (" ?src ")"))
+    (args "subtask" (str-cat ?st) "action" "CalculateGraspType" "value" ?sh) (key ?st))))
+
+(defrule preshape-gripper-for-grasp-type
+  (current (subtask ?st) (name "Grasp_object"))
+  (current-action (subtask ?st) (name "PreshapeGripper") (value ?v))
+  (plan-object (kind ?k) (state ?s))
+  (known-shape (kind ?k) (state ?s) (shape ?sh&~?v))
+  (not (known-shape (kind ?k) (state ?s) (source "vision") (shape ~?sh)))
+  (not (decision (rule "preshape-gripper-for-grasp-type") (key ?st)))
+  =>
+  (assert (decision (model "task") (rule "preshape-gripper-for-grasp-type") (kind "set-value")
+    (change (str-cat "PreshapeGripper := " ?sh))
+    (why (str-cat "pre-shape the grippers for a " ?sh " grasp"))
+    (args "subtask" (str-cat ?st) "action" "PreshapeGripper" "value" ?sh) (key ?st))))
+
+;;; ---- the dialogue resolves an ambiguity (Fig. 7, step 7) --------------------------------------
+
+(defrule accept-perceived-state
+  (answer (question ?id) (topic "object-state") (polarity "yes"))
+  (question (id ?id) (obj ?k) (offered ?s) (alternative ?p))
+  (not (decision (rule "accept-perceived-state") (key ?id)))
+  =>
+  (assert (decision (model "task") (rule "accept-perceived-state") (kind "set-object")
+    (change (str-cat ?k "/" ?p " -> " ?k "/" ?s))
+    (why (str-cat "the user accepts a " ?s " of " ?k " instead of a " ?p))
+    (args "obj" ?k "state" ?s) (key ?id))))
+
+(defrule keep-case-state-when-user-declines
+  (answer (question ?id) (topic "object-state") (polarity "no") (value ?v))
+  (question (id ?id) (obj ?k) (offered ?s) (alternative ?p))
+  (not (decision (rule "keep-case-state-when-user-declines") (key ?id)))
+  =>
+  (bind ?want (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p))
+  (assert (decision (model "task") (rule "keep-case-state-when-user-declines") (kind "set-object")
+    (change (str-cat "keep " ?k "/" ?want))
+    (why (str-cat "the user does not want a " ?s " of " ?k "; look for a " ?want))
+    (args "obj" ?k "state" ?want) (key ?id))))
+
+(defrule set-object-from-choice
+  (answer (question ?id) (topic "which-state") (value ?v&~""))
+  (question (id ?id) (obj ?k) (options $?opts))
+  (test (member$ ?v ?opts))
+  (not (decision (rule "set-object-from-choice") (key ?id)))
+  =>
+  (assert (decision (model "task") (rule "set-object-from-choice") (kind "set-object")
+    (change (str-cat ?k " -> " ?k "/" ?v))
+    (why (str-cat "the user chose the " ?v " of " ?k))
+    (args "obj" ?k "state" ?v) (key ?id))))
+
+(defrule set-object-from-named-object
+  (answer (question ?id) (topic "which-object") (value ?v&~""))
+  (question (id ?id))
+  (query (state ?s))
+  (not (decision (rule "set-object-from-named-object") (key ?id)))
+  =>
+  (assert (decision (model "task") (rule "set-object-from-named-object") (kind "set-object")
+    (change (str-cat "object := " ?v))
+    (why (str-cat "the command did not say what; the user named the " ?v))
+    (args "obj" ?v "state" ?s) (key ?id))))

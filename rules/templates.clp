@@ -1,0 +1,120 @@
+;;; IDRO's working memory: the shared vocabulary of the four cognitive models (the paper's
+;;; Table 3). engine/adapt.py asserts these facts with Template.assert_fact, one slot value at
+;;; a time, so user text and world names are only ever string data; rules assert `decision`
+;;; facts that Python reads back as engine/decisions.py values.
+;;;
+;;; Loaded first; task.clp, interaction.clp, needs.clp and user.clp follow, in that order.
+
+;;; ---- the new problem: the command and its context ----------------------------------------
+(deftemplate query
+  (slot text (default "")) (slot category (default ""))
+  (slot obj (default "")) (slot state (default "")) (slot container (default ""))
+  (slot target (default "")) (slot destination (default "")) (slot person (default "")))
+
+(deftemplate context
+  (slot user (default "")) (slot location (default "")) (slot time (default ""))
+  (slot minutes (type INTEGER) (default -1))          ; minutes after midnight; -1: not said
+  (slot noise (default "")))
+
+;;; ---- the retrieved case (RTDL) ---------------------------------------------------------------
+(deftemplate case
+  (slot id (default "")) (slot category (default ""))
+  (slot obj (default "")) (slot state (default "")) (slot container (default "")))
+
+(deftemplate case-feature (slot name) (slot value (default "")))
+
+(deftemplate subtask
+  (slot id (type INTEGER)) (slot name (default ""))
+  (slot target (default "")) (slot obj (default "")) (slot case-ref (default "")))
+
+(deftemplate action
+  (slot subtask (type INTEGER)) (slot id (type INTEGER))
+  (slot name (default "")) (slot value (default "")))
+
+;;; What the plan handles now: starts as the case's object and follows every set-object.
+(deftemplate plan-object (slot kind (default "")) (slot state (default "")))
+
+;;; ---- the user model's profile ----------------------------------------------------------------
+(deftemplate user
+  (slot id) (slot name (default "")) (slot age (type INTEGER) (default -1))   ; -1: unknown
+  (slot relation (default "")) (slot manner (default "")))                     ; manner: override
+
+(deftemplate preference (slot user) (slot key) (slot value (default "")))
+
+;;; ---- the robot's own body (rules/robot.yaml): the needs model introspects these -----------
+(deftemplate capability (slot name) (slot value (default "")))               ; e.g. effector vacuum
+(deftemplate limit (slot name) (slot value (type FLOAT INTEGER)))            ; e.g. payload-kg 1.5
+(deftemplate grasp-type (slot shape) (slot action))                           ; cylinder GraspCylinder
+
+;;; ---- the world model ---------------------------------------------------------------------------
+(deftemplate room (slot id))
+(deftemplate thing   ; a world object ("object" is reserved in CLIPS)
+  (slot id) (slot kind (default "")) (slot state (default "")) (slot shape (default ""))
+  (slot room (default "")) (slot mass (type FLOAT INTEGER) (default 0.0))
+  (slot hot (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE)))
+(deftemplate door
+  (slot id) (slot room-a) (slot room-b)
+  (slot open (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE)))
+(deftemplate person (slot id) (slot room))
+(deftemplate robot (slot room (default "")))
+;;; What vision saw lately: an object kind, the room, seconds since it was last seen.
+(deftemplate memory (slot kind) (slot room) (slot age (type FLOAT INTEGER)))
+
+;;; ---- what happens while the plan runs --------------------------------------------------------
+(deftemplate current (slot subtask (type INTEGER)) (slot name (default ""))
+  (slot target (default "")) (slot obj (default "")))
+(deftemplate current-action (slot subtask (type INTEGER)) (slot id (type INTEGER))
+  (slot name (default "")) (slot value (default "")))
+(deftemplate percept
+  (slot subtask (type INTEGER)) (slot action (default ""))
+  (slot found (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE))
+  (slot object (default "")) (slot kind (default "")) (slot state (default ""))
+  (slot shape (default "")) (slot room (default "")))
+(deftemplate failure
+  (slot subtask (type INTEGER)) (slot subtask-name (default "")) (slot action (default ""))
+  (slot reason (default "")) (slot count (type INTEGER) (default 1)))
+(deftemplate outcome (slot success (type SYMBOL) (allowed-symbols FALSE TRUE)))
+
+;;; A question the interaction model put to the user, and the user's understood answer
+;;; (engine/answers.py: polarity yes|no|unknown and the value named, if any).
+(deftemplate question
+  (slot id) (slot topic) (slot text (default ""))
+  (slot obj (default "")) (slot offered (default "")) (slot alternative (default ""))
+  (slot subtask (type INTEGER) (default 0)) (slot action (default ""))
+  (slot attempt (type INTEGER) (default 1))
+  (multislot options))
+(deftemplate answer
+  (slot question) (slot topic) (slot polarity) (slot value (default "")) (slot text (default "")))
+
+;;; Derived facts: the user model's age group; what a leg of the route crosses (a passage is
+;;; a door seen from one side); what shape the handled object has (vision, else world model).
+(deftemplate age-group (slot user) (slot group))      ; child | adult | elderly | guest | unknown
+(deftemplate passage (slot door) (slot from) (slot to))
+(deftemplate leg-target (slot subtask (type INTEGER)) (slot room))
+(deftemplate leg (slot subtask (type INTEGER)) (slot from) (slot to))
+(deftemplate leg-door (slot subtask (type INTEGER)) (slot door) (slot hop (type INTEGER)))
+(deftemplate known-shape (slot kind) (slot state) (slot shape) (slot source))
+
+;;; ---- the models' output ----------------------------------------------------------------------
+;;; kind: an Adaptation kind (engine/decisions.py), or ask, or refuse. args: key value pairs.
+;;; For ask, change is the question's text and args hold id and topic; for refuse, change is
+;;; the reason. key: what the decision is about, so a rule decides a thing once per run.
+;;; priority: the deciding rule's salience (Python sorts by it, then rule, then fact index).
+(deftemplate decision
+  (slot model) (slot rule) (slot kind)
+  (slot change (default "")) (slot why (default ""))
+  (multislot args) (multislot options) (multislot key)
+  (slot priority (type INTEGER) (default 0)))
+
+;;; Follow every set-object in the plan's object once, in the order decided, so later rules
+;;; see the adapted plan.
+(deftemplate applied (slot decision (type INTEGER)))
+
+(defrule track-set-object
+  (declare (salience 100))
+  ?d <- (decision (kind "set-object") (args "obj" ?k "state" ?s))
+  (not (applied (decision =(fact-index ?d))))
+  ?p <- (plan-object)
+  =>
+  (modify ?p (kind ?k) (state ?s))
+  (assert (applied (decision (fact-index ?d)))))

@@ -1,0 +1,122 @@
+;;; The user model (the paper's Table 3): adaptive behaviour per user from their profile
+;;; (rules/users.yaml) and the preferences the robot has learned (Fig. 7, steps 18-19).
+
+;;; Age groups: a child is younger than this; elderly from that age on.
+(defglobal ?*child-below* = 13 ?*elderly-from* = 65)
+
+;;; ---- who the user is ---------------------------------------------------------------------
+
+(defrule user-is-a-child
+  (declare (salience 90))
+  (user (id ?u) (age ?a) (relation ?r))
+  (test (or (eq ?r "child") (and (>= ?a 0) (< ?a ?*child-below*))))
+  =>
+  (assert (age-group (user ?u) (group "child"))))
+
+(defrule user-is-elderly
+  (declare (salience 90))
+  (user (id ?u) (age ?a&:(>= ?a ?*elderly-from*)) (relation ?r&~"child"))
+  =>
+  (assert (age-group (user ?u) (group "elderly"))))
+
+(defrule user-is-a-guest
+  (declare (salience 90))
+  (user (id ?u) (age ?a&:(or (< ?a 0) (>= ?a ?*child-below*))) (relation "guest"))
+  =>
+  (assert (age-group (user ?u) (group "guest"))))
+
+(defrule user-is-an-adult
+  (declare (salience 90))
+  (user (id ?u) (age ?a&:(and (>= ?a ?*child-below*) (< ?a ?*elderly-from*)))
+    (relation ?r&~"child"&~"guest"))
+  =>
+  (assert (age-group (user ?u) (group "adult"))))
+
+(defrule user-age-is-unknown
+  (declare (salience 90))
+  (user (id ?u) (age ?a&:(< ?a 0)) (relation ?r&~"child"&~"guest"))
+  =>
+  (assert (age-group (user ?u) (group "unknown"))))
+
+;;; ---- how to hand over (Fig. 7, steps 18-19) --------------------------------------------------
+
+(defrule handover-manner-from-profile
+  (current (subtask ?st) (name "Handover_object"))
+  (current-action (subtask ?st) (name "HandOver") (value ?v))
+  (context (user ?u))
+  (user (id ?u) (manner ?m&~""&~?v))
+  (not (decision (rule "handover-manner-from-profile") (key ?st)))
+  =>
+  (assert (decision (model "user") (rule "handover-manner-from-profile") (kind "set-value")
+    (change (str-cat "HandOver := " ?m)) (why (str-cat ?u "'s profile asks for " ?m))
+    (args "subtask" (str-cat ?st) "action" "HandOver" "value" ?m) (key ?st))))
+
+(defrule handover-normally-for-young-adult
+  (current (subtask ?st) (name "Handover_object"))
+  (current-action (subtask ?st) (name "HandOver") (value ?v&~"normally"))
+  (context (user ?u))
+  (user (id ?u) (age ?a) (manner ""))
+  (age-group (user ?u) (group "adult"))
+  (not (decision (rule "handover-normally-for-young-adult") (key ?st)))
+  =>
+  (assert (decision (model "user") (rule "handover-normally-for-young-adult") (kind "set-value")
+    (change "HandOver := normally")
+    (why (str-cat ?u " is " ?a " years old: no polite manner needed"))
+    (args "subtask" (str-cat ?st) "action" "HandOver" "value" "normally") (key ?st))))
+
+(defrule handover-politely-for-elderly-or-guest
+  (current (subtask ?st) (name "Handover_object"))
+  (current-action (subtask ?st) (name "HandOver") (value ?v&~"politely"))
+  (context (user ?u))
+  (user (id ?u) (manner ""))
+  (age-group (user ?u) (group ?g&"elderly"|"guest"|"unknown"))
+  (not (decision (rule "handover-politely-for-elderly-or-guest") (key ?st)))
+  =>
+  (assert (decision (model "user") (rule "handover-politely-for-elderly-or-guest") (kind "set-value")
+    (change "HandOver := politely")
+    (why (str-cat ?u (if (eq ?g "elderly") then " is elderly"
+                      else (if (eq ?g "guest") then " is a guest" else "'s age is unknown"))
+                  ": hand over politely"))
+    (args "subtask" (str-cat ?st) "action" "HandOver" "value" "politely") (key ?st))))
+
+(defrule handover-carefully-for-child
+  (current (subtask ?st) (name "Handover_object"))
+  (current-action (subtask ?st) (name "HandOver") (value ?v&~"carefully"))
+  (context (user ?u))
+  (user (id ?u) (manner ""))
+  (age-group (user ?u) (group "child"))
+  (not (decision (rule "handover-carefully-for-child") (key ?st)))
+  =>
+  (assert (decision (model "user") (rule "handover-carefully-for-child") (kind "set-value")
+    (change "HandOver := carefully") (why (str-cat ?u " is a child: hand over slowly, low and held"))
+    (args "subtask" (str-cat ?st) "action" "HandOver" "value" "carefully") (key ?st))))
+
+;;; ---- known preferences and learning them -----------------------------------------------------
+
+;;; The user accepted this substitution before: adapt without asking again.
+(defrule apply-known-state-preference
+  (declare (salience 10))
+  (percept (found TRUE) (kind ?k) (state ?s&~""))
+  (plan-object (kind ?k) (state ?p&~""&~?s))
+  (context (user ?u))
+  (preference (user ?u) (key ?key&:(eq ?key (str-cat "accept-state:" ?k ":" ?p))) (value ?s))
+  (not (decision (rule "apply-known-state-preference") (key ?k ?p ?s)))
+  =>
+  (assert (decision (model "user") (rule "apply-known-state-preference") (kind "set-object")
+    (change (str-cat ?k "/" ?p " -> " ?k "/" ?s))
+    (why (str-cat ?u " accepted a " ?s " of " ?k " instead of a " ?p " before"))
+    (args "obj" ?k "state" ?s) (key ?k ?p ?s) (priority 10))))
+
+(defrule learn-accepted-substitution
+  (outcome (success TRUE))
+  (answer (question ?id) (topic "object-state") (polarity "yes"))
+  (question (id ?id) (obj ?k) (offered ?s) (alternative ?p))
+  (context (user ?u))
+  (not (preference (user ?u) (key ?key&:(eq ?key (str-cat "accept-state:" ?k ":" ?p))) (value ?s)))
+  (not (decision (rule "learn-accepted-substitution") (key ?k ?p)))
+  =>
+  (bind ?key (str-cat "accept-state:" ?k ":" ?p))
+  (assert (decision (model "user") (rule "learn-accepted-substitution") (kind "set-preference")
+    (change (str-cat "remember: " ?u " accepts a " ?s " of " ?k " for a " ?p))
+    (why "the user accepted the substitution and the task succeeded")
+    (args "user" ?u "key" ?key "value" ?s) (key ?k ?p))))
