@@ -96,8 +96,8 @@ async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
         app.chat.input.cursor_blink = False
         await say(app, "teach: water the plant")
         await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
-        for step in ("find the watering can", "grasp the watering can", "go to the plant",
-                     "pour the water on the plant", "done"):
+        for step in ("find the watering can", "grasp it", "go to the plant", "pour water",
+                     "put the can back", "done"):
             await say(app, step)
             await pilot.pause(0.1)
         await until(pilot, lambda: isinstance(app.interaction.pending, Asked)

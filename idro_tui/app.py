@@ -138,7 +138,7 @@ class IdroApp(App[int]):
         self._factory = session_factory
         self._queued: list[str] = []
         self._echoed: deque[str] = deque(maxlen=20)  # texts the chat already shows (Said dedupe)
-        self._asked: set[str] = set()  # question ids already in the chat
+        self._open_question: tuple[str, str] | None = None  # shown, not yet answered
         self.last_done: events.Done | None = None
         self.first_frame_at: float | None = None
         self.ready_at: float | None = None
@@ -162,6 +162,17 @@ class IdroApp(App[int]):
     def on_mount(self) -> None:
         self.query_one(ChatPane).input.focus()
         self.call_after_refresh(self._first_frame)
+
+    def on_unmount(self) -> None:
+        """Leaving: release a waiting worker, stop the robot, close the sim."""
+        self.interaction.abort()
+        if self.session is None:
+            return
+        self.session.cancel()
+        robot = getattr(self.session, "robot", None)
+        # A run still in flight ends on the cancel but may touch the robot meanwhile.
+        if robot is not None and hasattr(robot, "close") and not self.running:
+            robot.close()
 
     def _first_frame(self) -> None:
         self.first_frame_at = time.perf_counter()
@@ -250,6 +261,7 @@ class IdroApp(App[int]):
         pending = self.interaction.pending
         if isinstance(pending, Asked):
             self._echo("answer", text)
+            self._open_question = None
             self.interaction.answer(text)
             self._mode()
         elif isinstance(pending, DemonstrationWanted):
@@ -277,7 +289,7 @@ class IdroApp(App[int]):
         self.running = True
         self.trace.clear()
         self.cases.clear_in_use()
-        self._asked.clear()
+        self._open_question = None
         self.query_one(ContextBar).set_status("⟳ running", "busy")
         self._run(text, self.query_one(ContextBar).time)
 
@@ -342,9 +354,9 @@ class IdroApp(App[int]):
         self._mode()
 
     def _show_question(self, q: events.Question) -> None:
-        if q.id in self._asked:
-            return
-        self._asked.add(q.id)
+        if self._open_question == (q.id, q.text):
+            return  # the Question event and the Interaction's request: shown once
+        self._open_question = (q.id, q.text)
         opts = f"  [{' / '.join(q.options)}]" if q.options else ""
         self.chat.add("question", q.text + opts)
 
