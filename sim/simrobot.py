@@ -21,6 +21,7 @@ from sim.render import Renderer
 
 HANDLERS = {**act_move.HANDLERS, **act_manip.HANDLERS, **act_household.HANDLERS}
 _STOP = object()
+_FRAMES = object()  # wake-up: serve pending snapshot requests
 
 
 class SimRobot:
@@ -32,6 +33,7 @@ class SimRobot:
         self._render_size = render_size
         self._cancel = threading.Event()
         self._inbox: queue.Queue[Any] = queue.Queue()
+        self._frames: queue.Queue[queue.Queue[Any]] = queue.Queue()
         self._sim: Sim | None = None
         self._renderer: Renderer | None = None
         self._closed = False
@@ -50,6 +52,9 @@ class SimRobot:
             item = self._inbox.get()
             if item is _STOP:
                 break
+            if item is _FRAMES:
+                self._serve_frames()
+                continue
             fn, reply = item
             try:
                 reply.put((True, fn()))
@@ -58,6 +63,18 @@ class SimRobot:
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+    def _serve_frames(self) -> None:
+        """Render for every waiting snapshot(); runs between control ticks and between calls."""
+        while True:
+            try:
+                reply = self._frames.get_nowait()
+            except queue.Empty:
+                return
+            try:
+                reply.put((True, self._renderer.render(self.sim.data)))  # type: ignore[union-attr]
+            except Exception as exc:
+                reply.put((False, exc))
 
     def _call(self, fn: Callable[[], Any]) -> Any:
         if self._closed:
@@ -96,6 +113,7 @@ class SimRobot:
             if self._renderer is not None:
                 self._renderer.close()
             self._renderer = Renderer(self._sim.model, *self._render_size)
+            self._sim.on_tick = self._serve_frames  # live frames while an action runs
 
         self._call(build)
 
@@ -174,7 +192,19 @@ class SimRobot:
         return self._call(st)
 
     def snapshot(self, path: str | None = None) -> np.ndarray:
-        frame = self._call(lambda: self._renderer.render(self.sim.data))  # type: ignore[union-attr]
+        """A frame now: served at the next control tick even while an action is running."""
+        if self._closed:
+            raise RuntimeError("SimRobot is closed")
+        if threading.current_thread() is self._thread:
+            self._serve_frames()
+            frame = self._renderer.render(self.sim.data)  # type: ignore[union-attr]
+        else:
+            reply: queue.Queue[Any] = queue.Queue(maxsize=1)
+            self._frames.put(reply)
+            self._inbox.put(_FRAMES)
+            ok, frame = reply.get()
+            if not ok:
+                raise frame
         if path is not None:
             from PIL import Image
 

@@ -150,3 +150,21 @@ def test_process_that_snapshots_and_exits_prints_nothing_on_stderr(tmp_path):
     assert done.returncode == 0
     assert done.stderr == ""
     assert (tmp_path / "x.png").exists()
+
+
+def test_snapshots_arrive_while_the_robot_drives(robot):
+    import threading
+    import time
+
+    robot.load_world("default")
+    robot.execute(req("InvokePathPlanner", target="bedroom"))
+    done = []
+    driver = threading.Thread(target=lambda: done.append(robot.execute(req("Navigation"))))
+    driver.start()
+    while robot.sim.sim_time < 1.0 and driver.is_alive():
+        time.sleep(0.002)
+    frame = robot.snapshot()
+    taken_at = robot.sim.sim_time
+    driver.join()
+    assert done[0].ok and frame.shape == (240, 320, 3)
+    assert taken_at < done[0].sim_time - 1.0  # served mid-drive, not after it
