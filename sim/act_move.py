@@ -105,9 +105,7 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def identify_user(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    pid = person_id(sim, req, req.target if req.target and req.target != "" else "user")
-    if pid is None:
-        pid = person_id(sim, req, "user")
+    pid = (person_id(sim, req, req.target) if req.target else None) or person_id(sim, req, "user")
     body = sim.body_pos(f"person_{pid}")
     x, y, _ = sim.base_pose()
     dist = math.hypot(body[0] - x, body[1] - y)

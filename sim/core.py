@@ -367,8 +367,7 @@ class Sim:
         if tilt < 60:
             return
         mouth = self.site_pos(f"{container}_top")
-        place = next(p for p in self.world.places if p.id == target) if target in {
-            p.id for p in self.world.places} else None
+        place = next((p for p in self.world.places if p.id == target), None)
         if place is not None:
             cx, cy = place.position
             radius = max(place.size[0], place.size[1]) / 2
