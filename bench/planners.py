@@ -34,9 +34,9 @@ REPO = Path(__file__).resolve().parent.parent
 SECTION = "## Planning time vs HTN and PDDL"
 FULL_SIZES = [(r, o) for r in (5, 20, 100) for o in (10, 100, 1000)]
 QUICK_SIZES = [(5, 10), (20, 100)]
-SYSTEMS = ("idro", "gtpyhop", "fast-downward", "pyperplan")
-TITLES = {"idro": "IDRO", "gtpyhop": "GTPyhop (HTN)", "fast-downward": "Fast Downward lama-first",
-          "pyperplan": "pyperplan"}
+SYSTEMS = ("idro", "idro-core", "gtpyhop", "fast-downward", "pyperplan")
+TITLES = {"idro": "IDRO", "idro-core": "IDRO w/o CLIPS adapt", "gtpyhop": "GTPyhop (HTN)",
+          "fast-downward": "Fast Downward lama-first", "pyperplan": "pyperplan"}
 MEMORY_LIMIT = 8 << 30  # bytes of address space a PDDL child may take
 
 
@@ -73,12 +73,29 @@ class Cell:
 # ---- IDRO and GTPyhop run in this process -------------------------------------------------
 
 class IdroRunner:
-    def __init__(self, n_cases: int = 1000) -> None:
-        from bench.planning.idro_side import make_cases, make_planner
+    """One IDRO planner kept for the whole study, as a robot keeps it between commands.
+
+    `system` "idro" is engine.planner.Planner (understand, retrieve, CLIPS adaptation, route);
+    "idro-core" is the same road without the cognitive models (bench/planning/idro_side.py's
+    LocalPlanner), to show what adaptation costs.
+    """
+
+    def __init__(self, system: str = "idro", n_cases: int = 1000) -> None:
+        from bench.planning.idro_side import LocalPlanner, make_cases, make_planner
         from engine.query import Context
 
-        self.planner, self.label = make_planner(make_cases(n_cases))
+        cases = make_cases(n_cases)
+        self.system = system
+        if system == "idro":
+            self.planner, self.label = make_planner(cases)
+        else:
+            self.planner = LocalPlanner(cases)
+            self.label = self.planner.label
         self.cold_ms: dict[tuple[int, int], float] = {}
+        self.asking: dict[tuple[int, int], int] = {}  # plans that would ask the user first
+        self.plans = 0
+        # (size, median ms there first, plans made since, median ms there again at the end)
+        self.drift: tuple[tuple[int, int], float | None, int, float | None] | None = None
         # A robot has its lexicon, rules and index loaded before the first command: warm up once.
         warm = make_house(3, 2, seed=99)
         self.planner.plan(COMMAND, Context(user=USER, location=warm.user_room), warm.world())
@@ -89,13 +106,19 @@ class IdroRunner:
 
         world = problem.world()
         context = Context(user=USER, location=problem.user_room, time="13:00")
-        cell = Cell("idro", problem.size)
+        cell = Cell(self.system, problem.size)
         for i in range(reps):
             t = time.perf_counter()
             plan = self.planner.plan(COMMAND, context, world)
             ms = (time.perf_counter() - t) * 1000
+            self.plans += 1
             if i == 0:
-                self.cold_ms[problem.size] = ms
+                self.cold_ms.setdefault(problem.size, ms)
+            if getattr(plan, "open_questions", ()):
+                self.asking[problem.size] = self.asking.get(problem.size, 0) + 1
+            if getattr(plan, "refused", ""):
+                cell.record(ms, None, problem, f"refused: {plan.refused}")
+                continue
             cell.record(ms, to_steps(plan, world, USER), problem)
         return cell
 
@@ -171,14 +194,14 @@ def run_pddl(problem: Problem, engine: str, reps: int, timeout: float, budget: f
 
 def run_study(sizes: Sequence[tuple[int, int]], *, timeout: float, reps: int = 5,
               systems: Sequence[str] = SYSTEMS, budget: float = 90.0,
-              log: Callable[[str], None] = print) -> tuple[list[Cell], IdroRunner | None]:
-    idro = IdroRunner() if "idro" in systems else None
+              log: Callable[[str], None] = print) -> tuple[list[Cell], dict[str, IdroRunner]]:
+    runners = {s: IdroRunner(s) for s in systems if s.startswith("idro")}
     cells = []
     for r, o in sizes:
         problem = make_house(r, o)
         for system in systems:
-            if system == "idro":
-                cell = idro.run(problem, max(reps, 21))
+            if system in runners:
+                cell = runners[system].run(problem, max(reps, 21))
             elif system == "gtpyhop":
                 cell = run_gtpyhop(problem, max(reps, 7))
             else:
@@ -186,7 +209,13 @@ def run_study(sizes: Sequence[tuple[int, int]], *, timeout: float, reps: int = 5
             cells.append(cell)
             med = f"{cell.median_ms:.2f} ms" if cell.median_ms is not None else cell.failure
             log(f"R={r:<4} O={o:<5} {system:<14} {med} ({cell.solved}/{cell.runs} valid)")
-    return cells, idro
+    # Drift probe: the first size again, after every plan the runner has made in the study.
+    for runner in runners.values():
+        first = next(c for c in cells if c.system == runner.system)
+        plans = runner.plans
+        again = runner.run(make_house(*first.size), max(reps, 21))
+        runner.drift = (first.size, first.median_ms, plans, again.median_ms)
+    return cells, runners
 
 
 def time_rooms(rooms: int = 100, objects: int = 1000) -> str:
@@ -247,7 +276,7 @@ def plot(cells: Sequence[Cell], systems: Sequence[str], timeout: float, path: Pa
     x = {s: i for i, s in enumerate(sizes)}
     by = {(c.system, c.size): c for c in cells}
     fig, ax = plt.subplots(figsize=(9, 5), dpi=110)
-    markers = {"idro": "o", "gtpyhop": "s", "fast-downward": "^", "pyperplan": "D"}
+    markers = {"idro": "o", "idro-core": "P", "gtpyhop": "s", "fast-downward": "^", "pyperplan": "D"}
     for s in systems:
         xs, ys, tx = [], [], []
         for size in sizes:
@@ -289,13 +318,24 @@ def write_section(doc: Path, body: str) -> None:
     doc.write_text(text)
 
 
-def report(cells: Sequence[Cell], idro: IdroRunner | None, systems: Sequence[str], timeout: float,
-           command: str, wall_s: float) -> str:
-    cold = ""
-    if idro is not None and idro.cold_ms:
-        firsts = list(idro.cold_ms.values())
-        cold = (f" IDRO's first call on each house (its room graph not yet cached) took "
-                f"{statistics.median(firsts):.2f} ms median, {max(firsts):.2f} ms at most.")
+def report(cells: Sequence[Cell], runners: dict[str, IdroRunner], systems: Sequence[str],
+           timeout: float, command: str, wall_s: float) -> str:
+    notes = []
+    for runner in runners.values():
+        title = TITLES[runner.system]
+        firsts = list(runner.cold_ms.values())
+        notes.append(f"{title}: planner `{runner.label}`; its first call on each house took "
+                     f"{statistics.median(firsts):.2f} ms median, {max(firsts):.2f} ms at most.")
+        asks = sum(runner.asking.values())
+        if asks:
+            notes.append(f"{title}: {asks} plans hold an open question for the user (e.g. can "
+                         "instead of glass); they are timed and validated like the others.")
+        drift = runner.drift
+        if drift and drift[1] is not None and drift[3] is not None:
+            (r, o), before, plans, after = drift
+            notes.append(f"{title}: drift probe — R={r}/O={o} took {before:.2f} ms at the start "
+                         f"and {after:.2f} ms after {plans} plans on the same planner.")
+    idro_notes = "\n".join(f"- {n}" for n in notes)
     return f"""
 `{command}` (wall time {wall_s / 60:.1f} min, {os.cpu_count()} CPUs, shared with other work).
 
@@ -305,10 +345,11 @@ seeded random spanning tree plus R/10 extra doors) holding O objects. One valida
 every plan (right object picked, each move along a door, the user ends holding the coke);
 length counts moves + pick + handover. Median planning-call time in ms: building the world
 model, the HTN state or the PDDL problem is not timed; IDRO is timed from command text to
-an adapted, routed plan over a 1000-case base, median of 21 calls
-(planner: {idro.label if idro else "—"}). PDDL planners run in a child process per run,
-bounded by {timeout:g} s (a timeout counts as unsolved), at most 5 runs or 90 s per cell;
-GTPyhop 7 runs.{cold}
+an adapted, routed plan over a 1000-case base, median of 21 calls on one planner kept for the
+whole study. PDDL planners run in a child process per run, bounded by {timeout:g} s (a timeout
+counts as unsolved), at most 5 runs or 90 s per cell; GTPyhop 7 runs.
+
+{idro_notes}
 
 {table(cells, systems, timeout)}
 
@@ -338,10 +379,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"unknown systems {sorted(unknown)}; choose from {', '.join(SYSTEMS)}")
     sizes = QUICK_SIZES if args.quick else FULL_SIZES
     t0 = time.perf_counter()
-    cells, idro = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
+    cells, runners = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
     wall = time.perf_counter() - t0
     command = "python -m bench.planners " + " ".join(argv if argv is not None else sys.argv[1:])
-    body = report(cells, idro, systems, timeout, command.strip(), wall)
+    body = report(cells, runners, systems, timeout, command.strip(), wall)
     print(body)
     if args.write or not args.quick:
         write_section(REPO / "docs" / "benchmarks.md", body)

@@ -83,13 +83,13 @@ def test_validator_rejects_a_handover_away_from_the_user(house):
 
 
 def test_every_system_plans_the_same_valid_shortest_route(house):
-    cells, idro = planners.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
+    cells, runners = planners.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
     assert {c.system for c in cells} == set(planners.SYSTEMS)
     shortest = len(_good_plan(house))
     for cell in cells:
         assert cell.solved == cell.runs >= 1, (cell.system, cell.failure)
         assert cell.length == shortest, cell.system
-    assert idro is not None and idro.cold_ms
+    assert runners["idro"].cold_ms and runners["idro"].drift is not None
 
 
 def test_a_timeout_counts_as_unsolved_in_the_table():
