@@ -13,6 +13,7 @@ time, killed at the time bound (recorded as a timeout, i.e. unsolved).
 from __future__ import annotations
 
 import argparse
+import json
 import multiprocessing as mp
 import os
 import resource
@@ -21,7 +22,7 @@ import statistics
 import sys
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 if __package__ in (None, ""):  # run as a script: make the repository importable
@@ -32,6 +33,7 @@ from bench.planning.validate import Step, validate  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 SECTION = "## Planning time vs HTN and PDDL"
+RAW = Path(__file__).resolve().parent / "planning" / "last_run.json"  # raw results of the last run
 FULL_SIZES = [(r, o) for r in (5, 20, 100) for o in (10, 100, 1000)]
 QUICK_SIZES = [(5, 10), (20, 100)]
 SYSTEMS = ("idro", "idro-core", "gtpyhop", "fast-downward", "pyperplan")
@@ -318,8 +320,40 @@ def write_section(doc: Path, body: str) -> None:
     doc.write_text(text)
 
 
-def report(cells: Sequence[Cell], runners: dict[str, IdroRunner], systems: Sequence[str],
-           timeout: float, command: str, wall_s: float) -> str:
+def findings(cells: Sequence[Cell], timeout: float) -> list[str]:
+    """The targets, checked against the numbers of this run."""
+    out = []
+    by = {(c.system, c.size): c for c in cells}
+    big = max(c.size for c in cells)
+    for system in ("idro", "idro-core"):
+        mine = [c for c in cells if c.system == system]
+        if not mine:
+            continue
+        meds = [c.median_ms for c in mine if c.median_ms is not None]
+        valid = all(c.solved == c.runs for c in mine)
+        if not meds:
+            continue
+        ok = max(meds) <= 5.0
+        out.append(f"{TITLES[system]}: median {min(meds):.2f}–{max(meds):.2f} ms over the sizes "
+                   f"(max/min {max(meds) / min(meds):.1f}×); ≤ 5 ms at every size: "
+                   f"{'yes' if ok else 'no'}; every plan valid: {'yes' if valid else 'no'}.")
+        me = by.get((system, big))
+        if me is None or me.median_ms is None:
+            continue
+        beats = []
+        for other in ("gtpyhop", "fast-downward", "pyperplan"):
+            c = by.get((other, big))
+            if c is None:
+                continue
+            if c.median_ms is None:
+                beats.append(f"{TITLES[other]} unsolved within {timeout:g} s")
+            else:
+                beats.append(f"{TITLES[other]} {c.median_ms / me.median_ms:.1f}× its time")
+        out.append(f"{TITLES[system]} at R={big[0]}/O={big[1]}: " + "; ".join(beats) + ".")
+    return out
+
+
+def runner_notes(runners: dict[str, IdroRunner]) -> list[str]:
     notes = []
     for runner in runners.values():
         title = TITLES[runner.system]
@@ -335,6 +369,12 @@ def report(cells: Sequence[Cell], runners: dict[str, IdroRunner], systems: Seque
             (r, o), before, plans, after = drift
             notes.append(f"{title}: drift probe — R={r}/O={o} took {before:.2f} ms at the start "
                          f"and {after:.2f} ms after {plans} plans on the same planner.")
+    return notes
+
+
+def report(cells: Sequence[Cell], notes: Sequence[str], systems: Sequence[str],
+           timeout: float, command: str, wall_s: float) -> str:
+    notes = [*notes, *findings(cells, timeout)]
     idro_notes = "\n".join(f"- {n}" for n in notes)
     return f"""
 `{command}` (wall time {wall_s / 60:.1f} min, {os.cpu_count()} CPUs, shared with other work).
@@ -369,6 +409,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="runs per PDDL cell (IDRO 21, GTPyhop 7 at least)")
     parser.add_argument("--systems", default=",".join(SYSTEMS),
                         help="comma-separated subset of " + ",".join(SYSTEMS))
+    parser.add_argument("--from-json", metavar="FILE", type=Path,
+                        help="re-render the report and plot from a previous run's raw results")
     parser.add_argument("--write", action="store_true",
                         help="write docs/benchmarks.md and docs/planning_time.png (default: full run)")
     args = parser.parse_args(argv)
@@ -378,11 +420,23 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         parser.error(f"unknown systems {sorted(unknown)}; choose from {', '.join(SYSTEMS)}")
     sizes = QUICK_SIZES if args.quick else FULL_SIZES
-    t0 = time.perf_counter()
-    cells, runners = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
-    wall = time.perf_counter() - t0
-    command = "python -m bench.planners " + " ".join(argv if argv is not None else sys.argv[1:])
-    body = report(cells, runners, systems, timeout, command.strip(), wall)
+    if args.from_json:
+        raw = json.loads(args.from_json.read_text())
+        cells = [Cell(**{**c, "size": tuple(c["size"])}) for c in raw["cells"]]
+        notes, systems, timeout = raw["notes"], raw["systems"], raw["timeout"]
+        command, wall = raw["command"], raw["wall_s"]
+    else:
+        t0 = time.perf_counter()
+        cells, runners = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
+        wall = time.perf_counter() - t0
+        notes = runner_notes(runners)
+        command = "python -m bench.planners " + " ".join(argv if argv is not None else sys.argv[1:])
+        command = command.strip()
+    if args.write or not args.quick:
+        RAW.write_text(json.dumps({"command": command, "wall_s": wall, "timeout": timeout,
+                                   "systems": list(systems), "notes": notes,
+                                   "cells": [asdict(c) for c in cells]}, indent=1))
+    body = report(cells, notes, systems, timeout, command, wall)
     print(body)
     if args.write or not args.quick:
         write_section(REPO / "docs" / "benchmarks.md", body)
