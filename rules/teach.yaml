@@ -3,8 +3,11 @@
 # A domain expert edits this file.
 
 # The robot asks to be taught when the closest case is farther than this (normalised
-# Fig. 4 distance, 0..1): beyond it, adapting the case would change most of what it is.
-threshold: 0.45
+# Fig. 4 distance, 0..1). The paper adapts its own Fig. 4 pair (coke/can vs cup/glass, an
+# hour apart) at 0.55, and in the shipped library a command's nearest case of the same task
+# reaches about 0.65 ("push the chair" -> push-book-away), so teaching starts above 0.7:
+# there most features differ and adapting would rewrite the case rather than reuse it.
+threshold: 0.7
 
 # A step's verb phrase must match one of the phrases below at least this well (rapidfuzz
 # ratio, 0..100; one typo in a five-letter verb scores about 89). Below it, the step is

@@ -46,8 +46,22 @@ def _watering_case(mapper: StepMapper) -> Case:
     return build_case("water the plant", query, _map_all(mapper, WATERING), "water-the-plant")
 
 
-def test_teach_threshold_is_the_documented_value() -> None:
-    assert TEACH_THRESHOLD == 0.45
+def test_the_papers_fig4_pair_is_close_enough_to_adapt_rather_than_teach() -> None:
+    from engine.model import ContextFeature
+    from engine.similarity import Retriever
+
+    cup = Case("fig4-cup", "Carrying", "cup", "glass", context=tuple(
+        ContextFeature(n, t, v) for n, t, v in (
+            ("Location", "string", "bedroom"), ("Identity", "string", "father"),
+            ("Time", "time", "01:00"), ("Target", "string", "kitchen"), ("Noise", "string", "calm"))))
+    query = {"Location": "bedroom", "Identity": "father", "Time": "00:00", "TaskCategory": "Carrying",
+             "Target": "kitchen", "Object": "coke", "State": "can", "Noise": "calm"}
+    nothing_alike = {"Location": "kitchen", "Identity": "guest", "Time": "13:00",
+                     "TaskCategory": "Vacuuming", "Target": "bedroom", "Object": "book",
+                     "State": "box", "Noise": "noisy"}
+    retriever = Retriever.from_cases([cup])
+    assert retriever.retrieve(query, k=1)[0].distance < TEACH_THRESHOLD
+    assert retriever.retrieve(nothing_alike, k=1)[0].distance > TEACH_THRESHOLD
 
 
 def test_find_step_maps_to_find_object_with_far_field_vision(mapper: StepMapper) -> None:
