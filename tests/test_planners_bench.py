@@ -118,3 +118,20 @@ def test_writing_the_section_leaves_other_sections_alone(tmp_path):
     doc.write_text(text + "\n## Later\n\nkept.\n")
     planners.write_section(doc, "third")
     assert "## Later\n\nkept." in doc.read_text() and "third" in doc.read_text()
+
+
+def test_report_from_saved_results_names_the_targets(tmp_path):
+    problem = make_house(5, 10)
+    cells = []
+    for system, ms in (("idro", 2.0), ("gtpyhop", 9.0), ("fast-downward", None)):
+        cell = planners.Cell(system, problem.size)
+        if ms is None:
+            cell.record(0.0, None, problem, "timeout")
+        else:
+            cell.record(ms, _good_plan(problem), problem)
+        cells.append(cell)
+    body = planners.report(cells, ["a note"], ["idro", "gtpyhop", "fast-downward"], 60, "cmd", 1.0)
+    assert "- a note" in body
+    assert "≤ 5 ms at every size: yes" in body
+    assert "GTPyhop (HTN) 4.5× its time" in body
+    assert "Fast Downward lama-first unsolved within 60 s" in body
