@@ -1,4 +1,4 @@
-# The can slips from the gripper once; the grasp is retried.
+# The can slips from the gripper once; the robot asks whether to try again.
 name: fault_slip
 description: "The grasped can slips once and is grasped again"
 user: son
@@ -9,4 +9,5 @@ faults:
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.
-expect: {outcome: success, asks: 1}
+  - answer: "yes"   # "it slipped; try again?"
+expect: {outcome: success, asks: 2}

@@ -1,9 +1,9 @@
-# Throwing: put an empty can into the wastebasket.
+# Throwing: the coke can goes into the wastebasket.
 name: throw_can
-description: "Throw the empty can into the wastebasket"
+description: "Throw the coke can into the wastebasket"
 user: father
 context: {location: bedroom, time: "21:00", noise: calm}
 world: default
 turns:
-  - say: Throw the can into the wastebasket
+  - say: Throw the coke can into the wastebasket
 expect: {outcome: success}
