@@ -1,7 +1,12 @@
 """Teaching by text demonstration: plain-words steps become sub-tasks, actions and a valid case."""
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
 from datetime import datetime
+from pathlib import Path
 
 import pytest
 
@@ -20,6 +25,7 @@ from engine.teach import (
 )
 from engine.validate import validate_case
 
+REPO = Path(__file__).resolve().parent.parent
 WATERING = ["find the watering can", "grasp it", "go to the plant", "pour water", "put the can back"]
 
 
@@ -181,18 +187,31 @@ def test_render_tree_shows_every_subtask_and_action(mapper: StepMapper) -> None:
     assert any("on failure: back to 3.2" in line for line in lines)
 
 
-@pytest.mark.sim
-def test_taught_watering_case_runs_in_the_simulated_house_and_puts_the_can_back() -> None:
-    from engine.robot import ActionRequest
-    from sim import SimRobot
+def _run(scenario: Path, cases: Path) -> tuple[int, list[dict], str]:
+    env = {**os.environ, "MUJOCO_GL": "osmesa"}
+    proc = subprocess.run([sys.executable, "-m", "idro_tui.cli", "run", str(scenario), "--json",
+                           "--cases", str(cases)], cwd=REPO, env=env, capture_output=True,
+                          text=True, timeout=300)
+    return proc.returncode, [json.loads(line) for line in proc.stdout.splitlines()], proc.stderr
 
-    case = _watering_case(StepMapper())
-    with SimRobot("default") as robot:
-        for st in case.subtasks:
-            for a in st.actions:
-                out = robot.execute(ActionRequest(a.name, a.value, st.name, st.target, st.obj,
-                                                  user="father"))
-                assert out.ok, f"{st.id}.{a.id} {a.name}: {out.reason}"
-        can = next(o for o in robot.world_facts().objects if o.kind == "watering_can")
-        assert can.room == "kitchen" and not can.held
-        assert robot.status().holding is None
+
+@pytest.mark.sim
+def test_teach_scenario_learns_the_task_and_the_next_request_reuses_it(tmp_path: Path) -> None:
+    cases = tmp_path / "cases"
+    code, events, err = _run(REPO / "scenarios" / "teach_water_plant.yaml", cases)
+    assert code == 0, err
+    taught = next(e for e in events if e["event"] == "taught")
+    assert taught["steps"] == WATERING
+    assert any(e["event"] == "retained" and e["novel"] for e in events)
+    assert (cases / f"{taught['case_id']}.xml").is_file()
+    assert not (REPO / "cases" / f"{taught['case_id']}.xml").exists()
+    pours = [e for e in events if e["event"] == "action" and e["action"] == "Pour"]
+    assert pours and pours[-1]["status"] == "completed"
+
+    again = tmp_path / "again.yaml"
+    again.write_text("user: father\ncontext: {location: bedroom, time: '11:00'}\n"
+                     "turns: [say: water the plant]\n", encoding="utf-8")
+    code, events, err = _run(again, cases)
+    assert code == 0, err
+    assert not any(e["event"] == "question" and e["id"] == "teach" for e in events)
+    assert events[-1] == {"event": "done", "outcome": "success", "reason": ""}
