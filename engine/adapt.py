@@ -15,6 +15,8 @@ from typing import Any
 
 import clips
 import yaml
+from clips._clips import ffi, lib
+from clips.common import environment_builder
 
 from engine import paths
 from engine.answers import interpret, load_words
@@ -28,10 +30,43 @@ from engine.users import UserStore
 RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user.clp")
 _RUN_LIMIT = 10_000  # a run that fires this many rules is looping: a bug in the rules
 _TRUE, _FALSE = clips.Symbol("TRUE"), clips.Symbol("FALSE")
-_TEMPLATES = ("query", "context", "case", "case-feature", "subtask", "action", "plan-object",
-              "user", "preference", "capability", "limit", "grasp-type", "room", "thing", "door",
-              "person", "robot", "memory", "current", "current-action", "percept", "failure",
-              "outcome", "answer")
+
+
+class _Asserter:
+    """Asserts a template fact slot value by slot value, like Template.assert_fact.
+
+    Leaner than clipspy's wrapper (no Fact object is made, retained and released): start()
+    asserts some sixty facts per run and this halves its time. Values go through the C API
+    as typed values; nothing is parsed.
+    """
+
+    def __init__(self, env: clips.Environment) -> None:
+        self._env = env._env
+        self._builder = environment_builder(self._env, "fact")
+        self._names: dict[str, bytes] = {}
+
+    def __call__(self, template: str, **slots: Any) -> None:
+        env, builder, names = self._env, self._builder, self._names
+        if lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
+            raise clips.CLIPSError(env)
+        for slot, value in slots.items():
+            name = names.get(slot) or names.setdefault(slot, slot.encode())
+            val = ffi.new("CLIPSValue *")
+            if isinstance(value, clips.Symbol):
+                val.value = lib.CreateSymbol(env, value.encode())
+            elif isinstance(value, str):
+                val.value = lib.CreateString(env, value.encode())
+            elif isinstance(value, bool) or not isinstance(value, int | float):
+                raise TypeError(f"slot {slot}: {value!r} is not a string or a number")
+            elif isinstance(value, int):
+                val.value = lib.CreateInteger(env, value)
+            else:
+                val.value = lib.CreateFloat(env, value)
+            if lib.FBPutSlot(builder, name, val) != 0:
+                lib.FBAbort(builder)
+                raise ValueError(f"cannot put {value!r} in slot {slot} of {template}")
+        if lib.FBAssert(builder) == ffi.NULL and lib.FBError(env) != lib.FBE_NO_ERROR:
+            raise clips.CLIPSError(env)
 
 
 def load_capabilities(path: Path) -> dict[str, Any]:
@@ -93,15 +128,25 @@ class CognitiveModels:
         self.users = users if users is not None else UserStore(self.rules_dir / "users.yaml")
         caps = capabilities if capabilities is not None else load_capabilities(
             self.rules_dir / "robot.yaml")
-        self._caps = capability_facts(caps)
+        self._caps = capability_facts(caps)  # asserted once: forget-run keeps them
         self._words = load_words(self.rules_dir / "answers.yaml")
         self._env = clips.Environment()
         for name in RULE_FILES:
             self._env.load(str(self.rules_dir / name))
-        self._t = {name: self._env.find_template(name) for name in _TEMPLATES}
+        self._put = _Asserter(self._env)
+        self._decisions = self._env.find_template("decision")
+        self._forget_run = self._env.find_function("forget-run")
+        self._env.reset()  # the models' tables (deffacts); then the robot's body, once
+        symbols, limits, grasps = self._caps
+        for name, value in symbols:
+            self._put("capability", name=name, value=value)
+        for name, number in limits:
+            self._put("limit", name=name, value=number)
+        for shape, action in grasps:
+            self._put("grasp-type", shape=shape, action=action)
         self._returned: set[int] = set()
-        self._current: list[Any] = []
         self._failures: Counter[tuple[int, str]] = Counter()
+        self._turn = 0  # counts before_subtask calls in this run
         self._query: Query | None = None
         self._case: Case | None = None
         self._world: WorldFacts | None = None
@@ -112,67 +157,61 @@ class CognitiveModels:
     def start(self, query: Query, case: Case, world: WorldFacts, *,
               memory: Mapping[str, tuple[str, float]] | None = None) -> list[Decision]:
         profile = self.users.get(query.context.user)
-        env, t = self._env, self._t
-        env.reset()
+        put = self._put
+        self._forget_run()
         self._returned.clear()
-        self._current = []
         self._failures.clear()
+        self._turn = 0
         self._query, self._case, self._world = query, case, world
         self.rules_fired = 0
         c = query.context
-        t["query"].assert_fact(text=query.text, category=query.task_category, obj=query.obj,
+        put("query", text=query.text, category=query.task_category, obj=query.obj,
                                state=query.state, container=query.container, target=query.target,
                                destination=query.destination, person=query.person)
-        t["context"].assert_fact(user=c.user, location=c.location, time=c.time,
+        put("context", user=c.user, location=c.location, time=c.time,
                                  minutes=minutes_of(c.time), noise=c.noise)
-        t["case"].assert_fact(id=case.id, category=case.task_category, obj=case.handling_object,
+        put("case", id=case.id, category=case.task_category, obj=case.handling_object,
                               state=case.object_state, container=case.container)
         for f in case.context:
-            t["case-feature"].assert_fact(name=f.name, value=f.value)
+            put("case-feature", name=f.name, value=f.value)
         for st in case.subtasks:
-            t["subtask"].assert_fact(id=st.id, name=st.name, target=st.target, obj=st.obj,
+            put("subtask", id=st.id, name=st.name, target=st.target, obj=st.obj,
                                      **{"case-ref": st.case_ref or ""})
             for a in st.actions:
-                t["action"].assert_fact(subtask=st.id, id=a.id, name=a.name, value=a.value)
-        t["plan-object"].assert_fact(kind=case.handling_object, state=case.object_state)
-        t["user"].assert_fact(id=profile.id, name=profile.name,
+                put("action", subtask=st.id, id=a.id, name=a.name, value=a.value)
+        put("plan-object", kind=case.handling_object, state=case.object_state)
+        put("user", id=profile.id, name=profile.name,
                               age=-1 if profile.age is None else profile.age,
                               relation=profile.relation, manner=profile.manner or "")
         for key, value in sorted(profile.preferences.items()):
-            t["preference"].assert_fact(user=profile.id, key=key, value=value)
-        symbols, limits, grasps = self._caps
-        for name, value in symbols:
-            t["capability"].assert_fact(name=name, value=value)
-        for name, number in limits:
-            t["limit"].assert_fact(name=name, value=number)
-        for shape, action in grasps:
-            t["grasp-type"].assert_fact(shape=shape, action=action)
+            put("preference", user=profile.id, key=key, value=value)
         for room in world.rooms:
-            t["room"].assert_fact(id=room)
+            put("room", id=room)
         for o in world.objects:
-            t["thing"].assert_fact(id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
+            put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
                                    mass=float(o.mass), hot=_TRUE if o.hot else _FALSE)
         for d in world.doors:
-            t["door"].assert_fact(id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
+            put("door", id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
                                   open=_TRUE if d.open else _FALSE)
         for person, room in sorted(world.people.items()):
-            t["person"].assert_fact(id=person, room=room)
-        t["robot"].assert_fact(room=world.robot_room)
+            put("person", id=person, room=room)
+        put("robot", room=world.robot_room)
         for kind, (room, age) in sorted((memory or {}).items()):
-            t["memory"].assert_fact(kind=kind, room=room, age=float(age))
+            put("memory", kind=kind, room=room, age=float(age))
         return self._run()
 
     def before_subtask(self, subtask: SubTask) -> list[Decision]:
         """Grasp type and typed grasp before Grasp_object; hand-over manner before Handover."""
         self._require_run()
-        for fact in self._current:
-            fact.retract()
-        t = self._t
-        self._current = [t["current"].assert_fact(subtask=subtask.id, name=subtask.name,
-                                                  target=subtask.target, obj=subtask.obj)]
-        self._current += [t["current-action"].assert_fact(subtask=subtask.id, id=a.id,
-                                                          name=a.name, value=a.value)
-                          for a in subtask.actions]
+        # The rules forget the previous sub-task (templates.clp): Python retracting facts it
+        # holds leaves CLIPS garbage that is reported when the environment is destroyed.
+        self._turn += 1
+        put = self._put
+        put("current", subtask=subtask.id, name=subtask.name, target=subtask.target,
+                                 obj=subtask.obj, turn=self._turn)
+        for a in subtask.actions:
+            put("current-action", subtask=subtask.id, id=a.id, name=a.name,
+                                            value=a.value, turn=self._turn)
         return self._run()
 
     def perceived(self, subtask: SubTask, action: AtomicAction,
@@ -187,7 +226,7 @@ class CognitiveModels:
                 value = getattr(known, name)
             return "" if value is None else str(value)
 
-        self._t["percept"].assert_fact(
+        self._put("percept",
             subtask=subtask.id, action=action.name,
             found=_TRUE if percepts.get("found", True) else _FALSE,
             object=str(percepts.get("object") or ""), kind=field("kind"), state=field("state"),
@@ -204,7 +243,7 @@ class CognitiveModels:
             vocabulary = {o.state for o in self._world.objects}
         vocabulary.discard("")
         reading = interpret(text, ask, sorted(vocabulary), words=self._words)
-        self._t["answer"].assert_fact(question=ask.id, topic=ask.topic, polarity=reading.polarity,
+        self._put("answer", question=ask.id, topic=ask.topic, polarity=reading.polarity,
                                       value=reading.value or "", text=text)
         return self._run()
 
@@ -212,7 +251,7 @@ class CognitiveModels:
         """A recovery route ran out: ask to try again, or give up after repeated failure."""
         self._require_run()
         self._failures[(subtask.id, action.name)] += 1
-        self._t["failure"].assert_fact(subtask=subtask.id, action=action.name, reason=reason,
+        self._put("failure", subtask=subtask.id, action=action.name, reason=reason,
                                        count=self._failures[(subtask.id, action.name)],
                                        **{"subtask-name": subtask.name})
         return self._run()
@@ -220,7 +259,7 @@ class CognitiveModels:
     def finished(self, success: bool) -> list[Decision]:
         """User-model learning; set-preference decisions are persisted in the UserStore."""
         self._require_run()
-        self._t["outcome"].assert_fact(success=_TRUE if success else _FALSE)
+        self._put("outcome", success=_TRUE if success else _FALSE)
         decisions = self._run()
         for d in decisions:
             if isinstance(d, Adaptation) and d.kind == "set-preference":
@@ -241,8 +280,7 @@ class CognitiveModels:
         if fired >= _RUN_LIMIT:
             raise RuntimeError(f"the cognitive models fired {fired} rules: a loop in rules/*.clp")
         self.rules_fired += fired
-        fresh = [f for f in self._env.facts()
-                 if f.template.name == "decision" and f.index not in self._returned]
+        fresh = [f for f in self._decisions.facts() if f.index not in self._returned]
         fresh.sort(key=lambda f: (-f["priority"], f["rule"], f.index))
         self._returned.update(f.index for f in fresh)
         return [_decision(f) for f in fresh]

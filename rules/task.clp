@@ -81,6 +81,17 @@
   =>
   (assert (leg-target (subtask ?id) (room ?r))))
 
+;;; The world has the object only in another state (a can for the case's glass): go there.
+(defrule leg-to-handled-object-in-another-state
+  (declare (salience 60))
+  (subtask (id ?id) (name "Move_to_location") (target ?t))
+  (case (obj ?t&~""))
+  (plan-object (kind ?k) (state ?s))
+  (not (thing (kind ?k) (state ?s)))
+  (thing (kind ?k) (room ?r))
+  =>
+  (assert (leg-target (subtask ?id) (room ?r))))
+
 (defrule leg-to-other-object
   (declare (salience 60))
   (subtask (id ?id) (name "Move_to_location") (target ?t&~"user"&~""))

@@ -61,10 +61,11 @@
 (deftemplate memory (slot kind) (slot room) (slot age (type FLOAT INTEGER)))
 
 ;;; ---- what happens while the plan runs --------------------------------------------------------
+;;; The sub-task about to run; turn counts before_subtask calls, the newest one is current.
 (deftemplate current (slot subtask (type INTEGER)) (slot name (default ""))
-  (slot target (default "")) (slot obj (default "")))
+  (slot target (default "")) (slot obj (default "")) (slot turn (type INTEGER) (default 0)))
 (deftemplate current-action (slot subtask (type INTEGER)) (slot id (type INTEGER))
-  (slot name (default "")) (slot value (default "")))
+  (slot name (default "")) (slot value (default "")) (slot turn (type INTEGER) (default 0)))
 (deftemplate percept
   (slot subtask (type INTEGER)) (slot action (default ""))
   (slot found (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE))
@@ -106,6 +107,21 @@
   (multislot args) (multislot options) (multislot key)
   (slot priority (type INTEGER) (default 0)))
 
+;;; Only the newest sub-task is current.
+(defrule forget-previous-subtask
+  (declare (salience 200))
+  (current (turn ?now))
+  ?old <- (current (turn ?t&:(< ?t ?now)))
+  =>
+  (retract ?old))
+
+(defrule forget-previous-subtask-actions
+  (declare (salience 200))
+  (current (turn ?now))
+  ?old <- (current-action (turn ?t&:(< ?t ?now)))
+  =>
+  (retract ?old))
+
 ;;; Follow every set-object in the plan's object once, in the order decided, so later rules
 ;;; see the adapted plan.
 (deftemplate applied (slot decision (type INTEGER)))
@@ -118,3 +134,10 @@
   =>
   (modify ?p (kind ?k) (state ?s))
   (assert (applied (decision (fact-index ?d)))))
+
+;;; A new task run forgets the last one (engine/adapt.py calls this instead of reset): the
+;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
+(deffunction forget-run ()
+  (bind ?keep (create$ capability limit grasp-type handles-object subtask-needs initial-fact))
+  (progn$ (?f (get-fact-list))
+    (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
