@@ -5,13 +5,61 @@ import os
 
 os.environ["IDRO_IMAGE"] = "halfcell"  # pinned: terminal probing under pytest picks text
 
-from test_app_standin import fig7_midrun_events, standin_factory  # noqa: E402
+from pathlib import Path  # noqa: E402
 
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from engine import events as ev  # noqa: E402
 from idro_tui.app import IdroApp  # noqa: E402
 
+pytestmark = pytest.mark.sim
 
-def make_app() -> IdroApp:
-    return IdroApp(session_factory=standin_factory(), clock=lambda: "12:00")
+
+@pytest.fixture
+def make_app(case_dir: Path):
+    """The real session on a copy of cases/; the run itself is scripted events (fixed timings)."""
+    return lambda: IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
+
+
+def fig7_midrun_events() -> list[ev.Event]:
+    """Fig. 7's run up to navigating to the coke, with fixed timings and a fixed frame."""
+    feats = {"Location": ("bedroom", "bedroom", 3, 0.0), "Identity": ("father", "father", 3, 0.0),
+             "Time": ("12:00", "01:00", 3, 0.04), "TaskCategory": ("Carrying", "Carrying", 5, 0.0),
+             "Target": ("kitchen", "kitchen", 3, 0.0), "Object": ("coke", "coke", 5, 0.0),
+             "State": ("", "glass", 3, 0.5), "Noise": ("calm", "calm", 2, 0.0)}
+    frame = np.zeros((120, 160, 3), dtype=np.uint8)
+    frame[:60] = (150, 190, 230)  # a wall
+    frame[60:] = (120, 90, 60)  # the floor
+    frame[40:90, 70:90] = (200, 20, 30)  # the can
+    out: list[ev.Event] = [
+        ev.Said("Bring me a coke", "father"),
+        ev.Understood({"TaskCategory": "Carrying", "Object": "coke", "State": "", "Target": "kitchen"}),
+        ev.Retrieved("bring-glass-of-coke", 0.1291, {
+            n: {"query": q, "case": c, "weight": w, "distance": d, "contribution": round(w * d * d, 3)}
+            for n, (q, c, w, d) in feats.items()}, (("bring-can-of-coke-to-guest", 0.2113),)),
+        ev.Adapted("needs", "grippers-substitute-typed-grasp", "3.5 Grasp → GraspCylinder"),
+        ev.Adapted("user", "no-polite-manner-for-adults", "6.1 HandOver := normally"),
+        ev.SubtaskEvent(1, "Find_object", "started", total=6),
+        ev.ActionEvent(1, "FindLocationFromVision", "started", 1, 1, "far-field"),
+        ev.ActionEvent(1, "FindLocationFromVision", "completed", 1, 1, "far-field", elapsed=0.4),
+        ev.Question("object-state", "I found a can of coke, not a glass. Is a can O.K.?",
+                    options=("can", "glass")),
+        ev.Said("A can of coke is also O.K.", "father"),
+        ev.Adapted("interaction", "ask-when-object-state-differs", "coke/glass → coke/can"),
+        ev.SubtaskEvent(1, "Find_object", "completed", total=6),
+        ev.SubtaskEvent(2, "Move_to_location", "started", total=6),
+        ev.ActionEvent(2, "InvokePathPlanner", "started", 1, 1, "shortest"),
+        ev.ActionEvent(2, "InvokePathPlanner", "completed", 1, 1, "shortest", elapsed=0.1),
+        ev.ActionEvent(2, "Navigation", "started", 1, 2),
+        ev.ActionEvent(2, "Navigation", "failed", 1, 2, reason="blocked", elapsed=2.1),
+        ev.RecoveryEvent(2, "Navigation", "2.1", 2, "blocked"),
+        ev.ActionEvent(2, "InvokePathPlanner", "started", 2, 1, "shortest"),
+        ev.ActionEvent(2, "InvokePathPlanner", "completed", 2, 1, "shortest", elapsed=0.1),
+        ev.ActionEvent(2, "Navigation", "started", 2, 2),
+        ev.Snapshot("navigating to the coke", None, frame),
+    ]
+    return out
 
 
 async def _ready(pilot) -> None:
@@ -28,19 +76,19 @@ async def _midrun(pilot) -> None:
     app.chat.input.value = ""
     for event in fig7_midrun_events():
         app.show_event(event)
-    app.cases.show_case("bring-coke-glass")
+    app.cases.show_case("bring-glass-of-coke")
     await pilot.pause(0.2)
 
 
-def test_main_screen_mid_run_160x48(snap_compare) -> None:
+def test_main_screen_mid_run_160x48(snap_compare, make_app) -> None:
     assert snap_compare(make_app(), terminal_size=(160, 48), run_before=_midrun)
 
 
-def test_main_screen_mid_run_120x40(snap_compare) -> None:
+def test_main_screen_mid_run_120x40(snap_compare, make_app) -> None:
     assert snap_compare(make_app(), terminal_size=(120, 40), run_before=_midrun)
 
 
-def test_help_screen(snap_compare) -> None:
+def test_help_screen(snap_compare, make_app) -> None:
     async def run_before(pilot) -> None:
         await _ready(pilot)
         await pilot.press("f1")

@@ -105,6 +105,10 @@ class CaseBrowser(Vertical):
         yield Static("", id="case-problems")
         yield Static("", id="case-detail")
 
+    def on_mount(self) -> None:
+        self.query_one("#case-problems").display = False
+        self.query_one("#case-detail").display = False
+
     @property
     def tree(self) -> Tree[str]:
         return self.query_one("#case-tree", Tree)
@@ -185,7 +189,9 @@ class CaseBrowser(Vertical):
     def _detail(self, case_id: str) -> None:
         case = self.cases.get(case_id)
         if case is not None:
-            self.query_one("#case-detail", Static).update(case_details(case))
+            detail = self.query_one("#case-detail", Static)
+            detail.update(case_details(case))
+            detail.display = True
 
     @on(Input.Changed, "#case-filter")
     def _filter(self, event: Input.Changed) -> None:

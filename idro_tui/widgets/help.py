@@ -1,43 +1,53 @@
 """The help screen (F1 or ?): what the panes show and how to drive the robot."""
 from __future__ import annotations
 
+from rich.table import Table
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import VerticalScroll
 from textual.screen import ModalScreen
-from textual.widgets import Markdown
+from textual.widgets import Static
 
-HELP = """\
-# IDRO — help
+INTRO = (
+    "Type a command in the chat, e.g. [b]Bring me a coke[/b]. The robot retrieves the closest case "
+    "from your case base (RTCD), adapts it with its cognitive models and runs it in the simulated "
+    "house. When it asks a question (highlighted), what you type next answers it.\n\n"
+    "[b]Teach a task[/b]: [cyan]teach: water the plant[/cyan], then one step per line "
+    "([cyan]find the watering can[/cyan], [cyan]grasp it[/cyan], ...) and [cyan]done[/cyan]. "
+    "The robot shows the tree it understood, asks you to confirm, runs it and stores the taught "
+    "case (✎ in the case browser)."
+)
+PANES = (
+    ("Cases", "your RTCD: case → sub-tasks → atomic actions (↩ 2.1 ×2: a recovery route); "
+              "▶ in use, ★ new, ✎ taught; the problems of bad case files"),
+    ("Chat", "your commands and answers, the robot's replies and questions"),
+    ("Trace", "each atomic action as it runs: ⟳ running, ✓ done, ✗ failed, ↻ retry, "
+              "↩ a recovery route taken, ⚙ an adaptation (model·rule)"),
+    ("Snapshot", "the latest camera frame of the simulation"),
+    ("Retrieval", "Fig. 4: per feature its weight, the query's and the case's value, the contribution"),
+)
+KEYS = (
+    ("Escape / ctrl+s", "stop the run (the robot stops, puts down what it holds, stows its arm)"),
+    ("ctrl+p", "command palette: show case, replay last run, switch user, reset the world, "
+               "take snapshot, stop the run"),
+    ("ctrl+t", "take a snapshot"),
+    ("ctrl+r", "replay the last run in the trace"),
+    ("ctrl+w", "reset the world"),
+    ("ctrl+f", "filter the cases"),
+    ("Up / Down", "earlier commands in the chat input"),
+    ("F1 / ?", "this help (Escape closes it)"),
+    ("ctrl+q", "quit"),
+)
 
-Type a command in the chat, e.g. **Bring me a coke**. The robot retrieves the closest case
-from your case base (RTCD), adapts it with its cognitive models and runs it in the simulated
-house. When it asks a question (highlighted), what you type next answers it.
 
-**Teach a task**: `teach: water the plant`, then one step per line (`go to the kitchen`,
-`grasp the watering can`, ...) and `done`. The robot shows the tree it understood, asks you to
-confirm, runs it and stores the taught case (✎ in the case browser).
-
-| pane | shows |
-|---|---|
-| Cases | your RTCD: case → sub-tasks → atomic actions (`↩ 2.1 ×2`: recovery route) |
-| | ▶ in use, ★ new, ✎ taught; the problems of bad case files |
-| Chat | your commands and answers, the robot's replies and questions |
-| Trace | each atomic action as it runs: ⟳ running, ✓ done, ✗ failed, ↻ retry |
-| | ↩ a recovery route taken, ⚙ an adaptation (model·rule) |
-| Snapshot | the latest camera frame of the simulation |
-| Retrieval | Fig. 4: per feature its weight, the query's and the case's value, the contribution |
-
-| key | does |
-|---|---|
-| Escape / ctrl+s | stop the run (the robot stops, puts down what it holds, stows its arm) |
-| ctrl+p | command palette: show case, replay last run, switch user, reset the world, take snapshot, stop |
-| ctrl+t | take a snapshot |
-| ctrl+r | replay the last run in the trace |
-| Up / Down | earlier commands in the chat input |
-| F1 / ? | this help |
-| ctrl+q | quit |
-"""
+def _table(title: str, rows: tuple[tuple[str, str], ...]) -> Table:
+    table = Table(title=title, title_justify="left", title_style="bold", expand=True,
+                  show_header=False, box=None, padding=(0, 1))
+    table.add_column(style="bold cyan", no_wrap=True)
+    table.add_column(ratio=1)
+    for a, b in rows:
+        table.add_row(a, b)
+    return table
 
 
 class HelpScreen(ModalScreen[None]):
@@ -45,4 +55,7 @@ class HelpScreen(ModalScreen[None]):
 
     def compose(self) -> ComposeResult:
         with VerticalScroll(id="help-box"):
-            yield Markdown(HELP)
+            yield Static("[b]IDRO — help[/b]\n\n" + INTRO + "\n")
+            yield Static(_table("Panes", PANES))
+            yield Static("")
+            yield Static(_table("Keys", KEYS))

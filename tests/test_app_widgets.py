@@ -1,0 +1,103 @@
+"""The panes on their own, in a bare host App, fed typed values and events."""
+from __future__ import annotations
+
+import os
+
+os.environ["IDRO_IMAGE"] = "halfcell"  # pinned: terminal probing under pytest picks text
+
+from textual.app import App, ComposeResult  # noqa: E402
+from textual.widget import Widget  # noqa: E402
+
+from engine import events as ev  # noqa: E402
+from engine.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask  # noqa: E402
+from idro_tui.widgets.case_browser import CaseBrowser  # noqa: E402
+from idro_tui.widgets.chat import HistoryInput  # noqa: E402
+from idro_tui.widgets.help import HelpScreen  # noqa: E402
+from idro_tui.widgets.trace import TracePane  # noqa: E402
+
+
+class Host(App[None]):
+    def __init__(self, widget: Widget) -> None:
+        super().__init__()
+        self.widget = widget
+
+    def compose(self) -> ComposeResult:
+        yield self.widget
+
+
+def grasp_case(case_id: str = "grasp", source: str = "hand-written") -> Case:
+    acts = (AtomicAction(1, "CalculateGraspType", "cylinder"),
+            AtomicAction(2, "InvokeArmMotionPlanner"),
+            AtomicAction(3, "PreshapeGripper", "cylinder", Recovery("3.2", 2)))
+    return Case(case_id, "Carrying", "coke", "can", "can",
+                (ContextFeature("Location", "string", "kitchen"),),
+                (SubTask(3, "Grasp_object", obj="coke", actions=acts),), Provenance(source))
+
+
+async def test_trace_row_goes_running_failed_then_retried_and_done() -> None:
+    pane = TracePane()
+    async with Host(pane).run_test(size=(120, 30)) as pilot:
+        await pilot.pause()
+        pane.handle(ev.SubtaskEvent(3, "Grasp_object", "started", total=6))
+        pane.handle(ev.ActionEvent(3, "PreshapeGripper", "started", 1, 3, "cylinder"))
+        assert list(pane.statuses.values()) == ["running"]
+        pane.handle(ev.ActionEvent(3, "PreshapeGripper", "failed", 1, 3, "cylinder", "no contact", 0.4))
+        pane.handle(ev.RecoveryEvent(3, "PreshapeGripper", "3.2", 2, "no contact"))
+        pane.handle(ev.ActionEvent(3, "PreshapeGripper", "started", 2, 3, "cylinder"))
+        assert list(pane.statuses.values()) == ["failed", "recovery", "retried"]
+        pane.handle(ev.ActionEvent(3, "PreshapeGripper", "completed", 2, 3, "cylinder", elapsed=0.3))
+        pane.handle(ev.Adapted("needs", "typed-grasp-for-two-grippers", "Grasp -> GraspCylinder"))
+        await pilot.pause()
+        rows = pane.rows()
+        assert rows[0] == ("✗ failed", "3.3", "PreshapeGripper", "cylinder", "1", "0.4s", "no contact")
+        assert rows[1][0] == "↩ back" and rows[1][3] == "→ 3.2"
+        assert rows[2][0] == "✓ done" and rows[2][4] == "2"
+        assert rows[3][0] == "⚙ adapt" and rows[3][6] == "needs·typed-grasp-for-two-grippers"
+        assert str(pane.query_one("#trace-subtask").render()) == "3/6 Grasp_object"
+
+
+async def test_case_tree_shows_values_recovery_routes_and_marks() -> None:
+    browser = CaseBrowser()
+    async with Host(browser).run_test(size=(120, 30)) as pilot:
+        await pilot.pause()
+        bad = "bad.xml:4: unknown atomic action 'Fly'; see rules/taxonomy.yaml"
+        browser.load({"grasp": grasp_case()}, [bad])
+        browser.add_case(grasp_case("taught-grasp", "taught"))
+        browser.mark("taught-grasp", "taught")
+        browser.mark("taught-grasp", "retained")  # a taught case stays marked taught
+        browser.mark("grasp", "in-use")
+        await pilot.pause()
+        labels = [str(n.label) for n in browser.tree.root.children]
+        assert labels[0].startswith("▶ grasp  Carrying coke can  [kitchen]")
+        assert labels[1].startswith("✎ taught taught-grasp")
+        leaves = [str(leaf.label) for leaf in browser.tree.root.children[0].children[0].children]
+        assert leaves == ["3.1 CalculateGraspType = cylinder", "3.2 InvokeArmMotionPlanner",
+                          "3.3 PreshapeGripper = cylinder  ↩ 3.2 ×2"]
+        assert "bad.xml:4" in str(browser.query_one("#case-problems").render())
+
+
+async def test_history_input_recalls_earlier_entries() -> None:
+    inp = HistoryInput()
+    async with Host(inp).run_test(size=(80, 10)) as pilot:
+        await pilot.pause()
+        inp.focus()
+        inp.remember("teach: water the plant")
+        inp.remember("go to the kitchen")
+        await pilot.press("up")
+        assert inp.value == "go to the kitchen"
+        await pilot.press("up", "up")
+        assert inp.value == "teach: water the plant"
+        await pilot.press("down", "down")
+        assert inp.value == ""
+
+
+async def test_help_screen_opens_and_closes_on_escape() -> None:
+    host = Host(Widget())
+    async with host.run_test(size=(120, 40)) as pilot:
+        await pilot.pause()
+        host.push_screen(HelpScreen())
+        await pilot.pause()
+        assert isinstance(host.screen, HelpScreen)
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(host.screen, HelpScreen)
