@@ -6,7 +6,7 @@
 ;;; A question asked this many times without an understood answer ends the task.
 (defglobal ?*max-question-attempts* = 3)
 ;;; How many times the robot offers to retry after a recovery route ran out.
-(defglobal ?*retry-questions* = 2)
+(defglobal ?*retry-questions* = 1)
 
 ;;; Task categories whose command must name an object, and what to ask when it does not.
 (deftemplate handles-object (slot category) (slot question))
@@ -98,6 +98,8 @@
     (key ?id) (priority 10))))
 
 ;;; ---- a recovery route ran out ----------------------------------------------------------------
+;;; The Robot Task Manager reads the answer itself: yes grants one more round of the route,
+;;; anything else ends the task as failed. A route that runs out again is given up.
 
 (defrule ask-to-retry-when-recovery-exhausted
   (declare (salience 10))
@@ -124,20 +126,3 @@
     (change (str-cat "I could not complete " ?a " in " ?sn " after " ?c " tries"
                      (if (eq ?r "") then "" else (str-cat " (" ?r ")")) "; I stopped safely."))
     (key ?st ?a) (priority 10))))
-
-(defrule retry-when-user-agrees
-  (answer (question ?id) (topic "retry") (polarity "yes"))
-  (question (id ?id) (subtask ?st) (action ?a))
-  (not (decision (rule "retry-when-user-agrees") (key ?id)))
-  =>
-  (assert (decision (model "interaction") (rule "retry-when-user-agrees") (kind "retry")
-    (change (str-cat "retry " ?a " in sub-task " ?st)) (why "the user asked to try again")
-    (args "subtask" (str-cat ?st) "action" ?a) (key ?id))))
-
-(defrule stop-when-user-declines-retry
-  (answer (question ?id) (topic "retry") (polarity "no"))
-  (question (id ?id) (subtask ?st) (action ?a))
-  (not (decision (rule "stop-when-user-declines-retry") (key ?id)))
-  =>
-  (assert (decision (model "interaction") (rule "stop-when-user-declines-retry") (kind "refuse")
-    (change (str-cat "the user chose not to retry " ?a)) (key ?id))))

@@ -334,11 +334,7 @@ def test_exhausted_recovery_asks_to_retry_then_gives_up(models: CognitiveModels)
     nav = sub(case, 5).actions[1]
     ask = only(models.exhausted(sub(case, 5), nav, "blocked"), "ask-to-retry-when-recovery-exhausted")
     assert ask.topic == "retry" and "Navigation" in ask.text and "blocked" in ask.text
-    retry = only(models.answered(ask, "yes, try again"), "retry-when-user-agrees")
-    assert (retry.kind, dict(retry.args)) == ("retry", {"subtask": "5", "action": "Navigation"})
-    ask2 = only(models.exhausted(sub(case, 5), nav, "blocked"), "ask-to-retry-when-recovery-exhausted")
-    assert ask2.id != ask.id
-    assert isinstance(only(models.answered(ask2, "no"), "stop-when-user-declines-retry"), Refuse)
+    assert models.answered(ask, "yes, try again") == []  # the manager grants the retry
     gave_up = only(models.exhausted(sub(case, 5), nav, "blocked"), "give-up-after-repeated-failure")
     assert isinstance(gave_up, Refuse)
 
