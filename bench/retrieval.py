@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import itertools
+import os
 import random
 import re
 import statistics
@@ -116,13 +117,17 @@ def cycle(fn, args: list, *rest):
     return lambda: fn(next(it), *rest)
 
 
-def median_ms(fn, repeats: int) -> float:
+def timings_ms(fn, repeats: int) -> list[float]:
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
         fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times) * 1e3
+        times.append((time.perf_counter() - start) * 1e3)
+    return times
+
+
+def median_ms(fn, repeats: int) -> float:
+    return statistics.median(timings_ms(fn, repeats))
 
 
 def run(sizes: list[int], cbr_max: int, n_queries: int, k: int = 5) -> list[dict]:
@@ -143,8 +148,10 @@ def run(sizes: list[int], cbr_max: int, n_queries: int, k: int = 5) -> list[dict
         build_s = time.perf_counter() - t0
         for q in qs[:3]:  # warm the per-query caches, as in a running session
             retriever.retrieve(q, k)
-        ours = median_ms(cycle(retriever.retrieve, qs, k), max(n_queries, 3))
-        row = {"n": n, "ours_ms": ours, "bytes_per_case": retriever.nbytes / n, "build_s": build_s,
+        times = timings_ms(cycle(retriever.retrieve, qs, k), max(n_queries, 3))
+        ours = statistics.median(times)
+        row = {"n": n, "ours_ms": ours, "best_ms": min(times), "load": os.getloadavg()[0],
+               "bytes_per_case": retriever.nbytes / n, "build_s": build_s,
                "cbrkit_ms": None, "ratio": None, "agree": None}
         if keep:
             import cbrkit
@@ -172,15 +179,15 @@ def _same_up_to_ties(theirs: list[str], mine: list[str], retriever: Retriever, q
     return int(d_theirs == d_mine)
 
 
-HEADER = ("| cases | IDRO top-5 (median ms) | index bytes/case | build (s) | cbrkit top-5 (ms) "
-          "| speed-up | same top-5 |")
+HEADER = ("| cases | IDRO top-5 median (best) ms | index bytes/case | build (s) | cbrkit top-5 (ms) "
+          "| speed-up | same top-5 | load avg |")
 
 
 def _line(r: dict) -> str:
     cbr = f"{r['cbrkit_ms']:.1f}" if r["cbrkit_ms"] is not None else "—"
     ratio = f"{r['ratio']:.0f}×" if r["ratio"] is not None else "—"
-    return (f"| {r['n']:,} | {r['ours_ms']:.3f} | {r['bytes_per_case']:.0f} | {r['build_s']:.1f} | "
-            f"{cbr} | {ratio} | {r['agree'] or '—'} |")
+    return (f"| {r['n']:,} | {r['ours_ms']:.3f} ({r['best_ms']:.3f}) | {r['bytes_per_case']:.0f} | "
+            f"{r['build_s']:.1f} | {cbr} | {ratio} | {r['agree'] or '—'} | {r['load']:.1f} |")
 
 
 def write_docs(rows: list[dict], command: str) -> None:
@@ -189,10 +196,12 @@ def write_docs(rows: list[dict], command: str) -> None:
         "",
         f"`{command}` (synthetic case bases over the default eight features; median of the query set;",
         "index bytes = the packed 16-bit joint code columns plus one 8-byte id reference per case;",
-        "cbrkit 0.14 runs the same model as local similarity 1 − d² with a weighted mean).",
+        "cbrkit 0.14 runs the same model as local similarity 1 − d² with a weighted mean; speed-up =",
+        "cbrkit median / IDRO median; `load avg` is the 1-minute load when measured: the machine is a",
+        f"shared {os.cpu_count()}-CPU box, so medians taken under load run several times the quiet figures).",
         "",
         HEADER,
-        "|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|",
         *(_line(r) for r in rows),
         "",
         "Targets: ≤ 1 ms at 100k, ≤ 10 ms at 1M, ≤ 64 B/case, ≥ 500× faster than cbrkit at 100k.",
