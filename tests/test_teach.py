@@ -199,7 +199,7 @@ def _run(scenario: Path, cases: Path) -> tuple[int, list[dict], str]:
 def test_teach_scenario_learns_the_task_and_the_next_request_reuses_it(tmp_path: Path) -> None:
     cases = tmp_path / "cases"
     code, events, err = _run(REPO / "scenarios" / "teach_water_plant.yaml", cases)
-    assert code == 0, err
+    assert code == 0, (err, events[-3:])
     taught = next(e for e in events if e["event"] == "taught")
     assert taught["steps"] == WATERING
     assert any(e["event"] == "retained" and e["novel"] for e in events)
@@ -212,6 +212,6 @@ def test_teach_scenario_learns_the_task_and_the_next_request_reuses_it(tmp_path:
     again.write_text("user: father\ncontext: {location: bedroom, time: '11:00'}\n"
                      "turns: [say: water the plant]\n", encoding="utf-8")
     code, events, err = _run(again, cases)
-    assert code == 0, err
+    assert code == 0, (err, events[-3:])
     assert not any(e["event"] == "question" and e["id"] == "teach" for e in events)
     assert events[-1] == {"event": "done", "outcome": "success", "reason": ""}
