@@ -107,7 +107,7 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
     known = set(lex.known_words)
     out = []
     for tok in tokens:
-        if tok in known or any(s in known for s in _plural_forms(tok)):
+        if tok in known or any(s in known for s in singulars(tok)):
             out.append(tok)
             continue
         fixed = lex.correct_word(tok)
@@ -119,10 +119,6 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
     return out
 
 
-def _plural_forms(tok: str) -> list[str]:
-    return singulars(tok)
-
-
 def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
     """Greedy longest-phrase matching; a plural falls back to its singular."""
     out: list[_Mention] = []
@@ -132,7 +128,7 @@ def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
             toks = tuple(tokens[i:i + n])
             senses = lex.phrases.get(toks)
             if senses is None:
-                senses = next((lex.phrases[c] for c in ((*toks[:-1], s) for s in _plural_forms(toks[-1]))
+                senses = next((lex.phrases[c] for c in ((*toks[:-1], s) for s in singulars(toks[-1]))
                                if c in lex.phrases), None)
             if senses is not None:
                 out.append(_Mention(i, " ".join(toks), tuple(senses)))

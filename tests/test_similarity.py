@@ -217,3 +217,44 @@ def test_a_case_base_directory_may_hold_its_own_feature_model(tmp_path):
     (tmp_path / "features.yaml").write_text(text)
     assert FeatureModel.load(tmp_path).weights["Object"] == 50
     assert FeatureModel.load().weights["Object"] == 5
+
+
+def test_number_and_boolean_features_rank_like_brute_force(tmp_path):
+    (tmp_path / "features.yaml").write_text(
+        "features:\n"
+        "  - {name: TaskCategory, type: string, weight: 5, source: task_category, vocabulary: [tasks]}\n"
+        "  - {name: Battery, type: float, weight: 2, range: 100, source: context, missing: ignore}\n"
+        "  - {name: Floors, type: integer, weight: 1, range: 4, source: context}\n"
+        "  - {name: Door, type: boolean, weight: 1, source: context}\n")
+    model, lex = FeatureModel.load(tmp_path), Lexicon.load()
+    rng = random.Random(5)
+
+    def case(i: int) -> Case:
+        ctx = {"Battery": rng.choice(["", "5", "50.5", "99", "120"]),
+               "Floors": rng.choice(["1", "2", "", "3"]), "Door": rng.choice(["yes", "no", "true", ""])}
+        return Case(f"n-{i:03d}", rng.choice(["Carrying", "Pushing"]), context=tuple(
+            ContextFeature(k, "string", v) for k, v in ctx.items() if v))
+
+    cases = [case(i) for i in range(200)]
+    retriever = Retriever.from_cases(cases, model, lex)
+    for q in ({"TaskCategory": "Carrying", "Battery": "40", "Floors": "2", "Door": "on"},
+              {"TaskCategory": "Pushing", "Battery": "", "Floors": "x", "Door": "false"}):
+        got = [(m.distance, m.case_id) for m in retriever.retrieve(q, k=6)]
+        want = []
+        for c in cases:
+            values = model.case_values(c)
+            pairs = []
+            for f in model.features:
+                d = local_distance(f, q.get(f.name, ""), values[f.name], lex)
+                pairs.append((0.0, 0.0) if d is None else (f.weight, d))
+            want.append((global_distance(pairs), c.id))
+        want = sorted(want)[:6]
+        assert [i for _, i in got] == [i for _, i in want]
+        assert [d for d, _ in got] == pytest.approx([d for d, _ in want], abs=1e-6)
+    assert any("'x' is not a number" in n for n in retriever.notes)
+
+
+def test_k_beyond_the_case_base_returns_every_case_and_an_empty_index_returns_none():
+    retriever = Retriever.from_cases([make_case("b", obj="water"), make_case("a")])
+    assert [m.case_id for m in retriever.retrieve(FIG4_QUERY, k=10)] == ["a", "b"]
+    assert Retriever().retrieve(FIG4_QUERY) == []
