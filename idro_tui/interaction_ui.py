@@ -84,6 +84,8 @@ class AppInteraction:
     # ---- UI side -------------------------------------------------------------------------
     def answer(self, text: str) -> None:
         """The user's answer to the pending question."""
+        with self._lock:
+            self._pending = None  # answered now, though the worker wakes a little later
         self._answers.put(text)
 
     def add_step(self, text: str) -> bool:
@@ -91,6 +93,7 @@ class AppInteraction:
         if text.strip().lower().rstrip(".!") in self.DONE_WORDS:
             with self._lock:
                 steps = list(self._steps)
+                self._pending = None
             self._answers.put(steps)
             return True
         with self._lock:
@@ -104,5 +107,7 @@ class AppInteraction:
 
     def abort(self) -> None:
         """Release a blocked worker with no answer (the run then ends)."""
-        if self.pending is not None:
+        with self._lock:
+            waiting, self._pending = self._pending is not None, None
+        if waiting:
             self._answers.put(_ABORT)

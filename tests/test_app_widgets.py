@@ -68,7 +68,7 @@ async def test_case_tree_shows_values_recovery_routes_and_marks() -> None:
         browser.mark("grasp", "in-use")
         await pilot.pause()
         labels = [str(n.label) for n in browser.tree.root.children]
-        assert labels[0].startswith("▶ grasp  Carrying coke can  [kitchen]")
+        assert labels[0].startswith("● grasp  Carrying coke can  [kitchen]")
         assert labels[1].startswith("✎ taught taught-grasp")
         leaves = [str(leaf.label) for leaf in browser.tree.root.children[0].children[0].children]
         assert leaves == ["3.1 CalculateGraspType = cylinder", "3.2 InvokeArmMotionPlanner",

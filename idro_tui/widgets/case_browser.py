@@ -13,7 +13,7 @@ from textual.widgets.tree import TreeNode
 
 from engine.model import AtomicAction, Case, SubTask
 
-MARKS = {"in-use": "▶ ", "retained": "★ ", "taught": "✎ "}
+MARKS = {"in-use": "● ", "retained": "★ ", "taught": "✎ "}  # the Tree draws ▶ itself
 _MARK_STYLE = {"in-use": "bold green", "retained": "bold yellow", "taught": "bold magenta"}
 
 
@@ -123,8 +123,21 @@ class CaseBrowser(Vertical):
         box.display = bool(self.problems)
 
     def add_case(self, case: Case) -> None:
+        """Add or replace one case; only its node is built (a full rebuild costs frames)."""
+        if self.cases.get(case.id) is case:
+            return
         self.cases[case.id] = case
-        self._rebuild()
+        old = self._case_nodes.pop(case.id, None)
+        if old is not None:
+            old.remove()
+        needle = self.query_one("#case-filter", Input).value.strip()
+        if self._matches(case, needle):
+            after = max((cid for cid in self._case_nodes if cid < case.id), default=None)
+            before = None if after is not None else min(self._case_nodes, default=None)
+            self._case_nodes[case.id] = self._add_node(
+                case, after=self._case_nodes[after] if after else None,
+                before=self._case_nodes[before] if before else None)
+        self.tree.border_subtitle = f"{len(self._case_nodes)}/{len(self.cases)} cases"
 
     def mark(self, case_id: str, mark: str | None) -> None:
         """Mark a case: 'in-use' (one at a time), 'retained', 'taught'; None clears."""
@@ -163,13 +176,18 @@ class CaseBrowser(Vertical):
             case = self.cases[cid]
             if not self._matches(case, needle):
                 continue
-            node = tree.root.add(case_label(case, self.marks.get(cid)), data=cid)
-            for sub in case.subtasks:
-                sn = node.add(subtask_label(sub), data=cid)
-                for act in sub.actions:
-                    sn.add_leaf(action_label(sub, act), data=cid)
-            self._case_nodes[cid] = node
+            self._case_nodes[cid] = self._add_node(case)
         tree.border_subtitle = f"{len(self._case_nodes)}/{len(self.cases)} cases"
+
+    def _add_node(self, case: Case, after: TreeNode[str] | None = None,
+                  before: TreeNode[str] | None = None) -> TreeNode[str]:
+        node = self.tree.root.add(case_label(case, self.marks.get(case.id)), data=case.id,
+                                  after=after, before=before)
+        for sub in case.subtasks:
+            sn = node.add(subtask_label(sub), data=case.id)
+            for act in sub.actions:
+                sn.add_leaf(action_label(sub, act), data=case.id)
+        return node
 
     def _relabel(self) -> None:
         for cid, node in self._case_nodes.items():

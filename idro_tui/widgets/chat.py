@@ -74,7 +74,7 @@ class ChatPane(Vertical):
         who = _PREFIX.get(kind, "")
         body = Text()
         if who:
-            body.append(f"{who}: ", style="bold")
+            body.append(f"{who}: ", style="bold #ffb74d" if kind == "question" else "bold")
         body.append(text)
         log = self.query_one("#chat-log", VerticalScroll)
         log.mount(Static(body, classes=f"msg msg-{kind}"))

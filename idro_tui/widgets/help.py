@@ -19,7 +19,7 @@ INTRO = (
 )
 PANES = (
     ("Cases", "your RTCD: case → sub-tasks → atomic actions (↩ 2.1 ×2: a recovery route); "
-              "▶ in use, ★ new, ✎ taught; the problems of bad case files"),
+              "● in use, ★ new, ✎ taught; the problems of bad case files"),
     ("Chat", "your commands and answers, the robot's replies and questions"),
     ("Trace", "each atomic action as it runs: ⟳ running, ✓ done, ✗ failed, ↻ retry, "
               "↩ a recovery route taken, ⚙ an adaptation (model·rule)"),

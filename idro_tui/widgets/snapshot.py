@@ -37,7 +37,7 @@ class SnapshotPane(Vertical):
 
     def compose(self) -> ComposeResult:
         yield image_widget_class()(None, id="snapshot-image")
-        yield Label("no snapshot yet (ctrl+p → take snapshot)", id="snapshot-label")
+        yield Label("no snapshot yet (ctrl+t takes one)", id="snapshot-label")
 
     def show(self, frame: Any, label: str) -> None:
         if frame is None:

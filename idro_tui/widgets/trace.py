@@ -42,6 +42,7 @@ class TracePane(Vertical):
         yield table
 
     def on_mount(self) -> None:
+        self.query_one("#trace-bar", ProgressBar).display = False
         table = self.table
         widths = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
         for col in COLUMNS:
@@ -59,7 +60,9 @@ class TracePane(Vertical):
         self._done_subtasks.clear()
         self._total = 0
         self.query_one("#trace-subtask", Label).update("idle")
-        self.query_one("#trace-bar", ProgressBar).update(total=None, progress=0)
+        bar = self.query_one("#trace-bar", ProgressBar)
+        bar.update(total=None, progress=0)
+        bar.display = False  # an indeterminate bar animates: hidden until a run has sub-tasks
 
     def rows(self) -> list[tuple[str, ...]]:
         """The rows as plain strings (what a reader sees)."""
@@ -89,6 +92,7 @@ class TracePane(Vertical):
         bar = self.query_one("#trace-bar", ProgressBar)
         if self._total:
             bar.update(total=self._total, progress=len(self._done_subtasks))
+            bar.display = True
         if current is not None:
             name = self._subtask_names.get(current, "")
             label.update(f"{current}/{self._total or '?'} {name}")
