@@ -2,6 +2,8 @@
 
 Writes are atomic (temp file, fsync, rename, fsync the directory) and serialised between
 processes by an exclusive flock on `<dir>/.lock`; invalid files are reported and skipped.
+A large case base keeps its parsed cases in `<dir>/.index/` (engine.case_cache), so a
+session starts without parsing every file again.
 """
 
 from __future__ import annotations
@@ -11,11 +13,23 @@ import fcntl
 import os
 import re
 import shutil
+import stat
 import tempfile
 from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from types import MappingProxyType
 
+from engine.case_cache import (
+    Cached,
+    Entry,
+    Stamp,
+    fingerprint,
+    fsync_dir,
+    read_cache,
+    remove_stale_temps,
+    write_atomically,
+    write_cache,
+)
 from engine.errors import IdroError
 from engine.model import Case
 from engine.paths import default_user_cases_dir, shipped_cases_dir
@@ -24,60 +38,135 @@ from engine.taxonomy import Taxonomy
 from engine.validate import Problem, check_file, validate_case, validate_casebase
 
 _SLUG = re.compile(r"[^a-z0-9]+")
+#: From this many case files on, the parsed cases are cached (below it parsing takes < 0.5 s).
+CACHE_MIN_FILES = 500
 
 
 class CaseBase:
-    """The valid cases of one directory, by id; `.problems` lists the files skipped."""
+    """The valid cases of one directory, by id; `.problems` lists the files skipped.
 
-    def __init__(self, directory: Path, taxonomy: Taxonomy | None = None) -> None:
+    `cache`: keep the parsed cases in `<dir>/.index/` (True), never (False), or from
+    CACHE_MIN_FILES files on (None). The cases in memory are always those of the files as
+    last scanned: a file that changed is parsed again, whatever the cache says.
+    """
+
+    def __init__(
+        self, directory: Path, taxonomy: Taxonomy | None = None, *, cache: bool | None = None
+    ) -> None:
         self.directory = Path(directory)
         self.taxonomy = taxonomy or Taxonomy.load()
         self.problems: list[Problem] = []
+        self.cache = cache
         self._cases: dict[str, Case] = {}
-        self._paths: dict[str, Path] = {}
+        self._names: dict[str, str] = {}  # case id -> its file's name
         self._subscribers: list[Callable[[Case], None]] = []
-        self._seen: dict[Path, tuple[tuple[int, int], Case | None, list[Problem]]] = {}
+        self._entries: dict[str, Entry] = {}  # file name -> as last read
+        self._stamps: dict[str, Stamp] = {}  # file name -> stamp, to see at once that nothing changed
+        self._between: list[Problem] | None = None  # problems between files (ids, CASEREFs); None: unknown
+        self._scanned = False
         if not self.directory.is_dir():
             raise IdroError(
                 "the case base directory does not exist; create it or pass an existing --cases DIR",
                 where=str(self.directory),
             )
-        self._load()
+        self._load(locked=False)
 
     # ---- reading -------------------------------------------------------------------------
-    def _files(self) -> list[Path]:
-        return sorted(p for p in self.directory.glob("*.xml") if not p.name.startswith("."))
+    def _scan(self) -> tuple[dict[str, Stamp], list[str]]:
+        """The stamp of every case file by name, and the temp files a writer left."""
+        stamps: dict[str, Stamp] = {}
+        temps: list[str] = []
+        fd = os.open(self.directory, os.O_RDONLY | os.O_DIRECTORY)
+        try:
+            with os.scandir(self.directory) as entries:
+                names = [e.name for e in entries]
+            for name in names:
+                if name.startswith("."):
+                    if name.endswith(".tmp"):
+                        temps.append(name)
+                    continue
+                if not name.endswith(".xml"):
+                    continue
+                try:
+                    st = os.stat(name, dir_fd=fd)  # before reading it: a later change shows as a new stamp
+                except FileNotFoundError:
+                    continue
+                if stat.S_ISREG(st.st_mode):
+                    stamps[name] = (st.st_mtime_ns, st.st_size, st.st_ino)
+        finally:
+            os.close(fd)
+        return stamps, temps
 
-    def _load(self) -> list[Case]:
+    def _caching(self, files: int) -> bool:
+        return self.cache if self.cache is not None else files >= CACHE_MIN_FILES
+
+    def _load(self, *, locked: bool) -> list[Case]:
         """(Re)read the directory; returns the cases that were not loaded before."""
-        loaded: list[tuple[Case, Path]] = []
-        problems: list[Problem] = []
-        seen: dict[Path, tuple[tuple[int, int], Case | None, list[Problem]]] = {}
-        for path in self._files():
-            try:
-                st = path.stat()
-            except FileNotFoundError:
-                continue
-            stamp = (st.st_mtime_ns, st.st_size)
-            cached = self._seen.get(path)
-            if cached is not None and cached[0] == stamp:
-                _, case, found = cached  # unchanged since the last read: skip parsing it again
-            else:
-                case, found = check_file(path, self.taxonomy)
-            seen[path] = (stamp, case, found)
-            problems.extend(found)
-            if case is not None:
-                loaded.append((case, path))
-        found = validate_casebase(loaded)
-        problems.extend(found)
-        bad = {p.file for p in found}
-        loaded = [(c, p) for c, p in loaded if str(p) not in bad]
-        self._seen = seen
+        stamps, temps = self._scan()
+        if locked and temps:
+            remove_stale_temps(self.directory, temps)  # under the lock no writer is mid-write
+        if self._scanned and stamps == self._stamps:
+            return []
+        caching = self._caching(len(stamps))
+        key = fingerprint(self.taxonomy) if caching else ""
+        previous, between = self._entries, self._between
+        if not self._scanned:
+            cached = read_cache(self.directory, key) if caching else None
+            previous, between = (cached.entries, cached.between) if cached else ({}, None)
+        entries: dict[str, Entry] = {}
+        fresh: list[str] = []  # files parsed now: new or changed
+        for name in sorted(stamps):
+            entry = previous.get(name)
+            if entry is None or entry[0] != stamps[name]:
+                case, found = check_file(self.directory / name, self.taxonomy)
+                entry = (stamps[name], case, tuple(found))
+                fresh.append(name)
+            entries[name] = entry
+        changed = sum(name in previous for name in fresh)
+        removed = len(previous) - (len(entries) - len(fresh)) - changed
+
+        prefix = f"{self.directory}{os.sep}"
+        found_before = between
+        if between is None or changed or removed or (fresh and between):
+            between = None
+        elif fresh:  # only new files, beside files with no problem between them
+            between = self._between_new(entries, fresh, prefix)
+        if between is None:
+            between = validate_casebase(
+                (case, prefix + name) for name, (_, case, _) in entries.items() if case is not None
+            )
+        if caching and (fresh or removed or between != found_before):
+            self._write_cache(key, Cached(entries, between), locked)
+
+        bad = {p.file for p in between}
+        valid = [
+            (case, name)
+            for name, (_, case, _) in entries.items()
+            if case is not None and (not bad or prefix + name not in bad)
+        ]
         before = set(self._cases)
-        self._replace({c.id: c for c, _ in loaded})
-        self._paths = {c.id: p for c, p in loaded}
-        self.problems = sorted(problems)
+        self._replace({case.id: case for case, _ in valid})
+        self._names = {case.id: name for case, name in valid}
+        self._entries, self._stamps, self._between, self._scanned = entries, stamps, between, True
+        self.problems = sorted([p for _, _, found in entries.values() for p in found] + between)
         return [c for cid, c in self._cases.items() if cid not in before]
+
+    def _between_new(self, entries: dict[str, Entry], fresh: list[str], prefix: str) -> list[Problem] | None:
+        """The problems between files when only `fresh` ones were added to files with none
+        between them; None when that takes the full check (a new case reuses an old id)."""
+        new = set(fresh)
+        old = {c.id: c for name, (_, c, _) in entries.items() if c is not None and name not in new}
+        pairs = [(entries[name][1], prefix + name) for name in fresh if entries[name][1] is not None]
+        if any(case.id in old for case, _ in pairs):
+            return None  # which file keeps the id depends on the order of all files
+        return validate_casebase(pairs, also_known=_referred(old, [case for case, _ in pairs]))
+
+    def _write_cache(self, key: str, cached: Cached, locked: bool) -> None:
+        if locked:
+            write_cache(self.directory, key, cached)
+            return
+        with contextlib.suppress(OSError), self._locked():
+            write_cache(self.directory, key, cached)
 
     def _replace(self, cases: dict[str, Case]) -> None:
         # In place and in id order, so a `.cases` view handed out earlier stays current.
@@ -88,7 +177,7 @@ class CaseBase:
     def reload(self) -> list[Case]:
         """Re-read the directory (e.g. after another process added cases); returns the new ones."""
         with self._locked():
-            new = self._load()
+            new = self._load(locked=True)
         self._notify(new)
         return new
 
@@ -104,7 +193,7 @@ class CaseBase:
 
     def path_of(self, case_id: str) -> Path:
         self.get(case_id)
-        return self._paths[case_id]
+        return self.directory / self._names[case_id]
 
     def __len__(self) -> int:
         return len(self._cases)
@@ -129,9 +218,8 @@ class CaseBase:
     def new_id(self, base: str) -> str:
         """A slug of `base` that no case (and no file) uses yet: base, base-2, base-3, ..."""
         slug = _SLUG.sub("-", base.lower()).strip("-")[:100] or "case"
-        taken = set(self._cases) | {p.stem for p in self._files()}
         candidate, n = slug, 1
-        while candidate in taken:
+        while candidate in self._cases or (self.directory / f"{candidate}.xml").exists():
             n += 1
             candidate = f"{slug}-{n}"
         return candidate
@@ -143,20 +231,29 @@ class CaseBase:
             raise IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in problems))
         error: IdroError | None = None
         with self._locked():
-            new = self._load()  # another process may have added cases since we loaded
-            path = self.directory / f"{case.id}.xml"
-            found = validate_casebase([(case, path)], also_known=self._cases)
+            new = self._load(locked=True)  # another process may have added cases since we loaded
+            name = f"{case.id}.xml"
+            path = self.directory / name
+            found = validate_casebase([(case, path)], also_known=_referred(self._cases, [case]))
             if case.id in self._cases or path.exists():
+                where = self.path_of(case.id) if case.id in self._cases else path
                 error = IdroError(
-                    f"a case with id {case.id!r} already exists ({self._paths.get(case.id, path)}); "
+                    f"a case with id {case.id!r} already exists ({where}); "
                     "choose another id (CaseBase.new_id)"
                 )
             elif found:
                 error = IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in found))
             else:
-                _write_atomically(path, write_case(case))
+                write_atomically(path, write_case(case))
+                st = os.stat(path)
+                stamp = (st.st_mtime_ns, st.st_size, st.st_ino)
+                # What a reload would read back (the writer's output parses to an equal case).
+                self._entries[name] = (stamp, case, ())
+                self._stamps[name] = stamp
+                if self._between:  # the new case may mend a skipped file's CASEREF: check all next time
+                    self._between, self._stamps = None, {}
                 self._replace({**self._cases, case.id: case})
-                self._paths[case.id] = path
+                self._names[case.id] = name
         if error is not None:
             self._notify(new)
             raise error
@@ -173,28 +270,11 @@ class CaseBase:
                 fcntl.flock(lock.fileno(), fcntl.LOCK_UN)
 
 
-def _fsync_dir(directory: Path) -> None:
-    fd = os.open(directory, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
-def _write_atomically(path: Path, data: bytes) -> None:
-    """Write `data` to `path` so a reader sees the old file or the whole new one, never a part."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
+def _referred(cases: Mapping[str, Case], new: list[Case]) -> dict[str, Case]:
+    """The cases that `new` cases refer to. A CASEREF cycle through a new case needs an old
+    case referring to a new id, and no valid old case does, so these are all the checks need."""
+    refs = {st.case_ref for case in new for st in case.subtasks if st.case_ref}
+    return {ref: cases[ref] for ref in refs if ref in cases}
 
 
 def _seed_files(source: Path) -> list[Path]:
@@ -228,7 +308,7 @@ def _seed(directory: Path, shipped: Path) -> None:
                     raise
                 shutil.rmtree(tmp)  # another process seeded it first
             else:
-                _fsync_dir(directory.parent)
+                fsync_dir(directory.parent)
         except BaseException:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
@@ -238,4 +318,4 @@ def _seed(directory: Path, shipped: Path) -> None:
         fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
         if not _seed_files(directory):
             for f in files:
-                _write_atomically(directory / f.name, f.read_bytes())
+                write_atomically(directory / f.name, f.read_bytes())
