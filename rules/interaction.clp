@@ -5,7 +5,7 @@
 
 ;;; A question asked this many times without an understood answer ends the task.
 (defglobal ?*max-question-attempts* = 3)
-;;; How many times the robot offers to retry after a recovery route ran out.
+;;; How many times the robot offers to retry after the same recovery route ran out.
 (defglobal ?*retry-questions* = 1)
 
 ;;; Task categories whose command must name an object, and what to ask when it does not.
@@ -99,7 +99,7 @@
 
 ;;; ---- a recovery route ran out ----------------------------------------------------------------
 ;;; The Robot Task Manager reads the answer itself: yes grants one more round of the route,
-;;; anything else ends the task as failed. A route that runs out again is given up.
+;;; anything else ends the task as failed; so does the route running out again (no question).
 
 (defrule ask-to-retry-when-recovery-exhausted
   (declare (salience 10))
@@ -115,14 +115,3 @@
   (assert (decision (model "interaction") (rule "ask-to-retry-when-recovery-exhausted") (kind "ask")
     (change ?text) (why "the recovery route ran out of retries")
     (args "id" ?id "topic" "retry") (options "yes" "no") (key ?st ?a ?c) (priority 10))))
-
-(defrule give-up-after-repeated-failure
-  (declare (salience 10))
-  (failure (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r)
-    (count ?c&:(> ?c ?*retry-questions*)))
-  (not (decision (rule "give-up-after-repeated-failure") (key ?st ?a)))
-  =>
-  (assert (decision (model "interaction") (rule "give-up-after-repeated-failure") (kind "refuse")
-    (change (str-cat "I could not complete " ?a " in " ?sn " after " ?c " tries"
-                     (if (eq ?r "") then "" else (str-cat " (" ?r ")")) "; I stopped safely."))
-    (key ?st ?a) (priority 10))))

@@ -51,7 +51,8 @@
 (deftemplate thing   ; a world object ("object" is reserved in CLIPS)
   (slot id) (slot kind (default "")) (slot state (default "")) (slot shape (default ""))
   (slot room (default "")) (slot mass (type FLOAT INTEGER) (default 0.0))
-  (slot hot (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE)))
+  (slot hot (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE))
+  (slot held (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE)))
 (deftemplate door
   (slot id) (slot room-a) (slot room-b)
   (slot open (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE)))

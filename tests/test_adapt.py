@@ -299,6 +299,16 @@ def test_a_fresh_location_skips_find_object(models: CognitiveModels) -> None:
     assert (d.kind, dict(d.args)) == ("remove-subtask", {"subtask": "1"})
 
 
+def test_a_memory_the_world_model_contradicts_keeps_find_object(
+        models: CognitiveModels) -> None:
+    fresh = {"coke": ("kitchen", 30.0)}
+    moved = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "bedroom", 0.35))
+    assert models.start(coke_query(), fig2_case(), moved, memory=fresh) == []
+    two = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen", 0.35),
+                        ObjectFact("coke_can_2", "coke", "can", "cylinder", "kitchen", 0.35))
+    assert models.start(coke_query(), fig2_case(), two, memory=fresh) == []
+
+
 def test_a_stale_location_keeps_find_object(models: CognitiveModels) -> None:
     start = models.start(coke_query(), fig2_case(), default_world(),
                          memory={"coke": ("kitchen", 3600.0)})
@@ -328,15 +338,14 @@ def test_two_states_of_the_object_and_none_said_asks_which(models: CognitiveMode
     assert models.perceived(sub(case, 1), sub(case, 1).actions[1], CAN) == []
 
 
-def test_exhausted_recovery_asks_to_retry_then_gives_up(models: CognitiveModels) -> None:
+def test_exhausted_recovery_asks_to_retry_once(models: CognitiveModels) -> None:
     case = fig2_case()
     models.start(coke_query(), case, default_world())
     nav = sub(case, 5).actions[1]
     ask = only(models.exhausted(sub(case, 5), nav, "blocked"), "ask-to-retry-when-recovery-exhausted")
     assert ask.topic == "retry" and "Navigation" in ask.text and "blocked" in ask.text
     assert models.answered(ask, "yes, try again") == []  # the manager grants the retry
-    gave_up = only(models.exhausted(sub(case, 5), nav, "blocked"), "give-up-after-repeated-failure")
-    assert isinstance(gave_up, Refuse)
+    assert models.exhausted(sub(case, 5), nav, "blocked") == []  # the manager ends it: failed
 
 
 # ---- the needs model: limits and safety ------------------------------------------------------
