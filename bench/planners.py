@@ -169,14 +169,16 @@ def run_pddl(problem: Problem, engine: str, reps: int, timeout: float, budget: f
         start = time.perf_counter()
         proc.start()
         child.close()
-        # building the UP problem is not timed but must not hang either
-        result = parent.recv() if parent.poll(timeout + 60) else None
-        if proc.is_alive():
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-        proc.join()
+        try:
+            # building the UP problem is not timed but must not hang either
+            result = parent.recv() if parent.poll(timeout + 60) else None
+        finally:  # also when this run is interrupted: never leave a planner behind
+            if proc.is_alive():
+                try:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            proc.join()
         spent += time.perf_counter() - start
         if result is None:
             cell.record(0.0, None, problem, "timeout")
@@ -414,6 +416,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--write", action="store_true",
                         help="write docs/benchmarks.md and docs/planning_time.png (default: full run)")
     args = parser.parse_args(argv)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # run the clean-ups on `kill`
     timeout = args.timeout or (10.0 if args.quick else 60.0)
     systems = [s for s in args.systems.split(",") if s]
     unknown = set(systems) - set(SYSTEMS)
