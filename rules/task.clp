@@ -31,9 +31,8 @@
   (case (obj ?o))
   (plan-object (kind ?k&~""))
   (memory (kind ?k) (room ?r) (age ?a&:(< ?a ?*fresh-memory-seconds*)))
-  ;; the world model agrees, and there is no other one the memory could be about
-  (thing (id ?t) (kind ?k) (room ?r) (held FALSE))
-  (not (thing (id ~?t) (kind ?k)))
+  ;; the world model still has one there (not carried off since vision saw it)
+  (thing (kind ?k) (room ?r) (held FALSE))
   (not (decision (rule "skip-find-when-location-fresh") (key ?id)))
   =>
   (assert (decision (model "task") (rule "skip-find-when-location-fresh") (kind "remove-subtask")

@@ -304,9 +304,9 @@ def test_a_memory_the_world_model_contradicts_keeps_find_object(
     fresh = {"coke": ("kitchen", 30.0)}
     moved = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "bedroom", 0.35))
     assert models.start(coke_query(), fig2_case(), moved, memory=fresh) == []
-    two = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen", 0.35),
-                        ObjectFact("coke_can_2", "coke", "can", "cylinder", "kitchen", 0.35))
-    assert models.start(coke_query(), fig2_case(), two, memory=fresh) == []
+    held = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen", 0.35,
+                                    held=True))
+    assert models.start(coke_query(), fig2_case(), held, memory=fresh) == []
 
 
 def test_a_stale_location_keeps_find_object(models: CognitiveModels) -> None:

@@ -4,6 +4,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from engine.answers import Interpretation, interpret, load_words, tokens
 from engine.decisions import Ask
@@ -71,3 +73,10 @@ def test_the_words_are_data(tmp_path: Path) -> None:
     assert interpret("nein", YES_NO, words=loaded).polarity == "no"
     assert interpret("yes", YES_NO, words=loaded).polarity == "unknown"
     assert interpret("eine Dose", STATE, words=loaded) == Interpretation("yes", "can")
+
+
+@given(st.text(max_size=80))
+def test_any_text_reads_as_yes_no_or_unknown(text: str) -> None:
+    reading = interpret(text, STATE)
+    assert reading.polarity in {"yes", "no", "unknown"}
+    assert reading.value in {None, "can", "glass"}
