@@ -13,4 +13,4 @@ turns:
       - pour water
       - put the can back
   - answer: "yes"
-expect: {outcome: success, retained: true}
+expect: {outcome: success, asks: 2, retained: true}  # asks: the demonstration, the confirmation
