@@ -135,7 +135,7 @@ def calculate_grasp_type(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 # ---- gripper ----------------------------------------------------------------------------
-def _straddles(sim: Sim, obj: str, opening: float) -> bool:
+def straddles(sim: Sim, obj: str, opening: float) -> bool:
     p = sim.in_gripper_frame(sim.obj_pos(obj))
     half = half_width(sim, obj)
     o = sim.objects[obj]
@@ -159,7 +159,7 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.set_fingers(opening, 0.4)
     reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
     sim.settle(0.2)
-    if not _straddles(sim, obj, sim.finger_gap() / 2):
+    if not straddles(sim, obj, sim.finger_gap() / 2):
         raise ActionFailed("gripper not aligned",
                            offset=[round(float(v), 3) for v in sim.in_gripper_frame(sim.obj_pos(obj))])
     return {"opening": round(2 * opening, 3), "object": obj, "aligned": True}
@@ -169,6 +169,11 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if sim.holding:
         raise ActionFailed(f"already holding {sim.holding}")
     obj = located_object(sim, req)
+    plan = sim.arm_plan
+    if plan is not None and not straddles(sim, obj, sim.finger_gap() / 2):
+        # after a slip or a miss: open again and come back to the planned grasp pose
+        sim.set_fingers(min(half_width(sim, obj) + 0.02, MAX_OPEN), 0.4)
+        reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
     b = sim.obj_ids[obj]
     slip = sim.faults.take("slip")
     geoms = [g for g in range(sim.model.ngeom) if sim.model.geom_bodyid[g] == b]
@@ -252,6 +257,8 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.settle(0.3)
     dist = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
     sim.belief[obj] = f"with {t.id}"
+    sim.handed[obj] = t.id
+    sim.follow(None)
     if dist > HAND_TOLERANCE:
         raise ActionFailed(f"{obj} did not stay at {t.id}'s hand", at_hand=round(dist, 3))
     return {"object": obj, "to": t.id, "at_hand": round(dist, 3), "manner": req.value or "normally"}

@@ -60,8 +60,14 @@ def find_from_kb(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     pid = person_id(sim, req, req.target) if req.target else None
     if pid is not None or name == "user":
         pid = pid or person_id(sim, req, "user")
-        person = next(p for p in sim.world.people if p.id == pid)
-        return {"found": True, "person": pid, "room": person.room}
+        return {"found": True, "person": pid, "room": sim.person_room(pid)}
+    door_name = req.target if req.target.startswith("door:") else name
+    if door_name.startswith("door:"):
+        door = next((d for d in sim.world.doors if d.id == door_name[5:]), None)
+        if door is None:
+            raise ActionFailed(f"no door {door_name[5:]} in the world model", found=False)
+        return {"found": True, "door": door.id, "room": door.rooms[0], "rooms": list(door.rooms),
+                "open": abs(sim.q(f"door_{door.id}")) > 0.5}
     if any(name in (p.id, p.kind) for p in sim.world.places):
         place = next(p for p in sim.world.places if name in (p.id, p.kind))
         return {"found": True, "place": place.id, "room": place.room}
@@ -105,18 +111,27 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def identify_user(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    pid = (person_id(sim, req, req.target) if req.target else None) or person_id(sim, req, "user")
+    """Recognise the person in view: close by (1.5 m), or across the room when finding them.
+
+    A person the robot has identified walks behind it on its next drives (guiding) until it
+    hands them something or identifies someone else.
+    """
+    names = [n for n in (req.target, req.value) if n]
+    pid = next((p for n in names if (p := person_id(sim, req, n))), None) or person_id(
+        sim, req, "user")
+    assert pid is not None
     body = sim.body_pos(f"person_{pid}")
     x, y, _ = sim.base_pose()
     dist = math.hypot(body[0] - x, body[1] - y)
-    if dist > USER_RANGE:
+    if dist > (FAR_RANGE if req.subtask == "Find_object" else USER_RANGE):
         raise ActionFailed(f"{pid} not in view ({dist:.1f} m away)", found=False)
     sim.face(body[0], body[1])
     head = body + np.array([0, 0, 1.2])
     seen, _ = line_of_sight(sim, head, sim.model.body(f"person_{pid}").id)
     if not seen:
         raise ActionFailed(f"{pid} not in view", found=False)
-    return {"found": True, "person": pid, "distance": round(dist, 3)}
+    sim.follow(pid)
+    return {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}
 
 
 # ---- planning and driving ---------------------------------------------------------------

@@ -72,6 +72,9 @@ class Sim:
         self.last_released: str | None = None
         self.water = {o.id: o.water for o in world.objects if o.water is not None}
         self.missing: set[str] = set()
+        self.handed: dict[str, str] = {}  # object -> person it was handed to
+        self.follower: str | None = None  # a person walking behind the robot (guiding)
+        self.trail: list[tuple[float, float]] = []
         self.covered: set[tuple[int, int]] = set()
         self.cover_grid: Grid | None = None
         self.pouring: tuple[str, str] | None = None
@@ -113,6 +116,13 @@ class Sim:
 
     def obj_pos(self, obj: str) -> np.ndarray:
         return self.data.xpos[self.obj_ids[obj]].copy()
+
+    def person_xy(self, pid: str) -> tuple[float, float]:
+        pos = self.data.mocap_pos[self.model.body(f"person_{pid}").mocapid[0]]
+        return (float(pos[0]), float(pos[1]))
+
+    def person_room(self, pid: str) -> str:
+        return self.world.room_at(*self.person_xy(pid))
 
     def robot_room(self) -> str:
         x, y, _ = self.base_pose()
@@ -188,6 +198,8 @@ class Sim:
             self._mark_covered()
         if self.pouring is not None:
             self._pour_tick()
+        if self.follower is not None:
+            self._follow_tick()
         if self.on_tick is not None:
             self.on_tick()
 
@@ -344,6 +356,46 @@ class Sim:
 
     def unweld(self, name: str) -> None:
         self.data.eq_active[self.model.equality(name).id] = 0
+
+    # ---- a person following the robot -------------------------------------------------------
+    FOLLOW_GAP = 1.0  # m behind the robot, along the robot's own (collision-free) track
+    WALK_SPEED = 1.0  # m/s
+
+    def _follow_tick(self) -> None:
+        pid = self.follower
+        assert pid is not None
+        mocap = self.model.body(f"person_{pid}").mocapid[0]
+        px, py = self.person_xy(pid)
+        x, y, _ = self.base_pose()
+        if math.hypot(x - px, y - py) <= self.FOLLOW_GAP + 0.2:
+            self.trail = [(px, py), (x, y)]  # close enough: stand, and start a new track here
+            return
+        if math.hypot(x - self.trail[-1][0], y - self.trail[-1][1]) > 0.05:
+            self.trail.append((x, y))
+        seg = [math.hypot(b[0] - a[0], b[1] - a[1])
+               for a, b in zip(self.trail, self.trail[1:], strict=False)]
+        walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - self.FOLLOW_GAP)
+        if walk <= 0:
+            return
+        while walk > 1e-9 and len(self.trail) > 1:  # advance along the track, dropping walked parts
+            a, b = self.trail[0], self.trail[1]
+            d = math.hypot(b[0] - a[0], b[1] - a[1])
+            if d <= walk:
+                self.trail.pop(0)
+                walk -= d
+                continue
+            t = walk / d
+            self.trail[0] = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+            walk = 0.0
+        nx, ny = self.trail[0]
+        yaw = math.atan2(y - ny, x - nx)
+        self.data.mocap_pos[mocap] = (nx, ny, 0.0)
+        self.data.mocap_quat[mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+    def follow(self, pid: str | None) -> None:
+        self.follower = pid
+        if pid is not None:
+            self.trail = [self.person_xy(pid), self.base_pose()[:2]]
 
     # ---- vacuum and pour bookkeeping -------------------------------------------------------
     def _mark_covered(self) -> None:

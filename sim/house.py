@@ -311,7 +311,8 @@ def _object(o) -> str:
 def _person(p) -> str:
     x, y = p.position
     hx, hy, hz = PERSON_HAND
-    return (f'<body name="person_{p.id}" pos="{x} {y} 0" euler="0 0 {math.radians(p.yaw)}">'
+    return (f'<body name="person_{p.id}" mocap="true" pos="{x} {y} 0" '
+            f'euler="0 0 {math.radians(p.yaw)}">'
             f'<geom name="person_{p.id}" type="capsule" fromto="0 0 0.2 0 0 1.35" size="0.17" '
             f'rgba="0.2 0.75 0.85 1" {STATIC}/>'
             f'<geom name="head_{p.id}" type="sphere" size="0.12" pos="0 0 1.6" '

@@ -175,7 +175,7 @@ class SimRobot:
                 for o in sim.world.objects)
             doors = tuple(DoorFact(d.id, d.rooms, abs(sim.q(f"door_{d.id}")) > 0.5)
                           for d in sim.world.doors)
-            people = {p.id: p.room for p in sim.world.people}
+            people = {p.id: sim.person_room(p.id) for p in sim.world.people}
             return WorldFacts(tuple(r.name for r in sim.world.rooms), objects, doors, people,
                               sim.robot_room())
         return self._call(facts)

@@ -39,9 +39,10 @@ def choose_object(sim: Sim, kind: str, state: str = "", *, seen_only: bool = Fal
     """The object meant by a kind: the one last perceived, else the preferred state, nearest."""
     if kind in sim.objects:
         return kind
-    if kind in sim.perceived and (not state or sim.objects[sim.perceived[kind]].state == state):
-        return sim.perceived[kind]
-    cands = [o for o in sim.objects.values() if o.kind == kind]
+    seen = sim.perceived.get(kind)
+    if seen and seen not in sim.handed and (not state or sim.objects[seen].state == state):
+        return seen
+    cands = [o for o in sim.objects.values() if o.kind == kind and o.id not in sim.handed]
     if seen_only:
         cands = [o for o in cands if o.id in sim.perceived.values()]
     if not cands:
@@ -63,8 +64,8 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     pid = person_id(sim, req, name)
     if pid is not None:
         hand = sim.site_pos(f"hand_{pid}")
-        person = next(p for p in world.people if p.id == pid)
-        return Target("person", pid, tuple(hand), PERSON_STANDOFF, person.room)
+        return Target("person", pid, tuple(float(v) for v in hand), PERSON_STANDOFF,
+                      sim.person_room(pid))
     if name.startswith("door:") or name in {f"door_{d.id}" for d in world.doors}:
         ident = name.split(":", 1)[1] if ":" in name else name[5:]
         door = next((d for d in world.doors if d.id == ident), None)
