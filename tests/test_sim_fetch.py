@@ -161,3 +161,10 @@ def test_arm_planner_reports_out_of_reach_from_afar(robot):
     robot.load_world("default")
     out = robot.execute(GRASP_COKE[2])
     assert not out.ok and out.reason == "out of reach"
+
+
+def test_a_handed_can_is_not_fetched_again(robot):
+    robot.load_world("default")
+    run(robot, FIG2)
+    again = robot.execute(FIND_COKE[0])
+    assert not again.ok and again.reason == "no coke in the world model"

@@ -168,3 +168,20 @@ def test_snapshots_arrive_while_the_robot_drives(robot):
     driver.join()
     assert done[0].ok and frame.shape == (240, 320, 3)
     assert taken_at < done[0].sim_time - 1.0  # served mid-drive, not after it
+
+
+def test_identified_guest_follows_the_robot_to_the_kitchen(robot):
+    robot.load_world("party")
+    guest = ActionRequest("IdentifyUser", "guest", "Find_object", "guest", "", "", "guest")
+    assert robot.execute(guest).ok
+    run(robot, [req("InvokePathPlanner", target="kitchen"), req("Navigation")])
+    assert robot.world_facts().people["guest"] == "kitchen"
+    assert robot.world_facts().people["grandmother"] == "living_room"  # not identified: stays
+    close = ActionRequest("IdentifyUser", "guest", "Find_object", "guest", "", "", "guest")
+    assert robot.execute(close).percepts["distance"] < 1.5
+
+
+def test_kb_knows_doors_and_their_state(robot):
+    robot.load_world("closed_door")
+    out = robot.execute(req("FindLocationFromKB", target="door:bedroom"))
+    assert out.ok and out.percepts["open"] is False and out.percepts["door"] == "bedroom"
