@@ -134,7 +134,8 @@ class CognitiveModels:
         for name in RULE_FILES:
             self._env.load(str(self.rules_dir / name))
         self._put = _Asserter(self._env)
-        self._decisions = self._env.find_template("decision")
+        self._decisions_after = self._env.find_function("decisions-after")
+        self._fact_rows = self._env.find_function("fact-rows")
         self._forget_run = self._env.find_function("forget-run")
         self._env.reset()  # the models' tables (deffacts); then the robot's body, once
         symbols, limits, grasps = self._caps
@@ -144,7 +145,7 @@ class CognitiveModels:
             self._put("limit", name=name, value=number)
         for shape, action in grasps:
             self._put("grasp-type", shape=shape, action=action)
-        self._returned: set[int] = set()
+        self._seen = 0
         self._failures: Counter[tuple[int, str]] = Counter()
         self._turn = 0  # counts before_subtask calls in this run
         self._query: Query | None = None
@@ -159,7 +160,7 @@ class CognitiveModels:
         profile = self.users.get(query.context.user)
         put = self._put
         self._forget_run()
-        self._returned.clear()
+        self._seen = 0  # the last decision's fact index returned in this run
         self._failures.clear()
         self._turn = 0
         self._query, self._case, self._world = query, case, world
@@ -267,7 +268,24 @@ class CognitiveModels:
         return decisions
 
     def facts(self) -> list[str]:
-        return [str(f) for f in self._env.facts()]
+        """The working memory as CLIPS prints it, one fact a line (for explanations)."""
+        flat, out, i = list(self._fact_rows()), [], 0
+        while i < len(flat):
+            relation, n = flat[i + 1], flat[i + 2]
+            i += 3
+            slots = []
+            for _ in range(n):
+                name, multi = flat[i], flat[i + 1]
+                if multi:
+                    count = flat[i + 2]
+                    values = flat[i + 3:i + 3 + count]
+                    i += 3 + count
+                else:
+                    values = [flat[i + 2]]
+                    i += 3
+                slots.append(f"({' '.join([str(name), *map(_clips_text, values)])})")
+            out.append(f"({' '.join([str(relation), *slots])})")
+        return out
 
     # ---- reading decisions back -----------------------------------------------------------
 
@@ -280,19 +298,42 @@ class CognitiveModels:
         if fired >= _RUN_LIMIT:
             raise RuntimeError(f"the cognitive models fired {fired} rules: a loop in rules/*.clp")
         self.rules_fired += fired
-        fresh = [f for f in self._decisions.facts() if f.index not in self._returned]
-        fresh.sort(key=lambda f: (-f["priority"], f["rule"], f.index))
-        self._returned.update(f.index for f in fresh)
-        return [_decision(f) for f in fresh]
+        rows = _rows(self._decisions_after(self._seen))
+        if rows:
+            self._seen = max(r[0] for r in rows)
+        rows.sort(key=lambda r: (-r[1], r[3], r[0]))  # salience, rule name, fact index
+        return [_decision(*r[2:]) for r in rows]
 
 
-def _decision(fact: Any) -> Decision:
-    pairs = list(fact["args"])
+def _clips_text(value: Any) -> str:
+    """A slot value as CLIPS writes it: strings quoted and escaped, symbols and numbers bare."""
+    if isinstance(value, clips.Symbol) or not isinstance(value, str):
+        return str(value)
+    return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _rows(flat: Any) -> list[tuple]:
+    """decisions-after's flat multifield -> (index, priority, model, rule, kind, change, why,
+    args, options) tuples."""
+    flat, rows, i = list(flat), [], 0
+    while i < len(flat):
+        index, priority, model, rule, kind, change, why, n = flat[i:i + 8]
+        args = tuple(flat[i + 8:i + 8 + n])
+        i += 8 + n
+        m = flat[i]
+        options = tuple(flat[i + 1:i + 1 + m])
+        i += 1 + m
+        rows.append((index, priority, str(model), str(rule), str(kind), str(change), str(why),
+                     args, options))
+    return rows
+
+
+def _decision(model: str, rule: str, kind: str, change: str, why: str, pairs: tuple,
+              options: tuple) -> Decision:
     args = {str(k): str(v) for k, v in zip(pairs[::2], pairs[1::2], strict=True)}
-    model, rule, kind, change = fact["model"], fact["rule"], fact["kind"], fact["change"]
     if kind == "ask":
         return Ask(model=model, rule=rule, id=args["id"], text=change, topic=args["topic"],
-                   why=fact["why"], options=tuple(str(o) for o in fact["options"]))
+                   why=why, options=tuple(str(o) for o in options))
     if kind == "refuse":
         return Refuse(model=model, rule=rule, reason=change)
-    return Adaptation(model=model, rule=rule, kind=kind, change=change, why=fact["why"], args=args)
+    return Adaptation(model=model, rule=rule, kind=kind, change=change, why=why, args=args)
