@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import random
 import shutil
-import statistics
 import sys
 import tempfile
 import time
@@ -64,31 +63,43 @@ def make_library(directory: Path, n: int, seed: int = 5) -> None:
     (directory / _DONE).touch()
 
 
-def timed(fn):
-    t = time.perf_counter()
-    value = fn()
-    return time.perf_counter() - t, value
+class Clock:
+    """Wall and CPU seconds of each named step (the machine may be shared: CPU shows the work)."""
+
+    def __init__(self) -> None:
+        self.steps: dict[str, tuple[float, float]] = {}
+
+    def __call__(self, name: str, fn):
+        wall, cpu = time.perf_counter(), time.process_time()
+        value = fn()
+        self.steps[name] = (time.perf_counter() - wall, time.process_time() - cpu)
+        return value
+
+
+ADDED = "scale-added-"
 
 
 def measure(directory: Path, n: int, warm_runs: int = 3) -> dict:
     for stale in directory.glob(f"{ADDED}*.xml"):  # left by an earlier run
         stale.unlink()
     shutil.rmtree(directory / CACHE_DIR, ignore_errors=True)
-    setup, _ = timed(lambda: (Taxonomy.load(), schema()))
-    cold, cb_cold = timed(lambda: CaseBase(directory))
+    clock = Clock()
+    clock("setup", lambda: (Taxonomy.load(), schema()))
+    cb_cold = clock("cold", lambda: CaseBase(directory))
     assert len(cb_cold) == n and not cb_cold.problems, (len(cb_cold), cb_cold.problems[:3])
     cache_bytes = (directory / CACHE_DIR / "cases.pickle").stat().st_size
     warm = []
-    for _ in range(warm_runs):
-        secs, cb = timed(lambda: CaseBase(directory))
-        warm.append(secs)
+    for i in range(warm_runs):
+        cb = clock(f"warm{i}", lambda: CaseBase(directory))
+        warm.append(clock.steps[f"warm{i}"])
     assert dict(cb.cases) == dict(cb_cold.cases) and cb.problems == []  # the cache serves the same cases
     del cb_cold
-    model_secs, retriever = timed(Retriever)
-    attach_secs, _ = timed(lambda: retriever.attach(cb))
+    clock.steps["warm"] = sorted(warm)[len(warm) // 2]
+    clock.steps["warm_worst"] = max(warm)
+    retriever = clock("model", Retriever)
+    clock("attach", lambda: retriever.attach(cb))
     probe = cb.get(next(iter(cb.cases)))
-    query = retriever.model.case_values(probe)
-    retrieve_secs, matches = timed(lambda: retriever.retrieve(query, k=5))
+    matches = clock("retrieve", lambda: retriever.retrieve(retriever.model.case_values(probe), k=5))
     assert matches and matches[0].distance == 0.0, matches[:1]
 
     seed = cb.get(next(iter(cb.cases)))
@@ -97,69 +108,72 @@ def measure(directory: Path, n: int, warm_runs: int = 3) -> dict:
         for f in seed.context
     )
     added = replace(seed, id=f"{ADDED}{time.time_ns()}", context=context)
-    add_secs, _ = timed(lambda: cb.add(added))
-    seen_secs, seen = timed(lambda: retriever.retrieve(retriever.model.case_values(added), k=5))
+    clock("add", lambda: cb.add(added))
+    seen = clock("seen", lambda: retriever.retrieve(retriever.model.case_values(added), k=5))
     best = seen[0].distance
     assert best == 0.0 and added.id in {m.case_id for m in seen if m.distance == best}, seen
     assert len(cb) == n + 1 and len(retriever) == n + 1
-    reload_secs, _ = timed(lambda: CaseBase(directory))  # the next session: one new file to parse
-    return {
-        "n": n,
-        "setup": setup,
-        "cold": cold,
-        "cache_mib": cache_bytes / 2**20,
-        "warm": statistics.median(warm),
-        "warm_worst": max(warm),
-        "model": model_secs,
-        "attach": attach_secs,
-        "retrieve_ms": retrieve_secs * 1000,
-        "add": add_secs,
-        "seen_ms": seen_secs * 1000,
-        "after_add": reload_secs,
-    }
+    other = clock("after_add", lambda: CaseBase(directory))  # the next session: one new file to parse
+    assert other.get(added.id) == added
+    second = replace(added, id=f"{ADDED}{time.time_ns()}")
+    other.add(second)
+    clock("add_after_other", lambda: cb.add(replace(added, id=f"{ADDED}{time.time_ns()}")))
+    assert second.id in cb and len(cb) == n + 3  # the add re-scanned and saw the other's case
+    return {"n": n, "cache_mib": cache_bytes / 2**20, "steps": clock.steps}
 
 
-ADDED = "scale-added-"
+def _fmt(pair: tuple[float, float], unit: str = "s") -> str:
+    wall, cpu = pair
+    if unit == "ms":
+        return f"{wall * 1000:.1f} ms | {cpu * 1000:.1f} ms"
+    return f"{wall:.3f} s | {cpu:.3f} s"
 
 
 def rows(r: dict) -> list[tuple[str, str]]:
-    start = r["warm"] + r["model"] + r["attach"]
+    s = r["steps"]
+    start = tuple(s["warm"][i] + s["model"][i] + s["attach"][i] for i in (0, 1))
+    n = f"{r['n']:,}"
     return [
-        ("taxonomy + schema compile (once per process)", f"{r['setup']:.3f} s"),
-        (f"cold load, no cache: parse + validate {r['n']:,} files, write the cache", f"{r['cold']:.1f} s"),
-        ("cache file size", f"{r['cache_mib']:.1f} MiB"),
-        ("warm load from the cache (scan + stat + unpickle + CASEREF checks), median of 3",
-         f"{r['warm']:.3f} s"),
-        ("warm load, worst of 3", f"{r['warm_worst']:.3f} s"),
-        ("Retriever() (lexicon + feature model)", f"{r['model']:.3f} s"),
-        (f"Retriever.attach(casebase): index {r['n']:,} cases", f"{r['attach']:.3f} s"),
-        ("session start = warm load + Retriever build", f"{start:.3f} s"),
-        ("one retrieve, top-5", f"{r['retrieve_ms']:.1f} ms"),
-        ("add one case (lock, scan, validate, write, fsync)", f"{r['add'] * 1000:.0f} ms"),
-        ("retrieve after the add: the new case is nearest", f"{r['seen_ms']:.1f} ms"),
-        ("next session's load (one new file parsed, cache rewritten)", f"{r['after_add']:.3f} s"),
+        ("taxonomy + schema compile (once per process)", _fmt(s["setup"])),
+        (f"cold load, no cache: parse + validate {n} files, write the cache", _fmt(s["cold"])),
+        (f"warm load from the cache ({r['cache_mib']:.1f} MiB): scan + stat + unpickle, median of 3",
+         _fmt(s["warm"])),
+        ("warm load, worst of 3", _fmt(s["warm_worst"])),
+        ("Retriever() (lexicon + feature model)", _fmt(s["model"])),
+        (f"Retriever.attach(casebase): index {n} cases", _fmt(s["attach"])),
+        ("**session start = warm load + Retriever build**", _fmt(start)),
+        ("one retrieve, top-5", _fmt(s["retrieve"], "ms")),
+        ("add one case (lock, validate, write, fsync; no other writer since)", _fmt(s["add"], "ms")),
+        ("retrieve after the add: the new case is nearest", _fmt(s["seen"], "ms")),
+        ("next session's load (one new file parsed, cache rewritten)", _fmt(s["after_add"])),
+        ("add after another process added (re-scan of every file first)", _fmt(s["add_after_other"], "ms")),
     ]
 
 
 def table(r: dict) -> str:
-    lines = ["| measure | value |", "|---|---|"]
+    lines = ["| measure | wall | CPU |", "|---|---|---|"]
     lines += [f"| {name} | {value} |" for name, value in rows(r)]
     return "\n".join(lines)
 
 
 def write_docs(r: dict, command: str) -> None:
-    start = r["warm"] + r["model"] + r["attach"]
-    verdict = "met" if start <= 2.0 else "missed"
+    s = r["steps"]
+    start = tuple(s["warm"][i] + s["model"][i] + s["attach"][i] for i in (0, 1))
+    load = s["warm"]
     text = (
         f"{SECTION}\n\n"
         f"`{command}` ({r['n']:,} case files generated once from the seed library with Location, "
-        "Identity, Time and Noise drawn at random; one run; 2-core machine shared with other jobs, "
-        "so expect ±30%).\n\n"
+        "Identity, Time and Noise drawn at random; one run; a 2-core machine shared with other jobs, "
+        "so wall time runs above CPU time).\n\n"
         f"{table(r)}\n\n"
-        f"Target: a session starts with {r['n']:,} cases in ≤ 2 s — {verdict} ({start:.2f} s). "
+        f"Target: a session starts with {r['n']:,} cases in ≤ 2 s. Loading the case base: "
+        f"{load[0]:.2f} s wall, {load[1]:.2f} s CPU; with the Retriever build: {start[0]:.2f} s wall, "
+        f"{start[1]:.2f} s CPU — {'met' if start[0] <= 2.0 else 'missed'}"
+        f"{', the Retriever build dominates' if s['attach'][0] > load[0] else ''}.\n"
         "The cache (`<casebase>/.index/cases.pickle`, engine/case_cache.py) is keyed per file by "
-        "mtime_ns, size and inode; equal sub-tasks and features are stored once. The stat of every "
-        "file (~5 µs each here) is the floor of a warm load.\n"
+        "mtime_ns, size and inode, and stores equal sub-tasks and features once; the stat of every file "
+        "(~5 µs each here) is the floor of a warm load. An add re-scans the directory only when the "
+        "write count in `<casebase>/.lock` says another process wrote since.\n"
     )
     doc = DOCS.read_text(encoding="utf-8") if DOCS.exists() else "# Benchmarks\n"
     start_at = doc.find(SECTION)
@@ -178,12 +192,14 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--write-docs", action="store_true")
     args = parser.parse_args(argv)
     directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
-    secs, _ = timed(lambda: make_library(directory, args.n))
-    print(f"library: {directory} ({secs:.1f} s to generate or find)")
+    t = time.perf_counter()
+    make_library(directory, args.n)
+    print(f"library: {directory} ({time.perf_counter() - t:.1f} s to generate or find)")
     r = measure(directory, args.n)
     width = max(len(name) for name, _ in rows(r))
+    print(f"{'measure':<{width}}  wall | CPU")
     for name, value in rows(r):
-        print(f"{name:<{width}}  {value:>10}")
+        print(f"{name:<{width}}  {value}")
     if args.write_docs:
         command = ".venv/bin/python bench/scale.py" + (f" --n {args.n}" if args.n != 100_000 else "")
         write_docs(r, command + " --write-docs")

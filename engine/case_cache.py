@@ -105,17 +105,22 @@ def read_cache(directory: Path, key: str) -> Cached | None:
         return None
 
 
-def write_cache(directory: Path, key: str, cached: Cached) -> bool:
+def write_cache(directory: Path, key: str, cached: Cached, fresh: set[str] | None = None) -> bool:
     """Replace the cache atomically; False (and no cache) when the directory is not writable.
 
-    Call it holding the case base's lock: a temp file seen under the lock is then stale."""
+    `fresh` names the entries parsed since the cache was read (None: all of them); only
+    those are interned. Call it holding the case base's lock: a temp file seen under the
+    lock is then stale."""
     folder = Path(directory) / CACHE_DIR
     shared: dict[Any, Any] = {}
     names = list(cached.entries)
     flat = array("q", (n for stamp, _, _ in cached.entries.values() for n in stamp))
     # Equal sub-trees (sub-tasks, actions, features) are stored once: a far smaller file that
     # unpickles several times faster, and the loaded cases share them in memory too.
-    cases = [_intern(case, shared) for _, case, _ in cached.entries.values()]
+    cases = [
+        _intern(case, shared) if fresh is None or name in fresh else case
+        for name, (_, case, _) in cached.entries.items()
+    ]
     problems = {name: found for name, (_, _, found) in cached.entries.items() if found}
     body = ((FORMAT, key, str(directory)), names, flat.tobytes(), cases, problems, tuple(cached.between))
     try:

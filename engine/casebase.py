@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
+import gc
 import os
 import re
 import shutil
@@ -64,12 +65,16 @@ class CaseBase:
         self._stamps: dict[str, Stamp] = {}  # file name -> stamp, to see at once that nothing changed
         self._between: list[Problem] | None = None  # problems between files (ids, CASEREFs); None: unknown
         self._scanned = False
+        self._generation: int | None = None  # the lock file's write count when we last scanned
+        self._temps: list[str] = []  # temp files seen by the last scan, to remove under the lock
         if not self.directory.is_dir():
             raise IdroError(
                 "the case base directory does not exist; create it or pass an existing --cases DIR",
                 where=str(self.directory),
             )
+        generation = _read_generation(self.directory)  # before the scan: a later write shows as a change
         self._load(locked=False)
+        self._generation = generation
 
     # ---- reading -------------------------------------------------------------------------
     def _scan(self) -> tuple[dict[str, Stamp], list[str]]:
@@ -105,8 +110,14 @@ class CaseBase:
         stamps, temps = self._scan()
         if locked and temps:
             remove_stale_temps(self.directory, temps)  # under the lock no writer is mid-write
+            temps = []
+        self._temps = temps
         if self._scanned and stamps == self._stamps:
             return []
+        with _gc_paused():
+            return self._reread(stamps, locked)
+
+    def _reread(self, stamps: dict[str, Stamp], locked: bool) -> list[Case]:
         caching = self._caching(len(stamps))
         key = fingerprint(self.taxonomy) if caching else ""
         previous, between = self._entries, self._between
@@ -136,7 +147,8 @@ class CaseBase:
                 (case, prefix + name) for name, (_, case, _) in entries.items() if case is not None
             )
         if caching and (fresh or removed or between != found_before):
-            self._write_cache(key, Cached(entries, between), locked)
+            cached = Cached(entries, between)
+            self._write_cache(key, cached, set(fresh) if len(fresh) < len(entries) else None, locked)
 
         bad = {p.file for p in between}
         valid = [
@@ -161,12 +173,12 @@ class CaseBase:
             return None  # which file keeps the id depends on the order of all files
         return validate_casebase(pairs, also_known=_referred(old, [case for case, _ in pairs]))
 
-    def _write_cache(self, key: str, cached: Cached, locked: bool) -> None:
+    def _write_cache(self, key: str, cached: Cached, fresh: set[str] | None, locked: bool) -> None:
         if locked:
-            write_cache(self.directory, key, cached)
+            write_cache(self.directory, key, cached, fresh)
             return
         with contextlib.suppress(OSError), self._locked():
-            write_cache(self.directory, key, cached)
+            write_cache(self.directory, key, cached, fresh)
 
     def _replace(self, cases: dict[str, Case]) -> None:
         # In place and in id order, so a `.cases` view handed out earlier stays current.
@@ -176,8 +188,10 @@ class CaseBase:
 
     def reload(self) -> list[Case]:
         """Re-read the directory (e.g. after another process added cases); returns the new ones."""
-        with self._locked():
+        with self._locked() as lock:
+            generation = _generation(lock)
             new = self._load(locked=True)
+            self._generation = generation
         self._notify(new)
         return new
 
@@ -230,8 +244,15 @@ class CaseBase:
         if problems:
             raise IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in problems))
         error: IdroError | None = None
-        with self._locked():
-            new = self._load(locked=True)  # another process may have added cases since we loaded
+        with self._locked() as lock:
+            generation = _generation(lock)
+            new: list[Case] = []
+            if generation != self._generation:  # another process added cases since we loaded
+                new = self._load(locked=True)
+                self._generation = generation
+            elif self._temps:  # left by a writer killed before we loaded; stale, since we hold the lock
+                remove_stale_temps(self.directory, self._temps)
+                self._temps = []
             name = f"{case.id}.xml"
             path = self.directory / name
             found = validate_casebase([(case, path)], also_known=_referred(self._cases, [case]))
@@ -245,6 +266,8 @@ class CaseBase:
                 error = IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in found))
             else:
                 write_atomically(path, write_case(case))
+                # After the rename: a process that read the count before it scanned sees a change.
+                self._generation = _bump_generation(lock, generation)
                 st = os.stat(path)
                 stamp = (st.st_mtime_ns, st.st_size, st.st_ino)
                 # What a reload would read back (the writer's output parses to an equal case).
@@ -261,13 +284,57 @@ class CaseBase:
         return path
 
     @contextlib.contextmanager
-    def _locked(self) -> Iterator[None]:
-        with open(self.directory / ".lock", "a+b") as lock:
-            fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
+    def _locked(self) -> Iterator[int]:
+        """Hold the case base's lock; yields the lock file's descriptor."""
+        fd = os.open(self.directory / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX)
             try:
-                yield
+                yield fd
             finally:
-                fcntl.flock(lock.fileno(), fcntl.LOCK_UN)
+                fcntl.flock(fd, fcntl.LOCK_UN)
+        finally:
+            os.close(fd)
+
+
+# The lock file holds a count of the cases written under it (8 bytes, little-endian), so an
+# add skips re-scanning 100k files when no other process has written since its last scan.
+LOCK_FILE = ".lock"
+
+
+def _generation(fd: int) -> int:
+    data = os.pread(fd, 8, 0)
+    return int.from_bytes(data, "little") if len(data) == 8 else 0
+
+
+def _bump_generation(fd: int, generation: int) -> int:
+    os.pwrite(fd, (generation + 1).to_bytes(8, "little"), 0)
+    return generation + 1
+
+
+def _read_generation(directory: Path) -> int | None:
+    try:
+        fd = os.open(directory / LOCK_FILE, os.O_RDONLY)
+    except FileNotFoundError:
+        return 0
+    except OSError:
+        return None
+    try:
+        return _generation(fd)
+    finally:
+        os.close(fd)
+
+
+@contextlib.contextmanager
+def _gc_paused() -> Iterator[None]:
+    """No cyclic GC while 100k cases are built: each pass would walk them all, and they live on."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 def _referred(cases: Mapping[str, Case], new: list[Case]) -> dict[str, Case]:
@@ -314,8 +381,12 @@ def _seed(directory: Path, shipped: Path) -> None:
             raise
         return
     # An existing, empty directory (perhaps holding only a lock): copy file by file under the lock.
-    with open(directory / ".lock", "a+b") as lock:
-        fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
+    fd = os.open(directory / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)  # released by the close
         if not _seed_files(directory):
             for f in files:
                 write_atomically(directory / f.name, f.read_bytes())
+            _bump_generation(fd, _generation(fd))
+    finally:
+        os.close(fd)
