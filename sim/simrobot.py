@@ -172,7 +172,7 @@ class SimRobot:
                 ObjectFact(o.id, o.kind, o.state, o.shape,
                            sim.belief.get(o.id, "") if sim.holding != o.id else sim.robot_room(),
                            o.mass, o.hot, sim.holding == o.id)
-                for o in sim.world.objects)
+                for o in sim.world.objects if o.id not in sim.handed)  # handed: the person's now
             doors = tuple(DoorFact(d.id, d.rooms, abs(sim.q(f"door_{d.id}")) > 0.5)
                           for d in sim.world.doors)
             people = {p.id: sim.person_room(p.id) for p in sim.world.people}

@@ -168,3 +168,10 @@ def test_a_handed_can_is_not_fetched_again(robot):
     run(robot, FIG2)
     again = robot.execute(FIND_COKE[0])
     assert not again.ok and again.reason == "no coke in the world model"
+
+
+def test_world_facts_drop_the_can_once_handed_over(robot):
+    robot.load_world("default")
+    assert "coke_can" in {o.id for o in robot.world_facts().objects}
+    run(robot, FIG2)
+    assert "coke_can" not in {o.id for o in robot.world_facts().objects}
