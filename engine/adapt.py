@@ -1,9 +1,11 @@
 """The four cognitive models (task, interaction, needs, user) as CLIPS rules via clipspy.
 
-One `CognitiveModels` per session: the rules (rules/*.clp) load once; each task run resets
-the environment and asserts the run's facts. Python only asserts facts, slot value by slot
-value (Template.assert_fact), and reads `decision` facts back as engine/decisions.py values:
-user text and world names never become rule text.
+One `CognitiveModels` per session: the rules (rules/*.clp) load once and the robot's
+capabilities are asserted once; each task run forgets the last run's facts (templates.clp's
+forget-run, a reset that keeps the capabilities) and asserts its own. Python only asserts
+facts, slot value by slot value through the C fact builder (what Template.assert_fact does),
+and reads `decision` facts back as engine/decisions.py values through CLIPS functions: user
+text and world names are string values, never rule text (tests/test_rules_safety.py).
 """
 from __future__ import annotations
 
