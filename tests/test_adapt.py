@@ -436,3 +436,21 @@ def test_facts_explain_the_run(models: CognitiveModels) -> None:
     text = "\n".join(models.facts())
     assert '(plan-object (kind "coke") (state "can"))' in text
     assert "(decision" in text
+
+
+def test_the_rules_the_manager_relies_on_are_defined(models: CognitiveModels) -> None:
+    defined = {r.name for r in models._env.rules()}
+    assert {
+        "ask-when-object-state-differs", "grasp-type-from-shape", "typed-grasp-for-two-grippers",
+        "handover-normally-for-young-adult", "handover-politely-for-elderly-or-guest",
+        "handover-carefully-for-child", "insert-open-door-for-closed-door",
+        "skip-find-when-location-fresh", "refuse-over-payload", "refuse-hot-drink-for-child",
+        "ask-before-vacuuming-late", "apply-known-state-preference", "learn-accepted-substitution",
+    } <= defined
+
+
+def test_an_unknown_user_in_the_context_is_a_user_error(models: CognitiveModels) -> None:
+    from engine.errors import IdroError
+
+    with pytest.raises(IdroError, match="unknown user 'uncle'"):
+        models.start(coke_query(user="uncle"), fig2_case(), default_world())
