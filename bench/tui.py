@@ -47,6 +47,7 @@ def child(t0: float) -> None:
         async with app.run_test(size=(160, 48)) as pilot:
             while app.first_frame_at is None:
                 await pilot.pause(0.001)
+            first_cpu = time.process_time()  # CPU the process used: what load cannot inflate
             while app.session is None:
                 await pilot.pause(0.01)
             app.set_interval(1 / 60, lambda: ticks.append(time.perf_counter()))
@@ -66,6 +67,7 @@ def child(t0: float) -> None:
             outcome = app.last_done.outcome if app.last_done else "none"
             return {
                 "first_frame": app.first_frame_at + offset - t0,
+                "first_frame_cpu": first_cpu,
                 "ready": app.ready_at + offset - t0,
                 "run_s": run_end - run_start,
                 "worst_gap_ms": 1000 * max(gaps) if gaps else float("nan"),
@@ -100,6 +102,7 @@ def table(results: list[dict[str, float]]) -> str:
     worst = max(float(r["worst_gap_ms"]) for r in results)
     rows = [
         ("process start → first frame, s", f"{med('first_frame'):.2f}", "≤ 1 s"),
+        ("  CPU seconds the process used by then", f"{med('first_frame_cpu'):.2f}", ""),
         ("process start → engine, sim, case base ready, s", f"{med('ready'):.2f}", ""),
         ("Fig. 7 run in the app, wall s", f"{med('run_s'):.1f}", ""),
         ("worst UI-loop gap during the run, ms (worst of runs)", f"{worst:.0f}", "≤ 100 ms"),
@@ -108,7 +111,10 @@ def table(results: list[dict[str, float]]) -> str:
     outcomes = ", ".join(sorted({str(r["outcome"]) for r in results}))
     lines = ["| measure | value | target |", "|---|---|---|"]
     lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
-    lines.append(f"\n{len(results)} runs; run outcomes: {outcomes}.")
+    load = os.getloadavg()[0]
+    lines.append(f"\n{len(results)} runs; run outcomes: {outcomes}; 1-minute load average while "
+                 f"measuring {load:.1f} on {os.cpu_count()} cores (other jobs share the machine: "
+                 "wall times stretch, CPU seconds do not).")
     return "\n".join(lines)
 
 

@@ -80,7 +80,8 @@ class IdroApp(App[int]):
     SUB_TITLE = "home-service robot · case-based task planning"
     COMMANDS = App.COMMANDS | {IdroCommands}
     BINDINGS = [
-        Binding("escape,ctrl+s", "stop", "Stop run", priority=True),
+        Binding("escape", "stop", "Stop run"),  # not priority: an open Select closes on Escape
+        Binding("ctrl+s", "stop", "Stop run", show=False, priority=True),
         Binding("f1,question_mark", "help", "Help"),
         Binding("ctrl+t", "snapshot", "Snapshot"),
         Binding("ctrl+r", "replay", "Replay last run"),
@@ -393,12 +394,14 @@ class IdroApp(App[int]):
             if ev.novel:
                 self._case_from_session(ev.case_id)
                 self.cases.mark(ev.case_id, "retained")
+                self.cases.reveal(ev.case_id)
                 self.chat.add("note", f"★ retained the new case {ev.case_id}")
             else:
                 self.chat.add("note", f"not retained: {ev.reason or 'not novel'}")
         elif isinstance(ev, events.Taught):
             self._case_from_session(ev.case_id)
             self.cases.mark(ev.case_id, "taught")
+            self.cases.reveal(ev.case_id)
             self.chat.add("note", f"✎ learned the taught case {ev.case_id} ({len(ev.steps)} steps)")
         elif isinstance(ev, events.Done) and not replay:
             self._show_done(ev)
@@ -462,9 +465,13 @@ class IdroApp(App[int]):
             return
         self.trace.clear()
         self.chat.add("note", f"replaying the last run ({len(past)} events)")
+        snaps = [ev for ev in past if isinstance(ev, events.Snapshot)]
         for ev in past:
-            if not isinstance(ev, events.Said | events.Reply | events.Understood):
-                self.show_event(ev, replay=True)
+            if isinstance(ev, events.Said | events.Reply | events.Understood):
+                continue
+            if isinstance(ev, events.Snapshot) and ev is not snaps[-1]:
+                continue  # rendering every frame again only delays the last one
+            self.show_event(ev, replay=True)
 
     def action_reset_world(self) -> None:
         if self.running:

@@ -193,6 +193,12 @@ class CaseBrowser(Vertical):
         for cid, node in self._case_nodes.items():
             node.set_label(case_label(self.cases[cid], self.marks.get(cid)))
 
+    def reveal(self, case_id: str) -> None:
+        """Scroll a (new) case into view without selecting it."""
+        node = self._case_nodes.get(case_id)
+        if node is not None:
+            self.call_after_refresh(self.tree.scroll_to_node, node, animate=False)
+
     def show_case(self, case_id: str) -> bool:
         """Expand and select a case, show its details; False when unknown or filtered out."""
         node = self._case_nodes.get(case_id)

@@ -9,7 +9,6 @@ from __future__ import annotations
 import os
 from typing import Any
 
-import numpy as np
 from PIL import Image as PILImage
 from textual.app import ComposeResult
 from textual.containers import Vertical
@@ -42,6 +41,8 @@ class SnapshotPane(Vertical):
     def show(self, frame: Any, label: str) -> None:
         if frame is None:
             return
+        import numpy as np  # here, not at start-up: the first frame comes sooner
+
         array = np.asarray(frame, dtype=np.uint8)
         self.query_one("#snapshot-image").image = PILImage.fromarray(array[:, :, :3])
         self.count += 1
