@@ -64,9 +64,9 @@ features:
     source: task_category
     missing: max
     vocabulary: [tasks]
+    # Opposite goals (open/close, push/pull) are deliberately not similar: no rule turns
+    # a closing case into an opening one, so such a case must never be the nearest.
     similar:
-      - [OpeningDoor, ClosingDoor, 0.3]
-      - [Pushing, Pulling, 0.3]
       - [Carrying, PuttingAway, 0.6]
       - [Carrying, Searching, 0.7]
 

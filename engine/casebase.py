@@ -345,9 +345,9 @@ def _referred(cases: Mapping[str, Case], new: list[Case]) -> dict[str, Case]:
 
 
 def _seed_files(source: Path) -> list[Path]:
-    return sorted(
-        p for pattern in ("*.xml", "*.yaml") for p in source.glob(pattern) if not p.name.startswith(".")
-    )
+    # Only the cases: the shipped feature model stays the default until the user puts a
+    # features.yaml of their own beside their cases (a copy would freeze it at seeding time).
+    return sorted(p for p in source.glob("*.xml") if not p.name.startswith("."))
 
 
 def open_user_casebase(directory: Path | None = None, taxonomy: Taxonomy | None = None) -> CaseBase:
