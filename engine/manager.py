@@ -189,10 +189,13 @@ class TaskManager:
         return result
 
     def _make_safe(self) -> None:
+        held = self.robot.status().holding
         out = self.robot.safe_stop()
-        msg = "I stopped, put down what I held and stowed my arm." if out.ok else (
-            f"I tried to stop safely but: {out.reason}")
-        self.emit(ev.Reply(msg))
+        if out.ok:
+            did = f"put the {held} down and " if held else ""
+            self.emit(ev.Reply(f"I stopped, {did}stowed my arm: I am safe."))
+        else:
+            self.emit(ev.Reply(f"I tried to stop safely but: {out.reason}"))
 
     def _execute(self, plan: Plan, st: PlanSubtask, act: PlanAction, query: Query, attempt: int) -> Outcome:
         self.emit(ev.ActionEvent(st.id, act.name, "started", attempt, act.id, act.value))

@@ -8,4 +8,5 @@ faults:
   - {kind: stuck_door, door: bedroom}
 turns:
   - say: Open the bedroom door
+  - answer: "no, leave it"   # to "...door stuck; try again?"
 expect: {outcome: failed}

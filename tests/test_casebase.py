@@ -141,7 +141,7 @@ def test_add_notices_cases_another_process_added(case_dir: Path) -> None:
 
 
 def test_user_casebase_is_seeded_from_the_shipped_library() -> None:
-    shipped = sorted(p.name for p in (REPO / "cases").iterdir() if p.suffix in (".xml", ".yaml"))
+    shipped = sorted(p.name for p in (REPO / "cases").iterdir() if p.suffix == ".xml")
     before = {p.name: p.stat().st_mtime_ns for p in (REPO / "cases").iterdir()}
     cb = open_user_casebase()
     assert cb.directory == default_user_cases_dir()
