@@ -422,9 +422,13 @@ class IdroApp(App[int]):
         self._set_context(msg.field, msg.value)
 
     def _set_context(self, field: str, value: str) -> None:
-        self.context = Context(**{**self.context.__dict__, field: value})
         if self.session is not None and field != "time":
-            self.session.set_context(**{field: value})
+            try:
+                self.session.set_context(**{field: value})
+            except IdroError as exc:
+                self.chat.add("error", str(exc))
+                return
+        self.context = Context(**{**self.context.__dict__, field: value})
         if field == "user":
             self.query_one(ContextBar).set_user(value)
 
