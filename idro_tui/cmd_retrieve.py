@@ -1,8 +1,8 @@
 """`idro retrieve "TEXT"`: understand a command and show the closest cases, Fig. 4's way.
 
-Context defaults, until the session's world model is wired in here: the user is `father`,
-the location is `bedroom` (where the father is in the default world and in Fig. 4), the
-time is now, the noise `calm`. Target stays "" unless the command names a place.
+Context defaults: the user is `father`; the location is the user's room in the world file
+(`--world`, default `default`: the father is in the bedroom, as in Fig. 4), else `bedroom`;
+the time is now; the noise `calm`. Target stays "" unless the command names a place.
 """
 from __future__ import annotations
 
@@ -12,6 +12,8 @@ import sys
 from datetime import datetime
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from engine.errors import IdroError
 from engine.features import FeatureModel, Match, parse_time
@@ -51,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         raise IdroError(f"--time {time!r} is not a time of day; use HH:MM, e.g. --time 01:00")
     lexicon = Lexicon.load()
     user = getattr(args, "sub_user", None) or getattr(args, "user", None) or DEFAULT_USER
-    location = args.location or DEFAULT_LOCATION
+    location = args.location or _user_room(user, getattr(args, "world", None) or "default")
     context = Context(
         user=lexicon.lookup(user, ("persons",)) or user,
         location=lexicon.lookup(location, ("rooms", "places")) or location,
@@ -68,6 +70,18 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_tables(query, retriever.query_values, matches, notes)
     return 0
+
+
+def _user_room(user: str, world: str) -> str:
+    """The user's room in sim/worlds/WORLD.yaml (read as data), else DEFAULT_LOCATION."""
+    import engine
+
+    path = Path(engine.__file__).resolve().parent.parent / "sim" / "worlds" / f"{world}.yaml"
+    try:
+        people = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("people") or {}
+        return str(people[user]["room"])
+    except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError):
+        return DEFAULT_LOCATION
 
 
 def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:

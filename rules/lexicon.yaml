@@ -147,6 +147,8 @@ objects:
   pillow: [cushion]
   laundry: [clothes]
   door: []
+  watering_can: [watering can]
+  plant: [plants, flowers, flower]
 
 # Object states / containers (COBJECTSTATE, CONTAINER).
 states:
