@@ -10,6 +10,7 @@ Target: a session starts (warm load + Retriever build) in <= 2 s with 100k cases
 from __future__ import annotations
 
 import argparse
+import json
 import random
 import shutil
 import sys
@@ -79,21 +80,29 @@ class Clock:
 ADDED = "scale-added-"
 
 
-def measure(directory: Path, n: int, warm_runs: int = 3) -> dict:
+def measure(directory: Path, n: int, warm_runs: int = 3, cold: dict | None = None) -> dict:
+    """Every figure; with `cold` (an earlier run's figures) the cold load is not repeated."""
     for stale in directory.glob(f"{ADDED}*.xml"):  # left by an earlier run
         stale.unlink()
-    shutil.rmtree(directory / CACHE_DIR, ignore_errors=True)
     clock = Clock()
     clock("setup", lambda: (Taxonomy.load(), schema()))
-    cb_cold = clock("cold", lambda: CaseBase(directory))
-    assert len(cb_cold) == n and not cb_cold.problems, (len(cb_cold), cb_cold.problems[:3])
+    if cold is None:
+        shutil.rmtree(directory / CACHE_DIR, ignore_errors=True)
+        cb_cold = clock("cold", lambda: CaseBase(directory))
+        assert len(cb_cold) == n and not cb_cold.problems, (len(cb_cold), cb_cold.problems[:3])
+        reference = dict(cb_cold.cases)
+        del cb_cold
+    else:
+        clock.steps["cold"] = tuple(cold["steps"]["cold"])
+        CaseBase(directory)  # brings the cache up to date with the files
+        reference = dict(CaseBase(directory, cache=False).cases) if n <= 10_000 else None
     cache_bytes = (directory / CACHE_DIR / "cases.pickle").stat().st_size
     warm = []
     for i in range(warm_runs):
         cb = clock(f"warm{i}", lambda: CaseBase(directory))
         warm.append(clock.steps[f"warm{i}"])
-    assert dict(cb.cases) == dict(cb_cold.cases) and cb.problems == []  # the cache serves the same cases
-    del cb_cold
+        assert len(cb) == n and cb.problems == []
+    assert reference is None or dict(cb.cases) == reference  # the cache serves the parsed cases
     clock.steps["warm"] = sorted(warm)[len(warm) // 2]
     clock.steps["warm_worst"] = max(warm)
     retriever = clock("model", Retriever)
@@ -190,18 +199,27 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--n", type=int, default=100_000)
     parser.add_argument("--dir", type=Path)
     parser.add_argument("--write-docs", action="store_true")
+    parser.add_argument("--json", type=Path, help="write the figures here (or read them)")
+    parser.add_argument("--from-json", action="store_true", help="re-render the figures in --json, no run")
+    parser.add_argument("--skip-cold", action="store_true", help="keep the cold-load figure in --json")
     args = parser.parse_args(argv)
-    directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
-    t = time.perf_counter()
-    make_library(directory, args.n)
-    print(f"library: {directory} ({time.perf_counter() - t:.1f} s to generate or find)")
-    r = measure(directory, args.n)
+    if args.from_json:
+        r = json.loads(args.json.read_text(encoding="utf-8"))
+    else:
+        directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
+        t = time.perf_counter()
+        make_library(directory, args.n)
+        print(f"library: {directory} ({time.perf_counter() - t:.1f} s to generate or find)")
+        earlier = json.loads(args.json.read_text(encoding="utf-8")) if args.skip_cold else None
+        r = measure(directory, args.n, cold=earlier)
+        if args.json:
+            args.json.write_text(json.dumps(r, indent=1), encoding="utf-8")
     width = max(len(name) for name, _ in rows(r))
     print(f"{'measure':<{width}}  wall | CPU")
     for name, value in rows(r):
         print(f"{name:<{width}}  {value}")
     if args.write_docs:
-        command = ".venv/bin/python bench/scale.py" + (f" --n {args.n}" if args.n != 100_000 else "")
+        command = ".venv/bin/python bench/scale.py" + (f" --n {r['n']}" if r["n"] != 100_000 else "")
         write_docs(r, command + " --write-docs")
         print(f"wrote {DOCS} ({SECTION})")
     return 0

@@ -8,6 +8,7 @@ session starts without parsing every file again.
 
 from __future__ import annotations
 
+import bisect
 import contextlib
 import fcntl
 import gc
@@ -107,14 +108,14 @@ class CaseBase:
 
     def _load(self, *, locked: bool) -> list[Case]:
         """(Re)read the directory; returns the cases that were not loaded before."""
-        stamps, temps = self._scan()
-        if locked and temps:
-            remove_stale_temps(self.directory, temps)  # under the lock no writer is mid-write
-            temps = []
-        self._temps = temps
-        if self._scanned and stamps == self._stamps:
-            return []
         with _gc_paused():
+            stamps, temps = self._scan()
+            if locked and temps:
+                remove_stale_temps(self.directory, temps)  # under the lock no writer is mid-write
+                temps = []
+            self._temps = temps
+            if self._scanned and stamps == self._stamps:
+                return []
             return self._reread(stamps, locked)
 
     def _reread(self, stamps: dict[str, Stamp], locked: bool) -> list[Case]:
@@ -185,6 +186,20 @@ class CaseBase:
         ordered = sorted(cases.items())
         self._cases.clear()
         self._cases.update(ordered)
+
+    def _insert(self, case: Case) -> None:
+        """Add one case keeping id order: appended when it sorts last, else the dict is rebuilt
+        around it (linear, no sort)."""
+        ids = list(self._cases)
+        if not ids or case.id > ids[-1]:
+            self._cases[case.id] = case
+            return
+        at = bisect.bisect(ids, case.id)
+        items = list(self._cases.items())
+        self._cases.clear()
+        self._cases.update(items[:at])
+        self._cases[case.id] = case
+        self._cases.update(items[at:])
 
     def reload(self) -> list[Case]:
         """Re-read the directory (e.g. after another process added cases); returns the new ones."""
@@ -275,7 +290,7 @@ class CaseBase:
                 self._stamps[name] = stamp
                 if self._between:  # the new case may mend a skipped file's CASEREF: check all next time
                     self._between, self._stamps = None, {}
-                self._replace({**self._cases, case.id: case})
+                self._insert(case)
                 self._names[case.id] = name
         if error is not None:
             self._notify(new)

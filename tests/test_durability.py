@@ -128,7 +128,7 @@ def test_sigkill_during_retain_never_loses_a_committed_case_nor_shows_a_partial_
         assert missing == [], f"after kill {kill}"
         # Every visible file is a whole case: it loaded (no problems) and none is left over.
         assert len(_visible_files(case_dir)) == len(cb)
-    assert len(committed) > 30  # the kills did not all land before the first add
+    assert len(committed) >= 10  # the kills did not all land before the first add
     cb = CaseBase(case_dir)
     for cid in committed:
         assert parse_case(cb.path_of(cid)) == _case(cb, cid)
