@@ -42,6 +42,8 @@ from engine.validate import Problem, check_file, validate_case, validate_casebas
 _SLUG = re.compile(r"[^a-z0-9]+")
 #: From this many case files on, the parsed cases are cached (below it parsing takes < 0.5 s).
 CACHE_MIN_FILES = 500
+#: Files parsed since the cache was written before it is rewritten (or 1% of the files).
+REWRITE_AFTER = 200
 
 
 class CaseBase:
@@ -138,7 +140,6 @@ class CaseBase:
         removed = len(previous) - (len(entries) - len(fresh)) - changed
 
         prefix = f"{self.directory}{os.sep}"
-        found_before = between
         if between is None or changed or removed or (fresh and between):
             between = None
         elif fresh:  # only new files, beside files with no problem between them
@@ -147,7 +148,8 @@ class CaseBase:
             between = validate_casebase(
                 (case, prefix + name) for name, (_, case, _) in entries.items() if case is not None
             )
-        if caching and (fresh or removed or between != found_before):
+        # A few new files are cheaper to parse again next time than the whole cache to rewrite.
+        if caching and (removed or len(fresh) >= min(REWRITE_AFTER, len(entries) / 100 + 1)):
             cached = Cached(entries, between)
             self._write_cache(key, cached, set(fresh) if len(fresh) < len(entries) else None, locked)
 
@@ -195,11 +197,12 @@ class CaseBase:
             self._cases[case.id] = case
             return
         at = bisect.bisect(ids, case.id)
-        items = list(self._cases.items())
-        self._cases.clear()
-        self._cases.update(items[:at])
-        self._cases[case.id] = case
-        self._cases.update(items[at:])
+        with _gc_paused():  # 100k new tuples would set off a full collection
+            items = list(self._cases.items())
+            self._cases.clear()
+            self._cases.update(items[:at])
+            self._cases[case.id] = case
+            self._cases.update(items[at:])
 
     def reload(self) -> list[Case]:
         """Re-read the directory (e.g. after another process added cases); returns the new ones."""
