@@ -154,7 +154,7 @@ def rows(r: dict) -> list[tuple[str, str]]:
         ("one retrieve, top-5", _fmt(s["retrieve"], "ms")),
         ("add one case (lock, validate, write, fsync; no other writer since)", _fmt(s["add"], "ms")),
         ("retrieve after the add: the new case is nearest", _fmt(s["seen"], "ms")),
-        ("next session's load (one new file parsed, cache rewritten)", _fmt(s["after_add"])),
+        ("next session's load (one new file parsed; the cache is rewritten after 200)", _fmt(s["after_add"])),
         ("add after another process added (re-scan of every file first)", _fmt(s["add_after_other"], "ms")),
     ]
 
@@ -175,14 +175,21 @@ def write_docs(r: dict, command: str) -> None:
         "Identity, Time and Noise drawn at random; one run; a 2-core machine shared with other jobs, "
         "so wall time runs above CPU time).\n\n"
         f"{table(r)}\n\n"
-        f"Target: a session starts with {r['n']:,} cases in ≤ 2 s. Loading the case base: "
-        f"{load[0]:.2f} s wall, {load[1]:.2f} s CPU; with the Retriever build: {start[0]:.2f} s wall, "
-        f"{start[1]:.2f} s CPU — {'met' if start[0] <= 2.0 else 'missed'}"
-        f"{', the Retriever build dominates' if s['attach'][0] > load[0] else ''}.\n"
-        "The cache (`<casebase>/.index/cases.pickle`, engine/case_cache.py) is keyed per file by "
-        "mtime_ns, size and inode, and stores equal sub-tasks and features once; the stat of every file "
-        "(~5 µs each here) is the floor of a warm load. An add re-scans the directory only when the "
-        "write count in `<casebase>/.lock` says another process wrote since.\n"
+        f"Target: a session starts with {r['n']:,} cases in ≤ 2 s: "
+        f"{'met' if start[0] <= 2.0 else 'missed'} on this machine ({start[0]:.2f} s wall). The work "
+        f"itself is {start[1]:.2f} s of CPU: {load[1]:.2f} s loading the case base and "
+        f"{s['model'][1] + s['attach'][1]:.2f} s building the Retriever (the sum of the steps above): "
+        "neither dominates, and the sum is just over the budget even as CPU time.\n\n"
+        "Where a warm load goes: one stat per file (~5 µs each here, ~0.5 s), unpickling the "
+        "cache (~0.5 s; equal sub-tasks and features are stored once), the rest building the id "
+        "index; cyclic GC is paused meanwhile (its passes over 100k fresh cases doubled the time), "
+        "so the first collection afterwards walks them once (likely most of the add's CPU: "
+        "alone, an add takes ~60 ms CPU). The cache "
+        "(`<casebase>/.index/cases.pickle`, engine/case_cache.py) is keyed per file by mtime_ns, size "
+        "and inode and used from 500 files on; a few new files are parsed again rather than the "
+        "cache rewritten (~0.5 s) until 200 (or 1%) are new. An add re-scans the directory only when "
+        "the write count in `<casebase>/.lock` says another process wrote since; the cold figure "
+        "is from the first run (`--skip-cold` keeps it).\n"
     )
     doc = DOCS.read_text(encoding="utf-8") if DOCS.exists() else "# Benchmarks\n"
     start_at = doc.find(SECTION)
