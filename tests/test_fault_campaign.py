@@ -1,0 +1,107 @@
+"""The fault campaign (bench/faults.py): a small seeded campaign on the real stack ends cleanly."""
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+
+from bench import faults
+from engine.robot import ActionRequest
+
+pytestmark = pytest.mark.sim
+
+LIB = faults.load_library()
+
+
+def _tasks(*ids: str) -> faults.Library:
+    return replace(LIB, tasks=tuple(t for t in LIB.tasks if t.id in ids))
+
+
+def test_every_shipped_task_of_the_campaign_is_a_valid_scenario():
+    assert len(LIB.tasks) >= 10
+    actions = {t.id: [("Navigation", ""), ("GraspCylinder", "coke")] for t in LIB.tasks}
+    for spec in faults.draw_runs(random.Random(3), 60, LIB, actions):
+        faults.parse_scenario(faults.as_scenario(spec), f"run {spec.index}")  # raises on a bad fault
+
+
+def test_the_same_seed_draws_the_same_campaign():
+    actions = {t.id: [("Navigation", ""), ("SwingDoor", "open")] for t in LIB.tasks}
+    a = faults.draw_runs(random.Random(11), 30, LIB, actions)
+    b = faults.draw_runs(random.Random(11), 30, LIB, actions)
+    assert a == b
+    assert {s.kind for s in a} >= {"action", "answers", "blocked_path"}
+
+
+def test_a_small_seeded_campaign_ends_cleanly(tmp_path):
+    lib = _tasks("throw-can", "open-door", "bring-cup")
+    records = faults.campaign(4, seed=5, timeout_s=60.0, workdir=tmp_path, lib=lib)
+    assert len(records) == 4
+    report = faults.report(records, 4, 5, 0.0)
+    assert all(r.ending in faults.CLEAN for r in records), report
+    assert all(r.actions > 0 for r in records), report
+
+
+def test_a_run_past_its_time_bound_is_cancelled_and_counted_as_a_hang(tmp_path):
+    from sim import SimRobot
+
+    task = next(t for t in LIB.tasks if t.id == "throw-can")
+    spec = faults.RunSpec(0, task, "answers", (), ("yes",))
+    with SimRobot("default") as robot:
+        rec, _ = faults.run_one(robot, spec, tmp_path / "cases", timeout_s=0.6)
+        assert rec.ending == "hang", rec.problems
+        assert rec.outcome == "aborted"
+        assert not any("stuck" in p for p in rec.problems)
+
+
+@pytest.mark.xfail(strict=True, reason="sim bug: SimRobot.safe_stop() sets the base set-point to the "
+                   "current pose but never steps the physics, so a base cancelled mid-drive keeps its "
+                   "velocity and status().moving stays True (sim/simrobot.py safe_stop)")
+def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
+    import threading
+
+    from engine import events as ev
+    from engine.query import Context
+    from engine.scenario import Answer, Say, ScriptedInteraction
+    from engine.session import Session
+    from sim import SimRobot
+
+    task = next(t for t in LIB.tasks if t.id == "throw-can")
+    interaction = ScriptedInteraction([Say(task.say), Answer("yes")])
+    with SimRobot("default") as robot:
+        session = Session(robot, cases_dir=tmp_path / "cases", interaction=interaction,
+                          context=Context(user=task.user, location=task.location, time=task.time),
+                          world=task.world)
+
+        def stop_mid_drive(e: ev.Event) -> None:  # the first drive runs straight east, no turn
+            if isinstance(e, ev.ActionEvent) and e.action == "Navigation" and e.status == "started":
+                threading.Timer(0.3, session.cancel).start()
+
+        session.subscribe(stop_mid_drive)
+        done = session.command(interaction.next_command() or "")
+        assert done.outcome == "aborted", done.reason
+        assert faults.safety_problems(robot) == []
+
+
+def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
+    from sim import SimRobot
+
+    steps = [("Find_object", "FindLocationFromKB", "", "kitchen"),
+             ("Find_object", "FindLocationFromVision", "far-field", "kitchen"),
+             ("Move_to_location", "InvokePathPlanner", "", "coke"),
+             ("Move_to_location", "Navigation", "", "coke"),
+             ("Grasp_object", "FindLocationFromVision", "near-field", "coke"),
+             ("Grasp_object", "CalculateGraspType", "", "coke"),
+             ("Grasp_object", "InvokeArmMotionPlanner", "", "coke"),
+             ("Grasp_object", "MoveArm", "", "coke"),
+             ("Grasp_object", "PreshapeGripper", "cylinder", "coke"),
+             ("Grasp_object", "GraspCylinder", "cylinder", "coke")]
+    with SimRobot("default") as robot:
+        for subtask, action, value, target in steps:
+            out = robot.execute(ActionRequest(action, value, subtask, target, "coke", "can", "father"))
+            assert out.ok, (action, out.reason)
+        problems = faults.safety_problems(robot)
+        assert "the arm is not stowed" in problems
+        assert any("in the air" in p for p in problems)
+        robot.safe_stop()
+        assert faults.safety_problems(robot) == []
