@@ -15,13 +15,13 @@ def test_default_world_has_the_fig7_setting():
     assert (can.kind, can.state, can.shape) == ("coke", "can", "cylinder")
     assert w.room_at(*can.position[:2]) == "kitchen"
     assert can.position[2] == pytest.approx(0.9 + 0.06, abs=0.01)  # standing on the counter
-    assert {p.id: p.room for p in w.people} == {"father": "bedroom"}
+    assert {p.id: p.room for p in w.people} == {"father": "bedroom", "son": "bedroom"}
     assert all(d.open for d in w.doors)
 
 
 def test_shipped_variants_change_what_they_say():
     party = world_mod.load("party")
-    assert {p.id for p in party.people} == {"father", "grandmother", "guest"}
+    assert {p.id for p in party.people} == {"father", "son", "grandmother", "guest"}
     assert any(o.kind == "coke" and o.state == "glass" for o in party.objects)
     closed = world_mod.load("closed_door")
     assert not next(d for d in closed.doors if d.id == "bedroom").open

@@ -42,5 +42,6 @@ objects:
 
 people:
   father: {room: bedroom, position: [3.75, 6.7], yaw: -90}
+  son: {room: bedroom, position: [4.5, 7.4], yaw: 180}   # the paper's 20-year-old user
 
 robot: {position: [4.4, 2.35], yaw: 0}
