@@ -294,7 +294,9 @@ def plot(cells: Sequence[Cell], systems: Sequence[str], timeout: float, path: Pa
                 tx.append(x[size])
         line = ax.plot(xs, ys, marker=markers[s], label=TITLES[s])[0]
         if tx:
-            ax.scatter(tx, [timeout * 1000] * len(tx), marker="x", s=70, color=line.get_color(),
+            nudge = 0.08 * (systems.index(s) - len(systems) / 2)  # keep coinciding marks apart
+            ax.scatter([t + nudge for t in tx], [timeout * 1000] * len(tx), marker="x", s=70,
+                       color=line.get_color(),
                        label=f"{TITLES[s]}: unsolved within {timeout:g} s")
     ax.axhline(timeout * 1000, color="grey", lw=0.8, ls="--")
     ax.set_yscale("log")
@@ -350,7 +352,8 @@ def findings(cells: Sequence[Cell], timeout: float) -> list[str]:
             if c.median_ms is None:
                 beats.append(f"{TITLES[other]} unsolved within {timeout:g} s")
             else:
-                beats.append(f"{TITLES[other]} {c.median_ms / me.median_ms:.1f}× its time")
+                beats.append(f"{TITLES[other]} {c.median_ms:.1f} ms "
+                             f"({c.median_ms / me.median_ms:.1f}× {TITLES[system]}'s time)")
         out.append(f"{TITLES[system]} at R={big[0]}/O={big[1]}: " + "; ".join(beats) + ".")
     return out
 

@@ -133,5 +133,5 @@ def test_report_from_saved_results_names_the_targets(tmp_path):
     body = planners.report(cells, ["a note"], ["idro", "gtpyhop", "fast-downward"], 60, "cmd", 1.0)
     assert "- a note" in body
     assert "≤ 5 ms at every size: yes" in body
-    assert "GTPyhop (HTN) 4.5× its time" in body
+    assert "GTPyhop (HTN) 9.0 ms (4.5× IDRO's time)" in body
     assert "Fast Downward lama-first unsolved within 60 s" in body
