@@ -27,6 +27,7 @@ from engine.errors import IdroError
 from engine.model import AtomicAction, Case, SubTask
 from engine.query import Query
 from engine.robot import WorldFacts
+from engine.rooms import room_graph
 from engine.users import UserStore
 
 RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user.clp")
@@ -188,12 +189,13 @@ class CognitiveModels:
                               relation=profile.relation, manner=profile.manner or "")
         for key, value in sorted(profile.preferences.items()):
             put("preference", user=profile.id, key=key, value=value)
-        for room in world.rooms:
+        objects, doors, rooms = _relevant(world, query, case)
+        for room in rooms:
             put("room", id=room)
-        for o in world.objects:
+        for o in objects:
             put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
                 mass=float(o.mass), hot=_TRUE if o.hot else _FALSE, held=_TRUE if o.held else _FALSE)
-        for d in world.doors:
+        for d in doors:
             put("door", id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
                                   open=_TRUE if d.open else _FALSE)
         for person, room in sorted(world.people.items()):
@@ -339,3 +341,33 @@ def _decision(model: str, rule: str, kind: str, change: str, why: str, pairs: tu
     if kind == "refuse":
         return Refuse(model=model, rule=rule, reason=change)
     return Adaptation(model=model, rule=rule, kind=kind, change=change, why=why, args=args)
+
+
+def _relevant(world: WorldFacts, query: Query, case: Case) -> tuple[list, list, list]:
+    """The part of the world the rules reason about: objects of the kinds the task handles
+    (or held), and the doors and rooms on the robot's route (its room -> the object's ->
+    the user's), plus rooms the case names as targets.
+
+    Asserting a whole house (1,000 objects, 100 rooms) would make every run pay for what no
+    rule looks at; the route comes from engine/rooms.py. Unreachable rooms keep everything.
+    """
+    kinds = {k for k in (query.obj, case.handling_object) if k}
+    objects = [o for o in world.objects if o.kind in kinds or o.held]
+    if len(world.doors) <= 8:
+        return objects, list(world.doors), list(world.rooms)
+    graph = room_graph(world)
+    stops = [world.robot_room, *sorted({o.room for o in objects})]
+    person = world.people.get(query.person or query.context.user)
+    stops += [r for r in (person, query.target, query.destination) if r in graph.rooms]
+    on_route: set[str] = set()
+    rooms: set[str] = set(stops)
+    try:
+        for a, b in zip(stops, stops[1:], strict=False):
+            leg = graph.route(a, b)
+            rooms.update(leg)
+            on_route.update(d.id for d in graph.doors_on(leg))
+    except IdroError:
+        return objects, list(world.doors), list(world.rooms)
+    rooms.update(st.target for st in case.subtasks if st.target in graph.rooms)
+    return (objects, [d for d in world.doors if d.id in on_route],
+            [r for r in world.rooms if r in rooms])
