@@ -16,7 +16,7 @@ from engine.robot import ActionRequest, DoorFact, ObjectFact, Outcome, RobotStat
 from sim import act_household, act_manip, act_move
 from sim import faults as faults_mod
 from sim import world as world_mod
-from sim.core import ActionFailed, Cancelled, Sim
+from sim.core import CONTROL_DT, ActionFailed, Cancelled, Sim
 from sim.render import Renderer
 
 HANDLERS = {**act_move.HANDLERS, **act_manip.HANDLERS, **act_household.HANDLERS}
@@ -165,6 +165,16 @@ class SimRobot:
         sim.ctrl("base_y", y)
         sim.ctrl("base_yaw", yaw)
 
+    @staticmethod
+    def _come_to_rest(sim: Sim, seconds: float = 3.0) -> None:
+        """Step the physics until the base's servos have stopped it (a cancelled drive still
+        has its velocity); gives up after `seconds` of simulated time."""
+        dof = sim.model.jnt_dofadr[sim.model.joint("base_x").id]
+        for _ in range(max(1, int(seconds / CONTROL_DT))):
+            sim.tick()
+            if float(np.linalg.norm(sim.data.qvel[dof:dof + 3])) < 0.01:
+                return
+
     def world_facts(self) -> WorldFacts:
         def facts() -> WorldFacts:
             sim = self.sim
@@ -220,6 +230,7 @@ class SimRobot:
             self._hold_still(sim)
             notes = []
             try:
+                self._come_to_rest(sim)
                 if sim.holding:
                     obj = sim.holding
                     try:
