@@ -63,6 +63,37 @@ def one_run(robot: SimRobot) -> dict[str, float]:
             "at_hand": at_hand}
 
 
+def session_run(robot: SimRobot) -> dict[str, float]:
+    """The whole Fig. 7 command through the engine's Session: understand, retrieve, adapt
+    (CLIPS), execute in the sim, a PNG snapshot after each sub-task, retain."""
+    import tempfile
+
+    from engine import events as ev
+    from engine.scenario import ScriptedInteraction, load_scenario
+    from engine.session import Session
+
+    scenario = load_scenario(Path(__file__).resolve().parent.parent / "scenarios" / "fig7_bring_coke.yaml")
+    with tempfile.TemporaryDirectory() as tmp:
+        interaction = ScriptedInteraction(scenario.turns)
+        c = scenario.context
+        from engine.query import Context
+
+        session = Session(robot, cases_dir=Path(tmp) / "cases", interaction=interaction,
+                          context=Context(scenario.user, c.location, c.time, c.noise),
+                          snapshots_dir=Path(tmp) / "snaps", world=scenario.world)
+        acts: list[ev.ActionEvent] = []
+        session.subscribe(lambda e: acts.append(e) if isinstance(e, ev.ActionEvent)
+                          and e.status != "started" else None)
+        t0 = time.perf_counter()
+        done = session.command(interaction.next_command() or "")
+        total = time.perf_counter() - t0
+        if done.outcome != "success":
+            raise SystemExit(f"the Fig. 7 session run ended {done.outcome}: {done.reason}")
+    sim_s = sum(a.sim_time for a in acts)
+    act_wall = sum(a.elapsed for a in acts)
+    return {"sim_s": sim_s, "act_wall": act_wall, "total": total}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=3)
@@ -70,6 +101,7 @@ def main() -> None:
     args = ap.parse_args()
     with SimRobot(render_size=(320, 240)) as robot:
         runs = [one_run(robot) for _ in range(args.runs)]
+        full = [session_run(robot) for _ in range(args.runs)]
         frames = []
         for _ in range(args.frames):
             t0 = time.perf_counter()
@@ -85,6 +117,10 @@ def main() -> None:
         ("Fig. 2 run, simulated s", f"{sim_s:.1f}", ""),
         ("ms per 320x240 snapshot (median)", f"{snap:.1f}", "<= 20 ms"),
         ("can to father's hand at the end, m", f"{max(r['at_hand'] for r in runs):.3f}", "< 0.1"),
+        ("full Fig. 7 session run: simulated s per wall s (actions)",
+         f"{statistics.median(r['sim_s'] / r['act_wall'] for r in full):.1f}x", ">= 20x"),
+        ("full Fig. 7 session run: wall s (understand to retain, 6 PNG snapshots)",
+         f"{statistics.median(r['total'] for r in full):.2f}", "<= 10 s"),
     ]
     print(f"| measure ({args.runs} runs, {args.frames} frames) | value | target |")
     print("|---|---|---|")
