@@ -166,6 +166,7 @@ class Retriever:
         self._joint: list[np.ndarray] = []
         self._planned_bits: list[int] = []
         self._missing = [0] * len(self._coded)  # per coded feature: rows with no value
+        self._cap = 0  # rows allocated in every column
         self._plan()
 
     @classmethod
@@ -267,7 +268,7 @@ class Retriever:
             else:
                 const_w += spec.weight
                 rows[i] = (contrib, None)
-        score = np.empty(n, np.float32)
+        score = np.empty(n, np.float32) if self._groups else np.zeros(n, np.float32)
         weight = np.full(n, const_w, np.float32) if varying_w else None
         scratch = np.empty(n, np.float32)
         for g, members in enumerate(self._groups):
@@ -361,18 +362,7 @@ class Retriever:
         # Exact widths keep the per-query tables small; a value that outgrows its width
         # re-packs (O(n), vectorised; log2(vocabulary) times per feature at most).
         bits = [c.bits for c in self._coded]
-        order = sorted(range(len(bits)), key=lambda i: -bits[i])
-        groups: list[list[int]] = []
-        used: list[int] = []
-        for i in order:
-            for g, total in enumerate(used):
-                if total + bits[i] <= _JOINT_BITS:
-                    groups[g].append(i)
-                    used[g] += bits[i]
-                    break
-            else:
-                groups.append([i])
-                used.append(bits[i])
+        groups, used = _pack(bits)
         self._groups = [sorted(g) for g in groups]
         self._planned_bits = bits
         self._shifts = []
@@ -382,7 +372,7 @@ class Retriever:
                 shifts.append(acc)
                 acc += bits[i]
             self._shifts.append(list(reversed(shifts)))
-        cap = max(len(self._ids), 16)
+        cap = self._cap = max(len(self._ids), 16, self._cap)
         self._joint = [np.zeros(cap, np.uint16 if u <= 16 else np.uint32) for u in used]
         for num in self._numbers:
             if num.column.shape[0] < cap:
@@ -406,10 +396,10 @@ class Retriever:
         return out
 
     def _grow(self, rows: int) -> None:
-        cap = self._joint[0].shape[0] if self._joint else 0
+        cap = self._cap
         if rows <= cap:
             return
-        new_cap = max(16, 2 * cap, rows)
+        new_cap = self._cap = max(16, 2 * cap, rows)
         for g, arr in enumerate(self._joint):
             grown = np.zeros(new_cap, arr.dtype)
             grown[:cap] = arr
@@ -418,6 +408,37 @@ class Retriever:
             grown = np.full(new_cap, np.nan, np.float32)
             grown[: num.column.shape[0]] = num.column
             num.column = grown
+
+
+def _pack(bits: list[int]) -> tuple[list[list[int]], list[int]]:
+    """Features into as few 16-bit columns as first-fit finds (one gather each), then balanced
+    (largest first into the emptiest column that fits): a query builds tables of 2**bits per
+    column, so 11+2 and 5+3+3 bits cost far less than 11+5 and 3+2."""
+    wide = [i for i in range(len(bits)) if bits[i] > _JOINT_BITS]  # a column (uint32) each
+    order = sorted((i for i in range(len(bits)) if bits[i] <= _JOINT_BITS), key=lambda i: -bits[i])
+    used: list[int] = []
+    for i in order:  # first-fit decreasing: how many columns
+        g = next((g for g, total in enumerate(used) if total + bits[i] <= _JOINT_BITS), None)
+        if g is None:
+            used.append(bits[i])
+        else:
+            used[g] += bits[i]
+    count = len(used)
+    while True:
+        groups: list[list[int]] = [[] for _ in range(count)]
+        used = [0] * count
+        for i in order:
+            fits = [g for g in range(count) if used[g] + bits[i] <= _JOINT_BITS]
+            if not fits:
+                break
+            g = min(fits, key=lambda g: used[g])
+            groups[g].append(i)
+            used[g] += bits[i]
+        else:
+            packed = [(g, u) for g, u in zip(groups, used, strict=True) if g]
+            packed += [([i], bits[i]) for i in wide]
+            return [g for g, _ in packed], [u for _, u in packed]
+        count += 1
 
 
 def global_distance(pairs: Iterable[tuple[float, float]]) -> float:

@@ -258,3 +258,13 @@ def test_k_beyond_the_case_base_returns_every_case_and_an_empty_index_returns_no
     retriever = Retriever.from_cases([make_case("b", obj="water"), make_case("a")])
     assert [m.case_id for m in retriever.retrieve(FIG4_QUERY, k=10)] == ["a", "b"]
     assert Retriever().retrieve(FIG4_QUERY) == []
+
+
+def test_a_model_of_numbers_only_scores_from_zero(tmp_path):
+    (tmp_path / "features.yaml").write_text(
+        "features:\n  - {name: Battery, type: float, weight: 1, range: 100, source: context}\n")
+    model = FeatureModel.load(tmp_path)
+    cases = [Case(f"b{i:02d}", "Carrying", context=(ContextFeature("Battery", "float", str(i * 10)),))
+             for i in range(40)]
+    got = Retriever.from_cases(cases, model).retrieve({"Battery": "72"}, k=2)
+    assert [(m.case_id, round(m.distance, 6)) for m in got] == [("b07", 0.02), ("b08", 0.08)]
