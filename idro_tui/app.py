@@ -8,6 +8,7 @@ as posted messages; no worker touches a widget.
 from __future__ import annotations
 
 import argparse
+import gc
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
@@ -240,6 +241,10 @@ class IdroApp(App[int]):
         for text in self._queued:
             self._start(text)
         self._queued.clear()
+        # The engine, sim and case base are long-lived: move them out of the collector's
+        # reach, so full collections during a run do not stall the UI loop.
+        gc.collect()
+        gc.freeze()
 
     @on(SessionFailed)
     def _failed(self, msg: SessionFailed) -> None:
