@@ -18,6 +18,7 @@ class Adaptation:
       replace-action   subtask, action (old name), name  -- e.g. Grasp -> GraspCylinder
       set-object       obj, state                        -- e.g. coke/glass -> coke/can
       insert-subtask   before (subtask id), name, target, obj
+      retarget         from, to                          -- a place (and its door) -> another
       remove-subtask   subtask
       substitute       subtask, actions ("A=v;B=v")      -- a sub-task's actions replaced
       set-preference   user, key, value                  -- user-model learning

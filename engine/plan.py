@@ -129,6 +129,13 @@ class Plan:
             self.removed.append(sid)
         elif kind == "substitute":
             self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
+        elif kind == "retarget":
+            old, new = a["from"], a["to"]
+            names = {old: new, f"door:{old}": f"door:{new}"}
+            for st in self.subtasks:
+                st.target = names.get(st.target, st.target)
+                for act in st.actions:
+                    act.value = names.get(act.value, act.value)
         elif kind == "set-preference":
             pass  # the session persists it through the user store
         else:

@@ -183,7 +183,7 @@ class Session:
         performed = performed_case(
             case, plan.to_subtasks(), replace(query, obj=plan.obj or query.obj, state=plan.state),
             [(a.model, a.rule, a.change) for a in result.adaptations],
-            self.casebase.new_id(f"{case.id}-derived"),
+            self.casebase.new_id(f"{_slug(query.text)}-{query.context.user}"),
         )
         nov = novelty(performed, self.retriever, self.casebase.cases, self.feature_model)
         path = retain(self.casebase, self.retriever, performed, nov) if nov.novel else None
@@ -229,7 +229,7 @@ class Session:
     # ---- teaching by text demonstration ------------------------------------------------
     def _taught_case_for(self, text: str) -> Case | None:
         norm = " ".join(text.lower().split()).rstrip(".!?")
-        for cid, case in self.casebase.cases.items():
+        for case in self.casebase.cases.values():
             if case.provenance.source == "taught" and " ".join(case.description.lower().split()) == norm:
                 return case
         return None

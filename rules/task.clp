@@ -24,6 +24,21 @@
                   "; the case was written for " ?ck "/" ?cs))
     (args "obj" ?k "state" ?s) (priority 70))))
 
+;;; The closest case may be for another place than the command names ("close the kitchen
+;;; door" retrieves the bedroom door's case): every sub-task target and action value that
+;;; names the case's place, or its door, names the commanded place instead.
+(defrule retarget-to-commanded-place
+  (declare (salience 69))
+  (query (target ?qt&~""))
+  (case-feature (name "Target") (value ?ct&~""&~?qt))
+  (or (subtask (target ?ct)) (subtask (target ?dt&:(eq ?dt (str-cat "door:" ?ct)))))
+  (not (decision (rule "retarget-to-commanded-place")))
+  =>
+  (assert (decision (model "task") (rule "retarget-to-commanded-place") (kind "retarget")
+    (change (str-cat "target " ?ct " -> " ?qt))
+    (why (str-cat "the command is about the " ?qt "; the case was written for the " ?ct))
+    (args "from" ?ct "to" ?qt) (priority 69))))
+
 ;;; ---- what the robot already knows: skip searching -------------------------------------------
 
 (defrule skip-find-when-location-fresh

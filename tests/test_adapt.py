@@ -454,3 +454,36 @@ def test_an_unknown_user_in_the_context_is_a_user_error(models: CognitiveModels)
 
     with pytest.raises(IdroError, match="unknown user 'uncle'"):
         models.start(coke_query(user="uncle"), fig2_case(), default_world())
+
+
+def door_case(room: str = "bedroom") -> Case:
+    door = f"door:{room}"
+    return Case(
+        f"close-{room}-door", "ClosingDoor", "door", "open", "",
+        (F("Location", "string", "bedroom"), F("Identity", "string", "father"),
+         F("Time", "time", "23:00"), F("Target", "string", room), F("Noise", "string", "calm")),
+        (S(1, "Move_to_location", door, "", (A(1, "InvokePathPlanner", door), A(2, "Navigation", door))),
+         S(2, "Open_door", door, "", (A(1, "InvokeArmMotionPlanner", door), A(2, "SwingDoor", "close")))),
+    )
+
+
+def test_a_case_for_another_door_is_retargeted_to_the_commanded_one(models: CognitiveModels) -> None:
+    from engine.plan import Plan
+
+    query = Query("close the kitchen door", "ClosingDoor", "door", target="kitchen",
+                  context=Context("father", "bedroom", "09:00", "calm"))
+    decisions = models.start(query, door_case("bedroom"), default_world())
+    d = only(decisions, "retarget-to-commanded-place")
+    assert (d.model, d.kind, dict(d.args)) == ("task", "retarget", {"from": "bedroom", "to": "kitchen"})
+    plan = Plan.from_case(door_case("bedroom"))
+    plan.apply(d, {})
+    assert [st.target for st in plan.subtasks] == ["door:kitchen", "door:kitchen"]
+    assert plan.subtasks[1].actions[0].value == "door:kitchen"
+    assert plan.subtasks[1].actions[1].value == "close"  # not a place: untouched
+
+
+def test_the_same_place_is_not_retargeted(models: CognitiveModels) -> None:
+    query = Query("close the bedroom door", "ClosingDoor", "door", target="bedroom",
+                  context=Context("father", "bedroom", "09:00", "calm"))
+    decisions = models.start(query, door_case("bedroom"), default_world())
+    assert "retarget-to-commanded-place" not in rules(decisions)
