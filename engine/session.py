@@ -13,6 +13,8 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from rapidfuzz import fuzz
+
 from engine import events as ev
 from engine.adapt import CognitiveModels
 from engine.answers import interpret
@@ -35,6 +37,8 @@ from engine.understand import understand
 from engine.users import UserStore
 
 TEACH_PREFIX = "teach:"
+# How close (rapidfuzz token-sort ratio, 0-100) a command must be to a taught task's text.
+TAUGHT_MATCH = 88
 # How many times a step that maps to nothing is asked again before teaching gives up.
 STEP_RETRIES = 2
 
@@ -228,11 +232,17 @@ class Session:
 
     # ---- teaching by text demonstration ------------------------------------------------
     def _taught_case_for(self, text: str) -> Case | None:
+        """A taught case whose task text matches the command (the lexicon has no verb for a
+        taught task, so "water the plants" finds "water the plant" by fuzzy matching)."""
         norm = " ".join(text.lower().split()).rstrip(".!?")
+        best: tuple[float, str] | None = None
         for case in self.casebase.cases.values():
-            if case.provenance.source == "taught" and " ".join(case.description.lower().split()) == norm:
-                return case
-        return None
+            if case.provenance.source != "taught" or not case.description:
+                continue
+            score = fuzz.token_sort_ratio(norm, " ".join(case.description.lower().split()))
+            if score >= TAUGHT_MATCH and (best is None or score > best[0]):
+                best = (score, case.id)
+        return self.casebase.get(best[1]) if best else None
 
     def _query_from_case(self, text: str, case: Case, context: Context) -> Query:
         return Query(text, case.task_category, case.handling_object, case.object_state,
