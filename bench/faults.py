@@ -18,6 +18,7 @@ import os
 import random
 import sys
 import tempfile
+import textwrap
 import threading
 import time
 import traceback
@@ -367,13 +368,68 @@ def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) ->
     return "\n".join(lines)
 
 
+DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
+SECTION = "## Fault campaign"
+NOTES = "<!-- notes: kept by --write-docs -->"
+
+
+def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float, command: str,
+               path: Path = DOCS, timeout_s: float = 60.0) -> None:
+    """Replace (or append) this benchmark's own section; the other sections are left as they are."""
+    clean = sum(r.ending in CLEAN for r in records)
+    loadavg = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall on a "
+             f"shared 2-CPU box, load average {loadavg:.1f}; one SimRobot, a fresh Session and case base "
+             f"per run; per-run bound {timeout_s:.0f} s wall, enforced with `session.cancel()`).")
+    rules = ("Each run is one shipped command with one drawn fault kind (now and then a second fault) "
+             "and scripted answers drawn from yes / no / \"a glass please\" / gibberish / none. An "
+             "ending is clean when the run succeeded, or was refused, aborted (including a question "
+             "with no scripted answer) or failed with a reason, *and* afterwards `robot.status()` "
+             "shows the base at rest, the arm stowed and nothing held in the air. `unsafe` = one of "
+             "those checks failed; `hang` = the run needed the cancel.")
+    body = [SECTION, "", textwrap.fill(intro, 96), "", textwrap.fill(rules, 96), "",
+            "By task:", "", table(records, "task"), "", "By fault kind:", "", table(records, "kind"), "",
+            f"Clean endings: **{clean}/{len(records)}** ({100.0 * clean / max(1, len(records)):.1f}%; "
+            "target 100%)."]
+    problems = Counter(p.splitlines()[0].split(" at (")[0] for r in records if r.ending not in CLEAN
+                       for p in r.problems)
+    if problems:
+        body += ["", "What the non-clean endings were:", ""]
+        body += [f"- {n}× {p}" for p, n in problems.most_common()]
+    text = path.read_text(encoding="utf-8") if path.is_file() else "# Benchmarks\n"
+    start = text.find(SECTION)
+    if start < 0:
+        text = text.rstrip("\n") + "\n\n" + "\n".join(body) + "\n"
+    else:
+        end = text.find("\n## ", start + len(SECTION))
+        old = text[start:end if end >= 0 else len(text)]
+        notes = old.find(NOTES)  # hand-written findings below the marker survive a rewrite
+        if notes >= 0:
+            body += ["", old[notes:].rstrip("\n")]
+        rest = text[end + 1:] if end >= 0 else ""
+        text = text[:start] + "\n".join(body) + "\n" + ("\n" + rest if rest else "")
+    path.write_text(text, encoding="utf-8")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=200)
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--timeout", type=float, default=60.0, help="wall seconds per run before a cancel")
+    p.add_argument("--tasks", metavar="ID,ID", help="only these task ids (bench/fault_campaign/tasks.yaml)")
+    p.add_argument("--dump", metavar="DIR", help="write each run that did not end cleanly as a scenario "
+                   "YAML into DIR (replay one with `idro run DIR/FILE.yaml --cases /tmp/x`)")
+    p.add_argument("--write-docs", action="store_true",
+                   help="replace the '## Fault campaign' section of docs/benchmarks.md with this summary")
     p.add_argument("--verbose", action="store_true", help="one line per run as it ends")
     args = p.parse_args(argv)
+    lib = load_library()
+    if args.tasks:
+        wanted = set(args.tasks.split(","))
+        unknown = wanted - {t.id for t in lib.tasks}
+        if unknown:
+            p.error(f"unknown task ids {sorted(unknown)}; known: {', '.join(t.id for t in lib.tasks)}")
+        lib = Library(tuple(t for t in lib.tasks if t.id in wanted), lib.rooms, lib.spots)
     t0 = time.perf_counter()
 
     def progress(r: RunRecord) -> None:
@@ -381,8 +437,22 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{r.spec.index:4d} {r.spec.task.id:<14} {r.spec.kind:<15} {r.ending:<12} "
                   f"{r.wall_s:5.1f}s {r.outcome}: {r.reason[:90]}", flush=True)
 
-    records = campaign(args.runs, args.seed, timeout_s=args.timeout, progress=progress)
-    print(report(records, args.runs, args.seed, time.perf_counter() - t0))
+    records = campaign(args.runs, args.seed, timeout_s=args.timeout, lib=lib, progress=progress)
+    wall = time.perf_counter() - t0
+    print(report(records, args.runs, args.seed, wall))
+    if args.dump:
+        out = Path(args.dump)
+        out.mkdir(parents=True, exist_ok=True)
+        for r in records:
+            if r.ending not in CLEAN:
+                data = as_scenario(r.spec)
+                (out / f"{data['name']}.yaml").write_text(
+                    f"# {r.ending}: " + "; ".join(p.splitlines()[0] for p in r.problems) + "\n"
+                    + yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    if args.write_docs:
+        command = "python bench/faults.py" + "".join(f" {a}" for a in (argv or sys.argv[1:])
+                                                     if a != "--write-docs")
+        write_docs(records, args.runs, args.seed, wall, command, timeout_s=args.timeout)
     return 0 if len(records) == args.runs and all(r.ending in CLEAN for r in records) else 1
 
 

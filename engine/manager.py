@@ -152,14 +152,7 @@ class TaskManager:
                 route = act.on_failure
                 limit = (route.retries if route else 0) + (USER_GRANTED_RETRIES if key in granted else 0)
                 if route is not None and attempt <= limit:
-                    to_s, _, to_a = route.target.partition(".")
-                    try:
-                        si2 = plan.index(int(to_s))
-                        ai2 = next(i for i, a in enumerate(plan.subtasks[si2].actions)
-                                   if a.id == int(to_a))
-                    except (StopIteration, ValueError):
-                        raise Stop("failed", f"{act.name} failed ({outcome.reason}) and its recovery "
-                                   f"route {route.target} is no longer in the plan") from None
+                    si2, ai2 = _resume_at(plan, route.target, act.name, outcome.reason)
                     self.emit(ev.RecoveryEvent(st.id, act.name, route.target, attempt, outcome.reason))
                     if si2 != si:
                         entered = plan.subtasks[si2].id  # resuming an earlier sub-task mid-way
@@ -172,8 +165,15 @@ class TaskManager:
                 agreed = any(self.interpret_yes(a) for a in answers)
                 if result.asked > before and agreed and key not in granted:
                     granted.add(key)
-                    self.emit(ev.RecoveryEvent(st.id, act.name, f"{st.id}.{act.id}", attempt,
+                    # Try again from where the route (or else the sub-task) starts, not the failed
+                    # action alone: a lone Navigation retry finds its planned path gone.
+                    again = route.target if route else f"{st.id}.{st.actions[0].id}"
+                    si2, ai2 = _resume_at(plan, again, act.name, outcome.reason)
+                    self.emit(ev.RecoveryEvent(st.id, act.name, again, attempt,
                                                "the user asked to try again"))
+                    if si2 != si:
+                        entered = plan.subtasks[si2].id
+                    si, ai = si2, ai2
                     continue
                 raise Stop("failed", f"{act.name} failed: {outcome.reason}"
                            + (" (recovery routes exhausted)" if route else ""))
@@ -237,6 +237,18 @@ class TaskManager:
     def _sensed(self, name: str) -> bool:
         spec = self.taxonomy.actions.get(name)
         return spec is not None and spec.verification in SENSED
+
+
+def _resume_at(plan: Plan, target: str, action: str, reason: str) -> tuple[int, int]:
+    """The (sub-task index, action index) of a route target "S.A", or Stop when it is gone."""
+    to_s, _, to_a = target.partition(".")
+    try:
+        si = plan.index(int(to_s))
+        ai = next(i for i, a in enumerate(plan.subtasks[si].actions) if a.id == int(to_a))
+    except (StopIteration, ValueError):
+        raise Stop("failed", f"{action} failed ({reason}) and its recovery route {target} is no "
+                   "longer in the plan") from None
+    return si, ai
 
 
 def _frozen(act: PlanAction) -> AtomicAction:

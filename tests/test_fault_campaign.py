@@ -54,9 +54,6 @@ def test_a_run_past_its_time_bound_is_cancelled_and_counted_as_a_hang(tmp_path):
         assert not any("stuck" in p for p in rec.problems)
 
 
-@pytest.mark.xfail(strict=True, reason="sim bug: SimRobot.safe_stop() sets the base set-point to the "
-                   "current pose but never steps the physics, so a base cancelled mid-drive keeps its "
-                   "velocity and status().moving stays True (sim/simrobot.py safe_stop)")
 def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
     import threading
 
@@ -105,3 +102,30 @@ def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
         assert any("in the air" in p for p in problems)
         robot.safe_stop()
         assert faults.safety_problems(robot) == []
+
+
+def _bring_cup(tmp_path, fault):
+    from sim import SimRobot
+
+    task = next(t for t in LIB.tasks if t.id == "bring-cup")
+    spec = faults.RunSpec(0, task, "test", (fault,), ("yes",))
+    with SimRobot("default") as robot:
+        rec, events = faults.run_one(robot, spec, tmp_path / "cases", timeout_s=60.0)
+    return rec, [(e.action, e.to) for e in events if type(e).__name__ == "RecoveryEvent"]
+
+
+def test_a_retry_the_user_grants_starts_the_sub_task_again_when_there_is_no_route(tmp_path):
+    """Navigation to the cup has no recovery route: "try again?" -> yes re-plans (2.1), since
+    a lone Navigation retry would find the failed drive's path gone ("no path planned")."""
+    rec, recoveries = _bring_cup(tmp_path, {"action": "Navigation", "times": 1, "value": "cup"})
+    assert recoveries == [("Navigation", "2.1")]
+    assert rec.ending == "success", (rec.outcome, rec.reason)
+
+
+@pytest.mark.xfail(strict=True, reason="sim bug: navigation() moves the spent blocked_path obstacle "
+                   "away via mocap_pos without mj_forward, so the next InvokePathPlanner's grid still "
+                   "holds it ('no path to cup') (sim/act_move.py navigation)")
+def test_a_blocked_drive_tried_again_goes_round_once_the_obstacle_is_gone(tmp_path):
+    rec, recoveries = _bring_cup(tmp_path, {"kind": "blocked_path", "times": 1, "room": "living_room"})
+    assert recoveries == [("Navigation", "2.1")]
+    assert rec.ending == "success", (rec.outcome, rec.reason)
