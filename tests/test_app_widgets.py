@@ -101,3 +101,26 @@ async def test_help_screen_opens_and_closes_on_escape() -> None:
         await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(host.screen, HelpScreen)
+
+
+async def test_pasting_several_lines_enters_each_as_its_own_step() -> None:
+    from textual import events, on
+    from textual.widgets import Input
+
+    got: list[str] = []
+
+    class PasteHost(Host):
+        @on(Input.Submitted)
+        def _got(self, event: Input.Submitted) -> None:
+            got.append(event.value)
+
+    inp = HistoryInput()
+    async with PasteHost(inp).run_test(size=(80, 10)) as pilot:
+        await pilot.pause()
+        inp.focus()
+        inp.post_message(events.Paste("find the watering can\ngrasp it\n\ngo to the plant\n"))
+        await pilot.pause()
+        assert got == ["find the watering can", "grasp it", "go to the plant"]
+        inp.post_message(events.Paste("one line only"))
+        await pilot.pause()
+        assert inp.value == "one line only" and len(got) == 3

@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from rich.text import Text
-from textual import on
+from textual import events, on
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical, VerticalScroll
@@ -29,6 +29,19 @@ class HistoryInput(Input):
         if text and (not self.history or self.history[-1] != text):
             self.history.append(text)
         self._cursor = len(self.history)
+
+    def _on_paste(self, event: events.Paste) -> None:
+        """Pasted lines are entered one by one (Input keeps only the first): a pasted list of
+        demonstration steps becomes that many steps."""
+        lines = [line.strip() for line in event.text.splitlines() if line.strip()]
+        if len(lines) <= 1:
+            return  # Input's own handler (Textual calls each class's) inserts the one line
+        event.prevent_default()  # not Input's handler too: it would insert the first line again
+        event.stop()
+        lines[0] = self.value + lines[0]
+        self.value = ""
+        for line in lines:
+            self.post_message(Input.Submitted(self, line))
 
     def action_history(self, step: int) -> None:
         if not self.history:
