@@ -199,6 +199,7 @@ def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             fault.used += 1
             if fault.left <= 0:
                 sim.data.mocap_pos[sim.model.body("fault_obstacle").mocapid[0]] = (-50, -50, 0.4)
+                mujoco.mj_forward(sim.model, sim.data)  # the next grid must see it gone
         sim.path = None
         raise
     sim.path = None
