@@ -53,7 +53,8 @@ def main(argv: list[str]) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
         size = make_library(d, n)
-        cold = timed(lambda: CaseBase(d), 5)
+        cold = timed(lambda: CaseBase(d, cache=False), 5)  # every file parsed and validated
+        cached = timed(lambda: CaseBase(d, cache=True), 5)  # first one writes the index
         cb = CaseBase(d)
         warm = timed(cb.reload, 5)
         extra = replace(cb.get(next(iter(cb.cases))), id="bench-extra")
@@ -63,6 +64,7 @@ def main(argv: list[str]) -> int:
         ("taxonomy + schema compile (once per process)", setup),
         (f"load + validate {n} files (cold CaseBase), median of 5", statistics.median(cold)),
         (f"load + validate {n} files, worst of 5", max(cold)),
+        (f"load {n} files from the cached index (.index/), median of 5", statistics.median(cached)),
         ("reload, nothing changed (stat only), median", statistics.median(warm)),
         ("add one case (lock, re-scan, validate, fsync)", add[0]),
     ]
