@@ -450,8 +450,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                     f"# {r.ending}: " + "; ".join(p.splitlines()[0] for p in r.problems) + "\n"
                     + yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     if args.write_docs:
-        command = "python bench/faults.py" + "".join(f" {a}" for a in (argv or sys.argv[1:])
-                                                     if a != "--write-docs")
+        command = f"python bench/faults.py --runs {args.runs} --seed {args.seed}" + (
+            f" --timeout {args.timeout:g}" if args.timeout != 60.0 else "") + (
+            f" --tasks {args.tasks}" if args.tasks else "")
         write_docs(records, args.runs, args.seed, wall, command, timeout_s=args.timeout)
     return 0 if len(records) == args.runs and all(r.ending in CLEAN for r in records) else 1
 

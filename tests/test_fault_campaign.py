@@ -34,12 +34,12 @@ def test_the_same_seed_draws_the_same_campaign():
 
 
 def test_a_small_seeded_campaign_ends_cleanly(tmp_path):
-    lib = _tasks("throw-can", "open-door", "bring-cup")
+    lib = _tasks("throw-can", "open-door", "bring-cup", "hot-tea-child")
     records = faults.campaign(4, seed=5, timeout_s=60.0, workdir=tmp_path, lib=lib)
     assert len(records) == 4
     report = faults.report(records, 4, 5, 0.0)
     assert all(r.ending in faults.CLEAN for r in records), report
-    assert all(r.actions > 0 for r in records), report
+    assert all(r.actions > 0 for r in records if r.ending != "refused"), report  # the stack ran
 
 
 def test_a_run_past_its_time_bound_is_cancelled_and_counted_as_a_hang(tmp_path):
@@ -122,9 +122,6 @@ def test_a_retry_the_user_grants_starts_the_sub_task_again_when_there_is_no_rout
     assert rec.ending == "success", (rec.outcome, rec.reason)
 
 
-@pytest.mark.xfail(strict=True, reason="sim bug: navigation() moves the spent blocked_path obstacle "
-                   "away via mocap_pos without mj_forward, so the next InvokePathPlanner's grid still "
-                   "holds it ('no path to cup') (sim/act_move.py navigation)")
 def test_a_blocked_drive_tried_again_goes_round_once_the_obstacle_is_gone(tmp_path):
     rec, recoveries = _bring_cup(tmp_path, {"kind": "blocked_path", "times": 1, "room": "living_room"})
     assert recoveries == [("Navigation", "2.1")]
