@@ -181,7 +181,16 @@ def guiding(cid, desc, person, destination, c, prompt="PromptToUserVoice") -> Ca
 
 
 def pushing(cid, desc, obj, state, c, metres="0.2", pull=False) -> Case:
-    arm = "PullWithArm" if pull else "PushWithArm"
+    if pull:  # IDRO's two-finger gripper pulls only what it holds: grasp, pull, put it down
+        steps = fetch(obj, state, c[3]) + [
+            (
+                "Pull_object",
+                "",
+                obj,
+                [(PULL, metres), ("Release", ""), ("CheckStability", ""), ("StowArm", "")],
+            ),
+        ]
+        return Case(cid, "Pulling", obj, state, "", ctx(*c), build(steps), description=desc)
     steps = [
         ("Find_object", c[3], obj, [("FindLocationFromKB", obj), ("FindLocationFromVision", "far-field")]),
         (
@@ -195,20 +204,22 @@ def pushing(cid, desc, obj, state, c, metres="0.2", pull=False) -> Case:
             ],
         ),
         (
-            "Pull_object" if pull else "Push_object",
+            "Push_object",
             "",
             obj,
             [
                 ("InvokeArmMotionPlanner", obj),
                 ("MoveArm", obj),
-                (arm, metres, "3.1", 2),
+                ("PushWithArm", metres, "3.1", 2),
                 ("CheckStability", ""),
                 ("StowArm", ""),
             ],
         ),
     ]
-    category = "Pulling" if pull else "Pushing"
-    return Case(cid, category, obj, state, "", ctx(*c), build(steps), description=desc)
+    return Case(cid, "Pushing", obj, state, "", ctx(*c), build(steps), description=desc)
+
+
+PULL = "PullWithArm"
 
 
 def putting_away(cid, desc, obj, state, place, c) -> Case:

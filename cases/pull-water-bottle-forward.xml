@@ -13,7 +13,7 @@
     <FEATURE NAME="Noise" TYPE="string">noisy</FEATURE>
   </CONTEXTINFORMATION>
   <PROVENANCE SOURCE="hand-written"/>
-  <NUMST>3</NUMST>
+  <NUMST>4</NUMST>
   <SUBTASK ID="1" NAME="Find_object">
     <STARGET>kitchen</STARGET>
     <SHOBJECT>water</SHOBJECT>
@@ -31,16 +31,26 @@
       <ONFAILURE TARGET="2.1" RETRIES="2"/>
     </ATOMICACTION>
   </SUBTASK>
-  <SUBTASK ID="3" NAME="Pull_object">
+  <SUBTASK ID="3" NAME="Grasp_object">
     <STARGET/>
     <SHOBJECT>water</SHOBJECT>
-    <NUMAT>5</NUMAT>
-    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="water"/>
-    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="water"/>
-    <ATOMICACTION ID="3" NAME="PullWithArm" VALUE="0.1">
-      <ONFAILURE TARGET="3.1" RETRIES="2"/>
+    <NUMAT>6</NUMAT>
+    <ATOMICACTION ID="1" NAME="CalculateGraspType" VALUE="cylinder"/>
+    <ATOMICACTION ID="2" NAME="InvokeArmMotionPlanner" VALUE="water"/>
+    <ATOMICACTION ID="3" NAME="MoveArm" VALUE="water"/>
+    <ATOMICACTION ID="4" NAME="PreshapeGripper" VALUE="cylinder">
+      <ONFAILURE TARGET="3.2" RETRIES="2"/>
     </ATOMICACTION>
-    <ATOMICACTION ID="4" NAME="CheckStability" VALUE=""/>
-    <ATOMICACTION ID="5" NAME="StowArm" VALUE=""/>
+    <ATOMICACTION ID="5" NAME="GraspCylinder" VALUE="water"/>
+    <ATOMICACTION ID="6" NAME="StowArm" VALUE=""/>
+  </SUBTASK>
+  <SUBTASK ID="4" NAME="Pull_object">
+    <STARGET/>
+    <SHOBJECT>water</SHOBJECT>
+    <NUMAT>4</NUMAT>
+    <ATOMICACTION ID="1" NAME="PullWithArm" VALUE="0.1"/>
+    <ATOMICACTION ID="2" NAME="Release" VALUE=""/>
+    <ATOMICACTION ID="3" NAME="CheckStability" VALUE=""/>
+    <ATOMICACTION ID="4" NAME="StowArm" VALUE=""/>
   </SUBTASK>
 </CASE>
