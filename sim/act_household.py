@@ -74,6 +74,11 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     name = req.target if req.target.startswith("door:") else _nearest_door(sim)
     t = resolve(sim, req, name=name)
     joint = f"door_{t.id}"
+    angle = sim.q(joint)
+    if (abs(angle) > math.radians(60)) if want_open else (abs(angle) < math.radians(10)):
+        # Already as asked (the hinge angle says so): nothing to swing, nothing to fail.
+        return {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5,
+                "already": True}
     handle = handle_point(sim, t.id)
     yaw, q = solve_at(sim, handle)
     reach(sim, yaw, q, speed=0.7)
