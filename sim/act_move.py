@@ -151,22 +151,39 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     if target.approach is not None:
         ax, ay = target.approach
         goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
-        goals = [goal] if goal else []
+        rings = [[goal] if goal else []]
     elif target.standoff <= 0:
         goal = (tx, ty) if grid.free(tx, ty) else grid.nearest_free(tx, ty, 1.5)
-        goals = [goal] if goal else []
-    else:
-        ring = [(tx + target.standoff * math.cos(a), ty + target.standoff * math.sin(a))
-                for a in np.linspace(0, 2 * math.pi, 32, endpoint=False)]
-        goals = sorted((g for g in ring if grid.free(*g)),
-                       key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
-    best = astar(grid, start, goals[:12]) if goals else None
+        rings = [[goal] if goal else []]
+    else:  # the nearest ring with a reachable free spot on any side
+        rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
+                                      for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
+                         if grid.free(*g)),
+                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
+                 for r in standoffs(target)]
+    best = None
+    for goals in rings:
+        best = astar(grid, start, goals[:12]) if goals else None
+        if best is not None:
+            break
     if best is None:
         raise ActionFailed(f"no path to {target.id}")
     end = best[-1]
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
     return prefix + best, yaw
+
+
+STANDOFF_STEP = 0.06
+
+
+def standoffs(target: Target) -> list[float]:
+    """Rings to stand on, nearest first: an object deep on a table (its inflated footprint
+    covers the grasp ring) is approached from farther out, but never beyond the arm's reach."""
+    out = [target.standoff]
+    while out[-1] + STANDOFF_STEP <= target.reach + 1e-9:
+        out.append(out[-1] + STANDOFF_STEP)
+    return out
 
 
 def invoke_path_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:

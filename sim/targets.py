@@ -10,6 +10,9 @@ from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
 
 GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
+# Farthest base-to-object distance the planner may stand at: the arm reaches ~0.87 m ahead at
+# table and counter heights (sim.arm.solve), kept 0.1 m short for the navigation's error.
+GRASP_REACH = 0.76
 PERSON_STANDOFF = 0.6  # base centre to the person's hand
 PLACE_STANDOFF = 0.62
 
@@ -22,6 +25,7 @@ class Target:
     standoff: float
     room: str
     approach: tuple[float, float] | None = None  # a fixed spot to stand (doors)
+    reach: float = 0.0  # when > standoff: the robot may stand up to this far (arm's reach)
 
 
 def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
@@ -100,7 +104,7 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
 def object_target(sim: Sim, obj: str) -> Target:
     p = sim.seen_at[obj]
     return Target("object", obj, (float(p[0]), float(p[1]), float(p[2])), GRASP_STANDOFF,
-                  sim.belief.get(obj, ""))
+                  sim.belief.get(obj, ""), reach=GRASP_REACH)
 
 
 def located_object(sim: Sim, req: ActionRequest) -> str:

@@ -175,3 +175,14 @@ def test_world_facts_drop_the_can_once_handed_over(robot):
     assert "coke_can" in {o.id for o in robot.world_facts().objects}
     run(robot, FIG2)
     assert "coke_can" not in {o.id for o in robot.world_facts().objects}
+
+
+def test_book_deep_on_the_coffee_table_is_reached_from_a_farther_ring_and_grasped(robot):
+    # the table's inflated footprint covers the whole 0.58 m grasp ring around the book
+    robot.load_world("default")
+    book = [req(a.action, a.value, a.subtask, "book" if a.target == "coke" else a.target,
+                obj="book", state="box") for a in GO_TO_COKE + GRASP_COKE]
+    out = run(robot, book)
+    assert out.ok and robot.status().holding == "book"
+    x, y, _ = robot.sim.base_pose()
+    assert 0.58 < float(np.hypot(2.6 - x, 2.5 - y)) <= 0.8
