@@ -106,15 +106,18 @@ class TaskManager:
     # ---- the run -----------------------------------------------------------------------
     def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
         result = RunResult("success", "", plan)
-        self.cancelled.clear()
-        moved = False
+        moved = False  # `cancelled` is not cleared: a stop that came before the run still counts
         try:
+            if self.cancelled.is_set():
+                raise Stop("aborted", "stopped by the user")
             self.handle(start, plan, result)
             failures: dict[tuple[int, int], int] = {}
             granted: set[tuple[int, int]] = set()
             si, ai = 0, 0
             entered: int | None = None
             while si < len(plan.subtasks):
+                if self.cancelled.is_set():
+                    raise Stop("aborted", "stopped by the user")
                 st = plan.subtasks[si]
                 if entered != st.id:
                     if ai == 0:

@@ -76,6 +76,7 @@ class Session:
         self._snap_count = 0
         self._lock = threading.Lock()
         self._manager: TaskManager | None = None
+        self._stop = threading.Event()  # set by cancel(); cleared when a command starts
         self.robot.load_world(world, faults)
 
     # ---- the event stream --------------------------------------------------------------
@@ -99,6 +100,7 @@ class Session:
         self.memory.clear()
 
     def cancel(self) -> None:
+        self._stop.set()  # also honoured when the manager has not started yet
         if self._manager is not None:
             self._manager.cancelled.set()
         self.robot.cancel()
@@ -120,6 +122,7 @@ class Session:
         """Run one command to its end (blocking); returns the Done event."""
         with self._lock:
             self.last_events = []
+            self._stop.clear()
             self.emit(ev.Said(text, self.context.user))
             try:
                 done = self._command(text)
@@ -175,6 +178,7 @@ class Session:
             on_preference=self._learn_preference, snapshot=self.snapshot,
             interpret_yes=self._yes,
         )
+        manager.cancelled = self._stop  # a stop pressed while understanding/retrieving still counts
         self._manager = manager
         try:
             result = manager.run(plan, query, start)

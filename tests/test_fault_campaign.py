@@ -45,13 +45,14 @@ def test_a_small_seeded_campaign_ends_cleanly(tmp_path):
 def test_a_run_past_its_time_bound_is_cancelled_and_counted_as_a_hang(tmp_path):
     from sim import SimRobot
 
-    task = next(t for t in LIB.tasks if t.id == "throw-can")
+    task = next(t for t in LIB.tasks if t.id == "vacuum")  # ~5 s of wall time even on a quiet box
     spec = faults.RunSpec(0, task, "answers", (), ("yes",))
     with SimRobot("default") as robot:
-        rec, _ = faults.run_one(robot, spec, tmp_path / "cases", timeout_s=0.6)
+        rec, _ = faults.run_one(robot, spec, tmp_path / "cases", timeout_s=1.0)
         assert rec.ending == "hang", rec.problems
         assert rec.outcome == "aborted"
         assert not any("stuck" in p for p in rec.problems)
+        assert faults.safety_problems(robot) == []  # cancelled mid-drive, then brought to rest
 
 
 def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
@@ -126,3 +127,31 @@ def test_a_blocked_drive_tried_again_goes_round_once_the_obstacle_is_gone(tmp_pa
     rec, recoveries = _bring_cup(tmp_path, {"kind": "blocked_path", "times": 1, "room": "living_room"})
     assert recoveries == [("Navigation", "2.1")]
     assert rec.ending == "success", (rec.outcome, rec.reason)
+
+
+def test_a_stop_pressed_before_the_first_action_still_stops_the_task(tmp_path):
+    """session.cancel() while the command is understood/retrieved (no manager yet) is not lost."""
+    from engine import events as ev
+    from engine.query import Context
+    from engine.scenario import Say, ScriptedInteraction
+    from engine.session import Session
+    from sim import SimRobot
+
+    task = next(t for t in LIB.tasks if t.id == "throw-can")
+    interaction = ScriptedInteraction([Say(task.say)])
+    with SimRobot("default") as robot:
+        session = Session(robot, cases_dir=tmp_path / "cases", interaction=interaction,
+                          context=Context(user=task.user, location=task.location, time=task.time),
+                          world=task.world)
+        armed = [True]
+
+        def stop_once_retrieved(e: ev.Event) -> None:
+            if armed and isinstance(e, ev.Retrieved):
+                armed.clear()
+                session.cancel()
+
+        session.subscribe(stop_once_retrieved)
+        done = session.command(task.say)
+        assert (done.outcome, done.reason) == ("aborted", "stopped by the user")
+        assert not any(isinstance(e, ev.ActionEvent) for e in session.last_events)
+        assert session.command(task.say).outcome == "success"  # the next command starts afresh
