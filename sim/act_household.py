@@ -9,7 +9,6 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim import arm
 from sim.act_manip import (
-    half_width,
     handle_point,
     held_object,
     reach,
@@ -17,8 +16,8 @@ from sim.act_manip import (
     stow,
 )
 from sim.act_move import number
-from sim.core import ActionFailed, Sim
-from sim.targets import door_side, in_base_frame, located_object, resolve
+from sim.core import ActionFailed, Sim, quat_to_mat
+from sim.targets import door_side, located_object, resolve
 
 
 # ---- push and pull ----------------------------------------------------------------------
@@ -30,7 +29,14 @@ def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return _push_pull(sim, req, -1.0)
 
 
+PUSH_STEP = 0.02  # m of fingertip travel per arm set-point while pushing
+FINGERTIP = 0.05  # the closed fingertips lie this far ahead of the grasp point
+
+
 def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
+    """Push: closed fingers on the object's near face, then the arm extends `distance` along
+    the robot's heading (the base stays put, so a table edge in front does not stop it); what
+    the arm cannot reach the base drives. Pull: the base backs up with the held object."""
     distance = number(req.value, 0.3)
     if sign < 0:
         obj = held_object(sim)
@@ -38,26 +44,32 @@ def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
         if sim.holding:
             raise ActionFailed(f"holding {sim.holding}: put it down before pushing")
         obj = located_object(sim, req)
-        o = sim.objects[obj]
         pos = sim.obj_pos(obj)
-        fwd, _, _ = in_base_frame(sim, pos)
-        depth = o.size[0] if o.shape != "box" else half_width(sim, obj)
-        face = fwd - depth - 0.13
         x, y, _ = sim.base_pose()
         yaw = math.atan2(pos[1] - y, pos[0] - x)
-        q = arm.solve(max(face, 0.3), max(float(pos[2]), 0.3))
+        # grasp point's forward distance when the closed fingertips touch the near face
+        contact = math.hypot(pos[0] - x, pos[1] - y) - depth_along(sim, obj, yaw) - FINGERTIP
+        height = max(float(pos[2]), 0.3)
+        face = max(contact - 0.08, 0.3)
+        q = arm.solve(face, height)
         if q is None:
             raise ActionFailed("out of reach")
         sim.set_fingers(0.0, 0.2)
         reach(sim, yaw, q, speed=0.6)
     start = sim.obj_pos(obj)
-    x, y, yaw = sim.base_pose()
-    goal = (x + sign * distance * math.cos(yaw), y + sign * distance * math.sin(yaw))
-    try:
-        sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
-                  speed=0.25)
-    except ActionFailed:
-        pass  # the measured displacement below decides
+    if sign > 0:
+        _extend_arm(sim, face, contact + distance, height)
+        sim.settle(0.2)
+    pushed = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
+    rest = distance - pushed if sign > 0 else distance
+    if rest > 0.02:
+        x, y, yaw = sim.base_pose()
+        goal = (x + sign * rest * math.cos(yaw), y + sign * rest * math.sin(yaw))
+        try:
+            sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
+                      speed=0.25)
+        except ActionFailed:
+            pass  # the measured displacement below decides
     sim.settle(0.3)
     moved = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
     sim.seen_at[obj] = sim.obj_pos(obj)
@@ -66,6 +78,30 @@ def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
     if moved < 0.5 * distance:
         raise ActionFailed(f"{obj} moved only {moved:.2f} m of {distance:.2f} m", moved=round(moved, 3))
     return {"object": obj, "moved": round(moved, 3)}
+
+
+def depth_along(sim: Sim, obj: str, yaw: float) -> float:
+    """Half the object's extent along a horizontal heading (its near face's distance)."""
+    o = sim.objects[obj]
+    if o.shape != "box":
+        return o.size[0]
+    heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    rot = quat_to_mat(sim.data.body(obj).xquat)
+    return float(np.abs(rot.T @ heading) @ np.array(o.size))
+
+
+def _extend_arm(sim: Sim, start: float, goal: float, height: float) -> None:
+    """Move the grasp point straight ahead from `start` to `goal` m at `height`, in small
+    Cartesian steps, until the arm's reach ends or the arm is stopped."""
+    steps = max(1, int(math.ceil((goal - start) / PUSH_STEP)))
+    for k in range(1, steps + 1):
+        q = arm.solve(start + (goal - start) * k / steps, height)
+        if q is None:
+            return
+        try:
+            sim.move_arm(q, speed=0.25)
+        except ActionFailed:
+            return
 
 
 # ---- doors ------------------------------------------------------------------------------

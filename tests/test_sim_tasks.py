@@ -83,3 +83,13 @@ def test_slower_hand_overs_still_reach_the_hand(robot, manner):
     out = run(robot, [req("InvokePathPlanner", target="user"), req("Navigation"),
                       req("HandOver", manner, target="user")])
     assert out.percepts["at_hand"] < 0.1 and out.sim_time > 3
+
+
+def test_pushing_the_book_across_the_coffee_table_moves_it_and_it_stays_up(robot):
+    # the robot stands 0.7 m from the book: the table edge in front leaves the base 0.15 m
+    robot.load_world("default")
+    run(robot, [req("InvokePathPlanner", target="book", obj="book"), req("Navigation")])
+    start = robot.sim.obj_pos("book")
+    out = run(robot, [req("PushWithArm", "0.2", obj="book"), req("CheckStability", obj="book")])
+    moved = float(np.linalg.norm((robot.sim.obj_pos("book") - start)[:2]))
+    assert out.ok and 0.15 <= moved <= 0.3 and robot.status().arm_stowed
