@@ -88,6 +88,16 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise ActionFailed(f"{kind} not visible", found=False)
     first = choose_object(sim, kind, req.state)
     cands.sort(key=lambda c: (c != first, c))
+    found = look_for(sim, cands, near)
+    if found is None and not near:
+        found = look_from_vantage(sim, cands)
+    if found is None:
+        raise ActionFailed(f"{kind} not visible", found=False)
+    return found
+
+
+def look_for(sim: Sim, cands: list[str], near: bool) -> dict[str, Any] | None:
+    """Turn toward each candidate's believed place and look; the first one seen is located."""
     x, y, _ = sim.base_pose()
     for obj in cands:
         believed = sim.seen_at[obj]
@@ -107,7 +117,52 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             sim.belief[obj] = sim.world.room_at(true[0], true[1])
             sim.located = obj
             return object_percepts(sim, obj, distance=round(dist, 3))
-    raise ActionFailed(f"{kind} not visible", found=False)
+    return None
+
+
+VANTAGE_INSET = 0.7  # m inside a room from its doorway
+
+
+def vantage_points(sim: Sim, room_name: str) -> list[tuple[float, float]]:
+    """Where to look into a room from: just inside each of its doorways, then its centre."""
+    room = next(r for r in sim.world.rooms if r.name == room_name)
+    cx, cy = room.centre
+    x0, _, x1, _ = room.rect
+    points = []
+    for door in sim.world.doors:
+        if room_name not in door.rooms:
+            continue
+        ax, ay = door.at
+        if min(abs(ax - x0), abs(ax - x1)) < 1e-6:  # on an east or west wall
+            points.append((ax + math.copysign(VANTAGE_INSET, cx - ax), ay))
+        else:
+            points.append((ax, ay + math.copysign(VANTAGE_INSET, cy - ay)))
+    x, y, _ = sim.base_pose()
+    points.sort(key=lambda p: math.hypot(p[0] - x, p[1] - y))
+    return points + [(cx, cy)]
+
+
+def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
+    """Active perception: not seen from here, drive (A*, as Navigation does) to where the
+    world model's room for each candidate can be looked into, face its believed place, look."""
+    rooms = {r.name for r in sim.world.rooms}
+    believed_rooms = list(dict.fromkeys(sim.belief.get(o, "") for o in cands))
+    for room in (r for r in believed_rooms if r in rooms):
+        believed = next(sim.seen_at[o] for o in cands if sim.belief.get(o) == room)
+        for vx, vy in vantage_points(sim, room):
+            spot = Target("room", room, (vx, vy, 0.0), 0.0, room)
+            try:
+                path, _ = plan_to(sim, spot)
+                ensure_stowed(sim)
+                end = path[-1]
+                sim.drive(path, final_yaw=math.atan2(believed[1] - end[1], believed[0] - end[0]))
+            except ActionFailed:
+                continue
+            found = look_for(sim, cands, near=False)
+            if found is not None:
+                x, y, _ = sim.base_pose()
+                return {**found, "looked_from": [round(x, 2), round(y, 2)], "vantage": room}
+    return None
 
 
 def identify_user(sim: Sim, req: ActionRequest) -> dict[str, Any]:

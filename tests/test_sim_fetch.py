@@ -109,9 +109,39 @@ def test_far_field_sees_the_can_through_the_doorway_and_not_through_a_wall(robot
     robot.load_world("default")
     seen = robot.execute(FIND_COKE[1])
     assert seen.ok and seen.percepts["object"] == "coke_can" and seen.percepts["distance"] > 3
+    assert "looked_from" not in seen.percepts  # seen from where it stands: no drive
     robot.load_world({"base": "default", "robot": {"position": [4.4, 3.8], "yaw": 0}})
-    hidden = robot.execute(FIND_COKE[1])
-    assert not hidden.ok and hidden.reason == "coke not visible"
+    hidden = robot.execute(FIND_COKE[1])  # the wall hides it: the robot goes to look
+    assert hidden.ok and hidden.percepts["vantage"] == "kitchen"
+    assert robot.status().room == "kitchen"
+
+
+WATER = req("FindLocationFromVision", "far-field", "Find_object", "kitchen", obj="water",
+            state="bottle")
+
+
+def test_far_field_hidden_object_is_seen_from_a_vantage_in_its_kb_room(robot):
+    # the open kitchen door's panel hides the bottle from the start: drive in, look again
+    robot.load_world("default")
+    seen = robot.execute(WATER)
+    assert seen.ok and seen.percepts["object"] == "water_bottle"
+    assert seen.percepts["vantage"] == "kitchen" and robot.status().room == "kitchen"
+    assert np.allclose(robot.status().pose[:2], seen.percepts["looked_from"], atol=0.01)
+
+
+def test_far_field_missing_object_fails_after_looking_from_its_room(robot):
+    robot.load_world("default", faults=[{"kind": "missing_object", "object": "water_bottle"}])
+    gone = robot.execute(WATER)
+    assert not gone.ok and gone.reason == "water not visible"
+    assert robot.status().room == "kitchen"  # it went and looked
+
+
+def test_far_field_moved_object_is_seen_where_it_is_now(robot):
+    robot.load_world("default", faults=[{"kind": "moved_object", "object": "water_bottle",
+                                         "to": [7.6, 1.0, 0.1]}])
+    seen = robot.execute(WATER)
+    assert seen.ok and seen.percepts["vantage"] == "kitchen"
+    assert np.allclose(robot.sim.seen_at["water_bottle"][:2], (7.6, 1.0), atol=0.02)
 
 
 def test_near_field_needs_the_object_within_reach(robot):
