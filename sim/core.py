@@ -20,6 +20,7 @@ LINEAR_SPEED = 0.6  # m/s
 YAW_RATE = 1.0  # rad/s
 BLOCKED_ERR = 0.15  # m of set-point lag that counts as "not following"
 BLOCKED_TIME = 2.0  # s
+REST_SPEED = 0.01  # m/s: a base slower than this is at rest (RobotStatus.moving is > 0.02)
 ARM_JOINTS = ("lift", "shoulder", "elbow", "wrist_pitch", "wrist_roll")
 
 
@@ -268,14 +269,26 @@ class Sim:
                     self.ctrl("base_x", spx)
                     self.ctrl("base_y", spy)
                 self.tick()
-        for _ in range(100):
-            x, y, _ = self.base_pose()
-            if math.hypot(self.ctrl_of("base_x") - x, self.ctrl_of("base_y") - y) < 0.02:
-                break
-            self.tick()
+        self.come_to_rest()
         if final_yaw is not None:
             self.turn_to(final_yaw)
+            self.come_to_rest()
         return travelled
+
+    def base_speed(self) -> float:
+        """Horizontal speed of the base (m/s), the quantity RobotStatus.moving reads."""
+        dof = self.model.jnt_dofadr[self.model.joint("base_x").id]
+        return float(np.linalg.norm(self.data.qvel[dof:dof + 2]))
+
+    def come_to_rest(self, seconds: float = 2.0) -> None:
+        """Tick until the base is on its set-point (2 cm) and at rest (below REST_SPEED);
+        gives up after `seconds` of simulated time."""
+        for _ in range(max(1, int(seconds / CONTROL_DT))):
+            x, y, _ = self.base_pose()
+            on_point = math.hypot(self.ctrl_of("base_x") - x, self.ctrl_of("base_y") - y) < 0.02
+            if on_point and self.base_speed() < REST_SPEED:
+                return
+            self.tick()
 
     # ---- arm -------------------------------------------------------------------------------
     def arm_q(self) -> dict[str, float]:

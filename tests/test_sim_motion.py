@@ -101,8 +101,20 @@ def test_vacuum_covers_the_bedroom(robot):
     robot.load_world({"base": "default", "robot": {"position": [3.75, 5.4], "yaw": 90}})
     out = run(robot, [req("Vacuum", "bedroom"), req("CheckCoverage", "0.8")])
     assert out.percepts["coverage"] >= 0.8
+    assert not robot.status().moving  # the last sweep ends at rest, not coasting
     strict = robot.execute(req("CheckCoverage", "0.999"))
     assert not strict.ok and "below" in strict.reason
+
+
+@pytest.mark.parametrize("steps", [
+    [req("InvokePathPlanner", target="bedroom"), req("Navigation")],
+    [req("GoForward", "0.5")],
+    [req("GoBackward", "0.3")],
+], ids=["navigation", "go-forward", "go-backward"])
+def test_driving_actions_end_with_the_base_at_rest(robot, steps):
+    robot.load_world("default")
+    run(robot, steps)
+    assert robot.sim.base_speed() < 0.01 and not robot.status().moving
 
 
 def test_unknown_action_is_not_supported(robot):
