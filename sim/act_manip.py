@@ -11,7 +11,7 @@ from engine.robot import ActionRequest
 from sim import arm
 from sim.act_move import RAY_GROUPS
 from sim.core import ActionFailed, Sim, quat_to_mat
-from sim.targets import door_side, in_base_frame, located_object, resolve
+from sim.targets import door_side, in_base_frame, located_object, resolve, top_spot
 
 MAX_OPEN = 0.08  # per finger
 RETRACT_FORWARD = 0.30
@@ -50,8 +50,10 @@ def _arm_goal_for(sim: Sim, req: ActionRequest) -> tuple[str, tuple[float, float
             return "hand", t.point, t.id
         if t.kind == "place" and t.id in {p.id for p in sim.world.places if p.kind == "wastebasket"}:
             return "throw", (t.point[0], t.point[1], t.point[2] + 0.28), t.id
-        if t.kind == "place":
-            return "place", t.point, t.id
+        if t.kind == "place":  # the held object's centre just above the top, not in it
+            x, y, _ = sim.base_pose()
+            px, py = top_spot(t.rect, x, y) if t.rect is not None else t.point[:2]
+            return "place", (px, py, t.point[2] + sim.objects[sim.holding].half_height + 0.03), t.id
     if target_name.startswith("door:"):
         t = resolve(sim, req)
         return "door", handle_point(sim, t.id), t.id

@@ -11,7 +11,15 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
 from sim.planning import astar, line_free, path_length
-from sim.targets import Target, choose_object, in_base_frame, person_id, resolve
+from sim.targets import (
+    Target,
+    choose_object,
+    in_base_frame,
+    person_id,
+    resolve,
+    stand_spots,
+    top_spot,
+)
 
 FAR_RANGE = 6.0
 NEAR_RANGE = 1.0
@@ -207,6 +215,9 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         ax, ay = target.approach
         goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
         rings = [[goal] if goal else []]
+    elif target.rect is not None:  # furniture: stand off a spot near its edge, any side
+        rings = [sorted((g for g in stand_spots(target.rect, target.standoff) if grid.free(*g)),
+                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
     elif target.standoff <= 0:
         goal = (tx, ty) if grid.free(tx, ty) else grid.nearest_free(tx, ty, 1.5)
         rings = [[goal] if goal else []]
@@ -224,6 +235,8 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     if best is None:
         raise ActionFailed(f"no path to {target.id}")
     end = best[-1]
+    if target.rect is not None:
+        tx, ty = top_spot(target.rect, *end)
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
     return prefix + best, yaw

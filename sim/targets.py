@@ -14,7 +14,8 @@ GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
 # table and counter heights (sim.arm.solve), kept 0.1 m short for the navigation's error.
 GRASP_REACH = 0.76
 PERSON_STANDOFF = 0.6  # base centre to the person's hand
-PLACE_STANDOFF = 0.62
+PLACE_STANDOFF = 0.62  # base centre to the spot where a held object is put down
+PLACE_INSET = 0.12  # a put-down spot on furniture lies this far inside the top's edge
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,7 @@ class Target:
     room: str
     approach: tuple[float, float] | None = None  # a fixed spot to stand (doors)
     reach: float = 0.0  # when > standoff: the robot may stand up to this far (arm's reach)
+    rect: tuple[float, float, float, float] | None = None  # furniture: act at its near edge
 
 
 def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
@@ -86,7 +88,7 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     if furniture is not None:
         x0, y0, x1, y1 = furniture.rect
         return Target("place", furniture.id, ((x0 + x1) / 2, (y0 + y1) / 2, furniture.height),
-                      max(x1 - x0, y1 - y0) / 2 + 0.45, furniture.room)
+                      PLACE_STANDOFF, furniture.room, rect=furniture.rect)
     rooms = {r.name: r for r in world.rooms}
     if name in rooms:
         if object_in_room and req.obj:
@@ -99,6 +101,31 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     if obj is not None:
         return object_target(sim, obj)
     raise ActionFailed(f"unknown target {name!r}")
+
+
+def top_spot(rect: tuple[float, float, float, float], x: float, y: float) -> tuple[float, float]:
+    """The put-down spot on a furniture top nearest (x, y): PLACE_INSET inside its edges."""
+    x0, y0, x1, y1 = rect
+
+    def clamp(v: float, lo: float, hi: float) -> float:
+        lo, hi = lo + PLACE_INSET, hi - PLACE_INSET
+        return (lo + hi) / 2 if lo > hi else min(max(v, lo), hi)
+
+    return (clamp(x, x0, x1), clamp(y, y0, y1))
+
+
+def stand_spots(rect: tuple[float, float, float, float], standoff: float,
+                step: float = 0.1) -> list[tuple[float, float]]:
+    """Where to stand to put something down on a furniture top: `standoff` out from a spot
+    along each side, facing it (a long counter is served from its long side)."""
+    x0, y0, x1, y1 = rect
+    lo_x, hi_x = top_spot(rect, x0, y0)[0], top_spot(rect, x1, y1)[0]
+    lo_y, hi_y = top_spot(rect, x0, y0)[1], top_spot(rect, x1, y1)[1]
+    xs = np.arange(lo_x, hi_x + 1e-9, step) if hi_x > lo_x else np.array([lo_x])
+    ys = np.arange(lo_y, hi_y + 1e-9, step) if hi_y > lo_y else np.array([lo_y])
+    out = [(float(x), lo_y - standoff) for x in xs] + [(float(x), hi_y + standoff) for x in xs]
+    out += [(lo_x - standoff, float(y)) for y in ys] + [(hi_x + standoff, float(y)) for y in ys]
+    return out
 
 
 def object_target(sim: Sim, obj: str) -> Target:

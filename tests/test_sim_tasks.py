@@ -93,3 +93,15 @@ def test_pushing_the_book_across_the_coffee_table_moves_it_and_it_stays_up(robot
     out = run(robot, [req("PushWithArm", "0.2", obj="book"), req("CheckStability", obj="book")])
     moved = float(np.linalg.norm((robot.sim.obj_pos("book") - start)[:2]))
     assert out.ok and 0.15 <= moved <= 0.3 and robot.status().arm_stowed
+
+
+def test_book_put_away_stands_on_the_long_shelf(robot):
+    # the shelf is 0.4 x 1.2 m: the robot must stand off its near edge, not 1.05 m from its centre
+    robot.load_world("default")
+    run(robot, grab("book") + [
+        req("InvokePathPlanner", target="shelf"), req("Navigation"),
+        req("InvokeArmMotionPlanner", "shelf", target="shelf", obj="book"),
+        req("MoveArm", "shelf", target="shelf", obj="book"),
+        req("Release", "shelf", target="shelf"), req("CheckStability")])
+    x, y, z = robot.sim.obj_pos("book")
+    assert 0.1 < x < 0.5 and 3.0 < y < 4.2 and abs(z - (0.8 + 0.1)) < 0.03
