@@ -202,6 +202,8 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         gripper_rose = sim.grasp_point()[2] - g0
         if rose < 0.6 * gripper_rose or np.linalg.norm(sim.obj_pos(obj) - sim.grasp_point()) > 0.06:
             sim.unweld(f"hold_{obj}")
+            # let go of what slid down, or backing the arm out drags it over
+            sim.set_fingers(min(half_width(sim, obj) + 0.02, MAX_OPEN), 0.3)
             raise ActionFailed("slipped", rose=round(float(rose), 3))
     finally:
         for g, friction, priority in saved:

@@ -105,3 +105,14 @@ def test_book_put_away_stands_on_the_long_shelf(robot):
         req("Release", "shelf", target="shelf"), req("CheckStability")])
     x, y, z = robot.sim.obj_pos("book")
     assert 0.1 < x < 0.5 and 3.0 < y < 4.2 and abs(z - (0.8 + 0.1)) < 0.03
+
+
+def test_after_a_slip_the_regrasped_cup_is_upright_and_put_down_standing(robot):
+    # the gripper lets go of what slid down: backing the arm out had dragged the cup over
+    robot.load_world("default", faults=[{"kind": "slip", "times": 1}])
+    steps = grab("cup")
+    run(robot, steps[:5])
+    assert robot.execute(steps[5]).reason == "slipped"
+    run(robot, steps[2:] + [req("PullWithArm", "0.15")])
+    assert robot.sim.data.body("cup").xmat.reshape(3, 3)[2, 2] > 0.95  # upright in the hand
+    run(robot, [req("Release"), req("CheckStability")])
