@@ -25,6 +25,8 @@ from engine.robot import ActionRequest, Outcome, Robot
 SENSED = frozenset({"vision", "sound", "force-tactile"})
 # A route the user re-opens after it ran out gets this many more attempts, once per action.
 USER_GRANTED_RETRIES = 1
+# Actions that plan what the next ones follow: a retry without a route starts again from them.
+PLANNERS = frozenset({"InvokePathPlanner", "InvokeArmMotionPlanner"})
 
 
 class Stop(Exception):
@@ -168,9 +170,11 @@ class TaskManager:
                 agreed = any(self.interpret_yes(a) for a in answers)
                 if result.asked > before and agreed and key not in granted:
                     granted.add(key)
-                    # Try again from where the route (or else the sub-task) starts, not the failed
-                    # action alone: a lone Navigation retry finds its planned path gone.
-                    again = route.target if route else f"{st.id}.{st.actions[0].id}"
+                    # Try again from where the route starts; without one, from the last planning
+                    # step before the failed action (a lone Navigation retry finds its planned
+                    # path gone), else the action itself (re-running a pull after a failed
+                    # release would find nothing held).
+                    again = route.target if route else _replan_point(st, ai)
                     si2, ai2 = _resume_at(plan, again, act.name, outcome.reason)
                     self.emit(ev.RecoveryEvent(st.id, act.name, again, attempt,
                                                "the user asked to try again"))
@@ -252,6 +256,14 @@ def _resume_at(plan: Plan, target: str, action: str, reason: str) -> tuple[int, 
         raise Stop("failed", f"{action} failed ({reason}) and its recovery route {target} is no "
                    "longer in the plan") from None
     return si, ai
+
+
+def _replan_point(st: PlanSubtask, ai: int) -> str:
+    """ "S.A" of the latest planner action at or before index `ai` in the sub-task, else ai's."""
+    for act in reversed(st.actions[: ai + 1]):
+        if act.name in PLANNERS:
+            return f"{st.id}.{act.id}"
+    return f"{st.id}.{st.actions[ai].id}"
 
 
 def _frozen(act: PlanAction) -> AtomicAction:
