@@ -211,6 +211,19 @@
     (why (str-cat "pre-shape the grippers for a " ?sh " grasp"))
     (args "subtask" (str-cat ?st) "action" "PreshapeGripper" "value" ?sh) (key ?st))))
 
+;;; A plan that names no state (a taught "find the watering can") takes the state vision sees:
+;;; nothing contradicts the case, so there is nothing to ask; the grasp rules then know the shape.
+(defrule adopt-perceived-state-when-plan-has-none
+  (declare (salience 60))
+  (percept (found TRUE) (kind ?k&~"") (state ?s&~""))
+  (plan-object (kind ?k) (state ""))
+  (not (decision (rule "adopt-perceived-state-when-plan-has-none")))
+  =>
+  (assert (decision (model "task") (rule "adopt-perceived-state-when-plan-has-none")
+    (kind "set-object") (change (str-cat ?k " -> " ?k "/" ?s))
+    (why (str-cat "vision found the " ?k " as a " ?s "; the plan named no state"))
+    (args "obj" ?k "state" ?s) (priority 60))))
+
 ;;; ---- the dialogue resolves an ambiguity (Fig. 7, step 7) --------------------------------------
 
 (defrule accept-perceived-state

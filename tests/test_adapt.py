@@ -487,3 +487,14 @@ def test_the_same_place_is_not_retargeted(models: CognitiveModels) -> None:
                   context=Context("father", "bedroom", "09:00", "calm"))
     decisions = models.start(query, door_case("bedroom"), default_world())
     assert "retarget-to-commanded-place" not in rules(decisions)
+
+
+def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: CognitiveModels) -> None:
+    case = replace(fig2_case(), object_state="", container="")  # as a taught case names it
+    models.start(coke_query("father"), case, default_world())
+    decisions = models.perceived(sub(case, 1), sub(case, 1).actions[1], CAN)
+    assert not any(isinstance(d, Ask) for d in decisions)
+    d = only(decisions, "adopt-perceived-state-when-plan-has-none")
+    assert (d.kind, dict(d.args)) == ("set-object", {"obj": "coke", "state": "can"})
+    grasp = models.before_subtask(sub(case, 3))
+    assert "typed-grasp-for-two-grippers" in rules(grasp)  # the shape is known now: GraspCylinder
