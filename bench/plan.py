@@ -38,7 +38,8 @@ def synthetic_cases(n: int) -> dict:
     seed = list(CaseBase(shipped_cases_dir()).cases.values())
     out = {}
     variants = itertools.product(USERS, ROOMS, TIMES, NOISES)
-    for i, (case, (user, room, when, noise)) in enumerate(zip(itertools.cycle(seed), itertools.cycle(variants))):
+    pairs = zip(itertools.cycle(seed), itertools.cycle(variants))
+    for i, (case, (user, room, when, noise)) in enumerate(pairs):
         if i >= n:
             break
         if any(st.case_ref for st in case.subtasks):

@@ -21,8 +21,10 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="idro", description="IDRO: a home-service robot's task planner that learns from experience.")
-    parser.add_argument("--cases", metavar="DIR", help="the case base to use (default: $IDRO_CASES or ~/.local/share/idro/cases)")
+    parser = _Parser(prog="idro",
+                     description="IDRO: a home-service robot's task planner that learns from experience.")
+    parser.add_argument("--cases", metavar="DIR",
+                        help="the case base to use (default: $IDRO_CASES or ~/.local/share/idro/cases)")
     parser.add_argument("--user", default=None, help="the current user's profile id (default: father)")
     parser.add_argument("--world", default=None, help="the world to load (default: default)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)

@@ -20,7 +20,8 @@ def add_parser(sub: Any) -> None:
                     "progress on a terminal, plain lines when piped, or JSON lines with --json. "
                     "Exit 0 when every command succeeded, 1 when a task failed, was refused or "
                     "aborted (e.g. a question with no scripted answer), 2 for bad input.")
-    p.add_argument("scenario", help="a scenario YAML file, or the name of a shipped one (e.g. fig7_bring_coke)")
+    p.add_argument("scenario",
+                   help="a scenario YAML file, or the name of a shipped one (e.g. fig7_bring_coke)")
     p.add_argument("--json", action="store_true", help="print one JSON object per event, one per line")
     p.add_argument("--cases", dest="run_cases", metavar="DIR", help="the case base to use (default: yours)")
     p.add_argument("--snapshots", metavar="DIR", help="write a PNG snapshot after each sub-task into DIR")
@@ -118,12 +119,14 @@ class LinePrinter:
             self.total = e.total or self.total
             if e.status in ("started", "skipped"):
                 self._line(f"  sub-task {e.subtask}/{self.total} {e.name}"
-                           + (f" → {e.target}" if e.target else "") + (" (skipped)" if e.status == "skipped" else ""),
+                           + (f" → {e.target}" if e.target else "")
+                           + (" (skipped)" if e.status == "skipped" else ""),
                            "bold blue")
         elif isinstance(e, ev.ActionEvent):
             self._action(e)
         elif isinstance(e, ev.RecoveryEvent):
-            self._line(f"    ↩ recovery: {e.action} failed ({e.reason}); back to {e.to} (attempt {e.attempt})",
+            self._line(f"    ↩ recovery: {e.action} failed ({e.reason}); "
+                       f"back to {e.to} (attempt {e.attempt})",
                        "red")
         elif isinstance(e, ev.Snapshot):
             if e.path:
@@ -160,7 +163,7 @@ class LinePrinter:
 
     def note(self, text: str) -> None:
         self._stop_status()
-        self.console.print(f"idro: {text}", style="bold red", markup=False)
+        sys.stderr.write(f"idro: {text}\n")  # one unwrapped line, like every other error
 
     def close(self) -> None:
         self._stop_status()

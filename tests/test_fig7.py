@@ -16,7 +16,8 @@ REPO = Path(__file__).resolve().parent.parent
 
 def _run(scenario: Path, case_dir: Path, *extra: str) -> tuple[int, list[dict], str]:
     proc = subprocess.run(
-        [sys.executable, "-m", "idro_tui.cli", "run", str(scenario), "--json", "--cases", str(case_dir), *extra],
+        [sys.executable, "-m", "idro_tui.cli", "run", str(scenario), "--json", "--cases", str(case_dir),
+         *extra],
         capture_output=True, text=True, timeout=240, cwd=REPO,
     )
     events = [json.loads(line) for line in proc.stdout.splitlines() if line.strip()]
