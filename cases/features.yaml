@@ -12,7 +12,7 @@
 #   range       numbers: the span a difference is divided by (local distance |a-b|/range,
 #               clipped to 1); time: "HH:MM", the span of a full difference (times of day are
 #               cyclic: 23:30 and 00:30 are one hour apart)
-#   missing     max    -> local distance 1 when either side has no value
+#   missing     max    -> local distance 1 when one side has no value (0 when neither has)
 #               ignore -> the feature's weight is dropped for that pair (a command that does
 #                         not say where, or in what, is not a mismatch: Target and State)
 #   vocabulary  strings: lexicon sections (rules/lexicon.yaml) that canonicalise the value

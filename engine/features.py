@@ -33,7 +33,7 @@ class FeatureSpec:
     type: str
     weight: float
     source: str = "context"
-    missing: str = "max"  # max: local distance 1 if either side is missing; ignore: weight dropped
+    missing: str = "max"  # max: distance 1 if one side is missing (0 if both); ignore: weight dropped
     range: float | None = None  # numbers: units; time: minutes
     vocabulary: tuple[str, ...] = ()
     similar: Mapping[frozenset[str], float] = field(default_factory=dict)
@@ -198,19 +198,21 @@ def local_distance(spec: FeatureSpec, a: str, b: str, lexicon: Lexicon) -> float
     """Local distance of two raw values; None when the pair is ignored (missing, `ignore`)."""
     if spec.categorical:
         ca, cb = canonical(spec, a, lexicon).value, canonical(spec, b, lexicon).value
-        present = bool(ca) and bool(cb)
-        pair = spec.table_distance(ca, cb) if present else None
+        has_a, has_b = bool(ca), bool(cb)
+        pair = spec.table_distance(ca, cb) if has_a and has_b else None
     elif spec.type == "time":
         ta, tb = parse_time(a), parse_time(b)
-        present = ta is not None and tb is not None
-        pair = time_distance(ta, tb, spec.range or 720.0) if present else None
+        has_a, has_b = ta is not None, tb is not None
+        pair = time_distance(ta, tb, spec.range or 720.0) if has_a and has_b else None
     else:
         na, nb = parse_number(a, spec.type), parse_number(b, spec.type)
-        present = na is not None and nb is not None
-        pair = number_distance(na, nb, spec.range or 1.0) if present else None
+        has_a, has_b = na is not None, nb is not None
+        pair = number_distance(na, nb, spec.range or 1.0) if has_a and has_b else None
     if pair is not None:
         return pair
-    return None if spec.missing == "ignore" else 1.0
+    if spec.missing == "ignore":
+        return None
+    return 0.0 if not has_a and not has_b else 1.0  # both missing: alike
 
 
 def _spec(item: Any, i: int, where: str, lex: Lexicon) -> FeatureSpec:

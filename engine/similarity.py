@@ -255,6 +255,7 @@ class Retriever:
                     rows[i] = (contrib, None)
                     continue
                 contrib[: col.size] = spec.weight
+                contrib[0] = 0.0  # code 0: the case has no value either, so they are alike
                 const_w += spec.weight
                 rows[i] = (contrib, None)
                 continue
@@ -292,8 +293,8 @@ class Retriever:
                 notes.append(f"{spec.name}: {raw!r} is not a number; treated as missing")
             col = num.column[:n]
             if qv is None:
-                if spec.missing == "max":
-                    score += spec.weight
+                if spec.missing == "max":  # 1 against every case with a value, 0 if it has none
+                    score += np.where(np.isnan(col), np.float32(0.0), np.float32(spec.weight))
                     const_w += spec.weight
                     if weight is not None:
                         weight += spec.weight
@@ -482,10 +483,10 @@ def _top_k(score: np.ndarray, k: int, ids: list[str]) -> list[int]:
 
 
 def _explanation(spec: FeatureSpec, q: str, c: str, d: float | None) -> FeatureExplanation:
-    if d is None:  # one side missing
+    if d is None:  # a side missing
         if spec.missing == "ignore":
             return FeatureExplanation(q, c, 0.0, 0.0, 0.0)
-        d = 1.0
+        d = 0.0 if not q and not c else 1.0  # both missing are alike
     return FeatureExplanation(q, c, spec.weight, d, spec.weight * d * d)
 
 

@@ -39,6 +39,20 @@
     (why (str-cat "the command is about the " ?qt "; the case was written for the " ?ct))
     (args "from" ?ct "to" ?qt) (priority 69))))
 
+;;; A guiding case for another person ("guide the guest" retrieves the daughter's case): the
+;;; person the case finds first is the one the command names.
+(defrule retarget-to-commanded-person
+  (declare (salience 69))
+  (query (category "Guiding") (person ?qp&~""))
+  (subtask (id ?id) (name "Find_object") (target ?cp&~?qp&~"user"&~""))
+  (not (subtask (id ?e&:(< ?e ?id)) (name "Find_object")))
+  (not (decision (rule "retarget-to-commanded-person")))
+  =>
+  (assert (decision (model "task") (rule "retarget-to-commanded-person") (kind "retarget")
+    (change (str-cat "person " ?cp " -> " ?qp))
+    (why (str-cat "the command asks to guide the " ?qp "; the case was written for the " ?cp))
+    (args "from" ?cp "to" ?qp) (priority 69))))
+
 ;;; ---- what the robot already knows: skip searching -------------------------------------------
 
 (defrule skip-find-when-location-fresh

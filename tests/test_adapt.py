@@ -498,3 +498,17 @@ def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: 
     assert (d.kind, dict(d.args)) == ("set-object", {"obj": "coke", "state": "can"})
     grasp = models.before_subtask(sub(case, 3))
     assert "typed-grasp-for-two-grippers" in rules(grasp)  # the shape is known now: GraspCylinder
+
+
+def test_a_guiding_case_for_another_person_is_retargeted_to_the_commanded_one(models: CognitiveModels) -> None:
+    case = Case(
+        "guide-daughter-to-kitchen", "Guiding", "", "", "",
+        (F("Location", "string", "bedroom"), F("Identity", "string", "daughter"),
+         F("Time", "time", "20:00"), F("Target", "string", "kitchen"), F("Noise", "string", "calm")),
+        (S(1, "Find_object", "daughter", "", (A(1, "FindLocationFromKB", "daughter"),)),
+         S(2, "Move_to_location", "kitchen", "", (A(1, "InvokePathPlanner", "kitchen"),))),
+    )
+    query = Query("guide the guest to the kitchen", "Guiding", target="kitchen", person="guest",
+                  context=Context("father", "living_room", "10:00", "calm"))
+    d = only(models.start(query, case, default_world()), "retarget-to-commanded-person")
+    assert (d.kind, dict(d.args)) == ("retarget", {"from": "daughter", "to": "guest"})

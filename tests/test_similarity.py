@@ -268,3 +268,16 @@ def test_a_model_of_numbers_only_scores_from_zero(tmp_path):
              for i in range(40)]
     got = Retriever.from_cases(cases, model).retrieve({"Battery": "72"}, k=2)
     assert [(m.case_id, round(m.distance, 6)) for m in got] == [("b07", 0.02), ("b08", 0.08)]
+
+
+def test_a_feature_both_sides_lack_is_alike_under_missing_max() -> None:
+    """Guiding names no object and nor do guiding cases: that is agreement, not a mismatch."""
+    from engine.features import FeatureModel, local_distance
+    from engine.lexicon import Lexicon
+
+    model = FeatureModel.load()
+    spec = next(f for f in model.features if f.name == "Object")
+    assert spec.missing == "max"
+    lex = Lexicon.load()
+    assert local_distance(spec, "", "", lex) == 0.0
+    assert local_distance(spec, "coke", "", lex) == 1.0
