@@ -500,7 +500,7 @@ def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: 
     assert "typed-grasp-for-two-grippers" in rules(grasp)  # the shape is known now: GraspCylinder
 
 
-def test_a_guiding_case_for_another_person_is_retargeted_to_the_commanded_one(models: CognitiveModels) -> None:
+def test_a_guiding_case_for_another_person_is_retargeted(models: CognitiveModels) -> None:
     case = Case(
         "guide-daughter-to-kitchen", "Guiding", "", "", "",
         (F("Location", "string", "bedroom"), F("Identity", "string", "daughter"),
