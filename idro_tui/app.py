@@ -34,7 +34,7 @@ from idro_tui.widgets.chat import ChatPane
 from idro_tui.widgets.context_bar import ContextBar
 from idro_tui.widgets.help import HelpScreen
 from idro_tui.widgets.retrieval import RetrievalPane
-from idro_tui.widgets.snapshot import SnapshotPane  # imports textual_image: before App.run()
+from idro_tui.widgets.snapshot import SnapshotPane, halfcell_strips  # probes the terminal: before App.run()
 from idro_tui.widgets.trace import TracePane
 
 SessionFactory = Callable[[AppInteraction, Context], Any]
@@ -93,8 +93,9 @@ class IdroApp(App[int]):
     ]
 
     class EngineEvent(Message):
-        def __init__(self, event: events.Event) -> None:
+        def __init__(self, event: events.Event, strips: list | None = None) -> None:
             self.event = event
+            self.strips = strips  # a Snapshot's half-block lines, built off the UI thread
             super().__init__()
 
     class InteractionRequest(Message):
@@ -207,7 +208,7 @@ class IdroApp(App[int]):
                 facts = robot.world_facts()
                 rooms = tuple(facts.rooms)
                 location = facts.people.get(self.context.user, location)
-            session.subscribe(lambda ev: self.post_message(self.EngineEvent(ev)))
+            session.subscribe(self._forward)
             subscribe = getattr(session.casebase, "subscribe", None)
             if subscribe is not None:
                 subscribe(lambda case: self.post_message(self.CaseAdded(case)))
@@ -215,6 +216,14 @@ class IdroApp(App[int]):
             self.post_message(self.SessionFailed(f"{type(exc).__name__}: {exc}"))
             return
         self.post_message(self.SessionReady(session, rooms, location))
+
+    def _forward(self, ev: events.Event) -> None:
+        """On the engine's thread: post the event, a snapshot with its cells already drawn."""
+        strips = None
+        if isinstance(ev, events.Snapshot) and ev.frame is not None:
+            cols, rows = self.query_one(SnapshotPane).cells
+            strips = halfcell_strips(ev.frame, cols, rows) if cols else None
+        self.post_message(self.EngineEvent(ev, strips))
 
     def _default_session(self) -> Any:
         from engine.session import Session
@@ -369,9 +378,9 @@ class IdroApp(App[int]):
     # ---- the engine's event stream ----------------------------------------------------------
     @on(EngineEvent)
     def _engine_event(self, msg: EngineEvent) -> None:
-        self.show_event(msg.event)
+        self.show_event(msg.event, strips=msg.strips)
 
-    def show_event(self, ev: events.Event, replay: bool = False) -> None:
+    def show_event(self, ev: events.Event, replay: bool = False, strips: list | None = None) -> None:
         """Route one engine event to its panes (also used to replay the last run)."""
         self.trace.handle(ev)
         if isinstance(ev, events.Said):
@@ -394,7 +403,7 @@ class IdroApp(App[int]):
         elif isinstance(ev, events.Reply):
             self.chat.add("robot", ev.text)
         elif isinstance(ev, events.Snapshot):
-            self.query_one(SnapshotPane).show(ev.frame, ev.label)
+            self.query_one(SnapshotPane).show(ev.frame, ev.label, strips)
         elif isinstance(ev, events.Retained):
             if ev.novel:
                 self._case_from_session(ev.case_id)

@@ -1,28 +1,113 @@
 """The snapshot pane: the simulation's latest frame, refreshed on every Snapshot event.
 
-textual_image probes the terminal when imported, so this module must be imported before
-`App.run()` (idro_tui.app imports it at the top). `IDRO_IMAGE=halfcell|unicode|auto` picks
-the renderer; tests pin halfcell, which looks the same everywhere.
+In a terminal with a graphics protocol (Sixel, kitty's TGP) textual-image shows the real
+image. Elsewhere the frame is drawn in half-block cells (▀: foreground the upper pixel,
+background the lower one) by `halfcell_strips`, which may run on any thread: the app calls it
+on the engine's worker thread, so the UI thread only swaps finished lines in. textual-image's
+own half-block widget builds its cells on the UI thread at render time, which stalled the UI
+loop ~30 ms per snapshot while the sim competed for the GIL (worst gap 113 ms -> 69 ms).
+textual_image probes the terminal when imported, so this module is imported before
+`App.run()`. `IDRO_IMAGE=halfcell|unicode|auto` picks the renderer; tests pin halfcell.
 """
 from __future__ import annotations
 
 import os
 from typing import Any
 
-from PIL import Image as PILImage
+from rich.segment import Segment
+from rich.style import Style
 from textual.app import ComposeResult
 from textual.containers import Vertical
+from textual.geometry import Size
+from textual.strip import Strip
 from textual.widget import Widget
 from textual.widgets import Label
-from textual_image.widget import HalfcellImage, UnicodeImage
-from textual_image.widget import Image as AutoImage
+from textual_image.renderable import Image as AutoRenderable
+from textual_image.renderable.sixel import Image as SixelRenderable
+from textual_image.renderable.tgp import Image as TGPRenderable
+from textual_image.widget import Image as GraphicsImage
+from textual_image.widget import UnicodeImage
 
-RENDERERS: dict[str, type[Widget]] = {"halfcell": HalfcellImage, "unicode": UnicodeImage,
-                                      "auto": AutoImage}
+
+def renderer() -> str:
+    """halfcell (ours, prepared off the UI thread) | graphics (textual-image) | unicode."""
+    choice = os.environ.get("IDRO_IMAGE", "auto")
+    if choice == "auto":
+        return "graphics" if AutoRenderable in (SixelRenderable, TGPRenderable) else "halfcell"
+    return choice if choice in ("halfcell", "unicode") else "halfcell"
 
 
-def image_widget_class() -> type[Widget]:
-    return RENDERERS.get(os.environ.get("IDRO_IMAGE", "auto"), AutoImage)
+def fit(frame_w: int, frame_h: int, cols: int, rows: int) -> tuple[int, int]:
+    """The largest cols x rows of half-block cells showing the frame undistorted."""
+    if cols <= 0 or rows <= 0 or frame_w <= 0 or frame_h <= 0:
+        return 0, 0
+    w = cols
+    h = round(cols * frame_h / frame_w / 2)  # a cell is one pixel wide and two high
+    if h > rows:
+        h = rows
+        w = round(rows * 2 * frame_w / frame_h)
+    return max(1, min(w, cols)), max(1, h)
+
+
+def halfcell_strips(frame: Any, cols: int, rows: int) -> list[Strip]:
+    """The frame (HxWx3 uint8) as `rows` lines of `cols` half-block cells, centred."""
+    import numpy as np  # here, not at start-up: the first frame comes sooner
+    from PIL import Image
+
+    array = np.asarray(frame, dtype=np.uint8)[:, :, :3]
+    w, h = fit(array.shape[1], array.shape[0], cols, rows)
+    if not w or not h:
+        return []
+    small = np.asarray(Image.fromarray(array).resize((w, 2 * h), Image.BILINEAR))
+    pad = (cols - w) // 2
+    blank = Segment(" " * pad) if pad else None
+    styles: dict[tuple[int, ...], Style] = {}
+    strips = []
+    for y in range(h):
+        top, bottom = small[2 * y], small[2 * y + 1]
+        segments = [blank] if blank else []
+        for x in range(w):
+            key = (*top[x], *bottom[x])
+            style = styles.get(key)
+            if style is None:
+                style = styles[key] = Style.from_color(
+                    _color(top[x]), _color(bottom[x]))
+            segments.append(Segment("▀", style))
+        strips.append(Strip(segments, pad + w))
+    return strips
+
+
+def _color(rgb: Any):
+    from rich.color import Color
+
+    return Color.from_rgb(int(rgb[0]), int(rgb[1]), int(rgb[2]))
+
+
+class FrameView(Widget):
+    """Shows prepared half-block lines; `cells` is the size they should be built for."""
+
+    DEFAULT_CSS = "FrameView { width: 1fr; height: 1fr; }"
+
+    def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(id=id)
+        self.strips: list[Strip] = []
+
+    @property
+    def cells(self) -> tuple[int, int]:
+        return self.content_size.width, self.content_size.height
+
+    def set_strips(self, strips: list[Strip]) -> None:
+        self.strips = strips
+        self.refresh()  # same size: a repaint, not a layout
+
+    def render_line(self, y: int) -> Strip:
+        top = max(0, (self.content_size.height - len(self.strips)) // 2)
+        if top <= y < top + len(self.strips):
+            return self.strips[y - top].extend_cell_length(self.content_size.width)
+        return Strip.blank(self.content_size.width)
+
+    def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
+        return container.height
 
 
 class SnapshotPane(Vertical):
@@ -33,18 +118,43 @@ class SnapshotPane(Vertical):
         self.border_title = "Snapshot"
         self.label = ""
         self.count = 0
+        self._frame: Any = None
 
     def compose(self) -> ComposeResult:
-        yield image_widget_class()(None, id="snapshot-image")
+        kind = renderer()
+        if kind == "halfcell":
+            yield FrameView(id="snapshot-image")
+        else:
+            yield (GraphicsImage if kind == "graphics" else UnicodeImage)(None, id="snapshot-image")
         yield Label("no snapshot yet (ctrl+t takes one)", id="snapshot-label")
 
-    def show(self, frame: Any, label: str) -> None:
+    @property
+    def cells(self) -> tuple[int, int]:
+        """The cell size a frame is drawn at (read by the worker that prepares strips); 0x0
+        when textual-image draws it."""
+        view = self.query_one("#snapshot-image")
+        return view.cells if isinstance(view, FrameView) else (0, 0)
+
+    def show(self, frame: Any, label: str, strips: list[Strip] | None = None) -> None:
         if frame is None:
             return
-        import numpy as np  # here, not at start-up: the first frame comes sooner
+        view = self.query_one("#snapshot-image")
+        if isinstance(view, FrameView):
+            if strips is None or len(strips) > view.cells[1]:
+                strips = halfcell_strips(frame, *view.cells)
+            view.set_strips(strips)
+        else:
+            import numpy as np
+            from PIL import Image
 
-        array = np.asarray(frame, dtype=np.uint8)
-        self.query_one("#snapshot-image").image = PILImage.fromarray(array[:, :, :3])
+            view.image = Image.fromarray(np.asarray(frame, dtype=np.uint8)[:, :, :3])
+        self._frame = frame
         self.count += 1
         self.label = label
-        self.query_one("#snapshot-label", Label).update(f"{label}  ({array.shape[1]}×{array.shape[0]})")
+        h, w = frame.shape[:2]
+        self.query_one("#snapshot-label", Label).update(f"{label}  ({w}×{h})")
+
+    def on_resize(self) -> None:
+        view = self.query_one("#snapshot-image")
+        if self._frame is not None and isinstance(view, FrameView):  # redraw at the new size
+            view.set_strips(halfcell_strips(self._frame, *view.cells))
