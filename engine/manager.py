@@ -45,7 +45,6 @@ class RunResult:
     plan: Plan
     adaptations: list[Adaptation] = field(default_factory=list)
     asked: int = 0
-    actions_run: int = 0
 
 
 class TaskManager:
@@ -143,7 +142,6 @@ class TaskManager:
                 key = (st.id, act.id)
                 attempt = failures.get(key, 0) + 1
                 outcome = self._execute(plan, st, act, query, attempt)
-                result.actions_run += 1
                 moved = moved or self._is_robot_action(act.name)
                 if self.cancelled.is_set():
                     raise Stop("aborted", "stopped by the user")

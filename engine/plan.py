@@ -27,7 +27,6 @@ class PlanSubtask:
     target: str = ""
     obj: str = ""
     actions: list[PlanAction] = field(default_factory=list)
-    inserted: bool = False
 
     def frozen(self) -> SubTask:
         return SubTask(
@@ -53,7 +52,6 @@ class Plan:
     state: str
     container: str
     subtasks: list[PlanSubtask]
-    removed: list[int] = field(default_factory=list)
 
     @classmethod
     def from_case(cls, case: Case, cases: dict[str, Case] | None = None) -> Plan:
@@ -118,15 +116,12 @@ class Plan:
                     PlanAction(i + 1, n, a.get("target", "") if _takes_target(n) else "")
                     for i, n in enumerate(default_actions.get(name, []))
                 ],
-                inserted=True,
             )
             if "actions" in a:
                 new.actions = _parse_actions(a["actions"])
             self.subtasks.insert(self.index(before), new)
         elif kind == "remove-subtask":
-            sid = int(a["subtask"])
-            self.subtasks.pop(self.index(sid))
-            self.removed.append(sid)
+            self.subtasks.pop(self.index(int(a["subtask"])))
         elif kind == "substitute":
             self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
         elif kind == "retarget":

@@ -72,7 +72,6 @@ class Session:
         self._subscribers: list[Callable[[ev.Event], None]] = []
         self.last_events: list[ev.Event] = []
         self.memory: dict[str, tuple[str, float]] = {}  # object kind -> (room, sim time seen)
-        self.new_cases: dict[str, str] = {}  # case id -> "retained" | "taught"
         self._snap_count = 0
         self._lock = threading.Lock()
         self._manager: TaskManager | None = None
@@ -195,8 +194,6 @@ class Session:
         )
         nov = novelty(performed, self.retriever, self.casebase.cases, self.feature_model)
         path = retain(self.casebase, self.retriever, performed, nov) if nov.novel else None
-        if path is not None:
-            self.new_cases[performed.id] = "retained"
         self.emit(ev.Retained(performed.id if path else (nov.nearest or case.id), nov.novel,
                               round(nov.distance, 4), nov.reason, str(path) if path else None))
         return ev.Done("success", "")
@@ -302,7 +299,6 @@ class Session:
         if done.outcome != "success":
             return ev.Done(done.outcome, f"{done.reason} (the taught case was not stored)")
         path = self.casebase.add(case)
-        self.new_cases[case.id] = "taught"
         self.emit(ev.Taught(case.id, tuple(steps)))
         self.emit(ev.Retained(case.id, True, 1.0, "taught by demonstration", str(path)))
         return done

@@ -24,3 +24,12 @@ def _isolated_user_state(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Non
     """Point the user's case base and learned state at a temporary directory."""
     monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "xdg"))
     monkeypatch.delenv("IDRO_CASES", raising=False)
+
+
+@pytest.fixture(scope="module")
+def robot():
+    """One simulated robot per test module (sim tests reset its world per test)."""
+    from sim import SimRobot
+
+    with SimRobot() as r:
+        yield r

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from simsteps import run
 
 from engine.robot import ActionRequest
 from sim import SimRobot
@@ -43,19 +44,6 @@ HAND_OVER = [
 ]
 FIG2 = FIND_COKE + GO_TO_COKE + GRASP_COKE + TO_USER + HAND_OVER
 
-
-@pytest.fixture(scope="module")
-def robot():
-    with SimRobot() as r:
-        yield r
-
-
-def run(robot: SimRobot, steps: list[ActionRequest]):
-    outcome = None
-    for step in steps:
-        outcome = robot.execute(step)
-        assert outcome.ok, f"{step.action} failed: {outcome.reason} {dict(outcome.percepts)}"
-    return outcome
 
 
 def can_to_hand(robot: SimRobot) -> float:

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from simsteps import run
 
 from engine.robot import ActionRequest
-from sim import SimRobot
 
 pytestmark = pytest.mark.sim
 REPO = Path(__file__).resolve().parent.parent
@@ -19,19 +19,6 @@ REPO = Path(__file__).resolve().parent.parent
 def req(action: str, value: str = "", target: str = "", obj: str = "") -> ActionRequest:
     return ActionRequest(action, value, "", target, obj, "", "father")
 
-
-@pytest.fixture(scope="module")
-def robot():
-    with SimRobot() as r:
-        yield r
-
-
-def run(robot: SimRobot, steps: list[ActionRequest]):
-    out = None
-    for step in steps:
-        out = robot.execute(step)
-        assert out.ok, f"{step.action} failed: {out.reason} {dict(out.percepts)}"
-    return out
 
 
 def test_navigation_plans_and_arrives_in_the_bedroom(robot):

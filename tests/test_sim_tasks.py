@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from simsteps import run
 
 from engine.robot import ActionRequest
-from sim import SimRobot
 
 pytestmark = pytest.mark.sim
 
@@ -20,19 +20,6 @@ def grab(kind: str) -> list[ActionRequest]:
             req("PreshapeGripper", "cylinder", obj=kind), req("GraspCylinder", obj=kind),
             req("StowArm")]
 
-
-@pytest.fixture(scope="module")
-def robot():
-    with SimRobot() as r:
-        yield r
-
-
-def run(robot: SimRobot, steps: list[ActionRequest]):
-    out = None
-    for step in steps:
-        out = robot.execute(step)
-        assert out.ok, f"{step.action} failed: {out.reason} {dict(out.percepts)}"
-    return out
 
 
 def test_pouring_over_the_plant_lowers_the_water_level(robot):
