@@ -34,10 +34,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
 from engine import events as ev  # noqa: E402
-from engine.query import Context  # noqa: E402
+from engine.rtdl.taxonomy import Taxonomy  # noqa: E402
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario  # noqa: E402
 from engine.session import Session  # noqa: E402
-from engine.taxonomy import Taxonomy  # noqa: E402
+from engine.understand.query import Context  # noqa: E402
 
 TASKS_FILE = Path(__file__).resolve().parent / "fault_campaign" / "tasks.yaml"
 FAULT_KINDS = ("action", "moved_object", "missing_object", "blocked_path", "stuck_door", "slip",

@@ -17,11 +17,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from engine.casebase import CaseBase  # noqa: E402
+from engine.casebase.store import CaseBase  # noqa: E402
 from engine.paths import shipped_cases_dir  # noqa: E402
-from engine.rtdl import parse_case, write_case  # noqa: E402
-from engine.taxonomy import Taxonomy  # noqa: E402
-from engine.validate import schema  # noqa: E402
+from engine.rtdl.io import parse_case, write_case  # noqa: E402
+from engine.rtdl.taxonomy import Taxonomy  # noqa: E402
+from engine.rtdl.validate import schema  # noqa: E402
 
 
 def make_library(directory: Path, n: int) -> int:

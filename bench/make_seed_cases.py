@@ -13,8 +13,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from engine.model import AtomicAction, Case, ContextFeature, Recovery, SubTask  # noqa: E402
-from engine.rtdl import write_case  # noqa: E402
+from engine.rtdl.io import write_case  # noqa: E402
+from engine.rtdl.model import AtomicAction, Case, ContextFeature, Recovery, SubTask  # noqa: E402
 
 A = tuple[str, str] | tuple[str, str, str, int]  # (name, value[, recovery target, retries])
 

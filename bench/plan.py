@@ -15,12 +15,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from engine.casebase import CaseBase  # noqa: E402
-from engine.model import ContextFeature  # noqa: E402
+from engine.casebase.store import CaseBase  # noqa: E402
 from engine.paths import shipped_cases_dir  # noqa: E402
 from engine.planner import Planner  # noqa: E402
-from engine.query import Context  # noqa: E402
 from engine.robot import DoorFact, ObjectFact, WorldFacts  # noqa: E402
+from engine.rtdl.model import ContextFeature  # noqa: E402
+from engine.understand.query import Context  # noqa: E402
 
 COMMANDS = [
     "Bring me a coke", "could you fetch me a cola please", "get me a glass of coke",

@@ -84,7 +84,7 @@ class IdroRunner:
 
     def __init__(self, system: str = "idro", n_cases: int = 1000) -> None:
         from bench.planning.idro_side import LocalPlanner, make_cases, make_planner
-        from engine.query import Context
+        from engine.understand.query import Context
 
         cases = make_cases(n_cases)
         self.system = system
@@ -104,7 +104,7 @@ class IdroRunner:
 
     def run(self, problem: Problem, reps: int) -> Cell:
         from bench.planning.idro_side import to_steps
-        from engine.query import Context
+        from engine.understand.query import Context
 
         world = problem.world()
         context = Context(user=USER, location=problem.user_room, time="13:00")
@@ -223,10 +223,10 @@ def run_study(sizes: Sequence[tuple[int, int]], *, timeout: float, reps: int = 5
 
 
 def time_rooms(rooms: int = 100, objects: int = 1000) -> str:
-    """engine/rooms.py alone on the biggest house: graph build, first and cached route."""
+    """engine/reuse/routes.py alone on the biggest house: graph build, first and cached route."""
     import timeit
 
-    from engine.rooms import RoomGraph
+    from engine.reuse.routes import RoomGraph
 
     problem = make_house(rooms, objects)
     world = problem.world()
@@ -236,7 +236,7 @@ def time_rooms(rooms: int = 100, objects: int = 1000) -> str:
     graph = RoomGraph(world)
     graph.route(a, b)
     cached = timeit.timeit(lambda: graph.route(a, b), number=n * 10) / (n * 10) * 1e6
-    return (f"engine/rooms.py at R={rooms} ({len(problem.doors)} doors): building the RoomGraph "
+    return (f"engine/reuse/routes.py at R={rooms} ({len(problem.doors)} doors): building the RoomGraph "
             f"and routing once {first:.0f} µs, a cached route {cached:.1f} µs "
             f"({len(graph.route(a, b)) - 1} doors long).")
 

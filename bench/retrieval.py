@@ -25,10 +25,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from engine.features import FeatureModel, parse_time, time_distance  # noqa: E402
-from engine.lexicon import Lexicon  # noqa: E402
-from engine.model import Case, ContextFeature  # noqa: E402
-from engine.similarity import Retriever  # noqa: E402
+from engine.clock import parse_time, time_distance  # noqa: E402
+from engine.retrieve.features import FeatureModel  # noqa: E402
+from engine.retrieve.similarity import Retriever  # noqa: E402
+from engine.rtdl.model import Case, ContextFeature  # noqa: E402
+from engine.understand.lexicon import Lexicon  # noqa: E402
 
 DOCS = ROOT / "docs" / "benchmarks.md"
 
@@ -67,7 +68,7 @@ def synthetic(n: int, voc: dict[str, list[str]], seed: int = 7):
         case = Case(
             id=f"case-{i:07d}",
             task_category=v["TaskCategory"],
-            handling_object=v["Object"],
+            obj=v["Object"],
             object_state=v["State"],
             context=tuple(cf(k, v[k]) for k in ("Location", "Identity", "Time", "Target", "Noise")),
         )

@@ -22,15 +22,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from engine.case_cache import CACHE_DIR  # noqa: E402
-from engine.casebase import CaseBase  # noqa: E402
-from engine.lexicon import Lexicon  # noqa: E402
-from engine.model import ContextFeature  # noqa: E402
+from engine.casebase.cache import CACHE_DIR  # noqa: E402
+from engine.casebase.store import CaseBase  # noqa: E402
 from engine.paths import shipped_cases_dir  # noqa: E402
-from engine.rtdl import parse_case, write_case  # noqa: E402
-from engine.similarity import Retriever  # noqa: E402
-from engine.taxonomy import Taxonomy  # noqa: E402
-from engine.validate import schema  # noqa: E402
+from engine.retrieve.similarity import Retriever  # noqa: E402
+from engine.rtdl.io import parse_case, write_case  # noqa: E402
+from engine.rtdl.model import ContextFeature  # noqa: E402
+from engine.rtdl.taxonomy import Taxonomy  # noqa: E402
+from engine.rtdl.validate import schema  # noqa: E402
+from engine.understand.lexicon import Lexicon  # noqa: E402
 
 DOCS = ROOT / "docs" / "benchmarks.md"
 SECTION = "## Case base scale"
@@ -185,7 +185,7 @@ def write_docs(r: dict, command: str) -> None:
         "index; cyclic GC is paused meanwhile (its passes over 100k fresh cases doubled the time), "
         "so the first collection afterwards walks them once (likely most of the add's CPU: "
         "alone, an add takes ~60 ms CPU). The cache "
-        "(`<casebase>/.index/cases.pickle`, engine/case_cache.py) is keyed per file by mtime_ns, size "
+        "(`<casebase>/.index/cases.pickle`, engine/casebase/cache.py) is keyed per file by mtime_ns, size "
         "and inode and used from 500 files on; a few new files are parsed again rather than the "
         "cache rewritten (~0.5 s) until 200 (or 1%) are new. An add re-scans the directory only when "
         "the write count in `<casebase>/.lock` says another process wrote since; the cold figure "

@@ -76,7 +76,7 @@ def session_run(robot: SimRobot) -> dict[str, float]:
     with tempfile.TemporaryDirectory() as tmp:
         interaction = ScriptedInteraction(scenario.turns)
         c = scenario.context
-        from engine.query import Context
+        from engine.understand.query import Context
 
         session = Session(robot, cases_dir=Path(tmp) / "cases", interaction=interaction,
                           context=Context(scenario.user, c.location, c.time, c.noise),

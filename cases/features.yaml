@@ -2,7 +2,7 @@
 # each feature counts. A user's case base directory may hold its own features.yaml.
 #
 # Per feature:
-#   name        the query's key (engine/query.py Query.features()) and, for `source: context`,
+#   name        the query's key (engine/understand/query.py Query.features()) and, for `source: context`,
 #               the CONTEXTINFORMATION feature's name on the case (case-insensitive)
 #   type        string | float | integer | boolean | time
 #   weight      the domain expert's weight w_i (> 0)

@@ -42,6 +42,8 @@ class Retrieved(Event):
     distance: float
     features: dict[str, Any] = field(default_factory=dict)  # Fig. 4 explanation
     alternatives: tuple[tuple[str, float], ...] = ()
+    # the nearest case of another task category, not reused: case_id, distance, why
+    passed_over: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

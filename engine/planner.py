@@ -9,18 +9,18 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
-from engine.adapt import CognitiveModels
 from engine.decisions import Adaptation, Ask, Decision, Refuse
-from engine.features import FeatureModel
-from engine.lexicon import Lexicon
-from engine.model import Case
-from engine.plan import Plan as WorkingPlan
-from engine.query import Context, Query
+from engine.retrieve.features import FeatureModel
+from engine.retrieve.similarity import Retriever
+from engine.reuse.models import CognitiveModels
+from engine.reuse.plan import Plan as WorkingPlan
+from engine.reuse.routes import room_graph
 from engine.robot import WorldFacts
-from engine.rooms import room_graph
-from engine.similarity import Retriever
-from engine.taxonomy import Taxonomy
-from engine.understand import understand
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
+from engine.understand.command import understand
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context, Query
 
 
 @dataclass(frozen=True)

@@ -15,10 +15,11 @@ from typing import Any
 
 import yaml
 
+from engine.clock import hhmm, is_hhmm
 from engine.errors import IdroError
 from engine.events import Question
 from engine.paths import rules_dir
-from engine.query import Context
+from engine.understand.query import Context
 
 MAX_BYTES = 1 << 20  # a scenario is a short script; anything bigger is a mistake
 FAULT_KINDS = ("slip", "blocked_path", "moved_object", "missing_object", "stuck_door")
@@ -30,7 +31,6 @@ OUTCOMES = ("success", "failed", "aborted", "refused")
 _TOP_KEYS = ("user", "context", "world", "faults", "turns", "name", "description", "expect")
 _CONTEXT_KEYS = ("location", "time", "noise")
 _EXPECT_KEYS = ("outcome", "asks", "retained")
-_TIME = re.compile(r"^([01]?\d|2[0-3]):[0-5]\d$")
 _ID = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
 
 
@@ -170,7 +170,8 @@ class _Validator:
     def keys(self, data: Mapping, path: str, allowed: Sequence[str]) -> None:
         for key in data:
             if key not in allowed:
-                here = f"{path}.{key}" if path else str(key)
+                shown = str(key) if _ID.fullmatch(str(key)) else repr(key)  # no raw line breaks
+                here = f"{path}.{shown}" if path else shown
                 self.fail(here, f"unknown key {key!r}; allowed: {', '.join(allowed)}")
 
     def text(self, data: Mapping, key: str, path: str = "") -> str:
@@ -204,10 +205,9 @@ class _Validator:
             # YAML 1.1 reads an unquoted 01:00 as a base-60 number (60); show the fix
             self.fail("context.time", f"read as the number {time}; quote it: time: \"HH:MM\"")
         time = self.text(ctx, "time", "context")
-        if time and not _TIME.match(time):
+        if time and not is_hhmm(time):
             self.fail("context.time", f"{time!r} is not a 24-hour time; write it as \"HH:MM\"")
-        if time and len(time) == 4:
-            time = "0" + time
+        time = hhmm(time)
         noise = self.text(ctx, "noise", "context") or "calm"
         if noise not in NOISE_LEVELS:
             self.fail("context.noise", f"{noise!r} is not one of {', '.join(NOISE_LEVELS)}")
@@ -387,7 +387,7 @@ def _taxonomy_actions() -> frozenset[str]:
     global _ACTIONS
     if _ACTIONS is None:
         try:
-            from engine.taxonomy import Taxonomy  # type: ignore[import-not-found]
+            from engine.rtdl.taxonomy import Taxonomy  # type: ignore[import-not-found]
 
             _ACTIONS = frozenset(Taxonomy.load().actions)
         except ImportError:  # taxonomy module not built yet: read the YAML directly

@@ -12,23 +12,32 @@ import gc
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from functools import partial
+from dataclasses import replace
 from pathlib import Path
-from typing import Any
 
 from textual import on, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
-from textual.command import DiscoveryHit, Hit, Hits, Provider
 from textual.containers import Horizontal, Vertical
-from textual.message import Message
 from textual.widgets import Footer, Header
 from textual.worker import Worker, WorkerState
 
 from engine import events
 from engine.errors import IdroError
-from engine.query import Context
-from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted, Request
+from engine.rtdl.model import Case
+from engine.understand.query import Context
+from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted
+from idro_tui.messages import (
+    CaseAdded,
+    EngineEvent,
+    InteractionRequest,
+    RunFinished,
+    SessionFailed,
+    SessionReady,
+    UserPlaced,
+)
+from idro_tui.palette import IdroCommands
+from idro_tui.session_api import AppSession
 from idro_tui.widgets.case_browser import CaseBrowser
 from idro_tui.widgets.chat import ChatPane
 from idro_tui.widgets.context_bar import ContextBar
@@ -37,42 +46,11 @@ from idro_tui.widgets.retrieval import RetrievalPane
 from idro_tui.widgets.snapshot import SnapshotPane, halfcell_strips  # probes the terminal: before App.run()
 from idro_tui.widgets.trace import TracePane
 
-SessionFactory = Callable[[AppInteraction, Context], Any]
+SessionFactory = Callable[[AppInteraction, Context], AppSession]
 
 
 def wall_clock() -> str:
     return time.strftime("%H:%M")
-
-
-class IdroCommands(Provider):
-    """The command palette's IDRO entries: show case, replay, switch user, reset, snapshot, stop."""
-
-    def _commands(self) -> list[tuple[str, Callable[[], Any], str]]:
-        app = self.app
-        assert isinstance(app, IdroApp)
-        out: list[tuple[str, Callable[[], Any], str]] = [
-            ("Replay last run", app.action_replay, "show the last run's events again in the trace"),
-            ("Reset the world", app.action_reset_world, "put the house back as the world file says"),
-            ("Take snapshot", app.action_snapshot, "render the simulation now"),
-            ("Stop the run", app.action_stop, "cancel; the robot stops, puts down, stows its arm"),
-            ("Help", app.action_help, "what the panes show, the keys"),
-        ]
-        for cid in app.case_ids():
-            out.append((f"Show case {cid}", partial(app.show_case, cid), "open it in the case browser"))
-        for uid in app.user_ids():
-            out.append((f"Switch user to {uid}", partial(app.switch_user, uid), "the user speaking now"))
-        return out
-
-    async def discover(self) -> Hits:
-        for name, callback, help_text in self._commands():
-            if not name.startswith(("Show case", "Switch user")):
-                yield DiscoveryHit(name, callback, help=help_text)
-
-    async def search(self, query: str) -> Hits:
-        matcher = self.matcher(query)
-        for name, callback, help_text in self._commands():
-            if (score := matcher.match(name)) > 0:
-                yield Hit(score, matcher.highlight(name), callback, help=help_text)
 
 
 class IdroApp(App[int]):
@@ -92,40 +70,6 @@ class IdroApp(App[int]):
         Binding("ctrl+q", "quit", "Quit"),
     ]
 
-    class EngineEvent(Message):
-        def __init__(self, event: events.Event, strips: list | None = None) -> None:
-            self.event = event
-            self.strips = strips  # a Snapshot's half-block lines, built off the UI thread
-            super().__init__()
-
-    class InteractionRequest(Message):
-        def __init__(self, request: Request) -> None:
-            self.request = request
-            super().__init__()
-
-    class SessionReady(Message):
-        def __init__(self, session: Any, rooms: tuple[str, ...], location: str) -> None:
-            self.session = session
-            self.rooms = rooms
-            self.location = location
-            super().__init__()
-
-    class SessionFailed(Message):
-        def __init__(self, error: str) -> None:
-            self.error = error
-            super().__init__()
-
-    class RunFinished(Message):
-        def __init__(self, done: events.Done | None, error: str = "") -> None:
-            self.done = done
-            self.error = error
-            super().__init__()
-
-    class CaseAdded(Message):
-        def __init__(self, case: Any) -> None:
-            self.case = case
-            super().__init__()
-
     def __init__(self, *, cases_dir: Path | None = None, user: str = "father",
                  world: str = "default", location: str = "bedroom", noise: str = "calm",
                  clock: Callable[[], str] = wall_clock,
@@ -135,9 +79,9 @@ class IdroApp(App[int]):
         self.world = world
         self.context = Context(user=user, location=location, time="", noise=noise)
         self.clock = clock
-        self.session: Any = None
+        self.session: AppSession | None = None
         self.running = False
-        self.interaction = AppInteraction(lambda req: self.post_message(self.InteractionRequest(req)))
+        self.interaction = AppInteraction(lambda req: self.post_message(InteractionRequest(req)))
         self._factory = session_factory
         self._queued: list[str] = []
         self._echoed: deque[str] = deque(maxlen=20)  # texts the chat already shows (Said dedupe)
@@ -172,10 +116,9 @@ class IdroApp(App[int]):
         if self.session is None:
             return
         self.session.cancel()
-        robot = getattr(self.session, "robot", None)
         # A run still in flight ends on the cancel but may touch the robot meanwhile.
-        if robot is not None and hasattr(robot, "close") and not self.running:
-            robot.close()
+        if not self.running:
+            self.session.robot.close()
 
     def _first_frame(self) -> None:
         self.first_frame_at = time.perf_counter()
@@ -201,21 +144,14 @@ class IdroApp(App[int]):
                 session = self._factory(self.interaction, self.context)
             else:
                 session = self._default_session()
-            robot = getattr(session, "robot", None)
-            rooms: tuple[str, ...] = ()
-            location = self.context.location
-            if robot is not None and hasattr(robot, "world_facts"):
-                facts = robot.world_facts()
-                rooms = tuple(facts.rooms)
-                location = facts.people.get(self.context.user, location)
+            facts = session.robot.world_facts()
+            location = facts.people.get(self.context.user, self.context.location)
             session.subscribe(self._forward)
-            subscribe = getattr(session.casebase, "subscribe", None)
-            if subscribe is not None:
-                subscribe(lambda case: self.post_message(self.CaseAdded(case)))
+            session.casebase.subscribe(self._case_stored)
         except Exception as exc:  # noqa: BLE001 - shown to the user; the app stays usable
-            self.post_message(self.SessionFailed(f"{type(exc).__name__}: {exc}"))
+            self.post_message(SessionFailed(f"{type(exc).__name__}: {exc}"))
             return
-        self.post_message(self.SessionReady(session, rooms, location))
+        self.post_message(SessionReady(session, tuple(facts.rooms), location))
 
     def _forward(self, ev: events.Event) -> None:
         """On the engine's thread: post the event, a snapshot with its cells already drawn."""
@@ -223,9 +159,13 @@ class IdroApp(App[int]):
         if isinstance(ev, events.Snapshot) and ev.frame is not None:
             cols, rows = self.query_one(SnapshotPane).cells
             strips = halfcell_strips(ev.frame, cols, rows) if cols else None
-        self.post_message(self.EngineEvent(ev, strips))
+        self.post_message(EngineEvent(ev, strips))
 
-    def _default_session(self) -> Any:
+    def _case_stored(self, case: Case) -> None:
+        """On the thread that stored it (a run, or another process seen on reload)."""
+        self.post_message(CaseAdded(case))
+
+    def _default_session(self) -> AppSession:
         from engine.session import Session
         from sim import SimRobot
 
@@ -238,8 +178,7 @@ class IdroApp(App[int]):
         self.session = msg.session
         self.ready_at = time.perf_counter()
         bar = self.query_one(ContextBar)
-        users = getattr(msg.session, "users", None)
-        bar.set_users(users.ids() if users is not None else (), self.context.user)
+        bar.set_users(msg.session.users.ids(), self.context.user)
         if msg.rooms:
             bar.set_rooms(msg.rooms, msg.location)
         if msg.location != self.context.location:
@@ -248,7 +187,7 @@ class IdroApp(App[int]):
         bar.set_status("● ready", "ready")
         self.chat.add("robot", f"Hello {self.context.user}. What can I do for you?")
         for text in self._queued:
-            self._start(text)
+            self._start(msg.session, text)
         self._queued.clear()
         # The engine, sim and case base are long-lived: move them out of the collector's
         # reach, so full collections during a run do not stall the UI loop.
@@ -264,7 +203,7 @@ class IdroApp(App[int]):
         if self.session is None:
             return
         cb = self.session.casebase
-        self.cases.load(dict(cb.cases), getattr(cb, "problems", ()))
+        self.cases.load(dict(cb.cases), cb.problems)
 
     # ---- chat: commands, answers, demonstrations ------------------------------------------
     @on(ChatPane.Submitted)
@@ -292,36 +231,38 @@ class IdroApp(App[int]):
             self.chat.add("note", "starting the engine and the simulation; I will do it then.")
         else:
             self._echo("user", text)
-            self._start(text, echo=False)
+            self._start(self.session, text)
 
     def _echo(self, kind: str, text: str) -> None:
         self._echoed.append(text)
         self.chat.add(kind, text)
 
-    def _start(self, text: str, echo: bool = False) -> None:
-        if echo:
-            self._echo("user", text)
+    def _start(self, session: AppSession, text: str) -> None:
         self.running = True
         self.trace.clear()
         self.cases.clear_in_use()
         self._open_question = None
         self.query_one(ContextBar).set_status("⟳ running", "busy")
-        self._run(text, self.query_one(ContextBar).time)
+        self._run(session, text, self.query_one(ContextBar).time)
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="run")
-    def _run(self, text: str, at: str) -> None:
+    def _run(self, session: AppSession, text: str, at: str) -> None:
         try:
-            self.session.set_context(time=at)
-            done = self.session.command(text)
+            session.set_context(time=at)
+            done = session.command(text)
         except IdroError as exc:
-            self.post_message(self.RunFinished(None, str(exc)))
+            self.post_message(RunFinished(None, str(exc)))
             return
-        self.post_message(self.RunFinished(done))
+        self.post_message(RunFinished(done))
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
-        if event.state is WorkerState.ERROR and event.worker.group in ("run", "world", "snap"):
-            error = event.worker.error
-            self.post_message(self.RunFinished(None, f"{type(error).__name__}: {error}"))
+        if event.state is not WorkerState.ERROR:
+            return
+        error = f"{type(event.worker.error).__name__}: {event.worker.error}"
+        if event.worker.group in ("run", "world", "snap"):
+            self.post_message(RunFinished(None, error))
+        elif event.worker.group == "user":
+            self.chat.add("error", f"cannot tell where {self.context.user} is: {error}")
 
     @on(RunFinished)
     def _finished(self, msg: RunFinished) -> None:
@@ -433,18 +374,59 @@ class IdroApp(App[int]):
 
     @on(ContextBar.Changed)
     def _context_changed(self, msg: ContextBar.Changed) -> None:
-        self._set_context(msg.field, msg.value)
+        if msg.field == "user":
+            self.switch_user(msg.value)
+        else:
+            self._set_context(msg.field, msg.value)
 
-    def _set_context(self, field: str, value: str) -> None:
+    def _set_context(self, field: str, value: str) -> bool:
+        """Change one context field in the app and the session; False when the session refused."""
         if self.session is not None and field != "time":
             try:
                 self.session.set_context(**{field: value})
             except IdroError as exc:
                 self.chat.add("error", str(exc))
-                return
-        self.context = Context(**{**self.context.__dict__, field: value})
-        if field == "user":
-            self.query_one(ContextBar).set_user(value)
+                return False
+        self.context = replace(self.context, **{field: value})
+        return True
+
+    # ---- the household: who is speaking, and from where ----------------------------------
+    def switch_user(self, user: str) -> None:
+        """Let `user` speak: the context bar's dropdown and the palette's "Switch user" both
+        come here. Where they are is the world's to say (a worker asks the sim)."""
+        bar = self.query_one(ContextBar)
+        if not self._set_context("user", user):
+            bar.set_user(self.context.user)
+            return
+        bar.set_user(user)
+        if self.session is None:
+            self._say_speaker(user, placed=False)
+        else:
+            self._place_user(self.session, user)
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="user")
+    def _place_user(self, session: AppSession, user: str) -> None:
+        self.post_message(UserPlaced(user, session.robot.world_facts().people.get(user, "")))
+
+    @on(UserPlaced)
+    def _user_placed(self, msg: UserPlaced) -> None:
+        if msg.user != self.context.user:
+            return  # switched again meanwhile: the later switch speaks
+        if msg.room and msg.room != self.context.location and self._set_context("location", msg.room):
+            self.query_one(ContextBar).set_location(msg.room)
+        self._say_speaker(msg.user, placed=bool(msg.room) and msg.room == self.context.location)
+
+    def _say_speaker(self, user: str, placed: bool) -> None:
+        name = self.session.users.get(user).name if self.session is not None else user
+        where = self.context.location.replace("_", " ")
+        if not where:
+            self.chat.add("note", f"{name} is speaking; the house does not place them: "
+                                  "set the location above")
+        elif placed:
+            self.chat.add("note", f"{name} is speaking from the {where}")
+        else:
+            self.chat.add("note", f"{name} is speaking from the {where} (the house does not "
+                                  "place them: the location is as set above)")
 
     @on(CaseBrowser.CaseSelected)
     def _case_selected(self, msg: CaseBrowser.CaseSelected) -> None:
@@ -458,7 +440,8 @@ class IdroApp(App[int]):
         if not self.running:
             return
         self.chat.add("note", "stopping: the robot stops, puts down what it holds, stows its arm")
-        self.session.cancel()
+        if self.session is not None:
+            self.session.cancel()
         self.interaction.abort()
 
     def action_help(self) -> None:
@@ -467,12 +450,11 @@ class IdroApp(App[int]):
 
     def action_snapshot(self) -> None:
         if self.session is not None:
-            self._snapshot()
+            self._snapshot(self.session)
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="snap")
-    def _snapshot(self) -> None:
-        snap = self.session.snapshot()
-        self.post_message(self.EngineEvent(snap))
+    def _snapshot(self, session: AppSession) -> None:
+        self.post_message(EngineEvent(session.snapshot()))
 
     def action_replay(self) -> None:
         if self.session is None or self.running:
@@ -498,12 +480,12 @@ class IdroApp(App[int]):
             return
         self.trace.clear()
         self.chat.add("note", f"resetting the world '{self.world}'")
-        self._reset_world()
+        self._reset_world(self.session)
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
-    def _reset_world(self) -> None:
-        self.session.reset_world(self.world)
-        self.post_message(self.RunFinished(events.Done("success", "world reset")))
+    def _reset_world(self, session: AppSession) -> None:
+        session.reset_world(self.world)
+        self.post_message(RunFinished(events.Done("success", "world reset")))
 
     def action_focus_filter(self) -> None:
         self.query_one("#case-filter").focus()
@@ -515,22 +497,16 @@ class IdroApp(App[int]):
         if not self.cases.show_case(case_id):
             self.chat.add("note", f"no case {case_id} (is a filter hiding it?)")
 
-    def switch_user(self, user: str) -> None:
-        self._set_context("user", user)
-        self.chat.add("note", f"now talking with {user}")
-
     def case_ids(self) -> Iterable[str]:
         return sorted(self.cases.cases)
 
     def user_ids(self) -> Iterable[str]:
-        users = getattr(self.session, "users", None)
-        return list(users.ids()) if users is not None else [self.context.user]
+        return self.session.users.ids() if self.session is not None else [self.context.user]
 
 
 def run_app(args: argparse.Namespace) -> int:
     """Run the app; called by idro_tui.cli with args.cases, args.user and args.world."""
-    app = IdroApp(cases_dir=Path(args.cases) if getattr(args, "cases", None) else None,
-                  user=getattr(args, "user", None) or "father",
-                  world=getattr(args, "world", None) or "default")
+    app = IdroApp(cases_dir=Path(args.cases) if args.cases else None,
+                  user=args.user or "father", world=args.world or "default")
     app.run()
     return app.return_code or 0

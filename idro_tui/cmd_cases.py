@@ -7,12 +7,12 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from engine.casebase import CaseBase, open_user_casebase
+from engine.casebase.store import CaseBase, open_user_casebase
 from engine.errors import IdroError
-from engine.model import Case
 from engine.paths import default_user_cases_dir
-from engine.taxonomy import Taxonomy
-from engine.validate import Problem, check_file, validate_casebase
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
+from engine.rtdl.validate import Problem, check_file, validate_casebase
 
 
 def add_parser(sub: Any) -> None:
@@ -87,7 +87,7 @@ def cmd_list(args: argparse.Namespace) -> int:
         table.add_row(
             case.id,
             case.task_category,
-            case.handling_object,
+            case.obj,
             case.object_state,
             str(len(case.subtasks)),
             context_summary(case),
@@ -105,7 +105,7 @@ def case_tree(case: Case) -> Any:
     from rich.tree import Tree
 
     head = f"[bold]{escape(case.id)}[/] · {escape(case.task_category)}"
-    what = " ".join(x for x in (case.object_state, case.handling_object) if x)
+    what = " ".join(x for x in (case.object_state, case.obj) if x)
     if what:
         head += f" · {escape(what)}"
     if case.container:

@@ -9,18 +9,18 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from datetime import datetime
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from engine.clock import now_hhmm, parse_time
 from engine.errors import IdroError
-from engine.features import FeatureModel, Match, parse_time
-from engine.lexicon import Lexicon
-from engine.query import Context, Query
-from engine.similarity import Retriever
-from engine.understand import understand
+from engine.retrieve.features import FeatureModel, Match
+from engine.retrieve.similarity import Retriever
+from engine.understand.command import understand
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context, Query
 
 DEFAULT_USER = "father"
 DEFAULT_LOCATION = "bedroom"
@@ -47,7 +47,7 @@ def add_parser(sub: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.k < 1:
         raise IdroError(f"--k {args.k}: give a positive number of cases, e.g. --k 5")
-    time = args.time if args.time is not None else datetime.now().strftime("%H:%M")
+    time = args.time if args.time is not None else now_hhmm()
     minute = parse_time(time)
     if minute is None:
         raise IdroError(f"--time {time!r} is not a time of day; use HH:MM, e.g. --time 01:00")
@@ -85,7 +85,7 @@ def _user_room(user: str, world: str) -> str:
 
 
 def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:
-    from engine.casebase import open_user_casebase
+    from engine.casebase.store import open_user_casebase
 
     casebase = open_user_casebase(directory)
     model = FeatureModel.load(casebase.directory if hasattr(casebase, "directory") else directory,

@@ -10,7 +10,7 @@ from typing import Any
 from engine import events as ev
 from engine.errors import IdroError
 from engine.paths import scenarios_dir
-from engine.query import Context
+from engine.understand.query import Context
 
 
 def add_parser(sub: Any) -> None:

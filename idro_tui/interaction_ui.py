@@ -38,7 +38,7 @@ class AppInteraction:
 
     DONE_WORDS = frozenset({"done", "end", "that's all", "finished"})
 
-    def __init__(self, notify: Callable[[Request], None]) -> None:
+    def __init__(self, notify: Callable[[Request], object]) -> None:
         self._notify = notify
         self._answers: queue.Queue[object] = queue.Queue()
         self._lock = threading.Lock()

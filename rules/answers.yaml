@@ -1,5 +1,5 @@
 # (Keys and the words yes/no are quoted or renamed: YAML 1.1 reads a bare yes/no as a boolean.)
-# How engine/answers.py reads a user's plain-words answer to a question: a polarity (yes, no
+# How engine/understand/answers.py reads a user's plain-words answer to a question: a polarity (yes, no
 # or unknown) and the value it names, if any. Phrases are matched before single words, so
 # "no problem" is a yes and "not ok" a no. Lower case; "o.k." is read as "ok".
 affirmative:
@@ -16,7 +16,7 @@ negative:
 # Words that name an alternative ("I'd rather have a glass"): when the value they name is not
 # the one offered, the answer is a no to the offer.
 preference_markers: [rather, prefer, instead]
-# Words for values an answer may name, mapped to their canonical value; engine/adapt.py adds
+# Words for values an answer may name, mapped to their canonical value; engine/reuse/models.py adds
 # the world's object kinds and states and the question's options.
 values:
   can: can

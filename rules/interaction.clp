@@ -1,7 +1,7 @@
 ;;; The interaction model (the paper's Table 3): when and what to ask or suggest to the user,
 ;;; and what the user's answer means for the plan. Questions are `question` facts (what an
 ;;; answer resolves) plus an ask `decision` (what Python shows); answers come back as
-;;; `answer` facts, already understood by engine/answers.py.
+;;; `answer` facts, already understood by engine/understand/answers.py.
 
 ;;; A question asked this many times without an understood answer ends the task.
 (defglobal ?*max-question-attempts* = 3)

@@ -1,6 +1,6 @@
 # IDRO's lexicon: the words a command may use and the canonical value each one means.
-# Read by engine/lexicon.py for understanding commands (engine/understand.py) and for
-# canonicalising feature values before retrieval (engine/similarity.py).
+# Read by engine/understand/lexicon.py for understanding commands (engine/understand/command.py) and for
+# canonicalising feature values before retrieval (engine/retrieve/similarity.py).
 #
 # Phrases are matched case-insensitively on whole words; "-" and "_" count as spaces, so
 # "coca-cola", "coca cola" and "coca_cola" are one phrase. The longest phrase wins. A plural
@@ -22,8 +22,11 @@ max_command_chars: 500
 # Politeness and filler carry no meaning for the task; they are skipped.
 polite: [please, pls, plz, could you, can you, would you, will you, kindly, i want, i would like,
          i'd like, id like, i need, i wish, for me, thanks, thank you, hey, robot, idro, now,
-         quickly, go and, go, ok, okay, and, then, just, also, right away]
-fillers: [me, us, a, an, the, some, my, our, your, his, her, of, up, here, there, with, over]
+         quickly, go and, go, ok, okay, and, then, just, also, right away, dear, darling,
+         would you mind, do you mind, could you please, i'd love, i would love, maybe, perhaps,
+         buddy, mate, sweetie, honey, if you can, when you can, for a moment, a bit]
+fillers: [me, us, myself, a, an, the, some, my, our, your, his, her, of, up, here, there, with, over,
+          little, bit, real, quick, this way, that way]
 # A command naming no object but one of these ("bring me that") is understood with an empty
 # object; the caller asks which.
 deictic: [that, this, it, those, these, them, one, something]
@@ -37,6 +40,7 @@ prepositions:
 
 # Task categories (docs/architecture.md). Per task:
 #   verbs     phrases that name it
+#   frames    phrases that name it when no verb does ("I'd like some water", "can I have a coke")
 #   needs     object | person | none | object_or_person  -- what the command must name
 #   target    source | destination -- which named place fills the Target feature
 #             (Carrying: where the object is, as in Fig. 2; Guiding: where to go)
@@ -44,17 +48,22 @@ prepositions:
 #   destination_template  optional; "door:{room}" makes "the bedroom door" door:bedroom
 tasks:
   Carrying:
-    verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me]
+    verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
+            bring over, get me, fetch me]
+    frames: [i'd like, id like, i would like, i want, i need, can i have, could i have, may i have,
+             can i get, could i get, i'll have, ill have, i'd love, i would love, i fancy]
     needs: object
     target: source
     in_means: target
   Throwing:
-    verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck]
+    verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck,
+            chuck out, toss out, dump]
     needs: object
     target: source
     in_means: destination
   Vacuuming:
-    verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep]
+    verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep, hoover up, vacuum up,
+            do the floor, do the vacuuming, do the hoovering, run the vacuum]
     needs: none
     target: source
     in_means: target
@@ -71,27 +80,29 @@ tasks:
     in_means: target
     destination_template: "door:{room}"
   Guiding:
-    verbs: [guide, lead, show the way, escort, accompany, show the guest, walk]
+    verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
+            show me the way, show me to, walk me, lead me, help me get to, help me to]
     needs: none
     target: destination
     in_means: destination
   Pushing:
-    verbs: [push, shove]
+    verbs: [push, shove, push away, nudge, slide]
     needs: object
     target: source
     in_means: destination
   Pulling:
-    verbs: [pull, drag]
+    verbs: [pull, drag, pull over, draw, pull closer, bring closer]
     needs: object
     target: source
     in_means: destination
   PuttingAway:
-    verbs: [put away, put back, tidy, tidy up, place, store, return]
+    verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, clean up, stow]
     needs: object
     target: destination
     in_means: destination
   Searching:
-    verbs: [find, where is, where are, where's, look for, search for, search, locate, seek]
+    verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
+            where did i leave, where did i put, have you seen, can you see, spot, track down]
     needs: object_or_person
     target: source
     in_means: target
@@ -102,12 +113,18 @@ ambiguous_verbs:
   take:
     default: Carrying
     when:
-      - {has: persons, task: Guiding}
       - {has: places, value: wastebasket, task: Throwing}
+      - {has: persons, without: objects, task: Guiding}
+      # "take me to the kitchen": a room and nothing to carry
+      - {has: rooms, without: objects, task: Guiding}
   put:
     default: PuttingAway
     when:
       - {has: places, value: wastebasket, task: Throwing}
+  move:
+    default: Pushing
+    when:
+      - {has: rooms, without: objects, task: Guiding}
   show:
     default: Guiding
     when: []
@@ -174,7 +191,8 @@ rooms:
 
 places:
   wastebasket: [bin, trash can, dustbin, waste basket, wastebin, waste bin, trash bin,
-                garbage can, rubbish bin]
+                garbage can, rubbish bin, trash, garbage, rubbish, wastepaper basket, litter bin,
+                garbage bin, recycling, recycling bin]
   shelf: [bookshelf, book shelf, shelves, bookcase]
   door: []
   table: [dining table, coffee table, desk]

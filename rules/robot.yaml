@@ -1,6 +1,6 @@
 # IDRO's body as the needs model introspects it (the paper's robot: a wheeled base, two
 # grippers and no multi-fingered hand, a ring of 12 ultrasonic sensors, a camera).
-# engine/adapt.py turns this into CLIPS facts: capability (name value), limit (name number),
+# engine/reuse/models.py turns this into CLIPS facts: capability (name value), limit (name number),
 # grasp-type (shape action).
 name: IDRO
 base: wheeled

@@ -261,6 +261,23 @@
     (why (str-cat "the user does not want a " ?s " of " ?k "; look for a " ?want))
     (args "obj" ?k "state" ?want) (key ?id))))
 
+;;; Declined, and the house has no such object (the world model knows none, and vision found
+;;; only the one offered): say so and stop safely rather than bring what the user declined.
+(defrule stop-when-declined-object-is-nowhere
+  (declare (salience 5))
+  (answer (question ?id) (topic "object-state") (polarity "no") (value ?v))
+  (question (id ?id) (obj ?k) (offered ?s) (alternative ?p))
+  (test (neq (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p) ?s))
+  (not (thing (kind ?k) (state ?w&:(eq ?w (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p)))))
+  (not (decision (rule "stop-when-declined-object-is-nowhere") (key ?id)))
+  =>
+  (bind ?want (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p))
+  (assert (decision (model "task") (rule "stop-when-declined-object-is-nowhere") (kind "refuse")
+    (change (str-cat "you did not want the " ?s " of " ?k ", and there is no " ?want " of " ?k
+                     " in the house that I know of, so I stopped"))
+    (why (str-cat "the user declined the " ?s "; the world model has no " ?k " as a " ?want))
+    (key ?id))))
+
 (defrule set-object-from-choice
   (answer (question ?id) (topic "which-state") (value ?v&~""))
   (question (id ?id) (obj ?k) (options $?opts))

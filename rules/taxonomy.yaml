@@ -1,5 +1,5 @@
 # IDRO's atomic-action taxonomy (the paper's Table 2, completed to 45 actions) and the
-# ten sub-task types of Table 1. A domain expert edits this file; engine/taxonomy.py loads it.
+# ten sub-task types of Table 1. A domain expert edits this file; engine/rtdl/taxonomy.py loads it.
 #
 # category:     movement | grasping | user-interaction | vision | sound | force-tactile | cleaning
 # verification: what checks completion: vision | sound | force-tactile | internal (state/planner)
@@ -9,11 +9,16 @@
 #               RTDL VALUE attribute, adapted to the context by the cognitive models.
 # executed_by:  robot (sim/ runs it behind the Robot interface) | manager (the Robot Task
 #               Manager runs it through the Interaction seam)
+# takes_target: true when its VALUE is the sub-task's target (an inserted sub-task's actions
+#               get the target; a rebound target rebinds them)
+# planner:      true for a planning step; a retry the user grants starts again at the last one
+# unsupported:  a reason, when the robot (sim/) cannot run this action; a robot action
+#               without a sim handler must say why here (tests/test_action_registry.py)
 actions:
   # ---- movement -----------------------------------------------------------------------
-  InvokePathPlanner:  {category: movement, verification: internal, kind: perception, executed_by: robot,
+  InvokePathPlanner:  {category: movement, verification: internal, kind: perception, executed_by: robot, takes_target: true, planner: true,
                        params: {value: "string"}, description: "Plan the shortest collision-free path (A* on the occupancy grid) to the sub-task's target."}
-  Navigation:         {category: movement, verification: vision, kind: effector, executed_by: robot,
+  Navigation:         {category: movement, verification: vision, kind: effector, executed_by: robot, takes_target: true,
                        params: {value: "string"}, description: "Follow the planned path; fails when the base cannot follow its set-points (blocked)."}
   GoToward:           {category: movement, verification: vision, kind: effector, executed_by: robot,
                        params: {value: "string"}, description: "Drive straight toward the target until within reach."}
@@ -38,7 +43,7 @@ actions:
   # ---- grasping and manipulation --------------------------------------------------------
   CalculateGraspType: {category: grasping, verification: vision, kind: perception, executed_by: robot,
                        params: {value: "enum(cylinder|box|sphere)"}, description: "Choose the grasp type from the object's shape."}
-  InvokeArmMotionPlanner: {category: grasping, verification: internal, kind: perception, executed_by: robot,
+  InvokeArmMotionPlanner: {category: grasping, verification: internal, kind: perception, executed_by: robot, takes_target: true, planner: true,
                        params: {value: "string"}, description: "Plan the arm's motion (analytic IK) so the gripper reaches the object."}
   MoveArm:            {category: grasping, verification: vision, kind: effector, executed_by: robot,
                        params: {value: "string"}, description: "Move the arm along the planned motion (to the object, or 'stow')."}
@@ -62,7 +67,7 @@ actions:
                        params: {value: "float"}, description: "Push the object VALUE metres away from the robot."}
   PullWithArm:        {category: grasping, verification: force-tactile, kind: effector, executed_by: robot,
                        params: {value: "float"}, description: "Pull the object VALUE metres toward the robot."}
-  SwingDoor:          {category: grasping, verification: force-tactile, kind: hybrid, executed_by: robot,
+  SwingDoor:          {category: grasping, verification: force-tactile, kind: hybrid, executed_by: robot, takes_target: true,
                        params: {value: "enum(open|close)"}, description: "Turn the door about its hinge until it is open (or closed)."}
   Pour:               {category: grasping, verification: vision, kind: hybrid, executed_by: robot,
                        params: {value: "string"}, description: "Tilt the held container over the target (a plant, a glass) and back, checked by vision."}
@@ -83,13 +88,13 @@ actions:
   # ---- vision capability ----------------------------------------------------------------
   FindLocationFromVision: {category: vision, verification: vision, kind: perception, executed_by: robot,
                        params: {value: "enum(far-field|near-field)"}, description: "Locate the object with the robot's camera: far-field (room scale) or near-field (identify at arm's reach)."}
-  FindLocationFromKB: {category: vision, verification: internal, kind: perception, executed_by: robot,
+  FindLocationFromKB: {category: vision, verification: internal, kind: perception, executed_by: robot, takes_target: true,
                        params: {value: "string"}, description: "Look the target up in the world model (objects, users, places)."}
   CheckQuantityWater: {category: vision, verification: vision, kind: perception, executed_by: robot,
                        params: {value: "float"}, description: "Estimate the liquid level in a container."}
   CheckStability:     {category: vision, verification: vision, kind: perception, executed_by: robot,
                        params: {}, description: "Check that the held or placed object is upright and still."}
-  CheckDoorState:     {category: vision, verification: vision, kind: perception, executed_by: robot,
+  CheckDoorState:     {category: vision, verification: vision, kind: perception, executed_by: robot, takes_target: true,
                        params: {}, description: "See whether the door is open or closed."}
   DetectObstacle:     {category: vision, verification: vision, kind: perception, executed_by: robot,
                        params: {}, description: "Check the path ahead for obstacles (ultrasonic ring and camera)."}

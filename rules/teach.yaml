@@ -1,4 +1,4 @@
-# Teaching by text demonstration (engine/teach.py): how plain-words steps such as
+# Teaching by text demonstration (engine/retain/teach.py): how plain-words steps such as
 # "find the watering can", "grasp it", "go to the plant" become sub-tasks and atomic actions.
 # A domain expert edits this file.
 

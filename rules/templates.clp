@@ -1,5 +1,5 @@
 ;;; IDRO's working memory: the shared vocabulary of the four cognitive models (the paper's
-;;; Table 3). engine/adapt.py asserts these facts with Template.assert_fact, one slot value at
+;;; Table 3). engine/reuse/models.py asserts these facts with Template.assert_fact, one slot value at
 ;;; a time, so user text and world names are only ever string data; rules assert `decision`
 ;;; facts that Python reads back as engine/decisions.py values.
 ;;;
@@ -78,7 +78,7 @@
 (deftemplate outcome (slot success (type SYMBOL) (allowed-symbols FALSE TRUE)))
 
 ;;; A question the interaction model put to the user, and the user's understood answer
-;;; (engine/answers.py: polarity yes|no|unknown and the value named, if any).
+;;; (engine/understand/answers.py: polarity yes|no|unknown and the value named, if any).
 (deftemplate question
   (slot id) (slot topic) (slot text (default ""))
   (slot obj (default "")) (slot offered (default "")) (slot alternative (default ""))
@@ -136,7 +136,7 @@
   (modify ?p (kind ?k) (state ?s))
   (assert (applied (decision (fact-index ?d)))))
 
-;;; A new task run forgets the last one (engine/adapt.py calls this instead of reset): the
+;;; A new task run forgets the last one (engine/reuse/models.py calls this instead of reset): the
 ;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
 (deffunction forget-run ()
   (bind ?keep (create$ capability limit grasp-type handles-object subtask-needs initial-fact))

@@ -1,5 +1,5 @@
 # The default household: the user model's profiles (BRIEF section 2). A domain expert edits
-# this file; engine/users.py loads it. Learned preferences live in the user's state directory
+# this file; engine/reuse/users.py loads it. Learned preferences live in the user's state directory
 # (preferences.yaml beside their case base) and overlay the ones here.
 #
 # id:          the profile id a scenario's `user:` or `idro --user` names

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from sim import arm
+from sim import arm, state
 from sim.faults import Faults
 from sim.house import build_mjcf, door_geometry
 from sim.planning import CELL, Grid, build_grid
@@ -46,7 +46,15 @@ def quat_to_mat(q: np.ndarray) -> np.ndarray:
 
 
 class Sim:
-    """Everything the sim thread touches; methods block in simulated time and may raise."""
+    """Everything the sim thread touches; methods block in simulated time and may raise.
+
+    Slotted: a handler keeps what it learns in one of the declared state parts (sim/state.py),
+    never in an attribute of its own.
+    """
+
+    __slots__ = ("world", "faults", "cancel_flag", "model", "data", "robot_bodies", "obj_ids",
+                 "objects", "pad_l", "pad_r", "belief", "path", "arm", "vacuum", "pour", "people",
+                 "missing", "on_tick", "bounds")
 
     def __init__(self, world: World, faults: Faults, cancel: threading.Event) -> None:
         self.world = world
@@ -60,26 +68,14 @@ class Sim:
         self.objects = {o.id: o for o in world.objects}
         self.pad_l = m.geom("pad_l").id
         self.pad_r = m.geom("pad_r").id
-        self.holding: str | None = None
-        self.path: list[tuple[float, float]] | None = None
-        self.path_goal: tuple[float, float, float] | None = None  # x, y, final yaw
-        self.path_target = ""
-        self.perceived: dict[str, str] = {}  # kind -> object id last seen
-        self.located: str | None = None  # object the current manipulation is about
-        self.arm_plan: dict[str, dict[str, float]] | None = None
-        self.arm_goal: str = ""
-        self.belief = {o.id: world.room_at(o.position[0], o.position[1]) for o in world.objects}
-        self.seen_at = {o.id: np.array(o.position, dtype=float) for o in world.objects}
-        self.last_released: str | None = None
-        self.water = {o.id: o.water for o in world.objects if o.water is not None}
-        self.missing: set[str] = set()
-        self.handed: dict[str, str] = {}  # object -> person it was handed to
-        self.follower: str | None = None  # a person walking behind the robot (guiding)
-        self.trail: list[tuple[float, float]] = []
-        self.covered: set[tuple[int, int]] = set()
-        self.cover_grid: Grid | None = None
-        self.pouring: tuple[str, str] | None = None
-        self.pour_flow = 0.0
+        # the task state, in named parts (sim/state.py); a new world builds a new Sim
+        self.belief = state.Belief.of(world)
+        self.path = state.Path()
+        self.arm = state.Arm()
+        self.vacuum = state.Vacuum()
+        self.pour = state.Pour.of(world)
+        self.people = state.People()
+        self.missing: set[str] = set()  # objects a missing_object fault took out of the house
         self.on_tick: Callable[[], None] | None = None
         x0 = min(r.rect[0] for r in world.rooms)
         y0 = min(r.rect[1] for r in world.rooms)
@@ -128,6 +124,11 @@ class Sim:
     def robot_room(self) -> str:
         x, y, _ = self.base_pose()
         return self.world.room_at(x, y)
+
+    @property
+    def seen_at(self) -> dict[str, np.ndarray]:
+        """Where each object was last seen (the belief's record; tests and benchmarks read it)."""
+        return self.belief.seen_at
 
     @property
     def sim_time(self) -> float:
@@ -195,11 +196,11 @@ class Sim:
             raise Cancelled()
         for _ in range(STEPS_PER_TICK):
             mujoco.mj_step(self.model, self.data)
-        if self.cover_grid is not None:
+        if self.vacuum.grid is not None:
             self._mark_covered()
-        if self.pouring is not None:
+        if self.pour.active is not None:
             self._pour_tick()
-        if self.follower is not None:
+        if self.people.follower is not None:
             self._follow_tick()
         if self.on_tick is not None:
             self.on_tick()
@@ -211,8 +212,8 @@ class Sim:
     # ---- grid ------------------------------------------------------------------------------
     def grid(self, skip: tuple[str, ...] = ()) -> Grid:
         skip_ids = set(self.robot_bodies)
-        if self.holding:
-            skip_ids.add(self.obj_ids[self.holding])
+        if self.arm.holding:
+            skip_ids.add(self.obj_ids[self.arm.holding])
         for name in skip:
             skip_ids.add(self.model.body(name).id)
         return build_grid(self.model, self.data, self.bounds, skip_ids)
@@ -375,44 +376,45 @@ class Sim:
     WALK_SPEED = 1.0  # m/s
 
     def _follow_tick(self) -> None:
-        pid = self.follower
+        people = self.people
+        pid = people.follower
         assert pid is not None
         mocap = self.model.body(f"person_{pid}").mocapid[0]
         px, py = self.person_xy(pid)
         x, y, _ = self.base_pose()
         if math.hypot(x - px, y - py) <= self.FOLLOW_GAP + 0.2:
-            self.trail = [(px, py), (x, y)]  # close enough: stand, and start a new track here
+            people.trail = [(px, py), (x, y)]  # close enough: stand, and start a new track here
             return
-        if math.hypot(x - self.trail[-1][0], y - self.trail[-1][1]) > 0.05:
-            self.trail.append((x, y))
+        if math.hypot(x - people.trail[-1][0], y - people.trail[-1][1]) > 0.05:
+            people.trail.append((x, y))
         seg = [math.hypot(b[0] - a[0], b[1] - a[1])
-               for a, b in zip(self.trail, self.trail[1:], strict=False)]
+               for a, b in zip(people.trail, people.trail[1:], strict=False)]
         walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - self.FOLLOW_GAP)
         if walk <= 0:
             return
-        while walk > 1e-9 and len(self.trail) > 1:  # advance along the track, dropping walked parts
-            a, b = self.trail[0], self.trail[1]
+        while walk > 1e-9 and len(people.trail) > 1:  # advance along the track, dropping walked parts
+            a, b = people.trail[0], people.trail[1]
             d = math.hypot(b[0] - a[0], b[1] - a[1])
             if d <= walk:
-                self.trail.pop(0)
+                people.trail.pop(0)
                 walk -= d
                 continue
             t = walk / d
-            self.trail[0] = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+            people.trail[0] = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
             walk = 0.0
-        nx, ny = self.trail[0]
+        nx, ny = people.trail[0]
         yaw = math.atan2(y - ny, x - nx)
         self.data.mocap_pos[mocap] = (nx, ny, 0.0)
         self.data.mocap_quat[mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
 
     def follow(self, pid: str | None) -> None:
-        self.follower = pid
+        self.people.follower = pid
         if pid is not None:
-            self.trail = [self.person_xy(pid), self.base_pose()[:2]]
+            self.people.trail = [self.person_xy(pid), self.base_pose()[:2]]
 
     # ---- vacuum and pour bookkeeping -------------------------------------------------------
     def _mark_covered(self) -> None:
-        grid = self.cover_grid
+        grid = self.vacuum.grid
         assert grid is not None
         x, y, _ = self.base_pose()
         ci, cj = grid.cell_of(x, y)
@@ -420,11 +422,13 @@ class Sim:
         for i in range(ci - r, ci + r + 1):
             for j in range(cj - r, cj + r + 1):
                 if (i - ci) ** 2 + (j - cj) ** 2 <= r * r:
-                    self.covered.add((i, j))
+                    self.vacuum.covered.add((i, j))
 
     def _pour_tick(self) -> None:
-        container, target = self.pouring  # type: ignore[misc]
-        level = self.water.get(container, 0.0)
+        pour = self.pour
+        assert pour.active is not None
+        container, target = pour.active
+        level = pour.water.get(container, 0.0)
         if level <= 0:
             return
         axis = quat_to_mat(self.data.body(container).xquat)[:, 2]
@@ -441,5 +445,5 @@ class Sim:
             cx, cy, radius = pos[0], pos[1], self.objects[target].size[0]
         if math.hypot(mouth[0] - cx, mouth[1] - cy) <= radius + 0.05:
             flow = min(level, 0.25 * CONTROL_DT)
-            self.water[container] = level - flow
-            self.pour_flow += flow
+            pour.water[container] = level - flow
+            pour.flow += flow

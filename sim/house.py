@@ -4,11 +4,19 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 
-from sim.world import Door, World
+from sim.world import Door, Person, World
 
 WALL_T = 0.1
 WALL_H = 2.0
 PERSON_HAND = (0.30, 0.0, 1.0)  # hand site in the person's frame (facing +x)
+# A household member who is away stands out of the house: not colliding, in a geom group that
+# neither renders nor meets vision rays, inside the span the fault obstacle's parking already
+# gives the model (a farther spot would grow the model's extent and so the renders' clip planes).
+PARK_ORIGIN = (-40.0, -46.0)
+PARK_STEP = 1.0
+HIDDEN_GROUP = 5
+# A person's geoms (name prefix) in the house: (contype, conaffinity, group).
+PERSON_GEOMS = {"person": (1, 3, 0), "head": (1, 3, 0), "arm": (0, 0, 2), "hand": (0, 0, 2)}
 ROBOT_GROUP = 1  # robot geoms: excluded from vision rays
 # Contact bits: world/object geoms collide with everything; robot geoms (contype 2,
 # conaffinity 0) touch the world and objects but neither the floor nor themselves.
@@ -239,11 +247,15 @@ def build_mjcf(world: World) -> str:
     for o in world.objects:
         add(_object(o))
         equalities.append(f'<weld name="hold_{o.id}" body1="gripper" body2="{o.id}" active="false"/>')
-        for person in world.people:
-            equalities.append(f'<weld name="give_{o.id}_{person.id}" body1="hand_{person.id}" '
+        for pid in members(world):
+            equalities.append(f'<weld name="give_{o.id}_{pid}" body1="hand_{pid}" '
                               f'body2="{o.id}" active="false"/>')
-    for person in world.people:
-        add(_person(person))
+    placed = {p.id: p for p in world.people}
+    for pid in members(world):
+        if pid in placed:
+            add(_person(placed[pid]))
+        else:
+            add(_person(Person(pid, "", parking_spot(world, pid), 0.0), away=True))
     add('<body name="fault_obstacle" mocap="true" pos="-50 -50 0.4">'
         f'<geom name="fault_obstacle" type="box" size="0.22 0.22 0.4" rgba="0.9 0.1 0.6 1" {STATIC}/></body>')
     rx, ry, ryaw = world.robot
@@ -308,17 +320,38 @@ def _object(o) -> str:
             f'<site name="{o.id}_top" pos="0 0 {o.half_height}" size="0.01" group="4"/></body>')
 
 
-def _person(p) -> str:
+def members(world: World) -> tuple[str, ...]:
+    """Everyone with a person body: the household, then anyone else the world places."""
+    return tuple(dict.fromkeys([*world.household, *(p.id for p in world.people)]))
+
+
+def parking_spot(world: World, pid: str) -> tuple[float, float]:
+    """Where `pid` stands while away (one spot each, out of the house)."""
+    ids = members(world)
+    k = ids.index(pid) if pid in ids else len(ids)
+    return (PARK_ORIGIN[0] - PARK_STEP * (k % 8), PARK_ORIGIN[1] + PARK_STEP * (k // 8))
+
+
+def _person_attrs(kind: str, away: bool) -> str:
+    contype, conaffinity, group = (0, 0, HIDDEN_GROUP) if away else PERSON_GEOMS[kind]
+    return f'contype="{contype}" conaffinity="{conaffinity}" group="{group}"'
+
+
+def _person(p: Person, away: bool = False) -> str:
     x, y = p.position
     hx, hy, hz = PERSON_HAND
+
+    def attrs(kind: str) -> str:
+        return _person_attrs(kind, away)
+
     return (f'<body name="person_{p.id}" mocap="true" pos="{x} {y} 0" '
             f'euler="0 0 {math.radians(p.yaw)}">'
             f'<geom name="person_{p.id}" type="capsule" fromto="0 0 0.2 0 0 1.35" size="0.17" '
-            f'rgba="0.2 0.75 0.85 1" {STATIC}/>'
+            f'rgba="0.2 0.75 0.85 1" {attrs("person")}/>'
             f'<geom name="head_{p.id}" type="sphere" size="0.12" pos="0 0 1.6" '
-            f'rgba="0.95 0.8 0.65 1" {STATIC}/>'
+            f'rgba="0.95 0.8 0.65 1" {attrs("head")}/>'
             f'<geom name="arm_{p.id}" type="capsule" fromto="0.05 0 1.3 {hx - 0.03} 0 {hz}" size="0.035" '
-            f'rgba="0.95 0.8 0.65 1" {VISUAL}/>'
+            f'rgba="0.95 0.8 0.65 1" {attrs("arm")}/>'
             f'<body name="hand_{p.id}" pos="{hx} {hy} {hz}">'
-            f'<geom name="hand_{p.id}" type="sphere" size="0.04" rgba="0.95 0.8 0.65 1" {VISUAL}/>'
+            f'<geom name="hand_{p.id}" type="sphere" size="0.04" rgba="0.95 0.8 0.65 1" {attrs("hand")}/>'
             f'<site name="hand_{p.id}" size="0.01"/></body></body>')

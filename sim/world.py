@@ -10,6 +10,7 @@ from typing import Any
 import yaml
 
 from engine.errors import IdroError
+from engine.paths import rules_dir
 
 WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
 _KEYED_LISTS = ("doors", "furniture", "places", "objects")
@@ -99,6 +100,14 @@ class World:
     people: tuple[Person, ...]
     robot: tuple[float, float, float]  # x, y, yaw (degrees)
     blocked: tuple[tuple[float, float, float, float], ...] = field(default=())
+    # Every household member (rules/users.yaml, plus anyone the file places): each has a
+    # person body; one not in `people` is away (parked out of the house).
+    household: tuple[str, ...] = field(default=())
+
+    @property
+    def away(self) -> tuple[str, ...]:
+        placed = {p.id for p in self.people}
+        return tuple(pid for pid in self.household if pid not in placed)
 
     def room_at(self, x: float, y: float) -> str:
         for room in self.rooms:
@@ -260,8 +269,21 @@ def _validate(raw: dict[str, Any], name: str) -> World:
     robot = raw.get("robot") or {}
     rxy = _num(robot.get("position", [0.0, 0.0]), "robot.position", 2)
     blocked = tuple(_num(b, "blocked[]", 4) for b in raw.get("blocked") or [])
+    household = tuple(dict.fromkeys([*household_ids(), *(p.id for p in people)]))
     return World(name, rooms, tuple(doors), furniture, places, objects, people,
-                 (rxy[0], rxy[1], float(robot.get("yaw", 0.0))), blocked)  # type: ignore[arg-type]
+                 (rxy[0], rxy[1], float(robot.get("yaw", 0.0))), blocked,  # type: ignore[arg-type]
+                 household)
+
+
+def household_ids() -> tuple[str, ...]:
+    """The user ids in rules/users.yaml (the engine's UserStore reports a broken file)."""
+    try:
+        data = yaml.safe_load((rules_dir() / "users.yaml").read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return ()
+    users = data.get("users") if isinstance(data, dict) else None
+    return tuple(dict.fromkeys(str(u["id"]) for u in users or []
+                               if isinstance(u, dict) and isinstance(u.get("id"), str) and u["id"]))
 
 
 def _object(o: Mapping[str, Any], tops: Mapping[str, Furniture], rooms: set[str]) -> Obj:

@@ -7,15 +7,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from engine.adapt import CognitiveModels
 from engine.decisions import Adaptation, Ask, Refuse
-from engine.model import AtomicAction as A
-from engine.model import Case, Recovery
-from engine.model import ContextFeature as F
-from engine.model import SubTask as S
-from engine.query import Context, Query
+from engine.reuse.models import CognitiveModels
+from engine.reuse.users import UserStore
 from engine.robot import DoorFact, ObjectFact, WorldFacts
-from engine.users import UserStore
+from engine.rtdl.model import AtomicAction as A
+from engine.rtdl.model import Case, Recovery
+from engine.rtdl.model import ContextFeature as F
+from engine.rtdl.model import SubTask as S
+from engine.understand.query import Context, Query
 
 REPO = Path(__file__).resolve().parent.parent
 CAN = {"found": True, "object": "coke_can", "kind": "coke", "state": "can", "shape": "cylinder",
@@ -178,7 +178,7 @@ def test_grasp_type_is_cylinder_and_grasp_becomes_grasp_cylinder(models: Cogniti
 
 
 def test_box_shaped_object_gets_grasp_box(models: CognitiveModels) -> None:
-    case = replace(fig2_case(), handling_object="book", object_state="box")
+    case = replace(fig2_case(), obj="book", object_state="box")
     world = default_world(ObjectFact("book1", "book", "box", "box", "kitchen", 0.4))
     models.start(Query("Bring me the book", "Carrying", "book", context=Context(user="son")),
                  case, world)
@@ -195,7 +195,7 @@ def test_a_multi_fingered_hand_keeps_the_generic_grasp(users: UserStore) -> None
 
 
 def test_a_sphere_cannot_be_grasped_by_grippers(models: CognitiveModels) -> None:
-    case = replace(fig2_case(), handling_object="ball", object_state="")
+    case = replace(fig2_case(), obj="ball", object_state="")
     world = default_world(ObjectFact("ball1", "ball", "", "sphere", "kitchen", 0.2))
     models.start(Query("Bring me the ball", "Carrying", "ball", context=Context(user="son")),
                  case, world)
@@ -358,7 +358,7 @@ def test_an_object_over_the_payload_is_refused(models: CognitiveModels) -> None:
 
 def test_hot_drink_for_a_child_is_refused_but_not_for_an_adult(models: CognitiveModels) -> None:
     tea = ObjectFact("tea_cup", "tea", "cup", "cylinder", "kitchen", 0.3, hot=True)
-    case = replace(fig2_case(), handling_object="tea", object_state="cup")
+    case = replace(fig2_case(), obj="tea", object_state="cup")
     q = Query("Bring me a tea", "Carrying", "tea", context=Context(user="daughter"))
     d = only(models.start(q, case, default_world(tea)), "refuse-hot-drink-for-child")
     assert isinstance(d, Refuse)
@@ -468,7 +468,7 @@ def door_case(room: str = "bedroom") -> Case:
 
 
 def test_a_case_for_another_door_is_retargeted_to_the_commanded_one(models: CognitiveModels) -> None:
-    from engine.plan import Plan
+    from engine.reuse.plan import Plan
 
     query = Query("close the kitchen door", "ClosingDoor", "door", target="kitchen",
                   context=Context("father", "bedroom", "09:00", "calm"))
@@ -476,7 +476,7 @@ def test_a_case_for_another_door_is_retargeted_to_the_commanded_one(models: Cogn
     d = only(decisions, "retarget-to-commanded-place")
     assert (d.model, d.kind, dict(d.args)) == ("task", "retarget", {"from": "bedroom", "to": "kitchen"})
     plan = Plan.from_case(door_case("bedroom"))
-    plan.apply(d, {})
+    plan.apply(d)
     assert [st.target for st in plan.subtasks] == ["door:kitchen", "door:kitchen"]
     assert plan.subtasks[1].actions[0].value == "door:kitchen"
     assert plan.subtasks[1].actions[1].value == "close"  # not a place: untouched

@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from engine.answers import Interpretation, interpret, load_words, tokens
 from engine.decisions import Ask
+from engine.understand.answers import Interpretation, interpret, load_words, tokens
 
 STATE = Ask("interaction", "ask-when-object-state-differs", "object-state:coke:glass:can",
             "I found a can of coke, not a glass. Is a can of coke O.K.?", "object-state",

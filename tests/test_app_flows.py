@@ -9,9 +9,13 @@ import asyncio  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
+import yaml  # noqa: E402
+from textual.widgets import Select  # noqa: E402
 
+from engine.paths import rules_dir  # noqa: E402
 from idro_tui.app import IdroApp  # noqa: E402
 from idro_tui.interaction_ui import Asked, DemonstrationWanted  # noqa: E402
+from idro_tui.session_api import AppSession  # noqa: E402
 from idro_tui.widgets.case_browser import CaseBrowser  # noqa: E402
 from idro_tui.widgets.retrieval import RetrievalPane  # noqa: E402
 from idro_tui.widgets.snapshot import SnapshotPane  # noqa: E402
@@ -249,18 +253,54 @@ async def test_snapshot_key_shows_the_rendered_frame(make_app) -> None:
         assert pane.label == "on demand"
 
 
-async def test_palette_switch_user_changes_the_sessions_context(make_app) -> None:
+def household() -> list[tuple[str, str]]:
+    """Every member of rules/users.yaml: (id, name)."""
+    data = yaml.safe_load((rules_dir() / "users.yaml").read_text(encoding="utf-8"))
+    return [(u["id"], u.get("name") or u["id"]) for u in data["users"]]
+
+
+async def switch_user(pilot, user: str, via: str) -> None:
+    app = pilot.app
+    if via == "dropdown":
+        app.query_one("#ctx-user", Select).value = user
+    else:
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*[ch if ch != " " else "space" for ch in f"Switch user to {user}"])
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+    await until(pilot, lambda: app.context.user == user)
+    await app.workers.wait_for_complete()  # the worker asking the sim where they are
+    await pilot.pause()
+
+
+async def test_the_real_session_has_every_member_the_app_uses(make_app) -> None:
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        await pilot.press("ctrl+p")
-        await pilot.pause()
-        for ch in "user son":
-            await pilot.press(ch if ch != " " else "space")
-        await pilot.pause(0.3)
-        await pilot.press("enter")
-        await until(pilot, lambda: app.session.context.user == "son")
-        assert app.query_one("#ctx-user").value == "son"
+        assert isinstance(app.session, AppSession)
+
+
+@pytest.mark.parametrize("via", ["dropdown", "palette"])
+async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir: Path, via: str) -> None:
+    """Switching user says who speaks and where; the location follows them when the world
+    places them (father, son), else stays as the context bar has it (the living room)."""
+    app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00", user="guest")  # every switch changes
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        people = app.session.robot.world_facts().people
+        assert people.get("son") == "bedroom" and "grandmother" not in people  # both kinds
+        location = app.query_one("#ctx-location", Select)
+        for user, name in household():
+            location.value = "living_room"  # as a user picks it in the bar
+            await until(pilot, lambda: app.session.context.location == "living_room")
+            await switch_user(pilot, user, via)
+            room = people.get(user, "living_room")
+            assert app.session.context.user == user and app.query_one("#ctx-user", Select).value == user
+            assert location.value == room and app.session.context.location == room
+            said = app.chat.texts("note")[-1]
+            assert said.startswith(f"{name} is speaking from the {room.replace('_', ' ')}"), said
+            assert ("does not place" in said) is (user not in people), said
 
 
 async def test_replay_last_run_refills_the_trace(make_app) -> None:

@@ -9,7 +9,7 @@ from textual.app import App, ComposeResult  # noqa: E402
 from textual.widget import Widget  # noqa: E402
 
 from engine import events as ev  # noqa: E402
-from engine.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask  # noqa: E402
+from engine.rtdl.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask  # noqa: E402
 from idro_tui.widgets.case_browser import CaseBrowser  # noqa: E402
 from idro_tui.widgets.chat import HistoryInput  # noqa: E402
 from idro_tui.widgets.help import HelpScreen  # noqa: E402

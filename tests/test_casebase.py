@@ -10,11 +10,11 @@ from pathlib import Path
 
 import pytest
 
-from engine.casebase import CaseBase, open_user_casebase
+from engine.casebase.store import CaseBase, open_user_casebase
 from engine.errors import IdroError
-from engine.model import Case, SubTask
 from engine.paths import default_user_cases_dir
-from engine.rtdl import parse_case
+from engine.rtdl.io import parse_case
+from engine.rtdl.model import Case, SubTask
 from idro_tui.cli import main
 
 REPO = Path(__file__).resolve().parent.parent

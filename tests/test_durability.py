@@ -16,11 +16,11 @@ from pathlib import Path
 
 import pytest
 
-from engine.case_cache import CACHE_DIR, CACHE_FILE, cache_path, fingerprint, read_cache
-from engine.casebase import CACHE_MIN_FILES, CaseBase
-from engine.model import Case
-from engine.rtdl import parse_case, write_case
-from engine.taxonomy import Taxonomy
+from engine.casebase.cache import CACHE_DIR, CACHE_FILE, cache_path, fingerprint, read_cache
+from engine.casebase.store import CACHE_MIN_FILES, CaseBase
+from engine.rtdl.io import parse_case, write_case
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
 from idro_tui.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -50,7 +50,7 @@ import sys, time
 from dataclasses import replace
 from pathlib import Path
 sys.path.insert(0, {repo!r})
-from engine.casebase import CaseBase
+from engine.casebase.store import CaseBase
 directory, prefix, n, go = Path(sys.argv[1]), sys.argv[2], int(sys.argv[3]), Path(sys.argv[4])
 cb = CaseBase(directory, cache=True)
 base = cb.get({base!r})

@@ -59,9 +59,9 @@ def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
     import threading
 
     from engine import events as ev
-    from engine.query import Context
     from engine.scenario import Answer, Say, ScriptedInteraction
     from engine.session import Session
+    from engine.understand.query import Context
     from sim import SimRobot
 
     task = next(t for t in LIB.tasks if t.id == "throw-can")
@@ -132,9 +132,9 @@ def test_a_blocked_drive_tried_again_goes_round_once_the_obstacle_is_gone(tmp_pa
 def test_a_stop_pressed_before_the_first_action_still_stops_the_task(tmp_path):
     """session.cancel() while the command is understood/retrieved (no manager yet) is not lost."""
     from engine import events as ev
-    from engine.query import Context
     from engine.scenario import Say, ScriptedInteraction
     from engine.session import Session
+    from engine.understand.query import Context
     from sim import SimRobot
 
     task = next(t for t in LIB.tasks if t.id == "throw-can")

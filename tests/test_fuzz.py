@@ -10,13 +10,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
-from engine.model import Case
 from engine.paths import shipped_cases_dir
-from engine.query import Context, Query
-from engine.rtdl import parse_case
+from engine.retain.teach import MappedStep, StepMapper, Unmapped
+from engine.rtdl.io import parse_case
+from engine.rtdl.model import Case
 from engine.scenario import Scenario, load_scenario, parse_scenario
-from engine.teach import MappedStep, StepMapper, Unmapped
-from engine.understand import understand
+from engine.understand.command import understand
+from engine.understand.query import Context, Query
 
 FUZZ = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 CONTEXT = Context("son", "bedroom", "01:00", "calm")

@@ -10,10 +10,10 @@ from pathlib import Path
 import pytest
 
 from engine.errors import IdroError
-from engine.query import Context, Query
+from engine.retain.teach import MappedStep, StepMapper, Unmapped
 from engine.scenario import load_scenario
-from engine.teach import MappedStep, StepMapper, Unmapped
-from engine.understand import understand
+from engine.understand.command import understand
+from engine.understand.query import Context, Query
 
 REPO = Path(__file__).resolve().parent.parent
 CONTEXT = Context("father", "bedroom", "01:00", "calm")

@@ -52,7 +52,7 @@ def test_every_engine_module_imports_neither_ui_nor_simulator() -> None:
 
 def test_engine_module_list_is_not_empty() -> None:
     found = modules("engine")
-    assert {"engine.rtdl", "engine.validate", "engine.casebase", "engine.taxonomy"} <= set(found)
+    assert {"engine.rtdl.io", "engine.rtdl.validate", "engine.casebase.store", "engine.rtdl.taxonomy"} <= set(found)
 
 
 @pytest.mark.skipif(not (REPO / "sim").is_dir(), reason="sim/ not present")

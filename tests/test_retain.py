@@ -6,12 +6,12 @@ from pathlib import Path
 
 import pytest
 
-from engine.casebase import CaseBase
-from engine.features import FeatureModel
-from engine.model import AtomicAction, Case, Recovery, SubTask
-from engine.query import Context, Query
-from engine.retain import NOVELTY_THRESHOLD, Novelty, novelty, performed_case, retain, structure
-from engine.similarity import Retriever
+from engine.casebase.store import CaseBase
+from engine.retain.novelty import NOVELTY_THRESHOLD, Novelty, novelty, performed_case, retain, structure
+from engine.retrieve.features import FeatureModel
+from engine.retrieve.similarity import Retriever
+from engine.rtdl.model import AtomicAction, Case, Recovery, SubTask
+from engine.understand.query import Context, Query
 
 FIG7_ADAPTATIONS = [
     ("task", "use-the-can-the-user-accepts", "coke/glass -> coke/can"),
@@ -59,7 +59,7 @@ def _fig7_performed(casebase: CaseBase, new_id: str) -> Case:
 
 def test_performed_case_records_what_was_done_and_where_it_came_from(casebase: CaseBase) -> None:
     case = _fig7_performed(casebase, "bring-can-of-coke-to-son")
-    assert (case.task_category, case.handling_object, case.object_state) == ("Carrying", "coke", "can")
+    assert (case.task_category, case.obj, case.object_state) == ("Carrying", "coke", "can")
     names = [a.name for st in case.subtasks for a in st.actions]
     assert "GraspCylinder" in names and "Grasp" not in names
     handover = next(a for st in case.subtasks for a in st.actions if a.name == "HandOver")

@@ -9,8 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
+from engine.reuse.routes import RoomGraph, room_graph, route
 from engine.robot import DoorFact, WorldFacts
-from engine.rooms import RoomGraph, room_graph, route
 
 
 def world(rooms: list[str], edges: list[tuple[str, str]], closed: set[int] = frozenset()) -> WorldFacts:

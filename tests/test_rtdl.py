@@ -10,8 +10,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
-from engine.model import AdaptationRecord, AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
-from engine.rtdl import MAX_CASE_BYTES, MAX_DEPTH, parse_case, write_case
+from engine.rtdl.io import MAX_CASE_BYTES, MAX_DEPTH, parse_case, write_case
+from engine.rtdl.model import (
+    AdaptationRecord,
+    AtomicAction,
+    Case,
+    ContextFeature,
+    Provenance,
+    Recovery,
+    SubTask,
+)
 
 REPO = Path(__file__).resolve().parent.parent
 SHIPPED = sorted((REPO / "cases").glob("*.xml"))
@@ -27,7 +35,7 @@ def test_every_shipped_case_round_trips_and_is_canonical(path: Path) -> None:
 
 def test_fig2_case_is_the_papers_bring_me_a_coke() -> None:
     case = parse_case(REPO / "cases" / "bring-glass-of-coke.xml")
-    assert (case.task_category, case.handling_object, case.object_state, case.container) == (
+    assert (case.task_category, case.obj, case.object_state, case.container) == (
         "Carrying",
         "coke",
         "glass",
@@ -239,7 +247,7 @@ def cases(draw: st.DrawFn) -> Case:
     return Case(
         id=draw(st.from_regex(r"[a-z0-9][a-z0-9._-]{0,30}", fullmatch=True)),
         task_category=draw(_name),
-        handling_object=draw(_text),
+        obj=draw(_text),
         object_state=draw(_text),
         container=draw(_text),
         context=context,

@@ -8,11 +8,11 @@ from pathlib import Path
 import pytest
 from test_adapt import REPO, default_world, fig2_case, sub
 
-from engine.adapt import RULE_FILES, CognitiveModels
 from engine.decisions import Ask
-from engine.query import Context, Query
+from engine.reuse.models import RULE_FILES, CognitiveModels
+from engine.reuse.users import UserStore
 from engine.robot import ObjectFact
-from engine.users import UserStore
+from engine.understand.query import Context, Query
 
 
 def payloads(marker: Path) -> list[str]:
@@ -33,7 +33,7 @@ def models(tmp_path: Path) -> CognitiveModels:
 
 def run(models: CognitiveModels, text: str, kind: str, answer: str) -> tuple[list, int, int]:
     """A Fig. 7 run whose command text, perceived object and answer carry `text`/`kind`."""
-    case = replace(fig2_case(), handling_object=kind,
+    case = replace(fig2_case(), obj=kind,
                    subtasks=tuple(replace(s, obj=kind if s.obj == "coke" else s.obj,
                                           target=kind if s.target == "coke" else s.target)
                                   for s in fig2_case().subtasks))

@@ -12,10 +12,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
-from engine.features import FeatureModel, local_distance, parse_time, time_distance
-from engine.lexicon import Lexicon
-from engine.model import Case, ContextFeature
-from engine.similarity import Retriever, global_distance
+from engine.retrieve.features import FeatureModel, local_distance, parse_time, time_distance
+from engine.retrieve.similarity import Retriever, global_distance
+from engine.rtdl.model import Case, ContextFeature
+from engine.understand.lexicon import Lexicon
 
 REPO = Path(__file__).resolve().parent.parent
 FIG4_QUERY = {
@@ -44,7 +44,7 @@ def fig4_hand_distance() -> float:
 
 
 def test_fig4_query_retrieves_the_glass_of_coke_case_first_from_the_shipped_library(case_dir):
-    from engine.casebase import CaseBase
+    from engine.casebase.store import CaseBase
 
     retriever = Retriever().attach(CaseBase(case_dir))
     assert len(retriever) >= 40
@@ -109,7 +109,7 @@ def test_missing_max_costs_full_distance_and_ignore_drops_the_weight():
 
 
 def test_incremental_add_follows_the_case_base(case_dir):
-    from engine.casebase import CaseBase
+    from engine.casebase.store import CaseBase
 
     casebase = CaseBase(case_dir)
     retriever = Retriever().attach(casebase)
@@ -272,8 +272,8 @@ def test_a_model_of_numbers_only_scores_from_zero(tmp_path):
 
 def test_a_feature_both_sides_lack_is_alike_under_missing_max() -> None:
     """Guiding names no object and nor do guiding cases: that is agreement, not a mismatch."""
-    from engine.features import FeatureModel, local_distance
-    from engine.lexicon import Lexicon
+    from engine.retrieve.features import FeatureModel, local_distance
+    from engine.understand.lexicon import Lexicon
 
     model = FeatureModel.load()
     spec = next(f for f in model.features if f.name == "Object")

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from engine.errors import IdroError
-from engine.taxonomy import CATEGORIES, EXECUTORS, KINDS, VERIFICATIONS, Taxonomy
+from engine.rtdl.taxonomy import CATEGORIES, EXECUTORS, KINDS, VERIFICATIONS, Taxonomy
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -10,11 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.model import Case
-from engine.query import Context, Query
-from engine.rtdl import parse_case, write_case
-from engine.taxonomy import Taxonomy
-from engine.teach import (
+from engine.retain.teach import (
     TEACH_THRESHOLD,
     MappedStep,
     StepMapper,
@@ -23,7 +19,11 @@ from engine.teach import (
     category_for,
     render_tree,
 )
-from engine.validate import validate_case
+from engine.rtdl.io import parse_case, write_case
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
+from engine.rtdl.validate import validate_case
+from engine.understand.query import Context, Query
 
 REPO = Path(__file__).resolve().parent.parent
 WATERING = ["find the watering can", "grasp it", "go to the plant", "pour water", "put the can back"]
@@ -53,8 +53,8 @@ def _watering_case(mapper: StepMapper) -> Case:
 
 
 def test_the_papers_fig4_pair_is_close_enough_to_adapt_rather_than_teach() -> None:
-    from engine.model import ContextFeature
-    from engine.similarity import Retriever
+    from engine.retrieve.similarity import Retriever
+    from engine.rtdl.model import ContextFeature
 
     cup = Case("fig4-cup", "Carrying", "cup", "glass", context=tuple(
         ContextFeature(n, t, v) for n, t, v in (
@@ -153,7 +153,7 @@ def test_taught_case_has_ids_recovery_context_and_provenance(mapper: StepMapper)
     assert preshape.on_failure is not None and preshape.on_failure.target == f"3.{planner.id}"
     navigation = case.subtasks[1].actions[1]
     assert navigation.name == "Navigation" and navigation.on_failure.target == "2.1"
-    assert case.task_category == "Watering" and case.handling_object == "watering_can"
+    assert case.task_category == "Watering" and case.obj == "watering_can"
     assert case.feature("Target") == "plant" and case.feature("Identity") == "father"
     assert case.feature("Time") == "10:00" and case.feature("Location") == "living_room"
     assert case.provenance.source == "taught" and case.description == "water the plant"
@@ -175,7 +175,7 @@ def test_query_category_wins_and_unknown_verbs_get_a_gerund() -> None:
     mapper = StepMapper()
     steps = _map_all(mapper, ["find the coke", "grasp it", "bring it to me"])
     case = build_case("fetch a coke", Query("fetch a coke", "Carrying", obj="coke"), steps, "t1")
-    assert case.task_category == "Carrying" and case.handling_object == "coke"
+    assert case.task_category == "Carrying" and case.obj == "coke"
 
 
 def test_render_tree_shows_every_subtask_and_action(mapper: StepMapper) -> None:

@@ -1,4 +1,4 @@
-"""Understanding commands: text + context -> Query (engine/understand.py, rules/lexicon.yaml)."""
+"""Understanding commands: text + context -> Query (engine/understand/command.py, rules/lexicon.yaml)."""
 from __future__ import annotations
 
 import pytest
@@ -6,9 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
-from engine.lexicon import Lexicon
-from engine.query import Context, Query
-from engine.understand import understand
+from engine.understand.command import understand
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context, Query
 
 CTX = Context(user="father", location="bedroom", time="00:00")
 

@@ -8,7 +8,7 @@ import yaml
 
 from engine.errors import IdroError
 from engine.paths import default_state_dir
-from engine.users import UserStore
+from engine.reuse.users import UserStore
 
 REPO = Path(__file__).resolve().parent.parent
 SHIPPED = REPO / "rules" / "users.yaml"

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from engine.model import Case, SubTask
-from engine.rtdl import parse_case
-from engine.taxonomy import Taxonomy
-from engine.validate import Problem, validate_case, validate_casebase, validate_file
+from engine.rtdl.io import parse_case
+from engine.rtdl.model import Case, SubTask
+from engine.rtdl.taxonomy import Taxonomy
+from engine.rtdl.validate import Problem, validate_case, validate_casebase, validate_file
 from idro_tui.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -116,7 +116,7 @@ def test_shipped_cases_use_only_what_the_simulation_implements() -> None:
     taxonomy = Taxonomy.load()
     for path in SHIPPED:
         case = parse_case(path)
-        assert case.handling_object in SIM_OBJECTS | {"", "door"}, case.id
+        assert case.obj in SIM_OBJECTS | {"", "door"}, case.id
         for st in case.subtasks:
             for aa in st.actions:
                 assert aa.name in SIM_ACTIONS, (case.id, aa.name)

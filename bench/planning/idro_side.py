@@ -2,7 +2,7 @@
 
 The planner is engine.planner.Planner when it exists; until then LocalPlanner does the same
 road with the engine's parts: understand -> retrieve (k-NN over the case base) -> adapt the
-object to the one the world model knows -> route through the rooms (engine/rooms.py).
+object to the one the world model knows -> route through the rooms (engine/reuse/routes.py).
 """
 from __future__ import annotations
 
@@ -15,10 +15,10 @@ import yaml
 
 from bench.planning.houses import USER
 from bench.planning.validate import Step
-from engine.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
-from engine.query import Context, Query
+from engine.reuse.routes import room_graph
 from engine.robot import ObjectFact, WorldFacts
-from engine.rooms import room_graph
+from engine.rtdl.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
+from engine.understand.query import Context, Query
 
 SKELETON = Path(__file__).with_name("bring_skeleton.yaml")
 
@@ -52,7 +52,7 @@ def make_cases(n: int = 1000, seed: int = 0) -> list[Case]:
             ContextFeature("Noise", "string", rng.choice(vary["Noise"])),
         )
         cases.append(Case(id=f"bench-bring-{obj}-{state}-{i:04d}", task_category="Carrying",
-                          handling_object=obj, object_state=state, container=state,
+                          obj=obj, object_state=state, container=state,
                           context=context, subtasks=tuple(subtasks),
                           provenance=Provenance(source="derived"),
                           description=f"bring a {state} of {obj}"))
@@ -77,8 +77,8 @@ class LocalPlan:
 
 def _understand():
     try:
-        from engine.lexicon import Lexicon
-        from engine.understand import understand
+        from engine.understand.command import understand
+        from engine.understand.lexicon import Lexicon
     except ModuleNotFoundError:
         return None
     lexicon = Lexicon.load()
@@ -87,7 +87,7 @@ def _understand():
 
 def _retriever(cases: Sequence[Case]):
     try:
-        from engine.similarity import Retriever
+        from engine.retrieve.similarity import Retriever
     except ModuleNotFoundError:
         return None
     return Retriever.from_cases(cases)
@@ -100,8 +100,8 @@ class LocalPlanner:
         self.cases = {c.id: c for c in cases}
         self._understand = _understand()
         self._retriever = _retriever(cases)
-        missing = [name for name, part in (("engine.understand", self._understand),
-                                           ("engine.similarity", self._retriever)) if part is None]
+        missing = [name for name, part in (("engine.understand.command", self._understand),
+                                           ("engine.retrieve.similarity", self._retriever)) if part is None]
         self.label = "IDRO (local: understand+retrieve+route)"
         if missing:
             self.label += " [stand-in for " + ", ".join(missing) + "]"
@@ -112,16 +112,16 @@ class LocalPlanner:
             case = self.cases[self._retriever.retrieve(query.features(), k=1)[0].case_id]
         else:
             case = _stand_in_retrieve(self.cases, query)
-        obj = _find_object(world, query.obj or case.handling_object, query.state or case.object_state)
+        obj = _find_object(world, query.obj or case.obj, query.state or case.object_state)
         user_room = world.people[context.user]
         graph = room_graph(world)
         route = graph.route(world.robot_room, obj.room) + graph.route(obj.room, user_room)[1:]
         steps = []
         for st in case.subtasks:
-            target = obj.id if st.target == case.handling_object else st.target
-            holds = obj.id if st.obj == case.handling_object else st.obj
+            target = obj.id if st.target == case.obj else st.target
+            holds = obj.id if st.obj == case.obj else st.obj
             for a in st.actions:
-                value = obj.id if a.value == case.handling_object else a.value
+                value = obj.id if a.value == case.obj else a.value
                 steps.append(PlanStep(st.name, a.name, value, target, holds))
         return LocalPlan(case.id, tuple(steps), route)
 
@@ -140,18 +140,18 @@ def _find_object(world: WorldFacts, kind: str, state: str) -> ObjectFact:
 
 
 def _stand_in_query(text: str, context: Context) -> Query:
-    # Only while engine/understand.py is missing: the bench's one command shape.
+    # Only while engine/understand/command.py is missing: the bench's one command shape.
     return Query(text=text, task_category="Carrying", obj=text.lower().split()[-1], context=context)
 
 
 def _stand_in_retrieve(cases: dict[str, Case], query: Query) -> Case:
-    # Only while engine/similarity.py is missing: exact-match scoring on Fig. 4's weights.
+    # Only while engine/retrieve/similarity.py is missing: exact-match scoring on Fig. 4's weights.
     weights = {"TaskCategory": 5, "Object": 5, "State": 3, "Location": 3, "Identity": 3,
                "Target": 3, "Noise": 2, "Time": 3}
     q = query.features()
 
     def score(c: Case) -> tuple[float, str]:
-        values = {"TaskCategory": c.task_category, "Object": c.handling_object,
+        values = {"TaskCategory": c.task_category, "Object": c.obj,
                   "State": c.object_state}
         d = sum(w for f, w in weights.items()
                 if (values.get(f) if f in values else c.feature(f)) != q.get(f))

@@ -11,7 +11,7 @@ from textual.message import Message
 from textual.widgets import Input, Static, Tree
 from textual.widgets.tree import TreeNode
 
-from engine.model import AtomicAction, Case, SubTask
+from engine.rtdl.model import AtomicAction, Case, SubTask
 
 MARKS = {"in-use": "● ", "retained": "★ ", "taught": "✎ "}  # the Tree draws ▶ itself
 _MARK_STYLE = {"in-use": "bold green", "retained": "bold yellow", "taught": "bold magenta"}
@@ -29,7 +29,7 @@ def case_label(case: Case, mark: str | None) -> Text:
         if mark in ("retained", "taught"):
             label.append("new " if mark == "retained" else "taught ", style=_MARK_STYLE[mark])
     label.append(case.id, style="bold")
-    what = " ".join(v for v in (case.task_category, case.handling_object, case.object_state) if v)
+    what = " ".join(v for v in (case.task_category, case.obj, case.object_state) if v)
     label.append(f"  {what}", style="")
     ctx = case_context(case)
     if ctx:
@@ -64,7 +64,7 @@ def case_details(case: Case) -> Text:
     if case.description:
         out.append(f" — {case.description}")
     out.append("\n")
-    out.append(f"category {case.task_category}  object {case.handling_object or '-'}  "
+    out.append(f"category {case.task_category}  object {case.obj or '-'}  "
                f"state {case.object_state or '-'}  container {case.container or '-'}\n")
     if case.context:
         out.append("context ", style="dim")
@@ -113,7 +113,7 @@ class CaseBrowser(Vertical):
     def tree(self) -> Tree[str]:
         return self.query_one("#case-tree", Tree)
 
-    def load(self, cases: Mapping[str, Case], problems: Iterable[str] = ()) -> None:
+    def load(self, cases: Mapping[str, Case], problems: Iterable[object] = ()) -> None:
         self.cases = dict(cases)
         self.problems = [str(p) for p in problems]
         self._rebuild()
@@ -162,7 +162,7 @@ class CaseBrowser(Vertical):
     def _matches(self, case: Case, needle: str) -> bool:
         if not needle:
             return True
-        hay = " ".join([case.id, case.task_category, case.handling_object, case.object_state,
+        hay = " ".join([case.id, case.task_category, case.obj, case.object_state,
                         case.container, case.description, case_context(case),
                         " ".join(s.name for s in case.subtasks)]).lower()
         return all(word in hay for word in needle.lower().split())

@@ -9,7 +9,7 @@ from textual.containers import Horizontal
 from textual.message import Message
 from textual.widgets import Input, Label, Select
 
-# engine.query.Context documents these three levels; retrieval compares them as strings.
+# engine.understand.query.Context documents these three levels; retrieval compares them as strings.
 NOISE_LEVELS = ("calm", "normal", "noisy")
 
 
@@ -72,11 +72,19 @@ class ContextBar(Horizontal):
 
     def set_rooms(self, rooms: Iterable[str], current: str) -> None:
         sel = self.query_one("#ctx-location", Select)
-        names = list(dict.fromkeys([*rooms, current] if current else rooms))
+        self._rooms = list(dict.fromkeys([*rooms, current] if current else rooms))
         with self.prevent(Select.Changed):
-            sel.set_options([(r, r) for r in names])
+            sel.set_options([(r, r) for r in self._rooms])
             if current:
                 sel.value = current
+
+    def set_location(self, room: str) -> None:
+        """Show `room` as the location (the user moved there), without posting Changed."""
+        if room not in self._rooms:
+            self.set_rooms(self._rooms, room)
+            return
+        with self.prevent(Select.Changed):
+            self.query_one("#ctx-location", Select).value = room
 
     def set_status(self, text: str, kind: str = "") -> None:
         status = self.query_one("#ctx-status", Label)

@@ -9,7 +9,9 @@ from dataclasses import dataclass, field, replace
 
 from engine.decisions import Adaptation
 from engine.errors import IdroError
-from engine.model import AtomicAction, Case, Recovery, SubTask
+from engine.reuse.roles import rebind_value, token_map
+from engine.rtdl.model import AtomicAction, Case, Recovery, SubTask
+from engine.rtdl.taxonomy import Taxonomy
 
 
 @dataclass
@@ -73,7 +75,7 @@ class Plan:
                     rec = replace(rec, target=f"{new_id.get((origin, int(s)), s)}.{x}")
                 actions.append(PlanAction(a.id, a.name, a.value, rec))
             subtasks.append(PlanSubtask(new_id[(origin, st.id)], st.name, st.target, st.obj, actions))
-        return cls(case.id, case.task_category, case.handling_object, case.object_state,
+        return cls(case.id, case.task_category, case.obj, case.object_state,
                    case.container, subtasks)
 
     def subtask(self, sid: int | str) -> PlanSubtask:
@@ -85,8 +87,9 @@ class Plan:
     def index(self, sid: int) -> int:
         return next(i for i, st in enumerate(self.subtasks) if st.id == sid)
 
-    def apply(self, adaptation: Adaptation, default_actions: dict[str, list[str]]) -> None:
-        """Apply one typed change (kinds documented in engine/decisions.py)."""
+    def apply(self, adaptation: Adaptation, taxonomy: Taxonomy | None = None) -> None:
+        """Apply one typed change (kinds documented in engine/decisions.py); an inserted
+        sub-task takes its usual actions from the taxonomy."""
         a = dict(adaptation.args)
         kind = adaptation.kind
         if kind == "set-value":
@@ -101,9 +104,7 @@ class Plan:
                 self.container = a["container"]
             elif self.container == old_state:
                 self.container = self.state  # the container was the state ("glass")
-            for st in self.subtasks:
-                if st.obj == old_obj:
-                    st.obj = self.obj
+            self._rebind(token_map(old_obj, self.obj) if old_obj != self.obj else {})
         elif kind == "insert-subtask":
             before = int(a["before"])
             name = a["name"]
@@ -113,9 +114,9 @@ class Plan:
                 target=a.get("target", ""),
                 obj=a.get("obj", ""),
                 actions=[
-                    PlanAction(i + 1, n, a.get("target", "") if _takes_target(n) else "")
-                    for i, n in enumerate(default_actions.get(name, []))
-                ],
+                    PlanAction(i + 1, n, a.get("target", "") if taxonomy.actions[n].takes_target else "")
+                    for i, n in enumerate(taxonomy.subtasks[name].usual)
+                ] if taxonomy is not None and name in taxonomy.subtasks else [],
             )
             if "actions" in a:
                 new.actions = _parse_actions(a["actions"])
@@ -125,16 +126,19 @@ class Plan:
         elif kind == "substitute":
             self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
         elif kind == "retarget":
-            old, new = a["from"], a["to"]
-            names = {old: new, f"door:{old}": f"door:{new}"}
-            for st in self.subtasks:
-                st.target = names.get(st.target, st.target)
-                for act in st.actions:
-                    act.value = names.get(act.value, act.value)
+            self._rebind(token_map(a["from"], a["to"]))
         elif kind == "set-preference":
             pass  # the session persists it through the user store
         else:
             raise IdroError(f"rule {adaptation.rule} produced an unknown adaptation kind {kind!r}")
+
+    def _rebind(self, names: dict[str, str]) -> None:
+        """One value rebound everywhere it occurs (engine/reuse/roles.py)."""
+        for st in self.subtasks:
+            st.target = names.get(st.target, st.target)
+            st.obj = names.get(st.obj, st.obj)
+            for act in st.actions:
+                act.value = rebind_value(act.value, names)
 
     def to_subtasks(self) -> tuple[SubTask, ...]:
         """Frozen, renumbered 1..n, with recovery targets renumbered to match."""
@@ -153,11 +157,6 @@ class Plan:
                 actions.append(AtomicAction(act.id, act.name, act.value, rec))
             out.append(SubTask(id_map[st.id], st.name, st.target, st.obj, tuple(actions)))
         return tuple(out)
-
-
-def _takes_target(name: str) -> bool:
-    return name in {"InvokePathPlanner", "Navigation", "FindLocationFromKB", "SwingDoor",
-                    "InvokeArmMotionPlanner", "CheckDoorState"}
 
 
 def _parse_actions(spec: str) -> list[PlanAction]:

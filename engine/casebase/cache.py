@@ -22,10 +22,11 @@ from dataclasses import fields, is_dataclass, replace
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from engine import model, rtdl, validate
-from engine.model import Case
-from engine.taxonomy import Taxonomy
-from engine.validate import Problem
+from engine.rtdl import io as rtdl
+from engine.rtdl import model, validate
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
+from engine.rtdl.validate import Problem
 
 CACHE_DIR = ".index"
 CACHE_FILE = "cases.pickle"

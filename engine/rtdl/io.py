@@ -1,4 +1,4 @@
-"""RTDL on disk: a hardened XML reader and the canonical writer for `engine.model.Case`.
+"""RTDL on disk: a hardened XML reader and the canonical writer for `engine.rtdl.model.Case`.
 
 The reader refuses what an attacker could put in a case file (a DOCTYPE, entities, an
 external DTD, a huge or deeply nested document) before building any value object. The
@@ -13,7 +13,15 @@ from pathlib import Path
 from lxml import etree
 
 from engine.errors import IdroError
-from engine.model import AdaptationRecord, AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
+from engine.rtdl.model import (
+    AdaptationRecord,
+    AtomicAction,
+    Case,
+    ContextFeature,
+    Provenance,
+    Recovery,
+    SubTask,
+)
 
 #: Case files larger than this are refused before parsing (the biggest seed case is ~3 KiB).
 MAX_CASE_BYTES = 256 * 1024
@@ -107,7 +115,7 @@ def parse_case(data: bytes | str | Path, *, source: str = "<string>") -> Case:
     """Read one RTDL case (bytes, XML text or a file path); IdroError "file:line: message".
 
     Only structure is checked here (what building a Case needs, and the declared counts);
-    engine.validate reports every problem of a file, against the schema and the taxonomy.
+    engine.rtdl.validate reports every problem of a file, against the schema and the taxonomy.
     """
     raw, source = read_bytes(data, source)
     return case_from_tree(parse_tree(raw, source), source)
@@ -225,7 +233,7 @@ def case_from_tree(tree: etree._ElementTree, source: str) -> Case:
     return Case(
         id=case_id,
         task_category=category,
-        handling_object=_text(root, "CHANDLINGOBJECT"),
+        obj=_text(root, "CHANDLINGOBJECT"),
         object_state=_text(root, "COBJECTSTATE"),
         container=_text(root, "CONTAINER"),
         context=tuple(context),
@@ -242,7 +250,7 @@ def case_to_element(case: Case) -> etree._Element:
     if case.description:
         E(root, "DESCRIPTION").text = case.description
     E(root, "CTASKCATEGORY").text = case.task_category
-    E(root, "CHANDLINGOBJECT").text = case.handling_object
+    E(root, "CHANDLINGOBJECT").text = case.obj
     E(root, "COBJECTSTATE").text = case.object_state
     E(root, "CONTAINER").text = case.container
     ctx = E(root, "CONTEXTINFORMATION")

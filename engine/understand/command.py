@@ -15,11 +15,14 @@ Decisions a reader may look for:
 from __future__ import annotations
 
 import unicodedata
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from engine.errors import IdroError
-from engine.lexicon import Lexicon, TaskSpec, normalise, singulars
-from engine.query import Context, Query
+from engine.robot import WorldFacts
+from engine.rtdl.model import Case
+from engine.understand.lexicon import Lexicon, TaskSpec, normalise, singulars
+from engine.understand.query import Context, Query
 
 _NOUN_SECTIONS = ("objects", "states", "rooms", "places", "persons")
 _STRUCTURE = ("polite", "fillers", "deictic", "prep:destination", "prep:source", "prep:at")
@@ -35,8 +38,12 @@ class _Mention:
         return next((c for s, c in self.senses if s == section), None)
 
 
-def understand(text: str, context: Context, lexicon: Lexicon | None = None) -> Query:
-    """Read a command in its context; raises IdroError when no task or no needed object is named."""
+def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
+               world: WorldFacts | None = None) -> Query:
+    """Read a command in its context; raises IdroError when no task or no needed object is named.
+
+    With the world model, a container word names the one object in it ("the can" is the coke
+    can when it is the only can; with two candidates the object is left for a question)."""
     lex = lexicon or Lexicon.load()
     notes: list[str] = []
     clean = _sanitise(text, lex.max_command_chars, notes)
@@ -75,6 +82,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None) -> Q
             raise IdroError(f"{shown!r} names nothing to {task.verbs[0] if task.verbs else 'handle'}: "
                             f"say which object, e.g. '{task.verbs[0] if task.verbs else 'bring'} me a coke'")
 
+    if world is not None and obj:
+        obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
     return Query(
         text=clean,
@@ -141,6 +150,18 @@ def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
 
 
 def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    task = _verb_task(mentions, lex)
+    if task is None:  # no verb: a frame may name the task ("I'd like some water")
+        frame = next((m.sense("frames") for m in mentions if m.sense("frames")), None)
+        task = lex.tasks[frame] if frame else None
+    return task
+
+
+def _has(mentions: list[_Mention], section: str, value: str | None = None) -> bool:
+    return any(x.sense(section) is not None and value in (None, x.sense(section)) for x in mentions)
+
+
+def _verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     for m in mentions:
         name = m.sense("tasks")
         if name is not None:
@@ -149,8 +170,8 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         if verb is not None:
             amb = lex.ambiguous[verb]
             for cond in amb.when:
-                if any(x.sense(cond.section) is not None and cond.value in (None, x.sense(cond.section))
-                       for x in mentions):
+                if _has(mentions, cond.section, cond.value) and not (
+                        cond.without and _has(mentions, cond.without)):
                     return lex.tasks[cond.task]
             return lex.tasks[amb.default]
     return None
@@ -219,3 +240,45 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
     value = "_".join(words[-2:])
     notes.append(f"{' '.join(words[-2:])!r} is not a known object; used as said")
     return value
+
+
+def _in_world(obj: str, state: str, world: WorldFacts, notes: list[str]) -> tuple[str, str]:
+    """A container named alone ("the can") is the one object of the world in that container."""
+    kinds = {o.kind for o in world.objects}
+    if obj in kinds or obj != state:
+        return obj, state
+    holders = sorted({o.kind for o in world.objects if o.state == obj})
+    if len(holders) == 1:
+        notes.append(f"'{obj}' read as the {holders[0]} ({obj}): the only {obj} in the house")
+        return holders[0], state
+    if len(holders) > 1:
+        notes.append(f"'{obj}' could be the {' or the '.join(holders)}: ask which one")
+        return "", state
+    return obj, state
+
+
+_DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "some", "this", "that", "these", "those"})
+
+
+def task_phrase(text: str, lexicon: Lexicon | None = None) -> bool:
+    """Text that reads as a task the robot does not know ("water the plant", "dust the shelf"):
+    an imperative word followed by a determiner or a known noun. Gibberish and sentences that
+    name no task ("colorless green ideas sleep furiously") are not."""
+    from engine.understand.lexicon import is_english
+
+    lex = lexicon or Lexicon.load()
+    tokens = [w for w in normalise(text).split() if w not in ("please", "robot", "idro", "now")]
+    if len(tokens) < 2 or not tokens[0].isalpha() or not is_english(tokens[0]):
+        return False
+    nouns = {w for p, senses in lex.phrases.items() for w in p
+             if any(s in _NOUN_SECTIONS for s, _ in senses)}
+    return tokens[1] in _DETERMINERS or tokens[1] in nouns
+
+
+def suggestions(text: str, cases: Mapping[str, Case], n: int = 3) -> str:
+    """The commands of the closest cases (their descriptions), as a hint after "I did not understand"."""
+    from rapidfuzz import fuzz, process
+
+    described = {c.description: c.description for c in cases.values() if c.description}
+    hits = process.extract(text, described, scorer=fuzz.WRatio, limit=n, score_cutoff=30)
+    return ", ".join(f"'{h[0]}'" for h in hits)

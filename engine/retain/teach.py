@@ -16,10 +16,10 @@ import yaml
 from rapidfuzz import fuzz, process
 
 from engine.errors import IdroError
-from engine.model import AtomicAction, Case, Provenance, Recovery, SubTask
 from engine.paths import rules_dir
-from engine.query import Query
-from engine.retain import query_context
+from engine.retain.novelty import query_context
+from engine.rtdl.model import AtomicAction, Case, Provenance, Recovery, SubTask
+from engine.understand.query import Query
 
 MAX_STEP_CHARS = 200  # a step is a short phrase; longer text is cut before matching
 
@@ -318,7 +318,7 @@ def _lexicon_nouns(lexicon: Any) -> dict[str, str]:
     """phrase -> canonical value from the command lexicon (objects, places, rooms, persons)."""
     sections = ("objects", "places", "rooms", "persons")
     if lexicon is None:
-        from engine.lexicon import Lexicon
+        from engine.understand.lexicon import Lexicon
 
         lexicon = Lexicon.load()
     return {p.replace("_", " "): c for p, c in lexicon.phrase_table(sections).items()}
@@ -354,7 +354,7 @@ def build_case(task_text: str, query: Query, steps: Sequence[MappedStep], case_i
     return Case(
         id=case_id,
         task_category=query.task_category or category_for(task_text, rules),
-        handling_object=query.obj or handled,
+        obj=query.obj or handled,
         object_state=query.state,
         container=query.container,
         context=query_context(query, target),
@@ -390,8 +390,8 @@ def category_for(task_text: str, rules: TeachRules | None = None) -> str:
 def render_tree(case: Case) -> list[str]:
     """The case as indented lines, for showing a taught case before the user confirms it."""
     head = f"{case.id}: {case.task_category}"
-    if case.handling_object:
-        head += f" ({case.handling_object})"
+    if case.obj:
+        head += f" ({case.obj})"
     if case.description:
         head += f' - "{case.description}"'
     lines = [head]
@@ -405,3 +405,95 @@ def render_tree(case: Case) -> list[str]:
                 line += f"  (on failure: back to {a.on_failure.target}, {a.on_failure.retries}x)"
             lines.append(line)
     return lines
+
+
+# ---- the teach dialogue: ask for the steps, map them, confirm, run, store ------------------
+
+TEACH_PREFIX = "teach:"
+# How close (rapidfuzz token-sort ratio, 0-100) a command must be to a taught task's text.
+TAUGHT_MATCH = 88
+# How many times a step that maps to nothing is asked again before teaching gives up.
+STEP_RETRIES = 2
+
+
+def taught_case_for(text: str, cases: Mapping[str, Case]) -> Case | None:
+    """A taught case whose task text matches the command (the lexicon has no verb for a
+    taught task, so "water the plants" finds "water the plant" by fuzzy matching)."""
+    norm = " ".join(text.lower().split()).rstrip(".!?")
+    best: tuple[float, str] | None = None
+    for case in cases.values():
+        if case.provenance.source != "taught" or not case.description:
+            continue
+        score = fuzz.token_sort_ratio(norm, " ".join(case.description.lower().split()))
+        if score >= TAUGHT_MATCH and (best is None or score > best[0]):
+            best = (score, case.id)
+    return cases[best[1]] if best else None
+
+
+def query_from_case(text: str, case: Case, context: Any) -> Query:
+    return Query(text, case.task_category, case.obj, case.object_state,
+                 case.container, case.feature("Target") or "", context=context)
+
+
+def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
+    """Ask for a text demonstration of `task`, map its steps, confirm, run it, store it.
+
+    `session` gives emit, interaction, taxonomy, lexicon, casebase, user and yes(text);
+    `run_case(case, query)` runs the taught case and returns its Done event."""
+    from engine import events as ev
+    from engine.rtdl.validate import validate_case
+
+    prompt = (f"I don't know how to {task!r}. Please teach me: type its steps in plain words, "
+              "one per line (e.g. 'find the watering can', 'grasp it', 'go to the plant'), "
+              "then 'done'; Escape cancels.")
+    session.emit(ev.Question("teach", prompt, "interaction", "ask-for-demonstration"))
+    steps = session.interaction.demonstrate(prompt)
+    if not steps:
+        return ev.Done("aborted", f"the robot asked to be taught {task!r} and got no steps")
+    mapper = StepMapper(session.taxonomy, session.lexicon)
+    mapped: list[Any] = []
+    for raw in steps:
+        step = mapper.map_step(raw, mapped)
+        tries = 0
+        while isinstance(step, Unmapped):
+            tries += 1
+            if tries > STEP_RETRIES:
+                return ev.Done("aborted", f"could not map the step {step.text!r} to any sub-task")
+            hint = ", ".join(f"'{s}'" for s in step.suggestions)
+            q = ev.Question(f"teach-step-{len(mapped) + 1}",
+                            f"I could not map {step.text!r} to an action I know. "
+                            f"Did you mean {hint}? Type the step again.", "interaction",
+                            "ask-again-for-unmapped-step", tuple(step.suggestions))
+            session.emit(q)
+            again = session.interaction.ask(q)
+            if again is None:
+                return ev.Done("aborted", f"the step {step.text!r} maps to nothing and no new step came")
+            session.emit(ev.Said(again, session.context.user))
+            step = mapper.map_step(again, mapped)
+        mapped.append(step)
+    case = build_case(task, query, mapped, session.casebase.new_id(slug(task)))
+    tree = "\n".join(render_tree(case))
+    confirm = ev.Question("teach-confirm", f"I understood:\n{tree}\nShall I do it this way?",
+                          "interaction", "confirm-taught-case", ("yes", "no"))
+    session.emit(confirm)
+    answer = session.interaction.ask(confirm)
+    if answer is None:
+        return ev.Done("aborted", "the robot asked to confirm the taught steps and got no answer")
+    session.emit(ev.Said(answer, session.context.user))
+    if session.yes(answer) is False:
+        return ev.Done("aborted", "the user did not confirm the taught steps")
+    problems = validate_case(case, session.casebase.cases, session.taxonomy)
+    if problems:
+        return ev.Done("failed", "the taught case is invalid: " + "; ".join(map(str, problems)))
+    done = run_case(case, query)
+    if done.outcome != "success":
+        return ev.Done(done.outcome, f"{done.reason} (the taught case was not stored)")
+    path = session.casebase.add(case)
+    session.emit(ev.Taught(case.id, tuple(steps)))
+    session.emit(ev.Retained(case.id, True, 1.0, "taught by demonstration", str(path)))
+    return done
+
+
+def slug(text: str) -> str:
+    words = "".join(c if c.isalnum() else " " for c in text.lower()).split()
+    return "-".join(words[:6]) or "taught-task"

@@ -7,8 +7,16 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from engine.model import AdaptationRecord, AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
-from engine.query import Query
+from engine.rtdl.model import (
+    AdaptationRecord,
+    AtomicAction,
+    Case,
+    ContextFeature,
+    Provenance,
+    Recovery,
+    SubTask,
+)
+from engine.understand.query import Query
 
 # Below this normalised distance (0..1) a performed case repeats a stored one unless its
 # actions differ: 0.05 is less than any one feature's mismatch (Noise, the lightest at
@@ -54,7 +62,7 @@ def performed_case(base: Case, executed: Sequence[SubTask], query: Query,
     return Case(
         id=new_id,
         task_category=query.task_category or base.task_category,
-        handling_object=query.obj or base.handling_object,
+        obj=query.obj or base.obj,
         object_state=query.state or base.object_state,
         container=query.container or base.container,
         context=query_context(query, base.feature("Target") or "", base),

@@ -5,6 +5,7 @@ import re
 import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -55,6 +56,7 @@ class TaskSpec:
     target: str = "source"  # source | destination: which named place fills Target
     in_means: str = "target"  # target | destination: how "in/on/at PLACE" reads
     destination_template: str = ""
+    frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
 
 
 @dataclass(frozen=True)
@@ -62,6 +64,7 @@ class Condition:
     section: str
     value: str | None
     task: str
+    without: str | None = None  # ... and no mention of this section ("take me to the kitchen")
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,7 @@ class Lexicon:
                 target=str(spec.get("target", "source")),
                 in_means=str(spec.get("in_means", "target")),
                 destination_template=str(spec.get("destination_template", "")),
+                frames=tuple(str(v) for v in spec.get("frames", ()) or ()),
             )
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
@@ -104,13 +108,16 @@ class Lexicon:
             self._add(task.name, "tasks", task.name)
             for verb in task.verbs:
                 self._add(verb, "tasks", task.name)
+            for frame in task.frames:
+                self._add(frame, "frames", task.name)
 
         for verb, spec in _mapping(data.get("ambiguous_verbs", {}), "ambiguous_verbs", where).items():
             spec = _mapping(spec, f"ambiguous_verbs.{verb}", where)
             conds = []
             for c in spec.get("when", ()) or ():
                 c = _mapping(c, f"ambiguous_verbs.{verb}.when", where)
-                conds.append(Condition(str(c["has"]), _opt(c.get("value")), str(c["task"])))
+                conds.append(Condition(str(c["has"]), _opt(c.get("value")), str(c["task"]),
+                                       _opt(c.get("without"))))
             amb = AmbiguousVerb(str(spec.get("default", "")), tuple(conds))
             for task in (amb.default, *(c.task for c in amb.when)):
                 if task not in self.tasks:
@@ -192,8 +199,10 @@ class Lexicon:
         return out
 
     def correct_word(self, word: str) -> str | None:
-        """The known word a misspelt `word` stands for (OSA similarity >= min_similarity), else None."""
-        if len(word) < self.min_length or not word.isalpha():
+        """The known word a misspelt `word` stands for (OSA similarity >= min_similarity), else None.
+
+        An ordinary English word is never "corrected" ('dear' is not 'near', 'sleep' not 'sweep')."""
+        if len(word) < self.min_length or not word.isalpha() or is_english(word):
             return None
         hit = process.extractOne(word, self.known_words, scorer=OSA.normalized_similarity,
                                  score_cutoff=self.min_similarity)
@@ -214,3 +223,16 @@ def _mapping(value: Any, name: str, where: str) -> dict:
 
 def _opt(value: Any) -> str | None:
     return None if value is None else str(value)
+
+
+@lru_cache(maxsize=1)
+def _english() -> Any:
+    from spellchecker import SpellChecker  # its English word list, loaded once, on first need
+
+    return SpellChecker(language="en", distance=1)
+
+
+@lru_cache(maxsize=8192)
+def is_english(word: str) -> bool:
+    """An ordinary English word (pyspellchecker's frequency list), lower case."""
+    return word.lower() in _english()

@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from engine.features import (
-    DAY_MINUTES,
+from engine.clock import DAY_MINUTES, parse_time, time_distance
+from engine.retrieve.features import (
     Canonical,
     FeatureExplanation,
     FeatureModel,
@@ -30,11 +30,9 @@ from engine.features import (
     Match,
     canonical,
     parse_number,
-    parse_time,
-    time_distance,
 )
-from engine.lexicon import Lexicon
-from engine.model import Case
+from engine.rtdl.model import Case
+from engine.understand.lexicon import Lexicon
 
 __all__ = ["Retriever", "Match", "FeatureExplanation", "global_distance"]
 
@@ -226,8 +224,11 @@ class Retriever:
         for num in self._numbers:
             num.column[row] = num.encode(values[num.spec.name])
 
-    def retrieve(self, query: Mapping[str, str], k: int = 5) -> list[Match]:
-        """The k cases nearest to `query` (feature name -> value), best first; ties by case id."""
+    def retrieve(self, query: Mapping[str, str], k: int = 5, *, same: Iterable[str] = ()) -> list[Match]:
+        """The k cases nearest to `query` (feature name -> value), best first; ties by case id.
+
+        `same` names features a candidate must share with the query when the query has a value
+        (the cycle passes TaskCategory: a case of another task is never reused for this one)."""
         notes: list[str] = []
         known = {f.name for f in self.model.features}
         for name in query:
@@ -315,10 +316,35 @@ class Retriever:
                 weight += np.where(missing, 0.0, spec.weight).astype(np.float32)
         if weight is not None:
             np.divide(score, np.maximum(weight, np.float32(1e-30)), out=score)
+        excluded = self._excluded(same, q_values)
+        if excluded is not None:
+            score[excluded] = np.inf
         best = _top_k(score, k, self._ids)
+        if excluded is not None:
+            best = [row for row in best if not excluded[row]]
         self.notes = tuple(notes)
         self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
         return [self._explain(row, q_values) for row in best]
+
+    def _excluded(self, same: Iterable[str], q_values: Mapping[str, str]) -> np.ndarray | None:
+        """Rows whose value of a `same` feature differs from the query's, or None for no filter."""
+        out: np.ndarray | None = None
+        for name in same:
+            idx = next((i for i, c in enumerate(self._coded) if c.spec.name == name), None)
+            value = q_values.get(name, "")
+            if idx is None or not value:
+                continue
+            code = self._coded[idx].codes.get(value, -1)
+            differs = self._column(idx) != code
+            out = differs if out is None else (out | differs)
+        return out
+
+    def _column(self, idx: int) -> np.ndarray:
+        """One coded feature's codes for every row."""
+        g = next(g for g, members in enumerate(self._groups) if idx in members)
+        shift = self._shifts[g][self._groups[g].index(idx)]
+        joint = self._joint[g][: self._n].astype(np.int64)
+        return (joint >> shift) & ((1 << self._planned_bits[idx]) - 1)
 
     def explain(self, case_id: str, query: Mapping[str, str]) -> Match:
         """The match of one indexed case against `query` (raises KeyError for an unknown id)."""

@@ -72,7 +72,7 @@ class Provenance:
 class Case:
     id: str
     task_category: str
-    handling_object: str = ""
+    obj: str = ""  # CHANDLINGOBJECT: the handled object (Query.obj, ActionRequest.obj)
     object_state: str = ""
     container: str = ""
     context: tuple[ContextFeature, ...] = ()

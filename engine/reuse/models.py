@@ -9,7 +9,6 @@ text and world names are string values, never rule text (tests/test_rules_safety
 """
 from __future__ import annotations
 
-import re
 from collections import Counter
 from collections.abc import Mapping
 from pathlib import Path
@@ -21,14 +20,15 @@ from clips._clips import ffi, lib
 from clips.common import environment_builder
 
 from engine import paths
-from engine.answers import interpret, load_words
+from engine.clock import minutes_of
 from engine.decisions import Adaptation, Ask, Decision, Refuse
 from engine.errors import IdroError
-from engine.model import AtomicAction, Case, SubTask
-from engine.query import Query
+from engine.reuse.routes import room_graph
+from engine.reuse.users import UserStore
 from engine.robot import WorldFacts
-from engine.rooms import room_graph
-from engine.users import UserStore
+from engine.rtdl.model import AtomicAction, Case, SubTask
+from engine.understand.answers import interpret, load_words
+from engine.understand.query import Query
 
 RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user.clp")
 _RUN_LIMIT = 10_000  # a run that fires this many rules is looping: a bug in the rules
@@ -116,14 +116,6 @@ def capability_facts(caps: Mapping[str, Any]) -> tuple[list[tuple[str, str]],
     return symbols, limits, grasps
 
 
-def minutes_of(hhmm: str) -> int:
-    """"01:00" -> 60; anything else -> -1 (unknown)."""
-    m = re.fullmatch(r"\s*(\d{1,2}):(\d{2})\s*", hhmm or "")
-    if not m or int(m[1]) > 23 or int(m[2]) > 59:
-        return -1
-    return int(m[1]) * 60 + int(m[2])
-
-
 class CognitiveModels:
     def __init__(self, rules_dir: Path | None = None, users: UserStore | None = None,
                  capabilities: Mapping | None = None) -> None:
@@ -174,7 +166,7 @@ class CognitiveModels:
                                destination=query.destination, person=query.person)
         put("context", user=c.user, location=c.location, time=c.time,
                                  minutes=minutes_of(c.time), noise=c.noise)
-        put("case", id=case.id, category=case.task_category, obj=case.handling_object,
+        put("case", id=case.id, category=case.task_category, obj=case.obj,
                               state=case.object_state, container=case.container)
         for f in case.context:
             put("case-feature", name=f.name, value=f.value)
@@ -183,7 +175,7 @@ class CognitiveModels:
                                      **{"case-ref": st.case_ref or ""})
             for a in st.actions:
                 put("action", subtask=st.id, id=a.id, name=a.name, value=a.value)
-        put("plan-object", kind=case.handling_object, state=case.object_state)
+        put("plan-object", kind=case.obj, state=case.object_state)
         put("user", id=profile.id, name=profile.name,
                               age=-1 if profile.age is None else profile.age,
                               relation=profile.relation, manner=profile.manner or "")
@@ -239,11 +231,11 @@ class CognitiveModels:
         return self._run()
 
     def answered(self, ask: Ask, text: str) -> list[Decision]:
-        """The user's plain-words answer, understood (engine/answers.py), then decided on."""
+        """The user's plain-words answer, understood (engine/understand/answers.py), then decided on."""
         self._require_run()
         if ask.topic == "which-object":
             vocabulary = {o.kind for o in self._world.objects}
-            vocabulary |= {self._case.handling_object, self._query.obj}
+            vocabulary |= {self._case.obj, self._query.obj}
         else:
             vocabulary = {o.state for o in self._world.objects}
         vocabulary.discard("")
@@ -349,9 +341,9 @@ def _relevant(world: WorldFacts, query: Query, case: Case) -> tuple[list, list, 
     the user's), plus rooms the case names as targets.
 
     Asserting a whole house (1,000 objects, 100 rooms) would make every run pay for what no
-    rule looks at; the route comes from engine/rooms.py. Unreachable rooms keep everything.
+    rule looks at; the route comes from engine/reuse/routes.py. Unreachable rooms keep everything.
     """
-    kinds = {k for k in (query.obj, case.handling_object) if k}
+    kinds = {k for k in (query.obj, case.obj) if k}
     objects = [o for o in world.objects if o.kind in kinds or o.held]
     if len(world.doors) <= 8:
         return objects, list(world.doors), list(world.rooms)

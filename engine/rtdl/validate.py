@@ -4,7 +4,6 @@ context feature types, and across a case base: duplicate ids, dangling or cyclic
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache
@@ -12,13 +11,13 @@ from pathlib import Path
 
 from lxml import etree
 
+from engine.clock import is_hhmm
 from engine.errors import IdroError
-from engine.model import Case
-from engine.rtdl import case_from_tree, parse_tree, read_bytes, write_case
-from engine.taxonomy import Taxonomy
+from engine.rtdl.io import case_from_tree, parse_tree, read_bytes, write_case
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
 
 SCHEMA_PATH = Path(__file__).resolve().parent / "schema" / "rtdl.xsd"
-_TIME = re.compile(r"([01]\d|2[0-3]):[0-5]\d")
 _BOOLEAN = frozenset({"true", "false"})
 
 
@@ -70,7 +69,7 @@ def validate_tree(tree: etree._ElementTree, source: str, taxonomy: Taxonomy | No
     if not xsd.validate(tree):
         for err in xsd.error_log:
             problems.append(
-                Problem(source, err.line or 1, f"{err.message} (RTDL schema: engine/schema/rtdl.xsd)")
+                Problem(source, err.line or 1, f"{err.message} (RTDL schema: engine/rtdl/schema/rtdl.xsd)")
             )
     root = tree.getroot()
     if root.tag != "CASE":
@@ -155,7 +154,7 @@ def _check_feature(f: etree._Element, report) -> None:
     kind, value, name = f.get("TYPE"), (f.text or "").strip(), f.get("NAME")
     ok = True
     if kind == "time":
-        ok = bool(_TIME.fullmatch(value))
+        ok = is_hhmm(value, two_digit_hour=True)
     elif kind == "integer":
         ok = _int(value) is not None
     elif kind == "float":

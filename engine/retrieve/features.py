@@ -2,10 +2,8 @@
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -13,17 +11,15 @@ import yaml
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
+from engine.clock import parse_time, time_distance
 from engine.errors import IdroError
-from engine.lexicon import Lexicon, normalise
-from engine.model import Case
 from engine.paths import shipped_cases_dir
+from engine.rtdl.model import Case
+from engine.understand.lexicon import Lexicon, normalise
 
 TYPES = ("string", "float", "integer", "boolean", "time")
 SOURCES = ("context", "task_category", "handling_object", "object_state")
 MISSING = ("max", "ignore")
-DAY_MINUTES = 1440
-_TIME = re.compile(r"^\s*(\d{1,2})(?::(\d{2}))?(?::\d{2}(?:\.\d+)?)?\s*([ap]\.?m\.?)?\s*$", re.I)
-_NAMED_TIMES = {"midnight": 0, "noon": 720, "midday": 720}
 _BOOL_SECTIONS = ("booleans",)
 
 
@@ -112,7 +108,7 @@ class FeatureModel:
             if f.source == "task_category":
                 out[f.name] = case.task_category
             elif f.source == "handling_object":
-                out[f.name] = case.handling_object
+                out[f.name] = case.obj
             elif f.source == "object_state":
                 out[f.name] = case.object_state
             else:
@@ -154,30 +150,8 @@ def canonical(spec: FeatureSpec, raw: str, lexicon: Lexicon, known: Iterable[str
     return Canonical(value, False, f"{spec.name}: {raw!r} is not a known value; compared as said")
 
 
-@lru_cache(maxsize=4096)
-def parse_time(raw: str) -> int | None:
-    """Minutes after midnight for "HH:MM", "H:MM AM/PM", "12 am", "noon"; None if unreadable."""
-    text = (raw or "").strip().lower()
-    if text in _NAMED_TIMES:
-        return _NAMED_TIMES[text]
-    m = _TIME.match(text)
-    if not m:
-        return None
-    hour, minute = int(m.group(1)), int(m.group(2) or 0)
-    ampm = (m.group(3) or "").replace(".", "")
-    if ampm:
-        if not 1 <= hour <= 12:
-            return None
-        hour = hour % 12 + (12 if ampm == "pm" else 0)
-    if hour > 23 or minute > 59:
-        return None
-    return hour * 60 + minute
 
 
-def time_distance(a: int, b: int, range_minutes: float) -> float:
-    """Cyclic time-of-day distance: 23:30 vs 00:30 is one hour; / range, clipped to 1."""
-    diff = abs(a - b) % DAY_MINUTES
-    return min(min(diff, DAY_MINUTES - diff) / range_minutes, 1.0)
 
 
 def parse_number(raw: str, type_: str) -> float | None:

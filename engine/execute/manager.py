@@ -14,11 +14,12 @@ from typing import Any
 
 from engine import events as ev
 from engine.decisions import Adaptation, Ask, Decision, Refuse
-from engine.interaction import Interaction
-from engine.model import AtomicAction
-from engine.plan import Plan, PlanAction, PlanSubtask
-from engine.query import Query
+from engine.execute.interaction import Interaction
+from engine.reuse.plan import Plan, PlanAction, PlanSubtask
 from engine.robot import ActionRequest, Outcome, Robot
+from engine.rtdl.model import AtomicAction
+from engine.rtdl.taxonomy import Taxonomy
+from engine.understand.query import Query
 
 # Verifications that make an outcome's percepts something the robot sensed, which the
 # cognitive models may react to; a world-model lookup (internal) is a belief, not a percept.
@@ -26,7 +27,6 @@ SENSED = frozenset({"vision", "sound", "force-tactile"})
 # A route the user re-opens after it ran out gets this many more attempts, once per action.
 USER_GRANTED_RETRIES = 1
 # Actions that plan what the next ones follow: a retry without a route starts again from them.
-PLANNERS = frozenset({"InvokePathPlanner", "InvokeArmMotionPlanner"})
 
 
 class Stop(Exception):
@@ -51,8 +51,8 @@ class TaskManager:
     def __init__(
         self,
         robot: Robot,
-        models: Any,  # engine.adapt.CognitiveModels
-        taxonomy: Any,  # engine.taxonomy.Taxonomy
+        models: Any,  # engine.reuse.models.CognitiveModels
+        taxonomy: Taxonomy,
         interaction: Interaction,
         emit: Callable[[ev.Event], None],
         *,
@@ -81,7 +81,7 @@ class TaskManager:
                     self.on_preference(d)
                 else:
                     try:
-                        plan.apply(d, self._default_actions())
+                        plan.apply(d, self.taxonomy)
                     except LookupError as exc:  # a rule named a step the plan no longer has
                         self.emit(ev.Reply(f"(rule {d.rule} did not apply: {exc})"))
                         continue
@@ -100,9 +100,6 @@ class TaskManager:
                 self.emit(ev.Adapted(d.model, d.rule, f"refuse: {d.reason}", "refuse", d.reason))
                 raise Stop("refused", d.reason)
         return answers
-
-    def _default_actions(self) -> dict[str, list[str]]:
-        return {name: list(spec.usual) for name, spec in self.taxonomy.subtasks.items()}
 
     # ---- the run -----------------------------------------------------------------------
     def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
@@ -172,7 +169,7 @@ class TaskManager:
                     # step before the failed action (a lone Navigation retry finds its planned
                     # path gone), else the action itself (re-running a pull after a failed
                     # release would find nothing held).
-                    again = route.target if route else _replan_point(st, ai)
+                    again = route.target if route else _replan_point(st, ai, self.taxonomy)
                     si2, ai2 = _resume_at(plan, again, act.name, outcome.reason)
                     self.emit(ev.RecoveryEvent(st.id, act.name, again, attempt,
                                                "the user asked to try again"))
@@ -237,7 +234,7 @@ class TaskManager:
 
     def _is_robot_action(self, name: str) -> bool:
         spec = self.taxonomy.actions.get(name)
-        return spec is None or spec.executed_by != "manager"
+        return spec is None or spec.on_robot
 
     def _sensed(self, name: str) -> bool:
         spec = self.taxonomy.actions.get(name)
@@ -256,10 +253,11 @@ def _resume_at(plan: Plan, target: str, action: str, reason: str) -> tuple[int, 
     return si, ai
 
 
-def _replan_point(st: PlanSubtask, ai: int) -> str:
+def _replan_point(st: PlanSubtask, ai: int, taxonomy: Taxonomy) -> str:
     """ "S.A" of the latest planner action at or before index `ai` in the sub-task, else ai's."""
     for act in reversed(st.actions[: ai + 1]):
-        if act.name in PLANNERS:
+        spec = taxonomy.actions.get(act.name)
+        if spec is not None and spec.planner:
             return f"{st.id}.{act.id}"
     return f"{st.id}.{st.actions[ai].id}"
 

@@ -2,7 +2,7 @@
 
 Writes are atomic (temp file, fsync, rename, fsync the directory) and serialised between
 processes by an exclusive flock on `<dir>/.lock`; invalid files are reported and skipped.
-A large case base keeps its parsed cases in `<dir>/.index/` (engine.case_cache), so a
+A large case base keeps its parsed cases in `<dir>/.index/` (engine.casebase.cache), so a
 session starts without parsing every file again.
 """
 
@@ -21,7 +21,7 @@ from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from types import MappingProxyType
 
-from engine.case_cache import (
+from engine.casebase.cache import (
     Cached,
     Entry,
     Stamp,
@@ -33,11 +33,11 @@ from engine.case_cache import (
     write_cache,
 )
 from engine.errors import IdroError
-from engine.model import Case
 from engine.paths import default_user_cases_dir, shipped_cases_dir
-from engine.rtdl import write_case
-from engine.taxonomy import Taxonomy
-from engine.validate import Problem, check_file, validate_case, validate_casebase
+from engine.rtdl.io import write_case
+from engine.rtdl.model import Case
+from engine.rtdl.taxonomy import Taxonomy
+from engine.rtdl.validate import Problem, check_file, validate_case, validate_casebase
 
 _SLUG = re.compile(r"[^a-z0-9]+")
 #: From this many case files on, the parsed cases are cached (below it parsing takes < 0.5 s).

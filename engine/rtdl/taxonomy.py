@@ -31,6 +31,17 @@ class ActionSpec:
     executed_by: str
     params: Mapping[str, str] = field(default_factory=dict)  # name -> type, e.g. {"value": "enum(a|b)"}
     description: str = ""
+    takes_target: bool = False  # its VALUE is the sub-task's target
+    planner: bool = False  # a planning step (a granted retry restarts at the last one)
+    unsupported: str = ""  # why the robot cannot run it; "" when it can
+
+    @property
+    def on_robot(self) -> bool:
+        return self.executed_by == "robot"
+
+    @property
+    def dialogue(self) -> bool:
+        return self.executed_by == "manager"
 
     def choices(self) -> tuple[str, ...]:
         """The allowed VALUEs when the value parameter is an enum, else ()."""
@@ -131,6 +142,9 @@ def _load(path: Path) -> Taxonomy:
             executed_by=spec["executed_by"],
             params=MappingProxyType({str(k): str(v) for k, v in params.items()}),
             description=str(spec.get("description") or ""),
+            takes_target=bool(spec.get("takes_target", False)),
+            planner=bool(spec.get("planner", False)),
+            unsupported=str(spec.get("unsupported") or ""),
         )
 
     subtasks: dict[str, SubtaskSpec] = {}

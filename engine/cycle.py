@@ -1,0 +1,132 @@
+"""The CBR cycle in one screen (the paper's Fig. 3): the spine every front end calls.
+
+    propose  text + context + world -> Query (understand, target from the world) -> cases of
+             the command's task category, nearest first (retrieve); or teach, or not understood
+    reuse    the case with the query's roles bound in (engine/reuse/roles.py) -> a working plan
+             and the cognitive models' first decisions (CLIPS)
+    execute  the Robot Task Manager runs the plan on the robot (engine/execute/manager.py)
+    retain   the performed case, stored when it is novel (engine/retain/novelty.py)
+
+The session, `idro retrieve` and the planning benchmark all call these, so the same command
+in the same context gives the same query, distance and explanation everywhere.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, replace
+from typing import Any
+
+from engine.decisions import Adaptation, Decision, Refuse
+from engine.errors import IdroError
+from engine.retain.novelty import Novelty, novelty, performed_case, retain
+from engine.retain.teach import TEACH_THRESHOLD
+from engine.retrieve.features import Match
+from engine.reuse.plan import Plan
+from engine.reuse.roles import SPEAKER, Binding, bind
+from engine.robot import WorldFacts
+from engine.rtdl.model import Case
+from engine.understand.command import understand
+from engine.understand.query import Context, Query
+
+Sightings = Mapping[str, tuple[str, float]]  # object kind -> (room, seconds since vision saw it)
+SAME_TASK = ("TaskCategory",)  # a case of another task category is never reused
+
+
+@dataclass(frozen=True)
+class Proposal:
+    text: str
+    query: Query | None
+    matches: tuple[Match, ...] = ()  # of the command's task category, nearest first
+    passed_over: Match | None = None  # a nearer case of another category, not reused
+    problem: str = ""  # why the text was not understood ("" when it was)
+    teach: bool = False  # no case of this task is close enough: offer to learn it
+
+    @property
+    def best(self) -> Match | None:
+        return self.matches[0] if self.matches else None
+
+
+def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any) -> Query:
+    """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen)."""
+    query = understand(text, context, lexicon, world=world)
+    if query.target or not query.obj:
+        return query
+    remembered = sightings.get(query.obj)
+    rooms = sorted({o.room for o in world.objects if o.kind == query.obj
+                    and (not query.state or o.state == query.state) and not o.held})
+    room = remembered[0] if remembered else (rooms[0] if rooms else "")
+    if not room and query.task_category == "Searching" and query.person in world.people:
+        room = world.people[query.person]
+    return replace(query, target=room) if room else query
+
+
+def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings, *,
+            lexicon: Any, retriever: Any, k: int = 3) -> Proposal:
+    try:
+        query = read(text, context, world, sightings, lexicon)
+    except IdroError as exc:
+        return Proposal(text, None, problem=str(exc))
+    features = query.features()
+    matches = tuple(retriever.retrieve(features, k=k, same=SAME_TASK))
+    nearest = retriever.retrieve(features, k=1)
+    passed = None
+    if nearest and (not matches or nearest[0].distance < matches[0].distance) \
+            and (not matches or nearest[0].case_id != matches[0].case_id):
+        passed = nearest[0]
+    teach = not matches or matches[0].distance > TEACH_THRESHOLD
+    return Proposal(text, query, matches, passed, teach=teach)
+
+
+@dataclass(frozen=True)
+class Reuse:
+    case: Case  # the case with the query's roles bound in
+    plan: Plan
+    start: tuple[Decision, ...]  # the role bindings, then the cognitive models' first decisions
+    bindings: tuple[Binding, ...]
+
+
+def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Mapping[str, Case],
+          household: Iterable[str], sightings: Sightings | None = None) -> Reuse:
+    bound, bindings = bind(case, query, world, household)
+    start: list[Decision] = [
+        Adaptation("task", f"rebind-{b.role}", "rebind", b.change, b.why,
+                   {"role": b.role, "from": b.old, "to": b.new}) for b in bindings]
+    household = set(household)
+    absent = _absent_person(bound, query, world, household)
+    if absent:
+        start.append(Refuse("needs", "refuse-person-not-in-the-house", absent))
+        return Reuse(bound, Plan.from_case(bound, dict(cases)), tuple(start), tuple(bindings))
+    plan = Plan.from_case(bound, dict(cases))
+    start += models.start(query, bound, world, memory=sightings or {})
+    return Reuse(bound, plan, tuple(start), tuple(bindings))
+
+
+def execute(manager: Any, reused: Reuse, query: Query) -> Any:
+    """The Robot Task Manager runs the plan (returns its RunResult)."""
+    return manager.run(reused.plan, query, list(reused.start))
+
+
+def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
+         casebase: Any, retriever: Any, feature_model: Any, new_id: str) -> tuple[Case, Novelty, Any]:
+    """The performed case, its novelty, and where it was stored (None when not novel)."""
+    performed = performed_case(
+        reused.case, plan.to_subtasks(),
+        replace(query, obj=plan.obj or query.obj, state=plan.state, container=plan.container),
+        [(a.model, a.rule, a.change) for a in adaptations], new_id)
+    nov = novelty(performed, retriever, casebase.cases, feature_model)
+    path = retain(casebase, retriever, performed, nov) if nov.novel else None
+    return performed, nov, path
+
+
+def _absent_person(case: Case, query: Query, world: WorldFacts, household: set[str]) -> str:
+    """Why the task cannot start: a person it must reach is not in the house ("" when all are)."""
+    wanted = {st.target for st in case.subtasks if st.target and st.target != SPEAKER}
+    speaker = query.context.user
+    needs_speaker = any(st.target == SPEAKER for st in case.subtasks)
+    if needs_speaker and speaker not in world.people:
+        return f"{speaker} is not in the house: I cannot reach you; say where you are in the context bar"
+    for person in sorted(wanted & household):
+        if person not in world.people and person != speaker:
+            return f"the {person} is not in the house, so I cannot reach them"
+    return ""
+

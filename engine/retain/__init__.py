@@ -1,0 +1,1 @@
+"""Retain: the performed case, its novelty, storing it; learning a task from a text demonstration."""

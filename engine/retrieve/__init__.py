@@ -1,0 +1,1 @@
+"""Retrieve: the feature model and weighted Euclidean k-NN over the case base."""

@@ -1,0 +1,1 @@
+"""Reuse: the case as a working plan, adapted by the four cognitive models (CLIPS), routes, users."""

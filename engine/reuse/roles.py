@@ -1,0 +1,153 @@
+"""Reuse by role binding: a case's concrete values are roles that the query rebinds everywhere.
+
+A case written for "bring the son a bottle of water from the kitchen" names the water, its
+bottle, the kitchen and the son in its sub-tasks' objects and targets, its action values and
+its prose. Reusing it for "bring me a coke" rebinds each role to the query's value wherever it
+occurs, by one mechanism for every task category:
+
+- object       CHANDLINGOBJECT, SHOBJECT, STARGET and VALUEs naming it ("water" -> "coke")
+- state        COBJECTSTATE and the CONTAINER that was the state ("bottle" -> "can")
+- place        the Target room and its door ("kitchen", "door:kitchen" -> "bedroom", "door:bedroom")
+- destination  where the object goes (the Place_object / Throw_object target: "shelf" -> "table")
+- person       who is guided or found, or who receives the object ("daughter" -> "user")
+
+The cognitive models (CLIPS) then make the structural and parameter decisions on the bound case.
+"""
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, replace
+
+from engine.robot import WorldFacts
+from engine.rtdl.model import Case, ContextFeature
+from engine.understand.query import Query
+
+SPEAKER = "user"  # STARGET/VALUE for the person who gave the command
+_DESTINATION_SUBTASKS = ("Place_object", "Throw_object")
+_PERSON_SUBTASKS = ("Find_object", "Move_to_location", "Handover_object", "Get_command")
+
+
+@dataclass(frozen=True)
+class Binding:
+    role: str  # object | state | place | destination | person
+    old: str
+    new: str
+    why: str
+
+    @property
+    def change(self) -> str:
+        return f"{self.role} {self.old or '-'} -> {self.new or '-'}"
+
+
+def case_roles(case: Case, people: Iterable[str]) -> dict[str, str]:
+    """The concrete values a case was written for, by role ("" when the case has none)."""
+    people = set(people)
+    destination = next((st.target for st in reversed(case.subtasks)
+                        if st.name in _DESTINATION_SUBTASKS and st.target), "")
+    person = next((st.target for st in case.subtasks
+                   if st.name in _PERSON_SUBTASKS and st.target in people), "")
+    if not person and any(st.target == SPEAKER for st in case.subtasks):
+        person = SPEAKER
+    return {"object": case.obj, "state": case.object_state, "place": case.feature("Target") or "",
+            "destination": destination, "person": person}
+
+
+def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
+    """What the command asks for in each role, resolved against the world model."""
+    obj, person = query.obj, query.person
+    if query.task_category == "Searching" and not obj and person:
+        obj, person = person, ""  # "find dad": the person is what is searched for
+    state = query.state
+    if obj and obj != case.obj and not state:
+        # the case's state belonged to its object; the world tells the state of this one
+        states = {o.state for o in world.objects if o.kind == obj}
+        state = states.pop() if len(states) == 1 else ""
+    speaker = query.context.user
+    if person == speaker:
+        person = SPEAKER
+    if query.task_category == "Guiding" and not person:
+        person = SPEAKER  # "guide me to the kitchen"
+    destination = query.destination if query.destination and query.destination not in world.rooms \
+        and not query.destination.startswith("door") else ""
+    return {"object": obj, "state": state if (obj or state) else "", "place": query.target,
+            "destination": destination, "person": person}
+
+
+def bind(case: Case, query: Query, world: WorldFacts, household: Iterable[str]) -> tuple[Case, list[Binding]]:
+    """The case with the query's roles in place of its own, and each rebinding made."""
+    people = set(household) | set(world.people)
+    have = case_roles(case, people)
+    want = query_roles(query, case, world)
+    bindings: list[Binding] = []
+    for role in ("object", "state", "place", "destination", "person"):
+        old, new = have[role], want[role]
+        if not new or new == old:
+            continue
+        if role == "state" and not (old or have["object"]):
+            continue  # a case with no object (vacuuming) has no state to change
+        if role == "person" and not old:
+            continue  # the case has no person role to rebind
+        if role == "destination" and not old:
+            continue
+        bindings.append(Binding(role, old, new, _why(role, old, new, case)))
+    bound = case
+    for b in bindings:
+        bound = rebind_case(bound, b)
+    return bound, bindings
+
+
+def rebind_case(case: Case, b: Binding) -> Case:
+    names = token_map(b.old, b.new) if b.role != "state" else {}
+    subtasks = tuple(
+        replace(st, target=names.get(st.target, st.target), obj=names.get(st.obj, st.obj),
+                actions=tuple(replace(a, value=rebind_value(a.value, names)) for a in st.actions))
+        for st in case.subtasks)
+    described = rebind_value(case.description, token_map(b.old, b.new), prose=True)
+    changes: dict[str, object] = {"subtasks": subtasks, "description": described}
+    if b.role == "object":
+        changes["obj"] = b.new
+    elif b.role == "state":
+        changes["object_state"] = b.new
+        if case.container == b.old:
+            changes["container"] = b.new
+    elif b.role == "place":
+        changes["context"] = tuple(ContextFeature(f.name, f.type, b.new) if f.name.lower() == "target" else f
+                                   for f in case.context)
+    return replace(case, **changes)
+
+
+def token_map(old: str, new: str) -> dict[str, str]:
+    """A value and the door form of it: "kitchen" -> "bedroom", "door:kitchen" -> "door:bedroom"."""
+    if not old:
+        return {}
+    return {old: new, f"door:{old}": f"door:{new}"}
+
+
+def rebind_value(value: str, names: Mapping[str, str], *, prose: bool = False) -> str:
+    """A token is replaced whole; prose ("please follow me to the kitchen") word by word."""
+    if not value or not names:
+        return value
+    if value in names:
+        return names[value]
+    if not prose and " " not in value:
+        return value
+    for old, new in names.items():
+        if ":" in old:
+            continue
+        said_old, said_new = old.replace("_", " "), _said(new)
+        value = re.sub(rf"\b{re.escape(said_old)}\b", said_new, value)
+    return value
+
+
+def _said(value: str) -> str:
+    return "you" if value == SPEAKER else value.replace("_", " ")
+
+
+
+def _why(role: str, old: str, new: str, case: Case) -> str:
+    what = {"object": "object", "state": "state", "place": "place", "destination": "destination",
+            "person": "person"}[role]
+    shown_new = "the speaker" if new == SPEAKER else new
+    shown_old = "the speaker" if old == SPEAKER else old
+    return f"the command's {what} is {shown_new}; case {case.id} was written for {shown_old}"

@@ -1,0 +1,69 @@
+"""The messages the app's workers post to the app: the only road from a worker to the UI.
+
+A widget's own messages are nested in it (`ChatPane.Submitted`, `ContextBar.Changed`,
+`CaseBrowser.CaseSelected`); these have no widget to belong to.
+"""
+from __future__ import annotations
+
+from textual.message import Message
+from textual.strip import Strip
+
+from engine import events
+from engine.rtdl.model import Case
+from idro_tui.interaction_ui import Request
+from idro_tui.session_api import AppSession
+
+
+class EngineEvent(Message):
+    """One event of the session's stream."""
+
+    def __init__(self, event: events.Event, strips: list[Strip] | None = None) -> None:
+        self.event = event
+        self.strips = strips  # a Snapshot's half-block lines, built off the UI thread
+        super().__init__()
+
+
+class InteractionRequest(Message):
+    """The engine waits for the user: an answer or a demonstration."""
+
+    def __init__(self, request: Request) -> None:
+        self.request = request
+        super().__init__()
+
+
+class SessionReady(Message):
+    def __init__(self, session: AppSession, rooms: tuple[str, ...], location: str) -> None:
+        self.session = session
+        self.rooms = rooms
+        self.location = location  # the user's room as the world places them, else the app's
+        super().__init__()
+
+
+class SessionFailed(Message):
+    def __init__(self, error: str) -> None:
+        self.error = error
+        super().__init__()
+
+
+class RunFinished(Message):
+    """A command, a world reset or a snapshot ended (`done` is None when it raised)."""
+
+    def __init__(self, done: events.Done | None, error: str = "") -> None:
+        self.done = done
+        self.error = error
+        super().__init__()
+
+
+class CaseAdded(Message):
+    def __init__(self, case: Case) -> None:
+        self.case = case
+        super().__init__()
+
+
+class UserPlaced(Message):
+    """Where the world places the user now speaking; `room` is "" when it does not."""
+
+    def __init__(self, user: str, room: str) -> None:
+        self.user = user
+        self.room = room
+        super().__init__()

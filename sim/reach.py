@@ -1,0 +1,72 @@
+"""Moving the arm safely: where it can reach, coming in via the retract pose, folding it."""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from sim import arm
+from sim.core import ActionFailed, Sim, quat_to_mat
+
+MAX_OPEN = 0.08  # per finger
+RETRACT_FORWARD = 0.30
+
+
+def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:
+    """Base yaw that puts `point` in the arm's plane, and joints reaching it (`back` m short)."""
+    x, y, _ = sim.base_pose()
+    yaw = math.atan2(point[1] - y, point[0] - x)
+    forward = math.hypot(point[0] - x, point[1] - y) - back
+    q = arm.solve(forward, float(point[2]), pitch)
+    if q is None:
+        raise ActionFailed("out of reach", forward=round(forward, 3), height=round(float(point[2]), 3))
+    return yaw, q
+
+
+def _via_retract(sim: Sim, height: float, speed: float = 1.0) -> None:
+    """Lift the gripper close to the base before reaching out or folding (clears counters)."""
+    q = arm.solve(RETRACT_FORWARD, min(max(height, 0.55), 1.15))
+    if q is not None:
+        sim.move_arm(q, speed=speed)
+
+
+def stow(sim: Sim, speed: float = 1.0) -> None:
+    if sim.arm_stowed():
+        return
+    forward, height = arm.forward_kinematics(sim.arm_q())
+    if forward > RETRACT_FORWARD + 0.05:
+        _via_retract(sim, height + 0.05, speed)
+    sim.move_arm(dict(arm.STOW), speed=speed)
+
+
+def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: Any) -> None:
+    """From wherever the arm is: face `yaw`, come in via the retract pose, move to `q`."""
+    forward, height = arm.forward_kinematics(sim.arm_q())
+    sim.turn_to(yaw)
+    _, goal_h = arm.forward_kinematics(q)
+    if forward < RETRACT_FORWARD + 0.05:
+        _via_retract(sim, max(height, goal_h) + 0.05, speed)
+    sim.move_arm(q, speed=speed, **kw)
+
+
+def held_object(sim: Sim) -> str:
+    if not sim.arm.holding:
+        raise ActionFailed("not holding anything")
+    return sim.arm.holding
+
+
+def half_width(sim: Sim, obj: str) -> float:
+    """Half the object's extent across the gripper's closing axis (world-horizontal lateral)."""
+    _, _, yaw = sim.base_pose()
+    return extent_along(sim, obj, yaw + math.pi / 2)
+
+
+def extent_along(sim: Sim, obj: str, yaw: float) -> float:
+    """Half the object's extent along a horizontal heading (its near face's distance)."""
+    o = sim.objects[obj]
+    if o.shape != "box":
+        return o.size[0]
+    heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    rot = quat_to_mat(sim.data.body(obj).xquat)
+    return float(np.abs(rot.T @ heading) @ np.array(o.size))
