@@ -17,7 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from engine.casebase.store import CaseBase  # noqa: E402
 from engine.paths import shipped_cases_dir  # noqa: E402
-from engine.planner import Planner  # noqa: E402
+from engine.preview import Previewer  # noqa: E402
 from engine.robot import DoorFact, ObjectFact, WorldFacts  # noqa: E402
 from engine.rtdl.model import ContextFeature  # noqa: E402
 from engine.understand.query import Context  # noqa: E402
@@ -76,16 +76,16 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=30)
     args = ap.parse_args()
     cases = synthetic_cases(args.cases)
-    planner = Planner(cases)
+    planner = Previewer(cases)
     world = house()
     rows = []
     for text in COMMANDS:
         ctx = Context(user="son", location="bedroom", time="01:00", noise="calm")
-        planner.plan(text, ctx, world)  # warm
+        planner.preview(text, ctx, world)  # warm
         times = []
         for _ in range(args.repeat):
             t0 = time.perf_counter()
-            plan = planner.plan(text, ctx, world)
+            plan = planner.preview(text, ctx, world)
             times.append((time.perf_counter() - t0) * 1000)
         rows.append((text, plan.case_id, len(plan.steps), statistics.median(times)))
     print(f"planning time, {len(cases)} cases, median of {args.repeat} runs per command")

@@ -77,7 +77,7 @@ class Cell:
 class IdroRunner:
     """One IDRO planner kept for the whole study, as a robot keeps it between commands.
 
-    `system` "idro" is engine.planner.Planner (understand, retrieve, CLIPS adaptation, route);
+    `system` "idro" is engine.preview.Previewer (understand, retrieve, CLIPS adaptation, route);
     "idro-core" is the same road without the cognitive models (bench/planning/idro_side.py's
     LocalPlanner), to show what adaptation costs.
     """

@@ -92,9 +92,9 @@ def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Ma
         Adaptation("task", f"rebind-{b.role}", "rebind", b.change, b.why,
                    {"role": b.role, "from": b.old, "to": b.new}) for b in bindings]
     household = set(household)
-    absent = _absent_person(bound, query, world, household)
+    absent = _missing(bound, query, world, household)
     if absent:
-        start.append(Refuse("needs", "refuse-person-not-in-the-house", absent))
+        start.append(Refuse("needs", absent[0], absent[1]))
         return Reuse(bound, Plan.from_case(bound, dict(cases)), tuple(start), tuple(bindings))
     plan = Plan.from_case(bound, dict(cases))
     start += models.start(query, bound, world, memory=sightings or {})
@@ -118,15 +118,37 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
     return performed, nov, path
 
 
-def _absent_person(case: Case, query: Query, world: WorldFacts, household: set[str]) -> str:
-    """Why the task cannot start: a person it must reach is not in the house ("" when all are)."""
+def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -> tuple[str, str] | None:
+    """(rule, reason) when the task cannot start because what it needs is not in the house: the
+    object, the room, the door, or a person it must reach. None when everything is there."""
+    kinds = {o.kind for o in world.objects}
+    if query.obj and query.obj != "door" and query.obj not in kinds and query.obj not in household:
+        known = ", ".join(sorted(kinds))
+        return ("refuse-object-not-in-the-house",
+                f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
+    for room in (query.target, query.destination.removeprefix("door:")):
+        if room and _is_room_word(room) and room not in world.rooms:
+            return ("refuse-room-not-in-the-house",
+                    f"this house has no {room.replace('_', ' ')} (its rooms: {', '.join(world.rooms)})")
+    if query.destination.startswith("door:"):
+        room = query.destination.removeprefix("door:")
+        if room in world.rooms and not any(room in d.rooms for d in world.doors):
+            return ("refuse-door-not-in-the-house", f"the {room.replace('_', ' ')} has no door")
     wanted = {st.target for st in case.subtasks if st.target and st.target != SPEAKER}
     speaker = query.context.user
-    needs_speaker = any(st.target == SPEAKER for st in case.subtasks)
-    if needs_speaker and speaker not in world.people:
-        return f"{speaker} is not in the house: I cannot reach you; say where you are in the context bar"
+    if any(st.target == SPEAKER for st in case.subtasks) and speaker not in world.people:
+        return ("refuse-person-not-in-the-house",
+                f"the {speaker} is not in the house, so I cannot reach you; say which room you are in")
     for person in sorted(wanted & household):
         if person not in world.people and person != speaker:
-            return f"the {person} is not in the house, so I cannot reach them"
-    return ""
+            return ("refuse-person-not-in-the-house",
+                    f"the {person} is not in the house, so I cannot reach them")
+    return None
+
+
+def _is_room_word(value: str) -> bool:
+    """A room the lexicon knows (rules/lexicon.yaml `rooms`), whether or not this house has it."""
+    from engine.understand.lexicon import Lexicon
+
+    return value in Lexicon.load().canonicals("rooms")
 

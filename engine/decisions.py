@@ -19,6 +19,8 @@ class Adaptation:
       set-object       obj, state                        -- e.g. coke/glass -> coke/can
       insert-subtask   before (subtask id), name, target, obj
       retarget         from, to                          -- a place (and its door) -> another
+      rebind           role, from, to                    -- a role of the case bound to the query's
+                                                            (already in the case: engine/reuse/roles.py)
       remove-subtask   subtask
       substitute       subtask, actions ("A=v;B=v")      -- a sub-task's actions replaced
       set-preference   user, key, value                  -- user-model learning

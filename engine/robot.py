@@ -78,6 +78,12 @@ class Robot(Protocol):
 
     def world_facts(self) -> WorldFacts: ...
 
+    def place_person(self, person: str, room: str) -> bool:
+        """Put a household member (a rules/users.yaml id) in `room` at a free standing spot the
+        robot can reach for a hand-over, facing into the room; left where they are when already
+        in that room. `room` "" sends them away (out of the house, out of WorldFacts.people).
+        False, with nothing changed, for an unknown person or room."""
+
     def status(self) -> RobotStatus: ...
 
     def snapshot(self, path: str | None = None) -> Any:

@@ -2,7 +2,9 @@
 
 Context defaults: the user is `father`; the location is the user's room in the world file
 (`--world`, default `default`: the father is in the bedroom, as in Fig. 4), else `bedroom`;
-the time is now; the noise `calm`. Target stays "" unless the command names a place.
+the time is now; the noise `calm`. The query is the one a run computes (engine/cycle.py
+propose): Target filled from the world file's beliefs, cases of the command's task only, so
+`idro retrieve` explains the choice a run in the same context makes.
 """
 from __future__ import annotations
 
@@ -14,11 +16,12 @@ from typing import Any
 
 import yaml
 
+from engine import cycle
 from engine.clock import now_hhmm, parse_time
 from engine.errors import IdroError
 from engine.retrieve.features import FeatureModel, Match
 from engine.retrieve.similarity import Retriever
-from engine.understand.command import understand
+from engine.robot import DoorFact, ObjectFact, WorldFacts
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 
@@ -60,16 +63,44 @@ def run(args: argparse.Namespace) -> int:
         time=f"{minute // 60:02d}:{minute % 60:02d}",
         noise=lexicon.lookup(args.noise, ("noise",)) or args.noise,
     )
-    query = understand(args.text, context, lexicon)
     directory = getattr(args, "sub_cases", None) or getattr(args, "cases", None)
     retriever = _retriever(Path(directory) if directory else None, lexicon)
-    matches = retriever.retrieve(query.features(), k=args.k)
+    world = world_beliefs(getattr(args, "world", None) or "default", context)
+    proposal = cycle.propose(args.text, context, world, {}, lexicon=lexicon, retriever=retriever, k=args.k)
+    if proposal.query is None:
+        raise IdroError(proposal.problem)
+    query, matches = proposal.query, list(proposal.matches)
     notes = [*query.notes, *retriever.notes]
+    if proposal.passed_over is not None:
+        p = proposal.passed_over
+        notes.append(f"{p.case_id} ({p.distance:.4f}) is nearer but its task is "
+                     f"{p.features['TaskCategory'].case}, not {query.task_category}: not reused")
     if args.json:
         print(json.dumps(to_json(retriever.query_values, matches, notes), ensure_ascii=False))
     else:
         _print_tables(query, retriever.query_values, matches, notes)
     return 0
+
+
+def world_beliefs(name: str, context: Context) -> WorldFacts:
+    """What a run's robot believes at the start, from the world file alone (no physics):
+    the speaker placed where the context says, as a run places them."""
+    from sim.world import load
+
+    try:
+        w = load(name)
+    except IdroError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - any unreadable world file is bad input
+        raise IdroError(f"cannot read the world {name!r} ({exc}); use --world default") from exc
+    objects = tuple(ObjectFact(o.id, o.kind, o.state, o.shape, w.room_at(o.position[0], o.position[1]),
+                               o.mass, o.hot) for o in w.objects)
+    doors = tuple(DoorFact(d.id, d.rooms, d.open) for d in w.doors)
+    people = {p.id: p.room for p in w.people}
+    rooms = tuple(r.name for r in w.rooms)
+    if context.location in rooms:
+        people[context.user] = context.location
+    return WorldFacts(rooms, objects, doors, people, w.room_at(w.robot[0], w.robot[1]))
 
 
 def _user_room(user: str, world: str) -> str:

@@ -6,52 +6,8 @@
 (defglobal ?*fresh-memory-seconds* = 300)
 
 ;;; ---- the command adapts the retrieved case ----------------------------------------------------
-
-;;; The closest case may handle another object or state than the command names (Fig. 4: the
-;;; query says Coke/Can, the closest case Cup/Glass): adopt the command's.
-(defrule set-object-from-command
-  (declare (salience 70))
-  (query (obj ?qk) (state ?qs))
-  (case (obj ?ck) (state ?cs))
-  (test (or (and (neq ?qk "") (neq ?qk ?ck)) (and (neq ?qs "") (neq ?qs ?cs))))
-  (not (decision (rule "set-object-from-command")))
-  =>
-  (bind ?k (if (eq ?qk "") then ?ck else ?qk))
-  (bind ?s (if (eq ?qs "") then ?cs else ?qs))
-  (assert (decision (model "task") (rule "set-object-from-command") (kind "set-object")
-    (change (str-cat ?ck "/" ?cs " -> " ?k "/" ?s))
-    (why (str-cat "the command asks for " ?k (if (eq ?s "") then "" else (str-cat " (" ?s ")"))
-                  "; the case was written for " ?ck "/" ?cs))
-    (args "obj" ?k "state" ?s) (priority 70))))
-
-;;; The closest case may be for another place than the command names ("close the kitchen
-;;; door" retrieves the bedroom door's case): every sub-task target and action value that
-;;; names the case's place, or its door, names the commanded place instead.
-(defrule retarget-to-commanded-place
-  (declare (salience 69))
-  (query (target ?qt&~""))
-  (case-feature (name "Target") (value ?ct&~""&~?qt))
-  (or (subtask (target ?ct)) (subtask (target ?dt&:(eq ?dt (str-cat "door:" ?ct)))))
-  (not (decision (rule "retarget-to-commanded-place")))
-  =>
-  (assert (decision (model "task") (rule "retarget-to-commanded-place") (kind "retarget")
-    (change (str-cat "target " ?ct " -> " ?qt))
-    (why (str-cat "the command is about the " ?qt "; the case was written for the " ?ct))
-    (args "from" ?ct "to" ?qt) (priority 69))))
-
-;;; A guiding case for another person ("guide the guest" retrieves the daughter's case): the
-;;; person the case finds first is the one the command names.
-(defrule retarget-to-commanded-person
-  (declare (salience 69))
-  (query (category "Guiding") (person ?qp&~""))
-  (subtask (id ?id) (name "Find_object") (target ?cp&~?qp&~"user"&~""))
-  (not (subtask (id ?e&:(< ?e ?id)) (name "Find_object")))
-  (not (decision (rule "retarget-to-commanded-person")))
-  =>
-  (assert (decision (model "task") (rule "retarget-to-commanded-person") (kind "retarget")
-    (change (str-cat "person " ?cp " -> " ?qp))
-    (why (str-cat "the command asks to guide the " ?qp "; the case was written for the " ?cp))
-    (args "from" ?cp "to" ?qp) (priority 69))))
+;;; The query's object, state, place, destination and person are bound into the case before
+;;; these rules run (engine/reuse/roles.py): one mechanism for every role and task category.
 
 ;;; ---- what the robot already knows: skip searching -------------------------------------------
 
@@ -70,101 +26,8 @@
                   ?*fresh-memory-seconds* " s)"))
     (args "subtask" (str-cat ?id)) (key ?id))))
 
-;;; ---- the route: where each Move_to_location starts and ends, which doors it crosses --------
-
-(defrule passage-through-door
-  (declare (salience 60))
-  (door (id ?d) (room-a ?a) (room-b ?b))
-  =>
-  (assert (passage (door ?d) (from ?a) (to ?b)))
-  (assert (passage (door ?d) (from ?b) (to ?a))))
-
-(defrule leg-to-room
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target ?t))
-  (room (id ?t))
-  =>
-  (assert (leg-target (subtask ?id) (room ?t))))
-
-(defrule leg-to-user
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target "user"))
-  (context (user ?u))
-  (person (id ?u) (room ?r))
-  =>
-  (assert (leg-target (subtask ?id) (room ?r))))
-
-(defrule leg-to-user-where-the-context-says
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target "user"))
-  (context (user ?u) (location ?r&~""))
-  (not (person (id ?u)))
-  =>
-  (assert (leg-target (subtask ?id) (room ?r))))
-
-;;; A target naming the case's object means the plan's object (it may have been adapted).
-(defrule leg-to-handled-object
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target ?t))
-  (case (obj ?t&~""))
-  (plan-object (kind ?k) (state ?s))
-  (thing (kind ?k) (state ?s) (room ?r))
-  =>
-  (assert (leg-target (subtask ?id) (room ?r))))
-
-;;; The world has the object only in another state (a can for the case's glass): go there.
-(defrule leg-to-handled-object-in-another-state
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target ?t))
-  (case (obj ?t&~""))
-  (plan-object (kind ?k) (state ?s))
-  (not (thing (kind ?k) (state ?s)))
-  (thing (kind ?k) (room ?r))
-  =>
-  (assert (leg-target (subtask ?id) (room ?r))))
-
-(defrule leg-to-other-object
-  (declare (salience 60))
-  (subtask (id ?id) (name "Move_to_location") (target ?t&~"user"&~""))
-  (not (case (obj ?t)))
-  (not (room (id ?t)))
-  (thing (kind ?t) (room ?r))
-  =>
-  (assert (leg-target (subtask ?id) (room ?r))))
-
-(defrule leg-starts-where-the-robot-is
-  (declare (salience 58))
-  (leg-target (subtask ?id) (room ?to))
-  (not (leg-target (subtask ?p&:(< ?p ?id))))
-  (robot (room ?from&~""))
-  =>
-  (assert (leg (subtask ?id) (from ?from) (to ?to))))
-
-(defrule leg-starts-where-the-last-leg-ended
-  (declare (salience 58))
-  (leg-target (subtask ?id) (room ?to))
-  (leg-target (subtask ?p&:(< ?p ?id)) (room ?from))
-  (not (leg-target (subtask ?q&:(and (< ?q ?id) (> ?q ?p)))))
-  =>
-  (assert (leg (subtask ?id) (from ?from) (to ?to))))
-
-(defrule door-on-a-direct-leg
-  (declare (salience 56))
-  (leg (subtask ?id) (from ?a) (to ?b&~?a))
-  (passage (door ?d) (from ?a) (to ?b))
-  =>
-  (assert (leg-door (subtask ?id) (door ?d) (hop 1))))
-
-;;; No door joins the two rooms: the route goes through a room between them (a hall).
-(defrule doors-on-a-leg-through-a-hall
-  (declare (salience 56))
-  (leg (subtask ?id) (from ?a) (to ?b&~?a))
-  (not (passage (from ?a) (to ?b)))
-  (passage (door ?d1) (from ?a) (to ?m&~?b))
-  (passage (door ?d2) (from ?m) (to ?b))
-  =>
-  (assert (leg-door (subtask ?id) (door ?d1) (hop 1)))
-  (assert (leg-door (subtask ?id) (door ?d2) (hop 2))))
+;;; ---- the route: engine/reuse/routes.py computes each Move_to_location's leg and the doors it
+;;; crosses (leg, leg-door facts); the task model decides what a closed door on the way means.
 
 ;;; A closed door on the way: open it first, once, before the first leg that crosses it,
 ;;; and in the order the route meets the doors.

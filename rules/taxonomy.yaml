@@ -105,7 +105,7 @@ actions:
   # ---- sound ----------------------------------------------------------------------------
   LocalizeSoundSource: {category: sound, verification: sound, kind: perception, executed_by: robot,
                        params: {}, description: "Turn toward the direction a voice comes from."}
-  MeasureNoiseLevel:  {category: sound, verification: sound, kind: perception, executed_by: robot,
+  MeasureNoiseLevel:  {category: sound, verification: sound, kind: perception, executed_by: robot, unsupported: "the simulation models no ambient sound (only where a speaker's voice comes from); the noise level is the context's",
                        params: {}, description: "Measure the ambient noise (calm, normal, noisy)."}
   # ---- force / tactile ------------------------------------------------------------------
   CheckGripForce:     {category: force-tactile, verification: force-tactile, kind: perception, executed_by: robot,

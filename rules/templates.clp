@@ -91,8 +91,6 @@
 ;;; Derived facts: the user model's age group; what a leg of the route crosses (a passage is
 ;;; a door seen from one side); what shape the handled object has (vision, else world model).
 (deftemplate age-group (slot user) (slot group))      ; child | adult | elderly | guest | unknown
-(deftemplate passage (slot door) (slot from) (slot to))
-(deftemplate leg-target (slot subtask (type INTEGER)) (slot room))
 (deftemplate leg (slot subtask (type INTEGER)) (slot from) (slot to))
 (deftemplate leg-door (slot subtask (type INTEGER)) (slot door) (slot hop (type INTEGER)))
 (deftemplate known-shape (slot kind) (slot state) (slot shape) (slot source))

@@ -8,23 +8,19 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
-from sim.act_manip import (
-    handle_point,
-    held_object,
-    reach,
-    solve_at,
-    stow,
-)
-from sim.act_move import number
-from sim.core import ActionFailed, Sim, quat_to_mat
-from sim.targets import door_side, located_object, resolve
+from sim.core import ActionFailed, Sim
+from sim.reach import extent_along, held_object, reach, solve_at, stow
+from sim.registry import handler, number
+from sim.targets import door_side, handle_point, located_object, resolve
 
 
 # ---- push and pull ----------------------------------------------------------------------
+@handler("PushWithArm")
 def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return _push_pull(sim, req, +1.0)
 
 
+@handler("PullWithArm")
 def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return _push_pull(sim, req, -1.0)
 
@@ -41,14 +37,14 @@ def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
     if sign < 0:
         obj = held_object(sim)
     else:
-        if sim.holding:
-            raise ActionFailed(f"holding {sim.holding}: put it down before pushing")
+        if sim.arm.holding:
+            raise ActionFailed(f"holding {sim.arm.holding}: put it down before pushing")
         obj = located_object(sim, req)
         pos = sim.obj_pos(obj)
         x, y, _ = sim.base_pose()
         yaw = math.atan2(pos[1] - y, pos[0] - x)
         # grasp point's forward distance when the closed fingertips touch the near face
-        contact = math.hypot(pos[0] - x, pos[1] - y) - depth_along(sim, obj, yaw) - FINGERTIP
+        contact = math.hypot(pos[0] - x, pos[1] - y) - extent_along(sim, obj, yaw) - FINGERTIP
         height = max(float(pos[2]), 0.3)
         face = max(contact - 0.08, 0.3)
         q = arm.solve(face, height)
@@ -72,22 +68,12 @@ def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
             pass  # the measured displacement below decides
     sim.settle(0.3)
     moved = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
-    sim.seen_at[obj] = sim.obj_pos(obj)
+    sim.belief.seen_at[obj] = sim.obj_pos(obj)
     if sign > 0:
         stow(sim)
     if moved < 0.5 * distance:
         raise ActionFailed(f"{obj} moved only {moved:.2f} m of {distance:.2f} m", moved=round(moved, 3))
     return {"object": obj, "moved": round(moved, 3)}
-
-
-def depth_along(sim: Sim, obj: str, yaw: float) -> float:
-    """Half the object's extent along a horizontal heading (its near face's distance)."""
-    o = sim.objects[obj]
-    if o.shape != "box":
-        return o.size[0]
-    heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-    rot = quat_to_mat(sim.data.body(obj).xquat)
-    return float(np.abs(rot.T @ heading) @ np.array(o.size))
 
 
 def _extend_arm(sim: Sim, start: float, goal: float, height: float) -> None:
@@ -105,6 +91,7 @@ def _extend_arm(sim: Sim, start: float, goal: float, height: float) -> None:
 
 
 # ---- doors ------------------------------------------------------------------------------
+@handler("SwingDoor")
 def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     want_open = req.value.strip().lower() not in ("close", "closed", "shut")
     name = req.target if req.target.startswith("door:") else _nearest_door(sim)
@@ -148,6 +135,7 @@ def _nearest_door(sim: Sim) -> str:
     return f"door:{door.id}"
 
 
+@handler("CheckDoorState")
 def check_door_state(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     name = req.target if req.target.startswith("door:") else _nearest_door(sim)
     t = resolve(sim, req, name=name)
@@ -161,25 +149,26 @@ def check_door_state(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 # ---- pouring and sensing ----------------------------------------------------------------
+@handler("Pour")
 def pour(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     container = held_object(sim)
-    if container not in sim.water:
+    state = sim.pour
+    if container not in state.water:
         raise ActionFailed(f"{container} holds no liquid")
     target = resolve(sim, req, name=req.value or req.target or "plant")
     above = (target.point[0], target.point[1], max(target.point[2] + 0.45, 0.75))
     yaw, q = solve_at(sim, above)
     reach(sim, yaw, q, speed=0.6)
-    level0 = sim.water[container]
-    sim.pour_flow = 0.0
-    sim.pouring = (container, target.id)
+    level0 = state.water[container]
+    state.flow, state.active = 0.0, (container, target.id)
     try:
         sim.move_arm({"wrist_roll": 1.3}, speed=0.8, tol=0.15)
         sim.settle(2.0)
         sim.move_arm({"wrist_roll": 0.0}, speed=0.8, tol=0.15)
     finally:
-        sim.pouring = None
+        state.active = None
     stow(sim)
-    level = sim.water[container]
+    level = state.water[container]
     if level >= level0:
         raise ActionFailed(f"nothing poured: the opening was not over {target.id}",
                            level=round(level, 3))
@@ -187,20 +176,10 @@ def pour(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             "level": round(level, 3)}
 
 
+@handler("CheckQuantityWater")
 def check_quantity_water(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    container = sim.holding if sim.holding in sim.water else located_object(sim, req)
-    if container not in sim.water:
+    water = sim.pour.water
+    container = sim.arm.holding if sim.arm.holding in water else located_object(sim, req)
+    if container not in water:
         raise ActionFailed(f"{container} holds no liquid")
-    return {"container": container, "level": round(sim.water[container], 3)}
-
-
-
-
-HANDLERS = {
-    "PushWithArm": push_with_arm,
-    "PullWithArm": pull_with_arm,
-    "SwingDoor": swing_door,
-    "CheckDoorState": check_door_state,
-    "Pour": pour,
-    "CheckQuantityWater": check_quantity_water,
-}
+    return {"container": container, "level": round(water[container], 3)}

@@ -4,47 +4,26 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import mujoco
 import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
-from sim.act_move import RAY_GROUPS
 from sim.core import ActionFailed, Sim, quat_to_mat
-from sim.targets import door_side, in_base_frame, located_object, resolve, top_spot
+from sim.perception import surface_below
+from sim.reach import MAX_OPEN, half_width, held_object, reach, solve_at, stow
+from sim.registry import handler
+from sim.state import ArmPlan
+from sim.targets import handle_point, in_base_frame, located_object, resolve, top_spot
 
-MAX_OPEN = 0.08  # per finger
-RETRACT_FORWARD = 0.30
 HAND_TOLERANCE = 0.1
 
 
 # ---- arm planning -----------------------------------------------------------------------
-def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:
-    """Base yaw that puts `point` in the arm's plane, and joints reaching it (`back` m short)."""
-    x, y, _ = sim.base_pose()
-    yaw = math.atan2(point[1] - y, point[0] - x)
-    forward = math.hypot(point[0] - x, point[1] - y) - back
-    q = arm.solve(forward, float(point[2]), pitch)
-    if q is None:
-        raise ActionFailed("out of reach", forward=round(forward, 3), height=round(float(point[2]), 3))
-    return yaw, q
-
-
-def half_width(sim: Sim, obj: str) -> float:
-    """Half the object's extent across the gripper's closing axis (world-horizontal lateral)."""
-    o = sim.objects[obj]
-    if o.shape != "box":
-        return o.size[0]
-    _, _, yaw = sim.base_pose()
-    lateral = np.array([-math.sin(yaw), math.cos(yaw), 0.0])
-    rot = quat_to_mat(sim.data.body(obj).xquat)
-    return float(np.abs(rot.T @ lateral) @ np.array(o.size))
-
-
 def _arm_goal_for(sim: Sim, req: ActionRequest) -> tuple[str, tuple[float, float, float], str]:
     """What the arm should reach for this request: (kind, point, id)."""
     target_name = req.target or ""
-    if sim.holding and target_name:
+    holding = sim.arm.holding
+    if holding and target_name:
         t = resolve(sim, req)
         if t.kind == "person":
             return "hand", t.point, t.id
@@ -53,83 +32,50 @@ def _arm_goal_for(sim: Sim, req: ActionRequest) -> tuple[str, tuple[float, float
         if t.kind == "place":  # the held object's centre just above the top, not in it
             x, y, _ = sim.base_pose()
             px, py = top_spot(t.rect, x, y) if t.rect is not None else t.point[:2]
-            return "place", (px, py, t.point[2] + sim.objects[sim.holding].half_height + 0.03), t.id
+            return "place", (px, py, t.point[2] + sim.objects[holding].half_height + 0.03), t.id
     if target_name.startswith("door:"):
         t = resolve(sim, req)
         return "door", handle_point(sim, t.id), t.id
     obj = located_object(sim, req)
-    return "grasp", tuple(sim.seen_at[obj]), obj
+    return "grasp", tuple(sim.belief.seen_at[obj]), obj
 
 
-def handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
-    """The handle's face on the robot's side of the panel."""
-    handle = sim.site_pos(f"handle_{door}")
-    rot = sim.data.body(f"door_{door}").xmat.reshape(3, 3)
-    normal = rot[:, 1] * door_side(sim, door)
-    p = handle + normal * 0.06
-    return (float(p[0]), float(p[1]), float(p[2]))
-
-
+@handler("InvokeArmMotionPlanner")
 def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     kind, point, ident = _arm_goal_for(sim, req)
     yaw, goal = solve_at(sim, point)
     _, pre = solve_at(sim, point, back=0.10)
-    sim.arm_plan = {"yaw": {"yaw": yaw}, "pre": pre, "goal": goal}
-    sim.arm_goal = kind
+    sim.arm.plan = ArmPlan(kind, yaw, pre, goal)
     if kind == "grasp":
-        sim.located = ident
+        sim.belief.located = ident
     return {"plan": kind, "for": ident, "forward": round(in_base_frame(sim, point)[0], 3),
             "height": round(point[2], 3)}
 
 
-def _ensure_plan(sim: Sim, req: ActionRequest) -> None:
-    if sim.arm_plan is None:
+def _ensure_plan(sim: Sim, req: ActionRequest) -> ArmPlan:
+    if sim.arm.plan is None:
         invoke_arm_motion_planner(sim, req)
+    assert sim.arm.plan is not None
+    return sim.arm.plan
 
 
-def _via_retract(sim: Sim, height: float, speed: float = 1.0) -> None:
-    """Lift the gripper close to the base before reaching out or folding (clears counters)."""
-    q = arm.solve(RETRACT_FORWARD, min(max(height, 0.55), 1.15))
-    if q is not None:
-        sim.move_arm(q, speed=speed)
-
-
-def stow(sim: Sim, speed: float = 1.0) -> None:
-    if sim.arm_stowed():
-        return
-    _, height = arm.forward_kinematics(sim.arm_q())
-    forward, _ = arm.forward_kinematics(sim.arm_q())
-    if forward > RETRACT_FORWARD + 0.05:
-        _via_retract(sim, height + 0.05, speed)
-    sim.move_arm(dict(arm.STOW), speed=speed)
-
-
-def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: Any) -> None:
-    """From wherever the arm is: face `yaw`, come in via the retract pose, move to `q`."""
-    forward, height = arm.forward_kinematics(sim.arm_q())
-    sim.turn_to(yaw)
-    _, goal_h = arm.forward_kinematics(q)
-    if forward < RETRACT_FORWARD + 0.05:
-        _via_retract(sim, max(height, goal_h) + 0.05, speed)
-    sim.move_arm(q, speed=speed, **kw)
-
-
+@handler("MoveArm")
 def move_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if req.value.strip().lower() in ("stow", "home", "fold"):
         stow(sim)
         return {"stowed": True}
-    _ensure_plan(sim, req)
-    plan = sim.arm_plan
-    assert plan is not None
-    reach(sim, plan["yaw"]["yaw"], plan["pre"])
-    return {"pose": "pre-" + sim.arm_goal}
+    plan = _ensure_plan(sim, req)
+    reach(sim, plan.yaw, plan.pre)
+    return {"pose": "pre-" + plan.kind}
 
 
+@handler("StowArm")
 def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     stow(sim)
-    return {"stowed": True, "holding": sim.holding}
+    return {"stowed": True, "holding": sim.arm.holding}
 
 
+@handler("CalculateGraspType")
 def calculate_grasp_type(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = located_object(sim, req)
     shape = sim.objects[obj].shape
@@ -147,19 +93,18 @@ def straddles(sim: Sim, obj: str, opening: float) -> bool:
     return lateral_ok and along_ok and vertical_ok
 
 
+@handler("PreshapeGripper")
 def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    if sim.holding:
-        raise ActionFailed(f"already holding {sim.holding}")
+    if sim.arm.holding:
+        raise ActionFailed(f"already holding {sim.arm.holding}")
     obj = located_object(sim, req)
-    _ensure_plan(sim, req)
-    plan = sim.arm_plan
-    assert plan is not None
+    plan = _ensure_plan(sim, req)
     half = half_width(sim, obj)
     opening = half + 0.02
     if opening > MAX_OPEN:
         raise ActionFailed(f"{obj} is too wide for the gripper ({2 * half:.2f} m)")
     sim.set_fingers(opening, 0.4)
-    reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
+    reach(sim, plan.yaw, plan.goal, speed=0.5)
     sim.settle(0.2)
     if not straddles(sim, obj, sim.finger_gap() / 2):
         raise ActionFailed("gripper not aligned",
@@ -167,15 +112,16 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return {"opening": round(2 * opening, 3), "object": obj, "aligned": True}
 
 
+@handler("Grasp", "GraspCylinder", "GraspBox")
 def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    if sim.holding:
-        raise ActionFailed(f"already holding {sim.holding}")
+    if sim.arm.holding:
+        raise ActionFailed(f"already holding {sim.arm.holding}")
     obj = located_object(sim, req)
-    plan = sim.arm_plan
+    plan = sim.arm.plan
     if plan is not None and not straddles(sim, obj, sim.finger_gap() / 2):
         # after a slip or a miss: open again and come back to the planned grasp pose
         sim.set_fingers(min(half_width(sim, obj) + 0.02, MAX_OPEN), 0.4)
-        reach(sim, plan["yaw"]["yaw"], plan["goal"], speed=0.5)
+        reach(sim, plan.yaw, plan.goal, speed=0.5)
     b = sim.obj_ids[obj]
     slip = sim.faults.take("slip")
     geoms = [g for g in range(sim.model.ngeom) if sim.model.geom_bodyid[g] == b]
@@ -209,31 +155,26 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         for g, friction, priority in saved:
             sim.model.geom_friction[g] = friction
             sim.model.geom_priority[g] = priority
-    sim.holding = obj
-    sim.belief[obj] = "held"
-    sim.arm_plan = None
+    sim.arm.holding = obj
+    sim.belief.room[obj] = "held"
+    sim.arm.plan = None
     return {"object": obj, "grip": round(gap, 3), "lifted": round(float(rose), 3)}
 
 
 def _release_hold(sim: Sim) -> str:
-    obj = sim.holding
+    obj = sim.arm.holding
     assert obj is not None
     sim.unweld(f"hold_{obj}")
-    sim.holding = None
-    sim.last_released = obj
+    sim.arm.holding = None
+    sim.arm.last_released = obj
     return obj
-
-
-def held_object(sim: Sim) -> str:
-    if not sim.holding:
-        raise ActionFailed("not holding anything")
-    return sim.holding
 
 
 # ---- hand over, put down, throw ---------------------------------------------------------
 MANNERS = {"normally": (1.0, 0.0, 0.0), "politely": (0.5, 1.0, 0.0), "carefully": (0.35, 0.5, 0.12)}
 
 
+@handler("HandOver")
 def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = held_object(sim)
     t = resolve(sim, req, name=req.target if req.target else "user")
@@ -260,24 +201,21 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     stow(sim, speed)
     sim.settle(0.3)
     dist = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
-    sim.belief[obj] = f"with {t.id}"
-    sim.handed[obj] = t.id
+    sim.belief.room[obj] = f"with {t.id}"
+    sim.people.handed[obj] = t.id
     sim.follow(None)
     if dist > HAND_TOLERANCE:
         raise ActionFailed(f"{obj} did not stay at {t.id}'s hand", at_hand=round(dist, 3))
     return {"object": obj, "to": t.id, "at_hand": round(dist, 3), "manner": req.value or "normally"}
 
 
+@handler("Release")
 def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     """Put the held object down on the surface in front of the robot (sensed by a ray)."""
     obj = held_object(sim)
     x, y, yaw = sim.base_pose()
     px, py = x + 0.58 * math.cos(yaw), y + 0.58 * math.sin(yaw)
-    geomid = np.array([-1], dtype=np.int32)
-    top = np.array([px, py, 2.5])
-    dist = mujoco.mj_ray(sim.model, sim.data, top, np.array([0.0, 0.0, -1.0]), RAY_GROUPS, 1,
-                         sim.obj_ids[obj], geomid)
-    surface = 0.0 if dist < 0 else 2.5 - dist
+    surface = surface_below(sim, px, py, ignore=sim.obj_ids[obj])
     point = (px, py, surface + sim.objects[obj].half_height + 0.015)
     yaw_, q = solve_at(sim, point)
     reach(sim, yaw_, q, speed=0.5)
@@ -291,8 +229,8 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     stow(sim)
     sim.settle(0.5)
     pos = sim.obj_pos(obj)
-    sim.seen_at[obj] = pos
-    sim.belief[obj] = sim.world.room_at(pos[0], pos[1])
+    sim.belief.seen_at[obj] = pos
+    sim.belief.room[obj] = sim.world.room_at(pos[0], pos[1])
     info = stability(sim, obj)
     if not info["stable"]:
         raise ActionFailed(f"{obj} fell over", **info)
@@ -308,14 +246,16 @@ def stability(sim: Sim, obj: str) -> dict[str, Any]:
     return {"stable": tilt < 20 and speed < 0.05, "tilt": round(tilt, 1), "speed": round(speed, 3)}
 
 
+@handler("CheckStability")
 def check_stability(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    obj = sim.last_released or located_object(sim, req)
+    obj = sim.arm.last_released or located_object(sim, req)
     info = stability(sim, obj)
     if not info["stable"]:
         raise ActionFailed(f"{obj} is not stable", **info)
     return {"object": obj, **info}
 
 
+@handler("ThrowObject")
 def throw_object(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = held_object(sim)
     t = resolve(sim, req, name=req.target or "wastebasket")
@@ -344,13 +284,14 @@ def throw_object(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     cx, cy = basket.position
     sx, sy, h = basket.size
     inside = abs(pos[0] - cx) < sx / 2 and abs(pos[1] - cy) < sy / 2 and pos[2] < h
-    sim.seen_at[obj] = pos
-    sim.belief[obj] = sim.world.room_at(pos[0], pos[1])
+    sim.belief.seen_at[obj] = pos
+    sim.belief.room[obj] = sim.world.room_at(pos[0], pos[1])
     if not inside:
         raise ActionFailed(f"{obj} missed the {basket.id}", at=[round(float(v), 2) for v in pos])
     return {"object": obj, "in": basket.id}
 
 
+@handler("CheckGripForce")
 def check_grip_force(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = held_object(sim)
     left, right = sim.pads_touch(obj)
@@ -359,6 +300,7 @@ def check_grip_force(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return {"object": obj, "grip": round(sim.finger_gap(), 3)}
 
 
+@handler("DetectContact")
 def detect_contact(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     d, m = sim.data, sim.model
     touching = set()
@@ -370,21 +312,3 @@ def detect_contact(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if not touching:
         raise ActionFailed("no contact")
     return {"contact": sorted(touching)}
-
-
-HANDLERS = {
-    "CalculateGraspType": calculate_grasp_type,
-    "InvokeArmMotionPlanner": invoke_arm_motion_planner,
-    "MoveArm": move_arm,
-    "StowArm": stow_arm,
-    "PreshapeGripper": preshape_gripper,
-    "Grasp": grasp,
-    "GraspCylinder": grasp,
-    "GraspBox": grasp,
-    "HandOver": hand_over,
-    "Release": release,
-    "ThrowObject": throw_object,
-    "CheckStability": check_stability,
-    "CheckGripForce": check_grip_force,
-    "DetectContact": detect_contact,
-}

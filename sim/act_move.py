@@ -164,6 +164,76 @@ def turn_toward(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return {"yaw": round(math.degrees(sim.base_pose()[2]), 1)}
 
 
+# ---- following an edge ------------------------------------------------------------------
+ALONG_CLEARANCE = 0.42  # m from the edge to the base centre: the inflated footprint and a margin
+ALONG_MIN = 0.3  # m: a free stretch shorter than this is no edge to follow
+
+
+@handler("GoAlong")
+def go_along(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+    """Drive along the side of a piece of furniture, or a room's wall (VALUE: a furniture id,
+    a room, or `wall` for the robot's room), ALONG_CLEARANCE off it: to the near end of the
+    longest free stretch of the nearest side (A*, as Navigation), then straight to its far end."""
+    name = (req.value or req.target).strip()
+    grid = sim.grid()
+    x, y, _ = sim.base_pose()
+    stretches = [s for side in _sides(sim, name) if (s := _free_stretch(grid, side)) is not None]
+    if not stretches:
+        raise ActionFailed(f"no free floor along {name}")
+
+    def near_end(s: tuple[tuple[float, float], tuple[float, float]]) -> float:
+        return min(math.hypot(p[0] - x, p[1] - y) for p in s)
+
+    a, b = min(stretches, key=near_end)
+    if math.hypot(b[0] - x, b[1] - y) < math.hypot(a[0] - x, a[1] - y):
+        a, b = b, a
+    ensure_stowed(sim)
+    path, _ = plan_to(sim, Target("room", name, (a[0], a[1], 0.0), 0.0, sim.world.room_at(*a)))
+    sim.drive(path)
+    travelled = sim.drive([path[-1], b], speed=0.4)
+    return {"along": name, "travelled": round(travelled, 2), "from": [round(v, 2) for v in a],
+            "to": [round(v, 2) for v in b], "room": sim.robot_room()}
+
+
+Side = tuple[tuple[float, float], tuple[float, float]]
+
+
+def _sides(sim: Sim, name: str) -> list[Side]:
+    """The lines ALONG_CLEARANCE off each side of furniture `name` (outside), or of a room's
+    walls (inside)."""
+    c = ALONG_CLEARANCE
+    furniture = next((f for f in sim.world.furniture if f.id == name), None)
+    if furniture is not None:
+        x0, y0, x1, y1 = furniture.rect
+        return [((x0, y0 - c), (x1, y0 - c)), ((x0, y1 + c), (x1, y1 + c)),
+                ((x0 - c, y0), (x0 - c, y1)), ((x1 + c, y0), (x1 + c, y1))]
+    room_name = sim.robot_room() if name in ("wall", "walls", "") else name
+    room = next((r for r in sim.world.rooms if r.name == room_name), None)
+    if room is None:
+        raise ActionFailed(f"nothing called {name!r} to go along (a furniture id, a room or 'wall')")
+    x0, y0, x1, y1 = room.rect
+    return [((x0, y0 + c), (x1, y0 + c)), ((x0, y1 - c), (x1, y1 - c)),
+            ((x0 + c, y0), (x0 + c, y1)), ((x1 - c, y0), (x1 - c, y1))]
+
+
+def _free_stretch(grid, side: Side) -> Side | None:
+    """The longest run of free cells along `side`, or None when none is ALONG_MIN long."""
+    (ax, ay), (bx, by) = side
+    length = math.hypot(bx - ax, by - ay)
+    n = max(2, int(length / grid.cell) + 1)
+    best, run = None, None
+    for k in range(n):
+        t = k / (n - 1)
+        p = (ax + (bx - ax) * t, ay + (by - ay) * t)
+        if grid.free(*p):
+            run = (run[0], p) if run else (p, p)
+            if best is None or math.dist(*run) > math.dist(*best):
+                best = run
+        else:
+            run = None
+    return best if best is not None and math.dist(*best) >= ALONG_MIN else None
+
+
 @handler("GoForward")
 def go_forward(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return _go_straight(sim, number(req.value, 0.5))

@@ -6,8 +6,13 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from engine.errors import IdroError
+from engine.scenario import _FAULT_NEEDS as FAULT_NEEDS
+from engine.scenario import FAULT_KINDS
 
-KINDS = ("action", "slip", "blocked_path", "moved_object", "missing_object", "stuck_door")
+# the scenario format's kinds and the field each needs (one list: engine/scenario.py), plus
+# the `{action: NAME, times: N}` form
+KINDS = ("action", *FAULT_KINDS)
+_FIELDS = {"object": "obj", "door": "door"}  # a scenario's field -> Fault's attribute
 
 
 @dataclass
@@ -62,7 +67,7 @@ def parse(raw: Sequence[Mapping[str, Any]]) -> Faults:
         kind = str(entry.get("kind", "action" if "action" in entry else ""))
         if kind not in KINDS:
             raise IdroError(f"{where}: unknown fault kind {kind!r}; known kinds: "
-                            f"{', '.join(KINDS)} (or {{action: NAME, times: N}})")
+                            f"{', '.join(FAULT_KINDS)} (or {{action: NAME, times: N}})")
         try:
             times = int(entry.get("times", 1))
         except (TypeError, ValueError):
@@ -75,10 +80,9 @@ def parse(raw: Sequence[Mapping[str, Any]]) -> Faults:
                   after=str(entry.get("after", "")), door=str(entry.get("door", "")))
         if kind == "action" and not f.action:
             raise IdroError(f"{where}: an action fault needs `action: NAME`")
-        if kind in ("moved_object", "missing_object") and not f.obj:
-            raise IdroError(f"{where}: a {kind} fault needs `object: ID`")
-        if kind == "stuck_door" and not f.door:
-            raise IdroError(f"{where}: a stuck_door fault needs `door: ID`")
+        need = FAULT_NEEDS.get(kind)
+        if need and not getattr(f, _FIELDS[need[0]]):
+            raise IdroError(f"{where}: a {kind} fault needs `{need[0]}: {need[1]}`")
         if kind in ("missing_object", "stuck_door") and "times" not in entry:
             f.times = 1 << 30
         out.append(f)

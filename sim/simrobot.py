@@ -7,19 +7,25 @@ import queue
 import threading
 import weakref
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from engine.errors import IdroError
 from engine.robot import ActionRequest, DoorFact, ObjectFact, Outcome, RobotStatus, WorldFacts
-from sim import act_household, act_manip, act_move
 from sim import faults as faults_mod
 from sim import world as world_mod
+from sim.act_manip import release
 from sim.core import CONTROL_DT, ActionFailed, Cancelled, Sim
+from sim.house import HIDDEN_GROUP, PERSON_GEOMS, PERSON_HAND, members, parking_spot
+from sim.planning import Grid, build_grid
+from sim.reach import stow
+from sim.registry import handlers
 from sim.render import Renderer
+from sim.targets import PERSON_STANDOFF
 
-HANDLERS = {**act_move.HANDLERS, **act_manip.HANDLERS, **act_household.HANDLERS}
 _STOP = object()
 _FRAMES = object()  # wake-up: serve pending snapshot requests
 
@@ -124,7 +130,7 @@ class SimRobot:
     def _execute(self, req: ActionRequest) -> Outcome:
         sim = self.sim
         t0 = sim.sim_time
-        handler = HANDLERS.get(req.action)
+        handler = handlers().get(req.action)
         if handler is None:
             return Outcome(False, f"not supported by this robot: {req.action}", {}, 0.0)
         injected = sim.faults.injected_failure(req.action, req.value)
@@ -180,9 +186,9 @@ class SimRobot:
             sim = self.sim
             objects = tuple(
                 ObjectFact(o.id, o.kind, o.state, o.shape,
-                           sim.belief.get(o.id, "") if sim.holding != o.id else sim.robot_room(),
-                           o.mass, o.hot, sim.holding == o.id)
-                for o in sim.world.objects if o.id not in sim.handed)  # handed: the person's now
+                           sim.belief.room.get(o.id, "") if sim.arm.holding != o.id else sim.robot_room(),
+                           o.mass, o.hot, sim.arm.holding == o.id)
+                for o in sim.world.objects if o.id not in sim.people.handed)  # the person's now
             doors = tuple(DoorFact(d.id, d.rooms, abs(sim.q(f"door_{d.id}")) > 0.5)
                           for d in sim.world.doors)
             people = {p.id: sim.person_room(p.id) for p in sim.world.people}
@@ -190,13 +196,20 @@ class SimRobot:
                               sim.robot_room())
         return self._call(facts)
 
+    def place_person(self, person: str, room: str) -> bool:
+        """Put household member `person` in `room` (left where they are when already there):
+        a free standing spot, facing into the room, that the robot's planner reaches without
+        cutting a part of the house off. `room` "" sends them away (out of the house). False,
+        with nothing changed, for an unknown person or room (or a room with no such spot)."""
+        return self._call(lambda: _place_person(self.sim, person, room))
+
     def status(self) -> RobotStatus:
         def st() -> RobotStatus:
             sim = self.sim
             x, y, yaw = sim.base_pose()
             dof = sim.model.jnt_dofadr[sim.model.joint("base_x").id]
             vel = float(np.linalg.norm(sim.data.qvel[dof:dof + 2]))
-            return RobotStatus(sim.holding, sim.arm_stowed(), vel > 0.02, sim.robot_room(),
+            return RobotStatus(sim.arm.holding, sim.arm_stowed(), vel > 0.02, sim.robot_room(),
                                (round(x, 3), round(y, 3), round(math.remainder(yaw, 2 * math.pi), 3)),
                                sim.sim_time)
         return self._call(st)
@@ -231,18 +244,18 @@ class SimRobot:
             notes = []
             try:
                 self._come_to_rest(sim)
-                if sim.holding:
-                    obj = sim.holding
+                if sim.arm.holding:
+                    obj = sim.arm.holding
                     try:
-                        act_manip.release(sim, ActionRequest("Release"))
+                        release(sim, ActionRequest("Release"))
                         notes.append(f"put down {obj}")
                     except ActionFailed:
-                        if sim.holding:
-                            sim.unweld(f"hold_{sim.holding}")
-                            sim.holding = None
+                        if sim.arm.holding:
+                            sim.unweld(f"hold_{sim.arm.holding}")
+                            sim.arm.holding = None
                         sim.set_fingers(0.05, 0.3)
                         notes.append(f"let go of {obj}")
-                act_manip.stow(sim)
+                stow(sim)
             except ActionFailed as exc:
                 return Outcome(False, exc.reason, {"done": notes}, sim.sim_time - t0)
             return Outcome(True, "", {"done": notes, "stowed": True}, sim.sim_time - t0)
@@ -285,3 +298,186 @@ def _close_ref(ref: weakref.ref[SimRobot]) -> None:
     robot = ref()
     if robot is not None:
         robot.close()
+
+
+# ---- household members: place_person ------------------------------------------------------
+PERSON_CLEARANCE = (0.25, 0.45, 0.65)  # person centre to obstacles: needed, better, best
+DOOR_CLEARANCE = 1.3  # m from a doorway's centre: nobody stands in or just by a doorway
+ROBOT_CLEARANCE = 0.75  # m from the robot's centre
+SPOT_STEP = 0.1
+SPOT_TRIES = 40
+FRONT = PERSON_HAND[0] + PERSON_STANDOFF  # where the robot stands to reach the hand, ahead
+LOST_CELLS = 25  # free grid cells a placement may cut off from the robot (a pocket, no more)
+
+
+def _place_person(sim: Sim, pid: str, room: str) -> bool:
+    world = sim.world
+    if pid not in members(world):
+        return False
+    placed = {p.id: p for p in world.people}
+    if room == "":
+        if pid in placed:
+            carried = _carried(sim, pid)
+            _pose(sim, pid, parking_spot(world, pid), 0.0, visible=False)
+            _carry(sim, pid, carried)
+            if sim.people.follower == pid:
+                sim.follow(None)
+            sim.world = replace(world, people=tuple(p for p in world.people if p.id != pid))
+        return True
+    target = next((r for r in world.rooms if r.name == room), None)
+    if target is None:
+        return False
+    if pid in placed and sim.person_room(pid) == room:
+        return True
+    carried = _carried(sim, pid)
+    spot = _free_spot(sim, pid, target, pid in placed)
+    if spot is None:
+        return False
+    _carry(sim, pid, carried)
+    if sim.people.follower == pid:
+        sim.follow(None)
+    (x, y), yaw = spot
+    person = world_mod.Person(pid, room, (x, y), math.degrees(math.remainder(yaw, 2 * math.pi)))
+    people = [p for p in world.people if p.id != pid]
+    sim.world = replace(world, people=(*people, person))
+    return True
+
+
+def _pose(sim: Sim, pid: str, xy: tuple[float, float], yaw: float, *, visible: bool) -> None:
+    """Stand `pid`'s mocap body at (x, y) facing `yaw` (rad); hidden and not colliding when away."""
+    m, d = sim.model, sim.data
+    mocap = m.body(f"person_{pid}").mocapid[0]
+    d.mocap_pos[mocap] = (xy[0], xy[1], 0.0)
+    d.mocap_quat[mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+    for kind, (contype, conaffinity, group) in PERSON_GEOMS.items():
+        g = m.geom(f"{kind}_{pid}").id
+        m.geom_contype[g], m.geom_conaffinity[g] = (contype, conaffinity) if visible else (0, 0)
+        m.geom_group[g] = group if visible else HIDDEN_GROUP
+    mujoco.mj_forward(m, d)
+
+
+def _carried(sim: Sim, pid: str) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """Objects handed to `pid` (welded to their hand), with their pose in the hand's frame."""
+    hand = sim.data.body(f"hand_{pid}")
+    out = []
+    for obj, to in sim.people.handed.items():
+        if to != pid or obj not in sim.obj_ids:
+            continue
+        b = sim.data.body(obj)
+        rel_pos = hand.xmat.reshape(3, 3).T @ (b.xpos - hand.xpos)
+        inv, rel_q = np.zeros(4), np.zeros(4)
+        mujoco.mju_negQuat(inv, hand.xquat)
+        mujoco.mju_mulQuat(rel_q, inv, b.xquat)
+        out.append((obj, rel_pos, rel_q))
+    return out
+
+
+def _carry(sim: Sim, pid: str, carried: list[tuple[str, np.ndarray, np.ndarray]]) -> None:
+    """Put what `pid` holds back in their (moved) hand, so the welds do not yank it across."""
+    if not carried:
+        return
+    m, d = sim.model, sim.data
+    hand = d.body(f"hand_{pid}")
+    for obj, rel_pos, rel_q in carried:
+        j = m.joint(obj).id
+        a, v = m.jnt_qposadr[j], m.jnt_dofadr[j]
+        d.qpos[a:a + 3] = hand.xpos + hand.xmat.reshape(3, 3) @ rel_pos
+        q = np.zeros(4)
+        mujoco.mju_mulQuat(q, hand.xquat, rel_q)
+        d.qpos[a + 3:a + 7] = q
+        d.qvel[v:v + 6] = 0
+    mujoco.mj_forward(m, d)
+
+
+def _reachable(grid: Grid, start: tuple[float, float]) -> np.ndarray:
+    """Free cells connected to `start` (4-neighbours: what A* without corner cutting reaches)."""
+    free = ~grid.blocked
+    reach = np.zeros_like(free)
+    i, j = grid.cell_of(*start)
+    if not grid.inside(i, j) or not free[i, j]:
+        return reach
+    reach[i, j] = True
+    count = 1
+    while True:
+        grow = reach.copy()
+        grow[1:, :] |= reach[:-1, :]
+        grow[:-1, :] |= reach[1:, :]
+        grow[:, 1:] |= reach[:, :-1]
+        grow[:, :-1] |= reach[:, 1:]
+        grow &= free
+        n = int(grow.sum())
+        if n == count:
+            return grow
+        reach, count = grow, n
+
+
+def _facing(grid: Grid, x: float, y: float, centre: tuple[float, float]) -> float | None:
+    """A yaw with room for the robot in front of the person: open floor ahead, into the room."""
+    inward = math.atan2(centre[1] - y, centre[0] - x)
+    best, best_score = None, -math.inf
+    for k in range(16):
+        a = inward + k * math.pi / 8
+        c, s = math.cos(a), math.sin(a)
+        if not grid.free(x + FRONT * c, y + FRONT * s):
+            continue
+        run = 0.0
+        while run < 1.5 and grid.free(x + (FRONT + run + 0.1) * c, y + (FRONT + run + 0.1) * s):
+            run += 0.1
+        score = run + 0.6 * math.cos(a - inward)
+        if score > best_score + 1e-9:
+            best, best_score = a, score
+    return best
+
+
+def _free_spot(sim: Sim, pid: str, room: world_mod.Room,
+               present: bool) -> tuple[tuple[float, float], float] | None:
+    """Find and take a standing spot for `pid` in `room`; None (pose restored) when there is none."""
+    m, d = sim.model, sim.data
+    mocap = m.body(f"person_{pid}").mocapid[0]
+    saved = (d.mocap_pos[mocap].copy(), d.mocap_quat[mocap].copy())
+    _pose(sim, pid, parking_spot(sim.world, pid), 0.0, visible=False)  # judge the house without them
+    closed = tuple(f"door_{dr.id}" for dr in sim.world.doors if abs(sim.q(f"door_{dr.id}")) < 0.5)
+    before = sim.grid(closed)  # a closed door is a way through: the robot opens it
+    bx, by, _ = sim.base_pose()
+    start = (bx, by) if before.free(bx, by) else before.nearest_free(bx, by, 0.5)
+    reach0 = _reachable(before, start) if start is not None else None
+    skip = set(sim.robot_bodies) | {m.body(f"person_{pid}").id}
+    feet = [build_grid(m, d, sim.bounds, skip, inflate) for inflate in PERSON_CLEARANCE]
+    x0, y0, x1, y1 = room.rect
+    inset = 0.05 + PERSON_CLEARANCE[0]  # half a wall and the person
+    cands = []
+    for x in np.arange(x0 + inset, x1 - inset + 1e-9, SPOT_STEP):
+        for y in np.arange(y0 + inset, y1 - inset + 1e-9, SPOT_STEP):
+            x, y = round(float(x), 3), round(float(y), 3)
+            if not feet[0].free(x, y) or math.hypot(x - bx, y - by) < ROBOT_CLEARANCE:
+                continue
+            if any(math.hypot(x - dr.at[0], y - dr.at[1]) < DOOR_CLEARANCE for dr in sim.world.doors):
+                continue
+            tier = sum(g.free(x, y) for g in feet)
+            cands.append((-tier, round(math.hypot(x - room.centre[0], y - room.centre[1]), 3), x, y))
+    cands.sort()
+    if reach0 is not None:
+        for _, _, x, y in cands[:SPOT_TRIES]:
+            yaw = _facing(before, x, y, room.centre)
+            if yaw is None:
+                continue
+            _pose(sim, pid, (x, y), yaw, visible=True)
+            after = sim.grid(closed)
+            reach1 = _reachable(after, start)  # type: ignore[arg-type]
+            if int((reach0 & ~reach1 & ~after.blocked).sum()) > LOST_CELLS:
+                continue  # they would close a passage
+            hand = sim.site_pos(f"hand_{pid}")
+            ring = sorted((g for g in ((hand[0] + PERSON_STANDOFF * math.cos(a),
+                                        hand[1] + PERSON_STANDOFF * math.sin(a))
+                                       for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
+                           if after.free(*g)),
+                          key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))  # type: ignore[index]
+            if any(reach1[after.cell_of(*g)] for g in ring[:12]):  # as act_move.plan_to tries
+                return (x, y), yaw
+    d.mocap_pos[mocap], d.mocap_quat[mocap] = saved
+    _pose(sim, pid, (float(saved[0][0]), float(saved[0][1])), _yaw_of(saved[1]), visible=present)
+    return None
+
+
+def _yaw_of(quat: np.ndarray) -> float:
+    return 2.0 * math.atan2(float(quat[3]), float(quat[0]))

@@ -45,19 +45,20 @@ def choose_object(sim: Sim, kind: str, state: str = "", *, seen_only: bool = Fal
     """The object meant by a kind: the one last perceived, else the preferred state, nearest."""
     if kind in sim.objects:
         return kind
-    seen = sim.perceived.get(kind)
-    if seen and seen not in sim.handed and (not state or sim.objects[seen].state == state):
+    seen = sim.belief.perceived.get(kind)
+    if seen and seen not in sim.people.handed and (not state or sim.objects[seen].state == state):
         return seen
-    cands = [o for o in sim.objects.values() if o.kind == kind and o.id not in sim.handed]
+    cands = [o for o in sim.objects.values() if o.kind == kind and o.id not in sim.people.handed]
     if seen_only:
-        cands = [o for o in cands if o.id in sim.perceived.values()]
+        cands = [o for o in cands if o.id in sim.belief.perceived.values()]
     if not cands:
         return None
     if state and any(o.state == state for o in cands):
         cands = [o for o in cands if o.state == state]
     x, y, _ = sim.base_pose()
-    return min(cands, key=lambda o: (math.hypot(sim.seen_at[o.id][0] - x,
-                                                sim.seen_at[o.id][1] - y), o.id)).id
+    seen_at = sim.belief.seen_at
+    return min(cands, key=lambda o: (math.hypot(seen_at[o.id][0] - x, seen_at[o.id][1] - y),
+                                     o.id)).id
 
 
 def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
@@ -93,7 +94,7 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     if name in rooms:
         if object_in_room and req.obj:
             obj = choose_object(sim, req.obj, req.state)
-            if obj is not None and sim.belief.get(obj) == name:
+            if obj is not None and sim.belief.room.get(obj) == name:
                 return object_target(sim, obj)
         cx, cy = rooms[name].centre
         return Target("room", name, (cx, cy, 0.0), 0.0, name)
@@ -129,16 +130,17 @@ def stand_spots(rect: tuple[float, float, float, float], standoff: float,
 
 
 def object_target(sim: Sim, obj: str) -> Target:
-    p = sim.seen_at[obj]
+    p = sim.belief.seen_at[obj]
     return Target("object", obj, (float(p[0]), float(p[1]), float(p[2])), GRASP_STANDOFF,
-                  sim.belief.get(obj, ""), reach=GRASP_REACH)
+                  sim.belief.room.get(obj, ""), reach=GRASP_REACH)
 
 
 def located_object(sim: Sim, req: ActionRequest) -> str:
     """The object a manipulation is about: the one located for this task, else `obj`."""
     kind = req.obj or req.target
-    if sim.located and (not kind or kind in (sim.located, sim.objects[sim.located].kind)):
-        return sim.located
+    located = sim.belief.located
+    if located and (not kind or kind in (located, sim.objects[located].kind)):
+        return located
     obj = choose_object(sim, kind, req.state) if kind else None
     if obj is None:
         raise ActionFailed(f"no object located{f' for {kind}' if kind else ''}")
@@ -151,6 +153,15 @@ def door_side(sim: Sim, door_id: str) -> float:
     x, y, _ = sim.base_pose()
     local = body.xmat.reshape(3, 3).T @ (np.array([x, y, 0.0]) - body.xpos)
     return 1.0 if local[1] > 0 else -1.0
+
+
+def handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
+    """The handle's face on the robot's side of the panel."""
+    handle = sim.site_pos(f"handle_{door}")
+    rot = sim.data.body(f"door_{door}").xmat.reshape(3, 3)
+    normal = rot[:, 1] * door_side(sim, door)
+    p = handle + normal * 0.06
+    return (float(p[0]), float(p[1]), float(p[2]))
 
 
 def door_approach(sim: Sim, door_id: str) -> tuple[float, float]:

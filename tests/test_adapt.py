@@ -153,15 +153,6 @@ def test_an_unclear_answer_asks_again_then_gives_up(models: CognitiveModels) -> 
     assert rules(models.answered(again, "yes")) == ["accept-perceived-state"]
 
 
-def test_a_command_naming_the_can_adapts_the_case_before_running(models: CognitiveModels) -> None:
-    case = fig2_case()
-    start = models.start(coke_query(state="can", text="Bring me a can of coke"), case,
-                         default_world())
-    d = only(start, "set-object-from-command")
-    assert dict(d.args) == {"obj": "coke", "state": "can"}
-    assert models.perceived(sub(case, 1), sub(case, 1).actions[1], CAN) == []
-
-
 # ---- Fig. 7 steps 11-12: grasp type from the shape; only two grippers ------------------------
 
 def test_grasp_type_is_cylinder_and_grasp_becomes_grasp_cylinder(models: CognitiveModels) -> None:
@@ -467,28 +458,6 @@ def door_case(room: str = "bedroom") -> Case:
     )
 
 
-def test_a_case_for_another_door_is_retargeted_to_the_commanded_one(models: CognitiveModels) -> None:
-    from engine.reuse.plan import Plan
-
-    query = Query("close the kitchen door", "ClosingDoor", "door", target="kitchen",
-                  context=Context("father", "bedroom", "09:00", "calm"))
-    decisions = models.start(query, door_case("bedroom"), default_world())
-    d = only(decisions, "retarget-to-commanded-place")
-    assert (d.model, d.kind, dict(d.args)) == ("task", "retarget", {"from": "bedroom", "to": "kitchen"})
-    plan = Plan.from_case(door_case("bedroom"))
-    plan.apply(d)
-    assert [st.target for st in plan.subtasks] == ["door:kitchen", "door:kitchen"]
-    assert plan.subtasks[1].actions[0].value == "door:kitchen"
-    assert plan.subtasks[1].actions[1].value == "close"  # not a place: untouched
-
-
-def test_the_same_place_is_not_retargeted(models: CognitiveModels) -> None:
-    query = Query("close the bedroom door", "ClosingDoor", "door", target="bedroom",
-                  context=Context("father", "bedroom", "09:00", "calm"))
-    decisions = models.start(query, door_case("bedroom"), default_world())
-    assert "retarget-to-commanded-place" not in rules(decisions)
-
-
 def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: CognitiveModels) -> None:
     case = replace(fig2_case(), object_state="", container="")  # as a taught case names it
     models.start(coke_query("father"), case, default_world())
@@ -500,15 +469,3 @@ def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: 
     assert "typed-grasp-for-two-grippers" in rules(grasp)  # the shape is known now: GraspCylinder
 
 
-def test_a_guiding_case_for_another_person_is_retargeted(models: CognitiveModels) -> None:
-    case = Case(
-        "guide-daughter-to-kitchen", "Guiding", "", "", "",
-        (F("Location", "string", "bedroom"), F("Identity", "string", "daughter"),
-         F("Time", "time", "20:00"), F("Target", "string", "kitchen"), F("Noise", "string", "calm")),
-        (S(1, "Find_object", "daughter", "", (A(1, "FindLocationFromKB", "daughter"),)),
-         S(2, "Move_to_location", "kitchen", "", (A(1, "InvokePathPlanner", "kitchen"),))),
-    )
-    query = Query("guide the guest to the kitchen", "Guiding", target="kitchen", person="guest",
-                  context=Context("father", "living_room", "10:00", "calm"))
-    d = only(models.start(query, case, default_world()), "retarget-to-commanded-person")
-    assert (d.kind, dict(d.args)) == ("retarget", {"from": "daughter", "to": "guest"})

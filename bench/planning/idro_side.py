@@ -161,13 +161,12 @@ def _stand_in_retrieve(cases: dict[str, Case], query: Query) -> Case:
 
 
 def make_planner(cases: Sequence[Case]):
-    """(planner, label): engine.planner.Planner when it and its parts import, else LocalPlanner."""
-    try:
-        from engine.planner import Planner
-    except ModuleNotFoundError as exc:
-        planner = LocalPlanner(cases)
-        return planner, f"{planner.label}; engine.planner unavailable: no module {exc.name}"
-    return Planner(list(cases)), "engine.planner.Planner"
+    """(planner, label): engine.preview.Previewer, the spine a run uses (engine/cycle.py)."""
+    from engine.preview import Previewer
+
+    previewer = Previewer(list(cases))
+    previewer.plan = previewer.preview  # the study calls .plan(text, context, world)
+    return previewer, "engine.preview.Previewer"
 
 
 def to_steps(plan, world: WorldFacts, user: str = USER) -> list[Step]:

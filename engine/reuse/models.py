@@ -23,7 +23,7 @@ from engine import paths
 from engine.clock import minutes_of
 from engine.decisions import Adaptation, Ask, Decision, Refuse
 from engine.errors import IdroError
-from engine.reuse.routes import room_graph
+from engine.reuse.routes import plan_legs, room_graph
 from engine.reuse.users import UserStore
 from engine.robot import WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
@@ -193,6 +193,11 @@ class CognitiveModels:
         for person, room in sorted(world.people.items()):
             put("person", id=person, room=room)
         put("robot", room=world.robot_room)
+        for leg in plan_legs(case.subtasks, world, obj=case.obj, state=case.object_state,
+                             speaker=c.user, speaker_room=c.location):
+            put("leg", subtask=leg.subtask, **{"from": leg.start, "to": leg.goal})
+            for hop, door in enumerate(leg.doors, 1):
+                put("leg-door", subtask=leg.subtask, door=door, hop=hop)
         for kind, (room, age) in sorted((memory or {}).items()):
             put("memory", kind=kind, room=room, age=float(age))
         return self._run()

@@ -127,6 +127,8 @@ class Plan:
             self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
         elif kind == "retarget":
             self._rebind(token_map(a["from"], a["to"]))
+        elif kind == "rebind":
+            pass  # bound into the case before the plan was made (engine/reuse/roles.py)
         elif kind == "set-preference":
             pass  # the session persists it through the user store
         else:

@@ -9,6 +9,9 @@ opens them; the planner inserts Open_door for `doors_on(route)` that are closed)
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
 
 from engine.errors import IdroError
 from engine.robot import DoorFact, WorldFacts
@@ -126,3 +129,51 @@ def room_graph(world: WorldFacts) -> RoomGraph:
 def route(world: WorldFacts, start: str, goal: str) -> tuple[str, ...]:
     """Rooms from `start` to `goal` inclusive via doors (BFS, name-ordered tie-breaks)."""
     return room_graph(world).route(start, goal)
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One Move_to_location of a plan: the rooms it goes between and the doors it crosses, in order."""
+
+    subtask: int
+    start: str
+    goal: str
+    doors: tuple[str, ...]
+
+
+def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: str, speaker: str,
+              speaker_room: str) -> list[Leg]:
+    """The route of every Move_to_location, computed once here and given to CLIPS as facts
+    (the task model decides what a closed door on a leg means). A target resolves to a room: a
+    room, "user" (the speaker), a person, the plan's object (in its state when the world has
+    it so), another object kind. Unresolvable or unreachable legs are left out."""
+    graph = room_graph(world)
+    legs: list[Leg] = []
+    here = world.robot_room
+    for st in subtasks:
+        if st.name != "Move_to_location":
+            continue
+        goal = _room_of(st.target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
+        if not goal or goal not in graph.rooms or here not in graph.rooms:
+            continue
+        try:
+            rooms = graph.route(here, goal)
+            doors = tuple(d.id for d in graph.doors_on(rooms))
+        except IdroError:
+            continue
+        legs.append(Leg(st.id, here, goal, doors))
+        here = goal
+    return legs
+
+
+def _room_of(target: str, world: WorldFacts, *, obj: str, state: str, speaker: str, speaker_room: str) -> str:
+    if target in world.rooms:
+        return target
+    if target == "user":
+        return world.people.get(speaker, "") or speaker_room
+    if target in world.people:
+        return world.people[target]
+    things = [o for o in world.objects if o.kind == target and not o.held]
+    if target == obj and state:
+        things = [o for o in things if o.state == state] or things
+    return things[0].room if things else ""

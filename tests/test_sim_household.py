@@ -1,0 +1,97 @@
+"""Every household member has a body: away ones are parked out of the house, and
+`place_person` stands one in a room at a free spot the robot reaches for a hand-over."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from engine.reuse.users import UserStore
+from engine.robot import ActionRequest
+from engine.scenario import ScriptedInteraction
+from engine.session import Session
+from engine.understand.query import Context
+from sim.house import HIDDEN_GROUP, PERSON_HAND
+from sim.planning import build_grid
+
+pytestmark = pytest.mark.sim
+HOUSEHOLD = UserStore().ids()
+
+
+def plan_to(robot, pid: str):
+    return robot.execute(ActionRequest("InvokePathPlanner", subtask="Move_to_location",
+                                       target=pid, user=pid))
+
+
+def test_every_member_has_a_body_and_the_unplaced_are_away(robot):
+    robot.load_world("default")
+    sim = robot.sim
+    assert set(HOUSEHOLD) >= {"father", "mother", "son", "daughter", "grandmother", "guest"}
+    assert robot.world_facts().people == {"father": "bedroom", "son": "bedroom"}
+    for pid in HOUSEHOLD:
+        body = sim.model.body(f"person_{pid}")
+        assert body.mocapid[0] >= 0
+        assert sim.model.equality(f"give_cup_{pid}").id >= 0  # a hand-over weld for everyone
+        geom = sim.model.geom(f"person_{pid}")
+        if pid in ("father", "son"):
+            assert sim.person_room(pid) == "bedroom" and geom.contype[0] == 1
+        else:  # away: outside the walls, not colliding, neither rendered nor seen
+            assert sim.person_room(pid) == "outside"
+            assert (geom.contype[0], geom.conaffinity[0], geom.group[0]) == (0, 0, HIDDEN_GROUP)
+    out = robot.execute(ActionRequest("FindLocationFromKB", subtask="Find_object", target="user",
+                                      user="grandmother"))
+    assert not out.ok and "not in the house" in out.reason
+
+
+@pytest.mark.parametrize(("pid", "room"), [("grandmother", "living_room"), ("daughter", "kitchen"),
+                                           ("mother", "bedroom")])
+def test_a_placed_member_stands_free_facing_the_room_and_is_reachable(robot, pid, room):
+    robot.load_world("default")
+    assert robot.place_person(pid, room)
+    facts = robot.world_facts()
+    assert facts.people == {"father": "bedroom", "son": "bedroom", pid: room}
+    sim = robot.sim
+    x, y = sim.person_xy(pid)
+    # Free: the body clears walls, furniture, places, objects and the others (their bounding boxes).
+    skip = set(sim.robot_bodies) | {sim.model.body(f"person_{pid}").id}
+    assert build_grid(sim.model, sim.data, sim.bounds, skip, inflate=0.2).free(x, y)
+    # Facing into the room: the hand is on the room's side and the robot has room in front of it.
+    hand = sim.site_pos(f"hand_{pid}")
+    assert sim.world.room_at(hand[0], hand[1]) == room
+    ahead = (x + (hand[0] - x) / PERSON_HAND[0] * 0.9, y + (hand[1] - y) / PERSON_HAND[0] * 0.9)
+    assert sim.grid().free(*ahead)
+    out = plan_to(robot, pid)
+    assert out.ok, out.reason
+    end = sim.path[-1]
+    assert math.hypot(end[0] - hand[0], end[1] - hand[1]) == pytest.approx(0.6, abs=0.06)
+    # Already there: left alone. Unknown ids and rooms: False, nothing changes.
+    assert robot.place_person(pid, room) and sim.person_xy(pid) == (x, y)
+    assert not robot.place_person("stranger", room)
+    assert not robot.place_person(pid, "attic")
+    assert robot.world_facts().people == facts.people and sim.person_xy(pid) == (x, y)
+    # Sent away: out of the facts and of the house; the robot no longer finds them.
+    assert robot.place_person(pid, "")
+    assert pid not in robot.world_facts().people and sim.person_room(pid) == "outside"
+    assert not plan_to(robot, pid).ok
+
+
+def test_moving_a_member_to_another_room(robot):
+    robot.load_world("default")
+    assert robot.place_person("father", "kitchen")
+    assert robot.world_facts().people == {"father": "kitchen", "son": "bedroom"}
+    assert plan_to(robot, "father").ok
+
+
+def test_grandmother_in_the_living_room_is_brought_the_cup(robot, case_dir: Path):
+    interaction = ScriptedInteraction(())  # the robot is not expected to ask anything
+    session = Session(robot, cases_dir=case_dir, interaction=interaction, world="default",
+                      context=Context(user="grandmother", location="living_room", time="11:00"))
+    assert robot.place_person("grandmother", "living_room")  # the engine does this too
+    done = session.command("bring me the cup")
+    assert done.outcome == "success", (done.reason, interaction.unanswered, session.last_events[-6:])
+    sim = robot.sim
+    assert sim.handed.get("cup") == "grandmother"
+    assert sim.person_room("grandmother") == "living_room"
+    dist = sim.obj_pos("cup") - sim.site_pos("hand_grandmother")
+    assert float((dist ** 2).sum()) ** 0.5 < 0.1
