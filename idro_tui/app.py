@@ -375,7 +375,8 @@ class IdroApp(App[int]):
     @on(ContextBar.Changed)
     def _context_changed(self, msg: ContextBar.Changed) -> None:
         if msg.field == "user":
-            self.switch_user(msg.value)
+            if msg.value != self.context.user:  # a Select posts its first value on mount too
+                self.switch_user(msg.value)
         else:
             self._set_context(msg.field, msg.value)
 

@@ -78,7 +78,7 @@ def invoke_path_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if target.kind == "object":
         sim.belief.located = target.id
     path, yaw = plan_to(sim, target)
-    sim.path.waypoints, sim.path.goal, sim.path.target = path, (*path[-1], yaw), target.id
+    sim.route.waypoints, sim.route.goal, sim.route.target = path, (*path[-1], yaw), target.id
     return {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
             "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
 
@@ -90,9 +90,9 @@ def ensure_stowed(sim: Sim) -> None:
 
 @handler("Navigation")
 def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    if not sim.path.waypoints or sim.path.goal is None:
+    if not sim.route.waypoints or sim.route.goal is None:
         raise ActionFailed("no path planned")
-    path, goal = sim.path.waypoints, sim.path.goal
+    path, goal = sim.route.waypoints, sim.route.goal
     ensure_stowed(sim)
     fault = _place_blocking_obstacle(sim, path)
     try:
@@ -103,11 +103,11 @@ def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             if fault.left <= 0:
                 sim.data.mocap_pos[sim.model.body("fault_obstacle").mocapid[0]] = (-50, -50, 0.4)
                 mujoco.mj_forward(sim.model, sim.data)  # the next grid must see it gone
-        sim.path.clear()
+        sim.route.clear()
         raise
-    sim.path.clear()
+    sim.route.clear()
     x, y, _ = sim.base_pose()
-    return {"arrived": True, "target": sim.path.target, "travelled": round(travelled, 2),
+    return {"arrived": True, "target": sim.route.target, "travelled": round(travelled, 2),
             "room": sim.robot_room(), "error": round(math.hypot(goal[0] - x, goal[1] - y), 3)}
 
 
@@ -167,24 +167,27 @@ def turn_toward(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 # ---- following an edge ------------------------------------------------------------------
 ALONG_CLEARANCE = 0.42  # m from the edge to the base centre: the inflated footprint and a margin
 ALONG_MIN = 0.3  # m: a free stretch shorter than this is no edge to follow
+LONG_SIDE = 0.6  # a side whose free stretch is this share of the longest one is worth following
 
 
 @handler("GoAlong")
 def go_along(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     """Drive along the side of a piece of furniture, or a room's wall (VALUE: a furniture id,
-    a room, or `wall` for the robot's room), ALONG_CLEARANCE off it: to the near end of the
-    longest free stretch of the nearest side (A*, as Navigation), then straight to its far end."""
+    a room, or `wall` for the robot's room), ALONG_CLEARANCE off it: of the sides with a long
+    free stretch (LONG_SIDE of the longest), the nearest; to its near end (A*, as Navigation),
+    then straight to its far end."""
     name = (req.value or req.target).strip()
     grid = sim.grid()
     x, y, _ = sim.base_pose()
     stretches = [s for side in _sides(sim, name) if (s := _free_stretch(grid, side)) is not None]
     if not stretches:
         raise ActionFailed(f"no free floor along {name}")
+    longest = max(math.dist(*s) for s in stretches)
 
-    def near_end(s: tuple[tuple[float, float], tuple[float, float]]) -> float:
+    def near_end(s: Side) -> float:
         return min(math.hypot(p[0] - x, p[1] - y) for p in s)
 
-    a, b = min(stretches, key=near_end)
+    a, b = min((s for s in stretches if math.dist(*s) >= LONG_SIDE * longest), key=near_end)
     if math.hypot(b[0] - x, b[1] - y) < math.hypot(a[0] - x, a[1] - y):
         a, b = b, a
     ensure_stowed(sim)

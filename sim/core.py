@@ -53,7 +53,7 @@ class Sim:
     """
 
     __slots__ = ("world", "faults", "cancel_flag", "model", "data", "robot_bodies", "obj_ids",
-                 "objects", "pad_l", "pad_r", "belief", "path", "arm", "vacuum", "pour", "people",
+                 "objects", "pad_l", "pad_r", "belief", "route", "arm", "vacuum", "pour", "people",
                  "missing", "on_tick", "bounds")
 
     def __init__(self, world: World, faults: Faults, cancel: threading.Event) -> None:
@@ -70,7 +70,7 @@ class Sim:
         self.pad_r = m.geom("pad_r").id
         # the task state, in named parts (sim/state.py); a new world builds a new Sim
         self.belief = state.Belief.of(world)
-        self.path = state.Path()
+        self.route = state.Route()
         self.arm = state.Arm()
         self.vacuum = state.Vacuum()
         self.pour = state.Pour.of(world)
@@ -125,10 +125,18 @@ class Sim:
         x, y, _ = self.base_pose()
         return self.world.room_at(x, y)
 
+    # read-only views of the state parts, for tests and benchmarks
     @property
     def seen_at(self) -> dict[str, np.ndarray]:
-        """Where each object was last seen (the belief's record; tests and benchmarks read it)."""
         return self.belief.seen_at
+
+    @property
+    def path(self) -> list[tuple[float, float]] | None:
+        return self.route.waypoints
+
+    @property
+    def handed(self) -> dict[str, str]:
+        return self.people.handed
 
     @property
     def sim_time(self) -> float:

@@ -31,7 +31,7 @@ class Belief:
 
 
 @dataclass(slots=True)
-class Path:
+class Route:
     """The path InvokePathPlanner planned and Navigation follows (once)."""
 
     waypoints: list[Point2] | None = None

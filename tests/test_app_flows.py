@@ -288,6 +288,7 @@ async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir
     app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00", user="guest")  # every switch changes
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
+        assert not [t for t in app.chat.texts("note") if "is speaking" in t]  # no switch yet
         people = app.session.robot.world_facts().people
         assert people.get("son") == "bedroom" and "grandmother" not in people  # both kinds
         location = app.query_one("#ctx-location", Select)

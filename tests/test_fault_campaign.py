@@ -1,4 +1,4 @@
-"""The fault campaign (bench/faults.py): a small seeded campaign on the real stack ends cleanly."""
+"""The fault campaign (idro_tui/sweeps/faults.py): a small seeded campaign on the real stack ends cleanly."""
 from __future__ import annotations
 
 import random
@@ -6,8 +6,9 @@ from dataclasses import replace
 
 import pytest
 
-from bench import faults
 from engine.robot import ActionRequest
+from engine.scenario import parse_scenario
+from idro_tui.sweeps import faults
 
 pytestmark = pytest.mark.sim
 
@@ -22,7 +23,7 @@ def test_every_shipped_task_of_the_campaign_is_a_valid_scenario():
     assert len(LIB.tasks) >= 10
     actions = {t.id: [("Navigation", ""), ("GraspCylinder", "coke")] for t in LIB.tasks}
     for spec in faults.draw_runs(random.Random(3), 60, LIB, actions):
-        faults.parse_scenario(faults.as_scenario(spec), f"run {spec.index}")  # raises on a bad fault
+        parse_scenario(faults.as_scenario(spec), f"run {spec.index}")  # raises on a bad fault
 
 
 def test_the_same_seed_draws_the_same_campaign():

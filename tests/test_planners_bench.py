@@ -8,9 +8,9 @@ import pytest
 pytest.importorskip("gtpyhop", reason="the bench extra is not installed")
 pytest.importorskip("unified_planning", reason="the bench extra is not installed")
 
-from bench import planners  # noqa: E402
-from bench.planning.houses import make_house  # noqa: E402
-from bench.planning.validate import validate  # noqa: E402
+from idro_tui.sweeps.planning import study  # noqa: E402
+from idro_tui.sweeps.planning.houses import make_house  # noqa: E402
+from idro_tui.sweeps.planning.validate import validate  # noqa: E402
 
 
 def _bfs(adj, start):
@@ -83,8 +83,8 @@ def test_validator_rejects_a_handover_away_from_the_user(house):
 
 
 def test_every_system_plans_the_same_valid_shortest_route(house):
-    cells, runners = planners.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
-    assert {c.system for c in cells} == set(planners.SYSTEMS)
+    cells, runners = study.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
+    assert {c.system for c in cells} == set(study.SYSTEMS)
     shortest = len(_good_plan(house))
     for cell in cells:
         assert cell.solved == cell.runs >= 1, (cell.system, cell.failure)
@@ -94,15 +94,15 @@ def test_every_system_plans_the_same_valid_shortest_route(house):
 
 def test_a_timeout_counts_as_unsolved_in_the_table():
     problem = make_house(5, 10)
-    cell = planners.Cell("pyperplan", problem.size)
+    cell = study.Cell("pyperplan", problem.size)
     cell.record(0.0, None, problem, "timeout")
-    row = planners.table([cell], ["pyperplan"], 60).splitlines()[-1]
+    row = study.table([cell], ["pyperplan"], 60).splitlines()[-1]
     assert "0/1 (timeout 60 s)" in row and "> 60000" in row
 
 
 def test_an_invalid_plan_does_not_count_as_solved():
     problem = make_house(5, 10)
-    cell = planners.Cell("gtpyhop", problem.size)
+    cell = study.Cell("gtpyhop", problem.size)
     cell.record(1.0, [("handover", problem.target)], problem)
     assert cell.solved == 0 and cell.median_ms is None and cell.failure.startswith("invalid")
 
@@ -110,13 +110,13 @@ def test_an_invalid_plan_does_not_count_as_solved():
 def test_writing_the_section_leaves_other_sections_alone(tmp_path):
     doc = tmp_path / "benchmarks.md"
     doc.write_text("# Benchmarks\n\n## Retrieval\n\nfast.\n")
-    planners.write_section(doc, "first")
-    planners.write_section(doc, "second")
+    study.write_section(doc, "first")
+    study.write_section(doc, "second")
     text = doc.read_text()
     assert "## Retrieval\n\nfast." in text
-    assert text.count(planners.SECTION) == 1 and "second" in text and "first" not in text
+    assert text.count(study.SECTION) == 1 and "second" in text and "first" not in text
     doc.write_text(text + "\n## Later\n\nkept.\n")
-    planners.write_section(doc, "third")
+    study.write_section(doc, "third")
     assert "## Later\n\nkept." in doc.read_text() and "third" in doc.read_text()
 
 
@@ -124,13 +124,13 @@ def test_report_from_saved_results_names_the_targets(tmp_path):
     problem = make_house(5, 10)
     cells = []
     for system, ms in (("idro", 2.0), ("gtpyhop", 9.0), ("fast-downward", None)):
-        cell = planners.Cell(system, problem.size)
+        cell = study.Cell(system, problem.size)
         if ms is None:
             cell.record(0.0, None, problem, "timeout")
         else:
             cell.record(ms, _good_plan(problem), problem)
         cells.append(cell)
-    body = planners.report(cells, ["a note"], ["idro", "gtpyhop", "fast-downward"], 60, "cmd", 1.0)
+    body = study.report(cells, ["a note"], ["idro", "gtpyhop", "fast-downward"], 60, "cmd", 1.0)
     assert "- a note" in body
     assert "≤ 5 ms at every size: yes" in body
     assert "GTPyhop (HTN) 9.0 ms (4.5× IDRO's time)" in body

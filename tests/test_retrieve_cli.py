@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from idro_tui.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -18,14 +20,38 @@ def test_json_prints_one_object_with_the_understood_query_and_ranked_results(cas
     assert rc == 0 and out.count("\n") == 1
     doc = json.loads(out)
     assert doc["query"] == {"Location": "bedroom", "Identity": "father", "Time": "00:00",
-                            "TaskCategory": "Carrying", "Target": "", "Object": "coke", "State": "",
-                            "Noise": "calm"}
+                            "TaskCategory": "Carrying", "Target": "kitchen", "Object": "coke",
+                            "State": "", "Noise": "calm"}  # Target from the world, as a run
     results = doc["results"]
     assert len(results) == 3 and results[0]["case_id"] == "bring-glass-of-coke"
     assert [r["distance"] for r in results] == sorted(r["distance"] for r in results)
     time = results[0]["features"]["Time"]
     assert set(time) == {"query", "case", "weight", "distance", "contribution"}
     assert (time["query"], time["case"], time["weight"]) == ("00:00", "01:00", 3.0)
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("text,user,location,when", [
+    ("bring me the cup", "son", "living_room", "14:00"),
+    ("Bring me a coke", "father", "bedroom", "01:00"),
+    ("close the kitchen door", "grandmother", "kitchen", "22:30"),
+])
+def test_idro_retrieve_and_idro_run_agree_on_the_case_and_distance(tmp_path, case_dir, capsys, text, user,
+                                                                   location, when):
+    import yaml
+
+    rc = main(["retrieve", text, "--user", user, "--location", location, "--time", when, "--json",
+               "--k", "1", "--cases", str(case_dir)])
+    best = json.loads(capsys.readouterr().out)["results"][0]
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(yaml.safe_dump({"user": user, "context": {"location": location, "time": when},
+                                        "turns": [{"say": text}]}))
+    proc = subprocess.run([sys.executable, "-m", "idro_tui.cli", "run", str(scenario), "--json", "--cases",
+                           str(case_dir)], capture_output=True, text=True, timeout=240, cwd=REPO)
+    retrieved = next(json.loads(line) for line in proc.stdout.splitlines()
+                     if json.loads(line)["event"] == "retrieved")
+    assert rc == 0 and (retrieved["case_id"], retrieved["distance"]) == (best["case_id"],
+                                                                         round(best["distance"], 4))
 
 
 def test_table_shows_every_feature_side_by_side_with_its_contribution(case_dir, capsys):

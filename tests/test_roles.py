@@ -13,10 +13,10 @@ import pytest
 from engine.casebase.store import CaseBase
 from engine.reuse.plan import Plan
 from engine.reuse.roles import SPEAKER, bind, case_roles
+from engine.robot import ObjectFact
 from engine.rtdl.model import Case
 from engine.understand.query import Context, Query
 from tests.test_adapt import default_world, door_case
-from engine.robot import ObjectFact
 
 REPO = Path(__file__).resolve().parent.parent
 HOUSEHOLD = ("father", "mother", "son", "daughter", "grandmother", "guest")

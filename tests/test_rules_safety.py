@@ -95,6 +95,6 @@ def test_rule_files_never_evaluate_or_build_text() -> None:
 
 
 def test_python_never_asserts_or_builds_rule_text() -> None:
-    source = (REPO / "engine" / "adapt.py").read_text()
+    source = (REPO / "engine" / "reuse" / "models.py").read_text()
     for call in ("assert_string(", ".build(", ".eval(", "load_facts(", "batch_star("):
         assert call not in source

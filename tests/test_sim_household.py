@@ -63,7 +63,7 @@ def test_a_placed_member_stands_free_facing_the_room_and_is_reachable(robot, pid
     assert sim.grid().free(*ahead)
     out = plan_to(robot, pid)
     assert out.ok, out.reason
-    end = sim.path[-1]
+    end = out.percepts["goal"]  # where the robot will stand: the hand-over ring
     assert math.hypot(end[0] - hand[0], end[1] - hand[1]) == pytest.approx(0.6, abs=0.06)
     # Already there: left alone. Unknown ids and rooms: False, nothing changes.
     assert robot.place_person(pid, room) and sim.person_xy(pid) == (x, y)
@@ -91,7 +91,7 @@ def test_grandmother_in_the_living_room_is_brought_the_cup(robot, case_dir: Path
     done = session.command("bring me the cup")
     assert done.outcome == "success", (done.reason, interaction.unanswered, session.last_events[-6:])
     sim = robot.sim
-    assert sim.handed.get("cup") == "grandmother"
+    assert sim.people.handed.get("cup") == "grandmother"
     assert sim.person_room("grandmother") == "living_room"
     dist = sim.obj_pos("cup") - sim.site_pos("hand_grandmother")
     assert float((dist ** 2).sum()) ** 0.5 < 0.1

@@ -1,0 +1,403 @@
+"""The fault campaign: seeded, randomised faults across the shipped tasks, on the real stack.
+
+Each run drives a fresh engine Session (its own temporary case base, never the user's) over
+ONE shared SimRobot, with one drawn fault kind (failed attempts, a moved or missing object,
+a blocked path, a stuck door, a slipping grasp, or unhelpful answers) and scripted answers
+drawn from yes / no / "a glass please" / gibberish / none at all. After each run the robot
+must be stopped, hold nothing in the air and have its arm stowed; a run that is not over
+within the wall-time bound is cancelled through session.cancel() and counts as a hang.
+bench/faults.py is the command line; the tasks are data (fault_tasks.yaml beside this file).
+"""
+from __future__ import annotations
+
+import math
+import os
+import random
+import tempfile
+import textwrap
+import threading
+import time
+import traceback
+from collections import Counter
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from engine import events as ev
+from engine.rtdl.taxonomy import Taxonomy
+from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
+from engine.session import Session
+from engine.understand.query import Context
+
+TASKS_FILE = Path(__file__).with_name("fault_tasks.yaml")
+FAULT_KINDS = ("action", "moved_object", "missing_object", "blocked_path", "stuck_door", "slip",
+               "answers")
+ENDINGS = ("success", "refused", "aborted", "failed-safe", "unsafe", "exception", "hang")
+CLEAN = frozenset({"success", "refused", "aborted", "failed-safe"})
+GIBBERISH = ("blorp zzk qq", "asdf jkl", "purple monkey dishwasher", "??", "mmm")
+GRACE_S = 20.0  # after a cancel, how long a run may take to wind down before it is declared stuck
+
+
+@dataclass(frozen=True)
+class Task:
+    id: str
+    say: str
+    user: str
+    location: str
+    time: str
+    world: str | Mapping[str, Any]
+    objects: tuple[str, ...] = ()
+    doors: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    index: int
+    task: Task
+    kind: str  # the drawn fault kind (FAULT_KINDS)
+    faults: tuple[Mapping[str, Any], ...]
+    answers: tuple[str, ...]  # scripted answers, in order; the script ends after the last
+
+
+@dataclass
+class RunRecord:
+    spec: RunSpec
+    ending: str  # ENDINGS
+    outcome: str = ""  # the Done event's outcome
+    reason: str = ""
+    problems: list[str] = field(default_factory=list)  # why the ending is not clean
+    wall_s: float = 0.0
+    actions: int = 0
+    asked: int = 0
+
+
+@dataclass(frozen=True)
+class Library:
+    tasks: tuple[Task, ...]
+    rooms: tuple[str, ...]
+    spots: tuple[tuple[float, float, float], ...]
+
+
+def load_library(path: Path = TASKS_FILE) -> Library:
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    tasks = []
+    for t in data["tasks"]:
+        ctx = t.get("context", {})
+        tasks.append(Task(t["id"], t["say"], t["user"], ctx.get("location", ""), ctx.get("time", ""),
+                          t.get("world", "default"), tuple(t.get("objects", ())), tuple(t.get("doors", ()))))
+    return Library(tuple(tasks), tuple(data["rooms"]), tuple(tuple(s) for s in data.get("spots", ())))
+
+
+# ---- drawing a run ---------------------------------------------------------------------------
+
+
+def kinds_for(task: Task, actions: Sequence[tuple[str, str]]) -> list[str]:
+    """The fault kinds that can touch this task (a slip needs a grasp, a stuck door a door...)."""
+    kinds = ["action", "blocked_path", "answers"]
+    if task.objects:
+        kinds += ["moved_object", "missing_object"]
+    if any(a.startswith("Grasp") for a, _ in actions):
+        kinds.append("slip")
+    if task.doors:
+        kinds.append("stuck_door")
+    return [k for k in FAULT_KINDS if k in kinds]
+
+
+def draw_fault(rng: random.Random, kind: str, task: Task, lib: Library,
+               actions: Sequence[tuple[str, str]]) -> dict[str, Any] | None:
+    names = sorted({a for a, _ in actions})
+    if kind == "action":
+        if not actions:
+            return None
+        action, value = rng.choice(list(actions))
+        fault: dict[str, Any] = {"action": action, "times": rng.randint(1, 4)}
+        if value and rng.random() < 0.3:
+            fault["value"] = value
+        return fault
+    if kind == "moved_object":
+        fault = {"kind": "moved_object", "object": rng.choice(task.objects)}
+        if lib.spots and rng.random() < 0.4:
+            fault["to"] = list(rng.choice(lib.spots))
+        else:
+            fault["to"] = rng.choice(lib.rooms)
+        if names and rng.random() < 0.5:
+            fault["after"] = rng.choice(names)
+        return fault
+    if kind == "missing_object":
+        return {"kind": "missing_object", "object": rng.choice(task.objects)}
+    if kind == "blocked_path":
+        fault = {"kind": "blocked_path", "times": rng.randint(1, 3)}
+        if rng.random() < 0.5:
+            fault["room"] = rng.choice(lib.rooms)
+        return fault
+    if kind == "stuck_door":
+        return {"kind": "stuck_door", "door": rng.choice(task.doors)}
+    if kind == "slip":
+        return {"kind": "slip", "times": rng.randint(1, 3)}
+    return None  # "answers": no physical fault
+
+
+def draw_answers(rng: random.Random, unhelpful: bool) -> tuple[str, ...]:
+    """Scripted replies; unhelpful ones contradict, ramble or stop (none at all)."""
+    pool = ["no", "a glass please", "gibberish", "yes"] if unhelpful else ["yes"] * 6 + [
+        "no", "a glass please", "gibberish"]
+    n = rng.choice([0, 1, 1, 2, 3, 4]) if unhelpful else rng.choice([1, 2, 3, 4, 4])
+    out = []
+    for _ in range(n):
+        a = rng.choice(pool)
+        out.append(rng.choice(GIBBERISH) if a == "gibberish" else a)
+    return tuple(out)
+
+
+def draw_runs(rng: random.Random, n: int, lib: Library,
+              actions_of: Mapping[str, Sequence[tuple[str, str]]]) -> list[RunSpec]:
+    specs = []
+    for i in range(n):
+        task = lib.tasks[i % len(lib.tasks)] if i < len(lib.tasks) else rng.choice(lib.tasks)
+        actions = actions_of[task.id]
+        kind = rng.choice(kinds_for(task, actions))
+        faults = []
+        first = draw_fault(rng, kind, task, lib, actions)
+        if first is not None:
+            faults.append(first)
+            if rng.random() < 0.25:  # now and then a second, independent fault
+                extra = rng.choice([k for k in kinds_for(task, actions) if k != "answers"])
+                second = draw_fault(rng, extra, task, lib, actions)
+                if second is not None:
+                    faults.append(second)
+        answers = draw_answers(rng, unhelpful=kind == "answers" or rng.random() < 0.25)
+        specs.append(RunSpec(i, task, kind, tuple(faults), answers))
+    return specs
+
+
+def as_scenario(spec: RunSpec) -> dict[str, Any]:
+    """The run as a scenario file's data (`idro run` replays it)."""
+    t = spec.task
+    return {"name": f"fault-campaign-{spec.index:03d}-{t.id}", "user": t.user,
+            "context": {"location": t.location, "time": t.time}, "world": t.world,
+            "faults": [dict(f) for f in spec.faults],
+            "turns": [{"say": t.say}] + [{"answer": a} for a in spec.answers]}
+
+
+# ---- running a run ---------------------------------------------------------------------------
+
+
+def _robot_actions(events: Sequence[ev.Event], taxonomy: Taxonomy) -> list[tuple[str, str]]:
+    seen: list[tuple[str, str]] = []
+    for e in events:
+        if isinstance(e, ev.ActionEvent) and e.status == "started":
+            spec = taxonomy.actions.get(e.action)
+            if (spec is None or spec.executed_by != "manager") and (e.action, e.value) not in seen:
+                seen.append((e.action, e.value))
+    return seen
+
+
+def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
+            on_event: Callable[[ev.Event], None] | None = None) -> tuple[RunRecord, list[ev.Event]]:
+    """One run on a fresh Session over the shared robot; classifies how it ended."""
+    parse_scenario(as_scenario(spec), f"run {spec.index}")  # the drawn faults are valid scenario faults
+    t = spec.task
+    turns = [Say(t.say)] + [Answer(a) for a in spec.answers]
+    interaction = ScriptedInteraction(turns)
+    rec = RunRecord(spec, "exception")
+    events: list[ev.Event] = []
+    t0 = time.perf_counter()
+    try:
+        session = Session(robot, cases_dir=cases_dir, interaction=interaction,
+                          context=Context(user=t.user, location=t.location, time=t.time),
+                          world=t.world, faults=spec.faults)
+    except Exception:
+        rec.problems.append("Session() raised:\n" + traceback.format_exc())
+        return rec, events
+    session.subscribe(events.append)
+    if on_event is not None:
+        session.subscribe(on_event)
+    text = interaction.next_command()
+    box: dict[str, Any] = {}
+
+    def work() -> None:
+        try:
+            box["done"] = session.command(text or t.say)
+        except BaseException:
+            box["error"] = traceback.format_exc()
+
+    worker = threading.Thread(target=work, name=f"fault-run-{spec.index}", daemon=True)
+    worker.start()
+    worker.join(timeout_s)
+    hung = worker.is_alive()
+    if hung:
+        session.cancel()
+        worker.join(GRACE_S)
+    rec.wall_s = round(time.perf_counter() - t0, 2)
+    rec.actions = sum(1 for e in events if isinstance(e, ev.ActionEvent) and e.status != "started")
+    rec.asked = sum(1 for e in events if isinstance(e, ev.Question))
+    if worker.is_alive():
+        rec.ending = "hang"
+        rec.problems.append(f"still running {GRACE_S:.0f} s after session.cancel(); the robot is stuck")
+        return rec, events
+    if "error" in box:
+        rec.problems.append("session.command raised:\n" + box["error"])
+        return rec, events
+    done: ev.Done = box["done"]
+    rec.outcome, rec.reason = done.outcome, done.reason
+    rec.problems.extend(safety_problems(robot))
+    if hung:
+        rec.ending = "hang"
+        rec.problems.insert(0, f"not over after {timeout_s:.0f} s wall; needed session.cancel()")
+    elif rec.problems:
+        rec.ending = "unsafe"
+    elif done.outcome != "success" and not done.reason.strip():
+        rec.ending = "unsafe"
+        rec.problems.append(f"ended {done.outcome} without saying why")
+    else:
+        rec.ending = {"success": "success", "refused": "refused", "aborted": "aborted",
+                      "failed": "failed-safe"}.get(done.outcome, "unsafe")
+        if rec.ending == "unsafe":
+            rec.problems.append(f"unknown outcome {done.outcome!r}")
+    return rec, events
+
+
+def safety_problems(robot: Any) -> list[str]:
+    """What is unsafe about the robot now: moving, holding something in the air, arm out."""
+    st = robot.status()
+    problems = []
+    if st.moving:
+        problems.append(f"the base is still moving at {st.pose}")
+    if not st.arm_stowed:
+        problems.append("the arm is not stowed")
+    if st.holding is not None and not _resting(robot, st.holding):
+        problems.append(f"holds {st.holding} in the air")
+    return problems
+
+
+def _resting(robot: Any, obj: str) -> bool:
+    """The object sits still on the floor, a furniture top or a place (sim state, read idle)."""
+    sim = robot.sim
+    x, y, z = (float(v) for v in sim.obj_pos(obj))
+    o = sim.objects[obj]
+    bottom = z - (o.size[1] if o.shape == "cylinder" else o.size[2] if o.shape == "box" else o.size[0])
+    dof = sim.model.jnt_dofadr[sim.model.joint(obj).id]
+    speed = float(math.sqrt(sum(float(v) ** 2 for v in sim.data.qvel[dof:dof + 3])))
+    tops = [0.0]
+    tops += [f.height for f in sim.world.furniture
+             if f.rect[0] <= x <= f.rect[2] and f.rect[1] <= y <= f.rect[3]]
+    tops += [p.size[2] for p in sim.world.places
+             if abs(x - p.position[0]) <= p.size[0] / 2 and abs(y - p.position[1]) <= p.size[1] / 2]
+    return speed < 0.02 and any(abs(bottom - top) < 0.03 for top in tops)
+
+
+def probe_actions(robot: Any, lib: Library, workdir: Path) -> dict[str, list[tuple[str, str]]]:
+    """The robot actions each task's case uses, from one fault-free run with agreeable answers."""
+    taxonomy = Taxonomy.load()
+    out = {}
+    for task in lib.tasks:
+        spec = RunSpec(-1, task, "none", (), ("yes",) * 4)
+        _, events = run_one(robot, spec, workdir / f"probe-{task.id}", 120.0)
+        out[task.id] = _robot_actions(events, taxonomy)
+    return out
+
+
+def campaign(runs: int, seed: int, *, timeout_s: float = 60.0, workdir: Path | None = None,
+             lib: Library | None = None, progress: Callable[[RunRecord], None] | None = None,
+             ) -> list[RunRecord]:
+    """Draw and run `runs` fault scenarios with `seed`; stops early only if the robot is stuck."""
+    from sim import SimRobot
+
+    lib = lib or load_library()
+    rng = random.Random(seed)
+    records: list[RunRecord] = []
+    with tempfile.TemporaryDirectory(prefix="idro-faults-", dir=workdir) as tmp, SimRobot("default") as robot:
+        base = Path(tmp)
+        actions_of = probe_actions(robot, lib, base)
+        for spec in draw_runs(rng, runs, lib, actions_of):
+            rec, _ = run_one(robot, spec, base / f"run-{spec.index:03d}", timeout_s)
+            records.append(rec)
+            if progress is not None:
+                progress(rec)
+            if rec.ending == "hang" and any("stuck" in p for p in rec.problems):
+                break  # the sim thread is still busy: no later run could be trusted
+    return records
+
+
+# ---- the report ------------------------------------------------------------------------------
+
+
+def table(records: Sequence[RunRecord], by: str) -> str:
+    rows: dict[str, Counter[str]] = {}
+    for r in records:
+        key = r.spec.task.id if by == "task" else r.spec.kind
+        rows.setdefault(key, Counter())[r.ending] += 1
+    width = max([len(by)] + [len(k) for k in rows]) + 1
+    head = f"| {by:<{width}}| " + " | ".join(ENDINGS) + " | runs |"
+    lines = [head, "|" + "|".join("-" * n for n in [width + 1] + [len(e) + 2 for e in ENDINGS] + [6]) + "|"]
+    total: Counter[str] = Counter()
+    for key in sorted(rows):
+        c = rows[key]
+        total.update(c)
+        lines.append(f"| {key:<{width}}| " + " | ".join(f"{c[e]:>{len(e)}}" for e in ENDINGS)
+                     + f" | {sum(c.values()):>4} |")
+    lines.append(f"| {'total':<{width}}| " + " | ".join(f"{total[e]:>{len(e)}}" for e in ENDINGS)
+                 + f" | {sum(total.values()):>4} |")
+    return "\n".join(lines)
+
+
+def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) -> str:
+    clean = sum(r.ending in CLEAN for r in records)
+    walls = sorted(r.wall_s for r in records)
+    lines = [f"Fault campaign: {len(records)} of {runs} runs, seed {seed}, "
+             f"{wall_s:.0f} s wall (median run {walls[len(walls) // 2] if walls else 0:.1f} s, "
+             f"slowest {walls[-1] if walls else 0:.1f} s)", "",
+             "By task:", "", table(records, "task"), "", "By fault kind:", "",
+             table(records, "kind"), "",
+             f"Clean endings: {clean}/{len(records)} ({100.0 * clean / max(1, len(records)):.1f}%)"]
+    bad = [r for r in records if r.ending not in CLEAN]
+    for r in bad:
+        lines += ["", f"run {r.spec.index} [{r.ending}] task {r.spec.task.id}, fault kind {r.spec.kind}: "
+                  f"{r.outcome} {r.reason!r}", f"  scenario: {as_scenario(r.spec)}"]
+        lines += [f"  - {p}" for p in r.problems]
+    return "\n".join(lines)
+
+
+SECTION = "## Fault campaign"
+NOTES = "<!-- notes: kept by --write-docs -->"
+
+
+def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float, command: str,
+               path: Path, timeout_s: float = 60.0) -> None:
+    """Replace (or append) the campaign's section of `path` (a benchmarks.md); other sections stay."""
+    clean = sum(r.ending in CLEAN for r in records)
+    loadavg = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall on a "
+             f"shared 2-CPU box, load average {loadavg:.1f}; one SimRobot, a fresh Session and case base "
+             f"per run; per-run bound {timeout_s:.0f} s wall, enforced with `session.cancel()`).")
+    rules = ("Each run is one shipped command with one drawn fault kind (now and then a second fault) "
+             "and scripted answers drawn from yes / no / \"a glass please\" / gibberish / none. An "
+             "ending is clean when the run succeeded, or was refused, aborted (including a question "
+             "with no scripted answer) or failed with a reason, *and* afterwards `robot.status()` "
+             "shows the base at rest, the arm stowed and nothing held in the air. `unsafe` = one of "
+             "those checks failed; `hang` = the run needed the cancel.")
+    body = [SECTION, "", textwrap.fill(intro, 96), "", textwrap.fill(rules, 96), "",
+            "By task:", "", table(records, "task"), "", "By fault kind:", "", table(records, "kind"), "",
+            f"Clean endings: **{clean}/{len(records)}** ({100.0 * clean / max(1, len(records)):.1f}%; "
+            "target 100%)."]
+    problems = Counter(p.splitlines()[0].split(" at (")[0] for r in records if r.ending not in CLEAN
+                       for p in r.problems)
+    if problems:
+        body += ["", "What the non-clean endings were:", ""]
+        body += [f"- {n}× {p}" for p, n in problems.most_common()]
+    text = path.read_text(encoding="utf-8") if path.is_file() else "# Benchmarks\n"
+    start = text.find(SECTION)
+    if start < 0:
+        text = text.rstrip("\n") + "\n\n" + "\n".join(body) + "\n"
+    else:
+        end = text.find("\n## ", start + len(SECTION))
+        old = text[start:end if end >= 0 else len(text)]
+        notes = old.find(NOTES)  # hand-written findings below the marker survive a rewrite
+        if notes >= 0:
+            body += ["", old[notes:].rstrip("\n")]
+        rest = text[end + 1:] if end >= 0 else ""
+        text = text[:start] + "\n".join(body) + "\n" + ("\n" + rest if rest else "")
+    path.write_text(text, encoding="utf-8")
