@@ -5,12 +5,9 @@ from collections import deque
 
 import pytest
 
-pytest.importorskip("gtpyhop", reason="the bench extra is not installed")
-pytest.importorskip("unified_planning", reason="the bench extra is not installed")
-
-from idro_tui.sweeps.planning import study  # noqa: E402
-from idro_tui.sweeps.planning.houses import make_house  # noqa: E402
-from idro_tui.sweeps.planning.validate import validate  # noqa: E402
+from idro_tui.sweeps.planning import study
+from idro_tui.sweeps.planning.houses import make_house
+from idro_tui.sweeps.planning.validate import validate
 
 
 def _bfs(adj, start):
@@ -83,6 +80,8 @@ def test_validator_rejects_a_handover_away_from_the_user(house):
 
 
 def test_every_system_plans_the_same_valid_shortest_route(house):
+    for extra in ("gtpyhop", "unified_planning", "up_fast_downward", "up_pyperplan"):
+        pytest.importorskip(extra, reason="the bench extra is not installed")
     cells, runners = study.run_study([(5, 10)], timeout=30, reps=1, log=lambda _: None)
     assert {c.system for c in cells} == set(study.SYSTEMS)
     shortest = len(_good_plan(house))
