@@ -357,7 +357,8 @@ def run_one(robot: Any, spec: RunSpec, workdir: Path, timeout_s: float = 90.0,
         rec.reason = f"not over after {timeout_s:.0f} s wall; cancelled ({done.outcome}: {rec.reason})"
     elif rec.misread:
         rec.ending = "misread"
-        rec.reason = "; ".join(rec.misread) + f" -> {done.outcome}" + (f": {rec.reason}" if rec.reason else "")
+        then = f"{done.outcome}: {rec.reason}" if rec.reason else done.outcome
+        rec.reason = "; ".join(rec.misread) + f" -> {then}"
     elif done.outcome == "success":
         rec.ending = "success"
     elif done.outcome == "refused":

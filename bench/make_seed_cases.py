@@ -153,8 +153,10 @@ def door(cid, desc, room, action, c) -> Case:
 
 def guiding(cid, desc, person, destination, c, prompt="PromptToUserVoice") -> Case:
     steps = [
-        ("Find_object", person, "", [("FindLocationFromKB", person), ("IdentifyUser", person)]),
-        ("Move_to_location", person, "", [("InvokePathPlanner", person), ("Navigation", person, "2.1", 2)]),
+        # identified on arrival: from another room the person is not in view yet
+        ("Find_object", person, "", [("FindLocationFromKB", person)]),
+        ("Move_to_location", person, "", [("InvokePathPlanner", person), ("Navigation", person, "2.1", 2),
+                                          ("IdentifyUser", person)]),
         (
             "Get_command",
             person,

@@ -17,18 +17,18 @@
   <SUBTASK ID="1" NAME="Find_object">
     <STARGET>grandmother</STARGET>
     <SHOBJECT/>
-    <NUMAT>2</NUMAT>
+    <NUMAT>1</NUMAT>
     <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="grandmother"/>
-    <ATOMICACTION ID="2" NAME="IdentifyUser" VALUE="grandmother"/>
   </SUBTASK>
   <SUBTASK ID="2" NAME="Move_to_location">
     <STARGET>grandmother</STARGET>
     <SHOBJECT/>
-    <NUMAT>2</NUMAT>
+    <NUMAT>3</NUMAT>
     <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="grandmother"/>
     <ATOMICACTION ID="2" NAME="Navigation" VALUE="grandmother">
       <ONFAILURE TARGET="2.1" RETRIES="2"/>
     </ATOMICACTION>
+    <ATOMICACTION ID="3" NAME="IdentifyUser" VALUE="grandmother"/>
   </SUBTASK>
   <SUBTASK ID="3" NAME="Get_command">
     <STARGET>grandmother</STARGET>

@@ -73,8 +73,14 @@ def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings
     if nearest and (not matches or nearest[0].distance < matches[0].distance) \
             and (not matches or nearest[0].case_id != matches[0].case_id):
         passed = nearest[0]
-    teach = not matches or matches[0].distance > TEACH_THRESHOLD
-    return Proposal(text, query, matches, passed, teach=teach)
+    # The nearest case of the command's own task is reused however far its context is (role
+    # binding adapts it); the robot asks to be taught only a task it has no case of.
+    return Proposal(text, query, matches, passed, teach=not matches)
+
+
+def far(match: Match) -> bool:
+    """Farther than rules/teach.yaml `threshold`: reused, but said to be a long way from the command."""
+    return match.distance > TEACH_THRESHOLD
 
 
 @dataclass(frozen=True)

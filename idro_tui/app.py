@@ -169,7 +169,7 @@ class IdroApp(App[int]):
         from engine.session import Session
         from sim import SimRobot
 
-        robot = SimRobot(world=self.world)
+        robot = SimRobot(world=None)  # the session loads the world, once
         return Session(robot, cases_dir=self.cases_dir, context=self.context,
                        interaction=self.interaction, snapshots_dir=None, world=self.world)
 

@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
 
     interaction = ScriptedInteraction(scenario.turns)
     ctx = scenario.context
-    with SimRobot(scenario.world, faults=scenario.faults) as robot:
+    with SimRobot(world=None) as robot:  # the session loads the scenario's world and faults
         session = Session(
             robot, cases_dir=Path(cases) if cases else None,
             context=Context(user=scenario.user, location=ctx.location, time=ctx.time, noise=ctx.noise),

@@ -2,11 +2,12 @@
 # "find the watering can", "grasp it", "go to the plant" become sub-tasks and atomic actions.
 # A domain expert edits this file.
 
-# The robot asks to be taught when the closest case is farther than this (normalised
-# Fig. 4 distance, 0..1). The paper adapts its own Fig. 4 pair (coke/can vs cup/glass, an
-# hour apart) at 0.55, and in the shipped library a command's nearest case of the same task
-# reaches about 0.65 ("push the chair" -> push-book-away), so teaching starts above 0.7:
-# there most features differ and adapting would rewrite the case rather than reuse it.
+# A case farther than this from the command (normalised Fig. 4 distance, 0..1) is still reused
+# when it is of the command's task -- role binding rebinds its object, place and person -- but
+# the robot says it is adapting a distant case. The robot asks to be taught only a task it has
+# no case of (or `teach: ...`). The paper adapts its Fig. 4 pair (coke/can vs cup/glass, an
+# hour apart) at 0.55; a command's nearest case of its task reaches about 0.72 in the shipped
+# library ("pull the chair towards me" at 23:40 -> pull-book-closer).
 threshold: 0.7
 
 # A step's verb phrase must match one of the phrases below at least this well (rapidfuzz

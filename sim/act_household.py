@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -12,68 +13,159 @@ from sim.core import ActionFailed, Sim
 from sim.reach import extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
 from sim.targets import door_side, handle_point, located_object, resolve
-
+from sim.world import Furniture
 
 # ---- push and pull ----------------------------------------------------------------------
-@handler("PushWithArm")
-def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    return _push_pull(sim, req, +1.0)
-
-
-@handler("PullWithArm")
-def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    return _push_pull(sim, req, -1.0)
-
-
 PUSH_STEP = 0.02  # m of fingertip travel per arm set-point while pushing
 FINGERTIP = 0.05  # the closed fingertips lie this far ahead of the grasp point
+PUSH_GAP = 0.06  # before pushing, the fingertips wait this far short of the near face
+PAD_CLEAR = 0.035  # the pads' centre (half-height 0.022) at least this far above the support
+# Below the base's top the hand must stay ahead of the base's body: the grasp point at least
+# this far forward (wrist 0.34 m out, past the 0.25 m base and its front bumper).
+LOW_HAND = 0.45
+LOW_FORWARD = 0.46
+HIGH_FORWARD = 0.30  # above it, only the retract pose's distance
 
 
-def _push_pull(sim: Sim, req: ActionRequest, sign: float) -> dict[str, Any]:
-    """Push: closed fingers on the object's near face, then the arm extends `distance` along
-    the robot's heading (the base stays put, so a table edge in front does not stop it); what
-    the arm cannot reach the base drives. Pull: the base backs up with the held object."""
-    distance = number(req.value, 0.3)
-    if sign < 0:
-        obj = held_object(sim)
-    else:
-        if sim.arm.holding:
-            raise ActionFailed(f"holding {sim.arm.holding}: put it down before pushing")
-        obj = located_object(sim, req)
-        pos = sim.obj_pos(obj)
+@dataclass(frozen=True)
+class Push:
+    """Where and how the closed fingers push `obj`: from `pre` m ahead of the base to the
+    contact at `contact` m, at `height`, facing `yaw`, after backing the base `back` m."""
+
+    obj: str
+    yaw: float
+    height: float
+    pre: float
+    contact: float
+    back: float
+    q_pre: dict[str, float]
+
+
+def plan_push(sim: Sim, obj: str, distance: float) -> Push:
+    """The push of `obj` by `distance` m straight away from the robot, or ActionFailed with
+    the physical reason it cannot be done (before anything moves).
+
+    The fingers push low (half the object's depth above its support, at least PAD_CLEAR): an
+    object pushed high tips over instead of sliding. A low push needs the hand clear of the
+    base, so the base backs off first when it stands too close.
+    """
+    o = sim.objects[obj]
+    pos = sim.obj_pos(obj)
+    x, y, _ = sim.base_pose()
+    yaw = math.atan2(pos[1] - y, pos[0] - x)
+    depth = extent_along(sim, obj, yaw)
+    bottom = float(pos[2]) - o.half_height
+    height = bottom + min(max(PAD_CLEAR, depth / 2), o.half_height)
+    contact = math.hypot(pos[0] - x, pos[1] - y) - depth - FINGERTIP
+    least = LOW_FORWARD if height < LOW_HAND else HIGH_FORWARD
+    back = max(0.0, least - (contact - PUSH_GAP))
+    pre, contact = contact - PUSH_GAP + back, contact + back
+    q_pre = arm.solve(pre, height)
+    if q_pre is None or arm.solve(contact + 0.02, height) is None:
+        raise ActionFailed(f"{obj} is out of reach for a push ({contact:.2f} m ahead, "
+                           f"{height:.2f} m high)", forward=round(contact, 3), height=round(height, 3))
+    top = _support(sim, obj, bottom)
+    if top is not None:
+        ahead = _to_edge(top.rect, float(pos[0]), float(pos[1]), yaw) - depth
+        if distance > ahead:
+            raise ActionFailed(f"pushing {obj} {distance:.2f} m would push it off the {top.id} "
+                               f"(its edge is {max(ahead, 0.0):.2f} m ahead)", edge=round(ahead, 3))
+    return Push(obj, yaw, height, pre, contact, back, q_pre)
+
+
+def approach_push(sim: Sim, push: Push) -> None:
+    """Back off as the push needs, close the fingers, and bring them to the near face."""
+    if push.back > 0.01:
+        stow(sim)
         x, y, _ = sim.base_pose()
-        yaw = math.atan2(pos[1] - y, pos[0] - x)
-        # grasp point's forward distance when the closed fingertips touch the near face
-        contact = math.hypot(pos[0] - x, pos[1] - y) - extent_along(sim, obj, yaw) - FINGERTIP
-        height = max(float(pos[2]), 0.3)
-        face = max(contact - 0.08, 0.3)
-        q = arm.solve(face, height)
-        if q is None:
-            raise ActionFailed("out of reach")
-        sim.set_fingers(0.0, 0.2)
-        reach(sim, yaw, q, speed=0.6)
-    start = sim.obj_pos(obj)
-    if sign > 0:
-        _extend_arm(sim, face, contact + distance, height)
-        sim.settle(0.2)
-    pushed = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
-    rest = distance - pushed if sign > 0 else distance
-    if rest > 0.02:
-        x, y, yaw = sim.base_pose()
-        goal = (x + sign * rest * math.cos(yaw), y + sign * rest * math.sin(yaw))
+        goal = (x - push.back * math.cos(push.yaw), y - push.back * math.sin(push.yaw))
+        sim.turn_to(push.yaw)
         try:
             sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
                       speed=0.25)
         except ActionFailed:
-            pass  # the measured displacement below decides
+            raise ActionFailed(f"no room behind the robot to back off {push.back:.2f} m for the "
+                               f"push") from None
+    sim.set_fingers(0.0, 0.2)
+    reach(sim, push.yaw, push.q_pre, speed=0.6)
+
+
+@handler("PushWithArm")
+def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+    """Closed fingers low on the object's near face, then the arm extends `distance` along the
+    robot's heading (the base stays put, so a table edge in front does not stop it); what the
+    arm cannot reach the base drives."""
+    distance = number(req.value, 0.3)
+    if sim.arm.holding:
+        raise ActionFailed(f"holding {sim.arm.holding}: put it down before pushing")
+    obj = located_object(sim, req)
+    push = plan_push(sim, obj, distance)
+    approach_push(sim, push)
+    start = sim.obj_pos(obj)
+    _extend_arm(sim, push.pre, push.contact + distance, push.height)
+    sim.settle(0.2)
+    _drive_rest(sim, obj, start, distance, +1.0)
+    stow(sim)
+    return _moved(sim, obj, start, distance)
+
+
+@handler("PullWithArm")
+def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+    """The base backs up `distance` with the held object."""
+    distance = number(req.value, 0.3)
+    obj = held_object(sim)
+    start = sim.obj_pos(obj)
+    _drive_rest(sim, obj, start, distance, -1.0)
+    return _moved(sim, obj, start, distance)
+
+
+def _drive_rest(sim: Sim, obj: str, start: np.ndarray, distance: float, sign: float) -> None:
+    """Drive the base along its heading for what the object has not moved yet."""
+    rest = distance - float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
+    if rest <= 0.02:
+        return
+    x, y, yaw = sim.base_pose()
+    goal = (x + sign * rest * math.cos(yaw), y + sign * rest * math.sin(yaw))
+    try:
+        sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
+                  speed=0.25)
+    except ActionFailed:
+        pass  # the measured displacement decides
+
+
+def _moved(sim: Sim, obj: str, start: np.ndarray, distance: float) -> dict[str, Any]:
     sim.settle(0.3)
-    moved = float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
-    sim.belief.seen_at[obj] = sim.obj_pos(obj)
-    if sign > 0:
-        stow(sim)
+    pos = sim.obj_pos(obj)
+    moved = float(np.linalg.norm((pos - start)[:2]))
+    sim.belief.seen_at[obj] = pos
+    if sim.arm.holding != obj:
+        sim.belief.room[obj] = sim.world.room_at(pos[0], pos[1])
     if moved < 0.5 * distance:
         raise ActionFailed(f"{obj} moved only {moved:.2f} m of {distance:.2f} m", moved=round(moved, 3))
     return {"object": obj, "moved": round(moved, 3)}
+
+
+def _support(sim: Sim, obj: str, bottom: float) -> Furniture | None:
+    """The furniture top `obj` stands on (None: the floor)."""
+    x, y = sim.obj_pos(obj)[:2]
+    return next((f for f in sim.world.furniture
+                 if f.rect[0] <= x <= f.rect[2] and f.rect[1] <= y <= f.rect[3]
+                 and abs(f.height - bottom) < 0.03), None)
+
+
+def _to_edge(rect: tuple[float, float, float, float], x: float, y: float, yaw: float) -> float:
+    """Distance from (x, y) inside `rect` to its edge along heading `yaw`."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    out = math.inf
+    if c > 1e-9:
+        out = min(out, (rect[2] - x) / c)
+    elif c < -1e-9:
+        out = min(out, (rect[0] - x) / c)
+    if s > 1e-9:
+        out = min(out, (rect[3] - y) / s)
+    elif s < -1e-9:
+        out = min(out, (rect[1] - y) / s)
+    return out
 
 
 def _extend_arm(sim: Sim, start: float, goal: float, height: float) -> None:

@@ -8,6 +8,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
+from sim.act_household import approach_push, plan_push
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.perception import surface_below
 from sim.reach import MAX_OPEN, half_width, held_object, reach, solve_at, stow
@@ -42,14 +43,43 @@ def _arm_goal_for(sim: Sim, req: ActionRequest) -> tuple[str, tuple[float, float
 
 @handler("InvokeArmMotionPlanner")
 def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+    """Plan the arm for what the sub-task does next: a push (closed fingers low on the near
+    face), a pull (the held object stays in hand), a grasp, a put-down, a hand-over, a throw,
+    a door handle. What the body cannot do fails here, with its reason, before anything moves."""
+    if req.subtask == "Push_object" and not sim.arm.holding:
+        return _plan_push(sim, located_object(sim, req))
+    if req.subtask == "Pull_object" and sim.arm.holding:
+        q = sim.arm_q()
+        sim.arm.plan = ArmPlan("pull", sim.base_pose()[2], q, q, tuple(sim.grasp_point()))
+        return {"plan": "pull", "for": sim.arm.holding}
     kind, point, ident = _arm_goal_for(sim, req)
+    if kind == "grasp":
+        _check_fits_the_gripper(sim, ident)
     yaw, goal = solve_at(sim, point)
     _, pre = solve_at(sim, point, back=0.10)
-    sim.arm.plan = ArmPlan(kind, yaw, pre, goal)
+    sim.arm.plan = ArmPlan(kind, yaw, pre, goal, tuple(float(v) for v in point), sim.base_pose()[:2])
     if kind == "grasp":
         sim.belief.located = ident
     return {"plan": kind, "for": ident, "forward": round(in_base_frame(sim, point)[0], 3),
             "height": round(point[2], 3)}
+
+
+def _plan_push(sim: Sim, obj: str) -> dict[str, Any]:
+    push = plan_push(sim, obj, 0.0)
+    q = arm.solve(push.contact, push.height)
+    assert q is not None  # plan_push checked the contact is in reach
+    sim.arm.plan = ArmPlan("push", push.yaw, push.q_pre, q)
+    sim.belief.located = obj
+    return {"plan": "push", "for": obj, "forward": round(push.contact, 3),
+            "height": round(push.height, 3), "back_off": round(push.back, 3)}
+
+
+def _check_fits_the_gripper(sim: Sim, obj: str) -> None:
+    o = sim.objects[obj]
+    width = 2 * (o.size[0] if o.shape != "box" else min(o.size[0], o.size[1]))
+    if width / 2 + 0.02 > MAX_OPEN:
+        raise ActionFailed(f"{obj} is too wide for the gripper ({width:.2f} m; it opens "
+                           f"{2 * MAX_OPEN - 0.04:.2f} m)", width=round(width, 3))
 
 
 def _ensure_plan(sim: Sim, req: ActionRequest) -> ArmPlan:
@@ -65,7 +95,11 @@ def move_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         stow(sim)
         return {"stowed": True}
     plan = _ensure_plan(sim, req)
-    reach(sim, plan.yaw, plan.pre)
+    if plan.kind == "push":  # the push's own approach: back off if need be, fingers closed
+        obj = located_object(sim, req)
+        approach_push(sim, plan_push(sim, obj, 0.0))
+    elif plan.kind != "pull":
+        reach(sim, plan.yaw, plan.pre)
     return {"pose": "pre-" + plan.kind}
 
 
@@ -211,14 +245,20 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 @handler("Release")
 def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    """Put the held object down on the surface in front of the robot (sensed by a ray)."""
+    """Put the held object down where the arm was planned to (a place), else on the surface in
+    front of the robot: the first spot whose whole footprint is on one surface (sensed by rays),
+    so that nothing is set down across a table's edge."""
     obj = held_object(sim)
-    x, y, yaw = sim.base_pose()
-    px, py = x + 0.58 * math.cos(yaw), y + 0.58 * math.sin(yaw)
-    surface = surface_below(sim, px, py, ignore=sim.obj_ids[obj])
-    point = (px, py, surface + sim.objects[obj].half_height + 0.015)
-    yaw_, q = solve_at(sim, point)
+    plan = sim.arm.plan
+    x, y, _ = sim.base_pose()
+    if plan is not None and plan.kind == "place" and math.dist(plan.base, (x, y)) < 0.03:
+        yaw_, q = plan.yaw, plan.goal
+        surface = plan.point[2] - sim.objects[obj].half_height - 0.03
+    else:
+        px, py, surface = put_down_spot(sim, obj)
+        yaw_, q = solve_at(sim, (px, py, surface + sim.objects[obj].half_height + 0.015))
     reach(sim, yaw_, q, speed=0.5)
+    sim.arm.plan = None
     sim.settle(0.2)
     _release_hold(sim)
     sim.set_fingers(min(half_width(sim, obj) + 0.025, MAX_OPEN), 0.4)
@@ -235,6 +275,29 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if not info["stable"]:
         raise ActionFailed(f"{obj} fell over", **info)
     return {"object": obj, "surface": round(surface, 3), **info}
+
+
+PUT_DOWN_AHEAD = (0.58, 0.64, 0.70, 0.76, 0.52, 0.46)  # m ahead of the base, in order of trial
+FOOTPRINT_MARGIN = 0.03  # m around the object's footprint that must be on the same surface
+
+
+def put_down_spot(sim: Sim, obj: str) -> tuple[float, float, float]:
+    """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface."""
+    x, y, yaw = sim.base_pose()
+    c, s = math.cos(yaw), math.sin(yaw)
+    half = sim.objects[obj].size[0] if sim.objects[obj].shape != "box" else max(
+        sim.objects[obj].size[:2])
+    r = half + FOOTPRINT_MARGIN
+    ignore = sim.obj_ids[obj]
+    first = None
+    for ahead in PUT_DOWN_AHEAD:
+        px, py = x + ahead * c, y + ahead * s
+        under = [surface_below(sim, px + du * c - dv * s, py + du * s + dv * c, ignore)
+                 for du, dv in ((0, 0), (r, 0), (-r, 0), (0, r), (0, -r))]
+        first = first or (px, py, under[0])
+        if max(under) - min(under) < 0.01:
+            return px, py, under[0]
+    return first  # type: ignore[return-value]
 
 
 def stability(sim: Sim, obj: str) -> dict[str, Any]:

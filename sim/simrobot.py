@@ -33,7 +33,7 @@ _FRAMES = object()  # wake-up: serve pending snapshot requests
 class SimRobot:
     """A Robot whose body is simulated; every public method is safe to call from any thread."""
 
-    def __init__(self, world: str | Mapping[str, Any] = "default", *,
+    def __init__(self, world: str | Mapping[str, Any] | None = "default", *,
                  render_size: tuple[int, int] = (320, 240),
                  faults: Sequence[Mapping[str, Any]] = ()) -> None:
         self._render_size = render_size
@@ -47,7 +47,8 @@ class SimRobot:
         self._thread.start()
         atexit.register(_close_ref, weakref.ref(self))
         try:
-            self.load_world(world, faults)
+            if world is not None:  # None: the session loads the world (once)
+                self.load_world(world, faults)
         except BaseException:
             self.close()
             raise

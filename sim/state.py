@@ -46,10 +46,12 @@ class Route:
 class ArmPlan:
     """InvokeArmMotionPlanner's result: face `yaw`, then the pre-pose 0.1 m short, then `goal`."""
 
-    kind: str  # grasp | hand | place | throw | door
+    kind: str  # grasp | hand | place | throw | door | push | pull
     yaw: float
     pre: dict[str, float]
     goal: dict[str, float]
+    point: tuple[float, float, float] = (0.0, 0.0, 0.0)  # the grasp point at `goal` (world)
+    base: tuple[float, float] = (0.0, 0.0)  # where the base stood: the plan holds only there
 
 
 @dataclass(slots=True)

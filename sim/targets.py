@@ -8,6 +8,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
+from sim.world import Furniture
 
 GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
 # Farthest base-to-object distance the planner may stand at: the arm reaches ~0.87 m ahead at
@@ -16,6 +17,7 @@ GRASP_REACH = 0.76
 PERSON_STANDOFF = 0.6  # base centre to the person's hand
 PLACE_STANDOFF = 0.62  # base centre to the spot where a held object is put down
 PLACE_INSET = 0.12  # a put-down spot on furniture lies this far inside the top's edge
+PUT_DOWN_HEIGHTS = (0.3, 1.0)  # furniture tops the arm puts things down on, from beside them
 
 
 @dataclass(frozen=True)
@@ -87,21 +89,47 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
                       PLACE_STANDOFF, place.room)
     furniture = next((f for f in world.furniture if f.id == name), None)
     if furniture is not None:
-        x0, y0, x1, y1 = furniture.rect
-        return Target("place", furniture.id, ((x0 + x1) / 2, (y0 + y1) / 2, furniture.height),
-                      PLACE_STANDOFF, furniture.room, rect=furniture.rect)
+        return furniture_target(furniture)
     rooms = {r.name: r for r in world.rooms}
     if name in rooms:
         if object_in_room and req.obj:
             obj = choose_object(sim, req.obj, req.state)
             if obj is not None and sim.belief.room.get(obj) == name:
                 return object_target(sim, obj)
+        top = put_down_surface(sim, name) if sim.arm.holding else None
+        if top is not None:  # carrying something into a room: to where it is put down there
+            return furniture_target(top)
         cx, cy = rooms[name].centre
         return Target("room", name, (cx, cy, 0.0), 0.0, name)
     obj = choose_object(sim, name, req.state)
     if obj is not None:
         return object_target(sim, obj)
     raise ActionFailed(f"unknown target {name!r}")
+
+
+def furniture_target(furniture: Furniture) -> Target:
+    x0, y0, x1, y1 = furniture.rect
+    return Target("place", furniture.id, ((x0 + x1) / 2, (y0 + y1) / 2, furniture.height),
+                  PLACE_STANDOFF, furniture.room, rect=furniture.rect)
+
+
+def put_down_surface(sim: Sim, room: str) -> Furniture | None:
+    """Where a held object goes "in" a room: the furniture top it came from when that is in
+    the room, else the nearest top at a height the arm puts things down on; None when none."""
+    lo, hi = PUT_DOWN_HEIGHTS
+    tops = [f for f in sim.world.furniture if f.room == room and lo <= f.height <= hi]
+    if not tops:
+        return None
+    held = sim.arm.holding
+    if held:
+        hx, hy = sim.objects[held].position[:2]
+        home = next((f for f in tops if f.rect[0] <= hx <= f.rect[2] and f.rect[1] <= hy <= f.rect[3]),
+                    None)
+        if home is not None:
+            return home
+    x, y, _ = sim.base_pose()
+    return min(tops, key=lambda f: (math.hypot(x - min(max(x, f.rect[0]), f.rect[2]),
+                                               y - min(max(y, f.rect[1]), f.rect[3])), f.id))
 
 
 def top_spot(rect: tuple[float, float, float, float], x: float, y: float) -> tuple[float, float]:

@@ -259,14 +259,11 @@ class CognitiveModels:
         return self._run()
 
     def finished(self, success: bool) -> list[Decision]:
-        """User-model learning; set-preference decisions are persisted in the UserStore."""
+        """User-model learning: set-preference decisions, which the task manager hands to the
+        session to persist (one place: the session's UserStore)."""
         self._require_run()
         self._put("outcome", success=_TRUE if success else _FALSE)
-        decisions = self._run()
-        for d in decisions:
-            if isinstance(d, Adaptation) and d.kind == "set-preference":
-                self.users.set_preference(d.args["user"], d.args["key"], d.args["value"])
-        return decisions
+        return self._run()
 
     def facts(self) -> list[str]:
         """The working memory as CLIPS prints it, one fact a line (for explanations)."""
