@@ -49,8 +49,9 @@ class Proposal:
 def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any) -> Query:
     """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen)."""
     query = understand(text, context, lexicon, world=world)
-    if query.target or not query.obj:
-        return query
+    spec = lexicon.tasks.get(query.task_category)
+    if query.target or not query.obj or (spec is not None and spec.target != "source"):
+        return query  # a put-away's Target is where the object goes, not where it is
     remembered = sightings.get(query.obj)
     rooms = sorted({o.room for o in world.objects if o.kind == query.obj
                     and (not query.state or o.state == query.state) and not o.held})

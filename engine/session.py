@@ -156,9 +156,6 @@ class Session:
                 f" (no case of the task {query.task_category} yet)"
             self.emit(ev.Reply(f"No case in my memory is close enough to {text!r}{near}."))
             return self._teach(stripped, query)
-        if cycle.far(best):
-            self.emit(ev.Reply(f"My closest case of this task, {best.case_id}, is far from this command "
-                               f"({best.distance:.2f}); I will adapt it."))
         passed = proposal.passed_over
         self.emit(ev.Retrieved(
             best.case_id, round(best.distance, 4), {n: vars(f) for n, f in best.features.items()},
@@ -166,6 +163,9 @@ class Session:
             {"case_id": passed.case_id, "distance": round(passed.distance, 4),
              "why": f"its task is {passed.features['TaskCategory'].case}, the command's is "
                     f"{query.task_category}"} if passed is not None else {}))
+        if cycle.far(best):
+            self.emit(ev.Reply(f"My closest case of this task, {best.case_id}, is far from this command "
+                               f"({best.distance:.2f}); I will adapt it."))
         return self._run_case(self.casebase.get(best.case_id), query, best.distance, world)
 
     def _run_case(self, case: Case, query: Query, distance: float, world: WorldFacts,

@@ -109,6 +109,9 @@ class LinePrinter:
                 self._line(f"  note: {note}", "dim")
         elif isinstance(e, ev.Retrieved):
             self._line(f"  retrieved case {e.case_id} (distance {e.distance:.3f})", "cyan")
+            if e.passed_over:
+                p = e.passed_over
+                self._line(f"  passed over {p['case_id']} (distance {p['distance']:.3f}): {p['why']}", "dim")
         elif isinstance(e, ev.Adapted):
             self._line(f"  adapted by the {e.model} model [{e.rule}]: {e.change}", "magenta")
         elif isinstance(e, ev.Question):

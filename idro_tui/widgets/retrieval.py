@@ -67,4 +67,9 @@ class RetrievalPane(Vertical):
             table.add_row(name, weight, query, Text(case, style="" if same else "bold yellow"),
                           Text(contrib, style="dim" if same else "bold"), key=name)
         alts = ", ".join(f"{cid} {d:.3f}" for cid, d in ev.alternatives)
-        self.query_one("#retrieval-alternatives", Label).update(f"next: {alts}" if alts else "")
+        lines = [f"next: {alts}"] if alts else []
+        if ev.passed_over:
+            p = ev.passed_over
+            shown = f"{p.get('case_id')} {float(p.get('distance', 0)):.3f}"
+            lines.append(f"passed over: {shown} ({p.get('why', '')})")
+        self.query_one("#retrieval-alternatives", Label).update("\n".join(lines))
