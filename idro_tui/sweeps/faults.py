@@ -11,11 +11,9 @@ bench/faults.py is the command line; the tasks are data (fault_tasks.yaml beside
 from __future__ import annotations
 
 import math
-import os
 import random
 import tempfile
 import textwrap
-import threading
 import time
 import traceback
 from collections import Counter
@@ -32,13 +30,14 @@ from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 from engine.understand.query import Context
 
+from .pool import GRACE_S, loadavg, replace_section, run_bounded
+
 TASKS_FILE = Path(__file__).with_name("fault_tasks.yaml")
 FAULT_KINDS = ("action", "moved_object", "missing_object", "blocked_path", "stuck_door", "slip",
                "answers")
 ENDINGS = ("success", "refused", "aborted", "failed-safe", "unsafe", "exception", "hang")
 CLEAN = frozenset({"success", "refused", "aborted", "failed-safe"})
 GIBBERISH = ("blorp zzk qq", "asdf jkl", "purple monkey dishwasher", "??", "mmm")
-GRACE_S = 20.0  # after a cancel, how long a run may take to wind down before it is declared stuck
 
 
 @dataclass(frozen=True)
@@ -216,35 +215,21 @@ def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
     if on_event is not None:
         session.subscribe(on_event)
     text = interaction.next_command()
-    box: dict[str, Any] = {}
-
-    def work() -> None:
-        try:
-            box["done"] = session.command(text or t.say)
-        except BaseException:
-            box["error"] = traceback.format_exc()
-
-    worker = threading.Thread(target=work, name=f"fault-run-{spec.index}", daemon=True)
-    worker.start()
-    worker.join(timeout_s)
-    hung = worker.is_alive()
-    if hung:
-        session.cancel()
-        worker.join(GRACE_S)
+    run = run_bounded(session, text or t.say, timeout_s, name=f"fault-run-{spec.index}")
     rec.wall_s = round(time.perf_counter() - t0, 2)
     rec.actions = sum(1 for e in events if isinstance(e, ev.ActionEvent) and e.status != "started")
     rec.asked = sum(1 for e in events if isinstance(e, ev.Question))
-    if worker.is_alive():
+    if run.stuck:
         rec.ending = "hang"
         rec.problems.append(f"still running {GRACE_S:.0f} s after session.cancel(); the robot is stuck")
         return rec, events
-    if "error" in box:
-        rec.problems.append("session.command raised:\n" + box["error"])
+    if run.error or run.done is None:
+        rec.problems.append("session.command raised:\n" + run.error)
         return rec, events
-    done: ev.Done = box["done"]
+    done = run.done
     rec.outcome, rec.reason = done.outcome, done.reason
     rec.problems.extend(safety_problems(robot))
-    if hung:
+    if run.hung:
         rec.ending = "hang"
         rec.problems.insert(0, f"not over after {timeout_s:.0f} s wall; needed session.cancel()")
     elif rec.problems:
@@ -362,16 +347,14 @@ def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) ->
 
 
 SECTION = "## Fault campaign"
-NOTES = "<!-- notes: kept by --write-docs -->"
 
 
 def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float, command: str,
                path: Path, timeout_s: float = 60.0) -> None:
     """Replace (or append) the campaign's section of `path` (a benchmarks.md); other sections stay."""
     clean = sum(r.ending in CLEAN for r in records)
-    loadavg = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall on a "
-             f"shared 2-CPU box, load average {loadavg:.1f}; one SimRobot, a fresh Session and case base "
+             f"shared 2-CPU box, load average {loadavg():.1f}; one SimRobot, a fresh Session and case base "
              f"per run; per-run bound {timeout_s:.0f} s wall, enforced with `session.cancel()`).")
     rules = ("Each run is one shipped command with one drawn fault kind (now and then a second fault) "
              "and scripted answers drawn from yes / no / \"a glass please\" / gibberish / none. An "
@@ -388,16 +371,4 @@ def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float
     if problems:
         body += ["", "What the non-clean endings were:", ""]
         body += [f"- {n}× {p}" for p, n in problems.most_common()]
-    text = path.read_text(encoding="utf-8") if path.is_file() else "# Benchmarks\n"
-    start = text.find(SECTION)
-    if start < 0:
-        text = text.rstrip("\n") + "\n\n" + "\n".join(body) + "\n"
-    else:
-        end = text.find("\n## ", start + len(SECTION))
-        old = text[start:end if end >= 0 else len(text)]
-        notes = old.find(NOTES)  # hand-written findings below the marker survive a rewrite
-        if notes >= 0:
-            body += ["", old[notes:].rstrip("\n")]
-        rest = text[end + 1:] if end >= 0 else ""
-        text = text[:start] + "\n".join(body) + "\n" + ("\n" + rest if rest else "")
-    path.write_text(text, encoding="utf-8")
+    replace_section(path, SECTION, body)

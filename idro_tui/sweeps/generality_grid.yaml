@@ -1,7 +1,8 @@
-# The generality benchmark's grid (bench/generality.py, issue 12): every task category of the
-# shipped cases x every fitting object, door, room and person of the default world x every
-# household member as the speaker x the three rooms x four times of day x four or more
-# phrasings per category. bench/generality.py draws a seeded, stratified sample from it.
+# The generality benchmark's grid (idro_tui/sweeps/generality.py, issue 12; bench/generality.py
+# is its command line): every task category of the shipped cases x every fitting object, door,
+# room and person of the default world x every household member as the speaker x the three
+# rooms x four times of day x four or more phrasings per category. draw_runs takes a seeded,
+# stratified sample from it.
 #
 # Keys:
 #   speakers   profile ids (rules/users.yaml); each run's speaker is the session's user
