@@ -85,7 +85,8 @@ def test_sim_modules_do_not_import_the_ui() -> None:
 
 # The planning study's optional planners load inside the calls that use them (htn_domain and
 # pddl_domain exist to wrap one each), so a plain install can import the sweeps.
-SWEEPS = ["idro_tui.sweeps", "idro_tui.sweeps.faults", "idro_tui.sweeps.generality", "idro_tui.sweeps.pool", "idro_tui.sweeps.planning.houses",
+SWEEPS = ["idro_tui.sweeps", "idro_tui.sweeps.faults", "idro_tui.sweeps.generality", "idro_tui.sweeps.pool",
+          "idro_tui.sweeps.planning.houses",
           "idro_tui.sweeps.planning.validate", "idro_tui.sweeps.planning.idro_side",
           "idro_tui.sweeps.planning.study"]
 SWEEPS_FORBIDDEN = ("textual", "rich", "mujoco", "gtpyhop", "unified_planning", "cbrkit", "matplotlib")
