@@ -43,9 +43,12 @@
   (thing (kind ?k) (mass ?m&:(> ?m ?max)))
   (not (thing (kind ?k) (mass ?m2&:(<= ?m2 ?max))))
   (not (decision (rule "refuse-over-payload")))
+  (case (category ?c))
   =>
+  (bind ?how (if (eq ?c "Pulling") then (str-cat "pull the " ?k " (my gripper must hold it to pull)")
+              else (str-cat "lift the " ?k)))
   (assert (decision (model "needs") (rule "refuse-over-payload") (kind "refuse")
-    (change (str-cat "I cannot lift the " ?k ": it weighs " ?m " kg and I can carry at most "
+    (change (str-cat "I cannot " ?how ": it weighs " ?m " kg and I can hold at most "
                      ?max " kg."))
     (key ?k) (priority 30))))
 

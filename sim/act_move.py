@@ -9,7 +9,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
-from sim.planning import astar, line_free, path_length
+from sim.planning import astar, line_free, path_length, reachable
 from sim.reach import stow
 from sim.registry import handler, number
 from sim.targets import Target, resolve, stand_spots, top_spot
@@ -300,7 +300,12 @@ def vacuum(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise ActionFailed(f"no room {room_name!r} to vacuum")
     ensure_stowed(sim)
     grid = sim.grid()
+    x, y, _ = sim.base_pose()
+    reach = reachable(grid, (x, y))
+    # only floor the base can get to counts: pockets walled off by furniture or people do not
     free = _room_cells(grid, room.rect)
+    if reach.any():
+        free = {c for c in free if reach[c]}
     if not free:
         raise ActionFailed(f"no free floor in {room_name}")
     sim.vacuum.grid, sim.vacuum.cells, sim.vacuum.covered = grid, free, set()

@@ -174,3 +174,25 @@ def shortcut(grid: Grid, points: list[tuple[float, float]]) -> list[tuple[float,
 
 def path_length(path: list[tuple[float, float]]) -> float:
     return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:], strict=False))
+
+
+def reachable(grid: Grid, start: tuple[float, float]) -> np.ndarray:
+    """Free cells connected to `start` (4-neighbours: what A* without corner cutting reaches)."""
+    free = ~grid.blocked
+    reach = np.zeros_like(free)
+    i, j = grid.cell_of(*start)
+    if not grid.inside(i, j) or not free[i, j]:
+        return reach
+    reach[i, j] = True
+    count = 1
+    while True:
+        grow = reach.copy()
+        grow[1:, :] |= reach[:-1, :]
+        grow[:-1, :] |= reach[1:, :]
+        grow[:, 1:] |= reach[:, :-1]
+        grow[:, :-1] |= reach[:, 1:]
+        grow &= free
+        n = int(grow.sum())
+        if n == count:
+            return grow
+        reach, count = grow, n

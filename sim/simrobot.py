@@ -20,7 +20,7 @@ from sim import world as world_mod
 from sim.act_manip import release
 from sim.core import CONTROL_DT, ActionFailed, Cancelled, Sim
 from sim.house import HIDDEN_GROUP, PERSON_GEOMS, PERSON_HAND, members, parking_spot
-from sim.planning import Grid, build_grid
+from sim.planning import Grid, build_grid, reachable
 from sim.reach import stow
 from sim.registry import handlers
 from sim.render import Renderer
@@ -390,28 +390,6 @@ def _carry(sim: Sim, pid: str, carried: list[tuple[str, np.ndarray, np.ndarray]]
     mujoco.mj_forward(m, d)
 
 
-def _reachable(grid: Grid, start: tuple[float, float]) -> np.ndarray:
-    """Free cells connected to `start` (4-neighbours: what A* without corner cutting reaches)."""
-    free = ~grid.blocked
-    reach = np.zeros_like(free)
-    i, j = grid.cell_of(*start)
-    if not grid.inside(i, j) or not free[i, j]:
-        return reach
-    reach[i, j] = True
-    count = 1
-    while True:
-        grow = reach.copy()
-        grow[1:, :] |= reach[:-1, :]
-        grow[:-1, :] |= reach[1:, :]
-        grow[:, 1:] |= reach[:, :-1]
-        grow[:, :-1] |= reach[:, 1:]
-        grow &= free
-        n = int(grow.sum())
-        if n == count:
-            return grow
-        reach, count = grow, n
-
-
 def _facing(grid: Grid, x: float, y: float, centre: tuple[float, float]) -> float | None:
     """A yaw with room for the robot in front of the person: open floor ahead, into the room."""
     inward = math.atan2(centre[1] - y, centre[0] - x)
@@ -441,7 +419,7 @@ def _free_spot(sim: Sim, pid: str, room: world_mod.Room,
     before = sim.grid(closed)  # a closed door is a way through: the robot opens it
     bx, by, _ = sim.base_pose()
     start = (bx, by) if before.free(bx, by) else before.nearest_free(bx, by, 0.5)
-    reach0 = _reachable(before, start) if start is not None else None
+    reach0 = reachable(before, start) if start is not None else None
     skip = set(sim.robot_bodies) | {m.body(f"person_{pid}").id}
     feet = [build_grid(m, d, sim.bounds, skip, inflate) for inflate in PERSON_CLEARANCE]
     x0, y0, x1, y1 = room.rect
@@ -464,7 +442,7 @@ def _free_spot(sim: Sim, pid: str, room: world_mod.Room,
                 continue
             _pose(sim, pid, (x, y), yaw, visible=True)
             after = sim.grid(closed)
-            reach1 = _reachable(after, start)  # type: ignore[arg-type]
+            reach1 = reachable(after, start)  # type: ignore[arg-type]
             if int((reach0 & ~reach1 & ~after.blocked).sum()) > LOST_CELLS:
                 continue  # they would close a passage
             hand = sim.site_pos(f"hand_{pid}")

@@ -232,6 +232,8 @@ def test_an_accepted_substitution_is_learned_and_not_asked_again(users: UserStor
     learned = only(first.finished(True), "learn-accepted-substitution")
     assert (learned.model, learned.kind) == ("user", "set-preference")
     assert dict(learned.args) == {"user": "son", "key": "accept-state:coke:glass", "value": "can"}
+    assert "accept-state:coke:glass" not in users.get("son").preferences  # the models only decide
+    users.set_preference(**learned.args)  # the session persists it (its one place)
     assert users.get("son").preferences["accept-state:coke:glass"] == "can"
     assert UserStore(users.path_shipped, users.learned_path).get("son").preferences == {
         "accept-state:coke:glass": "can"}
