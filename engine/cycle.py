@@ -49,6 +49,8 @@ class Proposal:
 def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any) -> Query:
     """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen)."""
     query = understand(text, context, lexicon, world=world)
+    if query.task_category == "Searching" and not query.obj and query.person:
+        query = replace(query, obj=query.person)  # "where's dad?": the person is what is searched for
     spec = lexicon.tasks.get(query.task_category)
     if query.target or not query.obj or (spec is not None and spec.target != "source"):
         return query  # a put-away's Target is where the object goes, not where it is
@@ -56,8 +58,8 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
     rooms = sorted({o.room for o in world.objects if o.kind == query.obj
                     and (not query.state or o.state == query.state) and not o.held})
     room = remembered[0] if remembered else (rooms[0] if rooms else "")
-    if not room and query.task_category == "Searching" and query.person in world.people:
-        room = world.people[query.person]
+    if not room and query.task_category == "Searching" and query.obj in world.people:
+        room = world.people[query.obj]
     return replace(query, target=room) if room else query
 
 

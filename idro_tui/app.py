@@ -426,8 +426,8 @@ class IdroApp(App[int]):
         elif placed:
             self.chat.add("note", f"{name} is speaking from the {where}")
         else:
-            self.chat.add("note", f"{name} is speaking from the {where} (the house does not "
-                                  "place them: the location is as set above)")
+            self.chat.add("note", f"{name} is speaking from the {where} (not in the house yet: "
+                                  "the robot will find them there)")
 
     @on(CaseBrowser.CaseSelected)
     def _case_selected(self, msg: CaseBrowser.CaseSelected) -> None:

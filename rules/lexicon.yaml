@@ -96,7 +96,7 @@ tasks:
     target: source
     in_means: destination
   PuttingAway:
-    verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, clean up, stow]
+    verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow]
     needs: object
     target: destination
     in_means: destination
@@ -117,6 +117,9 @@ ambiguous_verbs:
       - {has: persons, without: objects, task: Guiding}
       # "take me to the kitchen": a room and nothing to carry
       - {has: rooms, without: objects, task: Guiding}
+      # "take the cup to dad" is carrying; "take the cup to the kitchen" is putting it there
+      - {has: persons, task: Carrying}
+      - {has: rooms, task: PuttingAway}
   put:
     default: PuttingAway
     when:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import mujoco
@@ -61,6 +62,8 @@ def object_percepts(sim: Sim, obj: str, **extra: Any) -> dict[str, Any]:
 def find_from_kb(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     name = req.obj or req.target
     pid = person_id(sim, req, req.target) if req.target else None
+    if pid is None and name and name != req.target:
+        pid = person_id(sim, req, name)  # a person searched for ("where's dad?")
     if pid is not None or name == "user":
         pid = pid or person_id(sim, req, "user")
         return {"found": True, "person": pid, "room": sim.person_room(pid)}
@@ -85,8 +88,9 @@ def find_from_kb(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     near = req.value.strip().lower() in ("near-field", "near", "nearfield")
     kind = req.obj or req.target
-    if person_id(sim, req, kind) is not None:
-        return identify_user(sim, req)
+    pid = person_id(sim, req, kind)
+    if pid is not None:  # looking for a person: see them, not lead them
+        return _look_for_person(sim, replace(req, target=pid, subtask="Find_object"), near)
     cands = [o.id for o in sim.objects.values() if kind in (o.id, o.kind)]
     if not cands:
         raise ActionFailed(f"{kind} not visible", found=False)
@@ -171,9 +175,37 @@ def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
     return None
 
 
+def _look_for_person(sim: Sim, req: ActionRequest, near: bool) -> dict[str, Any]:
+    """A person not in view from here is looked for from where their room can be seen
+    (active perception, as for objects); only the world model's room guides the search."""
+    try:
+        return identify_user(sim, req, follow=False)
+    except ActionFailed:
+        if near:
+            raise
+    room = sim.person_room(req.target)
+    for vx, vy in vantage_points(sim, room):
+        try:
+            path, _ = plan_to(sim, Target("room", room, (vx, vy, 0.0), 0.0, room))
+            ensure_stowed(sim)
+            px, py = sim.person_xy(req.target)
+            end = path[-1]
+            sim.drive(path, final_yaw=math.atan2(py - end[1], px - end[0]))
+        except ActionFailed:
+            continue
+        try:
+            x, y, _ = sim.base_pose()
+            return {**identify_user(sim, req, follow=False), "looked_from": [round(x, 2), round(y, 2)],
+                    "vantage": room}
+        except ActionFailed:
+            continue
+    where = room.replace("_", " ")
+    raise ActionFailed(f"{req.target} not in view (looked from the {where} too)", found=False)
+
+
 # ---- people -----------------------------------------------------------------------------
 @handler("IdentifyUser")
-def identify_user(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[str, Any]:
     """Recognise the person in view: close by (1.5 m), or across the room when finding them.
 
     A person the robot has identified walks behind it on its next drives (guiding) until it
@@ -193,7 +225,8 @@ def identify_user(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     seen, _ = line_of_sight(sim, head, sim.model.body(f"person_{pid}").id)
     if not seen:
         raise ActionFailed(f"{pid} not in view", found=False)
-    sim.follow(pid)
+    if follow:
+        sim.follow(pid)
     return {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}
 
 

@@ -301,7 +301,7 @@ async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir
             assert location.value == room and app.session.context.location == room
             said = app.chat.texts("note")[-1]
             assert said.startswith(f"{name} is speaking from the {room.replace('_', ' ')}"), said
-            assert ("does not place" in said) is (user not in people), said
+            assert ("not in the house yet" in said) is (user not in people), said
 
 
 async def test_replay_last_run_refills_the_trace(make_app) -> None:

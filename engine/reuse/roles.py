@@ -56,8 +56,8 @@ def case_roles(case: Case, people: Iterable[str]) -> dict[str, str]:
 def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     """What the command asks for in each role, resolved against the world model."""
     obj, person = query.obj, query.person
-    if query.task_category == "Searching" and not obj and person:
-        obj, person = person, ""  # "find dad": the person is what is searched for
+    if query.task_category == "Searching" and person and obj in ("", person):
+        obj, person = person, ""  # "find dad": the person is what is searched for, told the speaker
     state = query.state
     if obj and obj != case.obj and not state:
         # the case's state belonged to its object; the world tells the state of this one
@@ -70,7 +70,8 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
         person = SPEAKER  # "guide me to the kitchen"
     destination = query.destination if query.destination and query.destination not in world.rooms \
         and not query.destination.startswith("door") else ""
-    return {"object": obj, "state": state if (obj or state) else "", "place": query.target,
+    place = query.target if query.target in world.rooms else ""  # a room; a table is a destination
+    return {"object": obj, "state": state if (obj or state) else "", "place": place,
             "destination": destination, "person": person}
 
 

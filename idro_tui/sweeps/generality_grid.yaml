@@ -144,8 +144,11 @@ categories:
       - "Please put away {the_obj}"
   Searching:
     objects: [coke, water, cup, book, watering_can, chair]
+    persons: [father, mother, son, daughter, grandmother, guest]
     templates:
       - "Find {the_obj}"
       - "Where is {the_obj}?"
       - "Where did I leave {the_obj}?"
       - "Can you look for {the_obj}?"
+      - "Where is {person}?"
+      - "Can you find {person} for me?"
