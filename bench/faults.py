@@ -1,12 +1,16 @@
 """Fault campaign (issue 7): seeded, randomised faults across the shipped tasks, on the real stack.
 
-    .venv/bin/python bench/faults.py [--runs 200] [--seed 7] [--timeout 60] [--verbose]
+    .venv/bin/python bench/faults.py [--runs 200] [--seed 7] [--timeout 60] [--tasks ID,ID]
+                                     [--workers N | --scheduler ADDRESS] [--dump DIR] [--verbose]
 
 Every run is one shipped command with drawn faults and scripted answers, on a fresh Session
-over one shared SimRobot, bounded in wall time (a run over the bound is cancelled: a hang), and
-afterwards checked for a safe robot (base at rest, arm stowed, nothing held in the air).
+over its worker's SimRobot (the sweep runner: local Dask worker processes, one SimRobot each,
+or an existing cluster with --scheduler; --workers 0 runs them here, one after another),
+bounded in wall time (a run over the bound is cancelled: a hang), and afterwards checked for a
+safe robot (base at rest, arm stowed, nothing held in the air).
 Prints a table of endings by task and by fault kind; exit status 1 unless every ending is clean.
-The campaign itself lives in idro_tui/sweeps/faults.py; this is its command line.
+The campaign itself lives in idro_tui/sweeps/faults.py; `idro sweep faults` runs the same
+campaign with a results file, a progress bar and --resume.
 """
 from __future__ import annotations
 
@@ -31,6 +35,7 @@ from idro_tui.sweeps.faults import (  # noqa: E402
     write_docs,
 )
 from idro_tui.sweeps.pool import Cli, exit_status, run_campaign  # noqa: E402
+from idro_tui.sweeps.runner import local_workers  # noqa: E402
 
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
 CLI = Cli("bench/faults.py", "## Fault campaign", runs=200, seed=7, timeout_s=60.0)
@@ -54,8 +59,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         if unknown:
             p.error(f"unknown task ids {sorted(unknown)}; known: {', '.join(t.id for t in lib.tasks)}")
         lib = Library(tuple(t for t in lib.tasks if t.id in wanted), lib.rooms, lib.spots)
+    workers = local_workers() if args.workers is None else args.workers
     records, wall = run_campaign(
-        lambda progress: campaign(args.runs, args.seed, timeout_s=args.timeout, lib=lib, progress=progress),
+        lambda progress: campaign(args.runs, args.seed, timeout_s=args.timeout, lib=lib, progress=progress,
+                                  workers=workers, scheduler=args.scheduler),
         args.verbose, line)
     print(report(records, args.runs, args.seed, wall))
     if args.dump:
@@ -69,7 +76,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     + yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     if args.write_docs:
         command = CLI.command(args, f" --tasks {args.tasks}" if args.tasks else "")
-        write_docs(records, args.runs, args.seed, wall, command, DOCS, timeout_s=args.timeout)
+        write_docs(records, args.runs, args.seed, wall, command, DOCS, timeout_s=args.timeout,
+                   workers=max(1, workers))
     return exit_status(records, args.runs, all(r.ending in CLEAN for r in records))
 
 

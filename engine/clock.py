@@ -6,7 +6,7 @@ write ("1:00 AM", "12 am", "noon") through `parse_time`. Minutes count from midn
 from __future__ import annotations
 
 import re
-from datetime import datetime
+from datetime import UTC, datetime
 from functools import lru_cache
 
 DAY_MINUTES = 1440
@@ -61,3 +61,8 @@ def time_distance(a: int, b: int, range_minutes: float) -> float:
 
 def now_hhmm() -> str:
     return datetime.now().strftime("%H:%M")
+
+
+def now_iso() -> str:
+    """The moment, for provenance (case uses, learned preferences): ISO 8601, UTC, seconds."""
+    return datetime.now(UTC).isoformat(timespec="seconds")

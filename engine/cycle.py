@@ -16,15 +16,17 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
+from engine.casebase.store import StoredMeanwhile
+from engine.clock import now_iso
 from engine.decisions import Adaptation, Decision, Refuse
-from engine.errors import IdroError
-from engine.retain.novelty import Novelty, novelty, performed_case, retain
+from engine.errors import IdroError, StorageError
+from engine.retain.novelty import Novelty, novelty, performed_case, readable_id, record_use, retain
 from engine.retain.teach import TEACH_THRESHOLD
 from engine.retrieve.features import Match
 from engine.reuse.plan import Plan
 from engine.reuse.roles import SPEAKER, Binding, bind
 from engine.robot import WorldFacts
-from engine.rtdl.model import Case
+from engine.rtdl.model import Case, Use
 from engine.understand.command import understand
 from engine.understand.query import Context, Query
 
@@ -116,22 +118,52 @@ def execute(manager: Any, reused: Reuse, query: Query) -> Any:
 
 
 def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
-         casebase: Any, retriever: Any, feature_model: Any, new_id: str) -> tuple[Case, Novelty, Any]:
-    """The performed case, its novelty, and where it was stored (None when not novel)."""
+         casebase: Any, retriever: Any, feature_model: Any, household: Iterable[str],
+         verbs: Mapping[str, str], asked: int = 0) -> tuple[Case, Novelty, Any]:
+    """Retain: a performed case that adds something the base could not reproduce is stored under
+    a readable id; one the same as a stored case (task, roles, steps) updates that case, its use
+    recorded in the provenance (the paper's Task Case Update). Returns the case kept or updated,
+    its novelty and its file."""
+    household = tuple(household)
     performed = performed_case(
         reused.case, plan.to_subtasks(),
         replace(query, obj=plan.obj or query.obj, state=plan.state, container=plan.container),
-        [(a.model, a.rule, a.change) for a in adaptations], new_id)
-    nov = novelty(performed, retriever, casebase.cases, feature_model)
-    path = retain(casebase, retriever, performed, nov) if nov.novel else None
-    return performed, nov, path
+        [(a.model, a.rule, a.change) for a in adaptations], "performed")
+    automatic = not reused.bindings and not asked
+    nov = novelty(performed, retriever, casebase.cases, feature_model, household,
+                  reused=reused.case.id, automatic=automatic)
+    if nov.novel:
+        performed = replace(performed, id=casebase.new_id(
+            readable_id(performed, query.context.user, verbs, household)))
+        try:
+            path = retain(casebase, retriever, performed, nov)
+        except StoredMeanwhile as same:  # another run stored this very case: update it instead
+            nov = replace(nov, novel=False, nearest=same.case_id,
+                          reason=f"the same case as {same.case_id}, which another run stored meanwhile")
+        except StorageError as exc:
+            return performed, replace(nov, reason=f"not stored: {exc}"), None
+        else:  # the id may have been taken meanwhile: the case base chose the next one
+            return (replace(performed, id=path.stem) if path is not None else performed), nov, path
+    c = query.context
+    use = Use(when=now_iso(), user=c.user, location=c.location,
+              time=c.time, outcome="success", command=query.text[:120])
+    stored = casebase.get(nov.nearest)
+    if stored.id == reused.case.id and automatic:  # the case as it is done: typed grasp, state seen
+        stored = replace(stored, subtasks=performed.subtasks, object_state=stored.object_state
+                         or performed.object_state, container=stored.container or performed.container)
+    updated = record_use(stored, use)
+    try:
+        return updated, nov, casebase.update(updated)
+    except StorageError as exc:
+        return updated, replace(nov, reason=f"not stored: {exc}"), None
 
 
 def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -> tuple[str, str] | None:
     """(rule, reason) when the task cannot start because what it needs is not in the house: the
     object, the room, the door, or a person it must reach. None when everything is there."""
     kinds = {o.kind for o in world.objects}
-    if query.obj and query.obj != "door" and query.obj not in kinds and query.obj not in household:
+    acted_on = {st.target for st in case.subtasks} - {case.obj}  # "water the plants": a place
+    if query.obj and query.obj not in ("door", *kinds, *household, *acted_on):
         known = ", ".join(sorted(kinds))
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")

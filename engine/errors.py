@@ -11,3 +11,7 @@ class IdroError(Exception):
     def __init__(self, message: str, *, where: str | None = None) -> None:
         self.where = where
         super().__init__(f"{where}: {message}" if where else message)
+
+
+class StorageError(IdroError):
+    """The disk refused a write (full, read-only, not ours to write): nothing was stored."""

@@ -18,8 +18,10 @@ import yaml
 from engine.clock import hhmm, is_hhmm
 from engine.errors import IdroError
 from engine.events import Question
+from engine.files import read_regular
 from engine.paths import rules_dir
 from engine.understand.query import Context
+from engine.yamlfile import bounded, load_yaml
 
 MAX_BYTES = 1 << 20  # a scenario is a short script; anything bigger is a mistake
 FAULT_KINDS = ("slip", "blocked_path", "moved_object", "missing_object", "stuck_door")
@@ -69,17 +71,7 @@ def load_scenario(path: Path) -> Scenario:
     """Read and validate a scenario file; any problem is one IdroError line."""
     path = Path(path)
     where = str(path)
-    try:
-        size = path.stat().st_size
-        if size > MAX_BYTES:
-            raise IdroError(f"file is {size} bytes, over the 1 MiB limit; a scenario is a short script",
-                            where=where)
-        raw = path.read_bytes()
-    except IdroError:
-        raise
-    except OSError as exc:
-        raise IdroError(f"cannot read the scenario ({exc.strerror or exc}); check the path",
-                        where=where) from None
+    raw = read_regular(path, limit=MAX_BYTES, what="the scenario (a short script, at most 1 MiB)")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -170,9 +162,9 @@ class _Validator:
     def keys(self, data: Mapping, path: str, allowed: Sequence[str]) -> None:
         for key in data:
             if key not in allowed:
-                shown = str(key) if _ID.fullmatch(str(key)) else repr(key)  # no raw line breaks
+                shown = str(key) if _ID.fullmatch(str(key)) else _show(key)  # no raw line breaks
                 here = f"{path}.{shown}" if path else shown
-                self.fail(here, f"unknown key {key!r}; allowed: {', '.join(allowed)}")
+                self.fail(here, f"unknown key {_show(key)}; allowed: {', '.join(allowed)}")
 
     def text(self, data: Mapping, key: str, path: str = "") -> str:
         value = data.get(key, "")
@@ -206,11 +198,11 @@ class _Validator:
             self.fail("context.time", f"read as the number {time}; quote it: time: \"HH:MM\"")
         time = self.text(ctx, "time", "context")
         if time and not is_hhmm(time):
-            self.fail("context.time", f"{time!r} is not a 24-hour time; write it as \"HH:MM\"")
+            self.fail("context.time", f"{_show(time)} is not a 24-hour time; write it as \"HH:MM\"")
         time = hhmm(time)
         noise = self.text(ctx, "noise", "context") or "calm"
         if noise not in NOISE_LEVELS:
-            self.fail("context.noise", f"{noise!r} is not one of {', '.join(NOISE_LEVELS)}")
+            self.fail("context.noise", f"{_show(noise)} is not one of {', '.join(NOISE_LEVELS)}")
         return Context(user=user, location=location, time=time, noise=noise)
 
     def world(self, world: Any) -> str | Mapping[str, Any]:
@@ -327,19 +319,8 @@ class _Validator:
 
 
 def _safe_load(text: str, where: str) -> Any:
-    try:
-        return yaml.safe_load(text)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = f":{mark.line + 1}" if mark else ""
-        problem = (exc.problem or "syntax error").strip()
-        raise IdroError(f"YAML syntax error: {problem}; fix the file's indentation or quoting",
-                        where=f"{where}{line}") from None
-    except yaml.YAMLError as exc:
-        reason = " ".join(str(exc).split())
-        raise IdroError(f"not valid YAML ({reason}); fix the file", where=where) from None
-    except RecursionError:
-        raise IdroError("nested too deeply to be a scenario; flatten it", where=where) from None
+    """YAML with bounded aliases and no key given twice (engine/yamlfile.py)."""
+    return load_yaml(text, where, what="the scenario")
 
 
 def _with_line(exc: IdroError, text: str, where: str) -> IdroError:
@@ -409,5 +390,5 @@ def _kind(value: Any) -> str:
 
 
 def _show(value: Any) -> str:
-    shown = repr(value)
-    return shown if len(shown) <= 40 else shown[:37] + "..."
+    """A bounded prefix of the value's repr (a whole one could be gigabytes: aliases)."""
+    return bounded(value, 40)

@@ -15,12 +15,12 @@ from typing import Any
 from engine import cycle
 from engine import events as ev
 from engine.casebase.store import open_user_casebase
-from engine.clock import now_hhmm
+from engine.clock import now_hhmm, now_iso
 from engine.decisions import Adaptation, Ask
 from engine.errors import IdroError
 from engine.execute.interaction import Interaction
 from engine.execute.manager import TaskManager
-from engine.retain.teach import TEACH_PREFIX, query_from_case, slug, taught_case_for, teach_dialogue
+from engine.retain.teach import TEACH_PREFIX, teach_dialogue
 from engine.retrieve.features import FeatureModel
 from engine.retrieve.similarity import Retriever
 from engine.reuse.models import CognitiveModels
@@ -29,7 +29,7 @@ from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
-from engine.understand.command import suggestions, task_phrase
+from engine.understand.command import suggestions, task_phrase, taught_verbs
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 
@@ -55,6 +55,10 @@ class Session:
         self.lexicon = Lexicon.load()
         self.taxonomy = Taxonomy.load()
         self.retriever = Retriever(self.feature_model, self.lexicon).attach(self.casebase)
+        self._learn_verbs()  # tasks taught earlier are read like the shipped ones
+        # a task's verb names its cases (bring-coke-can-to-son): the lexicon's first verb
+        self.verbs = {name: spec.verbs[0].replace(" ", "-") for name, spec in self.lexicon.tasks.items()
+                      if spec.verbs}
         self.users = UserStore(learned_path=directory / "preferences.yaml")
         self.models = CognitiveModels(users=self.users)
         self.context = context or Context()
@@ -131,13 +135,10 @@ class Session:
             if not task:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
             return self._teach(task, Query(task, "", context=context))
-        taught = taught_case_for(stripped, self.casebase.cases)
         proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
                                  retriever=self.retriever)
         query = proposal.query
         if query is None:
-            if taught is not None:
-                return self._run_case(taught, query_from_case(text, taught, context), 0.0, world, taught=True)
             if task_phrase(stripped, self.lexicon):  # "water the plant": a task it does not know
                 self.emit(ev.Reply(f"I don't know this task yet: {proposal.problem}"))
                 return self._teach(stripped, Query(stripped, "", context=context))
@@ -150,8 +151,6 @@ class Session:
                                 tuple(query.notes)))
         best = proposal.best
         if proposal.teach or best is None:
-            if taught is not None:
-                return self._run_case(taught, query, 0.0, world, taught=True)
             near = f" (closest of this task: {best.case_id} at {best.distance:.2f})" if best else \
                 f" (no case of the task {query.task_category} yet)"
             self.emit(ev.Reply(f"No case in my memory is close enough to {text!r}{near}."))
@@ -187,18 +186,24 @@ class Session:
             return ev.Done(result.outcome, result.reason)
         if taught:
             return ev.Done("success", "")
-        performed, nov, path = cycle.keep(
+        kept, nov, path = cycle.keep(
             reused, result.plan, query, result.adaptations, casebase=self.casebase,
             retriever=self.retriever, feature_model=self.feature_model,
-            new_id=self.casebase.new_id(f"{slug(query.text)}-{query.context.user}"))
-        self.emit(ev.Retained(performed.id if path else (nov.nearest or case.id), nov.novel,
-                              round(nov.distance, 4), nov.reason, str(path) if path else None))
+            household=self.users.ids(), verbs=self.verbs, asked=result.asked)
+        self.emit(ev.Retained(kept.id, nov.novel, round(nov.distance, 4), nov.reason,
+                              str(path) if path else None))
         return ev.Done("success", "")
 
     def _teach(self, task: str, query: Query) -> ev.Done:
         world = self.robot.world_facts()
-        return teach_dialogue(task, query, self,
+        done = teach_dialogue(task, query, self,
                               lambda case, q: self._run_case(case, q, 0.0, world, taught=True))
+        self._learn_verbs()  # the taught task is read and retrieved like any other from now on
+        return done
+
+    def _learn_verbs(self) -> None:
+        base = Lexicon.load()
+        self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base))
 
     def sightings_now(self) -> dict[str, tuple[str, float]]:
         """Where vision last saw each kind, and how many seconds ago (sim time)."""
@@ -215,7 +220,10 @@ class Session:
 
     def _learn_preference(self, adaptation: Adaptation) -> None:
         a = dict(adaptation.args)
-        self.users.set_preference(a.get("user", self.context.user), a["key"], a["value"])
+        said = next((e.text for e in self.last_events if isinstance(e, ev.Said)), "")
+        source = (f"{adaptation.model} model, rule {adaptation.rule}, {now_iso()}"
+                  + (f", after {said[:60]!r}" if said else ""))
+        self.users.set_preference(a.get("user", self.context.user), a["key"], a["value"], source)
 
     def yes(self, text: str) -> bool | None:
         reading = interpret(text, Ask("interaction", "", "yes-no", text, "yes-no"))

@@ -14,17 +14,23 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
+from textual import events as keys
 from textual import on, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.widgets import Footer, Header
+from textual.geometry import Size
+from textual.widgets import Footer, Header, Input, Tab, Tabs
 from textual.worker import Worker, WorkerState
 
 from engine import events
+from engine.decisions import Ask
 from engine.errors import IdroError
+from engine.robot import WorldFacts
 from engine.rtdl.model import Case
+from engine.understand.answers import interpret
 from engine.understand.query import Context
 from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted
 from idro_tui.messages import (
@@ -35,6 +41,7 @@ from idro_tui.messages import (
     SessionFailed,
     SessionReady,
     UserPlaced,
+    WorldChanged,
 )
 from idro_tui.palette import IdroCommands
 from idro_tui.session_api import AppSession
@@ -45,8 +52,18 @@ from idro_tui.widgets.help import HelpScreen
 from idro_tui.widgets.retrieval import RetrievalPane
 from idro_tui.widgets.snapshot import SnapshotPane, halfcell_strips  # probes the terminal: before App.run()
 from idro_tui.widgets.trace import TracePane
+from idro_tui.widgets.world import WorldPane
+from idro_tui.world_log import WorldLog
 
 SessionFactory = Callable[[AppInteraction, Context], AppSession]
+
+# The panes, in the order the compact layout's tabs list them, and the boxes that hold them.
+PANES = {"chat": "Chat", "trace": "Trace", "cases": "Cases", "snapshot": "Snapshot",
+         "world": "World", "retrieval": "Retrieval"}
+_BOXES = {"#work": ("chat", "cases", "trace"), "#top": ("chat", "cases"),
+          "#side": ("snapshot", "world", "retrieval")}
+# Narrower or lower than this, the panes are tabs, one at a time (80x24 shows the chat whole).
+COMPACT_BELOW = Size(110, 32)
 
 
 def wall_clock() -> str:
@@ -59,13 +76,19 @@ class IdroApp(App[int]):
     SUB_TITLE = "home-service robot · case-based task planning"
     COMMANDS = App.COMMANDS | {IdroCommands}
     BINDINGS = [
-        Binding("escape", "stop", "Stop run"),  # not priority: an open Select closes on Escape
+        Binding("escape", "stop", "Stop"),  # not priority: an open Select closes on Escape
         Binding("ctrl+s", "stop", "Stop run", show=False, priority=True),
-        Binding("f1,question_mark", "help", "Help"),
+        Binding("f1", "help", "Help"),
+        Binding("question_mark", "help", "Help", show=False),  # outside a text field
+        Binding("f2", "focus_context", "Context"),
+        Binding("f3", "show_world", "World"),
+        Binding("f6", "next_pane", "Next pane"),  # the compact layout only (check_action)
+        Binding("shift+f6", "next_pane(-1)", "Previous pane", show=False),
+        # priority: the chat's Input has ctrl+w (delete a word); the world key wins everywhere
+        Binding("ctrl+w", "reset_world", "Reset world", priority=True),
         Binding("ctrl+t", "snapshot", "Snapshot"),
-        Binding("ctrl+r", "replay", "Replay last run"),
-        Binding("ctrl+w", "reset_world", "Reset world"),
-        Binding("ctrl+f", "focus_filter", "Find case"),
+        Binding("ctrl+r", "replay", "Replay"),
+        Binding("ctrl+f", "focus_filter", "Find case", priority=True),
         Binding("ctrl+l", "focus_chat", "Chat", show=False),
         Binding("ctrl+q", "quit", "Quit"),
     ]
@@ -89,12 +112,21 @@ class IdroApp(App[int]):
         self.last_done: events.Done | None = None
         self.first_frame_at: float | None = None
         self.ready_at: float | None = None
+        self.compact = False
+        self.pane = "chat"  # the pane the compact layout shows
+        self.world_facts: WorldFacts | None = None
+        self.world_log = WorldLog()
+        self._steps: Any = None  # reads each demonstration step as typed (engine.retain.teach)
+        self._command_in_teach: str | None = None  # a step that read as a command: asked
+        self._after_run: str | None = None  # the command to do once the current run ends
+        self.failed = ""  # why the engine did not start
 
     # ---- layout -------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
         yield Header()
         yield ContextBar(user=self.context.user, location=self.context.location,
                          noise=self.context.noise, clock=self.clock, id="context")
+        yield Tabs(*(Tab(title, id=f"tab-{pane}") for pane, title in PANES.items()), id="panes")
         with Horizontal(id="main"):
             with Vertical(id="work"):
                 with Horizontal(id="top"):
@@ -103,12 +135,71 @@ class IdroApp(App[int]):
                 yield TracePane(id="trace")
             with Vertical(id="side"):
                 yield SnapshotPane(id="snapshot")
+                yield WorldPane(id="world")
                 yield RetrievalPane(id="retrieval")
         yield Footer()
 
     def on_mount(self) -> None:
         self.query_one(ChatPane).input.focus()
+        self._layout(self.size)
         self.call_after_refresh(self._first_frame)
+
+    def on_resize(self, event: keys.Resize) -> None:
+        self._layout(event.size)
+
+    def _layout(self, size: Size) -> None:
+        """Wide: every pane at once. Narrow or low: the chat or one other pane, as tabs."""
+        compact = size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
+        main = self.screen_stack[0]
+        main.set_class(compact, "-compact")
+        self.query_one(Footer).compact = compact
+        if compact != self.compact:
+            self.compact = compact
+            self.refresh_bindings()
+        self.show_pane(self.pane)
+
+    def show_pane(self, pane: str) -> None:
+        """The pane the compact layout shows (the wide layout shows them all)."""
+        self.pane = pane
+        for name in PANES:
+            self.query_one(f"#{name}").set_class(name == pane, "-shown")
+        for box, holds in _BOXES.items():
+            self.query_one(box).set_class(pane in holds, "-holds")
+        tabs = self.query_one("#panes", Tabs)
+        if tabs.active != f"tab-{pane}":
+            tabs.active = f"tab-{pane}"
+
+    @on(Tabs.TabActivated, "#panes")
+    def _tab(self, event: Tabs.TabActivated) -> None:
+        pane = (event.tab.id or "").removeprefix("tab-")
+        if pane in PANES and pane != self.pane:
+            self.show_pane(pane)
+            if pane == "chat":
+                self.chat.input.focus()
+
+    def _to_chat(self) -> None:
+        """Where the user must type next: the chat, shown in the compact layout too."""
+        if self.compact and self.pane != "chat":
+            self.show_pane("chat")
+        if isinstance(self.screen, HelpScreen):
+            return
+        self.chat.input.focus()
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "next_pane":
+            return self.compact  # False hides it from the footer of the wide layout
+        return True
+
+    def on_key(self, event: keys.Key) -> None:
+        """Printable text typed while no text field has the focus goes to the chat (after a
+        click in the case tree, "Show case", a Select): it is a command, not lost."""
+        if not event.is_printable or not event.character or event.key in self.active_bindings:
+            return
+        if self.screen is not self.screen_stack[0] or isinstance(self.focused, Input):
+            return
+        event.stop()
+        self._to_chat()
+        self.chat.input.insert_text_at_cursor(event.character)
 
     def on_unmount(self) -> None:
         """Leaving: release a waiting worker, stop the robot, close the sim."""
@@ -148,10 +239,13 @@ class IdroApp(App[int]):
             location = facts.people.get(self.context.user, self.context.location)
             session.subscribe(self._forward)
             session.casebase.subscribe(self._case_stored)
+            from engine.retain.teach import StepMapper  # rapidfuzz and the rules: off the UI thread
+
+            steps = StepMapper(session.taxonomy, session.lexicon)
         except Exception as exc:  # noqa: BLE001 - shown to the user; the app stays usable
             self.post_message(SessionFailed(f"{type(exc).__name__}: {exc}"))
             return
-        self.post_message(SessionReady(session, tuple(facts.rooms), location))
+        self.post_message(SessionReady(session, facts, location, steps))
 
     def _forward(self, ev: events.Event) -> None:
         """On the engine's thread: post the event, a snapshot with its cells already drawn."""
@@ -176,16 +270,19 @@ class IdroApp(App[int]):
     @on(SessionReady)
     def _session_ready(self, msg: SessionReady) -> None:
         self.session = msg.session
+        self._steps = msg.steps
         self.ready_at = time.perf_counter()
         bar = self.query_one(ContextBar)
         bar.set_users(msg.session.users.ids(), self.context.user)
-        if msg.rooms:
-            bar.set_rooms(msg.rooms, msg.location)
+        if msg.facts.rooms:
+            bar.set_rooms(msg.facts.rooms, msg.location)
         if msg.location != self.context.location:
             self._set_context("location", msg.location)
+        self._world(WorldChanged(msg.facts))
         self.refresh_cases()
         bar.set_status("● ready", "ready")
-        self.chat.add("robot", f"Hello {self.context.user}. What can I do for you?")
+        where = f" in the {self.context.location.replace('_', ' ')}" if self.context.location else ""
+        self.chat.add("robot", f"Hello {self.context.user}{where}. What can I do for you?")
         for text in self._queued:
             self._start(msg.session, text)
         self._queued.clear()
@@ -196,6 +293,8 @@ class IdroApp(App[int]):
 
     @on(SessionFailed)
     def _failed(self, msg: SessionFailed) -> None:
+        self.failed = msg.error
+        self._queued.clear()
         self.query_one(ContextBar).set_status("✗ engine failed", "error")
         self.chat.add("error", f"the engine could not start: {msg.error}")
 
@@ -213,7 +312,16 @@ class IdroApp(App[int]):
     def submit(self, text: str) -> None:
         """What typing `text` into the chat does now."""
         pending = self.interaction.pending
-        if isinstance(pending, Asked):
+        if self._command_in_teach is not None and isinstance(pending, DemonstrationWanted):
+            self._echo("answer", text)
+            self._stop_teaching_answer(self._command_in_teach, text)
+        elif isinstance(pending, DemonstrationWanted) and self._reads_like_a_command(text):
+            self._echo("answer", text)
+            self._command_in_teach = text
+            self.chat.add("question", f"{text!r} reads like a new command, not a step. Stop "
+                                      "teaching and do it instead?  [yes / no]")
+            self._mode()
+        elif isinstance(pending, Asked):
             self._echo("answer", text)
             self._open_question = None
             self.interaction.answer(text)
@@ -225,6 +333,10 @@ class IdroApp(App[int]):
             self._mode()
         elif self.running:
             self.chat.add("note", "I am busy with the current task: wait, or press Escape to stop it.")
+        elif self.failed:
+            self._echo("user", text)
+            self.chat.add("error", "the engine did not start (see above): fix that and start "
+                                   "idro again; ctrl+q quits")
         elif self.session is None:
             self._echo("user", text)
             self._queued.append(text)
@@ -233,11 +345,43 @@ class IdroApp(App[int]):
             self._echo("user", text)
             self._start(self.session, text)
 
+    def _reads_like_a_command(self, text: str) -> bool:
+        if self._steps is None or self.session is None or text.strip().lower() in AppInteraction.DONE_WORDS:
+            return False
+        from engine.retain.teach import TEACH_PREFIX, reads_like_a_command
+
+        if text.strip().lower().startswith(TEACH_PREFIX):
+            return True
+        return reads_like_a_command(text, self.interaction.steps, self._steps,
+                                    self.session.lexicon, self.context)
+
+    def _stop_teaching_answer(self, command: str, text: str) -> None:
+        """yes: the demonstration is cancelled and `command` runs next; no: it is a step."""
+        reading = interpret(text, Ask("interaction", "", "stop-teaching", text, "yes-no"))
+        if reading.polarity is None:
+            self.chat.add("question", "yes (stop teaching and do it) or no (it is a step)?")
+            return
+        self._command_in_teach = None
+        if reading.polarity == "yes":
+            self._after_run = command
+            self.chat.add("note", f"teaching stopped: the {len(self.interaction.steps)} steps typed "
+                                  f"are dropped; then {command!r}")
+            self.interaction.abort()
+        else:
+            self.interaction.add_step(command)
+            self.chat.add("note", f"kept as step {len(self.interaction.steps)}")
+        self._mode()
+
     def _echo(self, kind: str, text: str) -> None:
         self._echoed.append(text)
         self.chat.add(kind, text)
 
     def _start(self, session: AppSession, text: str) -> None:
+        bar = self.query_one(ContextBar)
+        if bar.time_error:
+            self.chat.add("error", f"{bar.time_error}; then send the command again")
+            return
+        self.world_log.run_starts(self.world_facts)
         self.running = True
         self.trace.clear()
         self.cases.clear_in_use()
@@ -272,7 +416,14 @@ class IdroApp(App[int]):
             self._show_done(msg.done)
         self.running = False
         self.interaction.abort()
+        self._command_in_teach = None
         self._mode()
+        if self.session is not None:
+            self._refresh_world(self.session)
+            if self._after_run:
+                text, self._after_run = self._after_run, None
+                self._echo("user", text)
+                self._start(self.session, text)
 
     def _show_done(self, done: events.Done) -> None:
         if done is self.last_done:
@@ -280,17 +431,32 @@ class IdroApp(App[int]):
         self.last_done = done
         kind = "robot" if done.outcome == "success" else "error"
         self.chat.add(kind, f"Done: {done.outcome}" + (f" — {done.reason}" if done.reason else ""))
+        why = self.world_log.explain(done, self.context.user)
+        if why:
+            self.chat.add("robot", why)
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="facts")
+    def _refresh_world(self, session: AppSession) -> None:
+        self.post_message(WorldChanged(session.robot.world_facts()))
+
+    @on(WorldChanged)
+    def _world(self, msg: WorldChanged) -> None:
+        self.world_facts = msg.facts
+        self.query_one(WorldPane).show(msg.facts, self.world_log.gone)
 
     def _mode(self) -> None:
         pending = self.interaction.pending
         bar = self.query_one(ContextBar)
-        if isinstance(pending, Asked):
+        if self._command_in_teach is not None and isinstance(pending, DemonstrationWanted):
+            self.chat.set_mode("yes: stop teaching and do it · no: it is a step", True)
+            bar.set_status("? stop teaching", "waiting")
+        elif isinstance(pending, Asked):
             opts = " / ".join(pending.question.options)
             self.chat.set_mode(f"your answer{': ' + opts if opts else ''}", True)
             bar.set_status("? your answer", "waiting")
         elif isinstance(pending, DemonstrationWanted):
             n = len(self.interaction.steps) + 1
-            self.chat.set_mode(f"step {n} in plain words, or 'done'", True)
+            self.chat.set_mode(f"step {n} in plain words, or 'done' (Escape cancels)", True)
             bar.set_status("✎ teaching", "waiting")
         else:
             self.chat.set_mode("Tell IDRO what to do (e.g. Bring me a coke; teach: water the plant)", False)
@@ -306,7 +472,9 @@ class IdroApp(App[int]):
         elif isinstance(req, DemonstrationWanted):
             if req.prompt not in self.chat.texts("question")[-1:]:
                 self.chat.add("question", req.prompt)
-            self.chat.add("note", "type the steps one per line; 'done' ends the demonstration")
+            self.chat.add("note", "type the steps one per line; 'done' ends the demonstration, "
+                                  "Escape cancels it")
+        self._to_chat()
         self._mode()
 
     def _show_question(self, q: events.Question) -> None:
@@ -324,6 +492,8 @@ class IdroApp(App[int]):
     def show_event(self, ev: events.Event, replay: bool = False, strips: list | None = None) -> None:
         """Route one engine event to its panes (also used to replay the last run)."""
         self.trace.handle(ev)
+        if not replay:
+            self.world_log.observe(ev, self.context.user, self.query_one(ContextBar).time)
         if isinstance(ev, events.Said):
             if ev.text in self._echoed:
                 self._echoed.remove(ev.text)
@@ -351,6 +521,10 @@ class IdroApp(App[int]):
                 self.cases.mark(ev.case_id, "retained")
                 self.cases.reveal(ev.case_id)
                 self.chat.add("note", f"★ retained the new case {ev.case_id}")
+            elif ev.path:
+                self._case_from_session(ev.case_id)
+                self.cases.mark(ev.case_id, "updated")
+                self.chat.add("note", f"updated the case {ev.case_id}: {ev.reason}")
             else:
                 self.chat.add("note", f"not retained: {ev.reason or 'not novel'}")
         elif isinstance(ev, events.Taught):
@@ -379,6 +553,10 @@ class IdroApp(App[int]):
                 self.switch_user(msg.value)
         else:
             self._set_context(msg.field, msg.value)
+
+    @on(ContextBar.Rejected)
+    def _context_rejected(self, msg: ContextBar.Rejected) -> None:
+        self.chat.add("error", msg.why)
 
     def _set_context(self, field: str, value: str) -> bool:
         """Change one context field in the app and the session; False when the session refused."""
@@ -416,6 +594,8 @@ class IdroApp(App[int]):
         if msg.room and msg.room != self.context.location and self._set_context("location", msg.room):
             self.query_one(ContextBar).set_location(msg.room)
         self._say_speaker(msg.user, placed=bool(msg.room) and msg.room == self.context.location)
+        if self.session is not None:
+            self._refresh_world(self.session)
 
     def _say_speaker(self, user: str, placed: bool) -> None:
         name = self.session.users.get(user).name if self.session is not None else user
@@ -440,7 +620,12 @@ class IdroApp(App[int]):
             return
         if not self.running:
             return
-        self.chat.add("note", "stopping: the robot stops, puts down what it holds, stows its arm")
+        if isinstance(self.interaction.pending, DemonstrationWanted):
+            n = len(self.interaction.steps)
+            self.chat.add("note", f"teaching cancelled: the {n} step{'s' if n != 1 else ''} typed "
+                                  "are dropped; nothing is learned")
+        else:
+            self.chat.add("note", "stopping: the robot stops, puts down what it holds, stows its arm")
         if self.session is not None:
             self.session.cancel()
         self.interaction.abort()
@@ -480,7 +665,9 @@ class IdroApp(App[int]):
         if self.session is None or self.running:
             return
         self.trace.clear()
-        self.chat.add("note", f"resetting the world '{self.world}'")
+        self.world_log.reset()
+        self.chat.add("note", f"resetting the world '{self.world}': everything back where the "
+                              "world file puts it")
         self._reset_world(self.session)
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
@@ -489,14 +676,33 @@ class IdroApp(App[int]):
         self.post_message(RunFinished(events.Done("success", "world reset")))
 
     def action_focus_filter(self) -> None:
+        if self.compact:
+            self.show_pane("cases")
         self.query_one("#case-filter").focus()
 
     def action_focus_chat(self) -> None:
-        self.chat.input.focus()
+        self._to_chat()
+
+    def action_focus_context(self) -> None:
+        """F2: the context bar's first field (Tab moves on to location, time and noise)."""
+        self.query_one("#ctx-user").focus()
+
+    def action_show_world(self) -> None:
+        if self.compact:
+            self.show_pane("world")
+        self.query_one(WorldPane).focus()
+
+    def action_next_pane(self, step: int = 1) -> None:
+        names = list(PANES)
+        self.show_pane(names[(names.index(self.pane) + step) % len(names)])
+        if self.pane == "chat":
+            self.chat.input.focus()
 
     def show_case(self, case_id: str) -> None:
         if not self.cases.show_case(case_id):
             self.chat.add("note", f"no case {case_id} (is a filter hiding it?)")
+        elif self.compact:
+            self.show_pane("cases")
 
     def case_ids(self) -> Iterable[str]:
         return sorted(self.cases.cases)
@@ -505,9 +711,21 @@ class IdroApp(App[int]):
         return self.session.users.ids() if self.session is not None else [self.context.user]
 
 
+def check_start_options(user: str, world: str) -> None:
+    """An unknown user or world raises IdroError (one line, exit 2) before the UI starts."""
+    from engine.reuse.users import UserStore
+
+    UserStore().get(user)
+    if world != "default":  # the default is shipped; another is read (this imports MuJoCo)
+        from sim.world import load
+
+        load(world)
+
+
 def run_app(args: argparse.Namespace) -> int:
     """Run the app; called by idro_tui.cli with args.cases, args.user and args.world."""
-    app = IdroApp(cases_dir=Path(args.cases) if args.cases else None,
-                  user=args.user or "father", world=args.world or "default")
+    user, world = args.user or "father", args.world or "default"
+    check_start_options(user, world)
+    app = IdroApp(cases_dir=Path(args.cases) if args.cases else None, user=user, world=world)
     app.run()
     return app.return_code or 0

@@ -1,4 +1,4 @@
-"""`idro`: the app with no arguments; `run`, `retrieve` and `cases` sub-commands.
+"""`idro`: the app with no arguments; `run`, `retrieve`, `cases` and `sweep` sub-commands.
 
 Each sub-command lives in its own module exposing `add_parser(subparsers)`, which sets
 `func` (args -> exit code). Errors a user caused (IdroError) print one line, exit 2.
@@ -11,8 +11,10 @@ import os
 import sys
 
 from engine.errors import IdroError
+from idro_tui.terminal import plain, reader_left
 
-_SUBCOMMANDS = ("idro_tui.cmd_run", "idro_tui.cmd_retrieve", "idro_tui.cmd_cases")
+_SUBCOMMANDS = ("idro_tui.cmd_run", "idro_tui.cmd_retrieve", "idro_tui.cmd_cases", "idro_tui.cmd_users",
+                "idro_tui.cmd_sweep")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -50,7 +52,15 @@ def main(argv: list[str] | None = None) -> int:
             return run_app(args)
         return int(args.func(args) or 0)
     except IdroError as exc:
-        print(f"idro: {exc}", file=sys.stderr)
+        print(f"idro: {plain(exc)}", file=sys.stderr)  # one line: no control character of the input
+        return 2
+    except BrokenPipeError:  # the reader of stdout left (`| head -1`): their choice, not an error
+        reader_left()
+        return 0
+    except OSError as exc:  # a disk or file problem no command turned into an IdroError
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"idro: {plain(where)}{exc.strerror or exc}; check the file and its directory",
+              file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("idro: interrupted", file=sys.stderr)

@@ -3,16 +3,22 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
+import stat
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from engine.casebase.store import CaseBase, open_user_casebase
+from engine.casebase.store import SEEDING, CaseBase, open_user_casebase
 from engine.errors import IdroError
+from engine.files import kind_of
 from engine.paths import default_user_cases_dir
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.rtdl.validate import Problem, check_file, validate_casebase
+from idro_tui.terminal import markup, plain, reader_left
 
 
 def add_parser(sub: Any) -> None:
@@ -60,7 +66,23 @@ def _directory(args: argparse.Namespace) -> Path | None:
 
 def _casebase(args: argparse.Namespace) -> CaseBase:
     directory = _directory(args)
-    return CaseBase(directory) if directory is not None else open_user_casebase()
+    if directory is None:
+        return open_user_casebase()
+    # An interrupted seeding is the product's own unfinished write: finish it first.
+    return open_user_casebase(directory) if seeding_interrupted(directory) else CaseBase(directory)
+
+
+def seeding_interrupted(directory: Path) -> bool:
+    return os.path.lexists(directory / SEEDING)
+
+
+def skipped_note(cb: CaseBase) -> str | None:
+    """One line for stderr when the case base skipped files: how many, and where to see why."""
+    bad = len({p.file for p in cb.problems})
+    if not bad:
+        return None
+    return (f"skipped {bad} invalid case file{'s' if bad > 1 else ''} in {cb.directory}; "
+            f"`idro cases validate --cases {cb.directory}` says why")
 
 
 def _console() -> Any:
@@ -78,31 +100,43 @@ def cmd_list(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     cb = _casebase(args)
-    table = Table(title=f"{len(cb)} cases in {cb.directory}", title_justify="left")
+    table = Table(title=f"{len(cb)} cases in {markup(cb.directory)}", title_justify="left")
     for col in ("id", "task category", "object", "state", "sub-tasks", "context"):
         table.add_column(
             col, no_wrap=col in ("id", "sub-tasks"), justify="right" if col == "sub-tasks" else "left"
         )
     for case in cb:
-        table.add_row(
-            case.id,
-            case.task_category,
-            case.obj,
-            case.object_state,
+        table.add_row(  # cells are markup to Rich: a case's `[/]` must show, not stop the table
+            markup(case.id),
+            markup(case.task_category),
+            markup(case.obj),
+            markup(case.object_state),
             str(len(case.subtasks)),
-            context_summary(case),
+            markup(context_summary(case)),
         )
     console = _console()
-    console.print(table)
+    with _until_the_reader_leaves():
+        console.print(table)
     for p in cb.problems:
-        print(f"idro: skipped: {p}", file=sys.stderr)
+        print(f"idro: skipped: {plain(p)}", file=sys.stderr)
     return 0
+
+
+@contextlib.contextmanager
+def _until_the_reader_leaves() -> Iterator[None]:
+    """Output to stdout that a closed pipe (`| head -1`) ends quietly."""
+    try:
+        yield
+        sys.stdout.flush()
+    except BrokenPipeError:
+        reader_left()
 
 
 def case_tree(case: Case) -> Any:
     """A rich Tree: case -> sub-tasks -> atomic actions with values and recovery routes."""
-    from rich.markup import escape
     from rich.tree import Tree
+
+    escape = markup  # file text: no control characters, no markup
 
     head = f"[bold]{escape(case.id)}[/] · {escape(case.task_category)}"
     what = " ".join(x for x in (case.object_state, case.obj) if x)
@@ -123,8 +157,9 @@ def case_tree(case: Case) -> Any:
     for st in case.subtasks:
         label = f"[bold]{st.id}[/] {escape(st.name)}"
         details = [f"target {st.target}" if st.target else "", f"object {st.obj}" if st.obj else ""]
+        details = [escape(d) for d in details]
         if any(details):
-            label += " (" + escape(", ".join(d for d in details if d)) + ")"
+            label += " (" + ", ".join(d for d in details if d) + ")"
         if st.case_ref:
             label += f" → case {escape(st.case_ref)}"
         branch = tree.add(label)
@@ -144,22 +179,38 @@ def cmd_show(args: argparse.Namespace) -> int:
     cb = _casebase(args)
     case = cb.get(args.id)
     console = _console()
-    console.print(case_tree(case))
-    console.print(f"[dim]{cb.path_of(case.id)}[/]")
+    with _until_the_reader_leaves():
+        console.print(case_tree(case))
+        console.print(f"[dim]{markup(cb.path_of(case.id))}[/]")
     return 0
 
 
-def _expand(paths: list[str]) -> list[Path]:
+def _expand(paths: list[str]) -> tuple[list[Path], list[Problem]]:
+    """The case files the paths name, and one problem per entry that is not a regular file:
+    in a directory, a symbolic link, FIFO or device is never followed nor read."""
     files: list[Path] = []
+    special: list[Problem] = []
     for name in paths:
         path = Path(name)
         if path.is_dir():
-            files.extend(sorted(p for p in path.glob("*.xml") if not p.name.startswith(".")))
-        elif path.is_file():
-            files.append(path)
+            for p in sorted(p for p in path.glob("*.xml") if not p.name.startswith(".")):
+                try:
+                    mode = p.lstat().st_mode
+                except FileNotFoundError:
+                    continue
+                if stat.S_ISREG(mode):
+                    files.append(p)
+                else:
+                    special.append(Problem(str(p), 1, f"is {kind_of(mode)}, not a case file; skipped: "
+                                                      "only regular files inside a case base are read"))
+            if seeding_interrupted(path):
+                special.append(Problem(str(path / SEEDING), 1, "seeding from the shipped cases was "
+                                       "interrupted; run `idro cases list --cases DIR` to finish it"))
+        elif os.path.lexists(path):
+            files.append(path)  # a file named by the user: check_file says if it is not a regular one
         else:
             raise IdroError("no such case file or directory; give an existing path", where=name)
-    return files
+    return files, special
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -167,7 +218,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     directory = _directory(args)
     known: dict[str, Case] = {}
     if args.paths:
-        files = _expand(args.paths)
+        files, special = _expand(args.paths)
         # CASEREFs may point into a case base: --cases DIR's, or the user's if it exists already.
         base = directory if directory is not None else default_user_cases_dir()
         if base.is_dir():
@@ -181,8 +232,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
             raise IdroError(
                 "the case base directory does not exist; give an existing --cases DIR", where=str(directory)
             )
-        files = _expand([str(directory)])
-    problems: list[Problem] = []
+        elif seeding_interrupted(directory):
+            open_user_casebase(directory, taxonomy)  # finish it, then check what it holds
+        files, special = _expand([str(directory)])
+    problems: list[Problem] = list(special)
     valid: list[tuple[Case, Path]] = []
     for path in files:
         case, found = check_file(path, taxonomy)
@@ -190,11 +243,14 @@ def cmd_validate(args: argparse.Namespace) -> int:
         if case is not None:
             valid.append((case, path))
     problems.extend(validate_casebase(valid, also_known=known))
-    for p in problems:
-        print(p)
+    with _until_the_reader_leaves():
+        for p in problems:
+            print(plain(p))
+        if not problems:
+            print(f"{len(files)} case file(s) valid")
     if problems:
         bad = len({p.file for p in problems})
-        print(f"idro: {len(problems)} problem(s) in {bad} of {len(files)} case file(s)", file=sys.stderr)
+        print(f"idro: {len(problems)} problem(s) in {bad} of {len(files) + len(special)} case file(s)",
+              file=sys.stderr)
         return 2
-    print(f"{len(files)} case file(s) valid")
     return 0

@@ -24,6 +24,8 @@ from engine.retrieve.similarity import Retriever
 from engine.robot import DoorFact, ObjectFact, WorldFacts
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+from idro_tui.cmd_cases import skipped_note
+from idro_tui.terminal import markup, plain
 
 DEFAULT_USER = "father"
 DEFAULT_LOCATION = "bedroom"
@@ -119,6 +121,9 @@ def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:
     from engine.casebase.store import open_user_casebase
 
     casebase = open_user_casebase(directory)
+    skipped = skipped_note(casebase)
+    if skipped:
+        print(f"idro: {plain(skipped)}", file=sys.stderr)
     model = FeatureModel.load(casebase.directory if hasattr(casebase, "directory") else directory,
                               lexicon=lexicon)
     retriever = Retriever(model, lexicon)
@@ -151,20 +156,22 @@ def _print_tables(query: Query, values: dict[str, str], matches: list[Match], no
     from rich.console import Console
     from rich.table import Table
 
+    # The command and the case base's values are user and file text: escaped for Rich (a `[/]`
+    # or `[link=...]` is shown as typed) and stripped of control characters.
     console = Console(file=sys.stdout, highlight=False)
     said = ", ".join(f"{k}={v}" for k, v in values.items() if v)
-    console.print(f"[bold]Understood[/bold] {query.text!r}: {said}")
+    console.print(f"[bold]Understood[/bold] {markup(repr(query.text))}: {markup(said)}")
     for note in notes:
-        console.print(f"  [dim]note:[/dim] {note}")
+        console.print(f"  [dim]note:[/dim] {markup(note)}")
     if not matches:
         console.print("No cases in the case base.")
         return
     for rank, m in enumerate(matches, 1):
-        table = Table(title=f"{rank}. {m.case_id}   distance {m.distance:.4f}", title_justify="left")
+        table = Table(title=f"{rank}. {markup(m.case_id)}   distance {m.distance:.4f}", title_justify="left")
         for col, justify in (("feature", "left"), ("weight", "right"), ("query", "left"), ("case", "left"),
                              ("local distance", "right"), ("contribution", "right")):
             table.add_column(col, justify=justify)  # type: ignore[arg-type]
         for name, e in m.features.items():
-            table.add_row(name, f"{e.weight:g}", e.query or "—", e.case or "—", f"{e.distance:.3f}",
-                          f"{e.contribution:.3f}")
+            table.add_row(markup(name), f"{e.weight:g}", markup(e.query) or "—", markup(e.case) or "—",
+                          f"{e.distance:.3f}", f"{e.contribution:.3f}")
         console.print(table)

@@ -11,6 +11,8 @@ from engine import events as ev
 from engine.errors import IdroError
 from engine.paths import scenarios_dir
 from engine.understand.query import Context
+from idro_tui.cmd_cases import skipped_note
+from idro_tui.terminal import markup, plain, reader_left
 
 
 def add_parser(sub: Any) -> None:
@@ -57,6 +59,9 @@ def run(args: argparse.Namespace) -> int:
             interaction=interaction, snapshots_dir=Path(args.snapshots) if args.snapshots else None,
             world=scenario.world, faults=scenario.faults,
         )
+        skipped = skipped_note(session.casebase)
+        if skipped:
+            printer.note(skipped)
         session.subscribe(printer)
         outcomes: list[str] = []
         while (text := interaction.next_command()) is not None:
@@ -67,16 +72,33 @@ def run(args: argparse.Namespace) -> int:
                              "has no answer for it")
                 break
     printer.close()
+    refused = [e for e in (getattr(session.casebase, "write_error", None),
+                           getattr(session.users, "write_error", None)) if e is not None]
+    for error in refused:  # the run went on; what the disk refused is said once, at the end
+        printer.note(str(error))
+    if refused:
+        return 2
     return 0 if outcomes and all(o == "success" for o in outcomes) else 1
 
 
 class JsonPrinter:
+    """One JSON object per event. A reader that leaves (`| head -1`) ends the output, not the run."""
+
+    def __init__(self) -> None:
+        self.closed = False
+
     def __call__(self, event: ev.Event) -> None:
-        sys.stdout.write(json.dumps(event.to_json(), default=str) + "\n")
-        sys.stdout.flush()
+        if self.closed:
+            return
+        try:
+            sys.stdout.write(json.dumps(event.to_json(), default=str) + "\n")
+            sys.stdout.flush()
+        except BrokenPipeError:
+            self.closed = True
+            reader_left()
 
     def note(self, text: str) -> None:
-        sys.stderr.write(f"idro: {text}\n")
+        sys.stderr.write(f"idro: {plain(text)}\n")
 
     def close(self) -> None:
         pass
@@ -92,9 +114,18 @@ class LinePrinter:
         self.live = self.console.is_terminal
         self.status: Any = None
         self.total = 0
+        self.closed = False
 
     def _line(self, text: str, style: str = "") -> None:
-        self.console.print(text, style=style or None, markup=False, soft_wrap=True)
+        # Events carry user and file text: shown without its control characters (no fake
+        # lines, no terminal escapes), never as markup. A reader that leaves ends the output.
+        if self.closed:
+            return
+        try:
+            self.console.print(plain(text), style=style or None, markup=False, soft_wrap=True)
+        except BrokenPipeError:
+            self.closed = True
+            reader_left()
 
     def __call__(self, e: ev.Event) -> None:  # noqa: C901 - one branch per event type
         if isinstance(e, ev.Said):
@@ -135,7 +166,9 @@ class LinePrinter:
             if e.path:
                 self._line(f"    snapshot {e.path}", "dim")
         elif isinstance(e, ev.Retained):
-            verdict = "retained as a new case" if e.novel and e.path else "not retained (not novel)"
+            verdict = ("retained as a new case" if e.novel and e.path else
+                       "updated the case" if e.path else
+                       "not retained" if e.reason.startswith("not stored") else "not retained (not novel)")
             self._line(f"  {verdict}: {e.case_id} (distance {e.distance:.3f}; {e.reason})", "green")
         elif isinstance(e, ev.Taught):
             self._line(f"  learned a new case {e.case_id} from {len(e.steps)} taught steps", "green")
@@ -149,7 +182,7 @@ class LinePrinter:
         if e.status == "started":
             if self.live:
                 self._stop_status()
-                self.status = self.console.status(f"    {label} (attempt {e.attempt}) …")
+                self.status = self.console.status(f"    {markup(label)} (attempt {e.attempt}) …")
                 self.status.start()
             return
         self._stop_status()
@@ -166,7 +199,7 @@ class LinePrinter:
 
     def note(self, text: str) -> None:
         self._stop_status()
-        sys.stderr.write(f"idro: {text}\n")  # one unwrapped line, like every other error
+        sys.stderr.write(f"idro: {plain(text)}\n")  # one unwrapped line, like every other error
 
     def close(self) -> None:
         self._stop_status()

@@ -5,10 +5,13 @@ A widget's own messages are nested in it (`ChatPane.Submitted`, `ContextBar.Chan
 """
 from __future__ import annotations
 
+from typing import Any
+
 from textual.message import Message
 from textual.strip import Strip
 
 from engine import events
+from engine.robot import WorldFacts
 from engine.rtdl.model import Case
 from idro_tui.interaction_ui import Request
 from idro_tui.session_api import AppSession
@@ -32,10 +35,20 @@ class InteractionRequest(Message):
 
 
 class SessionReady(Message):
-    def __init__(self, session: AppSession, rooms: tuple[str, ...], location: str) -> None:
+    def __init__(self, session: AppSession, facts: WorldFacts, location: str,
+                 steps: Any = None) -> None:
         self.session = session
-        self.rooms = rooms
+        self.facts = facts
         self.location = location  # the user's room as the world places them, else the app's
+        self.steps = steps  # engine.retain.teach.StepMapper: reads demonstration steps as typed
+        super().__init__()
+
+
+class WorldChanged(Message):
+    """The robot's world model now (after a run, a reset, a user placed)."""
+
+    def __init__(self, facts: WorldFacts) -> None:
+        self.facts = facts
         super().__init__()
 
 

@@ -21,6 +21,9 @@ class IdroCommands(Provider):
         out: list[Command] = [
             ("Replay last run", app.action_replay, "show the last run's events again in the trace"),
             ("Reset the world", app.action_reset_world, "put the house back as the world file says"),
+            ("Context: user, location, time, noise", app.action_focus_context,
+             "F2: change who speaks, where, when, how noisy"),
+            ("Show the world", app.action_show_world, "F3: who is where, what is held, the doors"),
             ("Take snapshot", app.action_snapshot, "render the simulation now"),
             ("Stop the run", app.action_stop, "cancel; the robot stops, puts down, stows its arm"),
             ("Help", app.action_help, "what the panes show, the keys"),

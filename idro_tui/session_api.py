@@ -63,6 +63,14 @@ class AppSession(Protocol):
     def robot(self) -> AppRobot: ...
 
     @property
+    def lexicon(self) -> Any:
+        """engine.understand.lexicon.Lexicon: reads a demonstration step as a command too."""
+
+    @property
+    def taxonomy(self) -> Any:
+        """engine.rtdl.taxonomy.Taxonomy: the sub-tasks a demonstration step maps to."""
+
+    @property
     def last_events(self) -> Sequence[events.Event]:
         """The events of the last command, for replay."""
 

@@ -42,8 +42,9 @@ def test_bad_file_is_reported_and_skipped_the_rest_loads(case_dir: Path) -> None
 
 def test_case_referring_to_a_skipped_case_is_skipped_too() -> None:
     cb = CaseBase(BAD / "casebase")
-    assert set(cb.cases) == {"twice", "good-parent"}
-    assert len(cb.problems) == 5
+    # Both files of the duplicated id are skipped: neither is preferred by its name's sort order.
+    assert set(cb.cases) == {"good-child", "good-parent"}
+    assert len(cb.problems) == 6
 
 
 def test_unknown_id_names_it_and_the_list_command(case_dir: Path) -> None:

@@ -191,14 +191,26 @@ def _rewrite_in_place_keeping_the_stamp(path: Path, old: bytes, new: bytes) -> N
     os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
-def test_cached_load_serves_unchanged_files_and_reparses_changed_ones(case_dir: Path) -> None:
+def test_cached_load_serves_unchanged_files_and_reparses_changed_ones(
+    case_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import engine.casebase.store as store
+
     CaseBase(case_dir, cache=True)
-    path = case_dir / f"{BASE}.xml"
-    _rewrite_in_place_keeping_the_stamp(path, b"glass of coke", b"GLASS OF COKE")
-    # The stamp did not change, so the cache's (old) case is served: the cache is really used.
+    parsed: list[str] = []
+    real = store.check_file
+
+    def counting(path: Path, *args: object, **kwargs: object):  # type: ignore[no-untyped-def]
+        parsed.append(Path(path).name)
+        return real(path, *args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(store, "check_file", counting)
     assert CaseBase(case_dir, cache=True).get(BASE).description == "Bring me a glass of coke"
-    os.utime(path)  # now the file looks changed
+    assert parsed == []  # every file came from the cache
+    # An in-place edit of the same size with the mtime put back still shows: the ctime moved.
+    _rewrite_in_place_keeping_the_stamp(path := case_dir / f"{BASE}.xml", b"glass of coke", b"GLASS OF COKE")
     assert CaseBase(case_dir, cache=True).get(BASE).description == "Bring me a GLASS OF COKE"
+    assert parsed == [path.name]
 
 
 def test_cache_follows_added_changed_and_removed_files(case_dir: Path) -> None:
@@ -288,11 +300,11 @@ def test_cached_and_long_lived_case_bases_agree_with_a_fresh_parse_through_chang
     # Each step adds (source, name) files and removes names; the incremental checks run from a
     # state with no problem between files, so the first two steps start from one.
     steps: list[tuple[list[tuple[Path, str]], list[str]]] = [
-        ([(case_dir / f"{BASE}.xml", "aaa-copy.xml")], []),  # a new file, sorted first, takes an old id
+        ([(case_dir / f"{BASE}.xml", "aaa-copy.xml")], []),  # a new file, sorted first, reuses an old id
         ([], ["aaa-copy.xml"]),
         ([(bad / "cycle_a.xml", "cycle_a.xml"), (bad / "cycle_b.xml", "cycle_b.xml")], []),  # a new cycle
         ([(bad / "good_parent.xml", "good_parent.xml")], []),  # refers to a missing case
-        ([(bad / "duplicate_id_1.xml", "duplicate_id_1.xml")], []),  # which now appears
+        ([(bad / "good_child.xml", "good_child.xml")], []),  # which now appears
         ([(bad / "caseref_dangling.xml", "dangling.xml"), (bad / "refers_to_invalid.xml", "r.xml")], []),
     ]
     live = CaseBase(case_dir, cache=True)
@@ -305,8 +317,9 @@ def test_cached_and_long_lived_case_bases_agree_with_a_fresh_parse_through_chang
         fresh = CaseBase(case_dir, cache=False)
         _same(CaseBase(case_dir, cache=True), fresh)
         _same(live, fresh)
-        if n == 0:
-            assert live.path_of(BASE).name == "aaa-copy.xml"
+        if n == 0:  # neither file keeps the id: both are reported
+            assert BASE not in live
+            assert {Path(p.file).name for p in live.problems} == {"aaa-copy.xml", f"{BASE}.xml"}
     assert "good-parent" in live and "cycle-a" not in live and "refers-to-invalid" not in live
     # Retaining the missing case mends the two files that referred to it.
     live.add(replace(live.get("find-cup"), id="no-such-case"))

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from engine.casebase.store import CaseBase
-from engine.retain.novelty import NOVELTY_THRESHOLD, Novelty, novelty, performed_case, retain, structure
+from engine.retain.novelty import Novelty, novelty, performed_case, record_use, retain, structure
 from engine.retrieve.features import FeatureModel
 from engine.retrieve.similarity import Retriever
 from engine.rtdl.model import AtomicAction, Case, Recovery, SubTask
@@ -77,8 +77,8 @@ def test_fig7_performed_case_is_novel_against_the_shipped_library(
         casebase: CaseBase, retriever: Retriever) -> None:
     case = _fig7_performed(casebase, "bring-can-of-coke-to-son")
     result = novelty(case, retriever, casebase.cases, FeatureModel.load())
-    assert result.novel and result.distance > NOVELTY_THRESHOLD
-    assert result.nearest is not None and "farther than" in result.reason
+    assert result.novel and result.nearest == "bring-glass-of-coke"  # the case this context retrieves
+    assert "another role binding: state can (not glass)" in result.reason
 
 
 def test_retaining_the_same_performed_case_twice_stores_it_once(
@@ -105,8 +105,8 @@ def test_same_context_with_different_actions_is_novel(casebase: CaseBase, retrie
                          target="kitchen", context=Context("father", "bedroom", "01:00", "calm"))
     case = performed_case(base, base.subtasks[:-1], same_context, [], "no-handover")
     verdict = novelty(case, retriever, casebase.cases, model)
-    assert verdict.novel and verdict.distance <= NOVELTY_THRESHOLD
-    assert "actions differ" in verdict.reason
+    assert verdict.novel and verdict.nearest == base.id and verdict.distance == 0.0
+    assert "another structure" in verdict.reason
     unchanged = performed_case(base, base.subtasks, same_context, [], "unchanged")
     assert structure(unchanged) == structure(base)
     assert not novelty(unchanged, retriever, casebase.cases, model).novel
@@ -145,3 +145,37 @@ def test_a_retriever_not_following_the_case_base_still_sees_the_retained_case(
     case = _fig7_performed(casebase, "bring-can-of-coke-to-son")
     assert retain(casebase, loose, case, novelty(case, loose, casebase.cases, model)) is not None
     assert loose.retrieve(model.case_values(case), k=1)[0].case_id == case.id
+
+
+def test_a_use_the_base_could_reproduce_updates_its_case_instead_of_a_near_copy(
+        casebase: CaseBase, retriever: Retriever) -> None:
+    from engine.rtdl.model import Use
+
+    model = FeatureModel.load()
+    base = casebase.get("close-bedroom-door")
+    where, noise = base.feature("Location"), base.feature("Noise")
+    for user, when in (("son", "22:40"), ("grandmother", "23:30")):  # other people, other times
+        q = Query("shut the bedroom door", base.task_category, obj="door", target="bedroom",
+                  context=Context(user, where, when, noise))
+        performed = performed_case(base, base.subtasks, q, [], "performed")
+        verdict = novelty(performed, retriever, casebase.cases, model)
+        assert not verdict.novel and verdict.nearest == base.id, verdict.reason
+        updated = record_use(casebase.get(base.id), Use("2026-12-16T10:00:00", user, where, when))
+        casebase.update(updated)
+    stored = CaseBase(casebase.directory).get(base.id)
+    assert [u.user for u in stored.provenance.uses] == ["son", "grandmother"]
+    assert stored.provenance.use_count == 2 and stored.subtasks == base.subtasks
+
+
+def test_another_role_binding_is_a_genuinely_novel_case(casebase: CaseBase, retriever: Retriever) -> None:
+    model = FeatureModel.load()
+    base = casebase.get("close-bedroom-door")
+    kitchen = Query("shut the kitchen door", base.task_category, obj="door", target="kitchen",
+                    context=Context("son", "kitchen", "14:00", "calm"))
+    from engine.reuse.roles import Binding, rebind_case
+
+    bound = rebind_case(base, Binding("place", "bedroom", "kitchen", ""))
+    verdict = novelty(performed_case(bound, bound.subtasks, kitchen, [], "p"), retriever, casebase.cases,
+                      model, ("father", "son"))
+    nearest = casebase.get(verdict.nearest)
+    assert verdict.novel == (nearest.feature("Target") != "kitchen"), verdict.reason

@@ -226,7 +226,7 @@ def test_number_and_boolean_features_rank_like_brute_force(tmp_path):
         "  - {name: Battery, type: float, weight: 2, range: 100, source: context, missing: ignore}\n"
         "  - {name: Floors, type: integer, weight: 1, range: 4, source: context}\n"
         "  - {name: Door, type: boolean, weight: 1, source: context}\n")
-    model, lex = FeatureModel.load(tmp_path), Lexicon.load()
+    model, lex = FeatureModel.load(tmp_path, paper=False), Lexicon.load()
     rng = random.Random(5)
 
     def case(i: int) -> Case:
@@ -263,7 +263,7 @@ def test_k_beyond_the_case_base_returns_every_case_and_an_empty_index_returns_no
 def test_a_model_of_numbers_only_scores_from_zero(tmp_path):
     (tmp_path / "features.yaml").write_text(
         "features:\n  - {name: Battery, type: float, weight: 1, range: 100, source: context}\n")
-    model = FeatureModel.load(tmp_path)
+    model = FeatureModel.load(tmp_path, paper=False)
     cases = [Case(f"b{i:02d}", "Carrying", context=(ContextFeature("Battery", "float", str(i * 10)),))
              for i in range(40)]
     got = Retriever.from_cases(cases, model).retrieve({"Battery": "72"}, k=2)

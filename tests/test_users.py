@@ -85,3 +85,42 @@ def test_a_corrupt_learned_file_says_to_fix_or_delete_it(tmp_path: Path) -> None
     with pytest.raises(IdroError, match="fix or delete") as err:
         UserStore(SHIPPED, learned)
     assert str(learned) in str(err.value)
+
+
+def test_forget_removes_a_learned_preference_and_the_next_run_asks_again(tmp_path) -> None:
+    from engine.decisions import Ask
+    from engine.reuse.models import CognitiveModels
+    from tests.test_adapt import CAN, coke_query, default_world, fig2_case, run_fig7, sub
+
+    users = UserStore(REPO / "rules" / "users.yaml", tmp_path / "preferences.yaml")
+    first = CognitiveModels(users=users)
+    run_fig7(first)
+    learned = next(d for d in first.finished(True) if d.rule == "learn-accepted-substitution")
+    users.set_preference(**learned.args, source="user model, rule learn-accepted-substitution")
+    assert [(k, v) for k, v, _ in users.learned("son")] == [("accept-state:coke:glass", "can")]
+    assert "learn-accepted-substitution" in users.learned("son")[0][2]
+
+    assert UserStore(REPO / "rules" / "users.yaml", tmp_path / "preferences.yaml").forget("son") == [
+        "accept-state:coke:glass"]
+    again = UserStore(REPO / "rules" / "users.yaml", tmp_path / "preferences.yaml")
+    assert again.learned("son") == []
+    models = CognitiveModels(users=again)
+    case = fig2_case()
+    models.start(coke_query(), case, default_world())
+    assert any(isinstance(d, Ask) for d in models.perceived(sub(case, 1), sub(case, 1).actions[1], CAN))
+
+
+def test_idro_users_show_and_forget(tmp_path, capsys) -> None:
+    from idro_tui.cli import main
+
+    cases = tmp_path / "cases"
+    assert main(["users", "--cases", str(cases), "show", "son"]) == 0
+    assert "nothing learned yet" in capsys.readouterr().out
+    UserStore(REPO / "rules" / "users.yaml", cases / "preferences.yaml").set_preference(
+        "son", "accept-state:coke:glass", "can", "user model, rule learn-accepted-substitution")
+    assert main(["users", "--cases", str(cases), "show", "son"]) == 0
+    out = capsys.readouterr().out
+    assert "accept-state:coke:glass = can" in out and "learn-accepted-substitution" in out
+    assert main(["users", "--cases", str(cases), "forget", "son", "accept-state:coke:glass"]) == 0
+    assert main(["users", "--cases", str(cases), "forget", "son", "nope"]) == 2
+    assert "no learned preference 'nope'" in capsys.readouterr().err

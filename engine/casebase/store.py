@@ -1,7 +1,10 @@
 """The RTCD on disk: a directory of `<id>.xml` RTDL cases.
 
 Writes are atomic (temp file, fsync, rename, fsync the directory) and serialised between
-processes by an exclusive flock on `<dir>/.lock`; invalid files are reported and skipped.
+processes by an exclusive flock on `<dir>/.lock`; invalid files are reported and skipped, and
+so is anything in the directory that is not a regular file (a symbolic link, a FIFO, a
+device): only regular files inside the case base are read. A write the disk refuses is one
+StorageError line, and nothing is half-stored.
 A large case base keeps its parsed cases in `<dir>/.index/` (engine.casebase.cache), so a
 session starts without parsing every file again.
 """
@@ -10,14 +13,15 @@ from __future__ import annotations
 
 import bisect
 import contextlib
-import fcntl
 import gc
 import os
 import re
+import secrets
 import shutil
 import stat
-import tempfile
+import time
 from collections.abc import Callable, Iterator, Mapping
+from dataclasses import replace
 from pathlib import Path
 from types import MappingProxyType
 
@@ -26,13 +30,15 @@ from engine.casebase.cache import (
     Entry,
     Stamp,
     fingerprint,
-    fsync_dir,
+    is_case_temp,
     read_cache,
     remove_stale_temps,
+    stamp_of,
     write_atomically,
     write_cache,
 )
-from engine.errors import IdroError
+from engine.errors import IdroError, StorageError
+from engine.files import fsync_dir, kind_of, locked, read_regular, storage_error
 from engine.paths import default_user_cases_dir, shipped_cases_dir
 from engine.rtdl.io import write_case
 from engine.rtdl.model import Case
@@ -44,6 +50,16 @@ _SLUG = re.compile(r"[^a-z0-9]+")
 CACHE_MIN_FILES = 500
 #: Files parsed since the cache was written before it is rewritten (or 1% of the files).
 REWRITE_AFTER = 200
+
+
+class StoredMeanwhile(IdroError):  # noqa: N818 - not an error of the user's: a verdict
+    """The case was not stored: another process stored the same case (all but its id and
+    creation time) while this one was deciding to; `case_id` names the stored one."""
+
+    def __init__(self, case_id: str, path: Path) -> None:
+        super().__init__(f"the same case was stored meanwhile as {case_id!r}", where=str(path))
+        self.case_id = case_id
+        self.path = path
 
 
 class CaseBase:
@@ -70,6 +86,9 @@ class CaseBase:
         self._scanned = False
         self._generation: int | None = None  # the lock file's write count when we last scanned
         self._temps: list[str] = []  # temp files seen by the last scan, to remove under the lock
+        self._special: dict[str, str] = {}  # file name -> what it is, for *.xml that are not regular files
+        #: The last write the disk refused (None: every write landed); the CLI reports it.
+        self.write_error: StorageError | None = None
         if not self.directory.is_dir():
             raise IdroError(
                 "the case base directory does not exist; create it or pass an existing --cases DIR",
@@ -80,30 +99,48 @@ class CaseBase:
         self._generation = generation
 
     # ---- reading -------------------------------------------------------------------------
-    def _scan(self) -> tuple[dict[str, Stamp], list[str]]:
-        """The stamp of every case file by name, and the temp files a writer left."""
+    def _scan(self) -> tuple[dict[str, Stamp], list[str], dict[str, str]]:
+        """The stamp of every case file by name, the temp files a writer left, and the *.xml
+        names that are not regular files (never followed nor read: what they are)."""
         stamps: dict[str, Stamp] = {}
         temps: list[str] = []
+        special: dict[str, str] = {}
         fd = os.open(self.directory, os.O_RDONLY | os.O_DIRECTORY)
         try:
             with os.scandir(self.directory) as entries:
                 names = [e.name for e in entries]
             for name in names:
                 if name.startswith("."):
-                    if name.endswith(".tmp"):
+                    if is_case_temp(name):
                         temps.append(name)
                     continue
                 if not name.endswith(".xml"):
                     continue
                 try:
-                    st = os.stat(name, dir_fd=fd)  # before reading it: a later change shows as a new stamp
+                    # Before reading it (a later change shows as a new stamp); the entry itself,
+                    # not what a link points to.
+                    st = os.stat(name, dir_fd=fd, follow_symlinks=False)
                 except FileNotFoundError:
                     continue
                 if stat.S_ISREG(st.st_mode):
-                    stamps[name] = (st.st_mtime_ns, st.st_size, st.st_ino)
+                    stamps[name] = stamp_of(st)
+                else:
+                    special[name] = kind_of(st.st_mode)
         finally:
             os.close(fd)
-        return stamps, temps
+        return stamps, temps, special
+
+    def _special_problems(self) -> list[Problem]:
+        out = []
+        for name, kind in sorted(self._special.items()):
+            fix = ("the case base reads only regular files inside it: replace the link by a copy "
+                   "of the case" if kind == "a symbolic link" else "move it out of the case base")
+            out.append(Problem(str(self.directory / name), 1, f"is {kind}, not a case file; skipped: {fix}"))
+        if (self.directory / SEEDING).exists():
+            out.append(Problem(str(self.directory / SEEDING), 1,
+                               "seeding from the shipped cases was interrupted; run `idro cases list "
+                               "--cases DIR` (or any idro command on it) to finish it"))
+        return out
 
     def _caching(self, files: int) -> bool:
         return self.cache if self.cache is not None else files >= CACHE_MIN_FILES
@@ -111,13 +148,14 @@ class CaseBase:
     def _load(self, *, locked: bool) -> list[Case]:
         """(Re)read the directory; returns the cases that were not loaded before."""
         with _gc_paused():
-            stamps, temps = self._scan()
+            stamps, temps, special = self._scan()
             if locked and temps:
                 remove_stale_temps(self.directory, temps)  # under the lock no writer is mid-write
                 temps = []
             self._temps = temps
-            if self._scanned and stamps == self._stamps:
+            if self._scanned and stamps == self._stamps and special == self._special:
                 return []
+            self._special = special
             return self._reread(stamps, locked)
 
     def _reread(self, stamps: dict[str, Stamp], locked: bool) -> list[Case]:
@@ -132,7 +170,7 @@ class CaseBase:
         for name in sorted(stamps):
             entry = previous.get(name)
             if entry is None or entry[0] != stamps[name]:
-                case, found = check_file(self.directory / name, self.taxonomy)
+                case, found = check_file(self.directory / name, self.taxonomy, follow=False)
                 entry = (stamps[name], case, tuple(found))
                 fresh.append(name)
             entries[name] = entry
@@ -163,7 +201,8 @@ class CaseBase:
         self._replace({case.id: case for case, _ in valid})
         self._names = {case.id: name for case, name in valid}
         self._entries, self._stamps, self._between, self._scanned = entries, stamps, between, True
-        self.problems = sorted([p for _, _, found in entries.values() for p in found] + between)
+        self.problems = sorted([p for _, _, found in entries.values() for p in found] + between
+                               + self._special_problems())
         return [c for cid, c in self._cases.items() if cid not in before]
 
     def _between_new(self, entries: dict[str, Entry], fresh: list[str], prefix: str) -> list[Problem] | None:
@@ -180,7 +219,7 @@ class CaseBase:
         if locked:
             write_cache(self.directory, key, cached, fresh)
             return
-        with contextlib.suppress(OSError), self._locked():
+        with contextlib.suppress(OSError, StorageError), self._locked():
             write_cache(self.directory, key, cached, fresh)
 
     def _replace(self, cases: dict[str, Case]) -> None:
@@ -205,11 +244,15 @@ class CaseBase:
             self._cases.update(items[at:])
 
     def reload(self) -> list[Case]:
-        """Re-read the directory (e.g. after another process added cases); returns the new ones."""
-        with self._locked() as lock:
-            generation = _generation(lock)
-            new = self._load(locked=True)
-            self._generation = generation
+        """Re-read the directory (e.g. after another process added cases); returns the new ones.
+        A case base this process cannot lock (read-only) is re-read without the lock."""
+        try:
+            with self._locked() as lock:
+                generation = _generation(lock)
+                new = self._load(locked=True)
+                self._generation = generation
+        except StorageError:
+            new = self._load(locked=False)
         self._notify(new)
         return new
 
@@ -256,63 +299,135 @@ class CaseBase:
             candidate = f"{slug}-{n}"
         return candidate
 
-    def add(self, case: Case) -> Path:
-        """Validate and store a new case atomically; returns its file."""
+    def add(self, case: Case, *, retained: bool = False) -> Path:
+        """Validate and store a new case atomically; returns its file. A write the disk
+        refuses is a StorageError, with nothing stored.
+
+        `retained`: the case is a run's, being retained, and its id CaseBase.new_id's proposal.
+        Decided under the lock, against every case stored so far: an id another process took
+        since this one last looked is replaced by the next free one (the returned file names
+        it), and a case the same as one another process stored meanwhile (all but its id and
+        creation time) is not stored again: StoredMeanwhile names that one."""
         problems = validate_case(case, taxonomy=self.taxonomy)
         if problems:
             raise IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in problems))
         error: IdroError | None = None
-        with self._locked() as lock:
-            generation = _generation(lock)
-            new: list[Case] = []
-            if generation != self._generation:  # another process added cases since we loaded
-                new = self._load(locked=True)
-                self._generation = generation
-            elif self._temps:  # left by a writer killed before we loaded; stale, since we hold the lock
-                remove_stale_temps(self.directory, self._temps)
-                self._temps = []
-            name = f"{case.id}.xml"
-            path = self.directory / name
-            found = validate_casebase([(case, path)], also_known=_referred(self._cases, [case]))
-            if case.id in self._cases or path.exists():
-                where = self.path_of(case.id) if case.id in self._cases else path
-                error = IdroError(
-                    f"a case with id {case.id!r} already exists ({where}); "
-                    "choose another id (CaseBase.new_id)"
-                )
-            elif found:
-                error = IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in found))
-            else:
-                write_atomically(path, write_case(case))
-                # After the rename: a process that read the count before it scanned sees a change.
-                self._generation = _bump_generation(lock, generation)
-                st = os.stat(path)
-                stamp = (st.st_mtime_ns, st.st_size, st.st_ino)
-                # What a reload would read back (the writer's output parses to an equal case).
-                self._entries[name] = (stamp, case, ())
-                self._stamps[name] = stamp
-                if self._between:  # the new case may mend a skipped file's CASEREF: check all next time
-                    self._between, self._stamps = None, {}
-                self._insert(case)
-                self._names[case.id] = name
+        committed = False
+        new: list[Case] = []
+        try:
+            with self._locked() as lock:
+                generation = _generation(lock)
+                if generation != self._generation:  # another process added cases since we loaded
+                    seen = set(self._stamps)
+                    new = self._load(locked=True)
+                    self._generation = generation
+                    if retained:
+                        same = next((c for c in new if _essence(c) == _essence(case)), None)
+                        name = f"{case.id}.xml"
+                        if same is not None:
+                            error = StoredMeanwhile(same.id, self.path_of(same.id))
+                        elif case.id in {c.id for c in new} or (name in self._stamps and name not in seen):
+                            case = replace(case, id=self.new_id(case.id))  # raced for the id: the next
+                elif self._temps:  # left by a writer killed before we loaded; stale, since we hold the lock
+                    remove_stale_temps(self.directory, self._temps)
+                    self._temps = []
+                if error is None:
+                    committed = self._add_locked(case, lock, generation)
+                    if not committed:
+                        error = self._add_refusal(case)
+        except StorageError as exc:
+            raise self._refused(exc) from None
+        except OSError as exc:
+            if committed:
+                raise
+            raise self._refused(storage_error(self.directory, exc, f"store the case {case.id!r}")) from None
         if error is not None:
             self._notify(new)
             raise error
         self._notify([*new, case])
+        return self.directory / f"{case.id}.xml"
+
+    def _refused(self, exc: StorageError) -> StorageError:
+        self.write_error = exc
+        return exc
+
+    def _add_refusal(self, case: Case) -> IdroError:
+        path = self.directory / f"{case.id}.xml"
+        if case.id in self._cases or os.path.lexists(path):
+            where = self.path_of(case.id) if case.id in self._cases else path
+            return IdroError(
+                f"a case with id {case.id!r} already exists ({where}); choose another id (CaseBase.new_id)"
+            )
+        found = validate_casebase([(case, path)], also_known=_referred(self._cases, [case]))
+        return IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in found))
+
+    def _add_locked(self, case: Case, lock: int, generation: int) -> bool:
+        """Write a new case holding the lock; False (nothing written) when its id is taken or it
+        does not fit the case base (see _add_refusal). The rename commits it: nothing after
+        the rename may fail the add (a full disk must not hide a stored case)."""
+        name = f"{case.id}.xml"
+        path = self.directory / name
+        found = validate_casebase([(case, path)], also_known=_referred(self._cases, [case]))
+        if case.id in self._cases or os.path.lexists(path) or found:
+            return False
+        write_atomically(path, write_case(case))
+        self._committed(case, name, lock, generation)
+        if self._between:  # the new case may mend a skipped file's CASEREF: check all next time
+            self._between, self._stamps = None, {}
+        self._insert(case)
+        self._names[case.id] = name
+        return True
+
+    def _committed(self, case: Case, name: str, lock: int, generation: int) -> None:
+        """Book a case file just renamed into place: the lock's count, the stamp it has."""
+        try:
+            # After the rename: a process that read the count before it scanned sees a change.
+            # The lock file is kept 8 bytes long (engine.files.locked): this needs no new block.
+            self._generation = _bump_generation(lock, generation)
+        except OSError:
+            self._generation = None  # unknown: the next add re-scans
+        try:
+            stamp = stamp_of(os.stat(self.directory / name, follow_symlinks=False))
+        except OSError:
+            self._stamps = {}  # the next scan reads the directory again
+            return
+        # What a reload would read back (the writer's output parses to an equal case).
+        self._entries[name] = (stamp, case, ())
+        self._stamps[name] = stamp
+
+    def update(self, case: Case) -> Path:
+        """Replace a stored case by a new version of itself (same id), atomically, under the lock:
+        the paper's Task Case Update (a reuse recorded in its provenance)."""
+        problems = validate_case(case, taxonomy=self.taxonomy)
+        if problems:
+            raise IdroError(f"case {case.id!r} is not valid: " + "; ".join(str(p) for p in problems))
+        try:
+            with self._locked() as lock:
+                generation = _generation(lock)
+                if generation != self._generation:
+                    new = self._load(locked=True)
+                    self._generation = generation
+                    self._notify(new)
+                if case.id not in self._cases:
+                    raise IdroError(f"no case {case.id!r} to update; add it instead (CaseBase.add)")
+                path = self.path_of(case.id)
+                try:
+                    write_atomically(path, write_case(case))
+                except OSError as exc:
+                    raise storage_error(self.directory, exc, f"update the case {case.id!r}") from None
+                self._committed(case, path.name, lock, generation)
+                self._cases[case.id] = case  # the id is there: its place in the order stays
+        except StorageError as exc:
+            raise self._refused(exc) from None
+        self._notify([case])
         return path
 
     @contextlib.contextmanager
     def _locked(self) -> Iterator[int]:
-        """Hold the case base's lock; yields the lock file's descriptor."""
-        fd = os.open(self.directory / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX)
-            try:
-                yield fd
-            finally:
-                fcntl.flock(fd, fcntl.LOCK_UN)
-        finally:
-            os.close(fd)
+        """Hold the case base's lock (never through a symbolic link); yields its descriptor.
+        StorageError when it cannot be opened (read-only, full, a planted link)."""
+        with locked(self.directory / LOCK_FILE) as fd:
+            yield fd
 
 
 # The lock file holds a count of the cases written under it (8 bytes, little-endian), so an
@@ -332,15 +447,20 @@ def _bump_generation(fd: int, generation: int) -> int:
 
 def _read_generation(directory: Path) -> int | None:
     try:
-        fd = os.open(directory / LOCK_FILE, os.O_RDONLY)
+        fd = os.open(directory / LOCK_FILE, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
     except FileNotFoundError:
         return 0
     except OSError:
         return None
     try:
-        return _generation(fd)
+        return _generation(fd) if stat.S_ISREG(os.fstat(fd).st_mode) else None
     finally:
         os.close(fd)
+
+
+def _essence(case: Case) -> Case:
+    """A case but for what two runs of the same task always differ in: its id, when it was made."""
+    return replace(case, id="", provenance=replace(case.provenance, created=None))
 
 
 @contextlib.contextmanager
@@ -368,43 +488,102 @@ def _seed_files(source: Path) -> list[Path]:
     return sorted(p for p in source.glob("*.xml") if not p.name.startswith("."))
 
 
+#: Present in a case base while the shipped cases are copied into it: an interrupted seeding
+#: (killed, out of space) is seen, reported by validation, and finished by the next open.
+SEEDING = ".seeding"
+#: A temp directory a killed seeder of a missing case base left beside it, older than this, goes.
+ORPHAN_AGE_S = 600.0
+
+
 def open_user_casebase(directory: Path | None = None, taxonomy: Taxonomy | None = None) -> CaseBase:
-    """The user's own case base, seeded from the shipped library when missing or empty."""
+    """The user's own case base, seeded from the shipped library when missing or empty, and
+    the seeding finished when an earlier one was interrupted. All or nothing: a missing case
+    base appears whole (built aside, renamed into place); an existing empty one is filled
+    under its lock behind a SEEDING marker, so a seeding cut short is resumed."""
     directory = Path(directory) if directory is not None else default_user_cases_dir()
     shipped = shipped_cases_dir()
-    if directory.resolve() != shipped.resolve() and not (directory.is_dir() and _seed_files(directory)):
-        _seed(directory, shipped)
+    if directory.resolve() != shipped.resolve() and needs_seeding(directory):
+        try:
+            _seed(directory, shipped)
+        except OSError as exc:
+            raise storage_error(directory, exc, "seed the case base from the shipped cases") from None
     return CaseBase(directory, taxonomy)
+
+
+def needs_seeding(directory: Path) -> bool:
+    """Missing, holding no case file, or seeded only in part."""
+    return not (directory.is_dir() and _seed_files(directory)) or os.path.lexists(directory / SEEDING)
 
 
 def _seed(directory: Path, shipped: Path) -> None:
     files = _seed_files(shipped)
     if not directory.exists():
-        directory.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.seed-"))
-        try:
-            for f in files:
-                shutil.copy2(f, tmp / f.name)
-            os.chmod(tmp, 0o755)
-            try:
-                os.rename(tmp, directory)  # atomic: the case base appears whole or not at all
-            except OSError:
-                if not directory.is_dir():
-                    raise
-                shutil.rmtree(tmp)  # another process seeded it first
-            else:
-                fsync_dir(directory.parent)
-        except BaseException:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
+        _seed_aside(directory, files)
         return
-    # An existing, empty directory (perhaps holding only a lock): copy file by file under the lock.
-    fd = os.open(directory / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+    # An existing directory (empty, perhaps holding only a lock, or seeded in part): under the
+    # lock, behind the marker, copy what is missing; the marker goes last.
+    with locked(directory / LOCK_FILE) as lock:
+        marker = directory / SEEDING
+        resuming = os.path.lexists(marker)
+        if _seed_files(directory) and not resuming:
+            return  # another process seeded it meanwhile
+        if not resuming:
+            write_atomically(marker, b"seeding from the shipped cases; an idro command finishes it\n")
+        for f in files:
+            if not os.path.lexists(directory / f.name):  # each file lands whole or not at all
+                write_atomically(directory / f.name, read_regular(f, limit=1 << 20, what="a shipped case"))
+        os.unlink(marker)
+        fsync_dir(directory)
+        _bump_generation(lock, _generation(lock))
+
+
+def _seed_aside(directory: Path, files: list[Path]) -> None:
+    """Build the case base in a temp directory beside it, then rename it into place."""
+    parent = directory.parent
+    parent.mkdir(parents=True, exist_ok=True)
+    _remove_orphan_seeds(directory)
+    tmp = parent / f".{directory.name}.seed-{os.getpid()}-{secrets.token_hex(4)}"
+    os.mkdir(tmp, 0o755)
     try:
-        fcntl.flock(fd, fcntl.LOCK_EX)  # released by the close
-        if not _seed_files(directory):
-            for f in files:
-                write_atomically(directory / f.name, f.read_bytes())
-            _bump_generation(fd, _generation(fd))
-    finally:
-        os.close(fd)
+        for f in files:
+            shutil.copy2(f, tmp / f.name)
+        fsync_dir(tmp)
+        try:
+            os.rename(tmp, directory)  # atomic: the case base appears whole or not at all
+        except OSError:
+            if not directory.is_dir():
+                raise
+            shutil.rmtree(tmp)  # another process seeded it first
+        else:
+            fsync_dir(parent)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _remove_orphan_seeds(directory: Path) -> None:
+    """Temp directories of seeders that died: their process is gone (or, unnamed, they are old)."""
+    prefix = f".{directory.name}.seed-"
+    orphans: list[os.DirEntry[str]] = []
+    with contextlib.suppress(OSError), os.scandir(directory.parent) as entries:
+        orphans = [e for e in entries if e.name.startswith(prefix) and e.is_dir(follow_symlinks=False)]
+    for entry in orphans:
+        pid, dash, _ = entry.name[len(prefix):].partition("-")
+        if pid.isdigit() and dash:  # named by its seeder's pid
+            if _alive(int(pid)):
+                continue
+        else:
+            with contextlib.suppress(OSError):
+                if time.time() - entry.stat(follow_symlinks=False).st_mtime < ORPHAN_AGE_S:
+                    continue
+        shutil.rmtree(entry.path, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True

@@ -26,6 +26,9 @@ from engine.understand.query import Query
 SENSED = frozenset({"vision", "sound", "force-tactile"})
 # A route the user re-opens after it ran out gets this many more attempts, once per action.
 USER_GRANTED_RETRIES = 1
+# The most atomic actions one run executes, retries and recoveries included: a backstop for a
+# plan whose routes loop (validation bounds RETRIES; a plan built in memory is not validated).
+MAX_ATTEMPTS_PER_RUN = 2000
 # Actions that plan what the next ones follow: a retry without a route starts again from them.
 
 
@@ -112,6 +115,7 @@ class TaskManager:
             failures: dict[tuple[int, int], int] = {}
             granted: set[tuple[int, int]] = set()
             si, ai = 0, 0
+            executed = 0
             entered: int | None = None
             while si < len(plan.subtasks):
                 if self.cancelled.is_set():
@@ -138,6 +142,10 @@ class TaskManager:
                 act = st.actions[ai]
                 key = (st.id, act.id)
                 attempt = failures.get(key, 0) + 1
+                executed += 1
+                if executed > MAX_ATTEMPTS_PER_RUN:
+                    raise Stop("failed", f"gave up after {MAX_ATTEMPTS_PER_RUN} action attempts in one "
+                               "run: the plan's recovery routes loop (see its ONFAILURE RETRIES)")
                 outcome = self._execute(plan, st, act, query, attempt)
                 moved = moved or self._is_robot_action(act.name)
                 if self.cancelled.is_set():

@@ -1,12 +1,13 @@
 """Retain (the paper's step 20): keep the case as performed when it is novel against the RTCD."""
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from engine.reuse.roles import SPEAKER, case_roles, rebind_value, token_map
 from engine.rtdl.model import (
     AdaptationRecord,
     AtomicAction,
@@ -15,13 +16,14 @@ from engine.rtdl.model import (
     Provenance,
     Recovery,
     SubTask,
+    Use,
 )
 from engine.understand.query import Query
 
-# Below this normalised distance (0..1) a performed case repeats a stored one unless its
-# actions differ: 0.05 is less than any one feature's mismatch (Noise, the lightest at
-# weight 2 of 27, alone gives about 0.27), so only identical contexts count as "the same".
-NOVELTY_THRESHOLD = 0.05
+# The nearest cases of the same task looked at (the first that is not the case itself decides).
+CANDIDATES = 2
+# A case lists its latest uses; its use count keeps counting.
+MAX_USES_KEPT = 50
 
 _CONTEXT = (("Location", "string"), ("Identity", "string"), ("Time", "time"),
             ("Target", "string"), ("Noise", "string"))
@@ -59,6 +61,9 @@ def performed_case(base: Case, executed: Sequence[SubTask], query: Query,
     (or would point forward after renumbering) is dropped.
     """
     records = tuple(_record(a) for a in adaptations)
+    obj, state = query.obj or base.obj, query.state or base.object_state
+    names = {**token_map(base.obj, obj), **token_map(base.object_state, state)}
+    names = {k: v for k, v in names.items() if k != v and ":" not in k}
     return Case(
         id=new_id,
         task_category=query.task_category or base.task_category,
@@ -70,7 +75,7 @@ def performed_case(base: Case, executed: Sequence[SubTask], query: Query,
         provenance=Provenance(source="derived", derived_from=base.id,
                               created=datetime.now(UTC).isoformat(timespec="seconds"),
                               adaptations=records),
-        description=base.description,
+        description=rebind_value(base.description, names, prose=True),  # "glass of coke" -> "can of coke"
     )
 
 
@@ -79,31 +84,67 @@ def structure(case: Case) -> Structure:
     return tuple((st.name, tuple((a.name, a.value) for a in st.actions)) for st in case.subtasks)
 
 
+def shape(case: Case) -> tuple:
+    """What a case does, without ids and without the values the models set every run (a grasp
+    type, a hand-over manner): per sub-task its name, target, object and actions' names."""
+    return tuple((st.name, st.target, st.obj, tuple(a.name for a in st.actions)) for st in case.subtasks)
+
+
+def signature(case: Case, household: Iterable[str]) -> tuple:
+    """Task category, role binding and shape: two cases alike in all three are the same case."""
+    roles = case_roles(case, household)
+    return (case.task_category, tuple(sorted(roles.items())), shape(case))
+
+
 def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_model: Any,
-            threshold: float = NOVELTY_THRESHOLD) -> Novelty:
-    """Novel when every stored case is farther than `threshold`, or every one within it acts differently."""
+            household: Iterable[str] = (), *, reused: str | None = None, automatic: bool = False) -> Novelty:
+    """Novel unless the nearest case of its task in its context is the same case: same roles and
+    steps, or the case `reused` when the run only took the models' automatic decisions (no role
+    rebound, nothing asked: retrieving it again reproduces the run). docs/architecture.md."""
+    household = tuple(household)
     if not cases:
         return Novelty(True, 1.0, None, "the case base is empty")
     values = {k: str(v) for k, v in feature_model.case_values(performed).items()}
-    matches = [m for m in retriever.retrieve(values, k=len(cases)) if m.case_id != performed.id]
-    if not matches:
-        return Novelty(True, 1.0, None, "no stored case to compare with")
-    nearest = matches[0]
-    if nearest.distance > threshold:
-        return Novelty(True, float(nearest.distance), nearest.case_id,
-                       f"farther than {threshold} from every case (nearest {nearest.case_id} "
-                       f"at {nearest.distance:.3f})")
-    mine = structure(performed)
-    close = [m for m in matches if m.distance <= threshold]
-    for m in close:
-        other = cases.get(m.case_id)
-        if other is not None and structure(other) == mine:
-            return Novelty(False, float(m.distance), m.case_id,
-                           f"same context and actions as {m.case_id} (distance {m.distance:.3f})")
-    return Novelty(True, float(nearest.distance), nearest.case_id,
-                   f"as close as {nearest.distance:.3f} to {nearest.case_id} but its actions differ: "
-                   + _first_difference(mine, structure(cases[nearest.case_id]))
-                   if nearest.case_id in cases else "its actions differ")
+    near = [m for m in retriever.retrieve(values, k=min(len(cases), CANDIDATES), same=("TaskCategory",))
+            if m.case_id != performed.id and m.case_id in cases]
+    if not near:
+        return Novelty(True, 1.0, None, f"the first case of the task {performed.task_category}")
+    # The case retrieval would reuse in this context: the same task, roles and steps, and the
+    # use is recorded there; anything else, and that case would be adapted wrongly here.
+    m = near[0]
+    nearest = cases[m.case_id]
+    if _same(nearest, performed, household) or (automatic and nearest.id == reused):
+        return Novelty(False, float(m.distance), m.case_id,
+                       f"same task, roles and steps as {m.case_id}, the nearest case in this context "
+                       f"(distance {m.distance:.3f}): the use is recorded there")
+    return Novelty(True, float(m.distance), nearest.id,
+                   f"adds {_what_is_new(performed, nearest, household)} to {nearest.id}, the nearest "
+                   f"case in this context (distance {m.distance:.3f})")
+
+
+def _same(stored: Case, performed: Case, household: Iterable[str]) -> bool:
+    """Same task, steps and roles; a role the stored case leaves open (a taught case names no
+    state: vision tells it each run) is not a difference."""
+    if stored.task_category != performed.task_category or shape(stored) != shape(performed):
+        return False
+    a, b = case_roles(stored, household), case_roles(performed, household)
+    return all(a[r] in ("", b[r]) for r in a)
+
+
+def record_use(case: Case, use: Use) -> Case:
+    """The case with one more use in its provenance (the latest MAX_USES_KEPT are listed)."""
+    p = case.provenance
+    uses = (*p.uses, use)[-MAX_USES_KEPT:]
+    count = max(p.use_count, len(p.uses)) + 1
+    return replace(case, provenance=replace(p, uses=uses, use_count=count))
+
+
+def _what_is_new(mine: Case, other: Case, household: Iterable[str]) -> str:
+    a, b = case_roles(mine, household), case_roles(other, household)
+    changed = [f"{role} {a[role] or '-'} (not {b[role] or '-'})" for role in a if a[role] != b[role]]
+    if changed:
+        return "another role binding: " + ", ".join(changed)
+    return "another structure: " + _first_difference(structure(mine), structure(other))
 
 
 def retain(casebase: Any, retriever: Any, performed: Case, novelty: Novelty) -> Path | None:
@@ -114,9 +155,10 @@ def retain(casebase: Any, retriever: Any, performed: Case, novelty: Novelty) -> 
     """
     if not novelty.novel:
         return None
-    path = casebase.add(performed)
-    if performed.id not in getattr(retriever, "ids", (performed.id,)):
-        retriever.add(performed)
+    path = casebase.add(performed, retained=True)  # the id may change: see the path
+    stored = replace(performed, id=path.stem) if path.stem != performed.id else performed
+    if stored.id not in getattr(retriever, "ids", (stored.id,)):
+        retriever.add(stored)
     return path
 
 
@@ -177,3 +219,32 @@ def _first_difference(a: Structure, b: Structure) -> str:
 
 def _acts(actions: tuple[tuple[str, str], ...]) -> str:
     return ", ".join(f"{n}={v}" if v else n for n, v in actions)
+
+
+def readable_id(case: Case, speaker: str, verbs: Mapping[str, str], household: Iterable[str]) -> str:
+    """A case id a person reads as what was done: bring-coke-can-to-son, guide-father-to-kitchen,
+    vacuum-bedroom, open-kitchen-door, find-book. `verbs` maps a task category to its verb."""
+    if case.task_category not in verbs:  # a taught task: its own words ("water-the-plant")
+        words = "".join(c if c.isalnum() else " " for c in case.description.lower()).split()
+        return "-".join(words[:6]) or case.task_category.lower()
+    roles = case_roles(case, household)
+    verb = verbs[case.task_category]
+    person = speaker if roles["person"] in ("", SPEAKER) else roles["person"]
+    obj = roles["object"] if roles["object"] not in ("", "door") else ""
+    state = roles["state"] if roles["state"] not in ("", obj, "open", "closed") else ""
+    place, dest = roles["place"], roles["destination"]
+    cat = case.task_category
+    if cat in ("OpeningDoor", "ClosingDoor"):
+        words = [verb, place, "door"]
+    elif cat == "Guiding":
+        words = [verb, person, "to", place]
+    elif cat == "Vacuuming":
+        words = [verb, place]
+    elif cat == "Carrying":
+        words = [verb, obj, state, "to", person]
+    elif dest:
+        words = [verb, obj, state, "to", dest]
+    else:
+        words = [verb, obj, state]
+    text = "-".join(w for w in words if w)
+    return "".join(c if c.isalnum() or c == "-" else "-" for c in text.lower().replace("_", "-")) or "case"

@@ -134,14 +134,21 @@ TEACH_THRESHOLD: float = TeachRules.load().threshold
 # ---- mapping steps --------------------------------------------------------------------------
 
 
+# Sub-tasks after which the robot no longer holds what it held.
+RELEASES = ("Place_object", "Handover_object", "Throw_object")
+
+
 @dataclass
 class _State:
-    """What the steps so far imply: where the robot is, what it holds, what was named."""
+    """What the steps so far imply: where the robot is, what it holds, what was named, and
+    where each object was found and taken from (what "put it back" means)."""
 
     here: str = ""
     held: str = ""
     last_obj: str = ""
     known: list[str] = field(default_factory=list)
+    found: dict[str, str] = field(default_factory=dict)  # object -> where Find_object looked
+    origin: dict[str, str] = field(default_factory=dict)  # object -> where it was grasped
 
     @classmethod
     def replay(cls, previous: Sequence[MappedStep]) -> _State:
@@ -158,9 +165,13 @@ class _State:
             self.last_obj = step.obj
             if step.obj not in self.known:
                 self.known.append(step.obj)
+        if step.subtask == "Find_object" and step.obj and step.target not in ("", step.obj):
+            self.found[step.obj] = step.target
         if step.subtask == "Grasp_object":
             self.held = step.obj
-        elif step.subtask in ("Place_object", "Handover_object", "Throw_object"):
+            if step.obj in self.found:
+                self.origin.setdefault(step.obj, self.found[step.obj])
+        elif step.subtask in RELEASES:
             self.held = ""
 
 
@@ -215,7 +226,7 @@ class StepMapper:
         alternatives = tuple(sorted(((n, round(s, 1)) for n, s in scores.items() if n != owner),
                                     key=lambda a: (-a[1], a[0]))[:3])
         return self._build(text.strip(), self.rules.subtasks[owner], noun, tail, round(score, 1),
-                           alternatives, _State.replay(previous))
+                           alternatives, _State.replay(previous), back="back" in tokens)
 
     # ---- pieces ------------------------------------------------------------------------
     def _tokens(self, text: str) -> list[str]:
@@ -241,7 +252,8 @@ class StepMapper:
         return noun, particles, tail
 
     def _build(self, text: str, rule: SubtaskRule, noun: list[str], tail: list[str], score: float,
-               alternatives: tuple[tuple[str, float], ...], state: _State) -> MappedStep:
+               alternatives: tuple[tuple[str, float], ...], state: _State,
+               back: bool = False) -> MappedStep:
         phrase = " ".join(noun)
         obj = target = ""
         if rule.noun == "obj":
@@ -260,9 +272,11 @@ class StepMapper:
         elif rule.target == "user":
             target = "user"
         elif rule.target == "origin_or_tail":
-            # the object's own kind names where it was found: the robot resolves an object
-            # target to where it last saw the object, which for a held one is its old spot
-            target = tail_place or obj
+            # "put the can back": where it was taken from -- the room it was found in, where
+            # the robot puts a held object on the top it came from. Unknown, the object's own
+            # kind names it: the robot resolves that to where it last saw the object.
+            origin = (state.origin.get(obj) or self.locations.get(obj, "")) if back else ""
+            target = tail_place or origin or obj
         elif rule.target == "tail_or_wastebasket":
             target = tail_place or "wastebasket"
         lead: tuple[MappedStep, ...] = ()
@@ -448,9 +462,12 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
               "then 'done'; Escape cancels.")
     session.emit(ev.Question("teach", prompt, "interaction", "ask-for-demonstration"))
     steps = session.interaction.demonstrate(prompt)
+    if steps is None:
+        return ev.Done("aborted", f"the demonstration of {task!r} was cancelled before 'done'; "
+                                  "nothing was learned")
     if not steps:
         return ev.Done("aborted", f"the robot asked to be taught {task!r} and got no steps")
-    mapper = StepMapper(session.taxonomy, session.lexicon)
+    mapper = StepMapper(session.taxonomy, session.lexicon, locations=_locations(session))
     mapped: list[Any] = []
     for raw in steps:
         step = mapper.map_step(raw, mapped)
@@ -492,6 +509,43 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
     session.emit(ev.Taught(case.id, tuple(steps)))
     session.emit(ev.Retained(case.id, True, 1.0, "taught by demonstration", str(path)))
     return done
+
+
+def _locations(session: Any) -> dict[str, str]:
+    """Object kind -> the room the world model has it in (Find_object's STARGET, and where
+    "put it back" puts it); empty when the session has no robot to ask."""
+    robot = getattr(session, "robot", None)
+    if robot is None:
+        return {}
+    out: dict[str, str] = {}
+    for o in robot.world_facts().objects:
+        if o.room and not o.held:
+            out.setdefault(o.kind, o.room)
+    return out
+
+
+def reads_like_a_command(text: str, previous: Sequence[str], mapper: StepMapper,
+                         lexicon: Any, context: Any) -> bool:
+    """A demonstration step that reads as a new command rather than a step ("Bring me a
+    coke" while teaching to water the plant): the command reader finds a task in it, and as
+    a step it maps to nothing, or gives away an object the demonstration does not hold."""
+    from engine.understand.command import understand
+
+    try:
+        query = understand(text, context, lexicon)
+    except IdroError:
+        return False
+    if not query.task_category:
+        return False
+    mapped: list[MappedStep] = []
+    for raw in previous:
+        step = mapper.map_step(raw, mapped)
+        if isinstance(step, MappedStep):
+            mapped.append(step)
+    step = mapper.map_step(text, mapped)
+    if isinstance(step, Unmapped):
+        return True
+    return step.subtask in RELEASES and step.obj != _State.replay(mapped).held
 
 
 def slug(text: str) -> str:

@@ -7,7 +7,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
@@ -15,7 +14,9 @@ from engine.clock import parse_time, time_distance
 from engine.errors import IdroError
 from engine.paths import shipped_cases_dir
 from engine.rtdl.model import Case
-from engine.understand.lexicon import Lexicon, normalise
+from engine.understand.lexicon import VALUE_SECTIONS, Lexicon, normalise
+from engine.understand.query import Query
+from engine.yamlfile import bounded, read_yaml_file
 
 TYPES = ("string", "float", "integer", "boolean", "time")
 SOURCES = ("context", "task_category", "handling_object", "object_state")
@@ -80,25 +81,22 @@ class FeatureModel:
             raise IdroError("no features defined; list at least one under `features:`", where=where)
 
     @classmethod
-    def load(cls, path: Path | None = None, lexicon: Lexicon | None = None) -> FeatureModel:
-        """Read cases/features.yaml (or `path`, or DIR/features.yaml when `path` is a directory)."""
+    def load(cls, path: Path | None = None, lexicon: Lexicon | None = None, *,
+             paper: bool = True) -> FeatureModel:
+        """Read cases/features.yaml (or `path`, or DIR/features.yaml when `path` is a directory).
+
+        `paper`: the model must define exactly the paper's eight features, the query's, each
+        once (what a case base's model is for); False admits any, for queries built by hand."""
         path = Path(path) if path else shipped_cases_dir() / "features.yaml"
         if path.is_dir():
             own = path / "features.yaml"
             path = own if own.is_file() else shipped_cases_dir() / "features.yaml"
-        try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-        except OSError as exc:
-            raise IdroError(f"cannot read the feature model: {exc.strerror}", where=str(path)) from None
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            line = f":{mark.line + 1}" if mark else ""
-            problem = getattr(exc, "problem", exc)
-            raise IdroError(f"not valid YAML ({problem}); fix the syntax", where=f"{path}{line}") from None
+        data = read_yaml_file(path, what="the feature model") or {}
         lex = lexicon or Lexicon.load()
         if not isinstance(data, dict) or not isinstance(data.get("features"), list):
             raise IdroError("expected a top-level `features:` list", where=str(path))
-        specs = (_spec(item, i, str(path), lex) for i, item in enumerate(data["features"]))
+        specs = [_spec(item, i, str(path), lex) for i, item in enumerate(data["features"])]
+        _check_names(specs, str(path), paper=paper)
         return cls(specs, where=str(path))
 
     def case_values(self, case: Case) -> dict[str, str]:
@@ -189,43 +187,95 @@ def local_distance(spec: FeatureSpec, a: str, b: str, lexicon: Lexicon) -> float
     return 0.0 if not has_a and not has_b else 1.0  # both missing: alike
 
 
+#: The paper's eight features (Fig. 4): the query's keys (engine/understand/query.py).
+PAPER_FEATURES = tuple(Query("", "").features())
+#: Weights are relative; a weight this large would overflow the sum of squares.
+MAX_WEIGHT = 1000.0
+#: A time range longer than a day means nothing: times of day are cyclic.
+MAX_TIME_RANGE = 24 * 60
+
+
+def _check_names(specs: list[FeatureSpec], where: str, *, paper: bool) -> None:
+    """Each feature once; with `paper`, every feature the query gives and no other (the query
+    would never give its value: its weight would only push cases away)."""
+    seen: set[str] = set()
+    for spec in specs:
+        if paper and spec.name not in PAPER_FEATURES:
+            raise IdroError(f"feature {_shown(spec.name)} is not one of the query's features "
+                            f"({', '.join(PAPER_FEATURES)}); fix its name", where=where)
+        if spec.name in seen:
+            raise IdroError(f"feature {spec.name} is defined twice; keep one", where=where)
+        seen.add(spec.name)
+    missing = [n for n in PAPER_FEATURES if n not in seen] if paper else []
+    if missing:
+        raise IdroError(f"feature{'s' if len(missing) > 1 else ''} {', '.join(missing)} "
+                        f"missing; the model needs all of {', '.join(PAPER_FEATURES)}", where=where)
+
+
+def _shown(value: Any) -> str:
+    return bounded(value, 40)
+
+
 def _spec(item: Any, i: int, where: str, lex: Lexicon) -> FeatureSpec:
     at = f"{where} (feature {i + 1})"
     if not isinstance(item, dict) or "name" not in item:
         raise IdroError("each feature needs a mapping with at least name, type and weight", where=at)
-    name = str(item["name"])
+    if not isinstance(item["name"], str) or not item["name"].strip():
+        raise IdroError(f"name must be a feature name, not {_shown(item['name'])}", where=at)
+    name = item["name"].strip()
     at = f"{where} (feature {name})"
     type_ = str(item.get("type", "string"))
     if type_ not in TYPES:
-        raise IdroError(f"type {type_!r} is not one of {', '.join(TYPES)}", where=at)
-    try:
-        weight = float(item.get("weight", 1))
-    except (TypeError, ValueError):
-        raise IdroError(f"weight {item.get('weight')!r} is not a number", where=at) from None
-    if not weight > 0 or math.isinf(weight):
-        raise IdroError(f"weight must be a positive number, not {weight}", where=at)
+        raise IdroError(f"type {_shown(item.get('type'))} is not one of {', '.join(TYPES)}", where=at)
+    raw_weight = item.get("weight", 1)
+    weight = _number(raw_weight)
+    if weight is None or not 0 < weight <= MAX_WEIGHT:
+        raise IdroError(f"weight {_shown(raw_weight)} must be a number above 0 and at most "
+                        f"{MAX_WEIGHT:g}", where=at)
     source = str(item.get("source", "context"))
     if source not in SOURCES:
-        raise IdroError(f"source {source!r} is not one of {', '.join(SOURCES)}", where=at)
+        raise IdroError(f"source {_shown(item.get('source'))} is not one of {', '.join(SOURCES)}", where=at)
     missing = str(item.get("missing", "max"))
     if missing not in MISSING:
-        raise IdroError(f"missing {missing!r} is not one of {', '.join(MISSING)}", where=at)
+        raise IdroError(f"missing {_shown(item.get('missing'))} is not one of {', '.join(MISSING)}",
+                        where=at)
     range_ = _range(item.get("range"), type_, at)
-    vocabulary = tuple(str(v) for v in item.get("vocabulary", ()) or ())
+    raw_vocabulary = item.get("vocabulary") or []
+    if not isinstance(raw_vocabulary, list) or not all(isinstance(v, str) for v in raw_vocabulary):
+        raise IdroError(f"vocabulary must be a list of lexicon sections ({', '.join(VALUE_SECTIONS)}), "
+                        f"not {_shown(raw_vocabulary)}", where=at)
+    unknown = [v for v in raw_vocabulary if v not in VALUE_SECTIONS]
+    if unknown:
+        raise IdroError(f"vocabulary {_shown(unknown[0])} is not a lexicon section; use "
+                        f"{', '.join(VALUE_SECTIONS)}", where=at)
+    vocabulary = tuple(raw_vocabulary)
     spec = FeatureSpec(name, type_, weight, source, missing, range_, vocabulary)
+    rows = item.get("similar") or []
+    if not isinstance(rows, list):
+        raise IdroError(f"similar must be a list of [a, b, distance] rows, not {_shown(rows)}", where=at)
     similar: dict[frozenset[str], float] = {}
-    for row in item.get("similar", ()) or ():
-        if not (isinstance(row, list) and len(row) == 3):
-            raise IdroError(f"similar entry {row!r} must be [a, b, distance]", where=at)
+    for row in rows:
+        if not (isinstance(row, list) and len(row) == 3
+                and all(isinstance(v, str | int | float) and not isinstance(v, bool) for v in row[:2])):
+            raise IdroError(f"similar entry {_shown(row)} must be [a, b, distance]", where=at)
         a, b = (canonical(spec, str(v), lex).value for v in row[:2])
-        try:
-            d = float(row[2])
-        except (TypeError, ValueError):
-            d = -1.0
-        if not 0.0 <= d <= 1.0:
-            raise IdroError(f"similar distance {row[2]!r} for {row[0]}~{row[1]} must be in [0, 1]", where=at)
+        d = _number(row[2])
+        if d is None or not 0.0 <= d <= 1.0:
+            raise IdroError(f"similar distance {_shown(row[2])} for {_shown(row[0])}~{_shown(row[1])} "
+                            "must be in [0, 1]", where=at)
         similar[frozenset((a, b))] = d
     return FeatureSpec(name, type_, weight, source, missing, range_, vocabulary, similar)
+
+
+def _number(raw: Any) -> float | None:
+    """A finite number (YAML's .inf and .nan are not), else None."""
+    if isinstance(raw, bool):
+        return None
+    try:
+        value = float(raw)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
 
 
 def _range(raw: Any, type_: str, at: str) -> float | None:
@@ -233,16 +283,15 @@ def _range(raw: Any, type_: str, at: str) -> float | None:
         if raw is None:
             return 720.0
         # A bare number is minutes (which is also how YAML 1.1 reads an unquoted 12:00).
-        minutes = parse_time(str(raw)) if not isinstance(raw, (int, float)) else float(raw)
-        if not minutes:
-            raise IdroError(f"time range {raw!r} must be a positive HH:MM duration, e.g. '12:00'", where=at)
+        minutes = _number(raw) if isinstance(raw, int | float) else parse_time(str(raw))
+        if minutes is None or not 0 < minutes <= MAX_TIME_RANGE:
+            raise IdroError(f"time range {_shown(raw)} must be a positive HH:MM duration of at most "
+                            "24:00, e.g. '12:00'", where=at)
         return float(minutes)
     if type_ in ("float", "integer"):
-        try:
-            value = float(raw)
-        except (TypeError, ValueError):
-            raise IdroError(f"a {type_} feature needs a positive `range`, not {raw!r}", where=at) from None
-        if not value > 0:
-            raise IdroError(f"range must be positive, not {value}", where=at)
+        value = _number(raw)
+        if value is None or not value > 0:
+            raise IdroError(f"a {type_} feature needs a positive, finite `range`, not {_shown(raw)}",
+                            where=at)
         return value
     return None

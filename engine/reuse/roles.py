@@ -56,6 +56,8 @@ def case_roles(case: Case, people: Iterable[str]) -> dict[str, str]:
 def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     """What the command asks for in each role, resolved against the world model."""
     obj, person = query.obj, query.person
+    if obj and obj != case.obj and any(st.target == obj for st in case.subtasks):
+        obj = ""  # "water the plants": the plant is where the case acts, not what it handles
     if query.task_category == "Searching" and person and obj in ("", person):
         obj, person = person, ""  # "find dad": the person is what is searched for, told the speaker
     state = query.state

@@ -5,16 +5,20 @@ base, engine.paths.default_state_dir()) and overlay the shipped ones; writes are
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import yaml
 
-from engine.errors import IdroError
+from engine.errors import IdroError, StorageError
+from engine.files import locked_directory, storage_error
 from engine.paths import default_state_dir, rules_dir
+from engine.yamlfile import bounded, read_yaml_file
 
 MANNERS = ("normally", "politely", "carefully")
 
@@ -30,14 +34,8 @@ class UserProfile:
 
 
 def _read_yaml(path: Path, what: str) -> object:
-    try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise IdroError(f"cannot read {what} ({exc.strerror})", where=str(path)) from exc
-    except yaml.YAMLError as exc:
-        line = getattr(getattr(exc, "problem_mark", None), "line", None)
-        where = f"{path}:{line + 1}" if line is not None else str(path)
-        raise IdroError(f"{what} is not valid YAML; fix the syntax", where=where) from exc
+    """A regular UTF-8 file, bounded aliases, no key twice (engine/yamlfile.py)."""
+    return read_yaml_file(path, what=what)
 
 
 def _profile(raw: object, where: str) -> UserProfile:
@@ -81,19 +79,47 @@ class UserStore:
             if p.id in self._profiles:
                 raise IdroError(f"user {p.id!r} is listed twice; keep one", where=str(self.path_shipped))
             self._profiles[p.id] = p
+        self._sources: dict[str, dict[str, str]] = {}  # user -> key -> where it was learned
         self._learned = self._read_learned()
+        #: The last write of the learned preferences the disk refused (None: all landed).
+        self.write_error: StorageError | None = None
 
     def _read_learned(self) -> dict[str, dict[str, str]]:
-        if not self.learned_path.exists():
-            return {}
+        learned, self._sources = self._read_file()
+        return learned
+
+    def _read_file(self) -> tuple[dict[str, dict[str, str]], dict[str, dict[str, str]]]:
+        """(preferences, sources) as preferences.yaml holds them now."""
+        if not os.path.lexists(self.learned_path):
+            return {}, {}
         data = _read_yaml(self.learned_path, "the learned preferences")
-        prefs = data.get("preferences") if isinstance(data, dict) else None
         if data is None:
-            return {}
-        if not isinstance(prefs, dict) or not all(isinstance(v, dict) for v in prefs.values()):
-            raise IdroError("expected 'preferences: {USER: {KEY: VALUE}}'; fix or delete the file",
-                            where=str(self.learned_path))
-        return {str(u): {str(k): str(v) for k, v in m.items()} for u, m in prefs.items()}
+            return {}, {}
+        where = str(self.learned_path)
+        if not isinstance(data, dict) or set(data) - {"preferences", "sources"}:
+            raise IdroError("expected 'preferences: {USER: {KEY: VALUE}}' (and 'sources:'); fix or "
+                            "delete the file", where=where)
+        return _by_user(data.get("preferences"), "preferences", where), \
+            _by_user(data.get("sources"), "sources", where)
+
+    def _update(self, change: Callable[[dict[str, dict[str, str]], dict[str, dict[str, str]]], None]) -> None:
+        """Apply `change` to the learned preferences: here at once, and on disk read-modify-
+        written under a lock on its directory, so another process's preference learned meanwhile is
+        kept. A write the disk refuses keeps the change for this session (`write_error`)."""
+        change(self._learned, self._sources)
+        path = self.learned_path
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            with locked_directory(path.parent):
+                learned, sources = self._read_file()
+                change(learned, sources)
+                self._learned, self._sources = learned, sources
+                _remove_stale_temps(path.parent)
+                self._write_learned()
+        except StorageError as exc:
+            self.write_error = exc
+        except OSError as exc:
+            self.write_error = storage_error(path.parent, exc, "save the learned preferences")
 
     def ids(self) -> list[str]:
         return list(self._profiles)
@@ -109,15 +135,52 @@ class UserStore:
         return UserProfile(base.id, base.name, base.age, base.relation,
                            {**base.preferences, **learned}, base.manner)
 
-    def set_preference(self, user: str, key: str, value: str) -> None:
+    def set_preference(self, user: str, key: str, value: str, source: str = "") -> None:
+        """Learn (and persist) a preference; `source` says where it came from (rule, when, command)."""
         self.get(user)  # an unknown user is an error, not a new profile
-        self._learned.setdefault(user, {})[key] = value
-        self._write_learned()
+
+        def change(learned: dict[str, dict[str, str]], sources: dict[str, dict[str, str]]) -> None:
+            learned.setdefault(user, {})[key] = value
+            if source:
+                sources.setdefault(user, {})[key] = source
+        self._update(change)
+
+    def learned(self, user: str) -> list[tuple[str, str, str]]:
+        """What the user model learned about `user`: (key, value, where it came from), by key."""
+        self.get(user)
+        sources = self._sources.get(user, {})
+        return [(k, v, sources.get(k, "")) for k, v in sorted(self._learned.get(user, {}).items())]
+
+    def forget(self, user: str, key: str | None = None) -> list[str]:
+        """Forget one learned preference (or all of `user`'s); returns the keys forgotten. A
+        preference written in the users file is not learned and cannot be forgotten here."""
+        profile = self.get(user)
+        mine = self._learned.get(user, {})
+        if key is not None and key not in mine:
+            shipped = (" (it is written in the users file; edit it there)"
+                       if key in profile.preferences else "")
+            known = ", ".join(sorted(mine)) or "none"
+            raise IdroError(f"{user} has no learned preference {key!r}{shipped}; learned: {known}")
+        keys = [key] if key is not None else sorted(mine)
+
+        def change(learned: dict[str, dict[str, str]], sources: dict[str, dict[str, str]]) -> None:
+            for k in keys:
+                learned.get(user, {}).pop(k, None)
+                sources.get(user, {}).pop(k, None)
+            if not learned.get(user):
+                learned.pop(user, None)
+                sources.pop(user, None)
+        if keys:
+            self._update(change)
+        return keys
 
     def _write_learned(self) -> None:
         path = self.learned_path
         path.parent.mkdir(parents=True, exist_ok=True)
-        text = yaml.safe_dump({"preferences": self._learned}, sort_keys=True, allow_unicode=True)
+        data: dict[str, Any] = {"preferences": self._learned}
+        if self._sources:
+            data["sources"] = self._sources
+        text = yaml.safe_dump(data, sort_keys=True, allow_unicode=True)
         fd, tmp = tempfile.mkstemp(prefix=".preferences.", suffix=".tmp", dir=path.parent)
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as out:
@@ -136,3 +199,38 @@ class UserStore:
             os.fsync(dir_fd)
         finally:
             os.close(dir_fd)
+
+
+def _by_user(section: object, name: str, where: str) -> dict[str, dict[str, str]]:
+    """`{USER: {KEY: VALUE}}`, every user and key text, every value a plain scalar."""
+    if section is None:
+        return {}
+
+    def bad(field: str, problem: str) -> IdroError:
+        return IdroError(f"{field}: {problem}; fix or delete the file", where=where)
+
+    if not isinstance(section, dict):
+        raise bad(name, f"must map a user to {{KEY: VALUE}}, not {bounded(section)}")
+    out: dict[str, dict[str, str]] = {}
+    for user, learned in section.items():
+        if not isinstance(user, str) or not user:
+            raise bad(name, f"user {bounded(user)} must be a profile id")
+        if not isinstance(learned, dict):
+            raise bad(f"{name}.{bounded(user)}", f"must map a key to a value, not {bounded(learned)}")
+        for key, value in learned.items():
+            if not isinstance(key, str) or not key:
+                raise bad(f"{name}.{bounded(user)}", f"key {bounded(key)} must be text")
+            if isinstance(value, dict | list) or value is None:
+                raise bad(f"{name}.{bounded(user)}.{bounded(key)}", f"must be a plain value, not "
+                          f"{bounded(value)}")
+        out[user] = {k: str(v) for k, v in learned.items()}
+    return out
+
+
+def _remove_stale_temps(directory: Path) -> None:
+    """Temp files of preference writers that died (the lock is held: none is mid-write)."""
+    with os.scandir(directory) as entries:
+        stale = [e.name for e in entries if e.name.startswith(".preferences.") and e.name.endswith(".tmp")]
+    for name in stale:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(directory / name)

@@ -7,12 +7,15 @@ writer emits one canonical form, so parse -> write -> parse gives an equal `Case
 
 from __future__ import annotations
 
+import os
 import re
+import stat
 from pathlib import Path
 
 from lxml import etree
 
 from engine.errors import IdroError
+from engine.files import read_regular
 from engine.rtdl.model import (
     AdaptationRecord,
     AtomicAction,
@@ -21,6 +24,7 @@ from engine.rtdl.model import (
     Provenance,
     Recovery,
     SubTask,
+    Use,
 )
 
 #: Case files larger than this are refused before parsing (the biggest seed case is ~3 KiB).
@@ -42,19 +46,23 @@ def _parser() -> etree.XMLParser:
     )
 
 
-def read_bytes(data: bytes | str | Path, source: str) -> tuple[bytes, str]:
-    """The raw bytes of a case and the name to report problems under; refuses oversize input."""
+def read_bytes(data: bytes | str | Path, source: str, *, follow: bool = True) -> tuple[bytes, str]:
+    """The raw bytes of a case and the name to report problems under; refuses oversize input,
+    and a path that is not a regular file (a FIFO, a device: never read, never waited on).
+    `follow=False` refuses a symbolic link too (a file found in a case base)."""
     if isinstance(data, Path):
         source = str(data) if source == "<string>" else source
         try:
-            size = data.stat().st_size
-            if size > MAX_CASE_BYTES:
-                raise IdroError(_too_big(size), where=f"{source}:1")
-            raw = data.read_bytes()
-        except OSError as exc:
-            raise IdroError(
-                f"cannot read the case file ({exc.strerror}); check the path", where=source
-            ) from exc
+            st = os.stat(data, follow_symlinks=follow)
+        except OSError:
+            st = None  # read_regular says why
+        if st is not None and stat.S_ISREG(st.st_mode) and st.st_size > MAX_CASE_BYTES:
+            raise IdroError(_too_big(st.st_size), where=f"{source}:1")
+        try:
+            raw = read_regular(data, limit=MAX_CASE_BYTES, what="the case file", follow=follow)
+        except IdroError as exc:
+            message = str(exc).removeprefix(f"{exc.where}: ")
+            raise IdroError(message, where=source) from None
     elif isinstance(data, str):
         raw = data.encode("utf-8")
     else:
@@ -228,6 +236,13 @@ def case_from_tree(tree: etree._ElementTree, source: str) -> Case:
                 )
                 for a in prov.findall("ADAPTATION")
             ),
+            uses=tuple(
+                Use(when=u.get("WHEN") or "", user=u.get("USER") or "", location=u.get("LOCATION") or "",
+                    time=u.get("TIME") or "", outcome=u.get("OUTCOME") or "success",
+                    command=u.get("COMMAND") or "")
+                for u in prov.findall("USE")
+            ),
+            use_count=_int(prov, prov.get("USES"), "USES", source, minimum=0) if prov.get("USES") else 0,
         )
 
     return Case(
@@ -264,6 +279,12 @@ def case_to_element(case: Case) -> etree._Element:
         prov.set("CREATED", p.created)
     for a in p.adaptations:
         E(prov, "ADAPTATION", MODEL=a.model, RULE=a.rule).text = a.change
+    if p.use_count:
+        prov.set("USES", str(p.use_count))
+    for u in p.uses:
+        attrs = {"WHEN": u.when, "USER": u.user, "LOCATION": u.location, "TIME": u.time,
+                 "OUTCOME": u.outcome, "COMMAND": u.command}
+        E(prov, "USE", **{k: v for k, v in attrs.items() if v})
     E(root, "NUMST").text = str(len(case.subtasks))
     for st in case.subtasks:
         sub = E(root, "SUBTASK", ID=str(st.id), NAME=st.name)

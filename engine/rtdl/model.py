@@ -59,13 +59,27 @@ class AdaptationRecord:
 
 
 @dataclass(frozen=True)
+class Use:
+    """One run that reused the case and was the same as it (the paper's Task Case Update)."""
+
+    when: str  # ISO 8601
+    user: str
+    location: str = ""
+    time: str = ""  # HH:MM of the command's context
+    outcome: str = "success"
+    command: str = ""
+
+
+@dataclass(frozen=True)
 class Provenance:
-    """Where a case came from: hand-written, taught, or derived from another case."""
+    """Where a case came from: hand-written, taught, or derived from another case; and its uses."""
 
     source: str = "hand-written"  # hand-written | taught | derived
     derived_from: str | None = None
     created: str | None = None  # ISO 8601
     adaptations: tuple[AdaptationRecord, ...] = ()
+    uses: tuple[Use, ...] = ()  # the latest MAX_USES_KEPT uses, oldest first
+    use_count: int = 0  # every use, also those no longer listed
 
 
 @dataclass(frozen=True)

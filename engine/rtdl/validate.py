@@ -13,12 +13,15 @@ from lxml import etree
 
 from engine.clock import is_hhmm
 from engine.errors import IdroError
-from engine.rtdl.io import case_from_tree, parse_tree, read_bytes, write_case
+from engine.files import read_regular
+from engine.rtdl.io import MAX_CASE_BYTES, case_from_tree, parse_tree, read_bytes, write_case
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 
 SCHEMA_PATH = Path(__file__).resolve().parent / "schema" / "rtdl.xsd"
 _BOOLEAN = frozenset({"true", "false"})
+#: The most a recovery route (ONFAILURE RETRIES) may retry (docs/architecture.md, Recovery routes).
+MAX_RETRIES = 10
 
 
 @dataclass(frozen=True, order=True)
@@ -122,6 +125,10 @@ def validate_tree(tree: etree._ElementTree, source: str, taxonomy: Taxonomy | No
             if of is None or sid is None:
                 continue
             here = order.get((sid, _int(aa.get("ID")) or 0))
+            retries = _int(of.get("RETRIES"))
+            if retries is not None and retries > MAX_RETRIES:
+                report(of, f"RETRIES {retries} is over the bound of {MAX_RETRIES}; a route retried more "
+                           "often than that is a loop, not a recovery: lower it")
             target = of.get("TARGET") or ""
             s, _, a = target.partition(".")
             key = (_int(s), _int(a))
@@ -169,11 +176,14 @@ def _check_feature(f: etree._Element, report) -> None:
         report(f, f"feature {name} has TYPE {kind} but value {value!r}; write {hint}")
 
 
-def check_file(path: Path, taxonomy: Taxonomy | None = None) -> tuple[Case | None, list[Problem]]:
-    """Parse and validate one file: (the case, []) when valid, else (None, every problem)."""
+def check_file(
+    path: Path, taxonomy: Taxonomy | None = None, *, follow: bool = True
+) -> tuple[Case | None, list[Problem]]:
+    """Parse and validate one file: (the case, []) when valid, else (None, every problem).
+    Only a regular file is read; `follow=False` refuses a symbolic link too."""
     source = str(path)
     try:
-        raw, source = read_bytes(path, source)
+        raw, source = read_bytes(path, source, follow=follow)
         tree = parse_tree(raw, source)
     except IdroError as exc:
         return None, [problem_from_error(exc, source)]
@@ -214,18 +224,19 @@ def validate_case(
 
 def _line_of(path: str, needle: str) -> int:
     try:
-        for n, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), 1):
-            if needle in line:
-                return n
-    except (OSError, UnicodeDecodeError):
-        pass
+        text = read_regular(path, limit=MAX_CASE_BYTES, what="the case file").decode("utf-8")
+    except (IdroError, UnicodeDecodeError):
+        return 1
+    for n, line in enumerate(text.splitlines(), 1):
+        if needle in line:
+            return n
     return 1
 
 
 def validate_casebase(
     cases_with_paths: Iterable[tuple[Case, Path | str]], *, also_known: Mapping[str, Case] | None = None
 ) -> list[Problem]:
-    """Problems between cases: duplicate ids (the first file keeps it), CASEREFs that do not
+    """Problems between cases: duplicate ids (every file with the id: none keeps it), CASEREFs that do not
     resolve (to these cases or `also_known`) or that form a cycle. A case that refers to an
     invalid case is invalid too, so this repeats until no new problem appears."""
     remaining = [(case, str(path)) for case, path in cases_with_paths]
@@ -248,19 +259,26 @@ def _casebase_pass(
     invalid: set[str],
 ) -> list[Problem]:
     problems: list[Problem] = []
-    first: dict[str, tuple[Case, str]] = {}
+    by_id: dict[str, list[tuple[Case, str]]] = {}
     for case, path in cases_with_paths:
-        path = str(path)
-        if case.id in first:
+        by_id.setdefault(case.id, []).append((case, str(path)))
+    first: dict[str, tuple[Case, str]] = {}
+    for cid, group in by_id.items():
+        if len(group) == 1:
+            first[cid] = group[0]
+            continue
+        # Neither file wins: which one would depends on the order of file names, so a planted
+        # file could shadow a shipped case.
+        invalid = invalid | {cid}
+        for _, path in group:
+            others = ", ".join(p for _, p in group if p != path)
             problems.append(
                 Problem(
                     path,
                     _line_of(path, "<CASE"),
-                    f"duplicate case ID {case.id!r} (also in {first[case.id][1]}); rename one",
+                    f"duplicate case ID {cid!r} (also in {others}); rename one: neither is used until then",
                 )
             )
-            continue
-        first[case.id] = (case, path)
 
     known: dict[str, Case] = dict(also_known or {})
     known.update((cid, c) for cid, (c, _) in first.items())

@@ -67,7 +67,9 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
                 return m, canon
         return None
 
-    obj, state = _object_and_state(mentions)
+    verb = next((m for m in mentions if m.sense("tasks") == task.name or m.sense("ambiguous")
+                 or m.sense("frames") == task.name), None)
+    obj, state = _object_and_state(mentions, verb)
     person_hit = first("persons")
     person = person_hit[1] if person_hit else ""
     if not obj and task.needs == "object_or_person" and person:
@@ -162,8 +164,11 @@ def _has(mentions: list[_Mention], section: str, value: str | None = None) -> bo
 
 
 def _verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    content = [m for m in mentions if m.sense("frames") or not (m.sense("polite") or m.sense("fillers"))]
     for m in mentions:
         name = m.sense("tasks")
+        if name is not None and lex.tasks[name].learned and (not content or m is not content[0]):
+            continue  # a taught verb ("water") names its task only as the command's first word
         if name is not None:
             return lex.tasks[name]
         verb = m.sense("ambiguous")
@@ -177,8 +182,11 @@ def _verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     return None
 
 
-def _object_and_state(mentions: list[_Mention]) -> tuple[str, str]:
-    nouns = [m for m in mentions if m.sense("tasks") is None and m.sense("ambiguous") is None]
+def _object_and_state(mentions: list[_Mention], verb: _Mention | None = None) -> tuple[str, str]:
+    # every mention but the verb's; a word that is also another task's verb is a noun here
+    # ("I'd like some water" once "water the plant" is taught)
+    nouns = [m for m in mentions if m is not verb and (
+        (m.sense("tasks") is None and m.sense("ambiguous") is None) or m.sense("objects") is not None)]
     objects = [m for m in nouns if m.sense("objects") is not None and _role(m, mentions) is None]
     states = [m.sense("states") for m in nouns if m.sense("states") is not None]
     state = states[0] if states else ""
@@ -282,3 +290,17 @@ def suggestions(text: str, cases: Mapping[str, Case], n: int = 3) -> str:
     described = {c.description: c.description for c in cases.values() if c.description}
     hits = process.extract(text, described, scorer=fuzz.WRatio, limit=n, score_cutoff=30)
     return ", ".join(f"'{h[0]}'" for h in hits)
+
+
+def taught_verbs(cases: Mapping[str, Case], lexicon: Lexicon) -> dict[str, set[str]]:
+    """The verbs of the tasks taught by demonstration (a taught case's description starts with
+    its verb: "water the plant"), by category, for those the lexicon does not already know."""
+    out: dict[str, set[str]] = {}
+    for case in cases.values():
+        if case.provenance.source != "taught" or case.task_category in lexicon.tasks:
+            continue
+        words = [w for w in normalise(case.description).split()
+                 if not any(s in ("polite", "fillers") for s, _ in lexicon.phrases.get((w,), ()))]
+        if words:
+            out.setdefault(case.task_category, set()).add(words[0])
+    return out

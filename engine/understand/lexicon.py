@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -57,6 +57,7 @@ class TaskSpec:
     in_means: str = "target"  # target | destination: how "in/on/at PLACE" reads
     destination_template: str = ""
     frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
+    learned: bool = False  # taught by demonstration: its verb names it only at the command's start
 
 
 @dataclass(frozen=True)
@@ -78,6 +79,7 @@ class Lexicon:
 
     def __init__(self, data: dict[str, Any], where: str = "lexicon") -> None:
         self.where = where
+        self.data = data
         fuzzy = _mapping(data.get("fuzzy", {}), "fuzzy", where)
         self.min_similarity = float(fuzzy.get("min_similarity", 0.75))
         self.value_similarity = float(fuzzy.get("value_similarity", self.min_similarity))
@@ -99,6 +101,7 @@ class Lexicon:
                 in_means=str(spec.get("in_means", "target")),
                 destination_template=str(spec.get("destination_template", "")),
                 frames=tuple(str(v) for v in spec.get("frames", ()) or ()),
+                learned=bool(spec.get("learned", False)),
             )
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
@@ -143,6 +146,20 @@ class Lexicon:
 
         self.max_phrase_len = max((len(p) for p in self.phrases), default=1)
         self.known_words = sorted({w for p in self.phrases for w in p})
+
+    def with_learned(self, tasks: Mapping[str, Iterable[str]]) -> Lexicon:
+        """This lexicon plus tasks taught by demonstration (category -> verbs), read like the
+        shipped ones but only from the command's first word ("water the plants")."""
+        if not tasks:
+            return self
+        data = dict(self.data)
+        known = dict(data.get("tasks") or {})
+        for name, verbs in sorted(tasks.items()):
+            if name not in known:
+                known[name] = {"verbs": sorted(set(verbs)), "needs": "none", "target": "source",
+                               "in_means": "target", "learned": True}
+        data["tasks"] = known
+        return Lexicon(data, where=self.where)
 
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:

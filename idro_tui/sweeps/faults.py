@@ -1,38 +1,45 @@
 """The fault campaign: seeded, randomised faults across the shipped tasks, on the real stack.
 
 Each run drives a fresh engine Session (its own temporary case base, never the user's) over
-ONE shared SimRobot, with one drawn fault kind (failed attempts, a moved or missing object,
+its worker's SimRobot (the sweep runner, runner.py: this process, or Dask worker processes),
+with one drawn fault kind (failed attempts, a moved or missing object,
 a blocked path, a stuck door, a slipping grasp, or unhelpful answers) and scripted answers
 drawn from yes / no / "a glass please" / gibberish / none at all. After each run the robot
 must be stopped, hold nothing in the air and have its arm stowed; a run that is not over
 within the wall-time bound is cancelled through session.cancel() and counts as a hang.
 bench/faults.py is the command line; the tasks are data (fault_tasks.yaml beside this file).
+A campaign is two sweeps on one runner: a fault-free probe of each task (which robot actions
+its case uses), then the runs drawn from what the probes found.
 """
 from __future__ import annotations
 
 import math
+import os
 import random
-import tempfile
 import textwrap
 import time
 import traceback
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from engine import events as ev
+from engine.errors import IdroError
 from engine.rtdl.taxonomy import Taxonomy
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 from engine.understand.query import Context
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
+from .results import LOST, Ran, Result, ResultsFile, Tally
+from .runner import Progress, Runner
 
 TASKS_FILE = Path(__file__).with_name("fault_tasks.yaml")
+SWEEP = "faults"
 FAULT_KINDS = ("action", "moved_object", "missing_object", "blocked_path", "stuck_door", "slip",
                "answers")
 ENDINGS = ("success", "refused", "aborted", "failed-safe", "unsafe", "exception", "hang")
@@ -71,6 +78,19 @@ class RunRecord:
     wall_s: float = 0.0
     actions: int = 0
     asked: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> RunRecord:
+        spec = dict(data["spec"])
+        task = dict(spec["task"])
+        task["objects"], task["doors"] = tuple(task.get("objects", ())), tuple(task.get("doors", ()))
+        spec["task"] = Task(**task)
+        spec["faults"], spec["answers"] = tuple(spec["faults"]), tuple(spec["answers"])
+        fields = {k: v for k, v in data.items() if k in cls.__dataclass_fields__ and k != "spec"}
+        return cls(RunSpec(**spec), **fields)
 
 
 @dataclass(frozen=True)
@@ -274,37 +294,115 @@ def _resting(robot: Any, obj: str) -> bool:
     return speed < 0.02 and any(abs(bottom - top) < 0.03 for top in tops)
 
 
-def probe_actions(robot: Any, lib: Library, workdir: Path) -> dict[str, list[tuple[str, str]]]:
-    """The robot actions each task's case uses, from one fault-free run with agreeable answers."""
-    taxonomy = Taxonomy.load()
-    out = {}
-    for task in lib.tasks:
-        spec = RunSpec(-1, task, "none", (), ("yes",) * 4)
-        _, events = run_one(robot, spec, workdir / f"probe-{task.id}", 120.0)
-        out[task.id] = _robot_actions(events, taxonomy)
-    return out
+@dataclass(frozen=True)
+class ProbeJob:
+    """A fault-free run of one task with agreeable answers: which robot actions its case uses."""
+    task: Task
+    timeout_s: float = 120.0
+    seed: int = 0
+    index: int = -1
+    fresh_cases: bool = True
+    sweep: str = "faults-probe"
+
+    @property
+    def key(self) -> str:
+        return f"faults-probe/{self.task.id}"
+
+    @property
+    def scenario(self) -> str:
+        return f"fault-campaign-probe-{self.task.id}"
+
+    @property
+    def group(self) -> str:
+        return self.task.id
+
+    def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
+        spec = RunSpec(-1, self.task, "none", (), ("yes",) * 4)
+        rec, events = run_one(robot, spec, cases_dir, self.timeout_s, on_event=tally)
+        actions = _robot_actions(events, Taxonomy.load())
+        return Ran("probed", rec.outcome, rec.reason, timed_out=rec.ending == "hang",
+                   stuck=any("stuck" in p for p in rec.problems),
+                   detail={"actions": [list(a) for a in actions]})
+
+
+@dataclass(frozen=True)
+class FaultJob:
+    """One drawn fault run, as a sweep job (runner.py)."""
+    spec: RunSpec
+    seed: int
+    timeout_s: float = 60.0
+    fresh_cases: bool = True
+    sweep: str = SWEEP
+
+    @property
+    def key(self) -> str:
+        return f"{SWEEP}-{self.seed}/{self.spec.index:04d}"
+
+    @property
+    def scenario(self) -> str:
+        return as_scenario(self.spec)["name"]
+
+    @property
+    def group(self) -> str:
+        return self.spec.task.id
+
+    @property
+    def index(self) -> int:
+        return self.spec.index
+
+    def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
+        rec, _ = run_one(robot, self.spec, cases_dir, self.timeout_s, on_event=tally)
+        return Ran(rec.ending, rec.outcome, rec.reason or "; ".join(p.splitlines()[0] for p in rec.problems),
+                   timed_out=rec.ending == "hang", stuck=any("stuck" in p for p in rec.problems),
+                   detail=rec.to_json())
+
+
+def record_of(job: FaultJob, result: Result) -> RunRecord:
+    """The campaign's record of a sweep result (a run the sweep lost is an exception)."""
+    if result.detail.get("spec"):
+        return RunRecord.from_json(result.detail)
+    return RunRecord(job.spec, "exception", problems=[f"the sweep lost the run: {result.reason}"])
+
+
+def sweep(runner: Runner, results: ResultsFile, runs: int, seed: int, *, lib: Library | None = None,
+          timeout_s: float = 60.0, progress: Progress | None = None) -> tuple[list[FaultJob], list[Result]]:
+    """Probe every task, draw `runs` fault runs with `seed` from what the probes found, run them."""
+    lib = lib or load_library()
+    probes = runner.run([ProbeJob(t) for t in lib.tasks], results, progress, label="probes")
+    actions_of: dict[str, list[tuple[str, str]]] = {}
+    for task, probe in zip(lib.tasks, probes, strict=True):
+        if probe.ending == LOST or "actions" not in probe.detail:
+            raise IdroError(f"the probe run of task {task.id} did not finish ({probe.reason}); "
+                            "the campaign cannot be drawn without it")
+        actions_of[task.id] = [(a, v) for a, v in probe.detail["actions"]]
+    todo = [FaultJob(spec, seed, timeout_s) for spec in draw_runs(random.Random(seed), runs, lib, actions_of)]
+    return todo, runner.run(todo, results, progress, label="runs")
+
+
+class _EachRecord:
+    """A Progress that hands each finished fault run's record to a campaign's callback."""
+
+    def __init__(self, progress: Callable[[RunRecord], None] | None) -> None:
+        self.progress = progress
+
+    def begin(self, label: str, total: int, done: int) -> None:
+        pass
+
+    def ran(self, job: Any, result: Result) -> None:
+        if self.progress is not None and isinstance(job, FaultJob):
+            self.progress(record_of(job, result))
 
 
 def campaign(runs: int, seed: int, *, timeout_s: float = 60.0, workdir: Path | None = None,
              lib: Library | None = None, progress: Callable[[RunRecord], None] | None = None,
-             ) -> list[RunRecord]:
-    """Draw and run `runs` fault scenarios with `seed`; stops early only if the robot is stuck."""
-    from sim import SimRobot
-
-    lib = lib or load_library()
-    rng = random.Random(seed)
-    records: list[RunRecord] = []
-    with tempfile.TemporaryDirectory(prefix="idro-faults-", dir=workdir) as tmp, SimRobot("default") as robot:
-        base = Path(tmp)
-        actions_of = probe_actions(robot, lib, base)
-        for spec in draw_runs(rng, runs, lib, actions_of):
-            rec, _ = run_one(robot, spec, base / f"run-{spec.index:03d}", timeout_s)
-            records.append(rec)
-            if progress is not None:
-                progress(rec)
-            if rec.ending == "hang" and any("stuck" in p for p in rec.problems):
-                break  # the sim thread is still busy: no later run could be trusted
-    return records
+             workers: int = 0, scheduler: str | None = None) -> list[RunRecord]:
+    """Draw and run `runs` fault scenarios with `seed` on the sweep runner (`workers` local
+    processes; 0, the default, = this process, one run after another; or the Dask `scheduler`)."""
+    with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
+        todo, done = sweep(runner, ResultsFile(None), runs, seed, lib=lib, timeout_s=timeout_s,
+                           progress=_EachRecord(progress))
+    by_key = {j.key: j for j in todo}
+    return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: r.spec.index)
 
 
 # ---- the report ------------------------------------------------------------------------------
@@ -350,11 +448,12 @@ SECTION = "## Fault campaign"
 
 
 def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float, command: str,
-               path: Path, timeout_s: float = 60.0) -> None:
+               path: Path, timeout_s: float = 60.0, workers: int = 1) -> None:
     """Replace (or append) the campaign's section of `path` (a benchmarks.md); other sections stay."""
     clean = sum(r.ending in CLEAN for r in records)
-    intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall on a "
-             f"shared 2-CPU box, load average {loadavg():.1f}; one SimRobot, a fresh Session and case base "
+    intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall in "
+             f"{workers} worker process{'es' if workers != 1 else ''} on a {os.cpu_count()}-CPU box, load "
+             f"average {loadavg():.1f}; one SimRobot per worker, a fresh Session and case base "
              f"per run; per-run bound {timeout_s:.0f} s wall, enforced with `session.cancel()`).")
     rules = ("Each run is one shipped command with one drawn fault kind (now and then a second fault) "
              "and scripted answers drawn from yes / no / \"a glass please\" / gibberish / none. An "

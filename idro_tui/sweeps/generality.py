@@ -6,8 +6,9 @@ world x every household member as the speaker x the three rooms x four times of 
 more phrasings per category. Each run is one fresh engine Session (its own temporary case
 base, seeded from the shipped cases) over a SimRobot in the default world, with the speaker
 (and a person the command names) standing in their room, and every question answered "yes".
-Runs go to parallel worker processes, one SimRobot per process reused across its runs; a run
-not over within the wall-time bound is cancelled through session.cancel() and counts as a hang.
+Runs go through the sweep runner (runner.py: Dask worker processes, one SimRobot each reused
+across its runs); a run not over within the wall-time bound is cancelled through
+session.cancel() and counts as a hang.
 
 An ending is `success`; `refused` (an explained refusal: the Done event's reason says why);
 `failed` or `aborted` with their reason; `misread` (the command was understood or retrieved as
@@ -18,13 +19,12 @@ bench/generality.py is the command line.
 """
 from __future__ import annotations
 
+import functools
 import itertools
 import os
 import random
 import re
-import shutil
 import statistics
-import tempfile
 import textwrap
 import time
 import traceback
@@ -40,9 +40,12 @@ from engine import events as ev
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 
-from .pool import GRACE_S, SimWorker, in_workers, loadavg, replace_section, run_bounded
+from .pool import GRACE_S, loadavg, replace_section, run_bounded
+from .results import Ran, Result, ResultsFile, Tally
+from .runner import Runner
 
 GRID_FILE = Path(__file__).with_name("generality_grid.yaml")
+SWEEP = "generality"
 SECTION = "## Generality"
 ENDINGS = ("success", "refused", "failed", "aborted", "misread", "exception", "hang")
 GOOD = frozenset({"success", "refused"})
@@ -261,6 +264,14 @@ class RunRecord:
         out["asked"] = len(self.questions)
         return out
 
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> RunRecord:
+        spec = dict(data["spec"])
+        spec["closed_doors"] = tuple(spec.get("closed_doors", ()))
+        spec["answers"] = tuple(spec.get("answers", ()))
+        fields = {k: v for k, v in data.items() if k in cls.__dataclass_fields__ and k != "spec"}
+        return cls(RunSpec(**spec), **fields)
+
 
 def _misreadings(spec: RunSpec, understood: Mapping[str, Any], case_category: str) -> list[str]:
     """Where what the engine understood (and retrieved) is not what the command names."""
@@ -284,16 +295,17 @@ def _misreadings(spec: RunSpec, understood: Mapping[str, Any], case_category: st
 
 def run_one(robot: Any, spec: RunSpec, workdir: Path, timeout_s: float = 90.0,
             grid: Grid | None = None, on_event: Callable[[ev.Event], None] | None = None,
-            ) -> RunRecord:
-    """One run on a fresh Session (case base `workdir`/cases, seeded from the shipped cases)
-    over `robot`; classifies how it ended. Never raises for what the engine does."""
+            cases_dir: Path | None = None) -> RunRecord:
+    """One run on a fresh Session (case base `cases_dir`, by default `workdir`/cases, seeded
+    from the shipped cases when empty) over `robot`; classifies how it ended. Never raises for
+    what the engine does."""
     grid = grid or load_grid()
     rec = RunRecord(spec, "exception")
     t0 = time.perf_counter()
     try:
         scenario = parse_scenario(spec.scenario(grid), f"generality run {spec.index}")
         interaction = ScriptedInteraction([Say(spec.text)] + [Answer(a) for a in spec.answers])
-        session = Session(robot, cases_dir=Path(workdir) / "cases", interaction=interaction,
+        session = Session(robot, cases_dir=cases_dir or Path(workdir) / "cases", interaction=interaction,
                           context=scenario.context, world=scenario.world, faults=scenario.faults)
     except Exception:
         rec.error = "Session() raised:\n" + traceback.format_exc()
@@ -350,40 +362,84 @@ def run_one(robot: Any, spec: RunSpec, workdir: Path, timeout_s: float = 90.0,
     return rec
 
 
-# ---- parallel workers ----------------------------------------------------------------------------
+# ---- the sweep -----------------------------------------------------------------------------------
 
 
-class GridWorker(SimWorker):
-    """A worker process: one SimRobot in the default world, reused across its runs."""
+@functools.cache
+def _shipped_grid() -> Grid:
+    return load_grid()
 
-    def __init__(self, root: str, timeout_s: float) -> None:
-        super().__init__(root)
-        self.grid = load_grid()
-        self.timeout_s = timeout_s
 
-    def __call__(self, spec: RunSpec) -> RunRecord:
-        workdir = self.root / f"run-{spec.index:04d}"
-        try:
-            rec = run_one(self.robot, spec, workdir, self.timeout_s, self.grid)
-        except BaseException:  # run_one catches the engine's; this would be the campaign's own bug
-            rec = RunRecord(spec, "exception", error=traceback.format_exc())
-            rec.reason = rec.error.strip().splitlines()[-1]
-        finally:
-            shutil.rmtree(workdir, ignore_errors=True)
-        if rec.ending == "hang" and "stuck" in rec.reason:
-            self.renew()
-        return rec
+@dataclass(frozen=True)
+class GridJob:
+    """One drawn run, as a sweep job (runner.py)."""
+    spec: RunSpec
+    seed: int
+    timeout_s: float = 90.0
+    fresh_cases: bool = True
+    sweep: str = SWEEP
+
+    @property
+    def key(self) -> str:
+        return f"{SWEEP}-{self.seed}/{self.spec.index:04d}"
+
+    @property
+    def scenario(self) -> str:
+        return f"{SWEEP}-{self.spec.index:03d}-{self.spec.category}"
+
+    @property
+    def group(self) -> str:
+        return self.spec.category
+
+    @property
+    def index(self) -> int:
+        return self.spec.index
+
+    def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
+        rec = run_one(robot, self.spec, cases_dir.parent, self.timeout_s, _shipped_grid(), on_event=tally,
+                      cases_dir=cases_dir)
+        return Ran(rec.ending, rec.outcome, rec.reason, timed_out=rec.ending == "hang",
+                   stuck=rec.ending == "hang" and "stuck" in rec.reason, detail=rec.to_json())
+
+
+def record_of(job: GridJob, result: Result) -> RunRecord:
+    """The campaign's record of a sweep result (a run the sweep lost is an exception)."""
+    if result.detail.get("spec"):
+        return RunRecord.from_json(result.detail)
+    return RunRecord(job.spec, "exception", reason=result.reason, error=result.reason or "lost")
+
+
+def jobs(runs: int, seed: int, *, timeout_s: float = 90.0, categories: Sequence[str] | None = None,
+         fresh_cases: bool = True) -> list[GridJob]:
+    return [GridJob(s, seed, timeout_s, fresh_cases) for s in draw_runs(seed, runs, categories=categories)]
+
+
+class _EachRecord:
+    """A Progress that hands each finished run's record to a campaign's callback."""
+
+    def __init__(self, progress: Callable[[RunRecord], None] | None) -> None:
+        self.progress = progress
+
+    def begin(self, label: str, total: int, done: int) -> None:
+        pass
+
+    def ran(self, job: Any, result: Result) -> None:
+        if self.progress is not None:
+            self.progress(record_of(job, result))
 
 
 def campaign(runs: int, seed: int, *, workers: int | None = None, timeout_s: float = 90.0,
              categories: Sequence[str] | None = None, workdir: Path | None = None,
-             progress: Callable[[RunRecord], None] | None = None) -> list[RunRecord]:
-    """Draw and run the grid in `workers` processes; records in run order."""
-    specs = draw_runs(seed, runs, categories=categories)
-    workers = max(1, min(workers or os.cpu_count() or 1, len(specs) or 1))
-    with tempfile.TemporaryDirectory(prefix="idro-generality-", dir=workdir) as tmp:
-        records = in_workers(GridWorker, (tmp, timeout_s), specs, workers, progress)
-    return sorted(records, key=lambda r: r.spec.index)
+             progress: Callable[[RunRecord], None] | None = None, scheduler: str | None = None,
+             ) -> list[RunRecord]:
+    """Draw and run the grid on the sweep runner (`workers` local processes, 0 = this process,
+    or the Dask `scheduler`); records in run order."""
+    todo = jobs(runs, seed, timeout_s=timeout_s, categories=categories)
+    workers = max(0, min(os.cpu_count() or 1 if workers is None else workers, len(todo) or 1))
+    with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
+        done = runner.run(todo, ResultsFile(None), _EachRecord(progress))
+    by_key = {j.key: j for j in todo}
+    return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: r.spec.index)
 
 
 # ---- the report ----------------------------------------------------------------------------------

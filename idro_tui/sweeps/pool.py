@@ -1,25 +1,22 @@
-"""What the campaigns share (the fault campaign, the generality grid).
+"""What the campaigns share besides the sweep runner (runner.py, which places the runs).
 
 - `run_bounded`: one `session.command` under a wall-time bound; a run not over in time is
   cancelled through `session.cancel()` and given a grace period to wind down.
-- `SimWorker` and `in_workers`: worker processes, each holding one SimRobot reused across its
-  runs (a robot a run left stuck is replaced; its sim thread is busy for good).
 - `replace_section`: a campaign's own section of docs/benchmarks.md, other sections kept.
 - `Cli`, `run_campaign`, `exit_status`: the skeleton of a bench/ command line (the common
   options, progress lines as runs end, the wall time, the exit status).
 
-The simulator loads only inside a worker (importing this module loads no MuJoCo).
+Worker processes, their SimRobots and the retries are Dask's and runner.py's now; the name
+stays for the code that imports it. Importing this module loads no MuJoCo.
 """
 from __future__ import annotations
 
 import argparse
-import multiprocessing as mp
 import os
-import tempfile
 import threading
 import time
 import traceback
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
@@ -29,7 +26,6 @@ from engine import events as ev
 GRACE_S = 20.0  # after a cancel, how long a run may take to wind down before the robot is stuck
 NOTES = "<!-- notes: kept by --write-docs -->"
 
-T = TypeVar("T")
 R = TypeVar("R")
 
 
@@ -64,57 +60,6 @@ def run_bounded(session: Any, text: str, timeout_s: float, *, name: str,
         session.cancel()
         worker.join(grace_s)
     return Bounded(box.get("done"), box.get("error", ""), hung, worker.is_alive())
-
-
-# ---- worker processes, one SimRobot each -----------------------------------------------------
-
-
-class SimWorker:
-    """A worker process's state: its own scratch directory under `root` and one SimRobot,
-    reused across its runs. Subclasses define `__call__(item)`; it runs in the worker."""
-
-    def __init__(self, root: str, world: str = "default") -> None:
-        self.world = world
-        self.root = Path(tempfile.mkdtemp(prefix=f"w{os.getpid()}-", dir=root))
-        self.robot = self._new_robot()
-
-    def _new_robot(self) -> Any:
-        from sim.simrobot import SimRobot
-
-        return SimRobot(self.world)
-
-    def renew(self) -> None:
-        """A fresh SimRobot; the old one's sim thread is busy for good, so it is left behind."""
-        self.robot = self._new_robot()
-
-    def __call__(self, item: Any) -> Any:
-        raise NotImplementedError
-
-
-_WORKER: dict[str, Any] = {}  # per worker process: the SimWorker
-
-
-def _init(make: Callable[..., Any], args: tuple[Any, ...]) -> None:
-    _WORKER["w"] = make(*args)
-
-
-def _call(item: Any) -> Any:
-    return _WORKER["w"](item)
-
-
-def in_workers(make: Callable[..., Callable[[T], R]], args: tuple[Any, ...], items: Iterable[T],
-               workers: int, progress: Callable[[R], None] | None = None) -> list[R]:
-    """Each item through `make(*args)` (a picklable callable, built once per worker process),
-    in `workers` spawned processes; results in the order they end."""
-    out: list[R] = []
-    with mp.get_context("spawn").Pool(workers, initializer=_init, initargs=(make, args)) as pool:
-        for res in pool.imap_unordered(_call, items):
-            out.append(res)
-            if progress is not None:
-                progress(res)
-        pool.close()
-        pool.join()
-    return out
 
 
 # ---- the docs section --------------------------------------------------------------------------
@@ -161,6 +106,11 @@ class Cli:
         p.add_argument("--seed", type=int, default=self.seed)
         p.add_argument("--timeout", type=float, default=self.timeout_s,
                        help="wall seconds per run before a cancel")
+        p.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="local Dask worker processes, one SimRobot each (default: the CPU count; "
+                            "0 = in this process, one run after another)")
+        p.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run on an existing Dask cluster (tcp://HOST:8786) instead of local workers")
         p.add_argument("--verbose", action="store_true", help="one line per run as it ends")
         p.add_argument("--write-docs", action="store_true",
                        help=f"replace the '{self.section}' section of docs/benchmarks.md with this summary")

@@ -13,8 +13,9 @@ from textual.widgets.tree import TreeNode
 
 from engine.rtdl.model import AtomicAction, Case, SubTask
 
-MARKS = {"in-use": "● ", "retained": "★ ", "taught": "✎ "}  # the Tree draws ▶ itself
-_MARK_STYLE = {"in-use": "bold green", "retained": "bold yellow", "taught": "bold magenta"}
+MARKS = {"in-use": "● ", "retained": "★ ", "taught": "✎ ", "updated": "↻ "}  # the Tree draws ▶ itself
+_MARK_STYLE = {"in-use": "bold green", "retained": "bold yellow", "taught": "bold magenta",
+               "updated": "bold cyan"}
 
 
 def case_context(case: Case) -> str:
@@ -26,8 +27,9 @@ def case_label(case: Case, mark: str | None) -> Text:
     label = Text()
     if mark:
         label.append(MARKS[mark], style=_MARK_STYLE[mark])
-        if mark in ("retained", "taught"):
-            label.append("new " if mark == "retained" else "taught ", style=_MARK_STYLE[mark])
+        if mark in ("retained", "taught", "updated"):
+            label.append({"retained": "new ", "taught": "taught ", "updated": "used "}[mark],
+                         style=_MARK_STYLE[mark])
     label.append(case.id, style="bold")
     what = " ".join(v for v in (case.task_category, case.obj, case.object_state) if v)
     label.append(f"  {what}", style="")
@@ -102,12 +104,14 @@ class CaseBrowser(Vertical):
         tree: Tree[str] = Tree("cases", id="case-tree")
         tree.show_root = False
         yield tree
+        yield Static("", id="case-empty")
         yield Static("", id="case-problems")
         yield Static("", id="case-detail")
 
     def on_mount(self) -> None:
         self.query_one("#case-problems").display = False
         self.query_one("#case-detail").display = False
+        self.query_one("#case-empty").display = False
 
     @property
     def tree(self) -> Tree[str]:
@@ -138,9 +142,10 @@ class CaseBrowser(Vertical):
                 case, after=self._case_nodes[after] if after else None,
                 before=self._case_nodes[before] if before else None)
         self.tree.border_subtitle = f"{len(self._case_nodes)}/{len(self.cases)} cases"
+        self._say_if_empty(needle)
 
     def mark(self, case_id: str, mark: str | None) -> None:
-        """Mark a case: 'in-use' (one at a time), 'retained', 'taught'; None clears."""
+        """Mark a case: 'in-use' (one at a time), 'retained', 'taught', 'updated'; None clears."""
         if mark == "in-use":
             for cid, m in list(self.marks.items()):
                 if m == "in-use":
@@ -149,7 +154,7 @@ class CaseBrowser(Vertical):
             self.marks.pop(case_id, None)
         elif mark == "retained" and self.marks.get(case_id) == "taught":
             pass  # a taught case is also retained; "taught" says more
-        elif not (mark == "in-use" and self.marks.get(case_id) in ("retained", "taught")):
+        elif not (mark == "in-use" and self.marks.get(case_id) in ("retained", "taught", "updated")):
             self.marks[case_id] = mark
         self._relabel()
 
@@ -178,6 +183,17 @@ class CaseBrowser(Vertical):
                 continue
             self._case_nodes[cid] = self._add_node(case)
         tree.border_subtitle = f"{len(self._case_nodes)}/{len(self.cases)} cases"
+        self._say_if_empty(needle)
+
+    def _say_if_empty(self, needle: str) -> None:
+        """A filter that matches nothing says so, and how to get the cases back."""
+        empty = self.query_one("#case-empty", Static)
+        if needle and self.cases and not self._case_nodes:
+            empty.update(Text.assemble(("no case matches ", "yellow"), (repr(needle), "bold yellow"),
+                                       (f"; clear the filter to see all {len(self.cases)}", "yellow")))
+            empty.display = True
+        else:
+            empty.display = False
 
     def _add_node(self, case: Case, after: TreeNode[str] | None = None,
                   before: TreeNode[str] | None = None) -> TreeNode[str]:

@@ -11,9 +11,11 @@ from textual.containers import Vertical, VerticalScroll
 from textual.message import Message
 from textual.widgets import Input, Static
 
+from idro_tui.wording import for_people
+
 
 class HistoryInput(Input):
-    """An Input that recalls earlier entries with Up and Down."""
+    """An Input that recalls earlier entries with Up and Down; `?` on an empty line is help."""
 
     BINDINGS = [
         Binding("up", "history(-1)", "Previous", show=False),
@@ -29,6 +31,14 @@ class HistoryInput(Input):
         if text and (not self.history or self.history[-1] != text):
             self.history.append(text)
         self._cursor = len(self.history)
+
+    async def _on_key(self, event: events.Key) -> None:
+        """`?` as the first character opens help, as F1 does: the help lists the key, and the
+        chat has the focus nearly always. Later in a line it is a question mark."""
+        if event.character == "?" and not self.value:
+            event.prevent_default()  # not Input's handler too: it would type the "?"
+            event.stop()
+            await self.run_action("app.help")
 
     def _on_paste(self, event: events.Paste) -> None:
         """Pasted lines are entered one by one (Input keeps only the first): a pasted list of
@@ -75,14 +85,19 @@ class ChatPane(Vertical):
 
     def compose(self) -> ComposeResult:
         yield VerticalScroll(id="chat-log")
+        # select_on_focus off: text typed elsewhere is moved here, and must not be overtyped
         yield HistoryInput(placeholder="Tell IDRO what to do (e.g. Bring me a coke; teach: water the plant)",
-                           id="chat-input")
+                           id="chat-input", select_on_focus=False)
 
     @property
     def input(self) -> HistoryInput:
         return self.query_one("#chat-input", HistoryInput)
 
+    def on_mount(self) -> None:
+        self.query_one("#chat-log", VerticalScroll).anchor()  # stays at the latest line
+
     def add(self, kind: str, text: str) -> None:
+        text = for_people(text)
         self.lines.append(Line(kind, text))
         who = _PREFIX.get(kind, "")
         body = Text()
@@ -91,7 +106,7 @@ class ChatPane(Vertical):
         body.append(text)
         log = self.query_one("#chat-log", VerticalScroll)
         log.mount(Static(body, classes=f"msg msg-{kind}"))
-        log.scroll_end(animate=False)
+        log.call_after_refresh(log.scroll_end, animate=False)  # once the new line is laid out
 
     def texts(self, kind: str | None = None) -> list[str]:
         return [ln.text for ln in self.lines if kind is None or ln.kind == kind]

@@ -7,19 +7,44 @@ from textual import on
 from textual.app import ComposeResult
 from textual.containers import Horizontal
 from textual.message import Message
+from textual.validation import Function
 from textual.widgets import Input, Label, Select
+
+from engine.clock import parse_time
 
 # engine.understand.query.Context documents these three levels; retrieval compares them as strings.
 NOISE_LEVELS = ("calm", "normal", "noisy")
 
 
+def time_problem(text: str) -> str:
+    """Why `text` is not a time of day ("" when it is, or empty: the clock's). The one time
+    parser reads it, as `idro retrieve --time` does."""
+    text = text.strip()
+    if not text or parse_time(text) is not None:
+        return ""
+    return f"time {text!r} is not a time of day; type HH:MM (e.g. 01:00), or leave it empty for the clock"
+
+
+def as_hhmm(text: str) -> str:
+    """A readable time as 24-hour HH:MM ("1 pm" -> "13:00"); "" stays "" (the clock)."""
+    minute = parse_time(text.strip()) if text.strip() else None
+    return "" if minute is None else f"{minute // 60:02d}:{minute % 60:02d}"
+
+
 class ContextBar(Horizontal):
-    """Posts `ContextBar.Changed(field, value)` when the user changes one of the four."""
+    """Posts `ContextBar.Changed(field, value)` when the user changes one of the four, and
+    `ContextBar.Rejected(field, why)` when what they typed is not a value (the time)."""
 
     class Changed(Message):
         def __init__(self, field: str, value: str) -> None:
             self.field = field
             self.value = value
+            super().__init__()
+
+    class Rejected(Message):
+        def __init__(self, field: str, why: str) -> None:
+            self.field = field
+            self.why = why
             super().__init__()
 
     def __init__(self, *, user: str, location: str, noise: str, clock: Callable[[], str],
@@ -30,6 +55,7 @@ class ContextBar(Horizontal):
         self._user, self._location, self._noise = user, location, noise
         self._users = list(dict.fromkeys([*users, user]))
         self._rooms = list(dict.fromkeys([*rooms, location] if location else rooms))
+        self._rejected = ""  # the time text last reported as not a time
 
     def compose(self) -> ComposeResult:
         yield Label("user", classes="ctx-label")
@@ -39,8 +65,10 @@ class ContextBar(Horizontal):
         yield Select([(r, r) for r in self._rooms], value=self._location or Select.NULL,
                      allow_blank=not self._location, compact=True, id="ctx-location")
         yield Label("time", classes="ctx-label")
-        yield Input(placeholder=self._clock(), compact=True, id="ctx-time", max_length=5,
-                    tooltip="empty: the clock; or HH:MM to pretend it is another time")
+        yield Input(placeholder=self._clock(), compact=True, id="ctx-time", max_length=8,
+                    tooltip="empty: the clock; or HH:MM to pretend it is another time",
+                    validators=[Function(lambda v: not time_problem(v), "not a time of day")],
+                    validate_on=("changed", "submitted", "blur"))
         yield Label("noise", classes="ctx-label")
         yield Select([(n, n) for n in NOISE_LEVELS], value=self._noise, allow_blank=False,
                      compact=True, id="ctx-noise")
@@ -54,9 +82,14 @@ class ContextBar(Horizontal):
 
     @property
     def time(self) -> str:
-        """The time the user set, else the clock's."""
-        typed = self.query_one("#ctx-time", Input).value.strip()
-        return typed or self._clock()
+        """The time the user set (as HH:MM), else the clock's."""
+        typed = self.query_one("#ctx-time", Input).value
+        return as_hhmm(typed) or self._clock()
+
+    @property
+    def time_error(self) -> str:
+        """Why the typed time is not one ("" when it is, or the field is empty)."""
+        return time_problem(self.query_one("#ctx-time", Input).value)
 
     def set_users(self, users: Iterable[str], current: str) -> None:
         sel = self.query_one("#ctx-user", Select)
@@ -102,4 +135,21 @@ class ContextBar(Horizontal):
     @on(Input.Submitted, "#ctx-time")
     def _time(self, event: Input.Submitted) -> None:
         event.stop()
-        self.post_message(self.Changed("time", event.value.strip()))
+        self._take_time(event.input)
+
+    @on(Input.Blurred, "#ctx-time")
+    def _time_left(self, event: Input.Blurred) -> None:
+        self._take_time(event.input)
+
+    def _take_time(self, field: Input) -> None:
+        why = time_problem(field.value)
+        if why:
+            if field.value != self._rejected:  # once, not again on leaving the field
+                self.post_message(self.Rejected("time", why))
+            self._rejected = field.value
+            return
+        self._rejected = ""
+        value = as_hhmm(field.value)
+        if field.value != value:
+            field.value = value  # "1 pm" reads back as 13:00
+        self.post_message(self.Changed("time", value))

@@ -1,4 +1,4 @@
-"""The help screen (F1 or ?): what the panes show and how to drive the robot."""
+"""The help screen (F1, or ? on an empty chat line): what the panes show, how to drive the robot."""
 from __future__ import annotations
 
 from rich.table import Table
@@ -15,7 +15,14 @@ INTRO = (
     "[b]Teach a task[/b]: [cyan]teach: water the plant[/cyan], then one step per line "
     "([cyan]find the watering can[/cyan], [cyan]grasp it[/cyan], ...) and [cyan]done[/cyan]. "
     "The robot shows the tree it understood, asks you to confirm, runs it and stores the taught "
-    "case (✎ in the case browser)."
+    "case (✎ in the case browser). Escape cancels a demonstration.\n\n"
+    "[b]Context[/b] (the bar at the top, [cyan]F2[/cyan]): who is speaking, where they are, the "
+    "time ([cyan]HH:MM[/cyan], empty: the clock) and the noise; they are the query's features. "
+    "Switching the user moves the location to where the house has them.\n\n"
+    "[b]The house keeps its state between commands[/b]: a can handed over is gone, a door opened "
+    "stays open. The World pane ([cyan]F3[/cyan]) shows it; [cyan]ctrl+w[/cyan] resets it.\n\n"
+    "[b]A narrow terminal[/b] (under 110×32) shows one pane at a time as tabs: "
+    "[cyan]F6[/cyan] / [cyan]shift+F6[/cyan] or a click switches them; a question brings the chat back."
 )
 PANES = (
     ("Cases", "your RTCD: case → sub-tasks → atomic actions (↩ 2.1 ×2: a recovery route); "
@@ -24,18 +31,25 @@ PANES = (
     ("Trace", "each atomic action as it runs: ⟳ running, ✓ done, ✗ failed, ↻ retry, "
               "↩ a recovery route taken, ⚙ an adaptation (model·rule)"),
     ("Snapshot", "the latest camera frame of the simulation"),
+    ("World", "the house now: where the robot and the people are, what it holds, the objects per "
+              "room, the doors, what was given or thrown away"),
     ("Retrieval", "Fig. 4: per feature its weight, the query's and the case's value, the contribution"),
 )
 KEYS = (
-    ("Escape / ctrl+s", "stop the run (the robot stops, puts down what it holds, stows its arm)"),
-    ("ctrl+p", "command palette: show case, replay last run, switch user, reset the world, "
-               "take snapshot, stop the run"),
+    ("Escape / ctrl+s", "stop the run (the robot stops, puts down what it holds, stows its arm); "
+                        "cancel a demonstration"),
+    ("F2", "the context bar: user, then Tab to location, time, noise"),
+    ("F3", "the world pane"),
+    ("ctrl+w", "reset the world (whatever has the focus)"),
+    ("ctrl+p", "command palette: show case, replay last run, switch user, context, reset the "
+               "world, take snapshot, stop the run"),
     ("ctrl+t", "take a snapshot"),
     ("ctrl+r", "replay the last run in the trace"),
-    ("ctrl+w", "reset the world"),
     ("ctrl+f", "filter the cases"),
+    ("ctrl+l", "back to the chat (typing anywhere else goes there too)"),
+    ("F6 / shift+F6", "next / previous pane (narrow terminals)"),
     ("Up / Down", "earlier commands in the chat input"),
-    ("F1 / ?", "this help (Escape closes it)"),
+    ("F1 / ?", "this help (? on an empty chat line or outside a text field; Escape closes it)"),
     ("ctrl+q", "quit"),
 )
 

@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 from rich.text import Text
+from textual import on
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
-from textual.widgets import DataTable, Label, ProgressBar
+from textual.widgets import DataTable, Label, ProgressBar, Static
 
 from engine import events
+from idro_tui.wording import for_people
 
 STATUS = {
     "running": Text("⟳ running", style="bold cyan"),
@@ -22,12 +24,15 @@ COLUMNS = ("status", "step", "action", "value", "try", "time", "note")
 
 
 class TracePane(Vertical):
-    """Sub-task progress above a DataTable of the run; fed events from the UI thread."""
+    """Sub-task progress above a DataTable of the run; fed events from the UI thread. The row
+    under the cursor (the latest, while a run goes) is shown whole below the table: a note
+    the column cuts (an adaptation's model·rule, a failure's reason) and why."""
 
     def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
         super().__init__(id=id)
         self.border_title = "Execution trace"
         self.statuses: dict[str, str] = {}  # row key -> status name (for tests and replay)
+        self.details: dict[str, Text] = {}  # row key -> the row in full
         self._open_rows: dict[tuple[int, str], str] = {}  # (subtask, action) -> row key
         self._subtask_names: dict[int, str] = {}
         self._done_subtasks: set[int] = set()
@@ -40,6 +45,7 @@ class TracePane(Vertical):
             yield ProgressBar(total=None, show_eta=False, id="trace-bar")
         table: DataTable[Text | str] = DataTable(id="trace-table", cursor_type="row", zebra_stripes=True)
         yield table
+        yield Static("", id="trace-detail")
 
     def on_mount(self) -> None:
         self.query_one("#trace-bar", ProgressBar).display = False
@@ -55,6 +61,8 @@ class TracePane(Vertical):
     def clear(self) -> None:
         self.table.clear()
         self.statuses.clear()
+        self.details.clear()
+        self.query_one("#trace-detail", Static).update("")
         self._open_rows.clear()
         self._subtask_names.clear()
         self._done_subtasks.clear()
@@ -70,22 +78,57 @@ class TracePane(Vertical):
         return [tuple(str(c) for c in table.get_row(key)) for key in table.rows]
 
     def _add(self, status: str, step: str, action: str, value: str = "", attempt: str = "",
-             elapsed: str = "", note: str = "") -> str:
+             elapsed: str = "", note: str = "", why: str = "") -> str:
         self._n += 1
         key = f"r{self._n}"
+        note = for_people(note)
         self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key)
         self.statuses[key] = status
+        self.details[key] = self._detail_text(status, step, action, value, note, why)
         self.table.move_cursor(row=self.table.row_count - 1, animate=False)
+        self._show_detail(key)
         return key
+
+    @staticmethod
+    def _detail_text(status: str, step: str, action: str, value: str, note: str, why: str) -> Text:
+        out = Text.assemble(STATUS[status], " ")
+        if status == "adapted":
+            out.append(note, style="bold magenta")
+            out.append(f"  {action}")
+        else:
+            out.append(" ".join(x for x in (step, action, value and f"= {value}") if x))
+            if note:
+                out.append(f"  {note}", style="yellow")
+        if why and why not in action:  # a refusal's change already says why
+            out.append(f" — {for_people(why)}", style="dim")
+        return out
+
+    def _show_detail(self, key: str) -> None:
+        detail = self.details.get(key)
+        if detail is not None:
+            self.query_one("#trace-detail", Static).update(detail)
+
+    def detail(self) -> str:
+        return str(self.query_one("#trace-detail", Static).render())
+
+    @on(DataTable.RowHighlighted, "#trace-table")
+    def _highlighted(self, event: DataTable.RowHighlighted) -> None:
+        if event.row_key.value is not None:
+            self._show_detail(event.row_key.value)
 
     def _set(self, key: str, status: str, elapsed: str = "", note: str = "") -> None:
         table = self.table
         table.update_cell(key, "status", STATUS[status])
         if elapsed:
             table.update_cell(key, "time", elapsed)
+        note = for_people(note)
         if note:
             table.update_cell(key, "note", note)
         self.statuses[key] = status
+        _, step, action, value, *_, old_note = (str(c) for c in table.get_row(key))
+        self.details[key] = self._detail_text(status, step, action, value, note or old_note, "")
+        if table.cursor_row == table.get_row_index(key):
+            self._show_detail(key)
 
     def _progress(self, current: int | None = None) -> None:
         label = self.query_one("#trace-subtask", Label)
@@ -108,7 +151,7 @@ class TracePane(Vertical):
         elif isinstance(ev, events.ActionEvent):
             self._action(ev)
         elif isinstance(ev, events.Adapted):
-            self._add("adapted", "", ev.change, "", "", "", f"{ev.model}·{ev.rule}")
+            self._add("adapted", "", ev.change, "", "", "", f"{ev.model}·{ev.rule}", ev.why)
         elif isinstance(ev, events.RecoveryEvent):
             self._add("recovery", str(ev.subtask), ev.action, f"→ {ev.to}", str(ev.attempt), "",
                       ev.reason)

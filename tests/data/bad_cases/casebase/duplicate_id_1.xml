@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- the first file keeps the id: no problem here -->
+<!-- expect 3: duplicate case ID 'twice' -->
 <CASE ID="twice">
   <CTASKCATEGORY>Searching</CTASKCATEGORY>
   <NUMST>0</NUMST>

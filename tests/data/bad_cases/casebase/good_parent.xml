@@ -3,7 +3,7 @@
 <CASE ID="good-parent">
   <CTASKCATEGORY>Searching</CTASKCATEGORY>
   <NUMST>2</NUMST>
-  <SUBTASK ID="1" NAME="Find_object" CASEREF="twice"/>
+  <SUBTASK ID="1" NAME="Find_object" CASEREF="good-child"/>
   <SUBTASK ID="2" NAME="Wait">
     <STARGET/>
     <SHOBJECT/>

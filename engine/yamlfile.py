@@ -1,0 +1,118 @@
+"""YAML a user can edit (scenarios, features.yaml, preferences.yaml), read safely.
+
+The document is composed to nodes first, which costs no more than the text's size, and
+checked before any value is built: aliases may add at most MAX_ALIAS_NODES nodes in all (an
+800-byte "billion laughs" would otherwise build gigabytes), a recursive alias is refused, and
+so is a key given twice in one mapping (YAML leaves it to the loader, and PyYAML silently keeps
+the last). Every problem is one IdroError line with the file and line.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from engine.errors import IdroError
+from engine.files import read_regular
+
+#: Nodes that aliases may add to a document, all uses together (the shipped features.yaml
+#: adds 15 with its one *rooms).
+MAX_ALIAS_NODES = 10_000
+_MERGE = "tag:yaml.org,2002:merge"
+
+
+def read_yaml_file(path: Path, *, what: str, limit: int = 1 << 20) -> Any:
+    """Read, decode and load a YAML file: a regular file of at most `limit` bytes, UTF-8."""
+    raw = read_regular(path, limit=limit, what=what)
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise IdroError(f"{what} is not UTF-8 text (byte {exc.start}); save it as UTF-8",
+                        where=str(path)) from None
+    return load_yaml(text, str(path), what=what)
+
+
+def load_yaml(text: str, where: str, *, what: str = "the file") -> Any:
+    """The values of one YAML document, checked as the module says; None for an empty one."""
+    loader: yaml.SafeLoader | None = None
+    try:
+        loader = yaml.SafeLoader(text)
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        _check(node, where)
+        return loader.construct_document(node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = f":{mark.line + 1}" if mark else ""
+        problem = " ".join(str(exc.problem or exc.context or "syntax error").split())
+        raise IdroError(f"YAML syntax error ({problem}): {what} is not valid YAML; fix its "
+                        "indentation or quoting", where=f"{where}{line}") from None
+    except yaml.YAMLError as exc:
+        reason = " ".join(str(exc).split())[:200]
+        raise IdroError(f"{what} is not valid YAML ({reason}); fix the file", where=where) from None
+    except RecursionError:
+        raise IdroError(f"{what} is nested too deeply; flatten it", where=where) from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+
+
+def _check(root: yaml.Node, where: str) -> None:
+    """Bound what aliases add, refuse recursion through them and keys given twice."""
+    sizes: dict[int, int] = {}  # id(node) -> nodes in its expanded subtree
+    on_path: set[int] = set()
+    added = 0
+
+    def size(node: yaml.Node) -> int:
+        nonlocal added
+        key = id(node)
+        if key in on_path:
+            raise IdroError("an alias refers to the node that contains it (a recursive alias); "
+                            "remove it", where=f"{where}:{node.start_mark.line + 1}")
+        if key in sizes:  # a second use of a node: an alias, whose whole subtree is copied in
+            added += sizes[key]
+            if added > MAX_ALIAS_NODES:
+                raise IdroError(f"aliases expand to over {MAX_ALIAS_NODES} nodes (nested anchors, "
+                                "a 'billion laughs'); write the values out or use fewer aliases",
+                                where=f"{where}:{node.start_mark.line + 1}")
+            return sizes[key]
+        on_path.add(key)
+        total = 1
+        if isinstance(node, yaml.MappingNode):
+            _no_duplicate_keys(node, where)
+            for k, v in node.value:
+                total += size(k) + size(v)
+        elif isinstance(node, yaml.SequenceNode):
+            for item in node.value:
+                total += size(item)
+        on_path.discard(key)
+        sizes[key] = total
+        return total
+
+    size(root)
+
+
+def _no_duplicate_keys(node: yaml.MappingNode, where: str) -> None:
+    seen: dict[tuple[str, str], int] = {}
+    for k, _ in node.value:
+        if not isinstance(k, yaml.ScalarNode) or k.tag == _MERGE:
+            continue
+        line = k.start_mark.line + 1
+        if (k.tag, k.value) in seen:
+            raise IdroError(f"key {bounded(k.value)} is given twice in one mapping (also on line "
+                            f"{seen[k.tag, k.value]}); keep one", where=f"{where}:{line}")
+        seen[k.tag, k.value] = line
+
+
+def bounded(value: Any, limit: int = 40) -> str:
+    """repr() of a user's value, cut to `limit` characters without building the whole repr."""
+    import reprlib
+
+    r = reprlib.Repr()
+    r.maxstring = r.maxother = limit
+    r.maxlist = r.maxdict = r.maxtuple = r.maxset = 4
+    r.maxlevel = 3
+    shown = r.repr(value)
+    return shown if len(shown) <= limit else shown[: limit - 3] + "..."

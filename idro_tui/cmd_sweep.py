@@ -1,0 +1,219 @@
+"""`idro sweep`: many runs on Dask distributed (a local cluster, or --scheduler an existing one).
+
+What to run: a folder of scenario files (or the files), `generality` (the generality grid) or
+`faults` (the fault campaign). One JSON line per run goes to the results file as runs end; a
+Rich progress bar on a terminal, one plain line per run when piped; a summary table at the end.
+The runs themselves are idro_tui/sweeps/ (runner.py places them, cluster.py is the Dask side).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections import Counter
+from typing import Any
+
+from engine.errors import IdroError
+
+GRIDS = ("generality", "faults")
+DEFAULT_OUT = "sweep-results.jsonl"
+TIMEOUTS = {"scenarios": 120.0, "generality": 90.0, "faults": 60.0}
+SWEEP_FAULTS = ("lost", "exception", "timeout", "hang")  # endings that make the exit status 1
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser(
+        "sweep", help="run many runs on Dask: scenario folders, the generality grid, the fault campaign",
+        description="Run a set of runs on Dask distributed: a folder of scenario files (each file one "
+                    "run, as `idro run` plays it), `generality` (the generality grid) or `faults` (the "
+                    "fault campaign). Every run gets a fresh copy of the case base and is deterministic "
+                    "by its seed. Without --scheduler a local cluster of worker processes (one SimRobot "
+                    "each) is started. Exit 0 when every run ended without a sweep fault (lost, "
+                    "exception, timeout), 1 otherwise or when interrupted, 2 for bad input.")
+    p.add_argument("source", nargs="+", metavar="SOURCE",
+                   help="a folder of scenario files, scenario files, or one of: " + ", ".join(GRIDS))
+    p.add_argument("--runs", type=int, help="how many runs to draw (generality: 400, faults: 200)")
+    p.add_argument("--seed", type=int, help="the draw's seed (generality: 1, faults: 7, scenarios: 0)")
+    p.add_argument("--category", metavar="C,C", help="generality: only these task categories")
+    p.add_argument("--tasks", metavar="ID,ID", help="faults: only these task ids")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="N",
+                       help="local worker processes (default: the CPU count; 0 = in this process, "
+                            "one run after another)")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="an existing Dask scheduler (tcp://HOST:8786) whose workers run the sweep")
+    p.add_argument("--out", metavar="FILE", default=DEFAULT_OUT,
+                   help=f"the results file, one JSON line per run (default: {DEFAULT_OUT})")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the runs the results file already holds and do only the others")
+    p.add_argument("--timeout", type=float, metavar="S",
+                   help="wall seconds per run before it is cancelled "
+                        "(scenarios 120, generality 90, faults 60)")
+    p.add_argument("--cases", dest="sweep_cases", metavar="DIR",
+                   help="the case base each run gets a fresh copy of (default: the shipped cases)")
+    p.add_argument("--shared-cases", action="store_true",
+                   help="scenarios: each worker keeps one case base across its runs (what a run retains, "
+                        "that worker's later runs see; results then depend on the order)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from idro_tui.sweeps.results import ResultsFile
+    from idro_tui.sweeps.runner import Runner
+
+    kind = args.source[0] if len(args.source) == 1 and args.source[0] in GRIDS else "scenarios"
+    timeout = args.timeout if args.timeout is not None else TIMEOUTS[kind]
+    if timeout <= 0:
+        raise IdroError("--timeout must be a positive number of seconds")
+    if args.runs is not None and args.runs < 1:
+        raise IdroError("--runs must be at least 1")
+    plan = _plan(kind, args, timeout)  # bad input fails here, before any worker starts
+    t0 = time.perf_counter()
+    main: list[Any] = []
+    interrupted = False
+    with Runner(scheduler=args.scheduler, workers=args.workers,
+                cases=args.sweep_cases or args.cases) as runner:
+        results = ResultsFile(args.out, resume=args.resume)  # once the workers are there
+        progress = RichProgress() if sys.stdout.isatty() else PlainProgress()
+        progress.note(f"sweep: {plan.describe} on {runner.where}; results to {args.out}"
+                      + (f" ({len(results.done)} kept from before)" if args.resume else ""))
+        try:
+            main = plan.run(runner, results, progress)
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            progress.close()
+    wall = time.perf_counter() - t0
+    from idro_tui.sweeps.results import summary_table, workers_line
+
+    finished = main or [r for r in results.done.values() if r.sweep == plan.sweep]
+    print(summary_table(finished, plan.endings))
+    added = [r for r in results.added if r.sweep == plan.sweep]
+    kept = len(finished) - len(added)
+    print(workers_line(added, wall) + (f"; {kept} kept from before" if kept > 0 else ""))
+    if interrupted:
+        print(f"idro: interrupted; {len(finished)} finished runs are kept in {args.out}. "
+              "Run the same command with --resume to do the rest.", file=sys.stderr)
+        return 1
+    bad = [r for r in finished if r.ending in SWEEP_FAULTS]
+    return 1 if bad or len(finished) < plan.total else 0
+
+
+class _Plan:
+    """What a SOURCE means: the jobs (or phases) to run, and how to name them."""
+
+    def __init__(self, sweep: str, describe: str, total: int, endings: tuple[str, ...], run: Any) -> None:
+        self.sweep, self.describe, self.total, self.endings, self.run = sweep, describe, total, endings, run
+
+
+def _plan(kind: str, args: argparse.Namespace, timeout: float) -> _Plan:
+    from idro_tui.sweeps import faults, generality, scenarios
+
+    if kind == "generality":
+        grid = generality.load_grid()
+        categories = None
+        if args.category:
+            categories = [c.strip() for c in args.category.split(",") if c.strip()]
+            unknown = sorted(set(categories) - set(grid.categories))
+            if unknown:
+                raise IdroError(f"unknown categories {unknown}; known: {', '.join(grid.categories)}")
+        seed = 1 if args.seed is None else args.seed
+        jobs = generality.jobs(args.runs or 400, seed, timeout_s=timeout, categories=categories)
+        return _Plan(generality.SWEEP, f"{len(jobs)} generality runs (seed {seed})", len(jobs),
+                     generality.ENDINGS, lambda runner, results, progress: runner.run(jobs, results,
+                                                                                      progress))
+    if kind == "faults":
+        lib = faults.load_library()
+        if args.tasks:
+            wanted = {t.strip() for t in args.tasks.split(",") if t.strip()}
+            unknown = wanted - {t.id for t in lib.tasks}
+            if unknown:
+                known = ", ".join(t.id for t in lib.tasks)
+                raise IdroError(f"unknown task ids {sorted(unknown)}; known: {known}")
+            lib = faults.Library(tuple(t for t in lib.tasks if t.id in wanted), lib.rooms, lib.spots)
+        seed = 7 if args.seed is None else args.seed
+        runs = args.runs or 200
+
+        def run_faults(runner: Any, results: Any, progress: Any) -> list[Any]:
+            return faults.sweep(runner, results, runs, seed, lib=lib, timeout_s=timeout, progress=progress)[1]
+
+        return _Plan(faults.SWEEP, f"the fault campaign, {runs} runs (seed {seed}) after "
+                     f"{len(lib.tasks)} probes", runs, faults.ENDINGS, run_faults)
+    if args.category or args.tasks:
+        raise IdroError("--category is for `idro sweep generality`, --tasks for `idro sweep faults`")
+    jobs = scenarios.jobs(args.source, seed=args.seed or 0, timeout_s=timeout,
+                          fresh_cases=not args.shared_cases)
+    return _Plan(scenarios.SWEEP, f"{len(jobs)} scenario runs", len(jobs), scenarios.ENDINGS,
+                 lambda runner, results, progress: runner.run(jobs, results, progress))
+
+
+# ---- progress ----------------------------------------------------------------------------------
+
+
+class PlainProgress:
+    """One line per finished run (piped output, logs, CI)."""
+
+    def __init__(self) -> None:
+        self.total = self.done = 0
+        self.label = ""
+
+    def note(self, text: str) -> None:
+        print(text, flush=True)
+
+    def begin(self, label: str, total: int, done: int) -> None:
+        self.label, self.total, self.done = label, total, done
+        print(f"{label}: {total} runs" + (f", {done} already done" if done else ""), flush=True)
+
+    def ran(self, job: Any, result: Any) -> None:
+        self.done += 1
+        print(f"[{self.done:>{len(str(self.total))}}/{self.total}] {result.key} {result.ending} "
+              f"{result.timings.get('wall_s', 0.0):.1f}s q{len(result.questions)} {result.worker}"
+              + (f" — {result.reason[:100]}" if result.ending not in ("success", "probed") else ""),
+              flush=True)
+
+    def close(self) -> None:
+        pass
+
+
+class RichProgress:
+    """A progress bar with counts by ending and the ETA (a terminal)."""
+
+    def __init__(self) -> None:
+        from rich.console import Console
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.console = Console(highlight=False)
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                            TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
+                            TextColumn("{task.fields[counts]}"), console=self.console, transient=False)
+        self.bar.start()
+        self.task: Any = None
+        self.counts: Counter[str] = Counter()
+
+    def note(self, text: str) -> None:
+        self.console.print(text, markup=False)
+
+    def begin(self, label: str, total: int, done: int) -> None:
+        if self.task is not None:
+            self.bar.stop_task(self.task)
+        self.counts = Counter()
+        self.task = self.bar.add_task(label, total=total, completed=done, counts="")
+
+    def ran(self, job: Any, result: Any) -> None:
+        self.counts[result.ending] += 1
+        counts = " ".join(f"{e} {n}" for e, n in self.counts.most_common())
+        self.bar.update(self.task, advance=1, counts=counts)
+        if result.ending in SWEEP_FAULTS:
+            self.console.print(f"{result.key}: {result.ending} — {result.reason[:160]}", markup=False,
+                               style="red")
+
+    def close(self) -> None:
+        self.bar.stop()
+

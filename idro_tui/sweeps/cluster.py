@@ -1,0 +1,117 @@
+"""The Dask side of a sweep: a local cluster or an existing scheduler, and a worker plugin that
+keeps one `WorkerState` (scratch, seed case base, SimRobot) per worker process.
+
+What Dask does for us: placing runs on free workers, rescheduling the runs of a worker that
+died (a killed worker's run starts again elsewhere; after `allowed-failures` deaths the run
+is reported `lost`), `retries=` for a run whose robot could not be built, and collecting
+results as they end. Each run is one task with its own key, so a result arrives at most once.
+"""
+from __future__ import annotations
+
+import logging
+import signal
+import threading
+import uuid
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from distributed import Client, LocalCluster, as_completed, get_worker
+from distributed.diagnostics.plugin import WorkerPlugin
+
+from engine.errors import IdroError
+
+from .results import LOST, Result
+from .runner import Job, WorkerState
+
+PLUGIN = "idro-sweep"
+RETRIES = 2  # a run whose task raised (not its engine: the worker's own setup) runs again elsewhere
+CONNECT_S = 30.0  # how long to wait for an existing scheduler and its first worker
+
+
+class SweepPlugin(WorkerPlugin):
+    """Sent to every worker of the cluster (also those that join later): builds its WorkerState."""
+
+    name = PLUGIN
+
+    def __init__(self, cases: Mapping[str, bytes] | None, local: bool) -> None:
+        self.cases = cases
+        self.local = local
+        self.state: WorkerState | None = None
+
+    def setup(self, worker: Any) -> None:
+        if self.local and threading.current_thread() is threading.main_thread():
+            # A local cluster's workers share the terminal's process group: Ctrl+C is the
+            # client's to handle (it cancels the sweep and closes the cluster).
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        self.state = WorkerState(Path(worker.local_directory), self.cases, address=worker.address)
+
+    def teardown(self, worker: Any) -> None:
+        if self.state is not None:
+            self.state.close()
+            self.state = None
+
+
+def execute(job: Job) -> Result:
+    """The task every run is: the worker's WorkerState runs the job."""
+    plugin = get_worker().plugins[PLUGIN]
+    assert isinstance(plugin, SweepPlugin) and plugin.state is not None
+    return plugin.state.run(job)
+
+
+class DaskPool:
+    def __init__(self, scheduler: str | None, workers: int, cases: Mapping[str, bytes] | None) -> None:
+        self.cluster: LocalCluster | None = None
+        if scheduler is None:
+            self.cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
+                                        dashboard_address=None, silence_logs=logging.ERROR)
+            self.client = Client(self.cluster)
+        else:
+            logging.getLogger("distributed").setLevel(logging.ERROR)
+            try:
+                self.client = Client(scheduler, timeout=CONNECT_S)
+            except (OSError, TimeoutError) as exc:
+                raise IdroError(f"no Dask scheduler answers at {scheduler!r} ({exc}); start one with "
+                                "`dask scheduler` and give its address (tcp://HOST:8786)") from exc
+            try:
+                self.client.wait_for_workers(1, timeout=CONNECT_S)
+            except TimeoutError as exc:
+                self.client.close()
+                raise IdroError(f"the Dask scheduler at {scheduler} has no workers; start some with "
+                                f"`dask worker {scheduler} --nthreads 1`") from exc
+        self.client.register_plugin(SweepPlugin(cases, local=scheduler is None), name=PLUGIN)
+        self.token = uuid.uuid4().hex[:8]  # two sweeps on one scheduler never share a task key
+
+    @property
+    def n_workers(self) -> int:
+        return len(self.client.scheduler_info().get("workers", {})) or 1
+
+    @property
+    def where(self) -> str:
+        if self.cluster is not None:
+            return f"a local Dask cluster of {self.n_workers} worker processes"
+        return f"the Dask scheduler at {self.client.scheduler.address} ({self.n_workers} workers)"
+
+    def results(self, jobs: Sequence[Job]) -> Iterator[Result]:
+        """The jobs' results as they end; on an interrupt the unfinished runs are cancelled."""
+        futures = {self.client.submit(execute, job, key=f"{job.key}#{self.token}", pure=False,
+                                      retries=RETRIES): job for job in jobs}
+        try:
+            for future in as_completed(list(futures)):
+                job = futures.pop(future)
+                try:
+                    result = future.result()
+                except Exception as exc:  # KilledWorker after allowed-failures, or the task kept raising
+                    result = Result(job.key, job.sweep, job.scenario, job.group, job.seed, job.index, LOST,
+                                    reason=f"{type(exc).__name__}: {exc}")
+                future.release()
+                yield result
+        finally:
+            if futures:
+                self.client.cancel(list(futures))
+
+    def close(self) -> None:
+        self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+

@@ -1,0 +1,226 @@
+"""Where a sweep's runs go: Dask distributed (a local cluster, or `scheduler=` an existing one),
+or this process, one after another (`workers=0`). The same `WorkerState.run` does every run.
+
+A job is a small picklable value (`Job`): its key, seed and bound, and `run(robot, cases_dir,
+tally)`. A worker process keeps one `WorkerState`: a scratch directory, the seed case base, and
+one SimRobot reused across its runs (replaced when a run left it stuck). Each run gets a fresh
+copy of the case base unless the job says `fresh_cases=False` (the worker's one shared copy),
+and Python's and numpy's random generators seeded from the run's seed and key, so a run's
+result does not depend on where, or after what, it ran.
+
+Dask is imported only when a sweep goes to it (`idro[sweep]`); see `cluster.py`.
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+import random
+import shutil
+import tempfile
+import time
+import traceback
+import zlib
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any, Protocol
+
+from engine.errors import IdroError
+
+from .results import Ran, Result, ResultsFile, Tally
+
+
+class Job(Protocol):
+    key: str
+    sweep: str
+    scenario: str
+    group: str
+    seed: int
+    index: int
+    timeout_s: float
+    fresh_cases: bool
+
+    def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran: ...
+
+
+class Progress(Protocol):
+    def begin(self, label: str, total: int, done: int) -> None: ...
+
+    def ran(self, job: Any, result: Result) -> None: ...
+
+
+class _Quiet:
+    def begin(self, label: str, total: int, done: int) -> None:
+        pass
+
+    def ran(self, job: Any, result: Result) -> None:
+        pass
+
+
+def local_workers() -> int:
+    """The machine's size: one worker process per CPU this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
+def pack_cases(directory: Path | str | None) -> dict[str, bytes] | None:
+    """A case base directory's files (cases, features.yaml, preferences.yaml), to ship to workers."""
+    if directory is None:
+        return None
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise IdroError(f"no case base directory {str(directory)!r}; give an existing directory to --cases")
+    return {p.name: p.read_bytes() for p in sorted(directory.iterdir())
+            if p.is_file() and not p.name.startswith(".")}
+
+
+# ---- one worker process --------------------------------------------------------------------
+
+
+class WorkerState:
+    """A worker's scratch directory, seed case base and SimRobot (built at its first run)."""
+
+    def __init__(self, root: Path | str | None, cases: Mapping[str, bytes] | None = None,
+                 address: str = "local") -> None:
+        os.environ.setdefault("MUJOCO_GL", "osmesa")
+        self.root = Path(tempfile.mkdtemp(prefix="idro-sweep-", dir=root))
+        self.address = address
+        self.seed_dir: Path | None = None  # None: a run's case base is seeded from the shipped cases
+        if cases is not None:
+            self.seed_dir = self.root / "seed-cases"
+            self.seed_dir.mkdir()
+            for name, data in cases.items():
+                (self.seed_dir / name).write_bytes(data)
+        self.shared_dir = self.root / "cases-shared"
+        self.robot: Any = None
+        self.count = 0
+
+    def _cases_for(self, job: Job, workdir: Path) -> Path:
+        if not job.fresh_cases:
+            target = self.shared_dir
+            if self.seed_dir is not None and not target.exists():
+                shutil.copytree(self.seed_dir, target)
+            return target
+        target = workdir / "cases"
+        if self.seed_dir is not None:
+            shutil.copytree(self.seed_dir, target)
+        return target
+
+    def run(self, job: Job) -> Result:
+        """One run; raises only when the robot cannot be built (Dask then retries elsewhere)."""
+        random.seed(f"{job.seed}:{job.key}")
+        import numpy as np
+
+        np.random.seed(zlib.crc32(f"{job.seed}:{job.key}".encode()))
+        setup_s = 0.0
+        if self.robot is None:
+            t = time.perf_counter()
+            self.robot = _new_robot()
+            setup_s = time.perf_counter() - t
+        self.count += 1
+        workdir = self.root / f"run-{self.count:05d}"
+        workdir.mkdir()
+        tally = Tally()
+        t0 = time.perf_counter()
+        try:
+            ran = job.run(self.robot, self._cases_for(job, workdir), tally)
+        except Exception:  # a campaign's own bug: reported as the run's result, not retried
+            tb = traceback.format_exc()
+            ran = Ran("exception", reason=tb.strip().splitlines()[-1], detail={"error": tb})
+        finally:
+            wall = time.perf_counter() - t0
+            shutil.rmtree(workdir, ignore_errors=True)
+        if ran.stuck:  # its sim thread is busy for good: leave it behind
+            self.robot = _new_robot()
+        return Result(job.key, job.sweep, job.scenario, job.group, job.seed, job.index, ran.ending,
+                      ran.outcome, ran.reason, tally.questions, ran.timed_out,
+                      {"wall_s": round(wall, 3), "sim_s": round(tally.sim_s, 3),
+                       "setup_s": round(setup_s, 3)},
+                      self.address, os.getpid(), ran.detail)
+
+    def close(self) -> None:
+        if self.robot is not None:
+            self.robot.close()
+            self.robot = None
+        shutil.rmtree(self.root, ignore_errors=True)
+
+
+def _new_robot() -> Any:
+    from sim.simrobot import SimRobot
+
+    return SimRobot(world=None)  # each run's Session loads its own world
+
+
+# ---- the runner ----------------------------------------------------------------------------
+
+
+class Runner:
+    """Runs jobs and records their results: `with Runner(...) as r: r.run(jobs, results)`.
+
+    `scheduler`: an existing Dask scheduler's address; else `workers` local worker processes
+    (default: the CPU count; 0 = in this process, one after another). `cases`: the case base
+    each run gets a copy of (default: the shipped cases).
+    """
+
+    def __init__(self, *, scheduler: str | None = None, workers: int | None = None,
+                 cases: Path | str | None = None, scratch: Path | str | None = None) -> None:
+        self.scheduler = scheduler
+        self.workers = local_workers() if workers is None else max(0, workers)
+        self.cases = pack_cases(cases)
+        self.scratch = scratch
+        self._state: WorkerState | None = None
+        self._pool: Any = None
+
+    def __enter__(self) -> Runner:
+        if self.scheduler is None and self.workers == 0:
+            self._state = WorkerState(self.scratch, self.cases)
+        else:
+            try:
+                from .cluster import DaskPool
+            except ImportError as exc:
+                raise IdroError(f"sweeps on Dask need the sweep extra ({exc.name} is missing): "
+                                "pip install 'idro[sweep]'") from exc
+            self._pool = DaskPool(self.scheduler, self.workers, self.cases)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._state is not None:
+            self._state.close()
+        if self._pool is not None:
+            self._pool.close()
+
+    @property
+    def where(self) -> str:
+        """Where the runs go, for a report line."""
+        if self._pool is not None:
+            return self._pool.where
+        return "this process, one after another"
+
+    @property
+    def n_workers(self) -> int:
+        return self._pool.n_workers if self._pool is not None else 1
+
+    def run(self, jobs: Sequence[Job], results: ResultsFile, progress: Progress | None = None,
+            label: str = "runs") -> list[Result]:
+        """Every job's result, in the jobs' order: those `results` already holds are not run
+        again; the others are added to it as they end (in the order they end)."""
+        keys = [j.key for j in jobs]
+        if len(set(keys)) != len(keys):
+            raise ValueError("a sweep's job keys must be unique")
+        progress = progress or _Quiet()
+        todo = [j for j in jobs if j.key not in results.done]
+        by_key = {j.key: j for j in todo}
+        progress.begin(label, len(jobs), len(jobs) - len(todo))
+        with contextlib.closing(self._results(todo)) as ending:  # an interrupt cancels the rest now
+            for result in ending:
+                results.add(result)
+                progress.ran(by_key[result.key], result)
+        return [results.done[k] for k in keys if k in results.done]
+
+    def _results(self, todo: Sequence[Job]) -> Iterator[Result]:
+        if self._state is not None:
+            for job in todo:
+                yield self._state.run(job)
+        elif todo:
+            yield from self._pool.results(todo)
