@@ -97,8 +97,8 @@ class Reuse:
 
 
 def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Mapping[str, Case],
-          household: Iterable[str], sightings: Sightings | None = None) -> Reuse:
-    bound, bindings = bind(case, query, world, household)
+          household: Iterable[str], sightings: Sightings | None = None, bind_roles: bool = True) -> Reuse:
+    bound, bindings = bind(case, query, world, household) if bind_roles else (case, [])
     start: list[Decision] = [
         Adaptation("task", f"rebind-{b.role}", "rebind", b.change, b.why,
                    {"role": b.role, "from": b.old, "to": b.new}) for b in bindings]

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +23,7 @@ from engine.execute.manager import TaskManager
 from engine.retain.teach import TEACH_PREFIX, teach_dialogue
 from engine.retrieve.features import FeatureModel
 from engine.retrieve.similarity import Retriever
-from engine.reuse.models import CognitiveModels
+from engine.reuse.models import CognitiveModels, Replay
 from engine.reuse.users import UserStore
 from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
@@ -32,6 +32,15 @@ from engine.understand.answers import interpret
 from engine.understand.command import suggestions, task_phrase, taught_verbs
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+
+
+@dataclass(frozen=True)
+class Learning:
+    """What the session learns and adapts; the learning-curve benchmark switches each off."""
+
+    retain: bool = True  # keep novel cases, update the ones reused
+    preferences: bool = True  # the user model's learned preferences persist
+    adapt: bool = True  # role binding and the cognitive models; off: the nearest case replayed
 
 
 class Session:
@@ -45,8 +54,10 @@ class Session:
         snapshots_dir: Path | None = None,
         world: str | Mapping[str, Any] = "default",
         faults: Sequence[Mapping[str, Any]] = (),
+        learning: Learning | None = None,
     ) -> None:
         self.robot = robot
+        self.learning = learning or Learning()
         self.interaction = interaction
         self.casebase = open_user_casebase(cases_dir)
         directory = Path(self.casebase.directory)
@@ -60,7 +71,7 @@ class Session:
         self.verbs = {name: spec.verbs[0].replace(" ", "-") for name, spec in self.lexicon.tasks.items()
                       if spec.verbs}
         self.users = UserStore(learned_path=directory / "preferences.yaml")
-        self.models = CognitiveModels(users=self.users)
+        self.models: Any = CognitiveModels(users=self.users) if self.learning.adapt else Replay()
         self.context = context or Context()
         self.users.get(self.context.user)  # an unknown user is bad input: say so now
         self.snapshots_dir = snapshots_dir
@@ -170,7 +181,8 @@ class Session:
     def _run_case(self, case: Case, query: Query, distance: float, world: WorldFacts,
                   *, taught: bool = False) -> ev.Done:
         reused = cycle.reuse(case, query, world, models=self.models, cases=self.casebase.cases,
-                             household=self.users.ids(), sightings=self.sightings_now())
+                             household=self.users.ids(), sightings=self.sightings_now(),
+                             bind_roles=self.learning.adapt)
         manager = TaskManager(
             self.robot, self.models, self.taxonomy, self.interaction, self._observe,
             on_preference=self._learn_preference, snapshot=self.snapshot,
@@ -184,7 +196,7 @@ class Session:
             self._manager = None
         if result.outcome != "success":
             return ev.Done(result.outcome, result.reason)
-        if taught:
+        if taught or not self.learning.retain:
             return ev.Done("success", "")
         kept, nov, path = cycle.keep(
             reused, result.plan, query, result.adaptations, casebase=self.casebase,
@@ -219,6 +231,8 @@ class Session:
         self.emit(event)
 
     def _learn_preference(self, adaptation: Adaptation) -> None:
+        if not self.learning.preferences:
+            return
         a = dict(adaptation.args)
         said = next((e.text for e in self.last_events if isinstance(e, ev.Said)), "")
         source = (f"{adaptation.model} model, rule {adaptation.rule}, {now_iso()}"

@@ -365,3 +365,28 @@ def _relevant(world: WorldFacts, query: Query, case: Case) -> tuple[list, list, 
     rooms.update(st.target for st in case.subtasks if st.target in graph.rooms)
     return (objects, [d for d in world.doors if d.id in on_route],
             [r for r in world.rooms if r in rooms])
+
+
+class Replay:
+    """The cognitive models switched off (an ablation of the learning-curve benchmark): every
+    call decides nothing, so the retrieved case runs as written."""
+
+    rules_fired = 0
+
+    def start(self, *args: Any, **kwargs: Any) -> list[Decision]:
+        return []
+
+    def before_subtask(self, *args: Any) -> list[Decision]:
+        return []
+
+    def perceived(self, *args: Any) -> list[Decision]:
+        return []
+
+    def answered(self, *args: Any) -> list[Decision]:
+        return []
+
+    def exhausted(self, *args: Any) -> list[Decision]:
+        return []
+
+    def finished(self, *args: Any) -> list[Decision]:
+        return []

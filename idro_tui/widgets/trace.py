@@ -49,6 +49,7 @@ class TracePane(Vertical):
 
     def on_mount(self) -> None:
         self.query_one("#trace-bar", ProgressBar).display = False
+        self.query_one("#trace-detail").display = False
         table = self.table
         widths = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
         for col in COLUMNS:
@@ -62,7 +63,9 @@ class TracePane(Vertical):
         self.table.clear()
         self.statuses.clear()
         self.details.clear()
-        self.query_one("#trace-detail", Static).update("")
+        detail = self.query_one("#trace-detail", Static)
+        detail.update("")
+        detail.display = False
         self._open_rows.clear()
         self._subtask_names.clear()
         self._done_subtasks.clear()
@@ -106,7 +109,9 @@ class TracePane(Vertical):
     def _show_detail(self, key: str) -> None:
         detail = self.details.get(key)
         if detail is not None:
-            self.query_one("#trace-detail", Static).update(detail)
+            box = self.query_one("#trace-detail", Static)
+            box.update(detail)
+            box.display = True
 
     def detail(self) -> str:
         return str(self.query_one("#trace-detail", Static).render())
