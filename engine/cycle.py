@@ -104,9 +104,8 @@ def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Ma
                    {"role": b.role, "from": b.old, "to": b.new}) for b in bindings]
     household = set(household)
     absent = _missing(bound, query, world, household)
-    if absent:
+    if absent:  # before anything the models decide: nothing is done
         start.append(Refuse("needs", absent[0], absent[1]))
-        return Reuse(bound, Plan.from_case(bound, dict(cases)), tuple(start), tuple(bindings))
     plan = Plan.from_case(bound, dict(cases))
     start += models.start(query, bound, world, memory=sightings or {})
     return Reuse(bound, plan, tuple(start), tuple(bindings))

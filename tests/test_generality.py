@@ -195,3 +195,39 @@ def test_declining_the_can_never_brings_it(robot, tmp_path, answer) -> None:
     assert done.outcome in ("refused", "failed") and "glass" in done.reason
     assert not any(isinstance(e, ev.ActionEvent) and e.action == "HandOver" for e in events)
     assert not any(isinstance(e, ev.Retained) for e in events)
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("text,user,location,when,category", [
+    ("Pull the cup towards me", "father", "bedroom", "23:40", "Pulling"),
+    ("push the book away", "daughter", "kitchen", "08:00", "Pushing"),
+])
+def test_a_case_of_another_task_is_never_run(robot, tmp_path, text, user, location, when, category) -> None:
+    session, events = _session(robot, tmp_path, user, location, when)
+    done = session.command(text)
+    retrieved = next(e for e in events if isinstance(e, ev.Retrieved))
+    assert session.casebase.get(retrieved.case_id).task_category == category
+    assert not any(isinstance(e, ev.ActionEvent) and e.action == "Vacuum" for e in events)
+    assert done.outcome == "success", done.reason
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("text", ["bring the cup to grandma", "guide the guest to the kitchen"])
+def test_a_person_not_in_the_house_is_refused_before_any_action(robot, tmp_path, text) -> None:
+    session, events = _session(robot, tmp_path, "father", "bedroom", "10:00")
+    done = session.command(text)
+    assert done.outcome == "refused" and "not in the house" in done.reason
+    assert not any(isinstance(e, ev.ActionEvent) for e in events)
+
+
+@pytest.mark.sim
+def test_a_second_command_after_the_first_runs_in_the_same_house(robot, tmp_path) -> None:
+    session, events = _session(robot, tmp_path, "son", "bedroom", "14:00")
+    assert session.command("Bring me a coke").outcome == "success"
+    first = [e for e in events if isinstance(e, ev.Retained)]
+    assert first and first[0].novel and first[0].case_id == "bring-coke-can-to-son"
+    events.clear()
+    done = session.command("close the bedroom door")
+    assert done.outcome == "success", done.reason
+    again = session.command("Bring me a coke")  # the only can was handed over: said, not attempted
+    assert again.outcome == "refused" and "coke" in again.reason
