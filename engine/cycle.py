@@ -48,9 +48,16 @@ class Proposal:
         return self.matches[0] if self.matches else None
 
 
-def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any) -> Query:
-    """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen)."""
+def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any,
+         previous: str = "") -> Query:
+    """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen).
+    `previous` is the object of the last command: "now bring it to me" after "find the cup"."""
     query = understand(text, context, lexicon, world=world)
+    deictic = next((n for n in query.notes if n.startswith("no object named")), None)
+    if not query.obj and deictic and previous:
+        notes = tuple(n for n in query.notes if n is not deictic)
+        said = f"'it' read as the {previous} of the last command"
+        query = replace(query, obj=previous, notes=(*notes, said))
     if query.task_category == "Searching" and not query.obj and query.person:
         query = replace(query, obj=query.person)  # "where's dad?": the person is what is searched for
     spec = lexicon.tasks.get(query.task_category)
@@ -66,9 +73,9 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
 
 
 def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings, *,
-            lexicon: Any, retriever: Any, k: int = 3) -> Proposal:
+            lexicon: Any, retriever: Any, k: int = 3, previous: str = "") -> Proposal:
     try:
-        query = read(text, context, world, sightings, lexicon)
+        query = read(text, context, world, sightings, lexicon, previous)
     except IdroError as exc:
         return Proposal(text, None, problem=str(exc))
     features = query.features()
@@ -160,6 +167,10 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
 def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -> tuple[str, str] | None:
     """(rule, reason) when the task cannot start because what it needs is not in the house: the
     object, the room, the door, or a person it must reach. None when everything is there."""
+    if query.person and query.person not in household:
+        return ("refuse-person-not-in-the-household",
+                f"I do not know a {query.person.replace('_', ' ')} in this household "
+                f"({', '.join(sorted(household))})")
     kinds = {o.kind for o in world.objects}
     acted_on = {st.target for st in case.subtasks} - {case.obj}  # "water the plants": a place
     if query.obj and query.obj not in ("door", *kinds, *household, *acted_on):

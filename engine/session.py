@@ -29,7 +29,7 @@ from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
-from engine.understand.command import suggestions, task_phrase, taught_verbs
+from engine.understand.command import split_commands, suggestions, task_phrase, taught_verbs
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 
@@ -78,6 +78,7 @@ class Session:
         self._subscribers: list[Callable[[ev.Event], None]] = []
         self.last_events: list[ev.Event] = []
         self.sightings: dict[str, tuple[str, float]] = {}  # object kind -> (room, sim time seen)
+        self.last_object = ""  # the object the last command named: what "it" means next
         self._snap_count = 0
         self._lock = threading.Lock()
         self._manager: TaskManager | None = None
@@ -129,10 +130,23 @@ class Session:
             self.last_events = []
             self._stop.clear()
             self.emit(ev.Said(text, self.context.user))
-            try:
-                done = self._command(text)
-            except IdroError as exc:
-                done = ev.Done("failed", str(exc))
+            parts = [text] if text.strip().lower().startswith(TEACH_PREFIX) else \
+                split_commands(text, self.lexicon) or [text]
+            if len(parts) > 1:
+                self.emit(ev.Reply(f"I will do that in {len(parts)} steps: "
+                                   + "; then ".join(repr(p) for p in parts) + "."))
+            done = ev.Done("failed", "nothing to do")
+            for i, part in enumerate(parts):
+                if self._stop.is_set():
+                    break
+                try:
+                    done = self._command(part)
+                except IdroError as exc:
+                    done = ev.Done("failed", str(exc))
+                if done.outcome != "success" and i + 1 < len(parts):
+                    left = "; ".join(repr(p) for p in parts[i + 1:])
+                    done = ev.Done(done.outcome, f"{done.reason} (not done: {left})")
+                    break
             self.emit(done)
             return done
 
@@ -147,8 +161,10 @@ class Session:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
             return self._teach(task, Query(task, "", context=context))
         proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
-                                 retriever=self.retriever)
+                                 retriever=self.retriever, previous=self.last_object)
         query = proposal.query
+        if query is not None and query.obj:
+            self.last_object = query.obj
         if query is None:
             if task_phrase(stripped, self.lexicon):  # "water the plant": a task it does not know
                 self.emit(ev.Reply(f"I don't know this task yet: {proposal.problem}"))

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -21,7 +22,8 @@ def add_parser(sub: Any) -> None:
         description="Run a scripted scenario headless: the same session as the app, with live "
                     "progress on a terminal, plain lines when piped, or JSON lines with --json. "
                     "Exit 0 when every command succeeded, 1 when a task failed, was refused or "
-                    "aborted (e.g. a question with no scripted answer), 2 for bad input.")
+                    "aborted (e.g. a question with no scripted answer), 2 for bad input or a write the "
+                    "disk refused (the run goes on; its events say what was not stored).")
     p.add_argument("scenario",
                    help="a scenario YAML file, or the name of a shipped one (e.g. fig7_bring_coke)")
     p.add_argument("--json", action="store_true", help="print one JSON object per event, one per line")
@@ -32,8 +34,8 @@ def add_parser(sub: Any) -> None:
 
 def resolve_scenario(name: str) -> Path:
     path = Path(name)
-    if path.is_file():
-        return path
+    if path.is_file() or (os.path.lexists(path) and not path.is_dir()):
+        return path  # a FIFO, a device, a dangling link: load_scenario says what it is
     shipped = scenarios_dir() / (name if name.endswith(".yaml") else f"{name}.yaml")
     if shipped.is_file():
         return shipped
@@ -74,9 +76,9 @@ def run(args: argparse.Namespace) -> int:
     printer.close()
     refused = [e for e in (getattr(session.casebase, "write_error", None),
                            getattr(session.users, "write_error", None)) if e is not None]
-    for error in refused:  # the run went on; what the disk refused is said once, at the end
-        printer.note(str(error))
-    if refused:
+    if refused:  # the run went on; what the disk refused is said once, at the end, on one line
+        also = "; the learned preferences were not saved either" if len(refused) > 1 else ""
+        printer.note(f"{refused[0]}{also}")
         return 2
     return 0 if outcomes and all(o == "success" for o in outcomes) else 1
 

@@ -88,9 +88,8 @@ def run(args: argparse.Namespace) -> int:
 
     finished = main or [r for r in results.done.values() if r.sweep == plan.sweep]
     print(summary_table(finished, plan.endings))
-    added = [r for r in results.added if r.sweep == plan.sweep]
-    kept = len(finished) - len(added)
-    print(workers_line(added, wall) + (f"; {kept} kept from before" if kept > 0 else ""))
+    kept = len(finished) - sum(r.sweep == plan.sweep for r in results.added)
+    print(workers_line(results.added, wall) + (f"; {kept} kept from before" if kept > 0 else ""))
     if interrupted:
         print(f"idro: interrupted; {len(finished)} finished runs are kept in {args.out}. "
               "Run the same command with --resume to do the rest.", file=sys.stderr)

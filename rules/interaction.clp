@@ -71,7 +71,7 @@
 
 (defrule ask-again-when-answer-unclear
   (declare (salience 10))
-  (or (answer (question ?id) (polarity "unknown"))
+  (or (answer (question ?id) (polarity "unknown") (topic ~"which-object"&~"which-state"))
       (and (answer (question ?id) (topic "which-object"|"which-state") (value "")))
       (and (answer (question ?id) (topic "which-state") (value ?v&~""))
            (question (id ?id) (options $?o&:(not (member$ ?v ?o))))))
@@ -89,7 +89,8 @@
 
 (defrule give-up-when-answers-unclear
   (declare (salience 10))
-  (answer (question ?id) (polarity "unknown"))
+  (or (answer (question ?id) (polarity "unknown") (topic ~"which-object"&~"which-state"))
+      (answer (question ?id) (topic "which-object"|"which-state") (value "")))
   (question (id ?id) (text ?text) (attempt ?n&:(>= ?n ?*max-question-attempts*)))
   (not (decision (rule "give-up-when-answers-unclear")))
   =>

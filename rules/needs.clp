@@ -93,7 +93,7 @@
   (plan-object (kind ?k&~""))
   (thing (kind ?k) (hot TRUE))
   (not (thing (kind ?k) (hot FALSE)))
-  (context (user ?u))
+  (recipient (id ?u))
   (age-group (user ?u) (group "child"))
   (not (decision (rule "refuse-hot-drink-for-child")))
   =>

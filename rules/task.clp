@@ -44,7 +44,10 @@
   (assert (decision (model "task") (rule "insert-open-door-for-closed-door") (kind "insert-subtask")
     (change (str-cat "insert Open_door door:" ?d " before sub-task " ?id))
     (why (str-cat "the door " ?d " is closed on the way from the " ?a " to the " ?b))
-    (args "before" (str-cat ?id) "name" "Open_door" "target" (str-cat "door:" ?d) "obj" "")
+    ;; go to the door first: the robot may be anywhere on the leg when it meets it
+    (args "before" (str-cat ?id) "name" "Open_door" "target" (str-cat "door:" ?d) "obj" ""
+          "actions" (str-cat "InvokePathPlanner=door:" ?d ";Navigation=door:" ?d ";CheckDoorState=;"
+                             "InvokeArmMotionPlanner=door:" ?d ";SwingDoor=open;StowArm="))
     (key ?d))))
 
 ;;; ---- grasping: the grasp type follows the object's shape (Fig. 7, step 11) ---------------

@@ -39,6 +39,10 @@
   (slot id) (slot name (default "")) (slot age (type INTEGER) (default -1))   ; -1: unknown
   (slot relation (default "")) (slot manner (default "")))                     ; manner: override
 
+;;; Who receives the handled object: the speaker, or the household member the command names
+;;; ("bring grandma the cup"); the hand-over manner and the child/hot-drink limit are theirs.
+(deftemplate recipient (slot id))
+
 (deftemplate preference (slot user) (slot key) (slot value (default "")))
 
 ;;; ---- the robot's own body (rules/robot.yaml): the needs model introspects these -----------

@@ -43,7 +43,7 @@
 (defrule handover-manner-from-profile
   (current (subtask ?st) (name "Handover_object"))
   (current-action (subtask ?st) (name "HandOver") (value ?v))
-  (context (user ?u))
+  (recipient (id ?u))
   (user (id ?u) (manner ?m&~""&~?v))
   (not (decision (rule "handover-manner-from-profile") (key ?st)))
   =>
@@ -54,7 +54,7 @@
 (defrule handover-normally-for-young-adult
   (current (subtask ?st) (name "Handover_object"))
   (current-action (subtask ?st) (name "HandOver") (value ?v&~"normally"))
-  (context (user ?u))
+  (recipient (id ?u))
   (user (id ?u) (age ?a) (manner ""))
   (age-group (user ?u) (group "adult"))
   (not (decision (rule "handover-normally-for-young-adult") (key ?st)))
@@ -67,7 +67,7 @@
 (defrule handover-politely-for-elderly-or-guest
   (current (subtask ?st) (name "Handover_object"))
   (current-action (subtask ?st) (name "HandOver") (value ?v&~"politely"))
-  (context (user ?u))
+  (recipient (id ?u))
   (user (id ?u) (manner ""))
   (age-group (user ?u) (group ?g&"elderly"|"guest"|"unknown"))
   (not (decision (rule "handover-politely-for-elderly-or-guest") (key ?st)))
@@ -82,7 +82,7 @@
 (defrule handover-carefully-for-child
   (current (subtask ?st) (name "Handover_object"))
   (current-action (subtask ?st) (name "HandOver") (value ?v&~"carefully"))
-  (context (user ?u))
+  (recipient (id ?u))
   (user (id ?u) (manner ""))
   (age-group (user ?u) (group "child"))
   (not (decision (rule "handover-carefully-for-child") (key ?st)))

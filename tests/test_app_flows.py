@@ -10,15 +10,17 @@ from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
 import yaml  # noqa: E402
-from textual.widgets import Select  # noqa: E402
+from textual.widgets import Input, Select  # noqa: E402
 
 from engine.paths import rules_dir  # noqa: E402
 from idro_tui.app import IdroApp  # noqa: E402
 from idro_tui.interaction_ui import Asked, DemonstrationWanted  # noqa: E402
 from idro_tui.session_api import AppSession  # noqa: E402
 from idro_tui.widgets.case_browser import CaseBrowser  # noqa: E402
+from idro_tui.widgets.help import HelpScreen  # noqa: E402
 from idro_tui.widgets.retrieval import RetrievalPane  # noqa: E402
 from idro_tui.widgets.snapshot import SnapshotPane  # noqa: E402
+from idro_tui.widgets.world import WorldPane  # noqa: E402
 
 pytestmark = pytest.mark.sim
 SIZE = (160, 48)
@@ -203,6 +205,8 @@ async def test_teach_flow_collects_steps_until_done_and_marks_the_taught_case(ma
         await asked(pilot)
         confirm = app.chat.texts("question")[-1]
         assert "Shall I do it this way?" in confirm and "Pour" in confirm
+        # "put the can back": where it was taken from (the kitchen), not the can itself
+        assert "Place_object  obj=watering_can  target=kitchen" in confirm, confirm
         await say(pilot, "yes")
         await finished(pilot)
         assert "Done: success" in app.chat.texts("robot")
@@ -317,3 +321,184 @@ async def test_replay_last_run_refills_the_trace(make_app) -> None:
         await pilot.press("ctrl+r")
         await pilot.pause()
         assert [r[:5] for r in app.trace.rows()] == before
+
+
+# ---- context and focus ------------------------------------------------------------------------
+
+
+async def test_f2_takes_the_focus_to_the_context_bar_and_help_and_palette_say_so(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        assert "f2" in app.active_bindings and app.active_bindings["f2"].binding.description == "Context"
+        await pilot.press("f2")
+        assert app.focused is app.query_one("#ctx-user", Select)
+        await pilot.press("tab", "tab")
+        assert app.focused is app.query_one("#ctx-time", Input)
+        await pilot.press("ctrl+l")
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*"context")
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.focused is app.query_one("#ctx-user", Select)
+        await pilot.press("f1")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        shown = " ".join(str(w.render()) for w in app.screen.query("Static"))
+        assert "Context (the bar at the top, F2)" in shown
+
+
+async def test_a_time_that_is_not_one_is_refused_with_the_reason(make_app) -> None:
+    """The time field reads what `idro retrieve --time` reads: "q" is refused, "1 pm" is 13:00."""
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        field = app.query_one("#ctx-time", Input)
+        field.focus()
+        field.value = "q"
+        await field.action_submit()
+        await pilot.pause()
+        assert field.has_class("-invalid")
+        assert app.chat.texts("error")[-1].startswith("time 'q' is not a time of day; type HH:MM")
+        await say(pilot, "Bring me a coke")
+        assert not app.running and "not a time of day" in app.chat.texts("error")[-1]
+        field.value = "1 pm"
+        await field.action_submit()
+        await pilot.pause()
+        assert field.value == "13:00" and not field.has_class("-invalid")
+        await say(pilot, "Bring me a coke")
+        await asked(pilot)
+        rows = {r[0]: r for r in app.query_one(RetrievalPane).rows()}
+        assert rows["Time"][2] == "13:00"
+        app.interaction.abort()
+        await finished(pilot)
+
+
+async def test_text_typed_while_the_case_tree_has_the_focus_goes_to_the_chat(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*[c if c != " " else "space" for c in "Show case bring-glass"])
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await pilot.pause()
+        app.cases.tree.focus()  # as a click on the case would
+        await pilot.pause()
+        await pilot.press(*[c if c != " " else "space" for c in "Bring me"])
+        await pilot.pause()
+        assert app.focused is app.chat.input and app.chat.input.value == "Bring me"
+
+
+async def test_question_mark_on_an_empty_chat_line_opens_help_and_types_later(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        await pilot.press("question_mark")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        await pilot.press("escape")
+        await pilot.pause()
+        await pilot.press("w", "h", "y", "question_mark")
+        assert app.chat.input.value == "why?"
+
+
+# ---- the world between commands ------------------------------------------------------------
+
+
+async def test_a_second_coke_says_where_the_first_went_and_ctrl_w_brings_it_back(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        world = app.query_one(WorldPane)
+        assert "can of coke" in world.text() and "kitchen" in world.text()
+        await say(pilot, "Bring me a coke")
+        await asked(pilot)
+        await say(pilot, "a can is fine")
+        await finished(pilot)
+        await until(pilot, lambda: "given to father" in world.text())
+        assert "can of coke given to father at 12:00" in world.text()
+        await say(pilot, "Bring me a coke")
+        await finished(pilot)
+        assert app.chat.texts("robot")[-1] == (
+            "I gave you the only can of coke at 12:00; ctrl+w resets the world and puts it back.")
+        assert app.focused is app.chat.input  # ctrl+w is the Input's "delete a word" too
+        await pilot.press("ctrl+w")
+        await finished(pilot)
+        await until(pilot, lambda: "given" not in world.text())
+        kitchen = [ln for ln in world.text().splitlines() if ln.startswith("kitchen")]
+        assert kitchen and "can of coke" in kitchen[0]
+
+
+# ---- teaching --------------------------------------------------------------------------------
+
+
+async def teaching(pilot) -> IdroApp:
+    app = pilot.app
+    await say(pilot, "teach: water the plant")
+    await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
+    return app
+
+
+async def test_escape_cancels_a_demonstration_and_says_so(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        await teaching(pilot)
+        assert "Escape cancels" in app.chat.texts("question")[-1]
+        for step in WATERING[:2]:
+            await say(pilot, step)
+        await pilot.press("escape")
+        await finished(pilot)
+        assert "teaching cancelled: the 2 steps typed are dropped" in app.chat.texts("note")[-1]
+        done = app.chat.texts("error")[-1]
+        assert "was cancelled before 'done'" in done and "got no steps" not in done
+
+
+async def test_a_step_that_reads_like_a_command_asks_whether_to_stop_teaching(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        await teaching(pilot)
+        await say(pilot, "find the watering can")
+        await say(pilot, "Bring me a coke")
+        assert "reads like a new command" in app.chat.texts("question")[-1]
+        assert app.interaction.steps == ["find the watering can"]
+        await say(pilot, "no")
+        assert app.interaction.steps == ["find the watering can", "Bring me a coke"]  # a step
+        await say(pilot, "where did I leave my book")
+        assert "reads like a new command" in app.chat.texts("question")[-1]
+        await say(pilot, "yes")
+        await until(pilot, lambda: app.chat.texts("user")[-1:] == ["where did I leave my book"])
+        await finished(pilot)
+        assert any("was cancelled" in t for t in app.chat.texts("error"))
+        assert app.session.last_events[0].text == "where did I leave my book"
+
+
+# ---- small screens ---------------------------------------------------------------------------
+
+
+async def test_80x24_shows_one_pane_at_a_time_and_a_question_brings_the_chat_back(make_app) -> None:
+    app = make_app()
+    async with app.run_test(size=(80, 24)) as pilot:
+        await started(pilot)
+        assert app.compact and app.pane == "chat"
+        assert app.query_one("#chat").region.height >= 16  # the chat has the screen
+        assert not app.query_one("#trace").display or app.query_one("#trace").region.height == 0
+        status = app.query_one("#ctx-status")
+        assert status.region.right <= 80 and "ready" in str(status.render())
+        for n in range(20):
+            app.chat.add("note", f"line {n}")
+        await pilot.press("f6")
+        assert app.pane == "trace" and app.query_one("#trace").region.height >= 16
+        await say(pilot, "Bring me a coke")
+        await asked(pilot)
+        await pilot.pause()
+        assert app.pane == "chat" and app.focused is app.chat.input
+        log = app.query_one("#chat-log")
+        assert log.scroll_y == log.max_scroll_y > 0  # scrolled to the question
+        app.interaction.abort()
+        await finished(pilot)

@@ -95,3 +95,23 @@ def test_help_screen(snap_compare, make_app) -> None:
         await pilot.pause(0.2)
 
     assert snap_compare(make_app(), terminal_size=(120, 40), run_before=run_before)
+
+
+def test_main_screen_mid_run_80x24_is_compact(snap_compare, make_app) -> None:
+    """80x24: the chat has the screen, the other panes are tabs, the context bar fits."""
+    async def run_before(pilot) -> None:
+        await _ready(pilot)
+        for event in fig7_midrun_events():
+            pilot.app.show_event(event)
+        await pilot.pause(0.2)
+
+    assert snap_compare(make_app(), terminal_size=(80, 24), run_before=run_before)
+
+
+def test_f2_focus_on_the_context_bar_is_plain_to_see(snap_compare, make_app) -> None:
+    async def run_before(pilot) -> None:
+        await _ready(pilot)
+        await pilot.press("f2")
+        await pilot.pause(0.2)
+
+    assert snap_compare(make_app(), terminal_size=(120, 40), run_before=run_before)

@@ -124,3 +124,50 @@ async def test_pasting_several_lines_enters_each_as_its_own_step() -> None:
         inp.post_message(events.Paste("one line only"))
         await pilot.pause()
         assert inp.value == "one line only" and len(got) == 3
+
+
+async def test_trace_shows_the_highlighted_row_whole_with_why() -> None:
+    """At 160 columns the note column cuts `user·handover-normally-for-youn`: the row under the
+    cursor is shown whole below the table, with the rule's reason."""
+    pane = TracePane()
+    async with Host(pane).run_test(size=(100, 20)) as pilot:
+        await pilot.pause()
+        pane.handle(ev.Adapted("user", "handover-normally-for-young-adult", "6.1 HandOver := normally",
+                               why="father is 45 years old: no polite manner needed"))
+        pane.handle(ev.Adapted("task", "prefer-fresh-sighting", "skip 1 Find_object",
+                               why="vision saw the coke in the kitchen 66.52000000000255 s ago"))
+        await pilot.pause()
+        assert pane.detail().startswith("⚙ adapt task·prefer-fresh-sighting  skip 1 Find_object")
+        assert pane.detail().endswith("in the kitchen 67 s ago")
+        pane.table.move_cursor(row=0)
+        await pilot.pause()
+        assert "user·handover-normally-for-young-adult" in pane.detail()
+        assert "father is 45 years old" in pane.detail()
+
+
+async def test_a_filter_that_matches_no_case_says_so() -> None:
+    browser = CaseBrowser()
+    async with Host(browser).run_test(size=(80, 20)) as pilot:
+        await pilot.pause()
+        browser.load({"grasp": grasp_case(), "other": grasp_case("other")})
+        empty = browser.query_one("#case-empty")
+        assert not empty.display
+        browser.query_one("#case-filter").value = "xyzzy"
+        await pilot.pause()
+        assert empty.display
+        assert str(empty.render()) == "no case matches 'xyzzy'; clear the filter to see all 2"
+        browser.query_one("#case-filter").value = "grasp"
+        await pilot.pause()
+        assert not empty.display
+
+
+async def test_chat_rounds_long_numbers_for_people() -> None:
+    from idro_tui.widgets.chat import ChatPane
+
+    chat = ChatPane()
+    async with Host(chat).run_test(size=(80, 20)) as pilot:
+        await pilot.pause()
+        chat.add("robot", "vision saw the coke in the kitchen 66.52000000000255 s ago")
+        chat.add("note", "closest case bring-glass-of-coke (distance 0.129)")
+        assert chat.texts() == ["vision saw the coke in the kitchen 67 s ago",
+                                "closest case bring-glass-of-coke (distance 0.129)"]

@@ -1,12 +1,13 @@
 """Property fuzzing: understanding, the RTDL parser, the scenario loader and the step mapper
-raise only IdroError on anything a user can feed them."""
+raise only IdroError on anything a user can feed them. Derandomised (the same examples every
+run, so a failure reproduces), and every input a fuzz test once found is kept as an @example."""
 from __future__ import annotations
 
 import tempfile
 from pathlib import Path
 
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from engine.errors import IdroError
@@ -18,7 +19,8 @@ from engine.scenario import Scenario, load_scenario, parse_scenario
 from engine.understand.command import understand
 from engine.understand.query import Context, Query
 
-FUZZ = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=200, deadline=None, derandomize=True, database=None,
+                suppress_health_check=[HealthCheck.too_slow])
 CONTEXT = Context("son", "bedroom", "01:00", "calm")
 SEED_XML = (shipped_cases_dir() / "bring-glass-of-coke.xml").read_bytes()
 WORDS = ["bring", "me", "a", "coke", "can", "glass", "the", "kitchen", "throw", "into", "wastebasket",
@@ -115,6 +117,8 @@ structures = st.one_of(yaml_values, near_valid,
 
 @FUZZ
 @given(structures)
+@example({"user": "son", "turns": [{"say": "hi"}], "a\nb": 1})  # found: a key with a line break
+@example({"user": ["x"] * 100_000, "turns": [{"say": "hi"}]})  # a huge value is quoted by a prefix
 def test_scenario_parser_on_arbitrary_structures_raises_only_idro_error(data: object) -> None:
     try:
         assert isinstance(parse_scenario(data, "fuzz.yaml"), Scenario)
@@ -125,6 +129,10 @@ def test_scenario_parser_on_arbitrary_structures_raises_only_idro_error(data: ob
 @FUZZ
 @given(st.one_of(st.text(max_size=400),
                  structures.map(lambda d: yaml.safe_dump(d, allow_unicode=True))))
+@example('user: son\nturns: [say: hi]\n"a\\nb": 1\n')  # found: a key with a line break
+@example("user: son\x00\nturns: [say: hi]\n")  # a character YAML refuses
+@example("a: &a [x, x]\nb: &b [*a, *a]\nc: [*b, *b]\nuser: son\nturns: [say: hi]\n")
+@example("user: son\nuser: son\nturns: [say: hi]\n")  # a key twice
 def test_scenario_loader_on_arbitrary_files_raises_only_idro_error(text: str) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "fuzz.yaml"

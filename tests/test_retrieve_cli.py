@@ -95,3 +95,12 @@ def test_default_case_base_is_the_users_seeded_copy(capsys, tmp_path):
     assert main(["retrieve", "bring me a coke", "--time", "00:00", "--json", "--k", "1"]) == 0
     assert json.loads(capsys.readouterr().out)["results"][0]["case_id"] == "bring-glass-of-coke"
     assert (tmp_path / "xdg" / "idro" / "cases" / "bring-glass-of-coke.xml").is_file()
+
+
+@pytest.mark.parametrize("option, says", [("--user", "unknown user 'nobody'"),
+                                          ("--world", "unknown world 'nowhere'")])
+def test_the_app_with_an_unknown_user_or_world_exits_2_before_the_ui(option, says, capsys):
+    """Not an app answering "starting the engine…" forever: one line, exit 2, no UI."""
+    rc = main([option, {"--user": "nobody", "--world": "nowhere"}[option]])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.startswith(f"idro: {says}") and err.count("\n") == 1

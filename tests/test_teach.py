@@ -93,9 +93,38 @@ def test_pour_water_pours_the_held_can_where_the_robot_is(mapper: StepMapper) ->
     *_, pour, back = _map_all(mapper, WATERING)
     assert (pour.subtask, pour.target, pour.obj) == ("Pour_liquid", "plant", "watering_can")
     assert _names(pour) == ["InvokeArmMotionPlanner", "Pour", "CheckQuantityWater"]
-    # back to where it was found: the object's own kind (the robot goes where it saw it)
-    assert (back.subtask, back.obj, back.target) == ("Place_object", "watering_can", "watering_can")
-    assert [(lead.subtask, lead.target) for lead in back.lead] == [("Move_to_location", "watering_can")]
+    # "back" is where it was taken from: the room it was found in, where the robot puts a held
+    # object on the top it came from (not the can placed at itself)
+    assert (back.subtask, back.obj, back.target) == ("Place_object", "watering_can", "kitchen")
+    assert [(lead.subtask, lead.target) for lead in back.lead] == [("Move_to_location", "kitchen")]
+
+
+def test_put_it_back_with_no_known_origin_names_the_object_the_robot_resolves() -> None:
+    """Without the world (no rooms known), the object's own kind: the robot resolves it to
+    where it last saw the object."""
+    *_, back = _map_all(StepMapper(Taxonomy.load(), None), WATERING)
+    assert (back.subtask, back.target) == ("Place_object", "watering_can")
+
+
+@pytest.mark.parametrize("text, previous, command", [
+    ("Bring me a coke", [], True),                      # gives away what it does not hold
+    ("Bring me a coke", WATERING[:2], True),
+    ("where did I leave my book", WATERING[:2], True),  # a task, and no step
+    ("take me to the kitchen", WATERING[:2], True),
+    ("find the watering can", [], False),
+    ("bring it to me", WATERING[:2], False),            # the held can: a step
+    ("put the can back", WATERING[:4], False),
+    ("vacuum the bedroom", [], False),                  # a step of a cleaning task too
+    ("go to the plant", WATERING[:2], False),
+])
+def test_a_step_that_reads_like_a_new_command(mapper: StepMapper, text: str, previous: list[str],
+                                               command: bool) -> None:
+    from engine.retain.teach import reads_like_a_command
+    from engine.understand.lexicon import Lexicon
+    from engine.understand.query import Context
+
+    context = Context(user="father", location="bedroom", time="12:00", noise="calm")
+    assert reads_like_a_command(text, previous, mapper, Lexicon.load(), context) is command
 
 
 def test_bring_it_to_me_goes_to_the_user_and_hands_over(mapper: StepMapper) -> None:

@@ -336,7 +336,7 @@ class CaseBase:
                     if not committed:
                         error = self._add_refusal(case)
         except StorageError as exc:
-            raise self._refused(exc) from None
+            raise self._refused(_doing(exc, f"cannot store the case {case.id!r}")) from None
         except OSError as exc:
             if committed:
                 raise
@@ -418,7 +418,7 @@ class CaseBase:
                 self._committed(case, path.name, lock, generation)
                 self._cases[case.id] = case  # the id is there: its place in the order stays
         except StorageError as exc:
-            raise self._refused(exc) from None
+            raise self._refused(_doing(exc, f"cannot update the case {case.id!r}")) from None
         self._notify([case])
         return path
 
@@ -458,9 +458,23 @@ def _read_generation(directory: Path) -> int | None:
         os.close(fd)
 
 
+def _doing(exc: StorageError, doing: str) -> StorageError:
+    """`exc` said as what could not be done: "cannot store the case 'x': <why>"."""
+    body = str(exc).removeprefix(f"{exc.where}: ")
+    if body.startswith(doing):
+        return exc
+    return StorageError(f"{doing}: {body}", where=exc.where)
+
+
+#: What a case's provenance says about its life since it was made, not about what it is.
+_HISTORY = {"created": None, "uses": (), "use_count": 0}
+
+
 def _essence(case: Case) -> Case:
-    """A case but for what two runs of the same task always differ in: its id, when it was made."""
-    return replace(case, id="", provenance=replace(case.provenance, created=None))
+    """A case but for what two runs of the same task differ in: its id, when it was made and
+    the uses recorded since (another run may have recorded its own already)."""
+    history = {k: v for k, v in _HISTORY.items() if hasattr(case.provenance, k)}
+    return replace(case, id="", provenance=replace(case.provenance, **history))
 
 
 @contextlib.contextmanager

@@ -179,6 +179,13 @@ class CognitiveModels:
         put("user", id=profile.id, name=profile.name,
                               age=-1 if profile.age is None else profile.age,
                               relation=profile.relation, manner=profile.manner or "")
+        recipient = profile
+        if query.person and query.person != profile.id and query.person in self.users.ids():
+            recipient = self.users.get(query.person)
+            put("user", id=recipient.id, name=recipient.name,
+                age=-1 if recipient.age is None else recipient.age,
+                relation=recipient.relation, manner=recipient.manner or "")
+        put("recipient", id=recipient.id)
         for key, value in sorted(profile.preferences.items()):
             put("preference", user=profile.id, key=key, value=value)
         objects, doors, rooms = _relevant(world, query, case)
@@ -241,8 +248,9 @@ class CognitiveModels:
         if ask.topic == "which-object":
             vocabulary = {o.kind for o in self._world.objects}
             vocabulary |= {self._case.obj, self._query.obj}
-        else:
-            vocabulary = {o.state for o in self._world.objects}
+        else:  # the states the world has, and those the question is about ("a glass please")
+            vocabulary = {o.state for o in self._world.objects} | set(ask.options)
+            vocabulary |= {self._case.object_state, self._query.state}
         vocabulary.discard("")
         reading = interpret(text, ask, sorted(vocabulary), words=self._words)
         self._put("answer", question=ask.id, topic=ask.topic, polarity=reading.polarity,

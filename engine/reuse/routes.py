@@ -154,6 +154,11 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
         if st.name != "Move_to_location":
             continue
         goal = _room_of(st.target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
+        if st.target.startswith("door:"):  # a door is reached from the side nearer the robot
+            door = next((d for d in world.doors if d.id == st.target[5:]), None)
+            sides = [r for r in (door.rooms if door else ()) if r in graph.rooms and here in graph.rooms]
+            if sides:
+                goal = min(sides, key=lambda r: (len(graph.route(here, r)), r))
         if not goal or goal not in graph.rooms or here not in graph.rooms:
             continue
         try:

@@ -216,15 +216,21 @@ def _by_user(section: object, name: str, where: str) -> dict[str, dict[str, str]
         if not isinstance(user, str) or not user:
             raise bad(name, f"user {bounded(user)} must be a profile id")
         if not isinstance(learned, dict):
-            raise bad(f"{name}.{bounded(user)}", f"must map a key to a value, not {bounded(learned)}")
+            raise bad(f"{name}.{_part(user)}", f"must map a key to a value, not {bounded(learned)}")
         for key, value in learned.items():
             if not isinstance(key, str) or not key:
-                raise bad(f"{name}.{bounded(user)}", f"key {bounded(key)} must be text")
+                raise bad(f"{name}.{_part(user)}", f"key {bounded(key)} must be text")
             if isinstance(value, dict | list) or value is None:
-                raise bad(f"{name}.{bounded(user)}.{bounded(key)}", f"must be a plain value, not "
+                raise bad(f"{name}.{_part(user)}.{_part(key)}", f"must be a plain value, not "
                           f"{bounded(value)}")
         out[user] = {k: str(v) for k, v in learned.items()}
     return out
+
+
+def _part(value: object) -> str:
+    """A field path's part: as written when plain, else a bounded repr (no raw line breaks)."""
+    text = str(value)
+    return text if len(text) <= 40 and text.isprintable() and " " not in text else bounded(value)
 
 
 def _remove_stale_temps(directory: Path) -> None:

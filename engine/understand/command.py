@@ -14,6 +14,7 @@ Decisions a reader may look for:
 """
 from __future__ import annotations
 
+import re
 import unicodedata
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -121,6 +122,10 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
         if tok in known or any(s in known for s in singulars(tok)):
             out.append(tok)
             continue
+        stem = _verb_stem(tok, lex)
+        if stem is not None:  # "would you mind fetching me a coke": the verb's -ing form
+            out.append(stem)
+            continue
         fixed = lex.correct_word(tok)
         if fixed is not None:
             notes.append(f"{tok!r} read as {fixed!r}")
@@ -128,6 +133,19 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
         else:
             out.append(tok)
     return out
+
+
+def _verb_stem(word: str, lex: Lexicon) -> str | None:
+    """The task verb an -ing form stands for ("fetching" -> "fetch", "closing" -> "close",
+    "shutting" -> "shut"), when the lexicon knows that verb; else None."""
+    if not word.endswith("ing") or len(word) < 5:
+        return None
+    base = word[:-3]
+    verbs = {p[0] for p, senses in lex.phrases.items() if any(s in ("tasks", "ambiguous") for s, _ in senses)}
+    for stem in (base, base + "e", base[:-1] if len(base) > 2 and base[-1] == base[-2] else None):
+        if stem and stem in verbs:
+            return stem
+    return None
 
 
 def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
@@ -304,3 +322,28 @@ def taught_verbs(cases: Mapping[str, Case], lexicon: Lexicon) -> dict[str, set[s
         if words:
             out.setdefault(case.task_category, set()).add(words[0])
     return out
+
+
+_JOINERS = re.compile(r"\s*(?:,\s*and then|,\s*then|\band then\b|\bthen\b|,\s*and\b|\band\b|;)\s*", re.I)
+
+
+def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
+    """ "Get the book and then close the bedroom door" -> two commands. A part is split off only
+    where it starts with a task verb ("and open the door"), so "a coke and a cup" stays whole."""
+    lex = lexicon or Lexicon.load()
+    verbs = {p for p, senses in lex.phrases.items() if any(s in ("tasks", "ambiguous") for s, _ in senses)}
+    skip = {p for p, senses in lex.phrases.items() if any(s == "polite" for s, _ in senses)}
+    parts: list[str] = []
+    last = 0
+    for m in _JOINERS.finditer(text):
+        words = normalise(text[m.end():]).split()
+        while words and any(tuple(words[:n]) in skip for n in (1, 2, 3)):
+            n = next(n for n in (3, 2, 1) if tuple(words[:n]) in skip)
+            words = words[n:]
+        starts_with_verb = any(tuple(words[:n]) in verbs for n in range(1, 4)) or (
+            words and _verb_stem(words[0], lex) is not None)
+        if starts_with_verb and text[last:m.start()].strip():
+            parts.append(text[last:m.start()].strip(" ,;"))
+            last = m.end()
+    parts.append(text[last:].strip(" ,;"))
+    return [p for p in parts if p]

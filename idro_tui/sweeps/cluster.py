@@ -24,15 +24,13 @@ from engine.errors import IdroError
 from .results import LOST, Result
 from .runner import Job, WorkerState
 
-PLUGIN = "idro-sweep"
+PLUGIN = "idro-sweep"  # + the sweep's token: two sweeps on one cluster keep their own state
 RETRIES = 2  # a run whose task raised (not its engine: the worker's own setup) runs again elsewhere
 CONNECT_S = 30.0  # how long to wait for an existing scheduler and its first worker
 
 
 class SweepPlugin(WorkerPlugin):
     """Sent to every worker of the cluster (also those that join later): builds its WorkerState."""
-
-    name = PLUGIN
 
     def __init__(self, cases: Mapping[str, bytes] | None, local: bool) -> None:
         self.cases = cases
@@ -52,9 +50,9 @@ class SweepPlugin(WorkerPlugin):
             self.state = None
 
 
-def execute(job: Job) -> Result:
-    """The task every run is: the worker's WorkerState runs the job."""
-    plugin = get_worker().plugins[PLUGIN]
+def execute(job: Job, plugin_name: str) -> Result:
+    """The task every run is: the worker's WorkerState (of this sweep's plugin) runs the job."""
+    plugin = get_worker().plugins[plugin_name]
     assert isinstance(plugin, SweepPlugin) and plugin.state is not None
     return plugin.state.run(job)
 
@@ -64,7 +62,7 @@ class DaskPool:
         self.cluster: LocalCluster | None = None
         if scheduler is None:
             self.cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+                                        dashboard_address=":0", silence_logs=logging.ERROR)  # any free port
             self.client = Client(self.cluster)
         else:
             logging.getLogger("distributed").setLevel(logging.ERROR)
@@ -79,8 +77,9 @@ class DaskPool:
                 self.client.close()
                 raise IdroError(f"the Dask scheduler at {scheduler} has no workers; start some with "
                                 f"`dask worker {scheduler} --nthreads 1`") from exc
-        self.client.register_plugin(SweepPlugin(cases, local=scheduler is None), name=PLUGIN)
         self.token = uuid.uuid4().hex[:8]  # two sweeps on one scheduler never share a task key
+        self.plugin = f"{PLUGIN}-{self.token}"
+        self.client.register_plugin(SweepPlugin(cases, local=scheduler is None), name=self.plugin)
 
     @property
     def n_workers(self) -> int:
@@ -94,7 +93,7 @@ class DaskPool:
 
     def results(self, jobs: Sequence[Job]) -> Iterator[Result]:
         """The jobs' results as they end; on an interrupt the unfinished runs are cancelled."""
-        futures = {self.client.submit(execute, job, key=f"{job.key}#{self.token}", pure=False,
+        futures = {self.client.submit(execute, job, self.plugin, key=f"{job.key}#{self.token}", pure=False,
                                       retries=RETRIES): job for job in jobs}
         try:
             for future in as_completed(list(futures)):
@@ -111,6 +110,11 @@ class DaskPool:
                 self.client.cancel(list(futures))
 
     def close(self) -> None:
+        if self.cluster is None:  # the workers stay; their SimRobots and scratch go
+            try:
+                self.client.unregister_worker_plugin(self.plugin)
+            except Exception:  # a scheduler gone already: nothing left to tidy
+                pass
         self.client.close()
         if self.cluster is not None:
             self.cluster.close()

@@ -42,7 +42,7 @@ from engine.session import Session
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import Ran, Result, ResultsFile, Tally
-from .runner import Runner
+from .runner import Runner, local_workers
 
 GRID_FILE = Path(__file__).with_name("generality_grid.yaml")
 SWEEP = "generality"
@@ -435,7 +435,7 @@ def campaign(runs: int, seed: int, *, workers: int | None = None, timeout_s: flo
     """Draw and run the grid on the sweep runner (`workers` local processes, 0 = this process,
     or the Dask `scheduler`); records in run order."""
     todo = jobs(runs, seed, timeout_s=timeout_s, categories=categories)
-    workers = max(0, min(os.cpu_count() or 1 if workers is None else workers, len(todo) or 1))
+    workers = max(0, min(local_workers() if workers is None else workers, len(todo) or 1))
     with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
         done = runner.run(todo, ResultsFile(None), _EachRecord(progress))
     by_key = {j.key: j for j in todo}

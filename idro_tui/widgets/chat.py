@@ -93,8 +93,10 @@ class ChatPane(Vertical):
     def input(self) -> HistoryInput:
         return self.query_one("#chat-input", HistoryInput)
 
-    def on_mount(self) -> None:
-        self.query_one("#chat-log", VerticalScroll).anchor()  # stays at the latest line
+    def on_resize(self) -> None:
+        """Shown again (a tab in the compact layout) or resized: the latest line in view."""
+        log = self.query_one("#chat-log", VerticalScroll)
+        log.call_after_refresh(log.scroll_end, animate=False)
 
     def add(self, kind: str, text: str) -> None:
         text = for_people(text)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
@@ -40,24 +41,18 @@ def _room(name: str) -> str:
     return name.replace("_", " ")
 
 
-def world_text(facts: WorldFacts, gone: list[Gone]) -> Text:
-    out = Text()
-
-    def row(label: str, body: str | Text) -> None:
-        if out:
-            out.append("\n")
-        out.append(f"{label:<12}", style="bold")
-        out.append(body)
-
+def world_rows(facts: WorldFacts, gone: list[Gone]) -> list[tuple[str, Text]]:
+    """(label, what) per line: the robot, the people, each room's objects, the doors, the gone."""
+    rows: list[tuple[str, Text]] = []
     held = [object_name(o) for o in facts.objects if o.held]
-    row("robot", f"in the {_room(facts.robot_room)}, "
-                 + (f"holding the {', '.join(held)}" if held else "holding nothing"))
+    rows.append(("robot", Text(f"in the {_room(facts.robot_room)}, "
+                               + (f"holding the {', '.join(held)}" if held else "holding nothing"))))
     people = " · ".join(f"{p} {_room(r)}" for p, r in facts.people.items()) or "nobody home"
-    row("people", people)
+    rows.append(("people", Text(people)))
     for room in facts.rooms:
         here = [object_name(o) for o in facts.objects if o.room == room and not o.held]
         if here:
-            row(_room(room), ", ".join(here))
+            rows.append((_room(room), Text(", ".join(here))))
     doors = Text()
     for i, d in enumerate(facts.doors):
         if i:
@@ -65,11 +60,11 @@ def world_text(facts: WorldFacts, gone: list[Gone]) -> Text:
         doors.append(f"{_room(d.id)} ")
         doors.append("open" if d.open else "closed", style="green" if d.open else "yellow")
     if facts.doors:
-        row("doors", doors)
+        rows.append(("doors", doors))
     for g in gone:
         what = f"{g.name} given to {g.to}" if g.how == "given" else f"{g.name} thrown away"
-        row("gone", Text(f"{what} at {g.at}", style="dim"))
-    return out
+        rows.append(("gone", Text(f"{what} at {g.at}", style="dim")))
+    return rows
 
 
 class WorldPane(VerticalScroll):
@@ -80,13 +75,21 @@ class WorldPane(VerticalScroll):
         self.border_title = "World"
         self.border_subtitle = "ctrl+w resets it"
         self.facts: WorldFacts | None = None
+        self.rows: list[tuple[str, Text]] = []
 
     def compose(self) -> ComposeResult:
         yield Static("the house is being built…", id="world-text")
 
     def show(self, facts: WorldFacts, gone: list[Gone]) -> None:
         self.facts = facts
-        self.query_one("#world-text", Static).update(world_text(facts, gone))
+        self.rows = world_rows(facts, gone)
+        table = Table(show_header=False, box=None, padding=(0, 1, 0, 0), expand=True)
+        table.add_column(style="bold", no_wrap=True)
+        table.add_column(ratio=1)
+        for label, what in self.rows:
+            table.add_row(label, what)
+        self.query_one("#world-text", Static).update(table)
 
     def text(self) -> str:
-        return str(self.query_one("#world-text", Static).render())
+        """What the pane says, one line per row (for tests and readers)."""
+        return "\n".join(f"{label} {what.plain}" for label, what in self.rows)
