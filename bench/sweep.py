@@ -61,7 +61,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"local Dask cluster, {workers} workers"
         rows.append((label, workers, wall, up))
         print(f"{label}: {len(jobs)} runs in {wall:.1f} s ({60 * len(jobs) / wall:.1f} runs/min; "
-              f"start-up {up:.1f} s)", flush=True)
+              f"start-up {up:.1f} s, {60 * len(jobs) / (wall - up):.1f} runs/min after it)", flush=True)
         if base is None:
             base = endings
         elif endings != base:
@@ -75,9 +75,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(f"two workers vs one after another: {speedup:.2f}x (target {TARGET}x); "
           f"results identical run by run: {same}; target {'met' if met else 'NOT met'}")
     if args.write_docs:
-        table = ["| how | runs | wall | runs/min | speed-up | start-up |", "|---|---|---|---|---|---|"]
+        table = ["| how | runs | wall | runs/min | speed-up | start-up | runs/min after start-up |",
+                 "|---|---|---|---|---|---|---|"]
         table += [f"| {label} | {len(jobs)} | {wall:.1f} s | {60 * len(jobs) / wall:.1f} | "
-                  f"{seq / wall:.2f}× | {up:.1f} s |" for label, _, wall, up in rows]
+                  f"{seq / wall:.2f}× | {up:.1f} s | {60 * len(jobs) / (wall - up):.1f} |"
+                  for label, _, wall, up in rows]
         body = [SECTION, "",
                 f"`python bench/sweep.py --runs {args.runs} --seed {args.seed}` (the first {len(jobs)} runs "
                 f"of the generality grid; {os.cpu_count()}-CPU box, load average {loadavg():.1f} after; wall "

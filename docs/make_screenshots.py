@@ -1,4 +1,5 @@
-"""Regenerate screenshots/: the app mid-run ("Bring me a coke") and the teach flow, SVG + PNG.
+"""Regenerate screenshots/: the app mid-run ("Bring me a coke"), the teach flow and a second
+coke after the only can was handed over, SVG + PNG.
 
     .venv/bin/python docs/make_screenshots.py [--out screenshots] [--size 160x48]
 
@@ -88,6 +89,26 @@ async def mid_run(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     return shots
 
 
+async def second_coke(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    """The house between commands: the only can was handed over, a second coke is refused and
+    the robot says where the first went; the World pane shows it."""
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        await until(pilot, lambda: app.session is not None)
+        app.chat.input.cursor_blink = False
+        await say(app, "Bring me a coke")
+        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await say(app, "A can of coke is also O.K.")
+        await until(pilot, lambda: not app.running)
+        await app.workers.wait_for_complete()
+        await say(app, "Bring me a coke")
+        await until(pilot, lambda: not app.running)
+        await app.workers.wait_for_complete()
+        await pilot.pause(0.3)
+        return [Path(app.save_screenshot(f"second-coke-{size[0]}x{size[1]}.svg", str(out)))]
+
+
 async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
@@ -115,13 +136,14 @@ async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(REPO / "screenshots"))
-    parser.add_argument("--size", action="append", help="COLSxROWS (default 160x48 and 120x40)")
+    parser.add_argument("--size", action="append",
+                        help="COLSxROWS (default 160x48, 120x40 and 80x24, the compact layout)")
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    sizes = [tuple(int(v) for v in s.split("x")) for s in (args.size or ["160x48", "120x40"])]
+    sizes = [tuple(int(v) for v in s.split("x")) for s in (args.size or ["160x48", "120x40", "80x24"])]
     for size in sizes:
-        for flow in (mid_run, teach):
+        for flow in (mid_run, teach, second_coke):
             with tempfile.TemporaryDirectory() as tmp:
                 cases = Path(tmp) / "cases"
                 shutil.copytree(REPO / "cases", cases)

@@ -169,7 +169,7 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
     object, the room, the door, or a person it must reach. None when everything is there."""
     if query.person and query.person not in household:
         return ("refuse-person-not-in-the-household",
-                f"I do not know a {query.person.replace('_', ' ')} in this household "
+                f"I know no {query.person.replace('_', ' ')} in this household "
                 f"({', '.join(sorted(household))})")
     kinds = {o.kind for o in world.objects}
     acted_on = {st.target for st in case.subtasks} - {case.obj}  # "water the plants": a place

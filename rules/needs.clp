@@ -120,3 +120,32 @@
   =>
   (assert (decision (model "needs") (rule "stop-vacuuming-when-user-declines") (kind "refuse")
     (change "the user decided not to vacuum at night"))))
+
+;;; Common sense: a door already as the command wants it needs no trip ("open the kitchen
+;;; door" when it is open). The door is the one the command names (its id, else the only door of
+;;; that room).
+(defrule refuse-door-already-as-asked
+  (declare (salience 40))
+  (query (category ?c&"OpeningDoor"|"ClosingDoor") (target ?t&~""))
+  (door (id ?d) (room-a ?a) (room-b ?b) (open ?open))
+  (test (or (eq ?d ?t) (and (or (eq ?a ?t) (eq ?b ?t))
+                            (not (any-factp ((?o door)) (and (neq ?o:id ?d) (or (eq ?o:room-a ?t) (eq ?o:room-b ?t))))))))
+  (test (eq ?open (if (eq ?c "OpeningDoor") then TRUE else FALSE)))
+  (not (decision (rule "refuse-door-already-as-asked")))
+  =>
+  (bind ?state (if (eq ?c "OpeningDoor") then "open" else "closed"))
+  (assert (decision (model "needs") (rule "refuse-door-already-as-asked") (kind "refuse")
+    (change (str-cat "the " ?d " door is already " ?state ": there is nothing to do"))
+    (why (str-cat "the world model has the " ?d " door " ?state)) (priority 40))))
+
+;;; Guiding the speaker to the room they are in: say so rather than walk them round.
+(defrule refuse-guiding-to-where-the-person-is
+  (declare (salience 40))
+  (query (category "Guiding") (target ?t&~"") (person ?p))
+  (context (user ?u) (location ?here))
+  (test (eq ?t (if (eq ?p "") then ?here else "?")))
+  (not (decision (rule "refuse-guiding-to-where-the-person-is")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-guiding-to-where-the-person-is") (kind "refuse")
+    (change (str-cat "you are already in the " ?t))
+    (why "the speaker is in the room they asked to be taken to") (priority 40))))

@@ -268,7 +268,9 @@ def test_a_closed_door_on_the_way_inserts_open_door(models: CognitiveModels) -> 
     d = only(start, "insert-open-door-for-closed-door")
     assert (d.model, d.kind) == ("task", "insert-subtask")
     assert dict(d.args) == {"before": "5", "name": "Open_door", "target": "door:bedroom_door",
-                            "obj": ""}
+                            "obj": "", "actions": "InvokePathPlanner=door:bedroom_door;"
+                            "Navigation=door:bedroom_door;CheckDoorState=;InvokeArmMotionPlanner="
+                            "door:bedroom_door;SwingDoor=open;StowArm="}  # it drives to the door first
 
 
 def test_open_doors_insert_nothing(models: CognitiveModels) -> None:
@@ -471,3 +473,16 @@ def test_a_plan_without_a_state_adopts_the_perceived_one_without_asking(models: 
     assert "typed-grasp-for-two-grippers" in rules(grasp)  # the shape is known now: GraspCylinder
 
 
+
+
+def test_a_route_across_three_doors_opens_the_closed_one_on_it(models: CognitiveModels) -> None:
+    """Routes come from engine/reuse/routes.py as facts: any number of doors, not two hops."""
+    rooms = ("hall", "study", "bedroom", "kitchen", "living_room")
+    world = WorldFacts(
+        rooms=rooms, objects=(ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen", 0.35),),
+        doors=(DoorFact("d1", ("living_room", "hall"), True), DoorFact("d2", ("hall", "study"), True),
+               DoorFact("d3", ("study", "bedroom"), False), DoorFact("d4", ("kitchen", "living_room"), True)),
+        people={"son": "bedroom"}, robot_room="living_room")
+    start = models.start(coke_query(), fig2_case(), world)
+    d = only(start, "insert-open-door-for-closed-door")
+    assert dict(d.args)["target"] == "door:d3" and dict(d.args)["before"] == "5"

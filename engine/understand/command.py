@@ -87,6 +87,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
+    if not person and task.name == "Carrying":
+        person = _unknown_recipient(mentions, notes)  # "bring the book to uncle bob"
     target, destination = _places(mentions, task)
     return Query(
         text=clean,
@@ -347,3 +349,22 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
             last = m.end()
     parts.append(text[last:].strip(" ,;"))
     return [p for p in parts if p]
+
+
+def _unknown_recipient(mentions: list[_Mention], notes: list[str]) -> str:
+    """Words the lexicon does not know right after "to" name a person the robot does not know:
+    they are kept as said (and then refused) rather than dropped for the speaker."""
+    for i, m in enumerate(mentions):
+        if m.sense("prep:destination") is None:
+            continue
+        words = []
+        for nxt in mentions[i + 1:]:
+            if nxt.senses or not nxt.text.isalpha():
+                if words or not nxt.sense("fillers"):
+                    break
+                continue
+            words.append(nxt.text)
+        if words:
+            notes.append(f"{' '.join(words)!r} is not a person I know")
+            return "_".join(words[:3])
+    return ""
