@@ -364,8 +364,9 @@ class IdroApp(App[int]):
         self._command_in_teach = None
         if reading.polarity == "yes":
             self._after_run = command
-            self.chat.add("note", f"teaching stopped: the {len(self.interaction.steps)} steps typed "
-                                  f"are dropped; then {command!r}")
+            n = len(self.interaction.steps)
+            self.chat.add("note", f"teaching stopped: the {n} step{'s' if n != 1 else ''} typed "
+                                  f"{'are' if n != 1 else 'is'} dropped; then {command!r}")
             self.interaction.abort()
         else:
             self.interaction.add_step(command)
@@ -623,7 +624,7 @@ class IdroApp(App[int]):
         if isinstance(self.interaction.pending, DemonstrationWanted):
             n = len(self.interaction.steps)
             self.chat.add("note", f"teaching cancelled: the {n} step{'s' if n != 1 else ''} typed "
-                                  "are dropped; nothing is learned")
+                                  f"{'are' if n != 1 else 'is'} dropped; nothing is learned")
         else:
             self.chat.add("note", "stopping: the robot stops, puts down what it holds, stows its arm")
         if self.session is not None:

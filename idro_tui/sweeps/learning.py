@@ -20,6 +20,7 @@ import random
 import statistics
 import textwrap
 import time
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -45,7 +46,11 @@ VARIANTS: dict[str, Learning] = {
     "no retain": Learning(retain=False),
     "no preferences": Learning(preferences=False),
     "replay": Learning(adapt=False),
+    # not one of the issue's ablations: both learning switches off, to show what each covers for
+    # the other (a substitution accepted once is in the retained case AND in the preferences)
+    "no retain, no preferences": Learning(retain=False, preferences=False),
 }
+ABLATIONS = ("no retain", "no preferences", "replay")  # the targets are judged on these
 MAX_NEW_CASES = 25  # target: at most this many cases added over the whole sequence
 
 
@@ -109,10 +114,7 @@ def _taught_world(grid: Grid, speaker: str, room: str) -> dict[str, Any]:
     return {"base": "default", "people": {speaker: {"room": room, "position": [x, y], "yaw": yaw}}}
 
 
-_HABIT_KEYS = ("category", "obj", "door", "room", "person", "speaker", "location")
-
-
-def _as_spec(grid: Grid, c: Mapping[str, str], rng: random.Random, index: int = 0) -> RunSpec:
+def _as_spec(grid: Grid, c: Mapping[str, str], rng: random.Random) -> RunSpec:
     """A grid candidate as a run (generality.draw_runs' rules: where a named person stands, the
     named door closed when opening it is the task)."""
     cat = grid.categories[c["category"]]
@@ -121,7 +123,7 @@ def _as_spec(grid: Grid, c: Mapping[str, str], rng: random.Random, index: int = 
         person_room = rng.choice([r for r in grid.rooms
                                   if not (cat.get("away_from_room") and r == c.get("room"))])
     closed = (c["door"],) if cat.get("closed_door") and c.get("door") else ()
-    return RunSpec(index, c["category"], c["template"], c["text"], c["speaker"], c["location"], c["time"],
+    return RunSpec(0, c["category"], c["template"], c["text"], c["speaker"], c["location"], c["time"],
                    obj=c.get("obj", ""), door=c.get("door", ""), room=c.get("room", ""),
                    person=c.get("person", ""), person_room=person_room, closed_doors=closed,
                    answers=grid.answers)
@@ -276,6 +278,8 @@ def _not_as_asked(command: Command, events: Sequence[ev.Event], grid: Grid) -> l
         out.append(f"went to no {s.room}")
     if s.person and s.person not in acted:
         out.append(f"reached no {s.person}")
+    if not s.person and s.category in ("Carrying", "Guiding") and not {"user", s.speaker} & acted:
+        out.append(f"served another than the speaker ({s.speaker})")
     return out
 
 
@@ -501,7 +505,7 @@ def targets(runs: Mapping[str, VariantRun]) -> dict[str, Any]:
     burden_full = _burden(full.steps)
     abl = {}
     for name, run in runs.items():
-        if name == "full":
+        if name not in ABLATIONS:
             continue
         ok = sum(s.ending == "success" for s in run.steps)
         burden = _burden(run.steps)
@@ -521,10 +525,31 @@ def _cell(v: float | None, fmt: str = ".2f") -> str:
     return "-" if v is None else format(v, fmt)
 
 
+def full_table(steps: Sequence[Step]) -> str:
+    """The full system per block of ten, one figure per column."""
+    rows = ["| commands | successes | questions | demonstrations | cases after | mean distance |",
+            "|---|---|---|---|---|---|"]
+    rows += [f"| {b.first}–{b.last} | {b.successes} | {b.questions} | {b.demonstrations} | {b.cases} | "
+             f"{_cell(b.distance, '.3f')} |" for b in blocks(steps)]
+    return "\n".join(rows)
+
+
+def asked(steps: Sequence[Step]) -> str:
+    """The questions by the rule or action that asked them, in each half."""
+    mid = len(steps) // 2
+    parts = []
+    for label, part in (("1–50", steps[:mid]), ("51–100", steps[mid:])):
+        c = Counter(r for s in part for r in s.asked_by)
+        d = sum(s.demonstrations for s in part)
+        what = ", ".join(f"{r} {n}" for r, n in c.most_common()) or "none"
+        parts.append(f"{label}: {what}; demonstrations {d}")
+    return "; ".join(parts)
+
+
 def block_table(runs: Mapping[str, VariantRun]) -> str:
     """Per block of ten: successes / questions / demonstrations / cases / distance, per variant."""
     names = list(runs)
-    head = "| commands | " + " | ".join(f"{n}: ok q d cases dist" for n in names) + " |"
+    head = "| commands | " + " | ".join(names) + " |"
     sep = "|---|" + "|".join("---" for _ in names) + "|"
     per = {n: blocks(runs[n].steps) for n in names}
     rows = []
@@ -537,7 +562,8 @@ def block_table(runs: Mapping[str, VariantRun]) -> str:
                 continue
             b = per[n][i]
             label = label or f"{b.first}–{b.last}"
-            cells.append(f"{b.successes} {b.questions} {b.demonstrations} {b.cases} {_cell(b.distance)}")
+            cells.append(f"{b.successes} · {b.questions} · {b.demonstrations} · {b.cases} · "
+                         f"{_cell(b.distance)}")
         rows.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join([head, sep, *rows])
 
@@ -570,7 +596,8 @@ def plot(runs: Mapping[str, VariantRun], path: Path) -> None:
               (axes[1][0], "cases in the case base", lambda b: b.cases),
               (axes[1][1], "mean distance of the chosen case", lambda b: b.distance))
     styles = {"full": ("black", "-", "o"), "no retain": ("tab:blue", "--", "s"),
-              "no preferences": ("tab:green", "-.", "^"), "replay": ("tab:red", ":", "v")}
+              "no preferences": ("tab:green", "-.", "^"), "replay": ("tab:red", ":", "v"),
+              "no retain, no preferences": ("tab:gray", "--", "x")}
     for name, run in runs.items():
         bs = blocks(run.steps)
         xs = [b.last for b in bs]
@@ -594,9 +621,13 @@ def plot(runs: Mapping[str, VariantRun], path: Path) -> None:
 
 def report(runs: Mapping[str, VariantRun], seed: int, wall_s: float) -> str:
     t = targets(runs)
-    lines = [f"Learning curve: seed {seed}, {wall_s:.0f} s wall", "", summary_table(runs), "",
-             "Per block of ten (ok = successes, q = questions, d = demonstrations, cases after the "
-             "block, mean distance of the chosen case):", "", block_table(runs), ""]
+    full = runs.get("full")
+    lines = [f"Learning curve: seed {seed}, {wall_s:.0f} s wall", "", summary_table(runs), ""]
+    if full is not None:
+        lines += ["Full system per block:", "", full_table(full.steps), "",
+                  f"Full system, questions by rule: {asked(full.steps)}", ""]
+    lines += ["Per block of ten (successes, questions, demonstrations, cases after the block, mean "
+              "distance of the chosen case):", "", block_table(runs), ""]
     lines += _target_lines(t)
     for name, run in runs.items():
         if run.error:
@@ -647,7 +678,12 @@ def write_docs(runs: Mapping[str, VariantRun], seed: int, wall_s: float, command
              "performed case, `no preferences` learns no user preference, `replay` reuses the nearest "
              "case as it is (no role binding, no cognitive models).")
     body = [SECTION, "", textwrap.fill(intro, 96), "", textwrap.fill(rules, 96), "",
-            summary_table(runs), "", "Per block of ten (ok = successes, q = questions, d = demonstrations, "
-            "cases after the block, mean distance of the chosen case):", "", block_table(runs), "",
-            *_target_lines(targets(runs)), "", f"![learning curve]({png.name})"]
+            summary_table(runs), ""]
+    if full is not None:
+        body += ["The full system per block of ten:", "", full_table(full.steps), "",
+                 textwrap.fill(f"Its questions by the rule or action that asked them: "
+                               f"{asked(full.steps)}.", 96), ""]
+    body += ["Every variant per block of ten (successes, questions, demonstrations, cases after the "
+             "block, mean distance of the chosen case):", "", block_table(runs), "",
+             *_target_lines(targets(runs)), "", f"![learning curve]({png.name})"]
     replace_section(path, SECTION, body)
