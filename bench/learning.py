@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/learning.py [--seed 1] [--commands 100] [--variants full,replay]
                                        [--workers N | --scheduler ADDRESS] [--timeout 90]
-                                       [--jsonl FILE] [--write-docs]
+                                       [--jsonl FILE | --from FILE] [--write-docs]
 
 A seeded sequence of household commands (idro_tui/sweeps/learning.yaml: generality-grid
 commands, the household's habits among them, and tasks no shipped case covers, each with its
@@ -30,7 +30,14 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
-from idro_tui.sweeps.learning import VARIANTS, campaign, report, targets, write_docs  # noqa: E402
+from idro_tui.sweeps.learning import (  # noqa: E402
+    VARIANTS,
+    VariantRun,
+    campaign,
+    report,
+    targets,
+    write_docs,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "benchmarks.md"
@@ -48,6 +55,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="local Dask worker processes (default: one per variant; 0 = this process)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask cluster (tcp://HOST:8786)")
     p.add_argument("--jsonl", metavar="FILE", help="write one JSON object per variant into FILE")
+    p.add_argument("--from", dest="source", metavar="FILE",
+                   help="report (and --write-docs) the runs a --jsonl FILE holds instead of running")
     p.add_argument("--write-docs", action="store_true",
                    help="replace the '## Learning curve' section of docs/benchmarks.md and draw the plot")
     args = p.parse_args(argv)
@@ -56,22 +65,32 @@ def main(argv: Sequence[str] | None = None) -> int:
     if unknown:
         p.error(f"unknown variants {unknown}; known: {', '.join(VARIANTS)}")
     workers = len(variants) if args.workers is None else args.workers
-    t0 = time.perf_counter()
-    runs = campaign(args.seed, commands=args.commands, variants=variants, workers=workers,
-                    timeout_s=args.timeout, scheduler=args.scheduler)
-    wall = time.perf_counter() - t0
+    where = (f"the Dask scheduler at {args.scheduler}" if args.scheduler else
+             "this process, one after another" if workers == 0 else
+             f"a local Dask cluster of {min(workers, len(variants))} worker processes")
+    if args.source:
+        rows = [json.loads(line) for line in Path(args.source).read_text(encoding="utf-8").splitlines()]
+        runs = {r["variant"]: VariantRun.from_json(r) for r in rows}
+        sweep = rows[0].get("sweep") or {}
+        wall = float(sweep.get("wall_s", max(r.wall_s for r in runs.values())))
+        where, load = str(sweep.get("where", where)), sweep.get("load")
+    else:
+        t0 = time.perf_counter()
+        runs = campaign(args.seed, commands=args.commands, variants=variants, workers=workers,
+                        timeout_s=args.timeout, scheduler=args.scheduler)
+        wall = time.perf_counter() - t0
+        load = os.getloadavg()[0]
     print(report(runs, args.seed, wall))
     if args.jsonl:
         with open(args.jsonl, "w", encoding="utf-8") as f:
             for run in runs.values():
-                f.write(json.dumps(asdict(run), ensure_ascii=False) + "\n")
+                row = asdict(run) | {"sweep": {"wall_s": wall, "where": where, "seed": args.seed,
+                                            "load": load}}
+                f.write(json.dumps(row, ensure_ascii=False) + "\n")
     if args.write_docs:
         command = f"python bench/learning.py --seed {args.seed}" + (
             f" --commands {args.commands}" if args.commands != 100 else "")
-        where = (f"the Dask scheduler at {args.scheduler}" if args.scheduler else
-                 "this process, one after another" if workers == 0 else
-                 f"a local Dask cluster of {min(workers, len(variants))} worker processes")
-        write_docs(runs, args.seed, wall, command, DOCS, PNG, where)
+        write_docs(runs, args.seed, wall, command, DOCS, PNG, where, load)
     return 0 if targets(runs).get("met") and all(not r.error for r in runs.values()) else 1
 
 

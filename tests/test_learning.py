@@ -100,7 +100,7 @@ def test_each_ablation_switch_takes_effect(robot, tmp_path: Path) -> None:
     assert no_retain[0].questions and not no_retain[1].questions  # the preference was learned
 
     no_prefs, _ = run_sequence(robot, [COKE, COKE], tmp_path / "b",
-                               VARIANTS["no retain, no preferences"])
+                               VARIANTS["no retain + no preferences"])
     assert no_prefs[0].questions and no_prefs[1].questions  # nothing learned: asked again
     assert not (tmp_path / "b" / "preferences.yaml").exists()
 

@@ -68,8 +68,8 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     speaker = query.context.user
     if person == speaker:
         person = SPEAKER
-    if query.task_category == "Guiding" and not person:
-        person = SPEAKER  # "guide me to the kitchen"
+    if query.task_category in ("Guiding", "Carrying") and not person:
+        person = SPEAKER  # "guide me to the kitchen", "I'd like a coke": the speaker
     destination = query.destination if query.destination and query.destination not in world.rooms \
         and not query.destination.startswith("door") else ""
     place = query.target if query.target in world.rooms else ""  # a room; a table is a destination

@@ -247,6 +247,8 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
             source = source or canon
     if task.destination_template:
         destination = task.destination_template.format(room=room).rstrip(":") if room else "door"
+        if room:  # "shut the door to the kitchen": the kitchen's door, whichever preposition
+            return room, destination
     target = destination if task.target == "destination" and not task.destination_template else source
     return target or (source if task.target == "destination" else ""), destination
 

@@ -16,6 +16,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import dask
 from distributed import Client, LocalCluster, as_completed, get_worker
 from distributed.diagnostics.plugin import WorkerPlugin
 
@@ -27,6 +28,15 @@ from .runner import Job, WorkerState
 PLUGIN = "idro-sweep"  # + the sweep's token: two sweeps on one cluster keep their own state
 RETRIES = 2  # a run whose task raised (not its engine: the worker's own setup) runs again elsewhere
 CONNECT_S = 30.0  # how long to wait for an existing scheduler and its first worker
+# A local cluster shares the sweep's CPUs, so its housekeeping is kept light: each run is one
+# long task, placed by the scheduler's queue, so neither the per-worker statistical profiler
+# (a sample every 10 ms) nor work stealing pays its way, and the monitors need not poll 10x a second.
+LOCAL_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.scheduler.work-stealing": False,
+    "distributed.admin.system-monitor.interval": "2s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
 
 
 class SweepPlugin(WorkerPlugin):
@@ -61,8 +71,9 @@ class DaskPool:
     def __init__(self, scheduler: str | None, workers: int, cases: Mapping[str, bytes] | None) -> None:
         self.cluster: LocalCluster | None = None
         if scheduler is None:
-            self.cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
-                                        dashboard_address=":0", silence_logs=logging.ERROR)  # any free port
+            with dask.config.set(LOCAL_CONFIG):  # read as the scheduler and the workers start
+                self.cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
+                                            dashboard_address=":0", silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         else:
             logging.getLogger("distributed").setLevel(logging.ERROR)

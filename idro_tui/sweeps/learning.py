@@ -8,9 +8,10 @@ and the learned preferences stay: that is what learns. A householder answers as 
 ("yes" to a confirmation or "is a can O.K.?", the demonstration when asked to be taught).
 
 Per block of ten commands: successes, questions, demonstrations, the case base's size and the
-chosen case's distance. Four variants on the same sequence (the engine's `Learning` switches):
-the full system, no retain, no preference learning, and the nearest case replayed without the
-cognitive models. Each variant is one sweep job (runner.py), so the four run side by side.
+chosen case's distance. The variants run the same sequence (the engine's `Learning` switches):
+the full system, the issue's three ablations (no retain, no preference learning, the nearest case
+replayed without the cognitive models) and, to show what retain and preferences cover for each
+other, both of those off. Each variant is one sweep job (runner.py), so they run side by side.
 bench/learning.py is the command line.
 """
 from __future__ import annotations
@@ -33,7 +34,7 @@ from engine.session import Learning, Session
 from engine.understand.query import Context
 
 from .generality import Grid, RunSpec, _candidates, _misreadings, draw_runs, load_grid
-from .pool import GRACE_S, loadavg, replace_section, run_bounded
+from .pool import GRACE_S, replace_section, run_bounded
 from .results import Ran, Result, ResultsFile, Tally
 from .runner import Runner
 
@@ -48,7 +49,7 @@ VARIANTS: dict[str, Learning] = {
     "replay": Learning(adapt=False),
     # not one of the issue's ablations: both learning switches off, to show what each covers for
     # the other (a substitution accepted once is in the retained case AND in the preferences)
-    "no retain, no preferences": Learning(retain=False, preferences=False),
+    "no retain + no preferences": Learning(retain=False, preferences=False),
 }
 ABLATIONS = ("no retain", "no preferences", "replay")  # the targets are judged on these
 MAX_NEW_CASES = 25  # target: at most this many cases added over the whole sequence
@@ -420,6 +421,11 @@ class VariantRun:
     wall_s: float = 0.0
     error: str = ""
 
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> VariantRun:
+        return cls(data["variant"], int(data["seed_cases"]), [Step(**s) for s in data["steps"]],
+                   float(data.get("wall_s", 0.0)), str(data.get("error", "")))
+
 
 def campaign(seed: int, *, commands: int = 100, variants: Sequence[str] = tuple(VARIANTS),
              workers: int | None = None, timeout_s: float = 90.0, scheduler: str | None = None,
@@ -569,18 +575,20 @@ def block_table(runs: Mapping[str, VariantRun]) -> str:
 
 
 def summary_table(runs: Mapping[str, VariantRun]) -> str:
-    head = ("| variant | successes 1–50 | 51–100 | questions 1–50 | 51–100 | demos 1–50 | 51–100 | "
-            "(q+d)/cmd 1–50 | 51–100 | new cases | updates | mean distance |")
-    sep = "|" + "---|" * 13
-    rows = []
+    cols = ("variant", "successes 1–50", "51–100", "questions 1–50", "51–100", "demos 1–50", "51–100",
+            "(q+d)/cmd 1–50", "51–100", "refused", "wrong", "new cases", "updates", "mean distance")
+    rows = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for name, run in runs.items():
         a, b = halves(run.steps)
         dists = [s.distance for s in run.steps if s.distance is not None]
-        rows.append(f"| {name} | {a.successes} | {b.successes} | {a.questions} | {b.questions} | "
-                    f"{a.demonstrations} | {b.demonstrations} | {a.burden:.2f} | {b.burden:.2f} | "
-                    f"{new_cases(run)} | {sum(s.retained == 'updated' for s in run.steps)} | "
-                    f"{_cell(statistics.fmean(dists) if dists else None, '.3f')} |")
-    return "\n".join([head, sep, *rows])
+        cells = [name, a.successes, b.successes, a.questions, b.questions, a.demonstrations,
+                 b.demonstrations, f"{a.burden:.2f}", f"{b.burden:.2f}",
+                 sum(s.ending == "refused" for s in run.steps),
+                 sum(s.ending in ("wrong", "misread") for s in run.steps), new_cases(run),
+                 sum(s.retained == "updated" for s in run.steps),
+                 _cell(statistics.fmean(dists) if dists else None, ".3f")]
+        rows.append("| " + " | ".join(map(str, cells)) + " |")
+    return "\n".join(rows)
 
 
 def plot(runs: Mapping[str, VariantRun], path: Path) -> None:
@@ -597,7 +605,7 @@ def plot(runs: Mapping[str, VariantRun], path: Path) -> None:
               (axes[1][1], "mean distance of the chosen case", lambda b: b.distance))
     styles = {"full": ("black", "-", "o"), "no retain": ("tab:blue", "--", "s"),
               "no preferences": ("tab:green", "-.", "^"), "replay": ("tab:red", ":", "v"),
-              "no retain, no preferences": ("tab:gray", "--", "x")}
+              "no retain + no preferences": ("tab:gray", "--", "x")}
     for name, run in runs.items():
         bs = blocks(run.steps)
         xs = [b.last for b in bs]
@@ -658,25 +666,34 @@ def _target_lines(t: Mapping[str, Any]) -> list[str]:
 
 
 def write_docs(runs: Mapping[str, VariantRun], seed: int, wall_s: float, command: str, path: Path,
-               png: Path, where: str) -> None:
+               png: Path, where: str, load_avg: float | None = None) -> None:
     """Replace (or append) the learning section of `path` (a benchmarks.md) and draw `png`."""
     plot(runs, png)
     full = runs.get("full")
     n = len(full.steps) if full else 0
     taught = sorted({s.taught for s in full.steps if s.taught}) if full else []
-    intro = (f"`{command}` ({n} commands, seed {seed}, {wall_s / 60:.1f} min wall; the four variants "
-             f"ran side by side in {where} on a {os.cpu_count()}-CPU box, load average {loadavg():.1f}).")
+    load = f", load average {load_avg:.1f}" if load_avg is not None else ""
+    intro = (f"`{command}` ({n} commands, seed {seed}, {wall_s / 60:.1f} min wall; the {len(runs)} variants "
+             f"ran side by side in {where} on a {os.cpu_count()}-CPU box{load}).")
+    plan = load_plan()
     rules = ("The commands run in order on one session and one case base, a fresh copy of the shipped "
-             f"cases ({full.seed_cases if full else '?'}): most are drawn from the generality grid "
-             "(mixed speakers, rooms, times, objects, phrasings), and "
-             f"{len(taught)} name tasks no shipped case covers ({', '.join(taught)}; "
-             "`idro_tui/sweeps/learning.yaml` holds their phrasings and demonstrations). Before each "
+             f"cases ({full.seed_cases if full else '?'}). {n - sum(t.commands for t in plan.taught)} come "
+             f"from the generality grid (mixed speakers, rooms, times, objects, phrasings): "
+             f"{round(100 * plan.habit_share)}% of them are the household's {plan.habits} habits (a grid "
+             "run -- task, object or place, speaker, room -- said again in a fresh phrasing at a fresh "
+             "time; one pinned: the son's coke of Fig. 7), the rest one-off grid draws. "
+             f"{sum(t.commands for t in plan.taught)} name {len(taught)} tasks no shipped case covers "
+             f"({', '.join(taught)}), first said before command {plan.teach_before}; "
+             "`idro_tui/sweeps/learning.yaml` holds their phrasings and demonstrations. Before each "
              "command the world is reset and the speaker, room and time change; the case base and the "
              "learned preferences stay. The householder answers \"yes\" to a question and gives the "
-             "demonstration when asked to be taught. Questions exclude the request for a demonstration, "
-             "which is counted as a demonstration. Variants: `no retain` keeps and updates no "
-             "performed case, `no preferences` learns no user preference, `replay` reuses the nearest "
-             "case as it is (no role binding, no cognitive models).")
+             "demonstration whenever asked to be taught. A success is a run that ends in success having "
+             "acted on what the command names (the object, door, room, person; the speaker for \"me\"): "
+             "one that did something else is `wrong`. Questions exclude the request for a demonstration, "
+             "counted as a demonstration. Variants: `no retain` keeps and updates no performed case, "
+             "`no preferences` learns no user preference, `replay` reuses the nearest case as it is "
+             "(no role binding, no cognitive models); `no retain + no preferences` is not one of the "
+             "three ablations: it shows what the two cover for each other.")
     body = [SECTION, "", textwrap.fill(intro, 96), "", textwrap.fill(rules, 96), "",
             summary_table(runs), ""]
     if full is not None:

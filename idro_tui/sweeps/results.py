@@ -48,7 +48,7 @@ class Result:
     reason: str = ""
     questions: list[str] = field(default_factory=list)  # the robot's questions, in order
     timed_out: bool = False
-    timings: dict[str, float] = field(default_factory=dict)  # wall_s, sim_s, setup_s
+    timings: dict[str, float] = field(default_factory=dict)  # wall_s, cpu_s, sim_s, setup_s
     worker: str = ""  # the Dask worker's address ("local" in this process)
     pid: int = 0
     detail: dict[str, Any] = field(default_factory=dict)

@@ -122,20 +122,20 @@ class WorkerState:
         workdir = self.root / f"run-{self.count:05d}"
         workdir.mkdir()
         tally = Tally()
-        t0 = time.perf_counter()
+        t0, cpu0 = time.perf_counter(), time.process_time()
         try:
             ran = job.run(self.robot, self._cases_for(job, workdir), tally)
         except Exception:  # a campaign's own bug: reported as the run's result, not retried
             tb = traceback.format_exc()
             ran = Ran("exception", reason=tb.strip().splitlines()[-1], detail={"error": tb})
         finally:
-            wall = time.perf_counter() - t0
+            wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
             shutil.rmtree(workdir, ignore_errors=True)
         if ran.stuck:  # its sim thread is busy for good: leave it behind
             self.robot = _new_robot()
         return Result(job.key, job.sweep, job.scenario, job.group, job.seed, job.index, ran.ending,
                       ran.outcome, ran.reason, tally.questions, ran.timed_out,
-                      {"wall_s": round(wall, 3), "sim_s": round(tally.sim_s, 3),
+                      {"wall_s": round(wall, 3), "cpu_s": round(cpu, 3), "sim_s": round(tally.sim_s, 3),
                        "setup_s": round(setup_s, 3)},
                       self.address, os.getpid(), ran.detail)
 
