@@ -1,6 +1,6 @@
 """Sweep throughput (issue 15): the same runs one after another, then on a local Dask cluster.
 
-    .venv/bin/python bench/sweep.py [--runs 40] [--seed 1] [--workers 1,2] [--write-docs]
+    .venv/bin/python bench/sweep.py [--runs 40] [--seed 1] [--workers 1,2] [--repeat 3] [--write-docs]
 
 The runs are the first --runs of the generality grid (idro_tui/sweeps/generality.py, seed
 --seed), each a fresh Session and case base over its worker's SimRobot. "One after another" is
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import sys
 import time
 from collections.abc import Sequence
@@ -48,48 +49,62 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--runs", type=int, default=40)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--workers", default="1,2", help="local cluster sizes to measure, after one after another")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="measure every configuration this many times, interleaved; report the medians "
+                        "(a shared box's neighbours come and go)")
     p.add_argument("--write-docs", action="store_true",
                    help=f"replace the '{SECTION}' section of docs/benchmarks.md with these figures")
     args = p.parse_args(argv)
     jobs = generality.jobs(args.runs, args.seed)
-    rows: list[tuple[str, int, float, float]] = []
+    configs = [0] + [int(w) for w in args.workers.split(",") if w.strip()]
+    walls: dict[int, list[float]] = {w: [] for w in configs}
+    ups: dict[int, list[float]] = {w: [] for w in configs}
+    loads: list[float] = []
     base: dict[str, tuple] | None = None
     same = True
-    for workers in [0] + [int(w) for w in args.workers.split(",") if w.strip()]:
-        wall, up, endings = measure(jobs, workers)
-        label = "one after another (this process)" if workers == 0 else \
-            f"local Dask cluster, {workers} workers"
-        rows.append((label, workers, wall, up))
-        print(f"{label}: {len(jobs)} runs in {wall:.1f} s ({60 * len(jobs) / wall:.1f} runs/min; "
-              f"start-up {up:.1f} s, {60 * len(jobs) / (wall - up):.1f} runs/min after it)", flush=True)
-        if base is None:
-            base = endings
-        elif endings != base:
-            same = False
-            print(f"  results differ from one after another: "
-                  f"{sorted(k for k in base if endings.get(k) != base[k])}")
-    seq = rows[0][2]
-    two = next((r for r in rows if r[1] == 2), None)
-    speedup = seq / two[2] if two else float("nan")
-    met = same and two is not None and speedup >= TARGET
+    for rep in range(max(1, args.repeat)):
+        for workers in configs:
+            wall, up, endings = measure(jobs, workers)
+            walls[workers].append(wall)
+            ups[workers].append(up)
+            loads.append(loadavg())
+            print(f"[{rep + 1}] {label(workers)}: {len(jobs)} runs in {wall:.1f} s ({60 * len(jobs) / wall:.1f} "
+                  f"runs/min; start-up {up:.1f} s; load {loads[-1]:.1f})", flush=True)
+            if base is None:
+                base = endings
+            elif endings != base:
+                same = False
+                differ = sorted(k for k in base if endings.get(k) != base[k])
+                print(f"  results differ from the first: {differ}")
+    med = {w: statistics.median(v) for w, v in walls.items()}
+    seq = med[0]
+    speedup = seq / med[2] if 2 in med else float("nan")
+    met = same and 2 in med and speedup >= TARGET
+    print(f"medians of {max(1, args.repeat)}: " + "; ".join(f"{label(w)} {med[w]:.1f} s" for w in configs))
     print(f"two workers vs one after another: {speedup:.2f}x (target {TARGET}x); "
           f"results identical run by run: {same}; target {'met' if met else 'NOT met'}")
     if args.write_docs:
-        table = ["| how | runs | wall | runs/min | speed-up | start-up | runs/min after start-up |",
+        table = ["| how | runs | wall (median) | runs/min | speed-up | start-up | walls measured |",
                  "|---|---|---|---|---|---|---|"]
-        table += [f"| {label} | {len(jobs)} | {wall:.1f} s | {60 * len(jobs) / wall:.1f} | "
-                  f"{seq / wall:.2f}× | {up:.1f} s | {60 * len(jobs) / (wall - up):.1f} |"
-                  for label, _, wall, up in rows]
+        table += [f"| {label(w)} | {len(jobs)} | {med[w]:.1f} s | {60 * len(jobs) / med[w]:.1f} | "
+                  f"{seq / med[w]:.2f}× | {statistics.median(ups[w]):.1f} s | "
+                  f"{', '.join(f'{x:.1f}' for x in walls[w])} |" for w in configs]
         body = [SECTION, "",
-                f"`python bench/sweep.py --runs {args.runs} --seed {args.seed}` (the first {len(jobs)} runs "
-                f"of the generality grid; {os.cpu_count()}-CPU box, load average {loadavg():.1f} after; wall "
-                "from the runner's start to the last result, the cluster's start-up included).", "",
+                f"`python bench/sweep.py --runs {args.runs} --seed {args.seed} --repeat {args.repeat}` (the "
+                f"first {len(jobs)} runs of the generality grid; every configuration measured {args.repeat}× "
+                f"interleaved, medians shown; {os.cpu_count()}-CPU box shared with other sessions, load "
+                f"average {min(loads):.1f}–{max(loads):.1f} after each measurement; wall from the runner's "
+                "start to the last result, the cluster's start-up included).", "",
                 *table, "",
                 f"Two workers: **{speedup:.2f}×** one after another (target {TARGET}×); the endings, "
                 f"outcomes, reasons and questions are {'identical' if same else 'NOT identical'} run by run "
-                "in every configuration."]
+                "in every configuration and repetition."]
         replace_section(DOCS, SECTION, body)
     return 0 if met else 1
+
+
+def label(workers: int) -> str:
+    return "one after another (this process)" if workers == 0 else f"local Dask cluster, {workers} workers"
 
 
 if __name__ == "__main__":

@@ -505,6 +505,11 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
     done = run_case(case, query)
     if done.outcome != "success":
         return ev.Done(done.outcome, f"{done.reason} (the taught case was not stored)")
+    learning = getattr(session, "learning", None)
+    if learning is not None and not learning.retain:  # the no-retain ablation: nothing is kept
+        session.emit(ev.Taught(case.id, tuple(steps)))
+        session.emit(ev.Retained(case.id, True, 1.0, "taught, not stored: retaining is off", None))
+        return done
     path = session.casebase.add(case)
     session.emit(ev.Taught(case.id, tuple(steps)))
     session.emit(ev.Retained(case.id, True, 1.0, "taught by demonstration", str(path)))
