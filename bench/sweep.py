@@ -68,8 +68,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             walls[workers].append(wall)
             ups[workers].append(up)
             loads.append(loadavg())
-            print(f"[{rep + 1}] {label(workers)}: {len(jobs)} runs in {wall:.1f} s ({60 * len(jobs) / wall:.1f} "
-                  f"runs/min; start-up {up:.1f} s; load {loads[-1]:.1f})", flush=True)
+            pace = 60 * len(jobs) / wall
+            print(f"[{rep + 1}] {label(workers)}: {len(jobs)} runs in {wall:.1f} s ({pace:.1f} runs/min; "
+                  f"start-up {up:.1f} s; load {loads[-1]:.1f})", flush=True)
             if base is None:
                 base = endings
             elif endings != base:
