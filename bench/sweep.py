@@ -17,6 +17,7 @@ import argparse
 import os
 import statistics
 import sys
+import textwrap
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -90,22 +91,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         table += [f"| {label(w)} | {len(jobs)} | {med[w]:.1f} s | {60 * len(jobs) / med[w]:.1f} | "
                   f"{seq / med[w]:.2f}× | {statistics.median(ups[w]):.1f} s | "
                   f"{', '.join(f'{x:.1f}' for x in walls[w])} |" for w in configs]
-        body = [SECTION, "",
+        body = [SECTION, "", textwrap.fill(
                 f"`python bench/sweep.py --runs {args.runs} --seed {args.seed} --repeat {args.repeat}` (the "
                 f"first {len(jobs)} runs of the generality grid; every configuration measured {args.repeat}× "
                 f"interleaved, medians shown; {os.cpu_count()}-CPU box shared with other sessions, load "
                 f"average {min(loads):.1f}–{max(loads):.1f} after each measurement; wall from the runner's "
-                "start to the last result, the cluster's start-up included).", "",
+                "start to the last result, the cluster's start-up included).", 96), "",
                 *table, "",
-                f"Two workers: **{speedup:.2f}×** one after another (target {TARGET}×); the endings, "
-                f"outcomes, reasons and questions are {'identical' if same else 'NOT identical'} run by run "
-                "in every configuration and repetition."]
+                textwrap.fill(f"Two workers: **{speedup:.2f}×** one after another (target {TARGET}×); the "
+                              f"endings, outcomes, reasons and questions are "
+                              f"{'identical' if same else 'NOT identical'} run by run in every configuration "
+                              "and repetition.", 96)]
         replace_section(DOCS, SECTION, body)
     return 0 if met else 1
 
 
 def label(workers: int) -> str:
-    return "one after another (this process)" if workers == 0 else f"local Dask cluster, {workers} workers"
+    if workers == 0:
+        return "one after another (this process)"
+    return f"local Dask cluster, {workers} worker{'s' if workers != 1 else ''}"
 
 
 if __name__ == "__main__":

@@ -58,7 +58,8 @@ def test_a_worker_killed_mid_run_loses_no_run_and_counts_none_twice(tmp_path):
         address = _wait(lambda: sched_file.is_file() and json.loads(sched_file.read_text() or "{}")
                         .get("address"), deadline)
         workers = {name: start("worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
-                               "--name", name, log=f"{name}.log") for name in ("w1", "w2")}
+                               "--name", name, "--local-directory", str(tmp_path / name), log=f"{name}.log")
+                   for name in ("w1", "w2")}
         with distributed.Client(address, timeout=30) as client:
             client.wait_for_workers(2, timeout=60)
             names = {a: w["name"] for a, w in client.scheduler_info()["workers"].items()}
