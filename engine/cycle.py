@@ -113,7 +113,7 @@ def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Ma
     absent = _missing(bound, query, world, household)
     if absent:  # before anything the models decide: nothing is done
         start.append(Refuse("needs", absent[0], absent[1]))
-    plan = Plan.from_case(bound, dict(cases))
+    plan = Plan.from_case(bound, cases)  # read only: no copy of the case base per command
     start += models.start(query, bound, world, memory=sightings or {})
     return Reuse(bound, plan, tuple(start), tuple(bindings))
 

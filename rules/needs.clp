@@ -138,14 +138,17 @@
     (change (str-cat "the " ?d " door is already " ?state ": there is nothing to do"))
     (why (str-cat "the world model has the " ?d " door " ?state)) (priority 40))))
 
-;;; Guiding the speaker to the room they are in: say so rather than walk them round.
+;;; Guiding someone to the room they are in: say so rather than walk them round. The guided
+;;; person is the one the command names, else the speaker (where the context says they are).
 (defrule refuse-guiding-to-where-the-person-is
   (declare (salience 40))
   (query (category "Guiding") (target ?t&~"") (person ?p))
-  (context (user ?u) (location ?here))
-  (test (eq ?t (if (eq ?p "") then ?here else "?")))
+  (context (location ?here))
+  (or (test (and (eq ?p "") (eq ?t ?here)))
+      (person (id ?p&~"") (room ?t)))
   (not (decision (rule "refuse-guiding-to-where-the-person-is")))
   =>
   (assert (decision (model "needs") (rule "refuse-guiding-to-where-the-person-is") (kind "refuse")
-    (change (str-cat "you are already in the " ?t))
-    (why "the speaker is in the room they asked to be taken to") (priority 40))))
+    (change (if (eq ?p "") then (str-cat "you are already in the " ?t)
+                else (str-cat "the " ?p " is already in the " ?t)))
+    (why "the person to guide is in the room they are to be taken to") (priority 40))))

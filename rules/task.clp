@@ -131,13 +131,11 @@
 ;;; only the one offered): say so and stop safely rather than bring what the user declined.
 (defrule stop-when-declined-object-is-nowhere
   (declare (salience 5))
-  (answer (question ?id) (topic "object-state") (polarity "no") (value ?v))
-  (question (id ?id) (obj ?k) (offered ?s) (alternative ?p))
-  (test (neq (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p) ?s))
-  (not (thing (kind ?k) (state ?w&:(eq ?w (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p)))))
+  (decision (rule "keep-case-state-when-user-declines") (key ?id) (args "obj" ?k "state" ?want))
+  (question (id ?id) (offered ?s&~?want))
+  (not (thing (kind ?k) (state ?want)))
   (not (decision (rule "stop-when-declined-object-is-nowhere") (key ?id)))
   =>
-  (bind ?want (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p))
   (assert (decision (model "task") (rule "stop-when-declined-object-is-nowhere") (kind "refuse")
     (change (str-cat "you did not want the " ?s " of " ?k ", and there is no " ?want " of " ?k
                      " in the house that I know of, so I stopped"))

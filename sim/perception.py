@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -156,22 +157,31 @@ def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
     world model's room for each candidate can be looked into, face its believed place, look."""
     belief = sim.belief
     rooms = {r.name for r in sim.world.rooms}
-    believed_rooms = list(dict.fromkeys(belief.room.get(o, "") for o in cands))
-    for room in (r for r in believed_rooms if r in rooms):
+    for room in (r for r in dict.fromkeys(belief.room.get(o, "") for o in cands) if r in rooms):
         believed = next(belief.seen_at[o] for o in cands if belief.room.get(o) == room)
-        for vx, vy in vantage_points(sim, room):
-            spot = Target("room", room, (vx, vy, 0.0), 0.0, room)
-            try:
-                path, _ = plan_to(sim, spot)
-                ensure_stowed(sim)
-                end = path[-1]
-                sim.drive(path, final_yaw=math.atan2(believed[1] - end[1], believed[0] - end[0]))
-            except ActionFailed:
-                continue
-            found = look_for(sim, cands, near=False)
-            if found is not None:
-                x, y, _ = sim.base_pose()
-                return {**found, "looked_from": [round(x, 2), round(y, 2)], "vantage": room}
+        found = _from_vantage(sim, room, (believed[0], believed[1]),
+                              lambda: look_for(sim, cands, near=False))
+        if found is not None:
+            return found
+    return None
+
+
+def _from_vantage(sim: Sim, room: str, toward: tuple[float, float],
+                  look: Callable[[], dict[str, Any] | None]) -> dict[str, Any] | None:
+    """Drive to each point `room` can be looked into from, face `toward`, `look`; the first find,
+    with where it was seen from, else None."""
+    for vx, vy in vantage_points(sim, room):
+        try:
+            path, _ = plan_to(sim, Target("room", room, (vx, vy, 0.0), 0.0, room))
+            ensure_stowed(sim)
+            end = path[-1]
+            sim.drive(path, final_yaw=math.atan2(toward[1] - end[1], toward[0] - end[0]))
+        except ActionFailed:
+            continue
+        found = look()
+        if found is not None:
+            x, y, _ = sim.base_pose()
+            return {**found, "looked_from": [round(x, 2), round(y, 2)], "vantage": room}
     return None
 
 
@@ -183,24 +193,19 @@ def _look_for_person(sim: Sim, req: ActionRequest, near: bool) -> dict[str, Any]
     except ActionFailed:
         if near:
             raise
+
+    def look() -> dict[str, Any] | None:
+        try:
+            return identify_user(sim, req, follow=False)
+        except ActionFailed:
+            return None
+
     room = sim.person_room(req.target)
-    for vx, vy in vantage_points(sim, room):
-        try:
-            path, _ = plan_to(sim, Target("room", room, (vx, vy, 0.0), 0.0, room))
-            ensure_stowed(sim)
-            px, py = sim.person_xy(req.target)
-            end = path[-1]
-            sim.drive(path, final_yaw=math.atan2(py - end[1], px - end[0]))
-        except ActionFailed:
-            continue
-        try:
-            x, y, _ = sim.base_pose()
-            return {**identify_user(sim, req, follow=False), "looked_from": [round(x, 2), round(y, 2)],
-                    "vantage": room}
-        except ActionFailed:
-            continue
-    where = room.replace("_", " ")
-    raise ActionFailed(f"{req.target} not in view (looked from the {where} too)", found=False)
+    found = _from_vantage(sim, room, sim.person_xy(req.target), look)
+    if found is None:
+        where = room.replace("_", " ")
+        raise ActionFailed(f"{req.target} not in view (looked from the {where} too)", found=False)
+    return found
 
 
 # ---- people -----------------------------------------------------------------------------

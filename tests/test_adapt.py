@@ -486,3 +486,15 @@ def test_a_route_across_three_doors_opens_the_closed_one_on_it(models: Cognitive
     start = models.start(coke_query(), fig2_case(), world)
     d = only(start, "insert-open-door-for-closed-door")
     assert dict(d.args)["target"] == "door:d3" and dict(d.args)["before"] == "5"
+
+
+@pytest.mark.parametrize("speaker,recipient,rule", [
+    ("son", "grandmother", "handover-politely-for-elderly-or-guest"),
+    ("daughter", "father", "handover-normally-for-young-adult"),
+    ("grandmother", "daughter", "handover-carefully-for-child"),
+])
+def test_the_hand_over_manner_is_the_recipients_not_the_speakers(models: CognitiveModels, speaker: str,
+                                                                recipient: str, rule: str) -> None:
+    case = fig2_case()
+    models.start(coke_query(speaker, person=recipient), case, default_world())
+    assert rule in rules(models.before_subtask(sub(case, 6)))

@@ -102,10 +102,11 @@ def test_ordinary_english_words_are_never_spelling_corrected(word: str, sentence
     assert not any(f"{word!r} read as" in n for n in q.notes)
 
 
-@pytest.mark.parametrize("typo,meant", [("brnig", "bring"), ("vacum", "vacuum"), ("kichen", "kitchen")])
-def test_real_typos_are_still_corrected(typo: str, meant: str) -> None:
-    q = understand({"brnig": "brnig me a coke", "vacum": "vacum the bedroom"}.get(typo, f"vacuum the {typo}"),
-                   Context("son", "bedroom", "14:00"), world=WORLD)
+@pytest.mark.parametrize("typo,meant,sentence", [("brnig", "bring", "brnig me a coke"),
+                                                 ("vacum", "vacuum", "vacum the bedroom"),
+                                                 ("kichen", "kitchen", "vacuum the kichen")])
+def test_real_typos_are_still_corrected(typo: str, meant: str, sentence: str) -> None:
+    q = understand(sentence, Context("son", "bedroom", "14:00"), world=WORLD)
     assert any(f"{typo!r} read as {meant!r}" in n for n in q.notes)
 
 

@@ -168,14 +168,20 @@ def test_a_use_the_base_could_reproduce_updates_its_case_instead_of_a_near_copy(
 
 
 def test_another_role_binding_is_a_genuinely_novel_case(casebase: CaseBase, retriever: Retriever) -> None:
-    model = FeatureModel.load()
-    base = casebase.get("close-bedroom-door")
-    kitchen = Query("shut the kitchen door", base.task_category, obj="door", target="kitchen",
-                    context=Context("son", "kitchen", "14:00", "calm"))
     from engine.reuse.roles import Binding, rebind_case
 
-    bound = rebind_case(base, Binding("place", "bedroom", "kitchen", ""))
-    verdict = novelty(performed_case(bound, bound.subtasks, kitchen, [], "p"), retriever, casebase.cases,
-                      model, ("father", "son"))
-    nearest = casebase.get(verdict.nearest)
-    assert verdict.novel == (nearest.feature("Target") != "kitchen"), verdict.reason
+    model = FeatureModel.load()
+    bound = rebind_case(casebase.get("close-bedroom-door"), Binding("place", "bedroom", "kitchen", ""))
+
+    def verdict(ctx: Context) -> Novelty:
+        q = Query("shut the kitchen door", "ClosingDoor", obj="door", target="kitchen", context=ctx)
+        return novelty(performed_case(bound, bound.subtasks, q, [], "p"), retriever, casebase.cases,
+                       model, ("father", "son"))
+
+    # the bedroom door's own context: its case would be rebound to the kitchen -> a new case
+    new = verdict(Context("father", "bedroom", "23:00", "calm"))
+    assert new.novel and new.nearest == "close-bedroom-door"
+    assert "another role binding: place kitchen (not bedroom)" in new.reason
+    # near the kitchen door's case, the same binding and steps: an update, not a near-copy
+    same = verdict(Context("son", "kitchen", "14:00", "calm"))
+    assert not same.novel and same.nearest == "close-kitchen-door"

@@ -176,15 +176,12 @@ class CognitiveModels:
             for a in st.actions:
                 put("action", subtask=st.id, id=a.id, name=a.name, value=a.value)
         put("plan-object", kind=case.obj, state=case.object_state)
-        put("user", id=profile.id, name=profile.name,
-                              age=-1 if profile.age is None else profile.age,
-                              relation=profile.relation, manner=profile.manner or "")
         recipient = profile
         if query.person and query.person != profile.id and query.person in self.users.ids():
             recipient = self.users.get(query.person)
-            put("user", id=recipient.id, name=recipient.name,
-                age=-1 if recipient.age is None else recipient.age,
-                relation=recipient.relation, manner=recipient.manner or "")
+        for p in (profile,) if recipient is profile else (profile, recipient):  # speaker, receiver
+            put("user", id=p.id, name=p.name, age=-1 if p.age is None else p.age,
+                relation=p.relation, manner=p.manner or "")
         put("recipient", id=recipient.id)
         for key, value in sorted(profile.preferences.items()):
             put("preference", user=profile.id, key=key, value=value)

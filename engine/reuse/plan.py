@@ -5,6 +5,7 @@ sub-tasks get fresh ids. `to_subtasks()` gives frozen RTDL sub-tasks again, renu
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 from engine.decisions import Adaptation
@@ -56,7 +57,7 @@ class Plan:
     subtasks: list[PlanSubtask]
 
     @classmethod
-    def from_case(cls, case: Case, cases: dict[str, Case] | None = None) -> Plan:
+    def from_case(cls, case: Case, cases: Mapping[str, Case] | None = None) -> Plan:
         """Copy a case; a sub-task with CASEREF is replaced by the referenced case's sub-tasks.
 
         Without references the case's ids are kept; with them, sub-tasks are numbered 1..n
@@ -170,7 +171,7 @@ def _parse_actions(spec: str) -> list[PlanAction]:
     return out
 
 
-def _flatten(case: Case, cases: dict[str, Case], seen: set[str]) -> list[tuple[str, SubTask]]:
+def _flatten(case: Case, cases: Mapping[str, Case], seen: set[str]) -> list[tuple[str, SubTask]]:
     out: list[tuple[str, SubTask]] = []
     for st in case.subtasks:
         if st.case_ref:

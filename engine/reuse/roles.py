@@ -149,8 +149,7 @@ def _said(value: str) -> str:
 
 
 def _why(role: str, old: str, new: str, case: Case) -> str:
-    what = {"object": "object", "state": "state", "place": "place", "destination": "destination",
-            "person": "person"}[role]
-    shown_new = "the speaker" if new == SPEAKER else new
-    shown_old = "the speaker" if old == SPEAKER else old
-    return f"the command's {what} is {shown_new}; case {case.id} was written for {shown_old}"
+    def shown(value: str) -> str:
+        return "the speaker" if value == SPEAKER else value
+
+    return f"the command's {role} is {shown(new)}; case {case.id} was written for {shown(old)}"

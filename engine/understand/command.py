@@ -25,9 +25,6 @@ from engine.rtdl.model import Case
 from engine.understand.lexicon import Lexicon, TaskSpec, normalise, singulars
 from engine.understand.query import Context, Query
 
-_NOUN_SECTIONS = ("objects", "states", "rooms", "places", "persons")
-_STRUCTURE = ("polite", "fillers", "deictic", "prep:destination", "prep:source", "prep:at")
-
 
 @dataclass(frozen=True)
 class _Mention:
@@ -143,7 +140,7 @@ def _verb_stem(word: str, lex: Lexicon) -> str | None:
     if not word.endswith("ing") or len(word) < 5:
         return None
     base = word[:-3]
-    verbs = {p[0] for p, senses in lex.phrases.items() if any(s in ("tasks", "ambiguous") for s, _ in senses)}
+    verbs = {p[0] for p in lex.verb_phrases}
     for stem in (base, base + "e", base[:-1] if len(base) > 2 and base[-1] == base[-2] else None):
         if stem and stem in verbs:
             return stem
@@ -297,12 +294,10 @@ def task_phrase(text: str, lexicon: Lexicon | None = None) -> bool:
     from engine.understand.lexicon import is_english
 
     lex = lexicon or Lexicon.load()
-    tokens = [w for w in normalise(text).split() if w not in ("please", "robot", "idro", "now")]
+    tokens = [w for w in normalise(text).split() if (w,) not in lex.polite_phrases]
     if len(tokens) < 2 or not tokens[0].isalpha() or not is_english(tokens[0]):
         return False
-    nouns = {w for p, senses in lex.phrases.items() for w in p
-             if any(s in _NOUN_SECTIONS for s, _ in senses)}
-    return tokens[1] in _DETERMINERS or tokens[1] in nouns
+    return tokens[1] in _DETERMINERS or tokens[1] in lex.noun_words
 
 
 def suggestions(text: str, cases: Mapping[str, Case], n: int = 3) -> str:
@@ -335,8 +330,7 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
     """ "Get the book and then close the bedroom door" -> two commands. A part is split off only
     where it starts with a task verb ("and open the door"), so "a coke and a cup" stays whole."""
     lex = lexicon or Lexicon.load()
-    verbs = {p for p, senses in lex.phrases.items() if any(s in ("tasks", "ambiguous") for s, _ in senses)}
-    skip = {p for p, senses in lex.phrases.items() if any(s == "polite" for s, _ in senses)}
+    verbs, skip = lex.verb_phrases, lex.polite_phrases
     parts: list[str] = []
     last = 0
     for m in _JOINERS.finditer(text):

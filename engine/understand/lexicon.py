@@ -147,6 +147,16 @@ class Lexicon:
         self.max_phrase_len = max((len(p) for p in self.phrases), default=1)
         self.known_words = sorted({w for p in self.phrases for w in p})
 
+        def having(*sections: str) -> frozenset[tuple[str, ...]]:
+            return frozenset(p for p, senses in self.phrases.items() if any(s in sections for s, _ in senses))
+
+        # read once here, used by every command: verb phrases (tasks and ambiguous verbs), polite
+        # phrases, and the words of nouns (objects, states, rooms, places, persons)
+        self.verb_phrases = having("tasks", "ambiguous")
+        self.polite_phrases = having("polite")
+        self.noun_words = frozenset(w for p in having("objects", "states", "rooms", "places", "persons")
+                                    for w in p)
+
     def with_learned(self, tasks: Mapping[str, Iterable[str]]) -> Lexicon:
         """This lexicon plus tasks taught by demonstration (category -> verbs), read like the
         shipped ones but only from the command's first word ("water the plants")."""

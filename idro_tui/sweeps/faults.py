@@ -36,7 +36,7 @@ from engine.understand.query import Context
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import LOST, Ran, Result, ResultsFile, Tally
-from .runner import Progress, Runner
+from .runner import DrawnRun, Progress, Runner
 
 TASKS_FILE = Path(__file__).with_name("fault_tasks.yaml")
 SWEEP = "faults"
@@ -326,7 +326,7 @@ class ProbeJob:
 
 
 @dataclass(frozen=True)
-class FaultJob:
+class FaultJob(DrawnRun):
     """One drawn fault run, as a sweep job (runner.py)."""
     spec: RunSpec
     seed: int
@@ -335,20 +335,12 @@ class FaultJob:
     sweep: str = SWEEP
 
     @property
-    def key(self) -> str:
-        return f"{SWEEP}-{self.seed}/{self.spec.index:04d}"
-
-    @property
     def scenario(self) -> str:
         return as_scenario(self.spec)["name"]
 
     @property
     def group(self) -> str:
         return self.spec.task.id
-
-    @property
-    def index(self) -> int:
-        return self.spec.index
 
     def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
         rec, _ = run_one(robot, self.spec, cases_dir, self.timeout_s, on_event=tally)

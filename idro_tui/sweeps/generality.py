@@ -42,7 +42,7 @@ from engine.session import Session
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import Ran, Result, ResultsFile, Tally
-from .runner import Runner, local_workers
+from .runner import DrawnRun, Runner, local_workers
 
 GRID_FILE = Path(__file__).with_name("generality_grid.yaml")
 SWEEP = "generality"
@@ -371,7 +371,7 @@ def _shipped_grid() -> Grid:
 
 
 @dataclass(frozen=True)
-class GridJob:
+class GridJob(DrawnRun):
     """One drawn run, as a sweep job (runner.py)."""
     spec: RunSpec
     seed: int
@@ -380,20 +380,12 @@ class GridJob:
     sweep: str = SWEEP
 
     @property
-    def key(self) -> str:
-        return f"{SWEEP}-{self.seed}/{self.spec.index:04d}"
-
-    @property
     def scenario(self) -> str:
         return f"{SWEEP}-{self.spec.index:03d}-{self.spec.category}"
 
     @property
     def group(self) -> str:
         return self.spec.category
-
-    @property
-    def index(self) -> int:
-        return self.spec.index
 
     def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
         rec = run_one(robot, self.spec, cases_dir.parent, self.timeout_s, _shipped_grid(), on_event=tally,

@@ -42,6 +42,22 @@ class Job(Protocol):
     def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran: ...
 
 
+class DrawnRun:
+    """What a job that is one drawn run (`spec.index`) of a seeded sweep derives: its key and index."""
+
+    sweep: str
+    seed: int
+    spec: Any
+
+    @property
+    def key(self) -> str:
+        return f"{self.sweep}-{self.seed}/{self.spec.index:04d}"
+
+    @property
+    def index(self) -> int:
+        return self.spec.index
+
+
 class Progress(Protocol):
     def begin(self, label: str, total: int, done: int) -> None: ...
 

@@ -1,8 +1,9 @@
 """IDRO's side of the study: a 1k-case base, the planner under test, and its plan in normal form.
 
-The planner is engine.planner.Planner when it exists; until then LocalPlanner does the same
-road with the engine's parts: understand -> retrieve (k-NN over the case base) -> adapt the
-object to the one the world model knows -> route through the rooms (engine/reuse/routes.py).
+The planner under test is engine.preview.Previewer (the run's own spine, engine/cycle.py);
+LocalPlanner does the same road without the cognitive models: understand -> retrieve (k-NN
+over the case base) -> adapt the object to the one the world model knows -> route through the
+rooms (engine/reuse/routes.py).
 """
 from __future__ import annotations
 
@@ -94,7 +95,7 @@ def _retriever(cases: Sequence[Case]):
 
 
 class LocalPlanner:
-    """understand + retrieve + adapt object and targets + route, until engine.planner lands."""
+    """understand + retrieve + adapt object and targets + route: the study's "idro-core"."""
 
     def __init__(self, cases: Sequence[Case]) -> None:
         self.cases = {c.id: c for c in cases}
@@ -164,9 +165,7 @@ def make_planner(cases: Sequence[Case]):
     """(planner, label): engine.preview.Previewer, the spine a run uses (engine/cycle.py)."""
     from engine.preview import Previewer
 
-    previewer = Previewer(list(cases))
-    previewer.plan = previewer.preview  # the study calls .plan(text, context, world)
-    return previewer, "engine.preview.Previewer"
+    return Previewer(list(cases)), "engine.preview.Previewer"
 
 
 def to_steps(plan, world: WorldFacts, user: str = USER) -> list[Step]:

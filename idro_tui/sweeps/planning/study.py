@@ -79,10 +79,11 @@ class IdroRunner:
         cases = make_cases(n_cases)
         self.system = system
         if system == "idro":
-            self.planner, self.label = make_planner(cases)
+            previewer, self.label = make_planner(cases)
+            self.plan = previewer.preview
         else:
-            self.planner = LocalPlanner(cases)
-            self.label = self.planner.label
+            local = LocalPlanner(cases)
+            self.plan, self.label = local.plan, local.label
         self.cold_ms: dict[tuple[int, int], float] = {}
         self.asking: dict[tuple[int, int], int] = {}  # plans that would ask the user first
         self.plans = 0
@@ -90,7 +91,7 @@ class IdroRunner:
         self.drift: tuple[tuple[int, int], float | None, int, float | None] | None = None
         # A robot has its lexicon, rules and index loaded before the first command: warm up once.
         warm = make_house(3, 2, seed=99)
-        self.planner.plan(COMMAND, Context(user=USER, location=warm.user_room), warm.world())
+        self.plan(COMMAND, Context(user=USER, location=warm.user_room), warm.world())
 
     def run(self, problem: Problem, reps: int) -> Cell:
         from engine.understand.query import Context
@@ -101,7 +102,7 @@ class IdroRunner:
         cell = Cell(self.system, problem.size)
         for i in range(reps):
             t = time.perf_counter()
-            plan = self.planner.plan(COMMAND, context, world)
+            plan = self.plan(COMMAND, context, world)
             ms = (time.perf_counter() - t) * 1000
             self.plans += 1
             if i == 0:
