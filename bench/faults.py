@@ -2,13 +2,16 @@
 
     .venv/bin/python bench/faults.py [--runs 200] [--seed 7] [--timeout 60] [--tasks ID,ID]
                                      [--workers N | --scheduler ADDRESS] [--dump DIR] [--verbose]
+                                     [--repairs compare|on]
 
 Every run is one shipped command with drawn faults and scripted answers, on a fresh Session
 over its worker's SimRobot (the sweep runner: local Dask worker processes, one SimRobot each,
 or an existing cluster with --scheduler; --workers 0 runs them here, one after another),
 bounded in wall time (a run over the bound is cancelled: a hang), and afterwards checked for a
 safe robot (base at rest, arm stowed, nothing held in the air).
-Prints a table of endings by task and by fault kind; exit status 1 unless every ending is clean.
+Prints a table of endings by task and by fault kind, and (by default) the successes by fault kind
+of the same runs with the task model's repairs off and on; exit status 1 unless every ending is
+clean.
 The campaign itself lives in idro_tui/sweeps/faults.py; `idro sweep faults` runs the same
 campaign with a results file, a progress bar and --resume.
 """
@@ -49,6 +52,9 @@ def line(r: RunRecord) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     p = CLI.parser(__doc__)
     p.add_argument("--tasks", metavar="ID,ID", help="only these task ids (idro_tui/sweeps/fault_tasks.yaml)")
+    p.add_argument("--repairs", choices=("compare", "on"), default="compare",
+                   help="compare (the default): every run twice, repairs off then on, with a table of "
+                   "successes by fault kind before and after; on: each run once, repairs on")
     p.add_argument("--dump", metavar="DIR", help="write each run that did not end cleanly as a scenario "
                    "YAML into DIR (replay one with `idro run DIR/FILE.yaml --cases /tmp/x`)")
     args = p.parse_args(argv)
@@ -62,7 +68,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     workers = local_workers() if args.workers is None else args.workers
     records, wall = run_campaign(
         lambda progress: campaign(args.runs, args.seed, timeout_s=args.timeout, lib=lib, progress=progress,
-                                  workers=workers, scheduler=args.scheduler),
+                                  workers=workers, scheduler=args.scheduler,
+                                  compare=args.repairs == "compare"),
         args.verbose, line)
     print(report(records, args.runs, args.seed, wall))
     if args.dump:

@@ -24,6 +24,9 @@ class Adaptation:
       remove-subtask   subtask
       substitute       subtask, actions ("A=v;B=v")      -- a sub-task's actions replaced
       set-preference   user, key, value                  -- user-model learning
+      set-target       subtask, target                   -- a sub-task's STARGET (repairs)
+      resume           subtask, from                     -- where a repaired run goes on:
+                                                            start | next | retry | action:NAME
     """
 
     model: str
@@ -54,4 +57,13 @@ class Refuse:
     reason: str
 
 
-Decision = Adaptation | Ask | Refuse
+@dataclass(frozen=True)
+class GiveUp:
+    """The task cannot go on (nothing left to repair): it ends as failed, saying why."""
+
+    model: str
+    rule: str
+    reason: str
+
+
+Decision = Adaptation | Ask | Refuse | GiveUp

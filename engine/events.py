@@ -111,11 +111,26 @@ class RecoveryEvent(Event):
 
 
 @dataclass(frozen=True)
+class Replanned(Event):
+    """The task model repaired the plan after recovery ran out (rules/repair.clp)."""
+
+    event: ClassVar[str] = "replanned"
+    rule: str
+    reason: str  # why the repair applies
+    change: str  # what the repair does, in words
+    resume: str  # "SUBTASK.ACTION" where the run goes on
+    removed: tuple[str, ...] = ()  # sub-tasks taken out, "3 Grasp_object"
+    added: tuple[str, ...] = ()  # sub-tasks put in
+    rebound: tuple[str, ...] = ()  # changes to kept sub-tasks: "1 Find_object target kitchen -> bedroom"
+
+
+@dataclass(frozen=True)
 class Snapshot(Event):
     event: ClassVar[str] = "snapshot"
     label: str
     path: str | None = None
     frame: Any = None  # HxWx3 uint8 numpy array; not in JSON
+    camera: str = "overview"  # overview | robot (the robot's head camera)
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,20 @@ class ActionRequest:
     user: str = ""  # the current user's id (for "user" targets)
 
 
+# What kind of failure an Outcome reports: the task model's repairs (rules/repair.clp) reason
+# about these, never about the free-text reason. A body that cannot tell leaves it "".
+FAILURE_KINDS = {
+    "not-found": "sensing or the world model did not find the object, person or place",
+    "blocked": "something stopped the base on its planned path",
+    "no-path": "the path planner found no way to the goal",
+    "slipped": "the grasp closed on the object but it slid out while lifting",
+    "missed": "the gripper did not close on the object (not aligned, out of reach, no contact)",
+    "stuck": "a door would not move",
+    "transient": "a one-off fault of the action itself; trying again may work",
+    "unsupported": "this body cannot do the action at all",
+}
+
+
 @dataclass(frozen=True)
 class Outcome:
     """COMPLETION (ok=True) or FAILURE with a reason; percepts are what sensing found."""
@@ -27,6 +41,7 @@ class Outcome:
     reason: str = ""
     percepts: Mapping[str, Any] = field(default_factory=dict)
     sim_time: float = 0.0  # simulated seconds the action took
+    failure: str = ""  # a FAILURE_KINDS key, or "" when the body cannot say
 
 
 @dataclass(frozen=True)
@@ -86,8 +101,9 @@ class Robot(Protocol):
 
     def status(self) -> RobotStatus: ...
 
-    def snapshot(self, path: str | None = None) -> Any:
-        """Render now (HxWx3 uint8 array); also write a PNG when `path` is given."""
+    def snapshot(self, path: str | None = None, camera: str = "overview") -> Any:
+        """Render now (HxWx3 uint8 array); also write a PNG when `path` is given. `camera` is
+        "overview" (the whole house from above) or "robot" (what the robot's head camera sees)."""
 
     def safe_stop(self) -> Outcome:
         """Stop, put down what is held, stow the arm."""

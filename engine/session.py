@@ -55,6 +55,7 @@ class Session:
         world: str | Mapping[str, Any] = "default",
         faults: Sequence[Mapping[str, Any]] = (),
         learning: Learning | None = None,
+        repairs: bool = True,
     ) -> None:
         self.robot = robot
         self.learning = learning or Learning()
@@ -71,7 +72,11 @@ class Session:
         self.verbs = {name: spec.verbs[0].replace(" ", "-") for name, spec in self.lexicon.tasks.items()
                       if spec.verbs}
         self.users = UserStore(learned_path=directory / "preferences.yaml")
-        self.models: Any = CognitiveModels(users=self.users) if self.learning.adapt else Replay()
+        # repairs: when recovery runs out, the task model repairs the plan (rules/repair.clp);
+        # off, the run asks "try again?" and stops, as the case's routes alone allow
+        alike = next((f.similar for f in self.feature_model.features if f.source == "handling_object"), {})
+        self.models: Any = (CognitiveModels(users=self.users, similar=alike, repairs=repairs)
+                            if self.learning.adapt else Replay())
         self.context = context or Context()
         self.users.get(self.context.user)  # an unknown user is bad input: say so now
         self.snapshots_dir = snapshots_dir

@@ -164,6 +164,12 @@ class LinePrinter:
             self._line(f"    ↩ recovery: {e.action} failed ({e.reason}); "
                        f"back to {e.to} (attempt {e.attempt})",
                        "red")
+        elif isinstance(e, ev.Replanned):
+            self._line(f"  ⟳ replanned [{e.rule}]: {e.change}; go on at {e.resume}", "bold magenta")
+            self._line(f"    why: {e.reason}", "dim")
+            for label, items in (("removed", e.removed), ("added", e.added), ("changed", e.rebound)):
+                if items:
+                    self._line(f"    {label}: {'; '.join(items)}", "dim")
         elif isinstance(e, ev.Snapshot):
             if e.path:
                 self._line(f"    snapshot {e.path}", "dim")

@@ -5,8 +5,6 @@
 
 ;;; A question asked this many times without an understood answer ends the task.
 (defglobal ?*max-question-attempts* = 3)
-;;; How many times the robot offers to retry after the same recovery route ran out.
-(defglobal ?*retry-questions* = 1)
 
 ;;; Task categories whose command must name an object, and what to ask when it does not.
 (deftemplate handles-object (slot category) (slot question))
@@ -101,18 +99,35 @@
 ;;; ---- a recovery route ran out ----------------------------------------------------------------
 ;;; The Robot Task Manager reads the answer itself: yes grants one more round of the route,
 ;;; anything else ends the task as failed; so does the route running out again (no question).
+;;; When the task model repaired the plan (rules/repair.clp: a `repairing` fact), nothing is asked.
+
+;;; What the robot offers, by the kind of failure (engine/robot.py FAILURE_KINDS), rather than
+;;; a bare "try again?".
+(deftemplate retry-offer (slot kind) (slot text))
+(deffacts retry-offers
+  (retry-offer (kind "not-found") (text "I did not find it where I looked. Shall I look again?"))
+  (retry-offer (kind "blocked")
+    (text "Something is in my way and I found no way around it. Shall I try again once it is clear?"))
+  (retry-offer (kind "no-path")
+    (text "I found no way there; something may be in the way. Shall I try again once it is clear?"))
+  (retry-offer (kind "stuck") (text "It will not move. Shall I try once more, more gently?"))
+  (retry-offer (kind "slipped") (text "It slipped out of my gripper. Shall I try to grasp it again?"))
+  (retry-offer (kind "missed") (text "My gripper did not close on it. Shall I try again?")))
 
 (defrule ask-to-retry-when-recovery-exhausted
   (declare (salience 10))
-  (failure (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r)
-    (count ?c&:(<= ?c ?*retry-questions*)))
-  (not (decision (rule "ask-to-retry-when-recovery-exhausted") (key ?st ?a ?c)))
+  (failure (n ?n) (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r) (kind ?fk))
+  (not (repairing (n ?n)))
+  (not (decision (rule "ask-to-retry-when-recovery-exhausted") (key ?st ?a)))
   =>
-  (bind ?id (str-cat "retry:" ?st ":" ?a ":" ?c))
+  (bind ?id (str-cat "retry:" ?st ":" ?a))
+  (bind ?offer (if (any-factp ((?o retry-offer)) (eq ?o:kind ?fk))
+                then (fact-slot-value (nth$ 1 (find-fact ((?o retry-offer)) (eq ?o:kind ?fk))) text)
+                else "Try again?"))
   (bind ?text (str-cat "I could not complete " ?a " in " ?sn
-                       (if (eq ?r "") then "" else (str-cat " (" ?r ")")) "; try again?"))
+                       (if (eq ?r "") then "" else (str-cat " (" ?r ")")) ". " ?offer))
   (assert (question (id ?id) (topic "retry") (text ?text) (subtask ?st) (action ?a)
     (options "yes" "no")))
   (assert (decision (model "interaction") (rule "ask-to-retry-when-recovery-exhausted") (kind "ask")
-    (change ?text) (why "the recovery route ran out of retries")
-    (args "id" ?id "topic" "retry") (options "yes" "no") (key ?st ?a ?c) (priority 10))))
+    (change ?text) (why "the recovery route ran out and no repair applies")
+    (args "id" ?id "topic" "retry") (options "yes" "no") (key ?st ?a) (priority 10))))

@@ -78,7 +78,26 @@
   (slot shape (default "")) (slot room (default "")))
 (deftemplate failure
   (slot subtask (type INTEGER)) (slot subtask-name (default "")) (slot action (default ""))
-  (slot reason (default "")) (slot count (type INTEGER) (default 1)))
+  (slot reason (default "")) (slot count (type INTEGER) (default 1))
+  ;; n numbers the run's exhausted failures; kind is the body's FAILURE_KINDS key
+  ;; (engine/robot.py); target, obj and value are the sub-task's, the plan's object and the
+  ;; action's; repairs counts the repairs already made in this run
+  (slot n (type INTEGER) (default 0)) (slot kind (default "")) (slot target (default ""))
+  (slot obj (default "")) (slot value (default "")) (slot repairs (type INTEGER) (default 0)))
+
+;;; When recovery ran out (failure n): the robot's state, the plan as it stands, and how far
+;;; each room is from the robot (door hops, engine/reuse/routes.py).
+(deftemplate robot-now (slot n (type INTEGER)) (slot room (default ""))
+  (slot holding (default "")) (slot holding-kind (default "")))
+(deftemplate plan-subtask (slot n (type INTEGER)) (slot id (type INTEGER)) (slot pos (type INTEGER))
+  (slot name (default "")) (slot target (default "")) (slot obj (default "")))
+(deftemplate room-distance (slot n (type INTEGER)) (slot room) (slot hops (type INTEGER)))
+;;; Object kinds alike enough to offer one for the other (cases/features.yaml, Object).
+(deftemplate similar-kind (slot kind) (slot other) (slot distance (type FLOAT INTEGER)))
+;;; Where vision looked all round for a kind and did not see it, in this run.
+(deftemplate searched (slot kind) (slot room))
+;;; A repair or a suggestion was decided for failure n: the plain "try again?" is not needed.
+(deftemplate repairing (slot n (type INTEGER)))
 (deftemplate outcome (slot success (type SYMBOL) (allowed-symbols FALSE TRUE)))
 
 ;;; A question the interaction model put to the user, and the user's understood answer
@@ -141,7 +160,8 @@
 ;;; A new task run forgets the last one (engine/reuse/models.py calls this instead of reset): the
 ;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
 (deffunction forget-run ()
-  (bind ?keep (create$ capability limit grasp-type handles-object subtask-needs initial-fact))
+  (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
+                       retry-offer initial-fact))
   (progn$ (?f (get-fact-list))
     (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
 

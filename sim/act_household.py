@@ -216,8 +216,8 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5}
     if not done:
         if abs(angle - start) < math.radians(5):
-            raise ActionFailed("door stuck", **info)
-        raise ActionFailed(f"door {t.id} did not {'open' if want_open else 'close'} fully", **info)
+            raise ActionFailed("door stuck", "stuck", **info)
+        raise ActionFailed(f"door {t.id} did not {'open' if want_open else 'close'} fully", "stuck", **info)
     return info
 
 

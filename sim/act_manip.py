@@ -141,7 +141,7 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     reach(sim, plan.yaw, plan.goal, speed=0.5)
     sim.settle(0.2)
     if not straddles(sim, obj, sim.finger_gap() / 2):
-        raise ActionFailed("gripper not aligned",
+        raise ActionFailed("gripper not aligned", "missed",
                            offset=[round(float(v), 3) for v in sim.in_gripper_frame(sim.obj_pos(obj))])
     return {"opening": round(2 * opening, 3), "object": obj, "aligned": True}
 
@@ -170,7 +170,7 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         gap = sim.finger_gap()
         if not (left and right) or gap < 0.01:
             sim.set_fingers(0.03, 0.3)
-            raise ActionFailed("missed: no pad contact", left=left, right=right,
+            raise ActionFailed("missed: no pad contact", "missed", left=left, right=right,
                                gap=round(gap, 3))
         if slip is None:
             sim.weld(f"hold_{obj}", "gripper", obj)
@@ -184,7 +184,7 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             sim.unweld(f"hold_{obj}")
             # let go of what slid down, or backing the arm out drags it over
             sim.set_fingers(min(half_width(sim, obj) + 0.02, MAX_OPEN), 0.3)
-            raise ActionFailed("slipped", rose=round(float(rose), 3))
+            raise ActionFailed("slipped", "slipped", rose=round(float(rose), 3))
     finally:
         for g, friction, priority in saved:
             sim.model.geom_friction[g] = friction
@@ -359,7 +359,7 @@ def check_grip_force(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = held_object(sim)
     left, right = sim.pads_touch(obj)
     if not (left and right):
-        raise ActionFailed("no grip: pads not both in contact", left=left, right=right)
+        raise ActionFailed("no grip: pads not both in contact", "missed", left=left, right=right)
     return {"object": obj, "grip": round(sim.finger_gap(), 3)}
 
 

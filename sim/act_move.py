@@ -26,7 +26,7 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     if not grid.free(x, y):
         free = grid.nearest_free(x, y, 0.5)
         if free is None:
-            raise ActionFailed(f"no path to {target.id}: the robot is boxed in")
+            raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
         prefix, start = [(x, y)], free
     tx, ty = target.point[0], target.point[1]
     if target.approach is not None:
@@ -51,7 +51,7 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         if best is not None:
             break
     if best is None:
-        raise ActionFailed(f"no path to {target.id}")
+        raise ActionFailed(f"no path to {target.id}", "no-path")
     end = best[-1]
     if target.rect is not None:
         tx, ty = top_spot(target.rect, *end)
@@ -91,7 +91,7 @@ def ensure_stowed(sim: Sim) -> None:
 @handler("Navigation")
 def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if not sim.route.waypoints or sim.route.goal is None:
-        raise ActionFailed("no path planned")
+        raise ActionFailed("no path planned", "no-path")
     path, goal = sim.route.waypoints, sim.route.goal
     ensure_stowed(sim)
     fault = _place_blocking_obstacle(sim, path)
@@ -112,7 +112,9 @@ def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def _place_blocking_obstacle(sim: Sim, path: list[tuple[float, float]]):
-    """A live blocked_path fault drops its box on this path (removed once its uses are spent)."""
+    """A live blocked_path fault drops its box on the first path it can block and leaves it
+    there, as a real obstacle stays where it was put (a re-planned path may go around it); it
+    is removed once the robot has run into it `times` times (someone cleared it away)."""
     live = [f for f in sim.faults.of("blocked_path") if f.left > 0]
     if not live:
         return None
@@ -123,6 +125,7 @@ def _place_blocking_obstacle(sim: Sim, path: list[tuple[float, float]]):
         spot = _point_along(sim, path, fault.room)
         if spot is None:
             return None
+        fault.at = spot
     mocap = sim.model.body("fault_obstacle").mocapid[0]
     sim.data.mocap_pos[mocap] = (spot[0], spot[1], 0.4)
     mujoco.mj_forward(sim.model, sim.data)

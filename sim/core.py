@@ -29,9 +29,12 @@ class Cancelled(Exception):
 
 
 class ActionFailed(Exception):
-    def __init__(self, reason: str, **percepts: object) -> None:
+    """An action's FAILURE: `failure` is its kind (engine/robot.py FAILURE_KINDS) or ""."""
+
+    def __init__(self, reason: str, failure: str = "", **percepts: object) -> None:
         super().__init__(reason)
         self.reason = reason
+        self.failure = failure
         self.percepts = percepts
 
 
@@ -268,7 +271,7 @@ class Sim:
                         self.ctrl("base_x", x)
                         self.ctrl("base_y", y)
                         self.settle(0.2)
-                        raise ActionFailed("blocked", at=[round(x, 2), round(y, 2)])
+                        raise ActionFailed("blocked", "blocked", at=[round(x, 2), round(y, 2)])
                 else:
                     lag = 0.0
                     d = min(speed * CONTROL_DT, remaining)
@@ -325,7 +328,7 @@ class Sim:
             self.tick()
         worst = max(ARM_JOINTS, key=lambda j: abs(self.q(j) - goal[j]))
         raise ActionFailed(f"arm did not reach the planned pose ({worst} off by "
-                           f"{abs(self.q(worst) - goal[worst]):.2f})")
+                           f"{abs(self.q(worst) - goal[worst]):.2f})", "missed")
 
     def arm_stowed(self) -> bool:
         return all(abs(self.q(j) - v) < 0.1 for j, v in arm.STOW.items())

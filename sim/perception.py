@@ -72,7 +72,7 @@ def find_from_kb(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if door_name.startswith("door:"):
         door = next((d for d in sim.world.doors if d.id == door_name[5:]), None)
         if door is None:
-            raise ActionFailed(f"no door {door_name[5:]} in the world model", found=False)
+            raise ActionFailed(f"no door {door_name[5:]} in the world model", "not-found", found=False)
         return {"found": True, "door": door.id, "room": door.rooms[0], "rooms": list(door.rooms),
                 "open": abs(sim.q(f"door_{door.id}")) > 0.5}
     if any(name in (p.id, p.kind) for p in sim.world.places):
@@ -80,7 +80,7 @@ def find_from_kb(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         return {"found": True, "place": place.id, "room": place.room}
     obj = choose_object(sim, name, req.state)
     if obj is None:
-        raise ActionFailed(f"no {name} in the world model", found=False)
+        raise ActionFailed(f"no {name} in the world model", "not-found", found=False)
     sim.belief.located = obj
     return object_percepts(sim, obj)
 
@@ -94,15 +94,32 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         return _look_for_person(sim, replace(req, target=pid, subtask="Find_object"), near)
     cands = [o.id for o in sim.objects.values() if kind in (o.id, o.kind)]
     if not cands:
-        raise ActionFailed(f"{kind} not visible", found=False)
+        raise ActionFailed(f"{kind} not visible", "not-found", found=False)
     first = choose_object(sim, kind, req.state)
     cands.sort(key=lambda c: (c != first, c))
+    rooms = {r.name for r in sim.world.rooms}
+    room = req.target if req.target in rooms else None  # Find_object in a named room
     found = look_for(sim, cands, near)
     if found is None and not near:
-        found = look_from_vantage(sim, cands)
+        believed = [c for c in cands if room is None or sim.belief.room.get(c) == room]
+        found = look_from_vantage(sim, believed)
+    if found is None and not near and room is not None:
+        found = search_room(sim, room, cands)  # not where believed: look all round the room
     if found is None:
-        raise ActionFailed(f"{kind} not visible", found=False)
+        where = f" in the {room.replace('_', ' ')}" if room and not near else ""
+        raise ActionFailed(f"{kind} not visible{where}", "not-found", found=False,
+                           **({"searched": room} if room and not near else {}))
     return found
+
+
+def _located(sim: Sim, obj: str, true: np.ndarray, dist: float) -> dict[str, Any]:
+    """Vision saw `obj` at `true`: the world model now has it there."""
+    belief = sim.belief
+    belief.perceived[sim.objects[obj].kind] = obj
+    belief.seen_at[obj] = true
+    belief.room[obj] = sim.world.room_at(true[0], true[1])
+    belief.located = obj
+    return object_percepts(sim, obj, distance=round(dist, 3))
 
 
 def look_for(sim: Sim, cands: list[str], near: bool) -> dict[str, Any] | None:
@@ -122,11 +139,7 @@ def look_for(sim: Sim, cands: list[str], near: bool) -> dict[str, Any] | None:
             continue
         seen, dist = line_of_sight(sim, true, sim.obj_ids[obj])
         if seen:
-            belief.perceived[sim.objects[obj].kind] = obj
-            belief.seen_at[obj] = true
-            belief.room[obj] = sim.world.room_at(true[0], true[1])
-            belief.located = obj
-            return object_percepts(sim, obj, distance=round(dist, 3))
+            return _located(sim, obj, true, dist)
     return None
 
 
@@ -163,6 +176,42 @@ def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
                               lambda: look_for(sim, cands, near=False))
         if found is not None:
             return found
+    return None
+
+
+SCAN_STEP = 2 * HALF_FOV  # rad between the headings of a scan: the view cones just meet
+
+
+def search_room(sim: Sim, room: str, cands: list[str]) -> dict[str, Any] | None:
+    """Active perception for an object not where the world model has it: from each point the
+    room can be looked into, turn all the way round in view-cone steps and look for every
+    candidate at each heading (only what is in view, in range and in line of sight counts)."""
+    def scan() -> dict[str, Any] | None:
+        _, _, yaw0 = sim.base_pose()
+        for k in range(round(2 * math.pi / SCAN_STEP)):
+            if k:
+                sim.turn_to(yaw0 + k * SCAN_STEP)
+            found = _seen_now(sim, cands)
+            if found is not None:
+                return found
+        return None
+
+    centre = next(r.centre for r in sim.world.rooms if r.name == room)
+    return _from_vantage(sim, room, centre, scan)
+
+
+def _seen_now(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
+    """The first candidate the head camera sees from the current pose, located; else None."""
+    x, y, _ = sim.base_pose()
+    for obj in cands:
+        if obj in sim.missing or obj == sim.arm.holding:
+            continue
+        true = sim.obj_pos(obj)
+        if not in_view(sim, true) or math.hypot(true[0] - x, true[1] - y) > FAR_RANGE:
+            continue
+        seen, dist = line_of_sight(sim, true, sim.obj_ids[obj])
+        if seen:
+            return _located(sim, obj, true, dist)
     return None
 
 
@@ -204,7 +253,8 @@ def _look_for_person(sim: Sim, req: ActionRequest, near: bool) -> dict[str, Any]
     found = _from_vantage(sim, room, sim.person_xy(req.target), look)
     if found is None:
         where = room.replace("_", " ")
-        raise ActionFailed(f"{req.target} not in view (looked from the {where} too)", found=False)
+        raise ActionFailed(f"{req.target} not in view (looked from the {where} too)", "not-found",
+                           found=False)
     return found
 
 
@@ -224,12 +274,12 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     x, y, _ = sim.base_pose()
     dist = math.hypot(body[0] - x, body[1] - y)
     if dist > (FAR_RANGE if req.subtask == "Find_object" else USER_RANGE):
-        raise ActionFailed(f"{pid} not in view ({dist:.1f} m away)", found=False)
+        raise ActionFailed(f"{pid} not in view ({dist:.1f} m away)", "not-found", found=False)
     sim.face(body[0], body[1])
     head = body + np.array([0, 0, 1.2])
     seen, _ = line_of_sight(sim, head, sim.model.body(f"person_{pid}").id)
     if not seen:
-        raise ActionFailed(f"{pid} not in view", found=False)
+        raise ActionFailed(f"{pid} not in view", "not-found", found=False)
     if follow:
         sim.follow(pid)
     return {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}

@@ -20,7 +20,8 @@ def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[fl
     forward = math.hypot(point[0] - x, point[1] - y) - back
     q = arm.solve(forward, float(point[2]), pitch)
     if q is None:
-        raise ActionFailed("out of reach", forward=round(forward, 3), height=round(float(point[2]), 3))
+        raise ActionFailed("out of reach", "missed", forward=round(forward, 3),
+                           height=round(float(point[2]), 3))
     return yaw, q
 
 

@@ -133,17 +133,17 @@ class SimRobot:
         t0 = sim.sim_time
         handler = handlers().get(req.action)
         if handler is None:
-            return Outcome(False, f"not supported by this robot: {req.action}", {}, 0.0)
+            return Outcome(False, f"not supported by this robot: {req.action}", {}, 0.0, "unsupported")
         injected = sim.faults.injected_failure(req.action, req.value)
         if injected is not None:
-            return Outcome(False, injected, {}, 0.0)
+            return Outcome(False, injected, {}, 0.0, "transient")
         try:
             percepts = handler(sim, req)
         except Cancelled:
             self._hold_still(sim)
             return Outcome(False, "cancelled", {}, sim.sim_time - t0)
         except ActionFailed as exc:
-            return Outcome(False, exc.reason, _plain(dict(exc.percepts)), sim.sim_time - t0)
+            return Outcome(False, exc.reason, _plain(dict(exc.percepts)), sim.sim_time - t0, exc.failure)
         self._after(sim, req.action)
         return Outcome(True, "", _plain(percepts), sim.sim_time - t0)
 

@@ -38,7 +38,7 @@ def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
         if not req.user:
             raise ActionFailed("no user given for target 'user'")
         if req.user not in people:
-            raise ActionFailed(f"user {req.user} is not in the house")
+            raise ActionFailed(f"user {req.user} is not in the house", "not-found")
         return req.user
     return name if name in people else None
 
@@ -171,7 +171,7 @@ def located_object(sim: Sim, req: ActionRequest) -> str:
         return located
     obj = choose_object(sim, kind, req.state) if kind else None
     if obj is None:
-        raise ActionFailed(f"no object located{f' for {kind}' if kind else ''}")
+        raise ActionFailed(f"no object located{f' for {kind}' if kind else ''}", "not-found")
     return obj
 
 

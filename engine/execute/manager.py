@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from engine import events as ev
-from engine.decisions import Adaptation, Ask, Decision, Refuse
+from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.execute.interaction import Interaction
 from engine.reuse.plan import Plan, PlanAction, PlanSubtask
 from engine.robot import ActionRequest, Outcome, Robot
@@ -48,6 +48,7 @@ class RunResult:
     plan: Plan
     adaptations: list[Adaptation] = field(default_factory=list)
     asked: int = 0
+    repairs: int = 0
 
 
 class TaskManager:
@@ -73,6 +74,7 @@ class TaskManager:
         self.interpret_yes = interpret_yes
         self.cancelled = threading.Event()
         self._percepts: dict[str, Mapping[str, Any]] = {}
+        self._resume: Adaptation | None = None  # a repair's `resume`, taken by the run loop
 
     # ---- decisions ---------------------------------------------------------------------
     def handle(self, decisions: Iterable[Decision], plan: Plan, result: RunResult) -> list[str]:
@@ -82,6 +84,9 @@ class TaskManager:
             if isinstance(d, Adaptation):
                 if d.kind == "set-preference":
                     self.on_preference(d)
+                elif d.kind == "resume":
+                    self._resume = d  # shown as the run's `replanned` event, with the plan's diff
+                    continue
                 else:
                     try:
                         plan.apply(d, self.taxonomy)
@@ -102,6 +107,9 @@ class TaskManager:
             elif isinstance(d, Refuse):
                 self.emit(ev.Adapted(d.model, d.rule, f"refuse: {d.reason}", "refuse", d.reason))
                 raise Stop("refused", d.reason)
+            elif isinstance(d, GiveUp):
+                self.emit(ev.Adapted(d.model, d.rule, f"give up: {d.reason}", "give-up", d.reason))
+                raise Stop("failed", d.reason)
         return answers
 
     # ---- the run -----------------------------------------------------------------------
@@ -166,10 +174,29 @@ class TaskManager:
                         entered = plan.subtasks[si2].id  # resuming an earlier sub-task mid-way
                     si, ai = si2, ai2
                     continue
-                # The route is exhausted (or there is none): the interaction model may ask.
+                # The route is exhausted (or there is none): the task model may repair the plan
+                # from the robot's state now; else the interaction model may ask.
                 before = result.asked
-                answers = self.handle(self.models.exhausted(st.frozen(), _frozen(act), outcome.reason),
-                                      plan, result)
+                shape = _shape(plan)
+                self._resume = None
+                status = self.robot.status()
+                answers = self.handle(self.models.exhausted(
+                    st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
+                    obj=st.obj or plan.obj, repairs=result.repairs, plan=[s.frozen() for s in plan.subtasks],
+                    status=status, world=self.robot.world_facts()), plan, result)
+                if self._resume is not None:
+                    repair, self._resume = self._resume, None
+                    result.repairs += 1
+                    si2, ai2 = _repair_point(plan, repair, st, ai, self.taxonomy, outcome.reason)
+                    at = plan.subtasks[si2] if si2 < len(plan.subtasks) else None
+                    removed, added, rebound = _diff(shape, _shape(plan))
+                    self.emit(ev.Replanned(repair.rule, repair.why, repair.change,
+                                           f"{at.id}.{at.actions[ai2].id}" if at and ai2 < len(at.actions)
+                                           else "end", removed, added, rebound))
+                    if at is not st:
+                        entered = None  # a sub-task the run enters afresh: say so
+                    si, ai = si2, ai2
+                    continue
                 agreed = any(self.interpret_yes(a) for a in answers)
                 if result.asked > before and agreed and key not in granted:
                     granted.add(key)
@@ -268,6 +295,54 @@ def _replan_point(st: PlanSubtask, ai: int, taxonomy: Taxonomy) -> str:
         if spec is not None and spec.planner:
             return f"{st.id}.{act.id}"
     return f"{st.id}.{st.actions[ai].id}"
+
+
+def _repair_point(plan: Plan, repair: Adaptation, failed: PlanSubtask, ai: int, taxonomy: Taxonomy,
+                  reason: str) -> tuple[int, int]:
+    """Where a repair's `resume` (engine/decisions.py) continues the run."""
+    how = repair.args.get("from", "start")
+    if how == "retry":
+        return _resume_at(plan, _replan_point(failed, min(ai, len(failed.actions) - 1), taxonomy),
+                          failed.actions[ai].name if ai < len(failed.actions) else "", reason)
+    try:
+        si = plan.index(int(repair.args["subtask"]))
+    except (KeyError, ValueError, LookupError):
+        raise Stop("failed", f"repair {repair.rule} names a sub-task the plan does not have "
+                   f"({repair.args.get('subtask')!r})") from None
+    if how == "next":
+        return si + 1, 0
+    if how.startswith("action:"):
+        name = how.partition(":")[2]
+        return si, next((i for i, a in enumerate(plan.subtasks[si].actions) if a.name == name), 0)
+    return si, 0
+
+
+Shape = dict[int, tuple[str, str, str, tuple[tuple[str, str], ...]]]
+
+
+def _shape(plan: Plan) -> Shape:
+    """What a repair may change: each sub-task's name, target, object and actions."""
+    return {st.id: (st.name, st.target, st.obj, tuple((a.name, a.value) for a in st.actions))
+            for st in plan.subtasks}
+
+
+def _diff(before: Shape, after: Shape) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+    """Sub-tasks removed, added, and what changed in those kept (the `replanned` event)."""
+    removed = tuple(f"{i} {before[i][0]}" for i in before if i not in after)
+    added = tuple(f"{i} {after[i][0]}" for i in after if i not in before)
+    rebound = []
+    for i in (i for i in after if i in before):
+        (name, t0, o0, a0), (_, t1, o1, a1) = before[i], after[i]
+        if t0 != t1:
+            rebound.append(f"{i} {name} target {t0 or '-'} -> {t1 or '-'}")
+        if o0 != o1:
+            rebound.append(f"{i} {name} object {o0 or '-'} -> {o1 or '-'}")
+        for (n0, v0), (n1, v1) in zip(a0, a1, strict=False):
+            if (n0, v0) != (n1, v1):
+                rebound.append(f"{i} {name} {n0}={v0 or '-'} -> {n1}={v1 or '-'}")
+        if len(a0) != len(a1):
+            rebound.append(f"{i} {name} {len(a0)} -> {len(a1)} actions")
+    return removed, added, tuple(rebound)
 
 
 def _frozen(act: PlanAction) -> AtomicAction:

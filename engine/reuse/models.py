@@ -10,7 +10,7 @@ text and world names are string values, never rule text (tests/test_rules_safety
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -21,16 +21,17 @@ from clips.common import environment_builder
 
 from engine import paths
 from engine.clock import minutes_of
-from engine.decisions import Adaptation, Ask, Decision, Refuse
+from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.errors import IdroError
 from engine.reuse.routes import plan_legs, room_graph
 from engine.reuse.users import UserStore
-from engine.robot import WorldFacts
+from engine.robot import RobotStatus, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
 from engine.understand.answers import interpret, load_words
 from engine.understand.query import Query
 
 RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user.clp")
+REPAIR_RULES = "repair.clp"  # what the models do when recovery runs out; loaded when repairs are on
 _RUN_LIMIT = 10_000  # a run that fires this many rules is looping: a bug in the rules
 _TRUE, _FALSE = clips.Symbol("TRUE"), clips.Symbol("FALSE")
 
@@ -118,7 +119,10 @@ def capability_facts(caps: Mapping[str, Any]) -> tuple[list[tuple[str, str]],
 
 class CognitiveModels:
     def __init__(self, rules_dir: Path | None = None, users: UserStore | None = None,
-                 capabilities: Mapping | None = None) -> None:
+                 capabilities: Mapping | None = None, *,
+                 similar: Mapping[frozenset[str], float] | None = None, repairs: bool = True) -> None:
+        """`similar`: object kinds alike enough to offer one for the other (the retrieval's
+        Object table, cases/features.yaml); `repairs`: load rules/repair.clp."""
         self.rules_dir = Path(rules_dir) if rules_dir else paths.rules_dir()
         self.users = users if users is not None else UserStore(self.rules_dir / "users.yaml")
         caps = capabilities if capabilities is not None else load_capabilities(
@@ -126,7 +130,8 @@ class CognitiveModels:
         self._caps = capability_facts(caps)  # asserted once: forget-run keeps them
         self._words = load_words(self.rules_dir / "answers.yaml")
         self._env = clips.Environment()
-        for name in RULE_FILES:
+        self.repairs = repairs
+        for name in RULE_FILES + ((REPAIR_RULES,) if repairs else ()):
             self._env.load(str(self.rules_dir / name))
         self._put = _Asserter(self._env)
         self._decisions_after = self._env.find_function("decisions-after")
@@ -140,7 +145,17 @@ class CognitiveModels:
             self._put("limit", name=name, value=number)
         for shape, action in grasps:
             self._put("grasp-type", shape=shape, action=action)
+        self._similar: dict[str, set[str]] = {}
+        for pair, distance in sorted((similar or {}).items(), key=lambda kv: sorted(kv[0])):
+            if len(pair) != 2:
+                continue
+            a, b = sorted(pair)
+            self._similar.setdefault(a, set()).add(b)
+            self._similar.setdefault(b, set()).add(a)
+            for kind, other in ((a, b), (b, a)):
+                self._put("similar-kind", kind=kind, other=other, distance=float(distance))
         self._seen = 0
+        self._exhausted = 0  # failures handed to exhausted() in this run: their facts' n
         self._failures: Counter[tuple[int, str]] = Counter()
         self._turn = 0  # counts before_subtask calls in this run
         self._query: Query | None = None
@@ -157,6 +172,7 @@ class CognitiveModels:
         self._forget_run()
         self._seen = 0  # the last decision's fact index returned in this run
         self._failures.clear()
+        self._exhausted = 0
         self._turn = 0
         self._query, self._case, self._world = query, case, world
         self.rules_fired = 0
@@ -185,7 +201,7 @@ class CognitiveModels:
         put("recipient", id=recipient.id)
         for key, value in sorted(profile.preferences.items()):
             put("preference", user=profile.id, key=key, value=value)
-        objects, doors, rooms = _relevant(world, query, case)
+        objects, doors, rooms = _relevant(world, query, case, self._similar)
         for room in rooms:
             put("room", id=room)
         for o in objects:
@@ -254,13 +270,42 @@ class CognitiveModels:
                                       value=reading.value or "", text=text)
         return self._run()
 
-    def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str) -> list[Decision]:
-        """A recovery route ran out: ask to try again, or give up after repeated failure."""
+    def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str, *, failure: str = "",
+                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] = (),
+                  status: RobotStatus | None = None, world: WorldFacts | None = None) -> list[Decision]:
+        """A recovery route ran out: the task model may repair the plan from the robot's state
+        now (rules/repair.clp), else the interaction model asks to try again or gives up.
+
+        failure: the body's failure kind; obj: the object kind the plan handles; repairs: how
+        many this run has made; plan: the plan as it stands; status, world: the robot now."""
         self._require_run()
         self._failures[(subtask.id, action.name)] += 1
-        self._put("failure", subtask=subtask.id, action=action.name, reason=reason,
-                                       count=self._failures[(subtask.id, action.name)],
-                                       **{"subtask-name": subtask.name})
+        self._exhausted += 1
+        n = self._exhausted
+        put = self._put
+        put("failure", subtask=subtask.id, action=action.name, reason=reason,
+            count=self._failures[(subtask.id, action.name)], n=n, kind=failure,
+            target=subtask.target, obj=obj, value=action.value, repairs=repairs,
+            **{"subtask-name": subtask.name})
+        if status is not None:
+            held = next((o.kind for o in (world.objects if world else ()) if o.id == status.holding), "")
+            put("robot-now", n=n, room=status.room, holding=status.holding or "",
+                **{"holding-kind": held})
+        for pos, st in enumerate(plan):
+            put("plan-subtask", n=n, id=st.id, pos=pos, name=st.name, target=st.target, obj=st.obj)
+        if world is not None and status is not None and status.room in world.rooms:
+            graph = room_graph(world)
+            for room in world.rooms:
+                try:
+                    hops = len(graph.route(status.room, room)) - 1
+                except IdroError:
+                    continue  # no way there: not a room to search
+                put("room-distance", n=n, room=room, hops=hops)
+            for o in world.objects:  # what the robot's world model has now (a search updates it)
+                if o.kind in self._similar.get(obj, ()) or o.kind == obj:
+                    put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
+                        mass=float(o.mass), hot=_TRUE if o.hot else _FALSE,
+                        held=_TRUE if o.held else _FALSE)
         return self._run()
 
     def finished(self, success: bool) -> list[Decision]:
@@ -339,19 +384,24 @@ def _decision(model: str, rule: str, kind: str, change: str, why: str, pairs: tu
                    why=why, options=tuple(str(o) for o in options))
     if kind == "refuse":
         return Refuse(model=model, rule=rule, reason=change)
+    if kind == "give-up":
+        return GiveUp(model=model, rule=rule, reason=change)
     return Adaptation(model=model, rule=rule, kind=kind, change=change, why=why, args=args)
 
 
-def _relevant(world: WorldFacts, query: Query, case: Case) -> tuple[list, list, list]:
+def _relevant(world: WorldFacts, query: Query, case: Case,
+              similar: Mapping[str, set[str]] | None = None) -> tuple[list, list, list]:
     """The part of the world the rules reason about: objects of the kinds the task handles
-    (or held), and the doors and rooms on the robot's route (its room -> the object's ->
-    the user's), plus rooms the case names as targets.
+    (or held, or alike enough to offer instead), and the doors and rooms on the robot's route
+    (its room -> the object's -> the user's), plus rooms the case names as targets.
 
     Asserting a whole house (1,000 objects, 100 rooms) would make every run pay for what no
     rule looks at; the route comes from engine/reuse/routes.py. Unreachable rooms keep everything.
     """
     kinds = {k for k in (query.obj, case.obj) if k}
+    alike = set().union(*((similar or {}).get(k, set()) for k in kinds)) - kinds
     objects = [o for o in world.objects if o.kind in kinds or o.held]
+    objects += [o for o in world.objects if o.kind in alike and not o.held]
     if len(world.doors) <= 8:
         return objects, list(world.doors), list(world.rooms)
     graph = room_graph(world)
@@ -390,7 +440,7 @@ class Replay:
     def answered(self, *args: Any) -> list[Decision]:
         return []
 
-    def exhausted(self, *args: Any) -> list[Decision]:
+    def exhausted(self, *args: Any, **kwargs: Any) -> list[Decision]:
         return []
 
     def finished(self, *args: Any) -> list[Decision]:

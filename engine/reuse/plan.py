@@ -132,6 +132,10 @@ class Plan:
             pass  # bound into the case before the plan was made (engine/reuse/roles.py)
         elif kind == "set-preference":
             pass  # the session persists it through the user store
+        elif kind == "set-target":
+            self.subtask(a["subtask"]).target = a["target"]
+        elif kind == "resume":
+            pass  # the task manager moves the run there (engine/execute/manager.py)
         else:
             raise IdroError(f"rule {adaptation.rule} produced an unknown adaptation kind {kind!r}")
 

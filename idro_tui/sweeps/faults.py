@@ -21,7 +21,7 @@ import time
 import traceback
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +66,7 @@ class RunSpec:
     kind: str  # the drawn fault kind (FAULT_KINDS)
     faults: tuple[Mapping[str, Any], ...]
     answers: tuple[str, ...]  # scripted answers, in order; the script ends after the last
+    repairs: bool = True  # the task model repairs plans when recovery runs out (rules/repair.clp)
 
 
 @dataclass
@@ -227,7 +228,7 @@ def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
     try:
         session = Session(robot, cases_dir=cases_dir, interaction=interaction,
                           context=Context(user=t.user, location=t.location, time=t.time),
-                          world=t.world, faults=spec.faults)
+                          world=t.world, faults=spec.faults, repairs=spec.repairs)
     except Exception:
         rec.problems.append("Session() raised:\n" + traceback.format_exc())
         return rec, events
@@ -356,9 +357,14 @@ def record_of(job: FaultJob, result: Result) -> RunRecord:
     return RunRecord(job.spec, "exception", problems=[f"the sweep lost the run: {result.reason}"])
 
 
+NO_REPAIRS = SWEEP + "-norepair"  # the same runs with repairs off: the campaign's before
+
+
 def sweep(runner: Runner, results: ResultsFile, runs: int, seed: int, *, lib: Library | None = None,
-          timeout_s: float = 60.0, progress: Progress | None = None) -> tuple[list[FaultJob], list[Result]]:
-    """Probe every task, draw `runs` fault runs with `seed` from what the probes found, run them."""
+          timeout_s: float = 60.0, progress: Progress | None = None,
+          compare: bool = False) -> tuple[list[FaultJob], list[Result]]:
+    """Probe every task, draw `runs` fault runs with `seed` from what the probes found, run them;
+    with `compare`, each also with repairs off (the same faults and answers)."""
     lib = lib or load_library()
     probes = runner.run([ProbeJob(t) for t in lib.tasks], results, progress, label="probes")
     actions_of: dict[str, list[tuple[str, str]]] = {}
@@ -367,7 +373,11 @@ def sweep(runner: Runner, results: ResultsFile, runs: int, seed: int, *, lib: Li
             raise IdroError(f"the probe run of task {task.id} did not finish ({probe.reason}); "
                             "the campaign cannot be drawn without it")
         actions_of[task.id] = [(a, v) for a, v in probe.detail["actions"]]
-    todo = [FaultJob(spec, seed, timeout_s) for spec in draw_runs(random.Random(seed), runs, lib, actions_of)]
+    specs = draw_runs(random.Random(seed), runs, lib, actions_of)
+    todo = [FaultJob(spec, seed, timeout_s) for spec in specs]
+    if compare:
+        todo = [FaultJob(replace(spec, repairs=False), seed, timeout_s, sweep=NO_REPAIRS)
+                for spec in specs] + todo
     return todo, runner.run(todo, results, progress, label="runs")
 
 
@@ -387,14 +397,15 @@ class _EachRecord:
 
 def campaign(runs: int, seed: int, *, timeout_s: float = 60.0, workdir: Path | None = None,
              lib: Library | None = None, progress: Callable[[RunRecord], None] | None = None,
-             workers: int = 0, scheduler: str | None = None) -> list[RunRecord]:
+             workers: int = 0, scheduler: str | None = None, compare: bool = False) -> list[RunRecord]:
     """Draw and run `runs` fault scenarios with `seed` on the sweep runner (`workers` local
-    processes; 0, the default, = this process, one run after another; or the Dask `scheduler`)."""
+    processes; 0, the default, = this process, one run after another; or the Dask `scheduler`);
+    with `compare` each run twice, repairs off and on (records with spec.repairs False first)."""
     with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
         todo, done = sweep(runner, ResultsFile(None), runs, seed, lib=lib, timeout_s=timeout_s,
-                           progress=_EachRecord(progress))
+                           progress=_EachRecord(progress), compare=compare)
     by_key = {j.key: j for j in todo}
-    return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: r.spec.index)
+    return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: (r.spec.repairs, r.spec.index))
 
 
 # ---- the report ------------------------------------------------------------------------------
@@ -419,7 +430,38 @@ def table(records: Sequence[RunRecord], by: str) -> str:
     return "\n".join(lines)
 
 
+def _doable(r: RunRecord) -> bool:
+    """Not refused before the robot did anything (a safety rule, e.g. hot tea for a child)."""
+    return not (r.outcome == "refused" and r.actions == 0)
+
+
+def compare_table(records: Sequence[RunRecord]) -> str:
+    """Successes by fault kind with repairs off and on (the same drawn runs)."""
+    off = {r.spec.index: r for r in records if not r.spec.repairs}
+    on = {r.spec.index: r for r in records if r.spec.repairs}
+    kinds = sorted({r.spec.kind for r in on.values()})
+    head = ("| kind           | runs | doable | success, repairs off | success, repairs on | "
+            "on, of doable | clean on |")
+    lines = [head, "|" + "|".join("-" * (len(c) + 2) for c in head.strip("|").split("|")[:-1]) + "|"]
+
+    def row(name: str, idx: list[int]) -> str:
+        doable = [i for i in idx if _doable(on[i])]
+        s_off = sum(off[i].ending == "success" for i in idx if i in off)
+        s_on = sum(on[i].ending == "success" for i in idx)
+        rate = f"{100.0 * sum(on[i].ending == 'success' for i in doable) / len(doable):.0f}%" if doable else "-"
+        clean = sum(on[i].ending in CLEAN for i in idx)
+        return (f"| {name:<14} | {len(idx):>4} | {len(doable):>6} | {s_off:>20} | {s_on:>19} | "
+                f"{rate:>13} | {clean:>8} |")
+
+    for kind in kinds:
+        lines.append(row(kind, [i for i, r in on.items() if r.spec.kind == kind]))
+    lines.append(row("total", list(on)))
+    return "\n".join(lines)
+
+
 def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) -> str:
+    before = [r for r in records if not r.spec.repairs]
+    records = [r for r in records if r.spec.repairs]
     clean = sum(r.ending in CLEAN for r in records)
     walls = sorted(r.wall_s for r in records)
     lines = [f"Fault campaign: {len(records)} of {runs} runs, seed {seed}, "
@@ -428,7 +470,10 @@ def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) ->
              "By task:", "", table(records, "task"), "", "By fault kind:", "",
              table(records, "kind"), "",
              f"Clean endings: {clean}/{len(records)} ({100.0 * clean / max(1, len(records)):.1f}%)"]
-    bad = [r for r in records if r.ending not in CLEAN]
+    if before:
+        lines += ["", "Successes by fault kind, the same runs with repairs off and on:", "",
+                  compare_table(before + records)]
+    bad = [r for r in before + records if r.ending not in CLEAN]
     for r in bad:
         lines += ["", f"run {r.spec.index} [{r.ending}] task {r.spec.task.id}, fault kind {r.spec.kind}: "
                   f"{r.outcome} {r.reason!r}", f"  scenario: {as_scenario(r.spec)}"]
@@ -442,6 +487,8 @@ SECTION = "## Fault campaign"
 def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float, command: str,
                path: Path, timeout_s: float = 60.0, workers: int = 1) -> None:
     """Replace (or append) the campaign's section of `path` (a benchmarks.md); other sections stay."""
+    before = [r for r in records if not r.spec.repairs]
+    records = [r for r in records if r.spec.repairs]
     clean = sum(r.ending in CLEAN for r in records)
     intro = (f"`{command}` ({len(records)} of {runs} runs, seed {seed}, {wall_s / 60:.1f} min wall in "
              f"{workers} worker process{'es' if workers != 1 else ''} on a {os.cpu_count()}-CPU box, load "
@@ -457,6 +504,12 @@ def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float
             "By task:", "", table(records, "task"), "", "By fault kind:", "", table(records, "kind"), "",
             f"Clean endings: **{clean}/{len(records)}** ({100.0 * clean / max(1, len(records)):.1f}%; "
             "target 100%)."]
+    if before:
+        body += ["", textwrap.fill(
+            "Repairs (rules/repair.clp): the same drawn runs, faults and answers, once with the task "
+            "model's repairs off (the case's recovery routes, then \"try again?\") and once on. "
+            "*Doable* leaves out runs refused before the robot acted (a safety rule).", 96), "",
+            compare_table(before + records)]
     problems = Counter(p.splitlines()[0].split(" at (")[0] for r in records if r.ending not in CLEAN
                        for p in r.problems)
     if problems:

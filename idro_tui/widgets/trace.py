@@ -17,6 +17,7 @@ STATUS = {
     "retried": Text("↻ retry", style="bold yellow"),
     "recovery": Text("↩ back", style="yellow"),
     "adapted": Text("⚙ adapt", style="magenta"),
+    "replanned": Text("⟳ repair", style="bold magenta"),
     "skipped": Text("· skipped", style="dim"),
 }
 
@@ -95,7 +96,7 @@ class TracePane(Vertical):
     @staticmethod
     def _detail_text(status: str, step: str, action: str, value: str, note: str, why: str) -> Text:
         out = Text.assemble(STATUS[status], " ")
-        if status == "adapted":
+        if status in ("adapted", "replanned"):
             out.append(note, style="bold magenta")
             out.append(f"  {action}")
         else:
@@ -160,6 +161,10 @@ class TracePane(Vertical):
         elif isinstance(ev, events.RecoveryEvent):
             self._add("recovery", str(ev.subtask), ev.action, f"→ {ev.to}", str(ev.attempt), "",
                       ev.reason)
+        elif isinstance(ev, events.Replanned):
+            diff = "; ".join([*(f"-{x}" for x in ev.removed), *(f"+{x}" for x in ev.added), *ev.rebound])
+            self._add("replanned", ev.resume, ev.change, "", "", "", f"task·{ev.rule}",
+                      ev.reason + (f" [{diff}]" if diff else ""))
         elif isinstance(ev, events.Done):
             label = self.query_one("#trace-subtask", Label)
             label.update(f"{ev.outcome}" + (f": {ev.reason}" if ev.reason else ""))
