@@ -26,7 +26,7 @@ class Adaptation:
       set-preference   user, key, value                  -- user-model learning
       set-target       subtask, target                   -- a sub-task's STARGET (repairs)
       resume           subtask, from                     -- where a repaired run goes on:
-                                                            start | next | retry | action:NAME
+                                                            start | next | again | retry | action:NAME
     """
 
     model: str

@@ -27,6 +27,7 @@ FAILURE_KINDS = {
     "no-path": "the path planner found no way to the goal",
     "slipped": "the grasp closed on the object but it slid out while lifting",
     "missed": "the gripper did not close on the object (not aligned, out of reach, no contact)",
+    "lost": "the object the plan holds is no longer in the gripper",
     "stuck": "a door would not move",
     "transient": "a one-off fault of the action itself; trying again may work",
     "unsupported": "this body cannot do the action at all",

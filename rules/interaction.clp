@@ -110,7 +110,9 @@
     (text "Something is in my way and I found no way around it. Shall I try again once it is clear?"))
   (retry-offer (kind "no-path")
     (text "I found no way there; something may be in the way. Shall I try again once it is clear?"))
-  (retry-offer (kind "stuck") (text "It will not move. Shall I try once more, more gently?"))
+  (retry-offer (kind "stuck")
+    (text "The door is stuck and will not move; someone may need to free it. Shall I try it once more?"))
+  (retry-offer (kind "lost") (text "I no longer hold it. Shall I look for it and try again?"))
   (retry-offer (kind "slipped") (text "It slipped out of my gripper. Shall I try to grasp it again?"))
   (retry-offer (kind "missed") (text "My gripper did not close on it. Shall I try again?")))
 

@@ -9,14 +9,15 @@
 ;;; plus a `resume` decision that says where the run goes on; the manager reports it as a
 ;;; `replanned` event with the plan's diff. Loaded only when repairs are on (Session(repairs=)).
 ;;;
-;;; resume args: subtask (id) and from: start | next (the sub-task after it) | retry (the last
-;;; planning step at or before the failed action) | action:NAME (its first action NAME).
+;;; resume args: subtask (id) and from: start | next (the sub-task after it) | again (the failed
+;;; action itself) | retry (the last planning step at or before the failed action) | action:NAME
+;;; (the sub-task's first action NAME).
 
 ;;; Repairs one run may make, whatever they are: a bound, so a run always ends.
 (defglobal ?*max-repairs-per-run* = 8)
 ;;; Attempts after a route ran out, per action, for faults that trying again may clear (a
 ;;; one-off fault, a slipped grasp, an obstacle to plan around).
-(defglobal ?*max-retries-per-action* = 3)
+(defglobal ?*max-retries-per-action* = 4)
 
 ;;; "living_room" -> "living room": room and object names as people say them.
 (deffunction spaced (?name)
@@ -58,7 +59,7 @@
 ;;; re-running the plan's search for it there; the plan then goes to wherever vision finds it.
 (defrule search-nearest-unsearched-room
   (declare (salience 20))
-  (failure (n ?n) (kind "not-found"|"missed") (obj ?k&~"") (subtask-name ?sn)
+  (failure (n ?n) (kind "not-found"|"missed"|"lost") (obj ?k&~"") (subtask-name ?sn)
     (repairs ?m&:(< ?m ?*max-repairs-per-run*)))
   (robot-now (n ?n) (holding ""))
   (plan-subtask (n ?n) (id ?fs) (name "Find_object") (obj ?k) (pos ?p))
@@ -172,6 +173,8 @@
 
 ;;; ---- a one-off fault, an obstacle on the path -------------------------------------------------
 
+;;; The fault left nothing changed (the action did not run), so the same action again; going
+;;; back to a planning step would redo what is done (a door already closed, a book pushed).
 (defrule retry-after-transient-fault
   (declare (salience 20))
   (failure (n ?n) (kind "transient") (subtask ?st) (action ?a) (reason ?r)
@@ -180,10 +183,9 @@
   =>
   (assert (repairing (n ?n)))
   (assert (decision (model "task") (rule "retry-after-transient-fault") (kind "resume")
-    (change (str-cat "try " ?a " again from its last planning step (" ?c "/"
-                     ?*max-retries-per-action* ")"))
+    (change (str-cat "try " ?a " again (" ?c "/" ?*max-retries-per-action* ")"))
     (why (str-cat ?a " had a one-off fault (" ?r ")"))
-    (args "subtask" (str-cat ?st) "from" "retry") (key ?n) (priority 20))))
+    (args "subtask" (str-cat ?st) "from" "again") (key ?n) (priority 20))))
 
 ;;; Something stopped the base: the path planner, run again from here, sees the obstacle and
 ;;; plans around it, or through another door when the house has one; no way at all fails the

@@ -17,6 +17,7 @@ from sim.state import ArmPlan
 from sim.targets import handle_point, in_base_frame, located_object, resolve, top_spot
 
 HAND_TOLERANCE = 0.1
+MOVED = 0.1  # m between the planned grasp point and the object: it is no longer there
 
 
 # ---- arm planning -----------------------------------------------------------------------
@@ -133,6 +134,10 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise ActionFailed(f"already holding {sim.arm.holding}")
     obj = located_object(sim, req)
     plan = _ensure_plan(sim, req)
+    true = sim.obj_pos(obj)
+    if plan.kind == "grasp" and math.hypot(true[0] - plan.point[0], true[1] - plan.point[1]) > MOVED:
+        raise ActionFailed(f"{obj} is not where the arm was planned to grasp it", "missed",
+                           moved=round(math.hypot(true[0] - plan.point[0], true[1] - plan.point[1]), 2))
     half = half_width(sim, obj)
     opening = half + 0.02
     if opening > MAX_OPEN:

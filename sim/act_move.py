@@ -10,7 +10,7 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
 from sim.planning import astar, line_free, path_length, reachable
-from sim.reach import stow
+from sim.reach import MAX_OPEN, extent_along, stow
 from sim.registry import handler, number
 from sim.targets import Target, resolve, stand_spots, top_spot
 
@@ -45,12 +45,19 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
                          if grid.free(*g)),
                         key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
                  for r in standoffs(target)]
+    if target.kind == "object" and sim.objects[target.id].shape == "box":
+        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
     best = None
     for goals in rings:
         best = astar(grid, start, goals[:12]) if goals else None
         if best is not None:
             break
     if best is None:
+        # an open doorway something fills (a closed door fills its own: that is not "blocked")
+        shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
+        if shut:
+            raise ActionFailed(f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked "
+                               "and the house has no other way", "no-path", blocked_doorways=shut)
         raise ActionFailed(f"no path to {target.id}", "no-path")
     end = best[-1]
     if target.rect is not None:
@@ -58,6 +65,16 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
     return prefix + best, yaw
+
+
+def _fitting(sim: Sim, obj: str, at: tuple[float, float],
+             spots: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The spots from which a box lies narrow enough across the gripper to be grasped (a book
+    seen from its spine's end): tried before the others, which may still serve a push."""
+    def fits(g: tuple[float, float]) -> bool:
+        heading = math.atan2(at[1] - g[1], at[0] - g[0])
+        return extent_along(sim, obj, heading + math.pi / 2) + 0.02 <= MAX_OPEN
+    return [g for g in spots if fits(g)]
 
 
 STANDOFF_STEP = 0.06

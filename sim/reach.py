@@ -53,7 +53,7 @@ def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: A
 
 def held_object(sim: Sim) -> str:
     if not sim.arm.holding:
-        raise ActionFailed("not holding anything")
+        raise ActionFailed("not holding anything", "lost")
     return sim.arm.holding
 
 

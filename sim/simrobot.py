@@ -154,6 +154,10 @@ class SimRobot:
             if f.left > 0 and f.after == action and f.obj in sim.obj_ids:
                 f.used += 1
                 o = sim.objects[f.obj]
+                if sim.arm.holding == f.obj:  # someone takes it out of the gripper
+                    sim.unweld(f"hold_{f.obj}")
+                    sim.arm.holding = None
+                    sim.belief.room[f.obj] = sim.robot_room()
                 if isinstance(f.to, str):
                     room = next((r for r in sim.world.rooms if r.name == f.to), None)
                     if room is None:

@@ -168,7 +168,7 @@ def test_a_one_off_fault_is_tried_again_without_asking_and_not_without_repairs(r
     rec, events, replans = _run(robot, tmp_path, "bring-cup", fault)
     assert rec.outcome == "success", rec.reason
     assert [r.rule for r in replans] == ["retry-after-transient-fault"] * 3
-    assert all(r.resume == "2.1" for r in replans)  # from the path planner, not the lone drive
+    assert all(r.resume == "2.2" for r in replans)  # the drive again: its planned path still stands
     off, events_off, replans_off = _run(robot, tmp_path / "off", "bring-cup", fault, repairs=False)
     assert replans_off == [] and off.outcome == "aborted"  # asked "try again?", no one answered
 

@@ -120,8 +120,9 @@ def test_far_field_hidden_object_is_seen_from_a_vantage_in_its_kb_room(robot):
 def test_far_field_missing_object_fails_after_looking_from_its_room(robot):
     robot.load_world("default", faults=[{"kind": "missing_object", "object": "water_bottle"}])
     gone = robot.execute(WATER)
-    assert not gone.ok and gone.reason == "water not visible"
-    assert robot.status().room == "kitchen"  # it went and looked
+    assert not gone.ok and gone.reason == "water not visible in the kitchen"
+    assert gone.failure == "not-found" and gone.percepts["searched"] == "kitchen"
+    assert robot.status().room == "kitchen"  # it went and looked all round
 
 
 def test_far_field_moved_object_is_seen_where_it_is_now(robot):
@@ -150,7 +151,7 @@ def test_missing_object_is_in_the_kb_but_not_seen(robot):
     robot.load_world("default", faults=[{"kind": "missing_object", "object": "coke_can"}])
     assert robot.execute(FIND_COKE[0]).ok
     gone = robot.execute(FIND_COKE[1])
-    assert not gone.ok and gone.reason == "coke not visible"
+    assert not gone.ok and gone.reason == "coke not visible in the kitchen"
 
 
 def test_moved_object_is_not_found_near_field_after_navigation(robot):

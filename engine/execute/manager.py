@@ -301,6 +301,8 @@ def _repair_point(plan: Plan, repair: Adaptation, failed: PlanSubtask, ai: int, 
                   reason: str) -> tuple[int, int]:
     """Where a repair's `resume` (engine/decisions.py) continues the run."""
     how = repair.args.get("from", "start")
+    if how == "again":
+        return plan.index(failed.id), ai
     if how == "retry":
         return _resume_at(plan, _replan_point(failed, min(ai, len(failed.actions) - 1), taxonomy),
                           failed.actions[ai].name if ai < len(failed.actions) else "", reason)
