@@ -9,6 +9,11 @@ each time, killed at the time bound (recorded as a timeout, i.e. unsolved).
 
     .venv/bin/python -m bench.planners            # full run, writes docs/benchmarks.md and PNG
     .venv/bin/python -m bench.planners --quick    # small sizes, short bound, prints only
+    .venv/bin/python -m bench.planners --systems idro,gtpyhop          # a subset: prints only
+    .venv/bin/python -m bench.planners --systems idro,gtpyhop --write  # ... and writes the docs
+
+Only a full run (every system, the full sizes, the default bound) or `--write` writes the
+docs and bench/planning/last_run.json: a partial table must not replace the published one.
 
 The study itself lives in idro_tui/sweeps/planning/study.py; this is its command line.
 """
@@ -39,6 +44,12 @@ from idro_tui.sweeps.planning.study import (  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 RAW = Path(__file__).resolve().parent / "planning" / "last_run.json"  # raw results of the last run
+DOCS = REPO / "docs"
+
+
+def is_full_run(quick: bool, systems: list[str], timeout: float | None) -> bool:
+    """Every system at the full sizes and the default bound: the table the docs publish."""
+    return not quick and set(systems) == set(SYSTEMS) and timeout in (None, 60.0)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -54,7 +65,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--from-json", metavar="FILE", type=Path,
                         help="re-render the report and plot from a previous run's raw results")
     parser.add_argument("--write", action="store_true",
-                        help="write docs/benchmarks.md and docs/planning_time.png (default: full run)")
+                        help="write docs/benchmarks.md and docs/planning_time.png "
+                             "(default: only a full run does)")
     args = parser.parse_args(argv)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # run the clean-ups on `kill`
     timeout = args.timeout or (10.0 if args.quick else 60.0)
@@ -63,11 +75,13 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         parser.error(f"unknown systems {sorted(unknown)}; choose from {', '.join(SYSTEMS)}")
     sizes = QUICK_SIZES if args.quick else FULL_SIZES
+    write = args.write or is_full_run(args.quick, systems, args.timeout)
     if args.from_json:
         raw = json.loads(args.from_json.read_text())
         cells = [Cell(**{**c, "size": tuple(c["size"])}) for c in raw["cells"]]
         notes, systems, timeout = raw["notes"], raw["systems"], raw["timeout"]
         command, wall = raw["command"], raw["wall_s"]
+        write = args.write or is_full_run(False, systems, timeout)
     else:
         t0 = time.perf_counter()
         cells, runners = run_study(sizes, timeout=timeout, reps=args.reps, systems=systems)
@@ -75,16 +89,19 @@ def main(argv: list[str] | None = None) -> int:
         notes = runner_notes(runners)
         command = "python -m bench.planners " + " ".join(argv if argv is not None else sys.argv[1:])
         command = command.strip()
-    if args.write or not args.quick:
+    if write and not args.from_json:
         RAW.write_text(json.dumps({"command": command, "wall_s": wall, "timeout": timeout,
                                    "systems": list(systems), "notes": notes,
                                    "cells": [asdict(c) for c in cells]}, indent=1))
     body = report(cells, notes, systems, timeout, command, wall)
     print(body)
-    if args.write or not args.quick:
-        write_section(REPO / "docs" / "benchmarks.md", body)
-        plot(cells, systems, timeout, REPO / "docs" / "planning_time.png")
+    if write:
+        write_section(DOCS / "benchmarks.md", body)
+        plot(cells, systems, timeout, DOCS / "planning_time.png")
         print("wrote docs/benchmarks.md and docs/planning_time.png")
+    else:
+        print("a partial run (a subset of systems, --quick or another --timeout): the docs are "
+              "left alone; --write writes them anyway", file=sys.stderr)
     return 0
 
 

@@ -1,5 +1,5 @@
-"""Regenerate screenshots/: the app mid-run ("Bring me a coke"), the teach flow and a second
-coke after the only can was handed over, SVG + PNG.
+"""Regenerate screenshots/: the app mid-run ("Bring me a coke"), the teach flow, a second
+coke after the only can was handed over and the snapshot pane's two views, SVG + PNG.
 
     .venv/bin/python docs/make_screenshots.py [--out screenshots] [--size 160x48]
 
@@ -133,6 +133,29 @@ async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     return shots
 
 
+async def camera(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    """The snapshot pane's two views: the overview, then (F4) the robot's head camera; at the
+    first size also the PNGs the sim renders of both."""
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        await until(pilot, lambda: app.session is not None)
+        app.chat.input.cursor_blink = False
+        pane = app.query_one("SnapshotPane")
+        app.action_snapshot()
+        await until(pilot, lambda: pane.count >= 1)
+        await pilot.pause(0.3)
+        shots = [Path(app.save_screenshot(f"overview-{size[0]}x{size[1]}.svg", str(out)))]
+        await pilot.press("f4")
+        await until(pilot, lambda: pane.count >= 2)
+        await pilot.pause(0.3)
+        shots.append(Path(app.save_screenshot(f"robot-view-{size[0]}x{size[1]}.svg", str(out))))
+        if not (out / "robot-view.png").exists() or size == (160, 48):
+            app.session.robot.snapshot(str(out / "robot-view.png"), camera="robot")
+            app.session.robot.snapshot(str(out / "overview.png"), camera="overview")
+    return shots
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(REPO / "screenshots"))
@@ -143,7 +166,7 @@ def main() -> int:
     out.mkdir(parents=True, exist_ok=True)
     sizes = [tuple(int(v) for v in s.split("x")) for s in (args.size or ["160x48", "120x40", "80x24"])]
     for size in sizes:
-        for flow in (mid_run, teach, second_coke):
+        for flow in (mid_run, teach, second_coke, camera):
             with tempfile.TemporaryDirectory() as tmp:
                 cases = Path(tmp) / "cases"
                 shutil.copytree(REPO / "cases", cases)

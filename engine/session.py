@@ -80,6 +80,7 @@ class Session:
         self.context = context or Context()
         self.users.get(self.context.user)  # an unknown user is bad input: say so now
         self.snapshots_dir = snapshots_dir
+        self.camera = "overview"  # the snapshots' camera unless one is asked for: overview | robot
         self._subscribers: list[Callable[[ev.Event], None]] = []
         self.last_events: list[ev.Event] = []
         self.sightings: dict[str, tuple[str, float]] = {}  # object kind -> (room, sim time seen)
@@ -116,15 +117,18 @@ class Session:
             self._manager.cancelled.set()
         self.robot.cancel()
 
-    def snapshot(self, label: str = "on demand") -> ev.Snapshot:
+    def snapshot(self, label: str = "on demand", camera: str | None = None) -> ev.Snapshot:
+        """Render `camera` (overview | robot; None: `self.camera`, which the run's snapshots after
+        each sub-task use too), emit it, and write a PNG into `snapshots_dir` when set."""
+        camera = camera or self.camera
         self._snap_count += 1
         path = None
         if self.snapshots_dir is not None:
             self.snapshots_dir.mkdir(parents=True, exist_ok=True)
             slug = "".join(c if c.isalnum() else "-" for c in label.lower()).strip("-")
             path = str(self.snapshots_dir / f"{self._snap_count:02d}-{slug}.png")
-        frame = self.robot.snapshot(path)
-        event = ev.Snapshot(label, path, frame)
+        frame = self.robot.snapshot(path, camera)
+        event = ev.Snapshot(label, path, frame, camera)
         self.emit(event)
         return event
 

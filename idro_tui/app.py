@@ -36,6 +36,7 @@ from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted
 from idro_tui.messages import (
     CaseAdded,
     EngineEvent,
+    Forgotten,
     InteractionRequest,
     RunFinished,
     SessionFailed,
@@ -49,8 +50,14 @@ from idro_tui.widgets.case_browser import CaseBrowser
 from idro_tui.widgets.chat import ChatPane
 from idro_tui.widgets.context_bar import ContextBar
 from idro_tui.widgets.help import HelpScreen
+from idro_tui.widgets.preferences import PreferencesScreen
 from idro_tui.widgets.retrieval import RetrievalPane
-from idro_tui.widgets.snapshot import SnapshotPane, halfcell_strips  # probes the terminal: before App.run()
+from idro_tui.widgets.snapshot import (  # probes the terminal: before App.run()
+    VIEWS,
+    SnapshotPane,
+    halfcell_strips,
+    renderer,
+)
 from idro_tui.widgets.trace import TracePane
 from idro_tui.widgets.world import WorldPane
 from idro_tui.world_log import WorldLog
@@ -64,6 +71,9 @@ _BOXES = {"#work": ("chat", "cases", "trace"), "#top": ("chat", "cases"),
           "#side": ("snapshot", "world", "retrieval")}
 # Narrower or lower than this, the panes are tabs, one at a time (80x24 shows the chat whole).
 COMPACT_BELOW = Size(110, 32)
+# The sim's frame size: a terminal with Sixel or kitty graphics shows real pixels, so it gets
+# more of them; half-block cells show at most ~120x80 "pixels" and are built from 320x240.
+FRAME_SIZE = {"graphics": (640, 480)}
 
 
 def wall_clock() -> str:
@@ -76,16 +86,19 @@ class IdroApp(App[int]):
     SUB_TITLE = "home-service robot · case-based task planning"
     COMMANDS = App.COMMANDS | {IdroCommands}
     BINDINGS = [
+        # priority: the chat's Input has ctrl+w (delete a word); the world key wins everywhere.
+        # First: the footer lists in this order when nothing has the focus, and cuts at 80 columns.
+        Binding("ctrl+w", "reset_world", "Reset world", priority=True),
         Binding("escape", "stop", "Stop"),  # not priority: an open Select closes on Escape
         Binding("ctrl+s", "stop", "Stop run", show=False, priority=True),
         Binding("f1", "help", "Help"),
         Binding("question_mark", "help", "Help", show=False),  # outside a text field
         Binding("f2", "focus_context", "Context"),
         Binding("f3", "show_world", "World"),
+        Binding("f4", "switch_camera", "Camera"),
+        Binding("f5", "show_preferences", "Learned"),
         Binding("f6", "next_pane", "Next pane"),  # the compact layout only (check_action)
         Binding("shift+f6", "next_pane(-1)", "Previous pane", show=False),
-        # priority: the chat's Input has ctrl+w (delete a word); the world key wins everywhere
-        Binding("ctrl+w", "reset_world", "Reset world", priority=True),
         Binding("ctrl+t", "snapshot", "Snapshot"),
         Binding("ctrl+r", "replay", "Replay"),
         Binding("ctrl+f", "focus_filter", "Find case", priority=True),
@@ -114,6 +127,7 @@ class IdroApp(App[int]):
         self.ready_at: float | None = None
         self.compact = False
         self.pane = "chat"  # the pane the compact layout shows
+        self.camera = "overview"  # the snapshot pane's view: overview | robot (F4)
         self.world_facts: WorldFacts | None = None
         self.world_log = WorldLog()
         self._steps: Any = None  # reads each demonstration step as typed (engine.retain.teach)
@@ -181,7 +195,7 @@ class IdroApp(App[int]):
         """Where the user must type next: the chat, shown in the compact layout too."""
         if self.compact and self.pane != "chat":
             self.show_pane("chat")
-        if isinstance(self.screen, HelpScreen):
+        if isinstance(self.screen, HelpScreen | PreferencesScreen):
             return
         self.chat.input.focus()
 
@@ -263,13 +277,15 @@ class IdroApp(App[int]):
         from engine.session import Session
         from sim import SimRobot
 
-        robot = SimRobot(world=None)  # the session loads the world, once
+        size = FRAME_SIZE.get(renderer(), (320, 240))
+        robot = SimRobot(world=None, render_size=size)  # the session loads the world, once
         return Session(robot, cases_dir=self.cases_dir, context=self.context,
                        interaction=self.interaction, snapshots_dir=None, world=self.world)
 
     @on(SessionReady)
     def _session_ready(self, msg: SessionReady) -> None:
         self.session = msg.session
+        self.session.camera = self.camera  # F4 may have been pressed while it started
         self._steps = msg.steps
         self.ready_at = time.perf_counter()
         bar = self.query_one(ContextBar)
@@ -406,6 +422,8 @@ class IdroApp(App[int]):
         error = f"{type(event.worker.error).__name__}: {event.worker.error}"
         if event.worker.group in ("run", "world", "snap"):
             self.post_message(RunFinished(None, error))
+        elif event.worker.group == "prefs":
+            self.chat.add("error", f"could not forget: {error}")
         elif event.worker.group == "user":
             self.chat.add("error", f"cannot tell where {self.context.user} is: {error}")
 
@@ -515,7 +533,7 @@ class IdroApp(App[int]):
         elif isinstance(ev, events.Reply):
             self.chat.add("robot", ev.text)
         elif isinstance(ev, events.Snapshot):
-            self.query_one(SnapshotPane).show(ev.frame, ev.label, strips)
+            self.query_one(SnapshotPane).show(ev.frame, ev.label, strips, ev.camera)
         elif isinstance(ev, events.Retained):
             if ev.novel:
                 self._case_from_session(ev.case_id)
@@ -643,6 +661,59 @@ class IdroApp(App[int]):
     def _snapshot(self, session: AppSession) -> None:
         self.post_message(EngineEvent(session.snapshot()))
 
+    def action_switch_camera(self) -> None:
+        """F4: the snapshot pane between the overview and the robot's head camera; the run's
+        snapshots after each sub-task follow it, and a frame of the new view is taken now."""
+        self.camera = "robot" if self.camera == "overview" else "overview"
+        self.query_one(SnapshotPane).set_camera(self.camera)
+        self.chat.add("note", f"the snapshot pane shows the {VIEWS[self.camera]} (F4 switches back)")
+        if self.compact:
+            self.show_pane("snapshot")
+        if self.session is not None:
+            self.session.camera = self.camera
+            self._snapshot(self.session)
+
+    # ---- what the robot knows about the user (F5) ------------------------------------------
+    def action_show_preferences(self) -> None:
+        if isinstance(self.screen, PreferencesScreen):
+            self.screen.dismiss()
+            return
+        if self.session is None:
+            self.chat.add("note", "starting the engine…; what I know about you shows once it runs")
+            return
+        users = self.session.users
+        user = self.context.user
+        self.push_screen(PreferencesScreen(users.get(user), users.learned(user),
+                                           _short(users.path_shipped)))
+
+    @on(PreferencesScreen.Forget)
+    def _forget(self, msg: PreferencesScreen.Forget) -> None:
+        if self.session is not None:
+            self._forget_in_store(self.session, msg.user, msg.key)
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="prefs")
+    def _forget_in_store(self, session: AppSession, user: str, key: str | None) -> None:
+        """The store's own forget (as `idro users forget`): it writes preferences.yaml."""
+        try:
+            keys = session.users.forget(user, key)
+        except IdroError as exc:
+            self.post_message(Forgotten(user, [], str(exc)))
+            return
+        self.post_message(Forgotten(user, keys))
+
+    @on(Forgotten)
+    def _forgotten(self, msg: Forgotten) -> None:
+        if msg.error:
+            note = msg.error
+            self.chat.add("error", msg.error)
+        else:
+            note = (f"forgot {', '.join(msg.keys)} for {msg.user}" if msg.keys
+                    else f"nothing learned about {msg.user}")
+            self.chat.add("note", note + ": the next run asks again")
+        if isinstance(self.screen, PreferencesScreen) and self.session is not None:
+            users = self.session.users
+            self.screen.show(users.get(msg.user), users.learned(msg.user), note)
+
     def action_replay(self) -> None:
         if self.session is None or self.running:
             return
@@ -710,6 +781,14 @@ class IdroApp(App[int]):
 
     def user_ids(self) -> Iterable[str]:
         return self.session.users.ids() if self.session is not None else [self.context.user]
+
+
+def _short(path: Path) -> str:
+    """A path as the help and the screens say it: relative to the repository when inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path(__file__).resolve().parent.parent))
+    except ValueError:
+        return str(path)
 
 
 def check_start_options(user: str, world: str) -> None:

@@ -29,6 +29,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object per event, one per line")
     p.add_argument("--cases", dest="run_cases", metavar="DIR", help="the case base to use (default: yours)")
     p.add_argument("--snapshots", metavar="DIR", help="write a PNG snapshot after each sub-task into DIR")
+    p.add_argument("--camera", choices=("overview", "robot"), default="overview",
+                   help="the snapshots' camera: the house from above, or the robot's head camera")
     p.set_defaults(func=run)
 
 
@@ -61,6 +63,7 @@ def run(args: argparse.Namespace) -> int:
             interaction=interaction, snapshots_dir=Path(args.snapshots) if args.snapshots else None,
             world=scenario.world, faults=scenario.faults,
         )
+        session.camera = args.camera
         skipped = skipped_note(session.casebase)
         if skipped:
             printer.note(skipped)

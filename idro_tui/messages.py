@@ -80,3 +80,13 @@ class UserPlaced(Message):
         self.user = user
         self.room = room
         super().__init__()
+
+
+class Forgotten(Message):
+    """The user store forgot `keys` of `user` (`error`: why it could not)."""
+
+    def __init__(self, user: str, keys: list[str], error: str = "") -> None:
+        self.user = user
+        self.keys = keys
+        self.error = error
+        super().__init__()

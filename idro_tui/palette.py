@@ -1,4 +1,5 @@
-"""The command palette's IDRO entries (Ctrl+P): show case, replay, switch user, reset, snapshot, stop."""
+"""The command palette's IDRO entries (Ctrl+P): show case, replay, switch user, reset, snapshot,
+camera, learned preferences, stop."""
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -25,6 +26,10 @@ class IdroCommands(Provider):
              "F2: change who speaks, where, when, how noisy"),
             ("Show the world", app.action_show_world, "F3: who is where, what is held, the doors"),
             ("Take snapshot", app.action_snapshot, "render the simulation now"),
+            ("Switch camera: overview / robot's view", app.action_switch_camera,
+             "F4: the snapshot pane shows the house from above or what the robot's head camera sees"),
+            ("What I know about you: learned preferences", app.action_show_preferences,
+             "F5: the speaker's preferences, where each came from; forget one or all"),
             ("Stop the run", app.action_stop, "cancel; the robot stops, puts down, stows its arm"),
             ("Help", app.action_help, "what the panes show, the keys"),
         ]

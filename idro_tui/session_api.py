@@ -7,6 +7,7 @@ the app never assigns them.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 from engine import events
@@ -31,11 +32,20 @@ class AppCaseBase(Protocol):
 
 
 class AppUsers(Protocol):
-    """The household (rules/users.yaml): who can speak."""
+    """The household (rules/users.yaml): who can speak, and what was learned about each."""
+
+    @property
+    def path_shipped(self) -> Path: ...
 
     def ids(self) -> list[str]: ...
 
     def get(self, user_id: str) -> UserProfile: ...
+
+    def learned(self, user: str) -> list[tuple[str, str, str]]:
+        """(key, value, where it was learned), by key."""
+
+    def forget(self, user: str, key: str | None = None) -> list[str]:
+        """Forget one learned preference, or all of the user's; the keys forgotten."""
 
 
 class AppRobot(Protocol):
@@ -87,5 +97,9 @@ class AppSession(Protocol):
     def reset_world(self, world: str | Mapping[str, Any] | None = None,
                     faults: Sequence[Mapping[str, Any]] = ()) -> None: ...
 
-    def snapshot(self, label: str = "on demand") -> events.Snapshot:
-        """Render now; blocks on the simulation (call it from a worker)."""
+    #: The camera of the snapshots a run takes (overview | robot); the app's view switch sets it.
+    camera: str
+
+    def snapshot(self, label: str = "on demand", camera: str | None = None) -> events.Snapshot:
+        """Render now (`camera`, else `self.camera`); blocks on the simulation (call it from a
+        worker)."""

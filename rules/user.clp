@@ -51,15 +51,17 @@
     (change (str-cat "HandOver := " ?m)) (why (str-cat ?u "'s profile asks for " ?m))
     (args "subtask" (str-cat ?st) "action" "HandOver" "value" ?m) (key ?st))))
 
-(defrule handover-normally-for-young-adult
+;;; An adult member of the household (13 to 64, not a guest) with no manner of their own is
+;;; handed things normally; the elderly, guests and the unknown, politely (below).
+(defrule handover-normally-for-adult
   (current (subtask ?st) (name "Handover_object"))
   (current-action (subtask ?st) (name "HandOver") (value ?v&~"normally"))
   (recipient (id ?u))
   (user (id ?u) (age ?a) (manner ""))
   (age-group (user ?u) (group "adult"))
-  (not (decision (rule "handover-normally-for-young-adult") (key ?st)))
+  (not (decision (rule "handover-normally-for-adult") (key ?st)))
   =>
-  (assert (decision (model "user") (rule "handover-normally-for-young-adult") (kind "set-value")
+  (assert (decision (model "user") (rule "handover-normally-for-adult") (kind "set-value")
     (change "HandOver := normally")
     (why (str-cat ?u " is " ?a " years old: no polite manner needed"))
     (args "subtask" (str-cat ?st) "action" "HandOver" "value" "normally") (key ?st))))

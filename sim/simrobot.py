@@ -23,7 +23,7 @@ from sim.house import HIDDEN_GROUP, PERSON_GEOMS, PERSON_HAND, members, parking_
 from sim.planning import Grid, build_grid, reachable
 from sim.reach import stow
 from sim.registry import handlers
-from sim.render import Renderer
+from sim.render import Renderer, camera_name
 from sim.targets import PERSON_STANDOFF
 
 _STOP = object()
@@ -39,7 +39,7 @@ class SimRobot:
         self._render_size = render_size
         self._cancel = threading.Event()
         self._inbox: queue.Queue[Any] = queue.Queue()
-        self._frames: queue.Queue[queue.Queue[Any]] = queue.Queue()
+        self._frames: queue.Queue[tuple[queue.Queue[Any], str]] = queue.Queue()  # (reply, camera)
         self._sim: Sim | None = None
         self._renderer: Renderer | None = None
         self._closed = False
@@ -75,11 +75,11 @@ class SimRobot:
         """Render for every waiting snapshot(); runs between control ticks and between calls."""
         while True:
             try:
-                reply = self._frames.get_nowait()
+                reply, camera = self._frames.get_nowait()
             except queue.Empty:
                 return
             try:
-                reply.put((True, self._renderer.render(self.sim.data)))  # type: ignore[union-attr]
+                reply.put((True, self._renderer.render(self.sim.data, camera)))  # type: ignore[union-attr]
             except Exception as exc:
                 reply.put((False, exc))
 
@@ -219,16 +219,18 @@ class SimRobot:
                                sim.sim_time)
         return self._call(st)
 
-    def snapshot(self, path: str | None = None) -> np.ndarray:
-        """A frame now: served at the next control tick even while an action is running."""
+    def snapshot(self, path: str | None = None, camera: str = "overview") -> np.ndarray:
+        """A frame of `camera` (overview | robot, the head camera) now: served at the next
+        control tick even while an action is running."""
         if self._closed:
             raise RuntimeError("SimRobot is closed")
+        camera_name(camera)  # an unknown camera fails here, on the caller's thread
         if threading.current_thread() is self._thread:
             self._serve_frames()
-            frame = self._renderer.render(self.sim.data)  # type: ignore[union-attr]
+            frame = self._renderer.render(self.sim.data, camera)  # type: ignore[union-attr]
         else:
             reply: queue.Queue[Any] = queue.Queue(maxsize=1)
-            self._frames.put(reply)
+            self._frames.put((reply, camera))
             self._inbox.put(_FRAMES)
             ok, frame = reply.get()
             if not ok:

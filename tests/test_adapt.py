@@ -197,8 +197,8 @@ def test_a_sphere_cannot_be_grasped_by_grippers(models: CognitiveModels) -> None
 # ---- Fig. 7 steps 18-19: the user's profile decides the hand-over manner ---------------------
 
 @pytest.mark.parametrize(("user", "rule", "manner"), [
-    ("son", "handover-normally-for-young-adult", "normally"),
-    ("father", "handover-normally-for-young-adult", "normally"),
+    ("son", "handover-normally-for-adult", "normally"),
+    ("father", "handover-normally-for-adult", "normally"),
     ("grandmother", "handover-politely-for-elderly-or-guest", "politely"),
     ("guest", "handover-politely-for-elderly-or-guest", "politely"),
     ("daughter", "handover-carefully-for-child", "carefully"),
@@ -437,7 +437,7 @@ def test_the_rules_the_manager_relies_on_are_defined(models: CognitiveModels) ->
     defined = {r.name for r in models._env.rules()}
     assert {
         "ask-when-object-state-differs", "grasp-type-from-shape", "typed-grasp-for-two-grippers",
-        "handover-normally-for-young-adult", "handover-politely-for-elderly-or-guest",
+        "handover-normally-for-adult", "handover-politely-for-elderly-or-guest",
         "handover-carefully-for-child", "insert-open-door-for-closed-door",
         "skip-find-when-location-fresh", "refuse-over-payload", "refuse-hot-drink-for-child",
         "ask-before-vacuuming-late", "apply-known-state-preference", "learn-accepted-substitution",
@@ -490,7 +490,7 @@ def test_a_route_across_three_doors_opens_the_closed_one_on_it(models: Cognitive
 
 @pytest.mark.parametrize("speaker,recipient,rule", [
     ("son", "grandmother", "handover-politely-for-elderly-or-guest"),
-    ("daughter", "father", "handover-normally-for-young-adult"),
+    ("daughter", "father", "handover-normally-for-adult"),
     ("grandmother", "daughter", "handover-carefully-for-child"),
 ])
 def test_the_hand_over_manner_is_the_recipients_not_the_speakers(models: CognitiveModels, speaker: str,

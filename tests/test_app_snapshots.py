@@ -115,3 +115,32 @@ def test_f2_focus_on_the_context_bar_is_plain_to_see(snap_compare, make_app) -> 
         await pilot.pause(0.2)
 
     assert snap_compare(make_app(), terminal_size=(120, 40), run_before=run_before)
+
+
+def test_robots_view_in_the_snapshot_pane(snap_compare, make_app) -> None:
+    """F4: the pane's title says the robot's view; the frame is the head camera's (fixed here)."""
+    async def run_before(pilot) -> None:
+        await _midrun(pilot)
+        frame = np.zeros((120, 160, 3), dtype=np.uint8)
+        frame[:50] = (210, 210, 200)  # the far wall
+        frame[50:] = (150, 190, 230)  # the kitchen floor
+        frame[35:70, 30:130] = (110, 75, 45)  # the counter
+        frame[25:35, 100:106] = (200, 20, 30)  # the can on it
+        pilot.app.query_one("SnapshotPane").set_camera("robot")
+        pilot.app.show_event(ev.Snapshot("on demand", None, frame, "robot"))
+        await pilot.pause(0.2)
+
+    assert snap_compare(make_app(), terminal_size=(160, 48), run_before=run_before)
+
+
+def test_what_i_know_about_the_user_screen(snap_compare, make_app) -> None:
+    """F5: the speaker's learned preferences with their source, and the written ones."""
+    async def run_before(pilot) -> None:
+        await _ready(pilot)
+        pilot.app.session.users.set_preference(
+            "father", "accept-state:coke:glass", "can",
+            "rule ask-when-object-state-differs, 12:03, 'Bring me a coke'")
+        await pilot.press("f5")
+        await pilot.pause(0.3)
+
+    assert snap_compare(make_app(), terminal_size=(120, 40), run_before=run_before)

@@ -132,7 +132,7 @@ async def test_trace_shows_the_highlighted_row_whole_with_why() -> None:
     pane = TracePane()
     async with Host(pane).run_test(size=(100, 20)) as pilot:
         await pilot.pause()
-        pane.handle(ev.Adapted("user", "handover-normally-for-young-adult", "6.1 HandOver := normally",
+        pane.handle(ev.Adapted("user", "handover-normally-for-adult", "6.1 HandOver := normally",
                                why="father is 45 years old: no polite manner needed"))
         pane.handle(ev.Adapted("task", "prefer-fresh-sighting", "skip 1 Find_object",
                                why="vision saw the coke in the kitchen 66.52000000000255 s ago"))
@@ -141,7 +141,7 @@ async def test_trace_shows_the_highlighted_row_whole_with_why() -> None:
         assert pane.detail().endswith("in the kitchen 67 s ago")
         pane.table.move_cursor(row=0)
         await pilot.pause()
-        assert "user·handover-normally-for-young-adult" in pane.detail()
+        assert "user·handover-normally-for-adult" in pane.detail()
         assert "father is 45 years old" in pane.detail()
 
 

@@ -107,10 +107,12 @@ def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
 
 
 def _bring_cup(tmp_path, fault):
+    """The case's routes and the user's "try again?" alone: repairs off (tests/test_repair.py
+    has the repairs)."""
     from sim import SimRobot
 
     task = next(t for t in LIB.tasks if t.id == "bring-cup")
-    spec = faults.RunSpec(0, task, "test", (fault,), ("yes",))
+    spec = faults.RunSpec(0, task, "test", (fault,), ("yes",), repairs=False)
     with SimRobot("default") as robot:
         rec, events = faults.run_one(robot, spec, tmp_path / "cases", timeout_s=60.0)
     return rec, [(e.action, e.to) for e in events if type(e).__name__ == "RecoveryEvent"]

@@ -134,3 +134,52 @@ def test_report_from_saved_results_names_the_targets(tmp_path):
     assert "≤ 5 ms at every size: yes" in body
     assert "GTPyhop (HTN) 9.0 ms (4.5× IDRO's time)" in body
     assert "Fast Downward lama-first unsolved within 60 s" in body
+
+
+@pytest.fixture
+def bench_cli(tmp_path, monkeypatch):
+    """bench.planners' command line over a stubbed study: what it writes, where."""
+    from bench import planners
+
+    problem = make_house(5, 10)
+
+    def fake_study(sizes, *, timeout, reps, systems, **_):
+        cells = []
+        for system in systems:
+            cell = study.Cell(system, problem.size)
+            cell.record(1.0, _good_plan(problem), problem)
+            cells.append(cell)
+        return cells, {}
+
+    plotted: list[str] = []
+    monkeypatch.setattr(planners, "run_study", fake_study)
+    monkeypatch.setattr(planners, "runner_notes", lambda runners: [])
+    monkeypatch.setattr(planners, "plot", lambda cells, systems, timeout, path: plotted.append(path.name))
+    monkeypatch.setattr(planners, "DOCS", tmp_path / "docs")
+    monkeypatch.setattr(planners, "RAW", tmp_path / "last_run.json")
+    (tmp_path / "docs").mkdir()
+
+    def run(*argv: str) -> list[str]:
+        plotted.clear()
+        assert planners.main(list(argv)) == 0
+        return sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) + plotted
+
+    return run
+
+
+def test_a_subset_of_systems_leaves_the_docs_alone(bench_cli):
+    assert bench_cli("--systems", "idro,gtpyhop") == []
+
+
+def test_quick_and_another_bound_leave_the_docs_alone(bench_cli):
+    assert bench_cli("--quick") == []
+    assert bench_cli("--timeout", "5") == []
+
+
+def test_a_full_run_writes_the_docs_and_the_raw_results(bench_cli):
+    assert bench_cli() == ["benchmarks.md", "last_run.json", "planning_time.png"]
+
+
+def test_write_writes_the_docs_of_a_subset_too(bench_cli):
+    assert bench_cli("--systems", "idro,gtpyhop", "--write") == [
+        "benchmarks.md", "last_run.json", "planning_time.png"]

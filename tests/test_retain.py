@@ -16,7 +16,7 @@ from engine.understand.query import Context, Query
 FIG7_ADAPTATIONS = [
     ("task", "use-the-can-the-user-accepts", "coke/glass -> coke/can"),
     ("needs", "grippers-grasp-cylinders", "Grasp -> GraspCylinder"),
-    ("user", "no-polite-manner-for-young-adults", "HandOver := normally"),
+    ("user", "handover-normally-for-adult", "HandOver := normally"),
 ]
 
 

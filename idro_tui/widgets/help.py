@@ -30,7 +30,8 @@ PANES = (
     ("Chat", "your commands and answers, the robot's replies and questions"),
     ("Trace", "each atomic action as it runs: ⟳ running, ✓ done, ✗ failed, ↻ retry, "
               "↩ a recovery route taken, ⚙ an adaptation (model·rule)"),
-    ("Snapshot", "the latest camera frame of the simulation"),
+    ("Snapshot", "the latest frame of the simulation: the house from above, or the robot's view "
+                 "(its head camera, what its vision sees); F4 switches, the title says which"),
     ("World", "the house now: where the robot and the people are, what it holds, the objects per "
               "room, the doors, what was given or thrown away"),
     ("Retrieval", "Fig. 4: per feature its weight, the query's and the case's value, the contribution"),
@@ -40,9 +41,12 @@ KEYS = (
                         "cancel a demonstration"),
     ("F2", "the context bar: user, then Tab to location, time, noise"),
     ("F3", "the world pane"),
+    ("F4", "switch the snapshot pane: overview / robot's view"),
+    ("F5", "what the robot knows about the user speaking: learned preferences and where each "
+           "came from; d forgets the selected one, A all"),
     ("ctrl+w", "reset the world (whatever has the focus)"),
     ("ctrl+p", "command palette: show case, replay last run, switch user, context, reset the "
-               "world, take snapshot, stop the run"),
+               "world, take snapshot, switch camera, what I know about you, stop the run"),
     ("ctrl+t", "take a snapshot"),
     ("ctrl+r", "replay the last run in the trace"),
     ("ctrl+f", "filter the cases"),

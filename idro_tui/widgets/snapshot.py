@@ -1,5 +1,8 @@
 """The snapshot pane: the simulation's latest frame, refreshed on every Snapshot event.
 
+Two views (F4 switches): the house from above ("overview") and what the robot's head camera
+sees ("robot"); the title says which one the frame is.
+
 In a terminal with a graphics protocol (Sixel, kitty's TGP) textual-image shows the real
 image. Elsewhere the frame is drawn in half-block cells (▀: foreground the upper pixel,
 background the lower one) by `halfcell_strips`, which may run on any thread: the app calls it
@@ -110,12 +113,22 @@ class FrameView(Widget):
         return container.height
 
 
+# A camera's name (engine.robot.Robot.snapshot) as the pane's title says it.
+VIEWS = {"overview": "overview", "robot": "robot's view"}
+
+
+def title(camera: str) -> str:
+    return f"Snapshot · {VIEWS.get(camera, camera)}"
+
+
 class SnapshotPane(Vertical):
     """Shows a HxWx3 uint8 frame; `show()` must be called on the UI thread."""
 
     def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
         super().__init__(id=id)
-        self.border_title = "Snapshot"
+        self.camera = "overview"  # the camera of the frame shown (or, before one, wanted)
+        self.border_title = title(self.camera)
+        self.border_subtitle = "F4 switches"
         self.label = ""
         self.count = 0
         self._frame: Any = None
@@ -135,9 +148,16 @@ class SnapshotPane(Vertical):
         view = self.query_one("#snapshot-image")
         return view.cells if isinstance(view, FrameView) else (0, 0)
 
-    def show(self, frame: Any, label: str, strips: list[Strip] | None = None) -> None:
+    def set_camera(self, camera: str) -> None:
+        """The view asked for; the title says it until a frame of it arrives."""
+        self.camera = camera
+        self.border_title = title(camera)
+
+    def show(self, frame: Any, label: str, strips: list[Strip] | None = None,
+             camera: str = "overview") -> None:
         if frame is None:
             return
+        self.set_camera(camera)
         view = self.query_one("#snapshot-image")
         if isinstance(view, FrameView):
             if strips is None or len(strips) > view.cells[1]:

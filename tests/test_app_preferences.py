@@ -1,0 +1,84 @@
+"""What the robot knows about the user speaking (F5): shown with its source, and forgotten."""
+from __future__ import annotations
+
+import os
+
+os.environ["IDRO_IMAGE"] = "halfcell"  # pinned: terminal probing under pytest picks text
+
+from pathlib import Path  # noqa: E402
+
+import pytest  # noqa: E402
+from textual.widgets import DataTable  # noqa: E402
+
+from engine.reuse.users import UserStore  # noqa: E402
+from idro_tui.app import IdroApp  # noqa: E402
+from idro_tui.widgets.preferences import PreferencesScreen  # noqa: E402
+
+pytestmark = pytest.mark.sim
+SIZE = (160, 48)
+KEY = "accept-state:coke:glass"
+SOURCE = "rule ask-when-object-state-differs, 12:03, 'Bring me a coke'"
+
+
+async def until(pilot, predicate, timeout: float = 60.0) -> None:
+    for _ in range(int(timeout / 0.01)):
+        if predicate():
+            return
+        await pilot.pause(0.01)
+    raise AssertionError("condition not reached in time")
+
+
+async def started(pilot) -> IdroApp:
+    await pilot.pause()
+    app = pilot.app
+    await until(pilot, lambda: app.session is not None or bool(app.chat.texts("error")))
+    assert not app.chat.texts("error"), app.chat.texts("error")
+    return app
+
+
+def cells(screen: PreferencesScreen) -> list[list[str]]:
+    table = screen.query_one(DataTable)
+    return [[str(c) for c in table.get_row_at(i)] for i in range(table.row_count)]
+
+
+async def test_f5_lists_a_learned_preference_with_its_source_and_forgets_it(case_dir: Path) -> None:
+    app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        app.session.users.set_preference("father", KEY, "can", SOURCE)
+        await pilot.press("f5")
+        await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
+        screen = app.screen
+        await pilot.pause()
+        assert screen.learned_keys() == [KEY]
+        assert [KEY, "can", f"learned: {SOURCE}"] in cells(screen)
+
+        await pilot.press("d")  # the cursor is on the learned row, listed first
+        await until(pilot, lambda: not screen.learned_keys())
+        assert KEY not in [row[0] for row in cells(screen)]
+        assert app.session.users.learned("father") == []
+        on_disk = UserStore(learned_path=case_dir / "preferences.yaml")
+        assert on_disk.learned("father") == []  # the store's file, as `idro users show` reads it
+        assert any(f"forgot {KEY} for father" in t for t in app.chat.texts("note"))
+
+        await pilot.press("escape")
+        await until(pilot, lambda: not isinstance(app.screen, PreferencesScreen))
+
+
+async def test_forget_all_empties_the_speakers_learned_preferences(case_dir: Path) -> None:
+    app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        users = app.session.users
+        users.set_preference("father", KEY, "can", SOURCE)
+        users.set_preference("father", "accept-state:water:glass", "bottle", "")
+        users.set_preference("son", KEY, "can", SOURCE)
+        app.action_show_preferences()
+        await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
+        await pilot.pause()
+        assert any(row[2] == "learned: no record of where" for row in cells(app.screen))
+        await pilot.click("#prefs-forget-all")
+        await until(pilot, lambda: not app.screen.learned_keys())
+        assert users.learned("father") == [] and [k for k, _, _ in users.learned("son")] == [KEY]
+        note = str(app.screen.query_one("#prefs-note").render())
+        assert "forgot accept-state:coke:glass, accept-state:water:glass for father" in note
