@@ -218,3 +218,75 @@
     (change (str-cat "the " ?k " is in the gripper: go on after sub-task " ?st))
     (why "the plan grasps what the robot already holds")
     (args "subtask" (str-cat ?st) "from" "next") (key ?n) (priority 25))))
+
+;;; ---- a door on the way is stuck ----------------------------------------------------------------
+
+;;; The door to where the object is will not open, but the house has the same kind, or one
+;;; alike, in a room the robot and the recipient reach without that door: offer it (the
+;;; interaction model's suggestion; used only on a yes).
+(defrule offer-object-elsewhere-when-door-stuck
+  (declare (salience 20))
+  (failure (n ?n) (kind "stuck") (subtask ?st) (subtask-name "Open_door") (target ?dt) (obj ?k&~"")
+    (repairs ?m&:(< ?m ?*max-repairs-per-run*)))
+  (robot-now (n ?n) (holding ""))
+  (plan-subtask (n ?n) (id ?fs) (name "Find_object") (obj ?k) (pos ?p))
+  (not (plan-subtask (n ?n) (name "Find_object") (obj ?k) (pos ?p0&:(< ?p0 ?p))))
+  (thing (kind ?k) (room ?or))
+  (not (reachable-without (n ?n) (door ?dt) (room ?or)))
+  (recipient (id ?rid))
+  (person (id ?rid) (room ?ur))
+  (reachable-without (n ?n) (door ?dt) (room ?ur))
+  (thing (kind ?alt) (state ?s) (room ?r) (held FALSE))
+  (reachable-without (n ?n) (door ?dt) (room ?r))
+  (test (or (eq ?alt ?k) (any-factp ((?x similar-kind)) (and (eq ?x:kind ?k) (eq ?x:other ?alt)))))
+  (query (category ?cat))
+  (not (question (topic "elsewhere") (obj ?k) (offered ?alt)))
+  (not (repairing (n ?n)))
+  =>
+  (assert (repairing (n ?n)))
+  (bind ?door (spaced (sub-string 6 (str-length ?dt) ?dt)))   ; "door:kitchen" -> "kitchen door"
+  (bind ?door (if (str-index "door" ?door) then ?door else (str-cat ?door " door")))
+  (bind ?id (str-cat "elsewhere:" ?k ":" ?alt ":" ?r))
+  (bind ?what (if (eq ?alt ?k) then (str-cat "the " ?s " of " ?alt) else (str-cat "the " ?alt)))
+  (bind ?text (str-cat "The " ?door " is stuck. Shall I " (if (eq ?cat "Carrying") then "bring" else "use")
+                       " " ?what " from the " (spaced ?r) " instead?"))
+  ;; offered: the kind offered; alternative: its state; action: its room; subtask: the search
+  (assert (question (id ?id) (topic "elsewhere") (text ?text) (obj ?k) (offered ?alt)
+    (alternative ?s) (action ?r) (subtask ?fs) (options "yes" "no")))
+  (assert (decision (model "interaction") (rule "offer-object-elsewhere-when-door-stuck") (kind "ask")
+    (change ?text)
+    (why (str-cat "the " ?door " is stuck between the robot and the " ?k "; the " (spaced ?r)
+                  " has " ?what " and both the robot and the recipient reach it without that door"))
+    (args "id" ?id "topic" "elsewhere") (options "yes" "no") (key ?n) (priority 20)))
+  (assert (stuck-door (n ?n) (subtask ?st))))
+
+(defrule use-object-elsewhere-when-accepted
+  (answer (question ?id) (topic "elsewhere") (polarity "yes"))
+  (question (id ?id) (obj ?k) (offered ?alt) (alternative ?s) (action ?r) (subtask ?fs))
+  (failure (n ?n) (subtask ?st) (kind "stuck"))
+  (stuck-door (n ?n) (subtask ?st))
+  (not (decision (rule "use-object-elsewhere-when-accepted") (key ?id)))
+  =>
+  (bind ?why (str-cat "the door to the " ?k " is stuck; the user accepts the " ?alt " from the " (spaced ?r)))
+  (assert (decision (model "task") (rule "use-object-elsewhere-when-accepted") (kind "remove-subtask")
+    (change (str-cat "drop sub-task " ?st " Open_door")) (why ?why) (args "subtask" (str-cat ?st))
+    (key ?id)))
+  (if (neq ?alt ?k) then
+    (assert (decision (model "task") (rule "use-object-elsewhere-when-accepted") (kind "set-object")
+      (change (str-cat ?k " -> " ?alt "/" ?s)) (why ?why) (args "obj" ?alt "state" ?s) (key ?id))))
+  (assert (decision (model "task") (rule "use-object-elsewhere-when-accepted") (kind "set-target")
+    (change (str-cat "sub-task " ?fs " Find_object: look for the " ?alt " in the " (spaced ?r)))
+    (why ?why) (args "subtask" (str-cat ?fs) "target" ?r) (key ?id)))
+  (assert (decision (model "task") (rule "use-object-elsewhere-when-accepted") (kind "resume")
+    (change (str-cat "fetch the " ?alt " from the " (spaced ?r))) (why ?why)
+    (args "subtask" (str-cat ?fs) "from" "start") (key ?id))))
+
+(defrule stop-when-object-elsewhere-declined
+  (answer (question ?id) (topic "elsewhere") (polarity "no"))
+  (question (id ?id) (obj ?k) (offered ?alt) (action ?r))
+  (not (decision (rule "stop-when-object-elsewhere-declined") (key ?id)))
+  =>
+  (assert (decision (model "interaction") (rule "stop-when-object-elsewhere-declined") (kind "give-up")
+    (change (str-cat "the door to the " ?k " is stuck and you did not want the " ?alt " from the "
+                     (spaced ?r) ", so I stopped"))
+    (key ?id))))

@@ -94,6 +94,9 @@
 (deftemplate room-distance (slot n (type INTEGER)) (slot room) (slot hops (type INTEGER)))
 ;;; Object kinds alike enough to offer one for the other (cases/features.yaml, Object).
 (deftemplate similar-kind (slot kind) (slot other) (slot distance (type FLOAT INTEGER)))
+;;; The rooms the robot reaches without a door (its sub-task target "door:ID") that is stuck.
+(deftemplate reachable-without (slot n (type INTEGER)) (slot door) (slot room))
+(deftemplate stuck-door (slot n (type INTEGER)) (slot subtask (type INTEGER)))
 ;;; Where vision looked all round for a kind and did not see it, in this run.
 (deftemplate searched (slot kind) (slot room))
 ;;; A repair or a suggestion was decided for failure n: the plain "try again?" is not needed.

@@ -103,12 +103,16 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if found is None and not near:
         believed = [c for c in cands if room is None or sim.belief.room.get(c) == room]
         found = look_from_vantage(sim, believed)
+    looked = False
     if found is None and not near and room is not None:
-        found = search_room(sim, room, cands)  # not where believed: look all round the room
+        found, looked = search_room(sim, room, cands)  # not where believed: look all round the room
+        if found is None and not looked:
+            raise ActionFailed(f"{kind} not visible, and no way to where the {room.replace('_', ' ')} "
+                               "can be looked into", "no-path", found=False)
     if found is None:
-        where = f" in the {room.replace('_', ' ')}" if room and not near else ""
+        where = f" in the {room.replace('_', ' ')}" if looked else ""
         raise ActionFailed(f"{kind} not visible{where}", "not-found", found=False,
-                           **({"searched": room} if room and not near else {}))
+                           **({"searched": room} if looked else {}))
     return found
 
 
@@ -182,11 +186,15 @@ def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
 SCAN_STEP = 2 * HALF_FOV  # rad between the headings of a scan: the view cones just meet
 
 
-def search_room(sim: Sim, room: str, cands: list[str]) -> dict[str, Any] | None:
+def search_room(sim: Sim, room: str, cands: list[str]) -> tuple[dict[str, Any] | None, bool]:
     """Active perception for an object not where the world model has it: from each point the
     room can be looked into, turn all the way round in view-cone steps and look for every
-    candidate at each heading (only what is in view, in range and in line of sight counts)."""
+    candidate at each heading (only what is in view, in range and in line of sight counts).
+    Returns the find (or None) and whether any such point was reached at all."""
+    looked = []
+
     def scan() -> dict[str, Any] | None:
+        looked.append(True)
         _, _, yaw0 = sim.base_pose()
         for k in range(round(2 * math.pi / SCAN_STEP)):
             if k:
@@ -197,7 +205,8 @@ def search_room(sim: Sim, room: str, cands: list[str]) -> dict[str, Any] | None:
         return None
 
     centre = next(r.centre for r in sim.world.rooms if r.name == room)
-    return _from_vantage(sim, room, centre, scan)
+    found = _from_vantage(sim, room, centre, scan)
+    return found, bool(looked)
 
 
 def _seen_now(sim: Sim, cands: list[str]) -> dict[str, Any] | None:

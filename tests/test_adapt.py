@@ -278,13 +278,14 @@ def test_open_doors_insert_nothing(models: CognitiveModels) -> None:
 
 
 def test_closed_doors_are_opened_in_route_order_once(models: CognitiveModels) -> None:
-    # robot in the bedroom: bedroom -> living_room -> kitchen, then back the same way
+    # robot in the bedroom: bedroom -> living_room -> kitchen, then back the same way; both
+    # before sub-task 1, whose far-field search looks into the kitchen from where it can
     world = default_world(doors=(DoorFact("kitchen_door", ("kitchen", "living_room"), False),
                                  DoorFact("bedroom_door", ("bedroom", "living_room"), False)),
                           robot_room="bedroom")
     start = models.start(coke_query(), fig2_case(), world)
     assert [(d.args["before"], d.args["target"]) for d in start] == [
-        ("2", "door:bedroom_door"), ("2", "door:kitchen_door")]
+        ("1", "door:bedroom_door"), ("1", "door:kitchen_door")]
 
 
 def test_a_fresh_location_skips_find_object(models: CognitiveModels) -> None:

@@ -114,6 +114,27 @@ def test_a_failed_grasp_of_an_object_already_held_goes_on_after_the_grasp(models
         ("continue-when-object-already-held", {"subtask": "3", "from": "next"})]
 
 
+def test_a_stuck_door_to_the_object_offers_one_alike_from_a_room_reached_without_it(models):
+    from engine.rtdl.model import SubTask
+
+    here = ObjectFact("water_bottle", "water", "bottle", "cylinder", "living_room", 0.5)
+    world = default_world(COKE, here)
+    case = fig2_case()
+    models.start(coke_query(), case, world)
+    door = SubTask(7, "Open_door", "door:kitchen_door", "", (AtomicAction(1, "SwingDoor", "open"),))
+    plan = (case.subtasks[0], door, *case.subtasks[1:])
+    out = models.exhausted(door, door.actions[0], "door stuck", failure="stuck", obj="coke", plan=plan,
+                           status=_status("living_room"), world=world)
+    ask = next(d for d in out if isinstance(d, Ask))
+    assert ask.text == "The kitchen door is stuck. Shall I bring the water from the living room instead?"
+    yes = models.answered(ask, "yes")
+    assert [(d.kind, dict(d.args)) for d in yes if isinstance(d, Adaptation)] == [
+        ("remove-subtask", {"subtask": "7"}),
+        ("set-object", {"obj": "water", "state": "bottle"}),
+        ("set-target", {"subtask": "1", "target": "living_room"}),
+        ("resume", {"subtask": "1", "from": "start"})]
+
+
 def test_repairs_off_loads_no_repair_rules(tmp_path):
     users = UserStore(REPO / "rules" / "users.yaml", tmp_path / "preferences.yaml")
     models = CognitiveModels(users=users, similar=ALIKE, repairs=False)

@@ -134,3 +134,19 @@ def test_ties_break_to_the_route_first_by_room_names(n, seed):
     adj = {r: graph.neighbours(r) for r in names}
     for g in names:
         assert graph.route(names[0], g) == min(_all_shortest(adj, names[0], g))
+
+
+def test_a_far_field_search_of_a_room_is_a_leg_but_a_world_model_lookup_is_not():
+    from engine.reuse.routes import plan_legs
+    from engine.rtdl.model import AtomicAction as A
+    from engine.rtdl.model import SubTask as S
+
+    world = WorldFacts(("bedroom", "kitchen", "living_room"), (),
+                       (DoorFact("kitchen_door", ("kitchen", "living_room"), False),), {}, "living_room")
+    look = S(1, "Find_object", "kitchen", "coke", (A(1, "FindLocationFromKB", "coke"),
+                                                  A(2, "FindLocationFromVision", "far-field")))
+    lookup = S(2, "Find_object", "kitchen", "coke", (A(1, "FindLocationFromKB", "coke"),))
+    near = S(3, "Find_object", "kitchen", "coke", (A(1, "FindLocationFromVision", "near-field"),))
+    legs = plan_legs([look, lookup, near], world, obj="coke", state="can", speaker="son", speaker_room="")
+    assert [(leg.subtask, leg.start, leg.goal, leg.doors) for leg in legs] == [
+        (1, "living_room", "kitchen", ("kitchen_door",))]

@@ -95,3 +95,20 @@ def test_grandmother_in_the_living_room_is_brought_the_cup(robot, case_dir: Path
     assert sim.person_room("grandmother") == "living_room"
     dist = sim.obj_pos("cup") - sim.site_pos("hand_grandmother")
     assert float((dist ** 2).sum()) ** 0.5 < 0.1
+
+
+def test_a_closed_door_to_the_room_searched_is_opened_before_the_search(robot, tmp_path):
+    from engine import events as ev
+    from engine.scenario import Answer, Say
+
+    world = {"base": "default", "doors": [{"id": "kitchen", "between": ["living_room", "kitchen"],
+                                           "at": [5.0, 2.35], "width": 1.1, "open": False}],
+             "people": {"son": {"room": "bedroom", "position": [2.9, 6.5], "yaw": -90}}}
+    session = Session(robot, cases_dir=tmp_path / "cases",
+                      interaction=ScriptedInteraction([Say("Bring me a coke"), Answer("yes")]),
+                      context=Context(user="son", location="bedroom", time="13:00"), world=world)
+    done = session.command("Bring me a coke")
+    assert done.outcome == "success", done.reason
+    started = [e.name for e in session.last_events if isinstance(e, ev.SubtaskEvent) and e.status == "started"]
+    assert started[:2] == ["Open_door", "Find_object"]
+    assert not any(isinstance(e, ev.Replanned) for e in session.last_events)  # found where believed

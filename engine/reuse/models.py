@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +24,7 @@ from engine import paths
 from engine.clock import minutes_of
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.errors import IdroError
-from engine.reuse.routes import plan_legs, room_graph
+from engine.reuse.routes import RoomGraph, plan_legs, room_graph
 from engine.reuse.users import UserStore
 from engine.robot import RobotStatus, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
@@ -301,6 +302,15 @@ class CognitiveModels:
                 except IdroError:
                     continue  # no way there: not a room to search
                 put("room-distance", n=n, room=room, hops=hops)
+            if failure == "stuck" and subtask.target.startswith("door:"):
+                door = subtask.target[len("door:"):]
+                around = RoomGraph(replace(world, doors=tuple(d for d in world.doors if d.id != door)))
+                for room in world.rooms:
+                    try:
+                        around.route(status.room, room)
+                    except IdroError:
+                        continue
+                    put("reachable-without", n=n, door=subtask.target, room=room)
             for o in world.objects:  # what the robot's world model has now (a search updates it)
                 if o.kind in self._similar.get(obj, ()) or o.kind == obj:
                     put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,

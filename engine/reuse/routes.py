@@ -133,7 +133,8 @@ def route(world: WorldFacts, start: str, goal: str) -> tuple[str, ...]:
 
 @dataclass(frozen=True)
 class Leg:
-    """One Move_to_location of a plan: the rooms it goes between and the doors it crosses, in order."""
+    """One Move_to_location (or far-field search of a room) of a plan: the rooms it goes
+    between and the doors it crosses, in order."""
 
     subtask: int
     start: str
@@ -143,15 +144,16 @@ class Leg:
 
 def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: str, speaker: str,
               speaker_room: str) -> list[Leg]:
-    """The route of every Move_to_location, computed once here and given to CLIPS as facts
-    (the task model decides what a closed door on a leg means). A target resolves to a room: a
-    room, "user" (the speaker), a person, the plan's object (in its state when the world has
-    it so), another object kind. Unresolvable or unreachable legs are left out."""
+    """The route of every Move_to_location and far-field room search, computed once here and
+    given to CLIPS as facts (the task model decides what a closed door on a leg means). A
+    target resolves to a room: a room, "user" (the speaker), a person, the plan's object (in
+    its state when the world has it so), another object kind. Unresolvable or unreachable legs
+    are left out."""
     graph = room_graph(world)
     legs: list[Leg] = []
     here = world.robot_room
     for st in subtasks:
-        if st.name != "Move_to_location":
+        if st.name != "Move_to_location" and not _searches_room(st, world):
             continue
         goal = _room_of(st.target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
         if st.target.startswith("door:"):  # a door is reached from the side nearer the robot
@@ -169,6 +171,15 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
         legs.append(Leg(st.id, here, goal, doors))
         here = goal
     return legs
+
+
+def _searches_room(st: Any, world: WorldFacts) -> bool:
+    """A Find_object that looks for its object in a named room with far-field vision: vision
+    goes where the room can be seen into, so the search is a leg too (a closed door on the
+    way is opened before it, not found shut after it)."""
+    return (st.name == "Find_object" and st.target in world.rooms
+            and any(a.name == "FindLocationFromVision" and a.value not in ("near-field", "near")
+                    for a in st.actions))
 
 
 def _room_of(target: str, world: WorldFacts, *, obj: str, state: str, speaker: str, speaker_room: str) -> str:

@@ -79,6 +79,7 @@ class RunRecord:
     wall_s: float = 0.0
     actions: int = 0
     asked: int = 0
+    asked_by: list[str] = field(default_factory=list)  # the rule of each question, in order
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -240,6 +241,7 @@ def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
     rec.wall_s = round(time.perf_counter() - t0, 2)
     rec.actions = sum(1 for e in events if isinstance(e, ev.ActionEvent) and e.status != "started")
     rec.asked = sum(1 for e in events if isinstance(e, ev.Question))
+    rec.asked_by = [e.rule for e in events if isinstance(e, ev.Question)]
     if run.stuck:
         rec.ending = "hang"
         rec.problems.append(f"still running {GRACE_S:.0f} s after session.cancel(); the robot is stuck")
@@ -435,6 +437,30 @@ def _doable(r: RunRecord) -> bool:
     return not (r.outcome == "refused" and r.actions == 0)
 
 
+OFFER_RULE = "offer-similar-object-when-none-found"  # rules/repair.clp
+
+
+def alike_in_house(spec: RunSpec) -> bool:
+    """A missing_object run whose house still has an object of a kind alike the missing one
+    (cases/features.yaml's Object table): a run where the robot should offer it."""
+    from engine.retrieve.features import FeatureModel
+    from sim import world as world_mod
+
+    missing = {f["object"] for f in spec.faults if f.get("kind") == "missing_object"}
+    if spec.kind != "missing_object" or not missing:
+        return False
+    alike = next(f.similar for f in FeatureModel.load().features if f.source == "handling_object")
+    objects = {o.id: o.kind for o in world_mod.load(spec.task.world).objects}
+    present = {k for i, k in objects.items() if i not in missing}
+    return any(frozenset((objects[m], k)) in alike for m in missing if m in objects for k in present)
+
+
+def offers(records: Sequence[RunRecord]) -> tuple[int, int]:
+    """(missing-object runs with repairs on whose house has something alike, those that offered it)."""
+    due = [r for r in records if r.spec.repairs and alike_in_house(r.spec)]
+    return len(due), sum(OFFER_RULE in r.asked_by for r in due)
+
+
 def compare_table(records: Sequence[RunRecord]) -> str:
     """Successes by fault kind with repairs off and on (the same drawn runs)."""
     off = {r.spec.index: r for r in records if not r.spec.repairs}
@@ -448,7 +474,8 @@ def compare_table(records: Sequence[RunRecord]) -> str:
         doable = [i for i in idx if _doable(on[i])]
         s_off = sum(off[i].ending == "success" for i in idx if i in off)
         s_on = sum(on[i].ending == "success" for i in idx)
-        rate = f"{100.0 * sum(on[i].ending == 'success' for i in doable) / len(doable):.0f}%" if doable else "-"
+        won = sum(on[i].ending == "success" for i in doable)
+        rate = f"{100.0 * won / len(doable):.0f}%" if doable else "-"
         clean = sum(on[i].ending in CLEAN for i in idx)
         return (f"| {name:<14} | {len(idx):>4} | {len(doable):>6} | {s_off:>20} | {s_on:>19} | "
                 f"{rate:>13} | {clean:>8} |")
@@ -471,8 +498,10 @@ def report(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float) ->
              table(records, "kind"), "",
              f"Clean endings: {clean}/{len(records)} ({100.0 * clean / max(1, len(records)):.1f}%)"]
     if before:
+        due, offered = offers(records)
         lines += ["", "Successes by fault kind, the same runs with repairs off and on:", "",
-                  compare_table(before + records)]
+                  compare_table(before + records), "",
+                  f"Missing object with something alike in the house: offered in {offered} of {due} runs"]
     bad = [r for r in before + records if r.ending not in CLEAN]
     for r in bad:
         lines += ["", f"run {r.spec.index} [{r.ending}] task {r.spec.task.id}, fault kind {r.spec.kind}: "
@@ -510,6 +539,9 @@ def write_docs(records: Sequence[RunRecord], runs: int, seed: int, wall_s: float
             "model's repairs off (the case's recovery routes, then \"try again?\") and once on. "
             "*Doable* leaves out runs refused before the robot acted (a safety rule).", 96), "",
             compare_table(before + records)]
+        due, offered = offers(records)
+        body += ["", f"Missing object with something alike in the house: a substitute offered in "
+                 f"**{offered} of {due}** runs (target: all)."]
     problems = Counter(p.splitlines()[0].split(" at (")[0] for r in records if r.ending not in CLEAN
                        for p in r.problems)
     if problems:
