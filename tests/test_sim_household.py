@@ -109,6 +109,7 @@ def test_a_closed_door_to_the_room_searched_is_opened_before_the_search(robot, t
                       context=Context(user="son", location="bedroom", time="13:00"), world=world)
     done = session.command("Bring me a coke")
     assert done.outcome == "success", done.reason
-    started = [e.name for e in session.last_events if isinstance(e, ev.SubtaskEvent) and e.status == "started"]
+    started = [e.name for e in session.last_events
+               if isinstance(e, ev.SubtaskEvent) and e.status == "started"]
     assert started[:2] == ["Open_door", "Find_object"]
     assert not any(isinstance(e, ev.Replanned) for e in session.last_events)  # found where believed
