@@ -54,13 +54,16 @@
 
 ;;; ---- the object is not where the world model has it -----------------------------------------
 
-;;; Not found, or the grasp closed on nothing: the object is not where it was believed to be.
-;;; Look for it again, in the nearest room not yet searched (the robot's own room first), by
-;;; re-running the plan's search for it there; the plan then goes to wherever vision finds it.
+;;; Not found, or the grasp closed on nothing, or the object left the gripper: it is not where
+;;; it was believed to be. Look for it again, in the nearest room not yet searched (the robot's
+;;; own room first), by re-running the plan's search for it there; the plan then goes to
+;;; wherever vision finds it. A miss or a loss sends the robot looking once per failing step:
+;;; found again where it failed, the object is there, and looking once more would loop.
 (defrule search-nearest-unsearched-room
   (declare (salience 20))
-  (failure (n ?n) (kind "not-found"|"missed"|"lost") (obj ?k&~"") (subtask-name ?sn)
+  (failure (n ?n) (kind ?fk&"not-found"|"missed"|"lost") (obj ?k&~"") (subtask-name ?sn) (count ?c)
     (repairs ?m&:(< ?m ?*max-repairs-per-run*)))
+  (test (or (eq ?fk "not-found") (= ?c 1)))
   (robot-now (n ?n) (holding ""))
   (plan-subtask (n ?n) (id ?fs) (name "Find_object") (obj ?k) (pos ?p))
   (not (plan-subtask (n ?n) (name "Find_object") (obj ?k) (pos ?p0&:(< ?p0 ?p))))

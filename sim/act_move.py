@@ -9,7 +9,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
-from sim.planning import astar, line_free, path_length, reachable
+from sim.planning import Grid, astar, line_free, path_length, reachable
 from sim.reach import MAX_OPEN, extent_along, stow
 from sim.registry import handler, number
 from sim.targets import Target, resolve, stand_spots, top_spot
@@ -53,18 +53,29 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         if best is not None:
             break
     if best is None:
-        # an open doorway something fills (a closed door fills its own: that is not "blocked")
-        shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
-        if shut:
-            raise ActionFailed(f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked "
-                               "and the house has no other way", "no-path", blocked_doorways=shut)
-        raise ActionFailed(f"no path to {target.id}", "no-path")
+        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
     end = best[-1]
     if target.rect is not None:
         tx, ty = top_spot(target.rect, *end)
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
     return prefix + best, yaw
+
+
+def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
+                    rings: list[list[tuple[float, float]]]) -> tuple[str]:
+    """Why the planner found no way: an open doorway something fills (a closed door fills its
+    own: that is not "blocked"), or something not in the house's map (not furniture, not a
+    wall) with no way round it, or just no way."""
+    shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
+    if shut:
+        return (f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked and the "
+                "house has no other way",)
+    skip = (target.id,) if target.kind == "object" else ()
+    clear = sim.grid((*skip, "fault_obstacle"))  # the map without what is not furniture or wall
+    if any(astar(clear, start, [g for g in goals if clear.free(*g)][:12]) for goals in rings if goals):
+        return (f"no path to {target.id}: something in the way, and no way round it",)
+    return (f"no path to {target.id}",)
 
 
 def _fitting(sim: Sim, obj: str, at: tuple[float, float],
