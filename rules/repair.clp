@@ -28,6 +28,12 @@
     (bind ?out (str-cat ?out (if (eq ?c "_") then " " else ?c))))
   ?out)
 
+;;; "a bottle of water", "the book": an object as the robot names it to the user.
+(deffunction thing-phrase (?kind ?state)
+  (if (or (eq ?state "") (eq ?state ?kind) (eq ?state "box"))
+   then (str-cat "the " (spaced ?kind))
+   else (str-cat "a " ?state " of " (spaced ?kind))))
+
 ;;; "the kitchen, the living room and the bedroom": the rooms searched for a kind.
 (deffunction searched-rooms (?k)
   (bind ?rooms (create$))
@@ -105,8 +111,8 @@
   =>
   (assert (repairing (n ?n)))
   (bind ?id (str-cat "substitute:" ?k ":" ?alt))
-  (bind ?text (str-cat "I looked in " (searched-rooms ?k) " and found no " ?k ". There is " ?s
-                       " of " ?alt " in the " (spaced ?ar) "; would that do instead?"))
+  (bind ?text (str-cat "I looked in " (searched-rooms ?k) " and found no " (spaced ?k) ". There is "
+                       (thing-phrase ?alt ?s) " in the " (spaced ?ar) "; would that do instead?"))
   ;; offered: the kind offered; alternative: its state; subtask: the plan's search for it
   (assert (question (id ?id) (topic "substitute") (text ?text) (obj ?k) (offered ?alt)
     (alternative ?s) (subtask ?fs) (options "yes" "no")))
@@ -250,7 +256,7 @@
   (bind ?door (spaced (sub-string 6 (str-length ?dt) ?dt)))   ; "door:kitchen" -> "kitchen door"
   (bind ?door (if (str-index "door" ?door) then ?door else (str-cat ?door " door")))
   (bind ?id (str-cat "elsewhere:" ?k ":" ?alt ":" ?r))
-  (bind ?what (if (eq ?alt ?k) then (str-cat "the " ?s " of " ?alt) else (str-cat "the " ?alt)))
+  (bind ?what (thing-phrase ?alt ?s))
   (bind ?text (str-cat "The " ?door " is stuck. Shall I " (if (eq ?cat "Carrying") then "bring" else "use")
                        " " ?what " from the " (spaced ?r) " instead?"))
   ;; offered: the kind offered; alternative: its state; action: its room; subtask: the search

@@ -1,6 +1,6 @@
-# The can slips from the gripper once; the robot asks whether to try again.
+# The can slips from the gripper once; the task model plans the arm again and regrasps.
 name: fault_slip
-description: "The grasped can slips once and is grasped again"
+description: "The grasped can slips once and is grasped again from a re-planned approach"
 user: son
 context: {location: bedroom, time: "01:00", noise: calm}
 world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: -90}}}
@@ -9,5 +9,4 @@ faults:
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.
-  - answer: "yes"   # "it slipped; try again?"
-expect: {outcome: success, asks: 2}
+expect: {outcome: success, asks: 1}

@@ -171,3 +171,17 @@ async def test_chat_rounds_long_numbers_for_people() -> None:
         chat.add("note", "closest case bring-glass-of-coke (distance 0.129)")
         assert chat.texts() == ["vision saw the coke in the kitchen 67 s ago",
                                 "closest case bring-glass-of-coke (distance 0.129)"]
+
+
+async def test_trace_shows_a_repair_with_its_rule_why_and_the_plans_diff() -> None:
+    pane = TracePane()
+    async with Host(pane).run_test(size=(120, 20)) as pilot:
+        await pilot.pause()
+        pane.handle(ev.Replanned("search-nearest-unsearched-room", "the coke is not where the world "
+                                 "model has it", "search the bedroom for the coke", "1.2",
+                                 rebound=("1 Find_object target kitchen -> bedroom",)))
+        await pilot.pause()
+        row = pane.rows()[0]
+        assert row[0] == "⟳ repair" and row[1] == "1.2" and row[6] == "task·search-nearest-unsearched-room"
+        assert "search the bedroom for the coke" in pane.detail()
+        assert "1 Find_object target kitchen -> bedroom" in pane.detail()

@@ -126,7 +126,8 @@ def test_a_stuck_door_to_the_object_offers_one_alike_from_a_room_reached_without
     out = models.exhausted(door, door.actions[0], "door stuck", failure="stuck", obj="coke", plan=plan,
                            status=_status("living_room"), world=world)
     ask = next(d for d in out if isinstance(d, Ask))
-    assert ask.text == "The kitchen door is stuck. Shall I bring the water from the living room instead?"
+    assert ask.text == ("The kitchen door is stuck. Shall I bring a bottle of water from the living room "
+                        "instead?")
     yes = models.answered(ask, "yes")
     assert [(d.kind, dict(d.args)) for d in yes if isinstance(d, Adaptation)] == [
         ("remove-subtask", {"subtask": "7"}),
