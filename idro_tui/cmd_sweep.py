@@ -1,8 +1,9 @@
 """`idro sweep`: many runs on Dask distributed (a local cluster, or --scheduler an existing one).
 
-What to run: a folder of scenario files (or the files), `generality` (the generality grid) or
-`faults` (the fault campaign). One JSON line per run goes to the results file as runs end; a
-Rich progress bar on a terminal, one plain line per run when piped; a summary table at the end.
+What to run: a folder of scenario files (or the files), `generality` (the generality grid),
+`faults` (the fault campaign) or `learning` (the learning curve: one run per variant). One JSON
+line per run goes to the results file as runs end; a Rich progress bar on a terminal, one plain
+line per run when piped; a summary table at the end.
 The runs themselves are idro_tui/sweeps/ (runner.py places them, cluster.py is the Dask side).
 """
 from __future__ import annotations
@@ -15,27 +16,34 @@ from typing import Any
 
 from engine.errors import IdroError
 
-GRIDS = ("generality", "faults")
+GRIDS = ("generality", "faults", "learning")
 DEFAULT_OUT = "sweep-results.jsonl"
-TIMEOUTS = {"scenarios": 120.0, "generality": 90.0, "faults": 60.0}
+TIMEOUTS = {"scenarios": 120.0, "generality": 90.0, "faults": 60.0, "learning": 90.0}  # learning: per command
 SWEEP_FAULTS = ("lost", "exception", "timeout", "hang")  # endings that make the exit status 1
 
 
 def add_parser(sub: Any) -> None:
     p = sub.add_parser(
-        "sweep", help="run many runs on Dask: scenario folders, the generality grid, the fault campaign",
+        "sweep", help="run many runs on Dask: scenario folders, the generality grid, the fault campaign, "
+                      "the learning curve",
         description="Run a set of runs on Dask distributed: a folder of scenario files (each file one "
-                    "run, as `idro run` plays it), `generality` (the generality grid) or `faults` (the "
-                    "fault campaign). Every run gets a fresh copy of the case base and is deterministic "
-                    "by its seed. Without --scheduler a local cluster of worker processes (one SimRobot "
-                    "each) is started. Exit 0 when every run ended without a sweep fault (lost, "
-                    "exception, timeout), 1 otherwise or when interrupted, 2 for bad input.")
+                    "run, as `idro run` plays it), `generality` (the generality grid), `faults` (the "
+                    "fault campaign) or `learning` (the learning curve: each variant's whole sequence of "
+                    "commands is one run on one session). Every run gets a fresh copy of the case "
+                    "base and is deterministic by its seed. Without --scheduler a local cluster of "
+                    "worker processes (one SimRobot each) is started. Exit 0 when every run ended "
+                    "without a sweep fault (lost, exception, timeout, hang), 1 otherwise or when "
+                    "interrupted, 2 for bad input.")
     p.add_argument("source", nargs="+", metavar="SOURCE",
                    help="a folder of scenario files, scenario files, or one of: " + ", ".join(GRIDS))
     p.add_argument("--runs", type=int, help="how many runs to draw (generality: 400, faults: 200)")
-    p.add_argument("--seed", type=int, help="the draw's seed (generality: 1, faults: 7, scenarios: 0)")
+    p.add_argument("--seed", type=int, help="the draw's seed (generality: 1, faults: 7, learning: 1, "
+                                            "scenarios: 0)")
     p.add_argument("--category", metavar="C,C", help="generality: only these task categories")
     p.add_argument("--tasks", metavar="ID,ID", help="faults: only these task ids")
+    p.add_argument("--variants", metavar="V,V",
+                   help="learning: only these variants (default: all; see bench/learning.py)")
+    p.add_argument("--commands", type=int, metavar="N", help="learning: commands in the sequence (100)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, metavar="N",
                        help="local worker processes (default: the CPU count; 0 = in this process, "
@@ -48,7 +56,7 @@ def add_parser(sub: Any) -> None:
                    help="keep the runs the results file already holds and do only the others")
     p.add_argument("--timeout", type=float, metavar="S",
                    help="wall seconds per run before it is cancelled "
-                        "(scenarios 120, generality 90, faults 60)")
+                        "(scenarios 120, generality 90, faults 60; learning: per command, 90)")
     p.add_argument("--cases", dest="sweep_cases", metavar="DIR",
                    help="the case base each run gets a fresh copy of (default: the shipped cases)")
     p.add_argument("--shared-cases", action="store_true",
@@ -88,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
 
     finished = main or [r for r in results.done.values() if r.sweep == plan.sweep]
     print(summary_table(finished, plan.endings))
+    if plan.report is not None and finished:
+        print(plan.report(finished, wall))
     kept = len(finished) - sum(r.sweep == plan.sweep for r in results.added)
     print(workers_line(results.added, wall) + (f"; {kept} kept from before" if kept > 0 else ""))
     if interrupted:
@@ -99,15 +109,31 @@ def run(args: argparse.Namespace) -> int:
 
 
 class _Plan:
-    """What a SOURCE means: the jobs (or phases) to run, and how to name them."""
+    """What a SOURCE means: the jobs (or phases) to run, how to name them, and (some) a report of
+    the finished runs printed after the summary table."""
 
-    def __init__(self, sweep: str, describe: str, total: int, endings: tuple[str, ...], run: Any) -> None:
+    def __init__(self, sweep: str, describe: str, total: int, endings: tuple[str, ...], run: Any,
+                 report: Any = None) -> None:
         self.sweep, self.describe, self.total, self.endings, self.run = sweep, describe, total, endings, run
+        self.report = report
+
+
+def _only(kind: str, args: argparse.Namespace) -> None:
+    """An option of one source given to another is bad input."""
+    owners = {"category": "generality", "tasks": "faults", "variants": "learning", "commands": "learning"}
+    wrong = [f"--{o}" for o, k in owners.items() if getattr(args, o) is not None and k != kind]
+    if wrong:
+        raise IdroError(f"{', '.join(wrong)} not for this source: --category is for `idro sweep "
+                        "generality`, --tasks for `idro sweep faults`, --variants and --commands for "
+                        "`idro sweep learning`")
 
 
 def _plan(kind: str, args: argparse.Namespace, timeout: float) -> _Plan:
     from idro_tui.sweeps import faults, generality, scenarios
 
+    _only(kind, args)
+    if kind == "learning":
+        return _learning_plan(args, timeout)
     if kind == "generality":
         grid = generality.load_grid()
         categories = None
@@ -138,12 +164,42 @@ def _plan(kind: str, args: argparse.Namespace, timeout: float) -> _Plan:
 
         return _Plan(faults.SWEEP, f"the fault campaign, {runs} runs (seed {seed}) after "
                      f"{len(lib.tasks)} probes", runs, faults.ENDINGS, run_faults)
-    if args.category or args.tasks:
-        raise IdroError("--category is for `idro sweep generality`, --tasks for `idro sweep faults`")
     jobs = scenarios.jobs(args.source, seed=args.seed or 0, timeout_s=timeout,
                           fresh_cases=not args.shared_cases)
     return _Plan(scenarios.SWEEP, f"{len(jobs)} scenario runs", len(jobs), scenarios.ENDINGS,
                  lambda runner, results, progress: runner.run(jobs, results, progress))
+
+
+def _learning_plan(args: argparse.Namespace, timeout: float) -> _Plan:
+    """The learning curve: one job per variant, its whole sequence on one session (learning.py)."""
+    from idro_tui.sweeps import learning
+
+    variants = list(learning.VARIANTS)
+    if args.variants:
+        variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+        unknown = sorted(set(variants) - set(learning.VARIANTS))
+        if unknown or not variants:
+            raise IdroError(f"unknown variants {unknown}; known: {', '.join(learning.VARIANTS)}")
+    if args.commands is not None and args.commands < 1:
+        raise IdroError("--commands must be at least 1")
+    if args.runs is not None:
+        raise IdroError("--runs is not for `idro sweep learning`: one run per variant (--variants), "
+                        "of --commands commands")
+    seed = 1 if args.seed is None else args.seed
+    commands = args.commands or 100
+    jobs = [learning.VariantJob(v, seed, commands, timeout) for v in variants]
+    by_key = {j.key: j for j in jobs}
+
+    def report(finished: list[Any], wall_s: float) -> str:
+        runs = {by_key[r.key].variant: learning.VariantRun.from_json(
+                    {"variant": by_key[r.key].variant, "seed_cases": r.detail.get("seed_cases", 0),
+                     "steps": r.detail.get("steps", []), "wall_s": r.timings.get("wall_s", 0.0)})
+                for r in finished if r.key in by_key and r.detail.get("steps")}
+        return learning.report(runs, seed, wall_s) if runs else ""
+
+    return _Plan(learning.SWEEP, f"the learning curve, {len(jobs)} variants of {commands} commands "
+                 f"(seed {seed})", len(jobs), ("success", "hang", "lost", "exception"),
+                 lambda runner, results, progress: runner.run(jobs, results, progress), report)
 
 
 # ---- progress ----------------------------------------------------------------------------------
@@ -179,19 +235,12 @@ class RichProgress:
 
     def __init__(self) -> None:
         from rich.console import Console
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
         self.console = Console(highlight=False)
         self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                            TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
-                            TextColumn("{task.fields[counts]}"), console=self.console, transient=False)
+                            TimeElapsedColumn(), _eta_column(), TextColumn("{task.fields[counts]}"),
+                            console=self.console, transient=False)
         self.bar.start()
         self.task: Any = None
         self.counts: Counter[str] = Counter()
@@ -203,12 +252,13 @@ class RichProgress:
         if self.task is not None:
             self.bar.stop_task(self.task)
         self.counts = Counter()
-        self.task = self.bar.add_task(label, total=total, completed=done, counts="")
+        self.task = self.bar.add_task(label, total=total, completed=done, counts="", ran=0,
+                                      began=time.monotonic())
 
     def ran(self, job: Any, result: Any) -> None:
         self.counts[result.ending] += 1
         counts = " ".join(f"{e} {n}" for e, n in self.counts.most_common())
-        self.bar.update(self.task, advance=1, counts=counts)
+        self.bar.update(self.task, advance=1, counts=counts, ran=sum(self.counts.values()))
         if result.ending in SWEEP_FAULTS:
             self.console.print(f"{result.key}: {result.ending} — {result.reason[:160]}", markup=False,
                                style="red")
@@ -216,3 +266,27 @@ class RichProgress:
     def close(self) -> None:
         self.bar.stop()
 
+
+def eta_s(began: float, now: float, ran: int, left: float) -> float | None:
+    """Seconds to go at this sweep's pace so far (runs it finished since it began, the cluster's
+    start included), or None before its first run ends. Rich's own estimate uses the time
+    between recent finishes, which two workers finishing together make far too short."""
+    if ran <= 0:
+        return None
+    return (now - began) / ran * max(0.0, left)
+
+
+def _eta_column() -> Any:
+    from rich.progress import ProgressColumn
+    from rich.text import Text
+
+    class Eta(ProgressColumn):
+        def render(self, task: Any) -> Text:
+            left = eta_s(task.fields["began"], time.monotonic(), task.fields["ran"],
+                         (task.total or 0) - task.completed)
+            if left is None or task.finished:
+                return Text("ETA -:--:--" if not task.finished else "", style="progress.remaining")
+            h, rest = divmod(int(left + 0.5), 3600)
+            return Text(f"ETA {h}:{rest // 60:02d}:{rest % 60:02d}", style="progress.remaining")
+
+    return Eta()

@@ -102,3 +102,20 @@ def test_a_bad_source_is_one_line_and_exit_2(tmp_path, capsys):
     assert main(["sweep", str(tmp_path), "--workers", "0", "--out", str(tmp_path / "r.jsonl")]) == 2
     assert "bad.yaml" in capsys.readouterr().err
     assert not (tmp_path / "r.jsonl").exists()  # nothing ran
+
+
+def test_the_learning_curve_is_a_sweep_one_run_per_variant_with_its_report(tmp_path, capsys):
+    out = tmp_path / "learning.jsonl"
+    assert main(["sweep", "learning", "--variants", "full,replay", "--commands", "2", "--workers", "0",
+                 "--out", str(out)]) == 0
+    lines = {line["key"]: line for line in _lines(out)}
+    assert sorted(lines) == ["learning-1/full", "learning-1/replay"]
+    assert all(len(line["detail"]["steps"]) == 2 for line in lines.values()), lines
+    printed = capsys.readouterr().out
+    assert "Learning curve: seed 1" in printed and "| replay" in printed  # learning.py's report
+    assert main(["sweep", "learning", "--runs", "3"]) == 2  # one run per variant: --runs is bad input
+
+
+def test_the_eta_is_the_pace_since_the_sweep_began_not_between_the_last_finishes():
+    assert cmd_sweep.eta_s(began=0.0, now=12.0, ran=3, left=13) == 52.0  # two workers finishing together
+    assert cmd_sweep.eta_s(began=0.0, now=5.0, ran=0, left=10) is None  # nothing to go on yet

@@ -9,6 +9,7 @@ results as they end. Each run is one task with its own key, so a result arrives 
 from __future__ import annotations
 
 import logging
+import os
 import signal
 import threading
 import uuid
@@ -30,13 +31,26 @@ RETRIES = 2  # a run whose task raised (not its engine: the worker's own setup) 
 CONNECT_S = 30.0  # how long to wait for an existing scheduler and its first worker
 # A local cluster shares the sweep's CPUs, so its housekeeping is kept light: each run is one
 # long task, placed by the scheduler's queue, so neither the per-worker statistical profiler
-# (a sample every 10 ms) nor work stealing pays its way, and the monitors need not poll 10x a second.
+# (a sample every 10 ms) nor work stealing pays its way, and the monitors need not poll 10x a second,
+# nor every process's event loop tick 50x a second to time itself (idle, two workers' cluster:
+# 0.07 CPUs at Dask's 20 ms, 0.015 at 1 s).
+# A saturation of 1 sends a worker its next run only when it is free: with Dask's default (1.1, so
+# two runs per single-threaded worker) a run could wait behind a long one while another worker
+# sat idle at the end of the sweep, and nothing (no stealing) would move it.
 LOCAL_CONFIG = {
     "distributed.worker.profile.enabled": False,
     "distributed.scheduler.work-stealing": False,
+    "distributed.scheduler.worker-saturation": 1.0,
     "distributed.admin.system-monitor.interval": "2s",
+    "distributed.admin.tick.interval": "1s",
     "distributed.worker.memory.monitor-interval": "1s",
 }
+# One simulation per worker process and one process per CPU: a native thread pool in a worker
+# would only fight the other workers for the same CPUs. Dask's nanny already pins OpenBLAS, OpenMP
+# and MKL to one thread; Mesa's llvmpipe (the OSMesa snapshots) starts one rasteriser thread per
+# CPU in every process unless told otherwise.
+WORKER_ENV = {"LP_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+              "MKL_NUM_THREADS": "1"}
 
 
 class SweepPlugin(WorkerPlugin):
@@ -72,8 +86,9 @@ class DaskPool:
         self.cluster: LocalCluster | None = None
         if scheduler is None:
             with dask.config.set(LOCAL_CONFIG):  # read as the scheduler and the workers start
+                env = {**WORKER_ENV, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
                 self.cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
-                                            dashboard_address=":0", silence_logs=logging.ERROR)
+                                            dashboard_address=":0", silence_logs=logging.ERROR, env=env)
             self.client = Client(self.cluster)
         else:
             logging.getLogger("distributed").setLevel(logging.ERROR)
@@ -104,8 +119,12 @@ class DaskPool:
 
     def results(self, jobs: Sequence[Job]) -> Iterator[Result]:
         """The jobs' results as they end; on an interrupt the unfinished runs are cancelled."""
-        futures = {self.client.submit(execute, job, self.plugin, key=f"{job.key}#{self.token}", pure=False,
-                                      retries=RETRIES): job for job in jobs}
+        # One key prefix (Dask's task group) for every run: a group larger than twice the
+        # cluster's threads is queued on the scheduler and handed out as workers free up. Keys
+        # named after the runs would each be a group of one, all sent to workers at once, split
+        # evenly however long the runs turn out to be.
+        futures = {self.client.submit(execute, job, self.plugin, key=f"{PLUGIN}-{self.token}-{job.key}",
+                                      pure=False, retries=RETRIES): job for job in jobs}
         try:
             for future in as_completed(list(futures)):
                 job = futures.pop(future)
