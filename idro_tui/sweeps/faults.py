@@ -29,10 +29,13 @@ import yaml
 
 from engine import events as ev
 from engine.errors import IdroError
+from engine.retrieve.features import FeatureModel
 from engine.rtdl.taxonomy import Taxonomy
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 from engine.understand.query import Context
+
+from sim import world as world_mod
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import LOST, Ran, Result, ResultsFile, Tally
@@ -443,9 +446,6 @@ OFFER_RULE = "offer-similar-object-when-none-found"  # rules/repair.clp
 def alike_in_house(spec: RunSpec) -> bool:
     """A missing_object run whose house still has an object of a kind alike the missing one
     (cases/features.yaml's Object table): a run where the robot should offer it."""
-    from engine.retrieve.features import FeatureModel
-    from sim import world as world_mod
-
     missing = {f["object"] for f in spec.faults if f.get("kind") == "missing_object"}
     if spec.kind != "missing_object" or not missing:
         return False
