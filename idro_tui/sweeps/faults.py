@@ -34,7 +34,6 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 from engine.understand.query import Context
-
 from sim import world as world_mod
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
