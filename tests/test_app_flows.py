@@ -21,6 +21,7 @@ from idro_tui.widgets.help import HelpScreen  # noqa: E402
 from idro_tui.widgets.retrieval import RetrievalPane  # noqa: E402
 from idro_tui.widgets.snapshot import SnapshotPane  # noqa: E402
 from idro_tui.widgets.world import WorldPane  # noqa: E402
+from tests.appsteps import started, until  # noqa: E402
 
 pytestmark = pytest.mark.sim
 SIZE = (160, 48)
@@ -32,21 +33,6 @@ def make_app(case_dir: Path):
     return lambda: IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
 
 
-async def until(pilot, predicate, timeout: float = 60.0) -> None:
-    """Let the app run until `predicate()` holds (workers post their messages meanwhile)."""
-    for _ in range(int(timeout / 0.01)):
-        if predicate():
-            return
-        await pilot.pause(0.01)
-    raise AssertionError("condition not reached in time")
-
-
-async def started(pilot) -> IdroApp:
-    await pilot.pause()
-    app = pilot.app
-    await until(pilot, lambda: app.session is not None or bool(app.chat.texts("error")))
-    assert not app.chat.texts("error"), app.chat.texts("error")
-    return app
 
 
 async def say(pilot, text: str) -> None:

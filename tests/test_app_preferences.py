@@ -13,6 +13,7 @@ from textual.widgets import DataTable  # noqa: E402
 from engine.reuse.users import UserStore  # noqa: E402
 from idro_tui.app import IdroApp  # noqa: E402
 from idro_tui.widgets.preferences import PreferencesScreen  # noqa: E402
+from tests.appsteps import started, until  # noqa: E402
 
 pytestmark = pytest.mark.sim
 SIZE = (160, 48)
@@ -20,20 +21,6 @@ KEY = "accept-state:coke:glass"
 SOURCE = "rule ask-when-object-state-differs, 12:03, 'Bring me a coke'"
 
 
-async def until(pilot, predicate, timeout: float = 60.0) -> None:
-    for _ in range(int(timeout / 0.01)):
-        if predicate():
-            return
-        await pilot.pause(0.01)
-    raise AssertionError("condition not reached in time")
-
-
-async def started(pilot) -> IdroApp:
-    await pilot.pause()
-    app = pilot.app
-    await until(pilot, lambda: app.session is not None or bool(app.chat.texts("error")))
-    assert not app.chat.texts("error"), app.chat.texts("error")
-    return app
 
 
 def cells(screen: PreferencesScreen) -> list[list[str]]:
