@@ -1,4 +1,4 @@
-"""`idro cases list|show ID|validate [PATH ...]`: browse and check the case base (RTCD)."""
+"""`idro cases list|show ID|validate [PATH ...]|stats`: browse, check and measure the case base (RTCD)."""
 
 from __future__ import annotations
 
@@ -50,7 +50,15 @@ def add_parser(sub: Any) -> None:
     vp.add_argument(
         "paths", nargs="*", metavar="PATH", help="case files or directories (default: the case base)"
     )
-    for leaf, func in ((lp, cmd_list), (sp, cmd_show), (vp, cmd_validate)):
+    tp = leaves.add_parser(
+        "stats",
+        help="what the case base holds and how it grew",
+        description="Cases per task category and provenance (hand-written, retained, taught, updated), "
+        "cases added per day, each case's retrieval distance to its nearest other case of the same "
+        "task, and uses per case.",
+    )
+    tp.add_argument("--json", action="store_true", help="print one JSON object instead of tables")
+    for leaf, func in ((lp, cmd_list), (sp, cmd_show), (vp, cmd_validate), (tp, cmd_stats)):
         leaf.add_argument("--cases", dest="leaf_cases", metavar="DIR", help="the case base to use")
         leaf.set_defaults(func=func)
 
@@ -254,3 +262,87 @@ def cmd_validate(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     return 0
+
+
+def cmd_stats(args: argparse.Namespace) -> int:
+    import json
+
+    from engine.casebase.stats import case_stats
+    from engine.retrieve.features import FeatureModel
+    from engine.retrieve.similarity import Retriever
+    from engine.understand.lexicon import Lexicon
+
+    cb = _casebase(args)
+    lexicon = Lexicon.load()
+    model = FeatureModel.load(cb.directory, lexicon=lexicon)  # the base's own features.yaml, if any
+    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model, lexicon), model)
+    with _until_the_reader_leaves():
+        if args.json:
+            print(json.dumps(stats.to_json() | {"directory": str(cb.directory)}, ensure_ascii=False))
+        else:
+            _print_stats(stats, cb)
+    for p in cb.problems:
+        print(f"idro: skipped: {plain(p)}", file=sys.stderr)
+    return 0
+
+
+def _print_stats(stats: Any, cb: CaseBase) -> None:
+    from rich.table import Table
+
+    console = _console()
+    origins = stats.by_origin()
+    kinds = [o for o in origins if o != "updated"]
+    t = Table(title=f"{len(stats.cases)} cases in {markup(cb.directory)}", title_justify="left")
+    for col in ("task category", "cases", *kinds, "updated", "uses"):
+        t.add_column(col, justify="left" if col == "task category" else "right")
+    for cat, row in stats.by_category().items():
+        t.add_row(markup(cat), *(str(row[k]) for k in ("cases", *kinds, "updated", "uses")))
+    t.add_row("[bold]all[/]", str(len(stats.cases)), *(str(origins[k]) for k in (*kinds, "updated")),
+              str(sum(c.uses for c in stats.cases)))
+    console.print(t)
+
+    if stats.growth:
+        g = Table(title="growth: cases added and uses recorded (shipped and hand-written cases "
+                  f"without a date: {len(stats.cases) - stats.dated})", title_justify="left")
+        for col in ("when", "retained", "taught", "uses", "cases after"):
+            g.add_column(col, justify="left" if col == "when" else "right")
+        for d in stats.growth:
+            g.add_row(d.date, str(d.retained), str(d.taught), str(d.uses), str(d.total))
+        console.print(g)
+    else:
+        console.print("growth: no case added or used since the case base was seeded")
+
+    summary = stats.distance_summary()
+    if summary is None:
+        console.print("nearest-neighbour distance: no task category has two cases")
+    else:
+        console.print("nearest-neighbour distance (each case to its nearest other case of the same task, "
+                      "the retrieval's distance): " + ", ".join(f"{k} {v:.3f}" for k, v in summary.items()))
+        h = Table(show_header=True, title_justify="left")
+        h.add_column("distance")
+        h.add_column("cases", justify="right")
+        h.add_column("")
+        top = max(n for _, _, n in stats.histogram()) or 1
+        for a, b, n in stats.histogram():
+            h.add_row(f"{a:.1f}–{b:.1f}", str(n), "█" * round(20 * n / top))
+        console.print(h)
+        close = Table(title="the closest pairs", title_justify="left")
+        for col in ("case", "nearest of its task", "distance"):
+            close.add_column(col, justify="right" if col == "distance" else "left")
+        for c in stats.closest():
+            close.add_row(markup(c.id), markup(c.nearest or ""), f"{c.distance:.3f}")
+        console.print(close)
+    alone = stats.alone()
+    if alone:
+        console.print("alone in their task category: " + markup(", ".join(alone)))
+
+    used = stats.most_used()
+    bands = ", ".join(f"{k}: {v}" for k, v in stats.uses_histogram().items())
+    console.print(f"uses per case ({bands} cases)")
+    if used:
+        u = Table(title="the most used cases", title_justify="left")
+        for col in ("case", "task category", "origin", "uses"):
+            u.add_column(col, justify="right" if col == "uses" else "left")
+        for c in used:
+            u.add_row(markup(c.id), markup(c.category), c.origin, str(c.uses))
+        console.print(u)

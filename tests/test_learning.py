@@ -98,10 +98,12 @@ def test_each_ablation_switch_takes_effect(robot, tmp_path: Path) -> None:
     assert [s.retained for s in no_retain] == ["", ""]
     assert no_retain[0].case_count == no_retain[1].case_count
     assert no_retain[0].questions and not no_retain[1].questions  # the preference was learned
+    assert [s.preferred for s in no_retain] == [0, 1]  # ... and read instead of asking
 
     no_prefs, _ = run_sequence(robot, [COKE, COKE], tmp_path / "b",
                                VARIANTS["no retain + no preferences"])
     assert no_prefs[0].questions and no_prefs[1].questions  # nothing learned: asked again
+    assert [s.preferred for s in no_prefs] == [0, 0]
     assert not (tmp_path / "b" / "preferences.yaml").exists()
 
     replay, _ = run_sequence(robot, [COKE], tmp_path / "c", VARIANTS["replay"])

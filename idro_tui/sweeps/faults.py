@@ -34,7 +34,6 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 from engine.understand.query import Context
-from sim import world as world_mod
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import LOST, Ran, Result, ResultsFile, Tally
@@ -82,6 +81,7 @@ class RunRecord:
     actions: int = 0
     asked: int = 0
     asked_by: list[str] = field(default_factory=list)  # the rule of each question, in order
+    alike: bool = False  # a missing object's house has one of a kind alike (the robot should offer it)
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -236,6 +236,7 @@ def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
         rec.problems.append("Session() raised:\n" + traceback.format_exc())
         return rec, events
     session.subscribe(events.append)
+    rec.alike = alike_in_house(spec, {o.id: o.kind for o in robot.world_facts().objects})
     if on_event is not None:
         session.subscribe(on_event)
     text = interaction.next_command()
@@ -442,21 +443,21 @@ def _doable(r: RunRecord) -> bool:
 OFFER_RULE = "offer-similar-object-when-none-found"  # rules/repair.clp
 
 
-def alike_in_house(spec: RunSpec) -> bool:
-    """A missing_object run whose house still has an object of a kind alike the missing one
-    (cases/features.yaml's Object table): a run where the robot should offer it."""
+def alike_in_house(spec: RunSpec, objects: Mapping[str, str]) -> bool:
+    """A missing_object run whose house (object id -> kind, as the world model has it) still
+    has an object of a kind alike the missing one (cases/features.yaml's Object table): a run
+    where the robot should offer it."""
     missing = {f["object"] for f in spec.faults if f.get("kind") == "missing_object"}
     if spec.kind != "missing_object" or not missing:
         return False
     alike = next(f.similar for f in FeatureModel.load().features if f.source == "handling_object")
-    objects = {o.id: o.kind for o in world_mod.load(spec.task.world).objects}
     present = {k for i, k in objects.items() if i not in missing}
     return any(frozenset((objects[m], k)) in alike for m in missing if m in objects for k in present)
 
 
 def offers(records: Sequence[RunRecord]) -> tuple[int, int]:
     """(missing-object runs with repairs on whose house has something alike, those that offered it)."""
-    due = [r for r in records if r.spec.repairs and alike_in_house(r.spec)]
+    due = [r for r in records if r.spec.repairs and r.alike]
     return len(due), sum(OFFER_RULE in r.asked_by for r in due)
 
 

@@ -52,6 +52,8 @@ VARIANTS: dict[str, Learning] = {
     "no retain + no preferences": Learning(retain=False, preferences=False),
 }
 ABLATIONS = ("no retain", "no preferences", "replay")  # the targets are judged on these
+# the user model's rules that act on a learned preference (rules/user.clp) instead of asking
+PREFERENCE_RULES = frozenset({"apply-known-state-preference"})
 MAX_NEW_CASES = 25  # target: at most this many cases added over the whole sequence
 
 
@@ -250,6 +252,7 @@ class Step:
     kept: str = ""  # the case stored or updated
     why: str = ""  # the novelty verdict's reason
     asked_by: list[str] = field(default_factory=list)  # each question's rule, as `questions`
+    preferred: int = 0  # decisions taken from a learned preference instead of asking
     case_count: int = 0  # the case base's size after the command
     wall_s: float = 0.0
 
@@ -346,6 +349,7 @@ def run_sequence(robot: Any, commands: Sequence[Command], cases_dir: Path, learn
         if retrieved is not None:
             step.case_id, step.distance = retrieved.case_id, float(retrieved.distance)
         step.asked_by = [e.rule or e.id for e in seen if isinstance(e, ev.Question) and e.id != "teach"]
+        step.preferred = sum(isinstance(e, ev.Adapted) and e.rule in PREFERENCE_RULES for e in seen)
         kept = next((e for e in seen if isinstance(e, ev.Retained) and (e.novel or e.path)), None)
         if kept is not None:
             step.retained = "new" if kept.novel else "updated"
@@ -518,6 +522,7 @@ def targets(runs: Mapping[str, VariantRun]) -> dict[str, Any]:
         abl[name] = {"successes": ok, "burden": burden,
                      "met": bool(run.steps) and (ok < total_full or burden > burden_full)}
     out["ablations"] = abl
+    out["full"] = {"successes": total_full, "burden": burden_full}
     out["new_cases"] = {"count": new_cases(full), "met": new_cases(full) <= MAX_NEW_CASES}
     out["met"] = out["curve"]["met"] and all(v["met"] for v in abl.values()) and out["new_cases"]["met"]
     return out
@@ -576,7 +581,8 @@ def block_table(runs: Mapping[str, VariantRun]) -> str:
 
 def summary_table(runs: Mapping[str, VariantRun]) -> str:
     cols = ("variant", "successes 1–50", "51–100", "questions 1–50", "51–100", "demos 1–50", "51–100",
-            "(q+d)/cmd 1–50", "51–100", "refused", "wrong", "new cases", "updates", "mean distance")
+            "(q+d)/cmd 1–50", "51–100", "refused", "wrong", "new cases", "updates", "from preferences",
+            "mean distance")
     rows = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for name, run in runs.items():
         a, b = halves(run.steps)
@@ -586,6 +592,7 @@ def summary_table(runs: Mapping[str, VariantRun]) -> str:
                  sum(s.ending == "refused" for s in run.steps),
                  sum(s.ending in ("wrong", "misread") for s in run.steps), new_cases(run),
                  sum(s.retained == "updated" for s in run.steps),
+                 sum(s.preferred for s in run.steps),
                  _cell(statistics.fmean(dists) if dists else None, ".3f")]
         rows.append("| " + " | ".join(map(str, cells)) + " |")
     return "\n".join(rows)
@@ -656,9 +663,11 @@ def _target_lines(t: Mapping[str, Any]) -> list[str]:
            f"{c['second']:.2f} over 51–100 (target ≤ {c['first'] / 2:.2f}), successes "
            f"{c['successes'][0]} then {c['successes'][1]} (target: no fewer): "
            f"**{'met' if c['met'] else 'NOT met'}**."]
+    f = t["full"]
     for name, a in t["ablations"].items():
         out.append(f"- {name}: {a['successes']} successes, {a['burden']:.2f} questions + demonstrations "
-                   f"per command: **{'worse than the full system' if a['met'] else 'NOT worse'}**.")
+                   f"per command (full system: {f['successes']}, {f['burden']:.2f}): "
+                   f"**{'worse than the full system' if a['met'] else 'NOT worse'}**.")
     n = t["new_cases"]
     out.append(f"- New cases after the sequence: {n['count']} (target ≤ {MAX_NEW_CASES}): "
                f"**{'met' if n['met'] else 'NOT met'}**.")
@@ -690,7 +699,9 @@ def write_docs(runs: Mapping[str, VariantRun], seed: int, wall_s: float, command
              "demonstration whenever asked to be taught. A success is a run that ends in success having "
              "acted on what the command names (the object, door, room, person; the speaker for \"me\"): "
              "one that did something else is `wrong`. Questions exclude the request for a demonstration, "
-             "counted as a demonstration. Variants: `no retain` keeps and updates no performed case, "
+             "counted as a demonstration; `from preferences` counts the decisions the user model took "
+             "from a learned preference instead of asking. Variants: `no retain` keeps and updates no "
+             "performed case, "
              "`no preferences` learns no user preference, `replay` reuses the nearest case as it is "
              "(no role binding, no cognitive models); `no retain + no preferences` is not one of the "
              "three ablations: it shows what the two cover for each other.")

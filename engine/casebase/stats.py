@@ -1,0 +1,192 @@
+"""What the case base holds and how it grew (`idro cases stats`, issue 13): cases per task
+category and provenance, cases added per day, each case's distance to its nearest other case of
+the same task, and uses per case.
+
+The distance is the retrieval's own (engine/retrieve/): the caller hands in the retriever, so
+this module, earlier in the road than retrieve/, does not import it.
+"""
+from __future__ import annotations
+
+import statistics
+from collections import Counter
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from engine.rtdl.model import Case
+
+# Provenance as a user reads it: the RTDL's source, named for how the case got there.
+ORIGINS = {"hand-written": "hand-written", "derived": "retained", "taught": "taught"}
+BIN = 0.1  # width of the nearest-neighbour histogram's bins
+CLOSEST = 5  # the closest pairs listed: the near-duplicates, if any
+
+
+class _Match(Protocol):
+    case_id: str
+    distance: float
+
+
+class Retrieval(Protocol):
+    """The retrieval seam: engine.retrieve.similarity.Retriever over the same cases."""
+
+    def retrieve(self, query: Mapping[str, str], k: int = 5, *,
+                 same: Iterable[str] = ()) -> Sequence[_Match]: ...
+
+
+class CaseValues(Protocol):
+    """engine.retrieve.features.FeatureModel: a case's values as a query."""
+
+    def case_values(self, case: Case) -> dict[str, str]: ...
+
+
+@dataclass(frozen=True)
+class CaseStat:
+    id: str
+    category: str
+    origin: str  # hand-written | retained | taught (another source as it is written)
+    created: str  # ISO 8601, "" when not recorded (the shipped cases)
+    uses: int  # the provenance's use count: runs that updated the case
+    nearest: str | None  # the nearest other case of the same task category (None: it is alone)
+    distance: float | None  # the retrieval's distance to it
+
+    @property
+    def updated(self) -> bool:
+        return self.uses > 0
+
+
+@dataclass(frozen=True)
+class Day:
+    date: str  # YYYY-MM-DD, or YYYY-MM-DD HH:00 when everything happened on one day
+    retained: int
+    taught: int
+    uses: int  # uses recorded that day (those a case still lists)
+    total: int  # cases after that day
+
+
+@dataclass(frozen=True)
+class Stats:
+    cases: tuple[CaseStat, ...]  # by id
+    growth: tuple[Day, ...]  # the days cases were added or used, oldest first
+    dated: int  # cases with a creation date (the rest were there from the start)
+
+    def by_category(self) -> dict[str, Counter[str]]:
+        """Per task category: its cases per origin, plus `updated` and `uses`."""
+        out: dict[str, Counter[str]] = {}
+        for c in self.cases:
+            row = out.setdefault(c.category, Counter())
+            row["cases"] += 1
+            row[c.origin] += 1
+            row["updated"] += c.updated
+            row["uses"] += c.uses
+        return dict(sorted(out.items()))
+
+    def by_origin(self) -> dict[str, int]:
+        """Cases per origin and how many of them were updated by a use (of any origin)."""
+        counts = Counter(c.origin for c in self.cases)
+        out = {o: counts.get(o, 0) for o in ORIGINS.values()}
+        out |= {o: n for o, n in sorted(counts.items()) if o not in out}
+        out["updated"] = sum(c.updated for c in self.cases)
+        return out
+
+    def distances(self) -> list[float]:
+        return sorted(c.distance for c in self.cases if c.distance is not None)
+
+    def distance_summary(self) -> dict[str, float] | None:
+        """min, quartiles, median, mean and max of the nearest-neighbour distances."""
+        d = self.distances()
+        if not d:
+            return None
+        q = statistics.quantiles(d, n=4, method="inclusive") if len(d) > 1 else [d[0]] * 3
+        return {"min": d[0], "q1": q[0], "median": q[1], "q3": q[2], "max": d[-1],
+                "mean": statistics.fmean(d)}
+
+    def histogram(self, width: float = BIN) -> list[tuple[float, float, int]]:
+        """(from, to, cases) over [0, 1]; the last bin includes 1."""
+        bins = max(1, round(1 / width))
+        counts = [0] * bins
+        for d in self.distances():
+            counts[min(bins - 1, int(d / width + 1e-9))] += 1
+        return [(round(i * width, 6), round((i + 1) * width, 6), n) for i, n in enumerate(counts)]
+
+    def closest(self, n: int = CLOSEST) -> list[CaseStat]:
+        """The cases nearest to another of their task (each pair once), nearest first."""
+        seen: set[frozenset[str]] = set()
+        out = []
+        for c in sorted((c for c in self.cases if c.distance is not None),
+                        key=lambda c: (c.distance, c.id)):
+            pair = frozenset((c.id, c.nearest or ""))
+            if pair not in seen:
+                seen.add(pair)
+                out.append(c)
+        return out[:n]
+
+    def alone(self) -> list[str]:
+        """Cases with no other case of their task category."""
+        return [c.id for c in self.cases if c.nearest is None]
+
+    def most_used(self, n: int = 10) -> list[CaseStat]:
+        return sorted((c for c in self.cases if c.uses), key=lambda c: (-c.uses, c.id))[:n]
+
+    def uses_histogram(self) -> dict[str, int]:
+        """Cases by how often they were used: 0, 1, 2-4, 5-9, 10+."""
+        bands = (("0", 0, 0), ("1", 1, 1), ("2-4", 2, 4), ("5-9", 5, 9), ("10+", 10, None))
+        return {label: sum(lo <= c.uses and (hi is None or c.uses <= hi) for c in self.cases)
+                for label, lo, hi in bands}
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "cases": len(self.cases),
+            "by_category": {k: dict(v) for k, v in self.by_category().items()},
+            "by_provenance": self.by_origin(),
+            "growth": [vars(d) for d in self.growth],
+            "nearest_distance": {"summary": self.distance_summary(),
+                                 "histogram": [{"from": a, "to": b, "cases": n}
+                                               for a, b, n in self.histogram()],
+                                 "alone": self.alone()},
+            "uses": {"total": sum(c.uses for c in self.cases), "histogram": self.uses_histogram()},
+            "per_case": [vars(c) | {"updated": c.updated} for c in self.cases],
+        }
+
+
+def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValues) -> Stats:
+    """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases)."""
+    rows = []
+    for cid in sorted(cases):
+        case = cases[cid]
+        prov = case.provenance
+        nearest, distance = _nearest(case, retriever, values, cases)
+        rows.append(CaseStat(cid, case.task_category, ORIGINS.get(prov.source, prov.source),
+                             prov.created or "", prov.use_count, nearest, distance))
+    return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows))
+
+
+def _nearest(case: Case, retriever: Retrieval, values: CaseValues,
+             cases: Mapping[str, Case]) -> tuple[str | None, float | None]:
+    """The nearest other case of the case's task category, as retrieval would rank it for a
+    command with the case's own features (itself, at distance 0, is passed over)."""
+    query = {k: str(v) for k, v in values.case_values(case).items()}
+    for m in retriever.retrieve(query, k=min(len(cases), 3), same=("TaskCategory",)):
+        if m.case_id != case.id and m.case_id in cases:
+            return m.case_id, float(m.distance)
+    return None, None
+
+
+def _growth(cases: Iterable[Case]) -> tuple[Day, ...]:
+    """Cases added and uses recorded per day; per hour when all of it fell on one day (a session,
+    a benchmark run)."""
+    cases = list(cases)
+    stamps = [(c.provenance.created, ORIGINS.get(c.provenance.source, c.provenance.source))
+              for c in cases if c.provenance.created]
+    stamps += [(u.when, "uses") for c in cases for u in c.provenance.uses if u.when]
+    one_day = len({when[:10] for when, _ in stamps}) == 1
+    added: dict[str, Counter[str]] = {}
+    for when, what in stamps:
+        period = f"{when[:10]} {when[11:13]}:00" if one_day and len(when) >= 13 else when[:10]
+        added.setdefault(period, Counter())[what] += 1
+    total = sum(not c.provenance.created for c in cases)
+    out = []
+    for day in sorted(added):
+        n = added[day]
+        total += sum(v for k, v in n.items() if k != "uses")
+        out.append(Day(day, n["retained"], n["taught"], n["uses"], total))
+    return tuple(out)
