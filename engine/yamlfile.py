@@ -5,11 +5,20 @@ checked before any value is built: aliases may add at most MAX_ALIAS_NODES nodes
 800-byte "billion laughs" would otherwise build gigabytes), a recursive alias is refused, and
 so is a key given twice in one mapping (YAML leaves it to the loader, and PyYAML silently keeps
 the last). Every problem is one IdroError line with the file and line.
+
+Each shipped data file is parsed once per process (`parsed_once`): a run of a sweep builds a
+fresh Session, and parsing the same YAML again was most of its fixed cost. The parse is
+remembered with a digest of the bytes it read, not the file's mtime, so an edit is always
+seen, even one in the same clock tick and of the same size, or a restore that keeps the old mtime.
 """
 from __future__ import annotations
 
+import hashlib
+import threading
+from collections import OrderedDict
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 
@@ -20,17 +29,84 @@ from engine.files import read_regular
 #: adds 15 with its one *rooms).
 MAX_ALIAS_NODES = 10_000
 _MERGE = "tag:yaml.org,2002:merge"
+#: Parses remembered (the shipped data files and a case base's own are a few dozen).
+MAX_PARSED = 128
+
+T = TypeVar("T")
+_parsed: OrderedDict[tuple[str, str], tuple[bytes, Any]] = OrderedDict()
+_parsed_lock = threading.Lock()
+
+
+def parsed_once(path: Path | str, raw: bytes, parse: Callable[[bytes], T], *, kind: str) -> T:
+    """`parse(raw)`, remembered per (`kind`, resolved path) with a digest of `raw`: the bytes a
+    file holds now are parsed once per process, and other bytes (an edit) are parsed again.
+
+    The result is shared by every caller: return values nobody mutates (frozen objects), or
+    hand out `plain_copy` of it. A parse that raises is not remembered."""
+    key = (kind, str(Path(path).resolve()))
+    digest = hashlib.blake2b(raw, digest_size=16).digest()
+    with _parsed_lock:
+        hit = _parsed.get(key)
+        if hit is not None and hit[0] == digest:
+            _parsed.move_to_end(key)
+            return hit[1]
+    value = parse(raw)  # outside the lock: a slow parse does not hold up other files
+    with _parsed_lock:
+        _parsed[key] = (digest, value)
+        _parsed.move_to_end(key)
+        while len(_parsed) > MAX_PARSED:
+            _parsed.popitem(last=False)
+    return value
+
+
+def plain_copy(value: T) -> T:
+    """A deep copy of YAML data (dicts, lists, sets and immutable scalars); a node an alias
+    shares stays shared in the copy, as in a fresh parse. Several times faster than deepcopy."""
+    memo: dict[int, Any] = {}
+
+    def copy(v: Any) -> Any:
+        if isinstance(v, dict | list | set):
+            done = memo.get(id(v))
+            if done is not None:
+                return done
+            out: Any
+            if isinstance(v, dict):
+                out = memo[id(v)] = {}
+                for k, x in v.items():
+                    out[k] = copy(x)
+            elif isinstance(v, list):
+                out = memo[id(v)] = []
+                out.extend(copy(x) for x in v)
+            else:
+                out = memo[id(v)] = set(v)  # members are hashable, hence immutable
+            return out
+        return v  # str, int, float, bool, None, bytes, dates: immutable
+
+    return copy(value)
 
 
 def read_yaml_file(path: Path, *, what: str, limit: int = 1 << 20) -> Any:
-    """Read, decode and load a YAML file: a regular file of at most `limit` bytes, UTF-8."""
+    """Read, decode and load a YAML file: a regular file of at most `limit` bytes, UTF-8.
+
+    Parsed once per content (`parsed_once`); every call gets its own copy of the values."""
     raw = read_regular(path, limit=limit, what=what)
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise IdroError(f"{what} is not UTF-8 text (byte {exc.start}); save it as UTF-8",
-                        where=str(path)) from None
-    return load_yaml(text, str(path), what=what)
+
+    def parse(data: bytes) -> Any:
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise IdroError(f"{what} is not UTF-8 text (byte {exc.start}); save it as UTF-8",
+                            where=str(path)) from None
+        return load_yaml(text, str(path), what=what)
+
+    return plain_copy(parsed_once(path, raw, parse, kind="yaml"))
+
+
+def safe_load_file(path: Path, *, kind: str = "safe_load") -> Any:
+    """`yaml.safe_load` of a UTF-8 file, parsed once per content, a fresh copy per call. Raises
+    what `path.read_text` and `yaml.safe_load` raise (OSError, UnicodeDecodeError, YAMLError)."""
+    raw = Path(path).read_bytes()
+    return plain_copy(parsed_once(path, raw, lambda b: yaml.safe_load(b.decode("utf-8")), kind=kind))
 
 
 def load_yaml(text: str, where: str, *, what: str = "the file") -> Any:

@@ -117,9 +117,10 @@ class SimRobot:
         def build() -> None:
             self._sim = Sim(spec, parsed, self._cancel)
             self._after(self._sim, "")  # moved_object faults without `after` fire at once
-            if self._renderer is not None:
-                self._renderer.close()
-            self._renderer = Renderer(self._sim.model, *self._render_size)
+            if self._renderer is None:
+                self._renderer = Renderer(self._sim.model, *self._render_size)
+            else:  # keeps the GL context, and the rest when the model renders alike (sim/render.py)
+                self._renderer.rebind(self._sim.model)
             self._sim.on_tick = self._serve_frames  # live frames while an action runs
 
         self._call(build)

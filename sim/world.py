@@ -11,6 +11,7 @@ import yaml
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.yamlfile import parsed_once, safe_load_file
 
 WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
 _KEYED_LISTS = ("doors", "furniture", "places", "objects")
@@ -129,7 +130,7 @@ def _read(name: str) -> dict[str, Any]:
         known = ", ".join(sorted(p.stem for p in WORLDS_DIR.glob("*.yaml")))
         raise IdroError(f"unknown world {name!r}; known worlds: {known}")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = safe_load_file(path, kind="world")  # parsed once per content; the caller's own copy
     except yaml.YAMLError as exc:
         raise IdroError(f"{path}: not valid YAML ({exc})") from None
     if not isinstance(data, dict):
@@ -277,10 +278,15 @@ def _validate(raw: dict[str, Any], name: str) -> World:
 
 def household_ids() -> tuple[str, ...]:
     """The user ids in rules/users.yaml (the engine's UserStore reports a broken file)."""
+    path = rules_dir() / "users.yaml"
     try:
-        data = yaml.safe_load((rules_dir() / "users.yaml").read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
+        return parsed_once(path, path.read_bytes(), _household, kind="household")
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
         return ()
+
+
+def _household(raw: bytes) -> tuple[str, ...]:
+    data = yaml.safe_load(raw.decode("utf-8"))
     users = data.get("users") if isinstance(data, dict) else None
     return tuple(dict.fromkeys(str(u["id"]) for u in users or []
                                if isinstance(u, dict) and isinstance(u.get("id"), str) and u["id"]))

@@ -20,6 +20,7 @@ from engine.paths import rules_dir
 from engine.retain.novelty import query_context
 from engine.rtdl.model import AtomicAction, Case, Provenance, Recovery, SubTask
 from engine.understand.query import Query
+from engine.yamlfile import safe_load_file
 
 MAX_STEP_CHARS = 200  # a step is a short phrase; longer text is cut before matching
 
@@ -75,7 +76,7 @@ class TeachRules:
     def load(cls, path: Path | None = None, taxonomy: Any = None) -> TeachRules:
         path = path or rules_dir() / "teach.yaml"
         try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            data = safe_load_file(path, kind="teach")  # parsed once per content, a copy each call
         except (OSError, yaml.YAMLError) as exc:
             raise IdroError(f"cannot read the teaching rules ({exc}); fix the file",
                             where=str(path)) from None

@@ -1,4 +1,4 @@
-"""The atomic-action and sub-task taxonomy (rules/taxonomy.yaml), loaded once per file."""
+"""The atomic-action and sub-task taxonomy (rules/taxonomy.yaml), parsed once per content."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ import yaml
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.yamlfile import parsed_once
 
 CATEGORIES = frozenset(
     {"movement", "grasping", "user-interaction", "vision", "sound", "force-tactile", "cleaning"}
@@ -61,8 +62,6 @@ class SubtaskSpec:
 class Taxonomy:
     """Atomic actions (`.actions`) and sub-task types (`.subtasks`) by name."""
 
-    _cache: dict[Path, Taxonomy] = {}
-
     def __init__(
         self, actions: Mapping[str, ActionSpec], subtasks: Mapping[str, SubtaskSpec], path: Path | None = None
     ):
@@ -78,12 +77,14 @@ class Taxonomy:
 
     @classmethod
     def load(cls, path: Path | None = None) -> Taxonomy:
-        """The taxonomy in `path` (default rules/taxonomy.yaml); parsed once per path."""
+        """The taxonomy in `path` (default rules/taxonomy.yaml); parsed once per content
+        (engine.yamlfile: an edited file is parsed again), shared, and read-only."""
         path = (path or rules_dir() / "taxonomy.yaml").resolve()
-        cached = cls._cache.get(path)
-        if cached is None:
-            cached = cls._cache[path] = _load(path)
-        return cached
+        try:
+            raw = path.read_bytes()
+        except OSError as exc:
+            raise IdroError(f"cannot read the taxonomy ({exc.strerror})", where=str(path)) from exc
+        return parsed_once(path, raw, lambda data: _load(path, data.decode("utf-8")), kind="taxonomy")
 
 
 def _lines(text: str, section: str) -> dict[str, int]:
@@ -100,12 +101,9 @@ def _lines(text: str, section: str) -> dict[str, int]:
     return out
 
 
-def _load(path: Path) -> Taxonomy:
+def _load(path: Path, text: str) -> Taxonomy:
     try:
-        text = path.read_text(encoding="utf-8")
         data = yaml.safe_load(text)
-    except OSError as exc:
-        raise IdroError(f"cannot read the taxonomy ({exc.strerror})", where=str(path)) from exc
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark else 1

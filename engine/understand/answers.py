@@ -10,15 +10,15 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import yaml
 
 from engine.decisions import Ask
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.yamlfile import parsed_once
 
 Polarity = Literal["yes", "no", "unknown"]
 _YES_NO = {"yes", "no"}
@@ -49,14 +49,21 @@ def tokens(text: str) -> list[str]:
     return re.findall(r"[a-z0-9_']+", low)
 
 
-@lru_cache(maxsize=8)
 def load_words(path: Path | None = None) -> AnswerWords:
+    """rules/answers.yaml (or `path`), parsed once per content (engine.yamlfile); an edit is seen."""
     path = path or rules_dir() / "answers.yaml"
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        raw = path.read_bytes()
+        return parsed_once(path, raw, lambda b: _words_of(yaml.safe_load(b.decode("utf-8")) or {}, path),
+                           kind="answers")
     except (OSError, yaml.YAMLError) as exc:
         raise IdroError(f"cannot read the answer words ({exc}); restore the file from the "
                         "repository", where=str(path)) from exc
+
+
+def _words_of(data: Any, path: Path) -> AnswerWords:
+    if not isinstance(data, dict):
+        raise IdroError("expected a mapping of 'affirmative:', 'negative:' and 'values:'", where=str(path))
 
     def section(name: str) -> Mapping[str, list[str]]:
         part = data.get(name)

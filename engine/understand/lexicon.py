@@ -15,6 +15,7 @@ from rapidfuzz.distance import OSA
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.yamlfile import parsed_once
 
 # Sections whose phrases name a canonical value (a feature value or a task category).
 VALUE_SECTIONS = ("tasks", "objects", "states", "rooms", "places", "persons", "noise", "booleans")
@@ -173,23 +174,26 @@ class Lexicon:
 
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:
-        """Read rules/lexicon.yaml (or `path`); cached per path and modification time."""
+        """Read rules/lexicon.yaml (or `path`); parsed once per content (engine.yamlfile), and
+        shared: a Lexicon is never changed after it is built (`with_learned` makes a new one)."""
         path = Path(path) if path else rules_dir() / "lexicon.yaml"
         try:
-            key = (str(path.resolve()), path.stat().st_mtime_ns)
+            raw = path.read_bytes()
         except OSError as exc:
             raise IdroError(f"cannot read the lexicon: {exc.strerror}; restore it", where=str(path)) from None
-        if key not in _CACHE:
+
+        def parse(data: bytes) -> Lexicon:
             try:
-                data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+                loaded = yaml.safe_load(data.decode("utf-8")) or {}
             except yaml.YAMLError as exc:
                 mark = getattr(exc, "problem_mark", None)
                 line = f":{mark.line + 1}" if mark else ""
                 problem = getattr(exc, "problem", exc)
                 raise IdroError(f"not valid YAML ({problem}); fix the syntax",
                                 where=f"{path}{line}") from None
-            _CACHE[key] = cls(_mapping(data, "top level", str(path)), where=str(path))
-        return _CACHE[key]
+            return cls(_mapping(loaded, "top level", str(path)), where=str(path))
+
+        return parsed_once(path, raw, parse, kind="lexicon")
 
     def _add(self, phrase: str, section: str, canonical: str) -> None:
         toks = tuple(normalise(phrase).split())
@@ -234,9 +238,6 @@ class Lexicon:
         hit = process.extractOne(word, self.known_words, scorer=OSA.normalized_similarity,
                                  score_cutoff=self.min_similarity)
         return hit[0] if hit else None
-
-
-_CACHE: dict[tuple[str, int], Lexicon] = {}
 
 
 def _mapping(value: Any, name: str, where: str) -> dict:
