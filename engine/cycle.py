@@ -20,7 +20,15 @@ from engine.casebase.store import StoredMeanwhile
 from engine.clock import now_iso
 from engine.decisions import Adaptation, Decision, Refuse
 from engine.errors import IdroError, StorageError
-from engine.retain.novelty import Novelty, novelty, performed_case, readable_id, record_use, retain
+from engine.retain.novelty import (
+    Novelty,
+    novelty,
+    performed_case,
+    preferred_state,
+    readable_id,
+    record_use,
+    retain,
+)
 from engine.retain.teach import TEACH_THRESHOLD
 from engine.retrieve.features import Match
 from engine.reuse.plan import Plan
@@ -131,12 +139,24 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
     recorded in the provenance (the paper's Task Case Update). Returns the case kept or updated,
     its novelty and its file."""
     household = tuple(household)
-    performed = performed_case(
-        reused.case, plan.to_subtasks(),
-        replace(query, obj=plan.obj or query.obj, state=plan.state, container=plan.container),
-        [(a.model, a.rule, a.change) for a in adaptations], "performed")
-    automatic = not reused.bindings and not asked
-    nov = novelty(performed, retriever, casebase.cases, feature_model, household,
+    adaptations = list(adaptations)
+    records = [(a.model, a.rule, a.change) for a in adaptations]
+    done = replace(query, obj=plan.obj or query.obj, state=plan.state, container=plan.container)
+    performed = performed_case(reused.case, plan.to_subtasks(), done, records, "performed")
+    # Novel or not is judged without a state the user's preference supplies (the case and the
+    # preference reproduce it); a case that is novel anyway is stored as it was done.
+    judged, base = performed, reused.case
+    preferred = plan.state != base.object_state and preferred_state(
+        adaptations, plan.obj, base.object_state, plan.state)
+    if preferred:
+        judged = performed_case(base, plan.to_subtasks(), replace(
+            done, state=base.object_state, container=base.container), records, "performed")
+    # Automatic: no role rebound, and every question asked is one a preference learned in this
+    # run answers next time; retrieving the case again then reproduces the run.
+    learned = sum(1 for a in adaptations if a.kind == "set-preference"
+                  and str(a.args.get("key", "")).startswith("accept-state:"))
+    automatic = not reused.bindings and asked <= learned
+    nov = novelty(judged, retriever, casebase.cases, feature_model, household,
                   reused=reused.case.id, automatic=automatic)
     if nov.novel:
         performed = replace(performed, id=casebase.new_id(

@@ -69,7 +69,7 @@ async def test_typed_command_shows_the_robots_question(make_app) -> None:
         await finished(pilot)
 
 
-async def test_answering_continues_the_run_to_success_and_retains_a_new_case(make_app) -> None:
+async def test_answering_continues_the_run_to_success_and_updates_the_case(make_app) -> None:
     """Fig. 7 through the app with the real engine and sim: the can/glass question, success."""
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
@@ -87,10 +87,8 @@ async def test_answering_continues_the_run_to_success_and_retains_a_new_case(mak
         assert app.chat.texts("user") == ["Bring me a coke"]  # the answer started no command
         assert "Done: success" in app.chat.texts("robot")
         assert not app.chat.has_class("-waiting")
-        new = [cid for cid, m in app.cases.marks.items() if m == "retained"]
-        assert len(new) == 1 and new[0] in app.cases.cases
-        labels = [str(n.label) for n in app.cases.tree.root.children]
-        assert any(lbl.startswith(f"★ new {new[0]}") for lbl in labels)
+        # the son's yes is his preference: the glass case is updated, not copied
+        assert app.cases.marks == {"bring-glass-of-coke": "updated"}
 
 
 async def test_trace_rows_change_status_through_a_recovery(make_app) -> None:

@@ -67,13 +67,17 @@ def test_bring_me_a_coke_shows_the_twenty_steps_of_fig7_in_order(case_dir: Path,
                and "normally" in e["change"])  # 18
     i = _index(events, i, _act("HandOver", value="normally"))  # 19
     assert events[i]["percepts"]["at_hand"] < 0.1, "the can must end at the user's hand (sim-measured)"
-    i = _index(events, i, lambda e: e["event"] == "retained" and e["novel"])  # 20
+    # 20: retained if novel, else the case reused is updated (Task Case Update): the son's
+    # acceptance of a can is his preference, which with the glass case reproduces this run
+    i = _index(events, i, lambda e: e["event"] == "retained")  # 20
+    assert (events[i]["novel"], events[i]["case_id"]) == (False, "bring-glass-of-coke")
+    assert "the use is recorded there" in events[i]["reason"]
     assert events[-1] == {"event": "done", "outcome": "success", "reason": ""}
     assert list((tmp_path / "snaps").glob("*.png")), "a snapshot after each sub-task"
-    # The retained case is in the user's case base, not the repository's.
-    retained = events[i]["case_id"]
-    assert (case_dir / f"{retained}.xml").is_file()
-    assert not (REPO / "cases" / f"{retained}.xml").exists()
+    # The use is recorded in the user's case base, not the repository's.
+    kept = (case_dir / "bring-glass-of-coke.xml").read_text(encoding="utf-8")
+    assert "<USE " in kept and "son" in kept
+    assert "<USE " not in (REPO / "cases" / "bring-glass-of-coke.xml").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize(

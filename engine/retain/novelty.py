@@ -131,6 +131,17 @@ def _same(stored: Case, performed: Case, household: Iterable[str]) -> bool:
     return all(a[r] in ("", b[r]) for r in a)
 
 
+def preferred_state(adaptations: Iterable[Any], obj: str, case_state: str, state: str) -> bool:
+    """The plan's state differs from the case's only because the user prefers it: the user
+    model applied a known preference, or learns one from this run's answer (accept-state:OBJ:
+    CASE_STATE = STATE). The case and the preference together reproduce the run, so the state
+    is no new role binding: the fact lives once, in the user's preferences."""
+    key = f"accept-state:{obj}:{case_state}"
+    return any((a.kind == "set-preference" and a.args.get("key") == key and a.args.get("value") == state)
+               or (a.kind == "set-object" and a.model == "user" and a.args.get("state") == state)
+               for a in adaptations)
+
+
 def record_use(case: Case, use: Use) -> Case:
     """The case with one more use in its provenance (the latest MAX_USES_KEPT are listed)."""
     p = case.provenance

@@ -468,7 +468,7 @@ def compare_table(records: Sequence[RunRecord]) -> str:
     kinds = sorted({r.spec.kind for r in on.values()})
     head = ("| kind           | runs | doable | success, repairs off | success, repairs on | "
             "on, of doable | clean on |")
-    lines = [head, "|" + "|".join("-" * (len(c) + 2) for c in head.strip("|").split("|")[:-1]) + "|"]
+    lines = [head, "|" + "|".join("-" * len(c) for c in head.strip("|").split("|")) + "|"]
 
     def row(name: str, idx: list[int]) -> str:
         doable = [i for i in idx if _doable(on[i])]
