@@ -11,7 +11,7 @@ from sim import arm
 from sim.act_household import approach_push, plan_push
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.perception import surface_below
-from sim.reach import MAX_OPEN, half_width, held_object, reach, solve_at, stow
+from sim.reach import MAX_OPEN, extent_along, half_width, held_object, reach, solve_at, stow
 from sim.registry import handler
 from sim.state import ArmPlan
 from sim.targets import handle_point, in_base_frame, located_object, resolve, top_spot
@@ -57,7 +57,10 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if kind == "grasp":
         _check_fits_the_gripper(sim, ident)
     yaw, goal = solve_at(sim, point)
-    _, pre = solve_at(sim, point, back=0.10)
+    # the pre-grasp pose stands clear of the object's near face, however deep it lies (a book
+    # approached along its length reaches 0.08 m toward the gripper)
+    back = 0.10 if kind != "grasp" else max(0.10, extent_along(sim, ident, yaw) + 0.05)
+    _, pre = solve_at(sim, point, back=back)
     sim.arm.plan = ArmPlan(kind, yaw, pre, goal, tuple(float(v) for v in point), sim.base_pose()[:2])
     if kind == "grasp":
         sim.belief.located = ident
