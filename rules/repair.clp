@@ -299,3 +299,19 @@
     (change (str-cat "the door to the " ?k " is stuck and you did not want the " ?alt " from the "
                      (spaced ?r) ", so I stopped"))
     (key ?id))))
+
+;;; The way to a room failed, but the robot is in that room already (a search or a repair
+;;; brought it there): the move is done; go on with the next sub-task.
+(defrule continue-when-already-in-target-room
+  (declare (salience 25))
+  (failure (n ?n) (subtask ?st) (subtask-name "Move_to_location") (target ?r) (kind "no-path"|"blocked")
+    (repairs ?m&:(< ?m ?*max-repairs-per-run*)))
+  (robot-now (n ?n) (room ?r))
+  (room (id ?r))
+  (not (repairing (n ?n)))
+  =>
+  (assert (repairing (n ?n)))
+  (assert (decision (model "task") (rule "continue-when-already-in-target-room") (kind "resume")
+    (change (str-cat "the robot is in the " (spaced ?r) " already: go on after sub-task " ?st))
+    (why (str-cat "the way to the " (spaced ?r) " failed, but the move it was for is done"))
+    (args "subtask" (str-cat ?st) "from" "next") (key ?n) (priority 25))))

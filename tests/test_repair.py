@@ -136,6 +136,19 @@ def test_a_stuck_door_to_the_object_offers_one_alike_from_a_room_reached_without
         ("resume", {"subtask": "1", "from": "start"})]
 
 
+def test_a_move_to_the_room_the_robot_is_in_already_goes_on(models):
+    from engine.rtdl.model import SubTask
+
+    world = default_world(COKE)
+    case = fig2_case()
+    models.start(coke_query(), case, world)
+    move = SubTask(2, "Move_to_location", "kitchen", "", (AtomicAction(1, "InvokePathPlanner", "kitchen"),))
+    out = models.exhausted(move, move.actions[0], "no path to kitchen", failure="no-path", obj="coke",
+                           plan=case.subtasks, status=_status("kitchen"), world=world)
+    assert [(d.rule, dict(d.args)) for d in out] == [
+        ("continue-when-already-in-target-room", {"subtask": "2", "from": "next"})]
+
+
 def test_repairs_off_loads_no_repair_rules(tmp_path):
     users = UserStore(REPO / "rules" / "users.yaml", tmp_path / "preferences.yaml")
     models = CognitiveModels(users=users, similar=ALIKE, repairs=False)
