@@ -133,7 +133,7 @@ def execute(manager: Any, reused: Reuse, query: Query) -> Any:
 
 def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
          casebase: Any, retriever: Any, feature_model: Any, household: Iterable[str],
-         verbs: Mapping[str, str], asked: int = 0) -> tuple[Case, Novelty, Any]:
+         verbs: Mapping[str, str], asked: int = 0, repairs: int = 0) -> tuple[Case, Novelty, Any]:
     """Retain: a performed case that adds something the base could not reproduce is stored under
     a readable id; one the same as a stored case (task, roles, steps) updates that case, its use
     recorded in the provenance (the paper's Task Case Update). Returns the case kept or updated,
@@ -151,11 +151,12 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
     if preferred:
         judged = performed_case(base, plan.to_subtasks(), replace(
             done, state=base.object_state, container=base.container), records, "performed")
-    # Automatic: no role rebound, and every question asked is one a preference learned in this
-    # run answers next time; retrieving the case again then reproduces the run.
+    # Automatic: no role rebound, no repair (what a repair did answers this run's world, which
+    # retrieval does not see), and every question asked is one a preference learned in this run
+    # answers next time; retrieving the case again then reproduces the run.
     learned = sum(1 for a in adaptations if a.kind == "set-preference"
                   and str(a.args.get("key", "")).startswith("accept-state:"))
-    automatic = not reused.bindings and asked <= learned
+    automatic = not reused.bindings and not repairs and asked <= learned
     nov = novelty(judged, retriever, casebase.cases, feature_model, household,
                   reused=reused.case.id, automatic=automatic)
     if nov.novel:

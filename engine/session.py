@@ -226,7 +226,7 @@ class Session:
         kept, nov, path = cycle.keep(
             reused, result.plan, query, result.adaptations, casebase=self.casebase,
             retriever=self.retriever, feature_model=self.feature_model,
-            household=self.users.ids(), verbs=self.verbs, asked=result.asked)
+            household=self.users.ids(), verbs=self.verbs, asked=result.asked, repairs=result.repairs)
         self.emit(ev.Retained(kept.id, nov.novel, round(nov.distance, 4), nov.reason,
                               str(path) if path else None))
         return ev.Done("success", "")

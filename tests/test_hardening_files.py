@@ -283,9 +283,14 @@ def test_a_retain_does_not_remove_another_writers_temp_file(case_dir: Path) -> N
     assert not (case_dir / ".bring-x.xml.k2j3.tmp").exists()
 
 
+# A shipped run whose case is new to the base (the coke found in another room: a repair), so the
+# retain writes a new case file; Fig. 7 now updates the case it reused instead.
+NOVEL_RUN = "fault_moved_object"
+
+
 def test_four_identical_runs_at_once_store_one_case_and_succeed(case_dir: Path, tmp_path: Path) -> None:
     script = "import sys\nfrom idro_tui.cli import main\nsys.exit(main(sys.argv[1:]))\n"
-    procs = [subprocess.Popen([sys.executable, "-c", script, "run", "fig7_bring_coke", "--cases",
+    procs = [subprocess.Popen([sys.executable, "-c", script, "run", NOVEL_RUN, "--cases",
                                str(case_dir), "--json"], cwd=REPO, env=env(tmp_path),
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
              for _ in range(4)]
@@ -303,7 +308,7 @@ def test_a_full_disk_at_retain_is_one_line_exit_2_and_the_event_says_not_stored(
     with tmpfs(tmp_path / "small", "400k") as mnt:
         cases = mnt / "cases"
         shutil.copytree(REPO / "cases", cases)
-        result = idro(tmp_path, "run", "fig7_bring_coke", "--cases", str(cases), "--json", code=(
+        result = idro(tmp_path, "run", NOVEL_RUN, "--cases", str(cases), "--json", code=(
             "import errno, os\n"
             "import engine.casebase.store as s\n"
             f"_pad = {str(mnt / 'pad')!r}\n"
@@ -342,7 +347,7 @@ def test_a_write_that_fails_after_the_rename_still_reports_the_case_stored(
     case_dir: Path, tmp_path: Path
 ) -> None:
     # One free page: the case file lands, then the lock's count cannot be written.
-    result = idro(tmp_path, "run", "fig7_bring_coke", "--cases", str(case_dir), "--json", code=(
+    result = idro(tmp_path, "run", NOVEL_RUN, "--cases", str(case_dir), "--json", code=(
         "import errno\n"
         "import engine.casebase.store as s\n"
         "def full(fd, generation):\n"

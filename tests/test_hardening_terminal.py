@@ -89,7 +89,8 @@ def _first_line_then_close(args: list[str], tmp_path: Path) -> tuple[str, subpro
 
 
 def test_run_json_into_head_ends_quietly_and_still_retains(case_dir: Path, tmp_path: Path) -> None:
-    first, proc = _first_line_then_close(["run", "fig7_bring_coke", "--json", "--cases", str(case_dir)],
+    # the coke found in another room: a run whose case is new to the base
+    first, proc = _first_line_then_close(["run", "fault_moved_object", "--json", "--cases", str(case_dir)],
                                          tmp_path)
     assert first.startswith('{"event": "said"')
     err = proc.stderr.read().decode() if proc.stderr else ""

@@ -98,9 +98,10 @@ def signature(case: Case, household: Iterable[str]) -> tuple:
 
 def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_model: Any,
             household: Iterable[str] = (), *, reused: str | None = None, automatic: bool = False) -> Novelty:
-    """Novel unless the nearest case of its task in its context is the same case: same roles and
-    steps, or the case `reused` when the run only took the models' automatic decisions (no role
-    rebound, nothing asked: retrieving it again reproduces the run). docs/architecture.md."""
+    """Novel unless the nearest case of its task in its context is the same case (same roles and
+    steps), or the run only took the models' automatic decisions on the case `reused` (no role
+    rebound, nothing asked that a preference does not now answer): the same command in the same
+    context retrieves it again and the run is reproduced. docs/architecture.md."""
     household = tuple(household)
     if not cases:
         return Novelty(True, 1.0, None, "the case base is empty")
@@ -113,6 +114,13 @@ def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_
     # use is recorded there; anything else, and that case would be adapted wrongly here.
     m = near[0]
     nearest = cases[m.case_id]
+    if automatic and reused in cases and nearest.id != reused:
+        # the same command in the same context retrieves the case reused again, and the models
+        # (with the user's preferences) redo what this run did
+        d = next((x.distance for x in near if x.case_id == reused), m.distance)
+        return Novelty(False, float(d), reused,
+                       f"the case reused, {reused}, with only the models' automatic decisions and the "
+                       "user's preferences, reproduces the run: the use is recorded there")
     if _same(nearest, performed, household) or (automatic and nearest.id == reused):
         return Novelty(False, float(m.distance), m.case_id,
                        f"same task, roles and steps as {m.case_id}, the nearest case in this context "
