@@ -156,17 +156,45 @@ async def camera(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     return shots
 
 
+async def repair(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    """Recovery ran out and the task model repaired the plan: someone took the coke to the
+    bedroom, the robot searched the rooms nearest first and the trace shows each repair."""
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        await until(pilot, lambda: app.session is not None)
+        app.chat.input.cursor_blink = False
+        app.session.reset_world("default", faults=({"kind": "moved_object", "object": "coke_can",
+                                                     "to": "bedroom"},))
+        await say(app, "Bring me a coke")
+        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await say(app, "A can of coke is also O.K.")
+        await until(pilot, lambda: not app.running)
+        await app.workers.wait_for_complete()
+        rows = app.trace.rows()
+        first = next(i for i, r in enumerate(rows) if r[0].startswith("⟳ repair"))
+        app.trace.table.move_cursor(row=first)  # the first repair, shown whole below the table
+        await pilot.pause(0.3)
+        return [Path(app.save_screenshot(f"repair-{size[0]}x{size[1]}.svg", str(out)))]
+
+
+FLOWS = {"mid-run": mid_run, "teach": teach, "second-coke": second_coke, "camera": camera,
+         "repair": repair}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(REPO / "screenshots"))
     parser.add_argument("--size", action="append",
                         help="COLSxROWS (default 160x48, 120x40 and 80x24, the compact layout)")
+    parser.add_argument("--flow", action="append", choices=sorted(FLOWS),
+                        help="only these flows (default: all)")
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     sizes = [tuple(int(v) for v in s.split("x")) for s in (args.size or ["160x48", "120x40", "80x24"])]
     for size in sizes:
-        for flow in (mid_run, teach, second_coke, camera):
+        for flow in (FLOWS[f] for f in (args.flow or FLOWS)):
             with tempfile.TemporaryDirectory() as tmp:
                 cases = Path(tmp) / "cases"
                 shutil.copytree(REPO / "cases", cases)

@@ -532,6 +532,8 @@ class IdroApp(App[int]):
                 self._show_question(ev)
         elif isinstance(ev, events.Reply):
             self.chat.add("robot", ev.text)
+        elif isinstance(ev, events.Replanned):  # the robot says what it does instead
+            self.chat.add("note", f"⟳ {ev.change} ({ev.rule})")
         elif isinstance(ev, events.Snapshot):
             self.query_one(SnapshotPane).show(ev.frame, ev.label, strips, ev.camera)
         elif isinstance(ev, events.Retained):
