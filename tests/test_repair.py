@@ -251,3 +251,35 @@ def test_no_way_round_a_blocked_doorway_offers_to_wait_and_stops_on_no(robot, tm
     asked = [e for e in events if isinstance(e, ev.Question)]
     assert len(asked) == 1 and "once it is clear" in asked[0].text, asked
     assert "no path" in rec.reason
+
+
+@pytest.mark.sim
+def test_a_stuck_door_on_the_way_offers_a_drink_from_a_room_reached_without_it(robot, tmp_path):
+    """The issue's own example: the kitchen door is stuck; the bottle of water on the coffee
+    table is offered instead of the coke behind it, and brought on a yes."""
+    from engine.scenario import Answer, ScriptedInteraction
+    from engine.session import Session
+    from engine.understand.query import Context
+
+    world = {"base": "default",
+             "doors": [{"id": "kitchen", "between": ["living_room", "kitchen"], "at": [5.0, 2.35],
+                        "width": 1.1, "open": False}],
+             "objects": [{"id": "water_bottle", "kind": "water", "state": "bottle", "shape": "cylinder",
+                          "on": "coffee_table", "position": [2.4, 2.35], "size": [0.035, 0.1], "mass": 0.5,
+                          "color": [0.3, 0.6, 1.0]}],
+             "people": {"son": {"room": "bedroom", "position": [2.9, 6.5], "yaw": -90}}}
+    session = Session(robot, cases_dir=tmp_path / "cases",
+                      interaction=ScriptedInteraction([Answer("yes"), Answer("yes")]),
+                      context=Context(user="son", location="bedroom", time="13:00"), world=world,
+                      faults=[{"kind": "stuck_door", "door": "kitchen"}])
+    done = session.command("Bring me a coke")
+    events = session.last_events
+    asked = [e for e in events if isinstance(e, ev.Question)]
+    assert asked and asked[0].rule == "offer-object-elsewhere-when-door-stuck", [q.text for q in asked]
+    assert "kitchen door is stuck" in asked[0].text
+    assert "bottle of water from the living room" in asked[0].text
+    assert done.outcome == "success", done.reason
+    replan = next(e for e in events if isinstance(e, ev.Replanned))
+    assert replan.rule == "use-object-elsewhere-when-accepted"
+    assert any("Open_door" in r for r in replan.removed)
+    assert robot.sim.people.handed.get("water_bottle") == "son"
