@@ -283,3 +283,17 @@ def test_a_stuck_door_on_the_way_offers_a_drink_from_a_room_reached_without_it(r
     assert replan.rule == "use-object-elsewhere-when-accepted"
     assert any("Open_door" in r for r in replan.removed)
     assert robot.sim.people.handed.get("water_bottle") == "son"
+
+
+def test_a_person_not_found_is_no_object_to_search_the_rooms_for():
+    from engine.execute.manager import _handled
+    from engine.reuse.plan import Plan
+
+    plan = Plan.from_case(fig2_case())
+    query = coke_query()
+    by_id = {st.id: st for st in plan.subtasks}
+    assert _handled(by_id[1], plan, query) == "coke"  # Find_object of the coke
+    assert _handled(by_id[2], plan, query) == "coke"  # Move_to_location to the coke
+    assert _handled(by_id[4], plan, query) == ""  # Find_object of the user
+    assert _handled(by_id[5], plan, query) == ""  # Move_to_location to the user
+    assert _handled(by_id[6], plan, query) == "coke"  # Handover_object of the coke

@@ -182,8 +182,9 @@ class TaskManager:
                 status = self.robot.status()
                 answers = self.handle(self.models.exhausted(
                     st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
-                    obj=st.obj or plan.obj, repairs=result.repairs, plan=[s.frozen() for s in plan.subtasks],
-                    status=status, world=self.robot.world_facts()), plan, result)
+                    obj=_handled(st, plan, query), repairs=result.repairs,
+                    plan=[s.frozen() for s in plan.subtasks], status=status,
+                    world=self.robot.world_facts()), plan, result)
                 if self._resume is not None:
                     repair, self._resume = self._resume, None
                     result.repairs += 1
@@ -295,6 +296,13 @@ def _replan_point(st: PlanSubtask, ai: int, taxonomy: Taxonomy) -> str:
         if spec is not None and spec.planner:
             return f"{st.id}.{act.id}"
     return f"{st.id}.{st.actions[ai].id}"
+
+
+def _handled(st: PlanSubtask, plan: Plan, query: Query) -> str:
+    """The object kind a sub-task works for: its own, else the plan's; "" for one about a person
+    (a person not found is no object to search the rooms for)."""
+    person = st.target and st.target in ("user", query.person, query.context.user)
+    return st.obj or ("" if person else plan.obj)
 
 
 def _repair_point(plan: Plan, repair: Adaptation, failed: PlanSubtask, ai: int, taxonomy: Taxonomy,
