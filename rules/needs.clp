@@ -149,6 +149,6 @@
   (not (decision (rule "refuse-guiding-to-where-the-person-is")))
   =>
   (assert (decision (model "needs") (rule "refuse-guiding-to-where-the-person-is") (kind "refuse")
-    (change (if (eq ?p "") then (str-cat "you are already in the " ?t)
-                else (str-cat "the " ?p " is already in the " ?t)))
+    (change (if (eq ?p "") then (str-cat "you are already in the " (spaced ?t))
+                else (str-cat "the " ?p " is already in the " (spaced ?t))))
     (why "the person to guide is in the room they are to be taken to") (priority 40))))

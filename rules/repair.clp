@@ -19,15 +19,6 @@
 ;;; one-off fault, a slipped grasp, an obstacle to plan around).
 (defglobal ?*max-retries-per-action* = 4)
 
-;;; "living_room" -> "living room": room and object names as people say them.
-(deffunction spaced (?name)
-  (bind ?s (str-cat ?name))
-  (bind ?out "")
-  (loop-for-count (?i 1 (str-length ?s))
-    (bind ?c (sub-string ?i ?i ?s))
-    (bind ?out (str-cat ?out (if (eq ?c "_") then " " else ?c))))
-  ?out)
-
 ;;; "a bottle of water", "the book": an object as the robot names it to the user.
 (deffunction thing-phrase (?kind ?state)
   (if (or (eq ?state "") (eq ?state ?kind) (eq ?state "box"))

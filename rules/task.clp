@@ -22,7 +22,7 @@
   =>
   (assert (decision (model "task") (rule "skip-find-when-location-fresh") (kind "remove-subtask")
     (change (str-cat "skip sub-task " ?id " Find_object (" ?k ")"))
-    (why (str-cat "vision saw the " ?k " in the " ?r " " ?a " s ago (fresh: under "
+    (why (str-cat "vision saw the " ?k " in the " (spaced ?r) " " ?a " s ago (fresh: under "
                   ?*fresh-memory-seconds* " s)"))
     (args "subtask" (str-cat ?id)) (key ?id))))
 
@@ -43,7 +43,7 @@
   =>
   (assert (decision (model "task") (rule "insert-open-door-for-closed-door") (kind "insert-subtask")
     (change (str-cat "insert Open_door door:" ?d " before sub-task " ?id))
-    (why (str-cat "the door " ?d " is closed on the way from the " ?a " to the " ?b))
+    (why (str-cat "the door " ?d " is closed on the way from the " (spaced ?a) " to the " (spaced ?b)))
     ;; go to the door first: the robot may be anywhere on the leg when it meets it
     (args "before" (str-cat ?id) "name" "Open_door" "target" (str-cat "door:" ?d) "obj" ""
           "actions" (str-cat "InvokePathPlanner=door:" ?d ";Navigation=door:" ?d ";CheckDoorState=;"

@@ -132,6 +132,15 @@
   (multislot args) (multislot options) (multislot key)
   (slot priority (type INTEGER) (default 0)))
 
+;;; "living_room" -> "living room": room and object names as people say them.
+(deffunction spaced (?name)
+  (bind ?s (str-cat ?name))
+  (bind ?out "")
+  (loop-for-count (?i 1 (str-length ?s))
+    (bind ?c (sub-string ?i ?i ?s))
+    (bind ?out (str-cat ?out (if (eq ?c "_") then " " else ?c))))
+  ?out)
+
 ;;; Only the newest sub-task is current.
 (defrule forget-previous-subtask
   (declare (salience 200))
