@@ -68,12 +68,25 @@ async def say(app: IdroApp, text: str) -> None:
     await app.chat.input.action_submit()
 
 
+async def ready(app: IdroApp, pilot) -> None:
+    """The app with its session up and a still cursor (screenshots without a blink)."""
+    await pilot.pause()
+    await until(pilot, lambda: app.session is not None)
+    app.chat.input.cursor_blink = False
+
+
+async def coke_with_a_can(app: IdroApp, pilot) -> None:
+    """Fig. 7 to its end: "Bring me a coke", the can accepted for the glass."""
+    await say(app, "Bring me a coke")
+    await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+    await say(app, "A can of coke is also O.K.")
+    await until(pilot, lambda: not app.running)
+
+
 async def mid_run(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
-        await pilot.pause()
-        await until(pilot, lambda: app.session is not None)
-        app.chat.input.cursor_blink = False
+        await ready(app, pilot)
         await say(app, "Bring me a coke")
         await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
         await pilot.pause(0.3)
@@ -94,13 +107,8 @@ async def second_coke(out: Path, size: tuple[int, int], cases: Path) -> list[Pat
     the robot says where the first went; the World pane shows it."""
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
-        await pilot.pause()
-        await until(pilot, lambda: app.session is not None)
-        app.chat.input.cursor_blink = False
-        await say(app, "Bring me a coke")
-        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
-        await say(app, "A can of coke is also O.K.")
-        await until(pilot, lambda: not app.running)
+        await ready(app, pilot)
+        await coke_with_a_can(app, pilot)
         await app.workers.wait_for_complete()
         await say(app, "Bring me a coke")
         await until(pilot, lambda: not app.running)
@@ -112,9 +120,7 @@ async def second_coke(out: Path, size: tuple[int, int], cases: Path) -> list[Pat
 async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
-        await pilot.pause()
-        await until(pilot, lambda: app.session is not None)
-        app.chat.input.cursor_blink = False
+        await ready(app, pilot)
         await say(app, "teach: water the plant")
         await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
         for step in ("find the watering can", "grasp it", "go to the plant", "pour water",
@@ -138,9 +144,7 @@ async def camera(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     first size also the PNGs the sim renders of both."""
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
-        await pilot.pause()
-        await until(pilot, lambda: app.session is not None)
-        app.chat.input.cursor_blink = False
+        await ready(app, pilot)
         pane = app.query_one("SnapshotPane")
         app.action_snapshot()
         await until(pilot, lambda: pane.count >= 1)
@@ -161,15 +165,10 @@ async def repair(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     bedroom, the robot searched the rooms nearest first and the trace shows each repair."""
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
-        await pilot.pause()
-        await until(pilot, lambda: app.session is not None)
-        app.chat.input.cursor_blink = False
+        await ready(app, pilot)
         app.session.reset_world("default", faults=({"kind": "moved_object", "object": "coke_can",
                                                      "to": "bedroom"},))
-        await say(app, "Bring me a coke")
-        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
-        await say(app, "A can of coke is also O.K.")
-        await until(pilot, lambda: not app.running)
+        await coke_with_a_can(app, pilot)
         await app.workers.wait_for_complete()
         rows = app.trace.rows()
         first = next(i for i, r in enumerate(rows) if r[0].startswith("⟳ repair"))

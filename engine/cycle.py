@@ -24,6 +24,7 @@ from engine.retain.novelty import (
     Novelty,
     novelty,
     performed_case,
+    preferences_learned,
     preferred_state,
     readable_id,
     record_use,
@@ -154,9 +155,7 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
     # Automatic: no role rebound, no repair (what a repair did answers this run's world, which
     # retrieval does not see), and every question asked is one a preference learned in this run
     # answers next time; retrieving the case again then reproduces the run.
-    learned = sum(1 for a in adaptations if a.kind == "set-preference"
-                  and str(a.args.get("key", "")).startswith("accept-state:"))
-    automatic = not reused.bindings and not repairs and asked <= learned
+    automatic = not reused.bindings and not repairs and asked <= preferences_learned(adaptations)
     nov = novelty(judged, retriever, casebase.cases, feature_model, household,
                   reused=reused.case.id, automatic=automatic)
     if nov.novel:

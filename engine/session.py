@@ -74,8 +74,8 @@ class Session:
         self.users = UserStore(learned_path=directory / "preferences.yaml")
         # repairs: when recovery runs out, the task model repairs the plan (rules/repair.clp);
         # off, the run asks "try again?" and stops, as the case's routes alone allow
-        alike = next((f.similar for f in self.feature_model.features if f.source == "handling_object"), {})
-        self.models: Any = (CognitiveModels(users=self.users, similar=alike, repairs=repairs)
+        self.models: Any = (CognitiveModels(users=self.users, similar=self.feature_model.object_similarity,
+                                            repairs=repairs)
                             if self.learning.adapt else Replay())
         self.context = context or Context()
         self.users.get(self.context.user)  # an unknown user is bad input: say so now

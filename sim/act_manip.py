@@ -138,9 +138,10 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = located_object(sim, req)
     plan = _ensure_plan(sim, req)
     true = sim.obj_pos(obj)
-    if plan.kind == "grasp" and math.hypot(true[0] - plan.point[0], true[1] - plan.point[1]) > MOVED:
+    moved = math.hypot(true[0] - plan.point[0], true[1] - plan.point[1])
+    if plan.kind == "grasp" and moved > MOVED:
         raise ActionFailed(f"{obj} is not where the arm was planned to grasp it", "missed",
-                           moved=round(math.hypot(true[0] - plan.point[0], true[1] - plan.point[1]), 2))
+                           moved=round(moved, 2))
     half = half_width(sim, obj)
     opening = half + 0.02
     if opening > MAX_OPEN:

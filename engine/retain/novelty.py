@@ -139,12 +139,21 @@ def _same(stored: Case, performed: Case, household: Iterable[str]) -> bool:
     return all(a[r] in ("", b[r]) for r in a)
 
 
+STATE_PREFERENCE = "accept-state:"  # the user model's key for an accepted state (rules/user.clp)
+
+
+def preferences_learned(adaptations: Iterable[Any]) -> int:
+    """Accepted states the user model learns in this run: each answers a question next time."""
+    return sum(1 for a in adaptations if a.kind == "set-preference"
+               and str(a.args.get("key", "")).startswith(STATE_PREFERENCE))
+
+
 def preferred_state(adaptations: Iterable[Any], obj: str, case_state: str, state: str) -> bool:
     """The plan's state differs from the case's only because the user prefers it: the user
     model applied a known preference, or learns one from this run's answer (accept-state:OBJ:
     CASE_STATE = STATE). The case and the preference together reproduce the run, so the state
     is no new role binding: the fact lives once, in the user's preferences."""
-    key = f"accept-state:{obj}:{case_state}"
+    key = f"{STATE_PREFERENCE}{obj}:{case_state}"
     return any((a.kind == "set-preference" and a.args.get("key") == key and a.args.get("value") == state)
                or (a.kind == "set-object" and a.model == "user" and a.args.get("state") == state)
                for a in adaptations)

@@ -114,6 +114,11 @@ class FeatureModel:
         return out
 
     @property
+    def object_similarity(self) -> Mapping[frozenset[str], float]:
+        """The handled object's similarity table: kinds alike enough to offer one for the other."""
+        return next((f.similar for f in self.features if f.source == "handling_object"), {})
+
+    @property
     def weights(self) -> dict[str, float]:
         return {f.name: f.weight for f in self.features}
 

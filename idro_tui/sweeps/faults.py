@@ -29,7 +29,6 @@ import yaml
 
 from engine import events as ev
 from engine.errors import IdroError
-from engine.retrieve.features import FeatureModel
 from engine.rtdl.taxonomy import Taxonomy
 from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
@@ -236,7 +235,8 @@ def run_one(robot: Any, spec: RunSpec, cases_dir: Path, timeout_s: float,
         rec.problems.append("Session() raised:\n" + traceback.format_exc())
         return rec, events
     session.subscribe(events.append)
-    rec.alike = alike_in_house(spec, {o.id: o.kind for o in robot.world_facts().objects})
+    rec.alike = alike_in_house(spec, {o.id: o.kind for o in robot.world_facts().objects},
+                               session.feature_model.object_similarity)
     if on_event is not None:
         session.subscribe(on_event)
     text = interaction.next_command()
@@ -443,14 +443,13 @@ def _doable(r: RunRecord) -> bool:
 OFFER_RULE = "offer-similar-object-when-none-found"  # rules/repair.clp
 
 
-def alike_in_house(spec: RunSpec, objects: Mapping[str, str]) -> bool:
+def alike_in_house(spec: RunSpec, objects: Mapping[str, str], alike: Mapping[frozenset[str], float]) -> bool:
     """A missing_object run whose house (object id -> kind, as the world model has it) still
-    has an object of a kind alike the missing one (cases/features.yaml's Object table): a run
+    has an object of a kind `alike` the missing one (the feature model's Object table): a run
     where the robot should offer it."""
     missing = {f["object"] for f in spec.faults if f.get("kind") == "missing_object"}
     if spec.kind != "missing_object" or not missing:
         return False
-    alike = next(f.similar for f in FeatureModel.load().features if f.source == "handling_object")
     present = {k for i, k in objects.items() if i not in missing}
     return any(frozenset((objects[m], k)) in alike for m in missing if m in objects for k in present)
 
