@@ -25,6 +25,8 @@ class Adaptation:
       substitute       subtask, actions ("A=v;B=v")      -- a sub-task's actions replaced
       set-preference   user, key, value                  -- user-model learning
       set-target       subtask, target                   -- a sub-task's STARGET (repairs)
+      note             (none)                            -- decided, nothing to change: e.g. a standing
+                                                            consent the user gave, so no question
       resume           subtask, from                     -- where a repaired run goes on:
                                                             start | next | again | retry | action:NAME
     """

@@ -101,14 +101,22 @@
     (change (str-cat "I will not hand a hot " ?k " to a child; please ask an adult."))
     (key ?k) (priority 30))))
 
+;;; The room is the Clean_area sub-task's (the command's room, bound into the case): the user
+;;; model remembers a yes per room (rules/user.clp learn-consent-to-vacuum-late) and then says
+;;; so instead of asking (vacuum-late-with-standing-consent, which fires first).
+(deffunction is-late (?m) (and (>= ?m 0) (or (>= ?m ?*late-from*) (< ?m ?*late-until*))))
+
 (defrule ask-before-vacuuming-late
   (declare (salience 10))
   (query (category "Vacuuming"))
-  (context (time ?t) (minutes ?m&:(and (>= ?m 0) (or (>= ?m ?*late-from*) (< ?m ?*late-until*)))))
+  (context (time ?t) (minutes ?m&:(is-late ?m)))
+  (subtask (name "Clean_area") (target ?room))
   (not (decision (rule "ask-before-vacuuming-late")))
+  (not (decision (rule "vacuum-late-with-standing-consent")))
   =>
   (bind ?text (str-cat "It is late (" ?t "); vacuuming is noisy. Vacuum anyway?"))
-  (assert (question (id "late-night") (topic "late-night") (text ?text) (options "yes" "no")))
+  (assert (question (id "late-night") (topic "late-night") (text ?text) (obj ?room)
+    (options "yes" "no")))
   (assert (decision (model "needs") (rule "ask-before-vacuuming-late") (kind "ask")
     (change ?text) (why "vacuuming between 22:00 and 07:00 wakes the household")
     (args "id" "late-night" "topic" "late-night") (options "yes" "no") (priority 10))))

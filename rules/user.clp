@@ -122,3 +122,32 @@
     (change (str-cat "remember: " ?u " accepts a " ?s " of " ?k " for a " ?p))
     (why "the user accepted the substitution and the task succeeded")
     (args "user" ?u "key" ?key "value" ?s) (key ?k ?p))))
+
+;;; A standing consent: the user said yes to vacuuming this room late, and it went well. Asking
+;;; again each night would be a question the answer to which the robot already knows; the decision
+;;; still shows in the trace, and `idro users forget USER consent:late-vacuuming:ROOM` undoes it.
+(defrule vacuum-late-with-standing-consent
+  (declare (salience 20))      ; before the needs model's ask-before-vacuuming-late (salience 10)
+  (query (category "Vacuuming"))
+  (context (user ?u) (time ?t) (minutes ?m&:(is-late ?m)))
+  (subtask (name "Clean_area") (target ?room))
+  (preference (user ?u) (key ?key&:(eq ?key (str-cat "consent:late-vacuuming:" ?room))) (value "yes"))
+  (not (decision (rule "vacuum-late-with-standing-consent")))
+  =>
+  (assert (decision (model "user") (rule "vacuum-late-with-standing-consent") (kind "note")
+    (change (str-cat "vacuum the " (spaced ?room) " at " ?t " without asking"))
+    (why (str-cat ?u " said yes to vacuuming the " (spaced ?room) " late before"))
+    (key ?room) (priority 20))))
+
+(defrule learn-consent-to-vacuum-late
+  (outcome (success TRUE))
+  (answer (question ?id) (topic "late-night") (polarity "yes"))
+  (question (id ?id) (topic "late-night") (obj ?room&~""))
+  (context (user ?u))
+  (not (preference (user ?u) (key ?k&:(eq ?k (str-cat "consent:late-vacuuming:" ?room))) (value "yes")))
+  (not (decision (rule "learn-consent-to-vacuum-late")))
+  =>
+  (assert (decision (model "user") (rule "learn-consent-to-vacuum-late") (kind "set-preference")
+    (change (str-cat "remember: " ?u " is fine with vacuuming the " (spaced ?room) " late"))
+    (why "the user said yes to vacuuming late and the task succeeded")
+    (args "user" ?u "key" (str-cat "consent:late-vacuuming:" ?room) "value" "yes") (key ?room))))

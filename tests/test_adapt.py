@@ -391,6 +391,48 @@ def test_vacuuming_late_asks_first(models: CognitiveModels, time: str) -> None:
     assert isinstance(stop, Refuse) and stop.reason == "the user decided not to vacuum at night"
 
 
+def test_a_yes_to_vacuuming_late_is_a_standing_consent_for_that_room(users: UserStore) -> None:
+    late = Query("vacuum the living room", "Vacuuming", context=Context(user="father", time="23:40"))
+    first = CognitiveModels(users=users)
+    ask = only(first.start(late, vacuum_case(), default_world()), "ask-before-vacuuming-late")
+    assert first.answered(ask, "yes") == []
+    learned = only(first.finished(True), "learn-consent-to-vacuum-late")
+    assert dict(learned.args) == {"user": "father", "key": "consent:late-vacuuming:living_room",
+                                  "value": "yes"}
+    users.set_preference(**learned.args)
+
+    again = CognitiveModels(users=users).start(
+        Query("hoover the lounge", "Vacuuming", context=Context(user="father", time="01:10")),
+        vacuum_case(), default_world())
+    note = only(again, "vacuum-late-with-standing-consent")
+    assert (note.model, note.kind) == ("user", "note")
+    assert note.change == "vacuum the living room at 01:10 without asking"
+    assert "father said yes to vacuuming the living room late before" in note.why
+    assert not any(isinstance(d, Ask) for d in again)
+    # the consent is the father's, for that room: the mother, or another room, is asked
+    mother = Query("vacuum the living room", "Vacuuming", context=Context(user="mother", time="23:40"))
+    assert "ask-before-vacuuming-late" in rules(CognitiveModels(users=users).start(
+        mother, vacuum_case(), default_world()))
+    bedroom = replace(vacuum_case(), subtasks=tuple(
+        replace(st, target="bedroom") for st in vacuum_case().subtasks))
+    assert "ask-before-vacuuming-late" in rules(CognitiveModels(users=users).start(
+        late, bedroom, default_world()))
+    # forgotten, it is asked again
+    users.forget("father", "consent:late-vacuuming:living_room")
+    assert "ask-before-vacuuming-late" in rules(CognitiveModels(users=users).start(
+        late, vacuum_case(), default_world()))
+
+
+@pytest.mark.parametrize("answer, success", [("no", True), ("yes", False)])
+def test_no_consent_is_learned_from_a_no_or_a_failed_run(users: UserStore, answer: str,
+                                                         success: bool) -> None:
+    late = Query("vacuum the living room", "Vacuuming", context=Context(user="father", time="23:40"))
+    models = CognitiveModels(users=users)
+    ask = only(models.start(late, vacuum_case(), default_world()), "ask-before-vacuuming-late")
+    models.answered(ask, answer)
+    assert "learn-consent-to-vacuum-late" not in rules(models.finished(success))
+
+
 @pytest.mark.parametrize("time", ["07:00", "14:00", "21:59", ""])
 def test_vacuuming_by_day_does_not_ask(models: CognitiveModels, time: str) -> None:
     q = Query("vacuum the living room", "Vacuuming", context=Context(user="father", time=time))
@@ -442,6 +484,7 @@ def test_the_rules_the_manager_relies_on_are_defined(models: CognitiveModels) ->
         "handover-carefully-for-child", "insert-open-door-for-closed-door",
         "skip-find-when-location-fresh", "refuse-over-payload", "refuse-hot-drink-for-child",
         "ask-before-vacuuming-late", "apply-known-state-preference", "learn-accepted-substitution",
+        "vacuum-late-with-standing-consent", "learn-consent-to-vacuum-late",
     } <= defined
 
 

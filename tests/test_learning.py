@@ -113,3 +113,17 @@ def test_each_ablation_switch_takes_effect(robot, tmp_path: Path) -> None:
 
     replay, _ = run_sequence(robot, [COKE], tmp_path / "c", VARIANTS["replay"])
     assert replay[0].case_id == "bring-glass-of-coke" and not replay[0].questions  # no models ask
+
+
+@pytest.mark.sim
+def test_a_yes_to_vacuuming_late_is_not_asked_again_unless_preferences_are_off(
+        robot, tmp_path: Path) -> None:
+    late = [Command(i, text, "Vacuuming", "father", "living_room", time, {"base": "default"})
+            for i, (text, time) in enumerate([("Vacuum the lounge", "23:40"),
+                                              ("Clean the living room floor", "00:30")])]
+    full, _ = run_sequence(robot, late, tmp_path / "a", VARIANTS["full"])
+    assert [s.ending for s in full] == ["success"] * 2, [s.reason for s in full]
+    assert full[0].questions and not full[1].questions
+    assert [s.preferred for s in full] == [0, 1]  # the standing consent, read instead of asking
+    forgetful, _ = run_sequence(robot, late, tmp_path / "b", VARIANTS["no preferences"])
+    assert forgetful[0].questions and forgetful[1].questions

@@ -143,9 +143,9 @@ STATE_PREFERENCE = "accept-state:"  # the user model's key for an accepted state
 
 
 def preferences_learned(adaptations: Iterable[Any]) -> int:
-    """Accepted states the user model learns in this run: each answers a question next time."""
-    return sum(1 for a in adaptations if a.kind == "set-preference"
-               and str(a.args.get("key", "")).startswith(STATE_PREFERENCE))
+    """Preferences the user model learns in this run (an accepted state, a standing consent):
+    each answers a question next time."""
+    return sum(1 for a in adaptations if a.kind == "set-preference")
 
 
 def preferred_state(adaptations: Iterable[Any], obj: str, case_state: str, state: str) -> bool:

@@ -132,6 +132,8 @@ class Plan:
             pass  # bound into the case before the plan was made (engine/reuse/roles.py)
         elif kind == "set-preference":
             pass  # the session persists it through the user store
+        elif kind == "note":
+            pass  # shown in the trace; the plan stays as it is
         elif kind == "set-target":
             self.subtask(a["subtask"]).target = a["target"]
         elif kind == "resume":

@@ -53,7 +53,7 @@ VARIANTS: dict[str, Learning] = {
 }
 ABLATIONS = ("no retain", "no preferences", "replay")  # the targets are judged on these
 # the user model's rules that act on a learned preference (rules/user.clp) instead of asking
-PREFERENCE_RULES = frozenset({"apply-known-state-preference"})
+PREFERENCE_RULES = frozenset({"apply-known-state-preference", "vacuum-late-with-standing-consent"})
 MAX_NEW_CASES = 25  # target: at most this many cases added over the whole sequence
 
 
