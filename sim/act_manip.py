@@ -56,16 +56,97 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     kind, point, ident = _arm_goal_for(sim, req)
     if kind == "grasp":
         _check_fits_the_gripper(sim, ident)
-    yaw, goal = solve_at(sim, point)
-    # the pre-grasp pose stands clear of the object's near face, however deep it lies (a book
-    # approached along its length reaches 0.08 m toward the gripper)
-    back = 0.10 if kind != "grasp" else max(0.10, extent_along(sim, ident, yaw) + 0.05)
-    _, pre = solve_at(sim, point, back=back)
-    sim.arm.plan = ArmPlan(kind, yaw, pre, goal, tuple(float(v) for v in point), sim.base_pose()[:2])
+        side = _side_grasp(sim, ident, point)
+        if side != "level":  # too wide across the only way in, too low or too deep: from above
+            try:
+                return _plan_top_grasp(sim, ident, point)
+            except ActionFailed:
+                if side == "no":
+                    raise
+    top = kind in ("place", "hand") and sim.arm.grip == "top"
+    if top:  # what a top grasp took is set down and handed over hanging, as it was taken
+        point = (point[0], point[1], point[2] + _hang(sim, sim.arm.holding or ""))
+        yaw, goal = solve_at(sim, point, pitch=arm.TOP)
+        _, pre = solve_at(sim, (point[0], point[1], point[2] + TOP_CLEARANCE), pitch=arm.TOP)
+        _roll_as_held(sim, goal, pre)
+    else:
+        yaw, goal = solve_at(sim, point)
+        # the pre-grasp pose stands clear of the object's near face, however deep it lies (a book
+        # approached along its length reaches 0.08 m toward the gripper)
+        back = 0.10 if kind != "grasp" else max(0.10, extent_along(sim, ident, yaw) + 0.05)
+        _, pre = solve_at(sim, point, back=back)
+    sim.arm.plan = ArmPlan(kind, yaw, pre, goal, tuple(float(v) for v in point), sim.base_pose()[:2],
+                           "top" if top else "side")
     if kind == "grasp":
         sim.belief.located = ident
     return {"plan": kind, "for": ident, "forward": round(in_base_frame(sim, point)[0], 3),
-            "height": round(point[2], 3)}
+            "height": round(point[2], 3), "grip": "top" if top else "side"}
+
+
+# ---- a top grasp: pointing down, the wrist rolled to close across the object's narrow side ----
+TOP_DEPTH = 0.05  # m below the object's top the grasp point goes (the pads reach 0.05 lower)
+TOP_CLEARANCE = 0.10  # m above the grasp point the pre-pose hovers
+SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
+
+
+SIDE_MAX_DEPTH = 0.05  # m: a box reaching further along a level gripper sticks out past the base
+
+
+def _side_grasp(sim: Sim, obj: str, point) -> str:
+    """Whether a level gripper, from where the base stands, should take the object: "level"
+    (yes), "rather not" (a top grasp is better when in reach: carried level, a deep box -- a
+    book taken across its thickness -- sticks out past the base's front, into the table the
+    base stands under; from above it hangs over the base), "no" (too wide across the way in,
+    or too low for a level approach)."""
+    if sim.objects[obj].shape != "box":
+        return "level"
+    x, y, _ = sim.base_pose()
+    yaw = math.atan2(point[1] - y, point[0] - x)
+    if extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT:
+        return "no"
+    return "rather not" if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH else "level"
+
+
+def _narrow_axis(sim: Sim, obj: str) -> float:
+    """Heading (world yaw) of the object's narrowest horizontal extent."""
+    o = sim.objects[obj]
+    rot = quat_to_mat(sim.data.body(obj).xquat)
+    axes = [rot[:, i] for i in range(3) if abs(rot[2, i]) < 0.7]  # the horizontal body axes
+    size = [o.size[i] for i in range(3) if abs(rot[2, i]) < 0.7]
+    a = axes[int(np.argmin(size))] if axes else rot[:, 0]
+    return math.atan2(a[1], a[0])
+
+
+def _roll_for(yaw: float, closing: float) -> float:
+    """Wrist roll that turns a down-pointing gripper's closing axis from the base's lateral
+    (yaw + 90 deg) onto heading `closing` (an axis: either direction will do)."""
+    d = (closing - (yaw + math.pi / 2)) % math.pi
+    d = d - math.pi if d > math.pi / 2 else d
+    return -d  # the roll axis points down: a positive roll turns the fingers clockwise from above
+
+
+def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
+    o = sim.objects[obj]
+    grasp_at = (float(point[0]), float(point[1]), float(point[2]) + o.half_height - TOP_DEPTH)
+    yaw, goal = solve_at(sim, grasp_at, pitch=arm.TOP)
+    _, pre = solve_at(sim, (grasp_at[0], grasp_at[1], grasp_at[2] + TOP_CLEARANCE), pitch=arm.TOP)
+    roll = _roll_for(yaw, _narrow_axis(sim, obj))
+    goal["wrist_roll"] = pre["wrist_roll"] = roll
+    sim.arm.plan = ArmPlan("grasp", yaw, pre, goal, grasp_at, sim.base_pose()[:2], "top")
+    sim.belief.located = obj
+    return {"plan": "grasp", "for": obj, "forward": round(in_base_frame(sim, grasp_at)[0], 3),
+            "height": round(grasp_at[2], 3), "grip": "top", "roll": round(roll, 2)}
+
+
+def _hang(sim: Sim, obj: str) -> float:
+    """How far above the held object's centre the grasp point is (a top grasp)."""
+    return sim.objects[obj].half_height - TOP_DEPTH if obj else 0.0
+
+
+def _roll_as_held(sim: Sim, *poses: dict[str, float]) -> None:
+    """Keep the wrist's roll as it is: the held object turns with it."""
+    for q in poses:
+        q["wrist_roll"] = sim.q("wrist_roll")
 
 
 def _plan_push(sim: Sim, obj: str) -> dict[str, Any]:
@@ -122,10 +203,18 @@ def calculate_grasp_type(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 # ---- gripper ----------------------------------------------------------------------------
 def straddles(sim: Sim, obj: str, opening: float) -> bool:
+    """The open pads (0.07 to 0.17 m along the gripper) are either side of the object: level,
+    round its centre; from above, round its top part, within its length."""
     p = sim.in_gripper_frame(sim.obj_pos(obj))
     half = half_width(sim, obj)
     o = sim.objects[obj]
     lateral_ok = abs(p[1]) + half < opening - 0.002
+    plan = sim.arm.plan
+    if plan is not None and plan.grip == "top":
+        top = p[0] - o.half_height  # the object's top, along the down-pointing gripper
+        across = sim.data.body("gripper").xmat.reshape(3, 3)[:, 2]
+        length = extent_along(sim, obj, math.atan2(across[1], across[0]))
+        return lateral_ok and 0.05 <= top <= 0.13 and abs(p[2]) < length
     along_ok = 0.07 <= p[0] <= 0.17
     vertical_ok = abs(p[2]) < o.half_height
     return lateral_ok and along_ok and vertical_ok
@@ -185,11 +274,13 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             sim.weld(f"hold_{obj}", "gripper", obj)
         z0 = sim.obj_pos(obj)[2]
         g0 = sim.grasp_point()[2]
+        held_at = float(np.linalg.norm(sim.obj_pos(obj) - sim.grasp_point()))  # 0: level; top: above
         sim.move_arm({"lift": sim.q("lift") + 0.06}, speed=0.3)
         sim.settle(0.3)
         rose = sim.obj_pos(obj)[2] - z0
         gripper_rose = sim.grasp_point()[2] - g0
-        if rose < 0.6 * gripper_rose or np.linalg.norm(sim.obj_pos(obj) - sim.grasp_point()) > 0.06:
+        if rose < 0.6 * gripper_rose or np.linalg.norm(sim.obj_pos(obj) - sim.grasp_point()) > max(
+                0.06, held_at + 0.03):
             sim.unweld(f"hold_{obj}")
             # let go of what slid down, or backing the arm out drags it over
             sim.set_fingers(min(half_width(sim, obj) + 0.02, MAX_OPEN), 0.3)
@@ -199,6 +290,7 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             sim.model.geom_friction[g] = friction
             sim.model.geom_priority[g] = priority
     sim.arm.holding = obj
+    sim.arm.grip = plan.grip if plan is not None else "side"
     sim.belief.room[obj] = "held"
     sim.arm.plan = None
     return {"object": obj, "grip": round(gap, 3), "lifted": round(float(rose), 3)}
@@ -209,6 +301,7 @@ def _release_hold(sim: Sim) -> str:
     assert obj is not None
     sim.unweld(f"hold_{obj}")
     sim.arm.holding = None
+    sim.arm.grip = "side"
     sim.arm.last_released = obj
     return obj
 
@@ -226,9 +319,9 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     speed, pause, below = MANNERS.get(req.value.strip().lower() or "normally", MANNERS["normally"])
     hand = np.array(t.point)
     if below:  # carefully: come up to the hand from below
-        yaw, q = solve_at(sim, hand - np.array([0, 0, below]))
+        yaw, q = _carrying_pose(sim, obj, hand - np.array([0, 0, below]))
         reach(sim, yaw, q, speed=speed)
-    yaw, q = solve_at(sim, hand)
+    yaw, q = _carrying_pose(sim, obj, hand)
     reach(sim, yaw, q, speed=speed)
     sim.settle(0.3 + pause)
     before = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
@@ -237,10 +330,7 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.weld(f"give_{obj}_{t.id}", f"hand_{t.id}", obj)
     _release_hold(sim)
     sim.set_fingers(MAX_OPEN * 0.75, 0.4)
-    fwd, h = arm.forward_kinematics(sim.arm_q())
-    back = arm.solve(fwd - 0.15, h)
-    if back is not None:
-        sim.move_arm(back, speed=speed)
+    _back_off(sim, 0.15, 0.0, speed)
     stow(sim, speed)
     sim.settle(0.3)
     dist = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
@@ -260,21 +350,19 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     obj = held_object(sim)
     plan = sim.arm.plan
     x, y, _ = sim.base_pose()
+    hang = _hang(sim, obj) if sim.arm.grip == "top" else 0.0
     if plan is not None and plan.kind == "place" and math.dist(plan.base, (x, y)) < 0.03:
         yaw_, q = plan.yaw, plan.goal
-        surface = plan.point[2] - sim.objects[obj].half_height - 0.03
+        surface = plan.point[2] - hang - sim.objects[obj].half_height - 0.03
     else:
         px, py, surface = put_down_spot(sim, obj)
-        yaw_, q = solve_at(sim, (px, py, surface + sim.objects[obj].half_height + 0.015))
+        yaw_, q = _carrying_pose(sim, obj, (px, py, surface + sim.objects[obj].half_height + 0.015))
     reach(sim, yaw_, q, speed=0.5)
     sim.arm.plan = None
     sim.settle(0.2)
     _release_hold(sim)
     sim.set_fingers(min(half_width(sim, obj) + 0.025, MAX_OPEN), 0.4)
-    fwd, h = arm.forward_kinematics(sim.arm_q())
-    back = arm.solve(fwd - 0.15, h + 0.03)
-    if back is not None:
-        sim.move_arm(back, speed=0.6)
+    _back_off(sim, 0.15, 0.03, 0.6, up=hang > 0)
     stow(sim)
     sim.settle(0.5)
     pos = sim.obj_pos(obj)
@@ -284,6 +372,31 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if not info["stable"]:
         raise ActionFailed(f"{obj} fell over", **info)
     return {"object": obj, "surface": round(surface, 3), **info}
+
+
+def _carrying_pose(sim: Sim, obj: str, centre) -> tuple[float, dict[str, float]]:
+    """Joints that bring the held object's centre to `centre`: a level gripper there, or, for
+    what a top grasp took, pointing down above it, the roll kept (level when that is out of
+    reach)."""
+    if sim.arm.grip == "top":
+        try:
+            yaw, q = solve_at(sim, (centre[0], centre[1], centre[2] + _hang(sim, obj)), pitch=arm.TOP)
+            _roll_as_held(sim, q)
+            return yaw, q
+        except ActionFailed:
+            pass
+    return solve_at(sim, centre)
+
+
+def _back_off(sim: Sim, back: float, rise: float, speed: float, up: bool = False) -> None:
+    """Draw the open gripper away from what it let go of: back toward the base, or (pointing
+    down) straight up, so the fingers do not sweep it over."""
+    fwd, h = arm.forward_kinematics(sim.arm_q())
+    q = arm.solve(fwd, h + 0.12, arm.TOP) if up else arm.solve(fwd - back, h + rise)
+    if q is not None:
+        if up:
+            _roll_as_held(sim, q)
+        sim.move_arm(q, speed=speed)
 
 
 PUT_DOWN_AHEAD = (0.58, 0.64, 0.70, 0.76, 0.52, 0.46)  # m ahead of the base, in order of trial

@@ -9,6 +9,10 @@ LIFT_RANGE = (0.0, 0.75)
 LIMITS = {"shoulder": 1.7, "elbow": 2.95, "wrist_pitch": 2.6}
 # Folded over the base: a held object rides above the base, inside the inflated footprint.
 STOW = {"lift": 0.25, "shoulder": 1.5, "elbow": -2.9, "wrist_pitch": 1.4, "wrist_roll": 0.0}
+# The same fold with the gripper pointing down: an object taken from above (a top grasp) hangs
+# from it over the base, its bottom clear of the base's top, not sticking out ahead.
+TOP = -math.pi / 2  # the gripper's pitch pointing straight down
+STOW_TOP = {**STOW, "wrist_pitch": TOP - (STOW["shoulder"] + STOW["elbow"])}
 
 
 def solve(forward: float, height: float, pitch: float = 0.0) -> dict[str, float] | None:
@@ -41,6 +45,11 @@ def _two_link(wx: float, wz: float, pitch: float) -> dict[str, float] | None:
     if any(abs(sol[k]) > LIMITS[k] for k in sol):
         return None
     return sol
+
+
+def pitch_of(q: dict[str, float]) -> float:
+    """The gripper's angle above horizontal for joint values."""
+    return q["shoulder"] + q["elbow"] + q["wrist_pitch"]
 
 
 def forward_kinematics(q: dict[str, float]) -> tuple[float, float]:

@@ -331,7 +331,9 @@ class Sim:
                            f"{abs(self.q(worst) - goal[worst]):.2f})", "missed")
 
     def arm_stowed(self) -> bool:
-        return all(abs(self.q(j) - v) < 0.1 for j, v in arm.STOW.items())
+        """Folded over the base: STOW, or STOW_TOP while carrying what a top grasp took."""
+        return any(all(abs(self.q(j) - v) < 0.1 for j, v in pose.items())
+                   for pose in (arm.STOW, arm.STOW_TOP))
 
     def set_fingers(self, each: float, seconds: float = 0.4) -> None:
         self.ctrl("finger_l", each)

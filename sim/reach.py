@@ -25,9 +25,9 @@ def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[fl
     return yaw, q
 
 
-def _via_retract(sim: Sim, height: float, speed: float = 1.0) -> None:
+def _via_retract(sim: Sim, height: float, speed: float = 1.0, pitch: float = 0.0) -> None:
     """Lift the gripper close to the base before reaching out or folding (clears counters)."""
-    q = arm.solve(RETRACT_FORWARD, min(max(height, 0.55), 1.15))
+    q = arm.solve(RETRACT_FORWARD, min(max(height, 0.55), 1.15), pitch)
     if q is not None:
         sim.move_arm(q, speed=speed)
 
@@ -36,9 +36,10 @@ def stow(sim: Sim, speed: float = 1.0) -> None:
     if sim.arm_stowed():
         return
     forward, height = arm.forward_kinematics(sim.arm_q())
+    top = bool(sim.arm.holding) and sim.arm.grip == "top"
     if forward > RETRACT_FORWARD + 0.05:
-        _via_retract(sim, height + 0.05, speed)
-    sim.move_arm(dict(arm.STOW), speed=speed)
+        _via_retract(sim, height + 0.05, speed, arm.TOP if top else 0.0)
+    sim.move_arm(dict(arm.STOW_TOP if top else arm.STOW), speed=speed)
 
 
 def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: Any) -> None:
@@ -47,7 +48,7 @@ def reach(sim: Sim, yaw: float, q: dict[str, float], speed: float = 1.0, **kw: A
     sim.turn_to(yaw)
     _, goal_h = arm.forward_kinematics(q)
     if forward < RETRACT_FORWARD + 0.05:
-        _via_retract(sim, max(height, goal_h) + 0.05, speed)
+        _via_retract(sim, max(height, goal_h) + 0.05, speed, arm.pitch_of(q))
     sim.move_arm(q, speed=speed, **kw)
 
 
@@ -58,9 +59,10 @@ def held_object(sim: Sim) -> str:
 
 
 def half_width(sim: Sim, obj: str) -> float:
-    """Half the object's extent across the gripper's closing axis (world-horizontal lateral)."""
-    _, _, yaw = sim.base_pose()
-    return extent_along(sim, obj, yaw + math.pi / 2)
+    """Half the object's extent across the gripper's closing axis: the base's lateral for a
+    side grasp, wherever the wrist's roll turned it for a top grasp."""
+    closing = sim.data.body("gripper").xmat.reshape(3, 3)[:, 1]
+    return extent_along(sim, obj, math.atan2(closing[1], closing[0]))
 
 
 def extent_along(sim: Sim, obj: str, yaw: float) -> float:

@@ -158,6 +158,7 @@ class SimRobot:
                 if sim.arm.holding == f.obj:  # someone takes it out of the gripper
                     sim.unweld(f"hold_{f.obj}")
                     sim.arm.holding = None
+                    sim.arm.grip = "side"
                     sim.belief.room[f.obj] = sim.robot_room()
                 if isinstance(f.to, str):
                     room = next((r for r in sim.world.rooms if r.name == f.to), None)

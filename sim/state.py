@@ -52,6 +52,7 @@ class ArmPlan:
     goal: dict[str, float]
     point: tuple[float, float, float] = (0.0, 0.0, 0.0)  # the grasp point at `goal` (world)
     base: tuple[float, float] = (0.0, 0.0)  # where the base stood: the plan holds only there
+    grip: str = "side"  # side: the gripper level, closing across; top: pointing down, from above
 
 
 @dataclass(slots=True)
@@ -59,6 +60,7 @@ class Arm:
     """The gripper's load and the arm's current plan."""
 
     holding: str | None = None
+    grip: str = "side"  # how the held object was taken (ArmPlan.grip): a top grasp carries it hanging
     plan: ArmPlan | None = None
     last_released: str | None = None
 

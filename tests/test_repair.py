@@ -297,3 +297,19 @@ def test_a_person_not_found_is_no_object_to_search_the_rooms_for():
     assert _handled(by_id[4], plan, query) == ""  # Find_object of the user
     assert _handled(by_id[5], plan, query) == ""  # Move_to_location to the user
     assert _handled(by_id[6], plan, query) == "coke"  # Handover_object of the coke
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("task_id, to", [
+    ("bring-book", [8.7, 1.8, 1.05]),  # the kitchen counter, against the wall: only its wide face shows
+    ("put-away-book", "kitchen"),  # on the kitchen floor: too low for a level gripper
+])
+def test_a_moved_book_the_level_gripper_cannot_take_is_taken_from_above(robot, tmp_path, task_id, to):
+    rec, events, replans = _run(robot, tmp_path, task_id,
+                                {"kind": "moved_object", "object": "book", "to": to}, ("yes",))
+    assert rec.outcome == "success", rec.reason
+    plans = [e.percepts for e in _actions(events, "InvokeArmMotionPlanner", "completed")
+             if e.percepts.get("plan") == "grasp"]
+    assert plans and plans[-1]["grip"] == "top", plans  # pointing down, the wrist rolled
+    assert not _actions(events, "PreshapeGripper", "failed")
+    assert robot.status().arm_stowed and robot.status().holding is None

@@ -440,6 +440,12 @@ def _doable(r: RunRecord) -> bool:
     return not (r.outcome == "refused" and r.actions == 0)
 
 
+def second_fault(spec: RunSpec) -> bool:
+    """The run drew a second, independent fault besides its own kind's (draw_runs: a quarter of
+    them); it may leave no way at all (the same object also missing, the only doorway blocked)."""
+    return len(spec.faults) > 1
+
+
 OFFER_RULE = "offer-similar-object-when-none-found"  # rules/repair.clp
 
 
@@ -466,18 +472,24 @@ def compare_table(records: Sequence[RunRecord]) -> str:
     on = {r.spec.index: r for r in records if r.spec.repairs}
     kinds = sorted({r.spec.kind for r in on.values()})
     head = ("| kind           | runs | doable | success, repairs off | success, repairs on | "
-            "on, of doable | clean on |")
+            "on, of doable | on, the fault alone | on, with a second fault | clean on |")
     lines = [head, "|" + "|".join("-" * len(c) for c in head.strip("|").split("|")) + "|"]
+
+    def rate(idx: list[int]) -> str:
+        won = sum(on[i].ending == "success" for i in idx)
+        return f"{won}/{len(idx)} ({100.0 * won / len(idx):.0f}%)" if idx else "-"
 
     def row(name: str, idx: list[int]) -> str:
         doable = [i for i in idx if _doable(on[i])]
         s_off = sum(off[i].ending == "success" for i in idx if i in off)
         s_on = sum(on[i].ending == "success" for i in idx)
         won = sum(on[i].ending == "success" for i in doable)
-        rate = f"{100.0 * won / len(doable):.0f}%" if doable else "-"
+        pct = f"{100.0 * won / len(doable):.0f}%" if doable else "-"
+        alone = [i for i in doable if not second_fault(on[i].spec)]
+        paired = [i for i in doable if second_fault(on[i].spec)]
         clean = sum(on[i].ending in CLEAN for i in idx)
         return (f"| {name:<14} | {len(idx):>4} | {len(doable):>6} | {s_off:>20} | {s_on:>19} | "
-                f"{rate:>13} | {clean:>8} |")
+                f"{pct:>13} | {rate(alone):>19} | {rate(paired):>23} | {clean:>8} |")
 
     for kind in kinds:
         lines.append(row(kind, [i for i, r in on.items() if r.spec.kind == kind]))
