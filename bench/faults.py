@@ -45,8 +45,10 @@ CLI = Cli("bench/faults.py", "## Fault campaign", runs=200, seed=7, timeout_s=60
 
 
 def line(r: RunRecord) -> str:
-    return (f"{r.spec.index:4d} {r.spec.task.id:<14} {r.spec.kind:<15} {r.ending:<12} "
-            f"{r.wall_s:5.1f}s {r.outcome}: {r.reason[:90]}")
+    """One run: index, repairs on/off, task, fault kind (+ the second fault's), ending, reason."""
+    second = "+" + str(r.spec.faults[1].get("kind", "action")) if len(r.spec.faults) > 1 else ""
+    return (f"{r.spec.index:4d} {'on ' if r.spec.repairs else 'off'} {r.spec.task.id:<14} "
+            f"{r.spec.kind + second:<28} {r.ending:<12} {r.wall_s:5.1f}s {r.outcome}: {r.reason[:90]}")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

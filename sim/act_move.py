@@ -10,7 +10,7 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
 from sim.planning import Grid, astar, line_free, path_length, reachable
-from sim.reach import MAX_OPEN, extent_along, stow
+from sim.reach import box_graspable_from, stow
 from sim.registry import handler, number
 from sim.targets import Target, resolve, stand_spots, top_spot
 
@@ -80,12 +80,9 @@ def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, fl
 
 def _fitting(sim: Sim, obj: str, at: tuple[float, float],
              spots: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """The spots from which a box lies narrow enough across the gripper to be grasped (a book
-    seen from its spine's end): tried before the others, which may still serve a push."""
-    def fits(g: tuple[float, float]) -> bool:
-        heading = math.atan2(at[1] - g[1], at[0] - g[0])
-        return extent_along(sim, obj, heading + math.pi / 2) + 0.02 <= MAX_OPEN
-    return [g for g in spots if fits(g)]
+    """The spots from which the arm can take a box (a book seen from its spine's end, or near
+    enough to take it from above): tried before the others, which may still serve a push."""
+    return [g for g in spots if box_graspable_from(sim, obj, at, g)]
 
 
 STANDOFF_STEP = 0.06

@@ -11,6 +11,9 @@ from sim.core import ActionFailed, Sim, quat_to_mat
 
 MAX_OPEN = 0.08  # per finger
 RETRACT_FORWARD = 0.30
+# Farthest base-to-object distance for a grasp from above (the gripper pointing down reaches
+# 0.12 m less far than level: arm.solve), kept short for the navigation's error.
+TOP_REACH = 0.70
 
 
 def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:
@@ -73,3 +76,12 @@ def extent_along(sim: Sim, obj: str, yaw: float) -> float:
     heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
     rot = quat_to_mat(sim.data.body(obj).xquat)
     return float(np.abs(rot.T @ heading) @ np.array(o.size))
+
+
+def box_graspable_from(sim: Sim, obj: str, at, spot) -> bool:
+    """Whether the arm can take the box `obj` (its centre at `at`) with the base at `spot`:
+    level, its side across the gripper narrow enough; or from above, within TOP_REACH
+    (sim/act_manip.py picks which)."""
+    heading = math.atan2(at[1] - spot[1], at[0] - spot[0])
+    return (extent_along(sim, obj, heading + math.pi / 2) + 0.02 <= MAX_OPEN
+            or math.hypot(at[0] - spot[0], at[1] - spot[1]) <= TOP_REACH)
