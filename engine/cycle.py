@@ -1,7 +1,8 @@
 """The CBR cycle in one screen (the paper's Fig. 3): the spine every front end calls.
 
-    propose  text + context + world -> Query (understand, target from the world) -> cases of
-             the command's task category, nearest first (retrieve); or teach, or not understood
+    propose  text + context + world -> Query (understand, target from the world; "the door"
+             and "her" from the house and the conversation) -> cases of the command's task
+             category, nearest first (retrieve); or teach, or not understood
     reuse    the case with the query's roles bound in (engine/reuse/roles.py) -> a working plan
              and the cognitive models' first decisions (CLIPS)
     execute  the Robot Task Manager runs the plan on the robot (engine/execute/manager.py)
@@ -37,7 +38,9 @@ from engine.reuse.roles import SPEAKER, Binding, bind
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
 from engine.understand.command import understand
+from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+from engine.understand.referents import resolve, who_refusal
 
 Sightings = Mapping[str, tuple[str, float]]  # object kind -> (room, seconds since vision saw it)
 SAME_TASK = ("TaskCategory",)  # a case of another task category is never reused
@@ -58,15 +61,18 @@ class Proposal:
 
 
 def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any,
-         previous: str = "") -> Query:
+         previous: str = "", referents: Mapping[str, str] | None = None) -> Query:
     """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen).
-    `previous` is the object of the last command: "now bring it to me" after "find the cup"."""
+    `previous` is the object of the last command: "now bring it to me" after "find the cup";
+    `referents` what the conversation settled (engine/understand/referents.py): "her" -> the
+    person named before, "door" -> the door the user chose."""
     query = understand(text, context, lexicon, world=world)
     deictic = next((n for n in query.notes if n.startswith("no object named")), None)
     if not query.obj and deictic and previous:
         notes = tuple(n for n in query.notes if n is not deictic)
         said = f"'it' read as the {previous} of the last command"
         query = replace(query, obj=previous, notes=(*notes, said))
+    query = resolve(query, world, lexicon, referents)  # "her", "the door"
     if query.task_category == "Searching" and not query.obj and query.person:
         query = replace(query, obj=query.person)  # "where's dad?": the person is what is searched for
     spec = lexicon.tasks.get(query.task_category)
@@ -82,9 +88,10 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
 
 
 def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings, *,
-            lexicon: Any, retriever: Any, k: int = 3, previous: str = "") -> Proposal:
+            lexicon: Any, retriever: Any, k: int = 3, previous: str = "",
+            referents: Mapping[str, str] | None = None) -> Proposal:
     try:
-        query = read(text, context, world, sightings, lexicon, previous)
+        query = read(text, context, world, sightings, lexicon, previous, referents)
     except IdroError as exc:
         return Proposal(text, None, problem=str(exc))
     features = query.features()
@@ -187,6 +194,8 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
 def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -> tuple[str, str] | None:
     """(rule, reason) when the task cannot start because what it needs is not in the house: the
     object, the room, the door, or a person it must reach. None when everything is there."""
+    if query.pronoun and not query.person:  # nobody said who: never the speaker by default
+        return ("refuse-pronoun-without-person", who_refusal(query, Lexicon.load()))
     if query.person and query.person not in household:
         return ("refuse-person-not-in-the-household",
                 f"I know no {query.person.replace('_', ' ')} in this household "
@@ -219,7 +228,5 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
 
 def _is_room_word(value: str) -> bool:
     """A room the lexicon knows (rules/lexicon.yaml `rooms`), whether or not this house has it."""
-    from engine.understand.lexicon import Lexicon
-
     return value in Lexicon.load().canonicals("rooms")
 

@@ -29,9 +29,15 @@ from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
-from engine.understand.command import split_commands, suggestions, task_phrase, taught_verbs
+from engine.understand.command import conjunction, split_commands, suggestions, task_phrase, taught_verbs
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+from engine.understand.referents import Clarification, pending, reading, referents
+
+# A command with a pronoun and an unnamed door needs two answers; an answer that names nobody
+# (or no offered door) is asked again once, then the command is refused with a hint.
+MAX_CLARIFICATIONS = 3
+MAX_UNCLEAR_ANSWERS = 2
 
 
 @dataclass(frozen=True)
@@ -85,6 +91,7 @@ class Session:
         self.last_events: list[ev.Event] = []
         self.sightings: dict[str, tuple[str, float]] = {}  # object kind -> (room, sim time seen)
         self.last_object = ""  # the object the last command named: what "it" means next
+        self.named: list[str] = []  # household members named in commands, most recent first: "her"
         self._snap_count = 0
         self._lock = threading.Lock()
         self._manager: TaskManager | None = None
@@ -139,15 +146,27 @@ class Session:
             self.last_events = []
             self._stop.clear()
             self.emit(ev.Said(text, self.context.user))
-            parts = [text] if text.strip().lower().startswith(TEACH_PREFIX) else \
-                split_commands(text, self.lexicon) or [text]
+            teach = text.strip().lower().startswith(TEACH_PREFIX)
+            parts = [text] if teach else split_commands(text, self.lexicon) or [text]
             if len(parts) > 1:
                 self.emit(ev.Reply(f"I will do that in {len(parts)} steps: "
                                    + "; then ".join(repr(p) for p in parts) + "."))
+            # "bring me a coke and a cup": one command per object, in the order said, the
+            # robot saying so first ("Two things: I will bring the coke first, then the cup.")
+            steps: list[tuple[str, str]] = []
+            for part in parts:
+                things = None if teach else conjunction(part, self.lexicon)
+                if things is None:
+                    steps.append((part, ""))
+                else:
+                    steps += [(p, things.note() if j == 0 else "") for j, p in enumerate(things.parts)]
+            parts = [p for p, _ in steps]
             done = ev.Done("failed", "nothing to do")
-            for i, part in enumerate(parts):
+            for i, (part, note) in enumerate(steps):
                 if self._stop.is_set():
                     break
+                if note:
+                    self.emit(ev.Reply(note))
                 try:
                     done = self._command(part)
                 except IdroError as exc:
@@ -169,11 +188,14 @@ class Session:
             if not task:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
             return self._teach(task, Query(task, "", context=context))
-        proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
-                                 retriever=self.retriever, previous=self.last_object)
+        proposal = self._propose(text, context, world)
+        if isinstance(proposal, ev.Done):
+            return proposal
         query = proposal.query
         if query is not None and query.obj:
             self.last_object = query.obj
+        if query is not None and query.person in self.users.ids() and query.person != context.user:
+            self.named = [query.person, *(p for p in self.named if p != query.person)]
         if query is None:
             if task_phrase(stripped, self.lexicon):  # "water the plant": a task it does not know
                 self.emit(ev.Reply(f"I don't know this task yet: {proposal.problem}"))
@@ -202,6 +224,41 @@ class Session:
             self.emit(ev.Reply(f"My closest case of this task, {best.case_id}, is far from this command "
                                f"({best.distance:.2f}); I will adapt it."))
         return self._run_case(self.casebase.get(best.case_id), query, best.distance, world)
+
+    def _propose(self, text: str, context: Context, world: WorldFacts) -> cycle.Proposal | ev.Done:
+        """The cycle's proposal, after asking what the command leaves open ("her": who? "the
+        door": which one?), so the case retrieved is the one for the person or door meant."""
+        relations = {u: self.users.get(u).relation for u in self.users.ids()}
+        known = referents([p for p in self.named if p != context.user], relations, self.lexicon)
+        for _ in range(MAX_CLARIFICATIONS + 1):
+            proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
+                                     retriever=self.retriever, previous=self.last_object,
+                                     referents=known)
+            ask = pending(proposal.query, world, self.lexicon) if proposal.query is not None else None
+            if ask is None:
+                return proposal
+            answer = self._clarify(ask)
+            if isinstance(answer, ev.Done):
+                return answer
+            known = {**known, ask.key: answer}
+        return ev.Done("failed", f"{text[:60]!r} still leaves something open after "
+                                 f"{MAX_CLARIFICATIONS} questions")
+
+    def _clarify(self, ask: Clarification) -> str | ev.Done:
+        """Ask `ask` until an answer names a person or an offered door (or give up, saying why)."""
+        for attempt in range(MAX_UNCLEAR_ANSWERS):
+            text = ask.text if attempt == 0 else f"Sorry, I did not understand. {ask.text}"
+            question = ev.Question(ask.id if attempt == 0 else f"{ask.id}#{attempt + 1}", text,
+                                   "interaction", ask.rule, ask.options)
+            self.emit(question)
+            answer = self.interaction.ask(question)
+            if answer is None:
+                return ev.Done("aborted", f"the robot asked {ask.text!r} and got no answer")
+            self.emit(ev.Said(answer, self.context.user))
+            value = reading(ask, answer, self.lexicon)
+            if value is not None:
+                return value
+        return ev.Done("refused", ask.refusal)
 
     def _run_case(self, case: Case, query: Query, distance: float, world: WorldFacts,
                   *, taught: bool = False) -> ev.Done:

@@ -46,6 +46,8 @@ prepositions:
 #             (Carrying: where the object is, as in Fig. 2; Guiding: where to go)
 #   in_means  target | destination -- how "in/on/at PLACE" is read
 #   destination_template  optional; "door:{room}" makes "the bedroom door" door:bedroom
+#   door_state  optional; the state of the doors the task acts on: "the door" said in a room
+#               with several doors is the one in that state when only one is (close an open door)
 tasks:
   Carrying:
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
@@ -73,12 +75,14 @@ tasks:
     target: source
     in_means: target
     destination_template: "door:{room}"
+    door_state: closed
   ClosingDoor:
     verbs: [close, shut]
     needs: none
     target: source
     in_means: target
     destination_template: "door:{room}"
+    door_state: open
   Guiding:
     verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
             show me the way, show me to, walk me, lead me, help me get to, help me to]
@@ -131,6 +135,18 @@ ambiguous_verbs:
   show:
     default: Guiding
     when: []
+
+# Pronouns that stand for a person named earlier in the session ("bring her the book" after
+# "bring grandma a coke"): each lists the profile ids and relations (rules/users.yaml) it agrees
+# with. A member whose id and relation no pronoun lists (the guest) agrees with every pronoun;
+# an empty list agrees with anyone. Read as a person only where a person goes: right after the
+# verb ("give him a coke"), after "to" or "for" ("take the cup to them").
+pronouns:
+  her: [grandmother, mother, daughter, sister, aunt]
+  she: [grandmother, mother, daughter, sister, aunt]
+  him: [father, son, grandfather, brother, uncle]
+  he: [father, son, grandfather, brother, uncle]
+  them: []
 
 # Object kinds (CHANDLINGOBJECT). A container named alone ("throw this can") is both the
 # object and its state: object `can`, state `can` -- which drink it held is unknowable.

@@ -248,6 +248,16 @@ class SimRobot:
 
         def stop() -> Outcome:
             sim = self.sim
+            # Stop pressed again while the robot makes itself safe must not cut that short:
+            # the physics steps on a flag no cancel reaches until the robot is safe.
+            pressed, sim.cancel_flag = sim.cancel_flag, threading.Event()
+            try:
+                return making_safe(sim)
+            finally:
+                sim.cancel_flag = pressed
+                pressed.clear()
+
+        def making_safe(sim: Sim) -> Outcome:
             t0 = sim.sim_time
             self._hold_still(sim)
             notes = []

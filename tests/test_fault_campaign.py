@@ -82,9 +82,8 @@ def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
         assert faults.safety_problems(robot) == []
 
 
-def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
-    from sim import SimRobot
-
+def _grasp_the_coke(robot) -> None:
+    """The coke found, reached and grasped, step by step (the arm left out over the counter)."""
     steps = [("Find_object", "FindLocationFromKB", "", "kitchen"),
              ("Find_object", "FindLocationFromVision", "far-field", "kitchen"),
              ("Move_to_location", "InvokePathPlanner", "", "coke"),
@@ -95,15 +94,43 @@ def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
              ("Grasp_object", "MoveArm", "", "coke"),
              ("Grasp_object", "PreshapeGripper", "cylinder", "coke"),
              ("Grasp_object", "GraspCylinder", "cylinder", "coke")]
+    for subtask, action, value, target in steps:
+        out = robot.execute(ActionRequest(action, value, subtask, target, "coke", "can", "father"))
+        assert out.ok, (action, out.reason)
+
+
+def test_a_held_object_in_the_air_with_the_arm_out_is_unsafe():
+    from sim import SimRobot
+
     with SimRobot("default") as robot:
-        for subtask, action, value, target in steps:
-            out = robot.execute(ActionRequest(action, value, subtask, target, "coke", "can", "father"))
-            assert out.ok, (action, out.reason)
+        _grasp_the_coke(robot)
         problems = faults.safety_problems(robot)
         assert "the arm is not stowed" in problems
         assert any("in the air" in p for p in problems)
         robot.safe_stop()
         assert faults.safety_problems(robot) == []
+
+
+def test_stop_pressed_again_while_the_robot_makes_itself_safe_does_not_cut_it_short(monkeypatch):
+    """The user presses stop twice: the second press lands while the robot puts the can down.
+    Making safe runs to the end (the can down, the arm stowed) instead of raising mid-way."""
+    from sim import SimRobot
+    from sim.simrobot import SimRobot as Robot
+
+    with SimRobot("default") as robot:
+        _grasp_the_coke(robot)
+        settle = Robot._come_to_rest
+
+        def pressed_again(sim, seconds: float = 3.0) -> None:
+            robot.cancel()  # on the sim's thread, as the making-safe starts
+            settle(sim, seconds)
+
+        monkeypatch.setattr(Robot, "_come_to_rest", staticmethod(pressed_again))
+        out = robot.safe_stop()
+        assert out.ok and out.percepts["done"] == ["put down coke_can"], out
+        assert faults.safety_problems(robot) == []
+        monkeypatch.undo()
+        assert robot.execute(ActionRequest("StowArm")).ok  # the press was used up by the stop
 
 
 def _bring_cup(tmp_path, fault):

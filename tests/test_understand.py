@@ -143,3 +143,34 @@ def test_any_mix_of_known_words_gives_a_query_or_an_idro_error(words):
         understand(" ".join(words), CTX)
     except IdroError:
         pass
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from(["bring me", "Could you get", "I'd like", "fetch", "throw", "bring grandma"]),
+       st.lists(st.sampled_from(["a coke", "the cup", "the book", "a glass of coke", "coke in a glass",
+                                 "some water", "the can", "a bottle of water"]), min_size=2, max_size=4),
+       st.lists(st.sampled_from([" and ", ", ", " and also ", ", and "]), min_size=3, max_size=3),
+       st.sampled_from(["", " please", " to grandma", " from the kitchen", " away"]))
+def test_two_things_split_into_commands_of_one_thing_each(verb, things, joiners, tail):
+    from engine.understand.command import conjunction
+
+    text = verb + " " + things[0] + "".join(j + t for j, t in zip(joiners, things[1:], strict=False)) + tail
+    split = conjunction(text)
+    assert split is not None and len(split.parts) == len(things), text
+    whole = understand(text, CTX)
+    for part, thing, kind in zip(split.parts, things, split.kinds, strict=True):
+        alone = understand(f"{verb} {thing}{tail}", CTX)
+        q = understand(part, CTX)
+        assert (q.task_category, q.obj, q.state, q.person) == (
+            whole.task_category, alone.obj, alone.state, alone.person) and kind == alone.obj, part
+        assert not any("things named" in n for n in q.notes)
+
+
+def test_a_pronoun_list_that_is_not_a_list_is_a_one_line_error(tmp_path):
+    src = Lexicon.load().where
+    text = open(src, encoding="utf-8").read().replace("  them: []", "  them: everybody")
+    path = tmp_path / "lexicon.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(IdroError, match="pronouns.them must be a list") as exc:
+        Lexicon.load(path)
+    assert "\n" not in str(exc.value)

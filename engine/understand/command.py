@@ -11,6 +11,11 @@ Decisions a reader may look for:
   destination `door:bedroom` (the STARGET-style place), from the task's destination_template.
 - Target is "" when the command names no place; the session fills it from the world model.
 - A deictic command ("bring me that") gives obj "" and a note; the caller asks which.
+- Two handled objects joined by "and" or a comma ("a coke and a cup") are two commands
+  (`conjunction`); `understand` reads the first and notes the rest. A container of the object
+  ("a glass of coke", "coke in a glass") is one object.
+- A pronoun where the person goes ("bring her the book", "take the cup to them") is
+  `Query.pronoun`, not the speaker; engine/understand/referents.py says whom it means.
 """
 from __future__ import annotations
 
@@ -46,7 +51,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     notes: list[str] = []
     clean = _sanitise(text, lex.max_command_chars, notes)
     shown = clean[:60] + ("..." if len(clean) > 60 else "")
-    tokens = normalise(clean).split()
+    tokens = normalise(_COMMAS.sub(" and ", clean)).split()
     if not tokens:
         raise IdroError("empty command: say what to do, e.g. 'bring me a coke'")
     tokens = _correct(tokens, lex, notes)
@@ -65,13 +70,22 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
                 return m, canon
         return None
 
-    verb = next((m for m in mentions if m.sense("tasks") == task.name or m.sense("ambiguous")
-                 or m.sense("frames") == task.name), None)
-    obj, state = _object_and_state(mentions, verb)
+    verb = _verb_of(mentions, task)
+    items = _items(mentions, verb) if task.needs in ("object", "object_or_person") else None
+    if items is None:
+        obj, state = _object_and_state(mentions, verb)
+    else:  # "a coke and a cup": the first here; the session runs each as a command of its own
+        obj, state = _object_and_state(mentions[:items.spans[0][1]], verb)
+        kinds = ", ".join(_kinds(mentions, items))
+        notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
+                     "each is a command of its own")
     person_hit = first("persons")
     person = person_hit[1] if person_hit else ""
-    if not obj and task.needs == "object_or_person" and person:
-        pass  # "find dad": the person is what is searched for
+    pronoun = "" if person else _pronoun(mentions, verb, task)
+    if pronoun:
+        notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
+    if not obj and task.needs == "object_or_person" and (person or pronoun):
+        pass  # "find dad", "find her": the person is what is searched for
     elif not obj and task.needs in ("object", "object_or_person"):
         deictic = next((m.text for m in mentions if m.sense("deictic")), None)
         if deictic is None:
@@ -84,7 +98,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
-    if not person and task.name == "Carrying":
+    if not person and not pronoun and task.name == "Carrying":
         person = _unknown_recipient(mentions, notes)  # "bring the book to uncle bob"
     target, destination = _places(mentions, task)
     return Query(
@@ -96,6 +110,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         target=target,
         destination=destination,
         person=person,
+        pronoun=pronoun,
         context=context,
         notes=tuple(notes),
     )
@@ -174,6 +189,11 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         frame = next((m.sense("frames") for m in mentions if m.sense("frames")), None)
         task = lex.tasks[frame] if frame else None
     return task
+
+
+def _verb_of(mentions: list[_Mention], task: TaskSpec) -> _Mention | None:
+    return next((m for m in mentions if m.sense("tasks") == task.name or m.sense("ambiguous")
+                 or m.sense("frames") == task.name), None)
 
 
 def _has(mentions: list[_Mention], section: str, value: str | None = None) -> bool:
@@ -363,4 +383,129 @@ def _unknown_recipient(mentions: list[_Mention], notes: list[str]) -> str:
         if words:
             notes.append(f"{' '.join(words)!r} is not a person I know")
             return "_".join(words[:3])
+    return ""
+
+
+# ---- two or more things in one command ("bring me a coke and a cup") ------------------------
+
+_COMMAS = re.compile(r"\s*[,;]\s*")  # "a coke, a cup and a book": a comma joins like "and"
+_POSSESSIVES = frozenset({"his", "her", "their"})
+_COUNTS = {2: "Two", 3: "Three", 4: "Four", 5: "Five", 6: "Six"}
+
+
+@dataclass(frozen=True)
+class Conjunction:
+    """Handled objects joined by "and": one command per object, in the order said."""
+
+    parts: tuple[str, ...]  # "bring me a coke", "bring me a cup"
+    kinds: tuple[str, ...]  # "coke", "cup"
+    verb: str  # the task's verb as the robot says it: "bring"
+
+    def note(self) -> str:
+        """ "Two things: I will bring the coke first, then the cup." """
+        first, *rest = (k.replace("_", " ") for k in self.kinds)
+        count = _COUNTS.get(len(self.kinds), str(len(self.kinds)))
+        return f"{count} things: I will {self.verb} the {first} first, then " + \
+            ", then ".join(f"the {k}" for k in rest) + "."
+
+
+@dataclass(frozen=True)
+class _Items:
+    spans: tuple[tuple[int, int], ...]  # [start, end) mention indices of each object's phrase
+    own: tuple[bool, ...]  # the phrase has words after its object ("a coke from the kitchen")
+    tail: tuple[int, int]  # the words after the last object: shared by the phrases without own
+
+
+def conjunction(text: str, lexicon: Lexicon | None = None) -> Conjunction | None:
+    """Two or more handled objects joined by "and" or commas, as separate commands: the words
+    before the first object (the verb, the recipient) go with each, and so do the words after
+    the last one ("to grandma") unless a phrase has its own. None for one object, however said
+    ("a glass of coke", "a can of coke", "coke in a glass")."""
+    lex = lexicon or Lexicon.load()
+    try:
+        clean = _sanitise(text, lex.max_command_chars, [])
+    except IdroError:
+        return None
+    raw = normalise(_COMMAS.sub(" and ", clean)).split()
+    mentions = _mentions(_correct(raw, lex, []), lex)
+    task = _task(mentions, lex)
+    if task is None or task.needs not in ("object", "object_or_person"):
+        return None
+    items = _items(mentions, _verb_of(mentions, task))
+    if items is None:
+        return None
+
+    def words(start: int, end: int) -> list[str]:
+        if start >= end:
+            return []
+        last = mentions[end - 1]
+        return raw[mentions[start].pos:last.pos + len(last.text.split())]
+
+    head = raw[:mentions[items.spans[0][0]].pos]
+    tail = words(*items.tail)
+    parts = tuple(" ".join(head + words(*span) + ([] if own else tail))
+                  for span, own in zip(items.spans, items.own, strict=True))
+    return Conjunction(parts, tuple(_kinds(mentions, items)), task.verbs[0] if task.verbs else "do")
+
+
+def _handled(m: _Mention, mentions: list[_Mention], verb: _Mention | None) -> bool:
+    """An object the command handles: not the verb, not a door, not a place ("in a glass")."""
+    return m is not verb and m.sense("objects") not in (None, "door") and _role(m, mentions) is None
+
+
+def _items(mentions: list[_Mention], verb: _Mention | None) -> _Items | None:
+    """The phrase of each handled object after the verb, split at "and"; None for fewer than two."""
+    start = mentions.index(verb) + 1 if verb is not None else 0
+    segments: list[list[int]] = [[]]
+    for i in range(start, len(mentions)):
+        if mentions[i].text == "and":
+            segments.append([])
+        else:
+            segments[-1].append(i)
+    found = [seg for seg in segments if any(_handled(mentions[i], mentions, verb) for i in seg)]
+    if len(found) < 2:
+        return None
+    spans, own = [], []
+    for seg in found:
+        begin = next(i for i in seg if _handled(mentions[i], mentions, verb))
+        while begin > seg[0] and _in_phrase(mentions, begin - 1):
+            begin -= 1  # "a glass of coke": the determiner and the container belong to it
+        noun_end = 1 + max(i for i in seg if mentions[i].sense("objects") or mentions[i].sense("states"))
+        spans.append((begin, seg[-1] + 1 if seg is not found[-1] else noun_end))
+        own.append(seg is not found[-1] and seg[-1] + 1 > noun_end)
+    own[-1] = False
+    return _Items(tuple(spans), tuple(own), (spans[-1][1], found[-1][-1] + 1))
+
+
+def _in_phrase(mentions: list[_Mention], i: int) -> bool:
+    m = mentions[i]
+    if m.text in _POSSESSIVES:  # "her book" is hers; "her the book" names a recipient
+        nxt = mentions[i + 1] if i + 1 < len(mentions) else None
+        return nxt is not None and bool(nxt.sense("objects") or nxt.sense("states"))
+    return m.text in _DETERMINERS or m.text == "of" or bool(m.sense("objects") or m.sense("states"))
+
+
+def _kinds(mentions: list[_Mention], items: _Items) -> list[str]:
+    return [_object_and_state(mentions[a:b])[0] for a, b in items.spans]
+
+
+# ---- a pronoun where the person goes ("bring her the book") ---------------------------------
+
+def _pronoun(mentions: list[_Mention], verb: _Mention | None, task: TaskSpec) -> str:
+    """The pronoun naming the recipient (carrying: right after the verb with something to carry
+    after it, or after "to"/"for") or the person guided or looked for (right after the verb)."""
+    for i, m in enumerate(mentions):
+        word = m.sense("pronouns")
+        if word is None:
+            continue
+        prev = next((x for x in reversed(mentions[:i]) if not x.sense("polite")), None)
+        after_verb = prev is not None and prev is verb
+        after_to = prev is not None and (prev.sense("prep:destination") is not None or prev.text == "for")
+        handled_after = any(x.sense("objects") for x in mentions[i + 1:])
+        something_after = handled_after or any(x.sense("deictic") for x in mentions[i + 1:])
+        if task.name == "Carrying":
+            if after_to or (after_verb and something_after):
+                return word
+        elif task.needs != "object" and after_verb and not m.sense("deictic") and not handled_after:
+            return word  # "guide her to the kitchen", "find him"
     return ""

@@ -57,6 +57,7 @@ class TaskSpec:
     target: str = "source"  # source | destination: which named place fills Target
     in_means: str = "target"  # target | destination: how "in/on/at PLACE" reads
     destination_template: str = ""
+    door_state: str = ""  # open | closed: the doors it acts on ("close the door": an open one)
     frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
     learned: bool = False  # taught by demonstration: its verb names it only at the command's start
 
@@ -101,6 +102,7 @@ class Lexicon:
                 target=str(spec.get("target", "source")),
                 in_means=str(spec.get("in_means", "target")),
                 destination_template=str(spec.get("destination_template", "")),
+                door_state=str(spec.get("door_state", "") or ""),
                 frames=tuple(str(v) for v in spec.get("frames", ()) or ()),
                 learned=bool(spec.get("learned", False)),
             )
@@ -140,6 +142,14 @@ class Lexicon:
         for section in WORD_SECTIONS:
             for word in data.get(section, ()) or ():
                 self._add(str(word), section, normalise(str(word)))
+        # pronoun -> the profile ids and relations it agrees with (empty: anyone)
+        self.pronouns: dict[str, tuple[str, ...]] = {}
+        for word, agrees in _mapping(data.get("pronouns", {}), "pronouns", where).items():
+            if agrees is not None and not isinstance(agrees, list):
+                raise IdroError(f"pronouns.{word} must be a list of profile ids or relations, "
+                                f"not {type(agrees).__name__}", where=where)
+            self.pronouns[normalise(str(word))] = tuple(str(a) for a in agrees or ())
+            self._add(str(word), "pronouns", normalise(str(word)))
         preps = _mapping(data.get("prepositions", {}), "prepositions", where)
         for kind in PREPOSITION_KINDS:
             for word in preps.get(kind, ()) or ():

@@ -26,6 +26,8 @@ class Query:
     target: str = ""  # where the task happens (a room or place), e.g. "kitchen"
     destination: str = ""  # where to bring/put/guide to, when said
     person: str = ""  # a person the command names ("guide the guest")
+    pronoun: str = ""  # a pronoun where the person goes ("bring her the book"); engine/cycle.py
+    # resolves it to a person named before, else the session asks who
     context: Context = field(default_factory=Context)
     notes: tuple[str, ...] = ()  # how the text was read, e.g. "'brnig' read as 'bring'"
 
