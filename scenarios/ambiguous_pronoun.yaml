@@ -1,10 +1,11 @@
-# "her" is the person named last in the session: grandma, found by the first command.
+# "her" is the person named last in the session: grandma, given the cup by the first command.
+# She puts the cup down beside her to take the book (her hand is free for the second thing).
 name: ambiguous_pronoun
-description: "Where is grandma? Then: bring her the book"
+description: "Bring grandma the cup. Then: now bring her the book"
 user: father
 context: {location: bedroom, time: "10:00", noise: calm}
 world: {base: default, people: {grandmother: {room: living_room, position: [3.5, 1.6], yaw: 0}}}
 turns:
-  - say: Where is grandma?
-  - say: Bring her the book
+  - say: Bring grandma the cup
+  - say: Now bring her the book
 expect: {outcome: success}

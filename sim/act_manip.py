@@ -317,6 +317,7 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if t.kind != "person":
         t = resolve(sim, req, name="user")
     speed, pause, below = MANNERS.get(req.value.strip().lower() or "normally", MANNERS["normally"])
+    set_aside = _free_hand(sim, t.id)
     hand = np.array(t.point)
     if below:  # carefully: come up to the hand from below
         yaw, q = _carrying_pose(sim, obj, hand - np.array([0, 0, below]))
@@ -339,7 +340,51 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.follow(None)
     if dist > HAND_TOLERANCE:
         raise ActionFailed(f"{obj} did not stay at {t.id}'s hand", at_hand=round(dist, 3))
-    return {"object": obj, "to": t.id, "at_hand": round(dist, 3), "manner": req.value or "normally"}
+    out = {"object": obj, "to": t.id, "at_hand": round(dist, 3), "manner": req.value or "normally"}
+    if set_aside:
+        out["set_aside"] = set_aside
+    return out
+
+
+SET_ASIDE = 0.45  # m to a person's side where they put down what they held to take the next thing
+FLOOR_MARGIN = 0.1  # m a thing set down on the floor keeps from walls and furniture
+
+
+def _clear_floor(sim: Sim, x: float, y: float) -> bool:
+    """Open floor: inside a room clear of its walls, and under no furniture."""
+    m = FLOOR_MARGIN
+    room = next((r for r in sim.world.rooms if r.rect[0] + m <= x <= r.rect[2] - m
+                 and r.rect[1] + m <= y <= r.rect[3] - m), None)
+    return room is not None and not any(
+        f.rect[0] - m <= x <= f.rect[2] + m and f.rect[1] - m <= y <= f.rect[3] + m
+        for f in sim.world.furniture)
+
+
+def _free_hand(sim: Sim, pid: str) -> list[str]:
+    """A person handed a second thing puts down what they hold first, as anyone would to take
+    it: on the floor at their side away from the robot's approach, where the world model then
+    has it (it is the house's again, to fetch or put away). Without this the new object meets
+    the old one at the hand and the arm cannot get there."""
+    held = [o for o, to in sim.people.handed.items() if to == pid]
+    if not held:
+        return []
+    px, py = sim.person_xy(pid)
+    x, y, _ = sim.base_pose()
+    towards = math.atan2(py - y, px - x)  # from the robot to the person
+    for k, obj in enumerate(held):
+        side = towards + (math.pi / 2 if k % 2 == 0 else -math.pi / 2)
+        # their side, else the other side (a wall or furniture there), else behind them
+        spots = [(px + SET_ASIDE * math.cos(a), py + SET_ASIDE * math.sin(a))
+                 for a in (side, side + math.pi, towards)]
+        sx, sy = next((p for p in spots if _clear_floor(sim, *p)), spots[-1])
+        sim.unweld(f"give_{obj}_{pid}")
+        del sim.people.handed[obj]
+        pos = (sx, sy, sim.objects[obj].half_height + 0.005)
+        sim.teleport(obj, pos)
+        sim.belief.seen_at[obj] = np.array(pos)
+        sim.belief.room[obj] = sim.world.room_at(sx, sy)
+    sim.settle(0.3)
+    return held
 
 
 @handler("Release")

@@ -318,7 +318,13 @@ def test_her_is_the_person_named_before(robot, tmp_path) -> None:
     assert not any(isinstance(e, ev.Question) for e in events)
     last = [e for e in events if isinstance(e, ev.Understood)][-1]
     assert last.query["Person"] == "grandmother" and last.query["Object"] == "book"
-    assert _handed(events) == ["book"]
+    assert _handed(events) == ["cup", "book"]
+    # she put the cup down beside her to take the book: on the living room floor, the house's again
+    second = [e for e in events if isinstance(e, ev.ActionEvent) and e.action == "HandOver"
+              and e.status == "completed"][-1]
+    assert second.percepts["set_aside"] == ["cup"]
+    cup = next(o for o in robot.world_facts().objects if o.id == "cup")
+    assert cup.room == "living_room" and not cup.held
 
 
 @pytest.mark.sim
