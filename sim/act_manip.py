@@ -11,7 +11,7 @@ from sim import arm
 from sim.act_household import approach_push, plan_push
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.perception import surface_below
-from sim.reach import MAX_OPEN, extent_along, half_width, held_object, reach, solve_at, stow
+from sim.reach import MAX_OPEN, TOP_REACH, extent_along, half_width, held_object, reach, solve_at, stow
 from sim.registry import handler
 from sim.state import ArmPlan
 from sim.targets import handle_point, in_base_frame, located_object, resolve, top_spot
@@ -401,7 +401,15 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         surface = plan.point[2] - hang - sim.objects[obj].half_height - 0.03
     else:
         px, py, surface = put_down_spot(sim, obj)
+        if hang > 0:
+            _step_closer(sim, px, py)
         yaw_, q = _carrying_pose(sim, obj, (px, py, surface + sim.objects[obj].half_height + 0.015))
+    if hang > 0 and abs(arm.pitch_of(q) - arm.TOP) < 0.05:  # hanging: over the spot, then down
+        fwd, h = arm.forward_kinematics(q)
+        above = arm.solve(fwd, h + TOP_CLEARANCE, arm.TOP)
+        if above is not None:
+            _roll_as_held(sim, above)
+            reach(sim, yaw_, above, speed=0.5)
     reach(sim, yaw_, q, speed=0.5)
     sim.arm.plan = None
     sim.settle(0.2)
@@ -431,6 +439,23 @@ def _carrying_pose(sim: Sim, obj: str, centre) -> tuple[float, dict[str, float]]
         except ActionFailed:
             pass
     return solve_at(sim, centre)
+
+
+def _step_closer(sim: Sim, px: float, py: float) -> None:
+    """Drive straight ahead until the spot is within reach of a gripper pointing down: what hangs
+    from it is set down standing, not laid over by a level arm. Stops where it is if the way is
+    not free (the level put-down then serves)."""
+    x, y, yaw = sim.base_pose()
+    excess = math.hypot(px - x, py - y) - (TOP_REACH - 0.03)
+    if excess <= 0:
+        return
+    goal = (x + excess * math.cos(yaw), y + excess * math.sin(yaw))
+    if not sim.grid().free(*goal):
+        return
+    try:
+        sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False, speed=0.25)
+    except ActionFailed:
+        pass
 
 
 def _back_off(sim: Sim, back: float, rise: float, speed: float, up: bool = False) -> None:

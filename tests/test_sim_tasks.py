@@ -103,3 +103,14 @@ def test_after_a_slip_the_regrasped_cup_is_upright_and_put_down_standing(robot):
     run(robot, steps[2:] + [req("PullWithArm", "0.15")])
     assert robot.sim.data.body("cup").xmat.reshape(3, 3)[2, 2] > 0.95  # upright in the hand
     run(robot, [req("Release"), req("CheckStability")])
+
+
+def test_a_book_taken_from_above_and_pulled_back_is_put_down_standing(robot):
+    # taken from above, it hangs from the gripper: pulled back 0.2 m, the robot steps closer
+    # to set it down with the gripper pointing down, not laid over by a level arm
+    robot.load_world("default")
+    planned = run(robot, grab("book")[:3])
+    assert planned.percepts["grip"] == "top"
+    run(robot, grab("book")[3:] + [req("PullWithArm", "0.2")])
+    out = run(robot, [req("Release"), req("CheckStability")])
+    assert out.ok and out.percepts["tilt"] < 10, out
