@@ -177,8 +177,30 @@ async def repair(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
         return [Path(app.save_screenshot(f"repair-{size[0]}x{size[1]}.svg", str(out)))]
 
 
+async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    """What the words leave open is asked before a case is retrieved: "close the door" said in
+    the living room, which has two doors; "the kitchen one" closes the kitchen door."""
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await ready(app, pilot)
+        app.session.reset_world({"base": "default", "people": {
+            "mother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0}}})
+        app.switch_user("mother")  # as the context bar does: the house says where she is
+        await until(pilot, lambda: app.context.location == "living_room")
+        await say(app, "Close the door")
+        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await pilot.pause(0.3)
+        shots = [Path(app.save_screenshot(f"which-door-{size[0]}x{size[1]}.svg", str(out)))]
+        await say(app, "the kitchen one")
+        await until(pilot, lambda: not app.running)
+        await app.workers.wait_for_complete()
+        await pilot.pause(0.3)
+        shots.append(Path(app.save_screenshot(f"which-door-done-{size[0]}x{size[1]}.svg", str(out))))
+    return shots
+
+
 FLOWS = {"mid-run": mid_run, "teach": teach, "second-coke": second_coke, "camera": camera,
-         "repair": repair}
+         "repair": repair, "which-door": which_door}
 
 
 def main() -> int:
