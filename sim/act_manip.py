@@ -188,10 +188,34 @@ def move_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     return {"pose": "pre-" + plan.kind}
 
 
+CLEAR_OF_FURNITURE = 0.15  # m the base backs off before folding in what sticks out past it
+
+
 @handler("StowArm")
 def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
+    """Fold the arm over the base. What a level grasp took deep along the gripper (a book taken
+    from the kitchen table when the arm could not reach over it) sticks out past the base's
+    front once folded: the base first backs off the table it stands under, or folding would
+    push the object into it."""
+    obj = sim.arm.holding
+    backed = False
+    if obj and sim.arm.grip == "side" and not sim.arm_stowed():
+        _, _, yaw = sim.base_pose()
+        if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH and _near_furniture(sim):
+            backed = _drive_straight(sim, -CLEAR_OF_FURNITURE)
     stow(sim)
-    return {"stowed": True, "holding": sim.arm.holding}
+    out: dict[str, Any] = {"stowed": True, "holding": sim.arm.holding}
+    if backed:
+        out["backed_off"] = CLEAR_OF_FURNITURE
+    return out
+
+
+def _near_furniture(sim: Sim, within: float = 0.45) -> bool:
+    """Furniture within `within` m of the base's front (its edge, not its centre)."""
+    x, y, yaw = sim.base_pose()
+    fx, fy = x + 0.25 * math.cos(yaw), y + 0.25 * math.sin(yaw)
+    return any(math.hypot(fx - min(max(fx, f.rect[0]), f.rect[2]), fy - min(max(fy, f.rect[1]), f.rect[3]))
+               < within for f in sim.world.furniture)
 
 
 @handler("CalculateGraspType")
@@ -445,17 +469,24 @@ def _step_closer(sim: Sim, px: float, py: float) -> None:
     """Drive straight ahead until the spot is within reach of a gripper pointing down: what hangs
     from it is set down standing, not laid over by a level arm. Stops where it is if the way is
     not free (the level put-down then serves)."""
-    x, y, yaw = sim.base_pose()
+    x, y, _ = sim.base_pose()
     excess = math.hypot(px - x, py - y) - (TOP_REACH - 0.03)
-    if excess <= 0:
-        return
-    goal = (x + excess * math.cos(yaw), y + excess * math.sin(yaw))
+    if excess > 0:
+        _drive_straight(sim, excess)
+
+
+def _drive_straight(sim: Sim, distance: float) -> bool:
+    """Drive the base `distance` m along its heading (negative: back), facing the same way, if
+    the spot it ends at is free; False when it did not go."""
+    x, y, yaw = sim.base_pose()
+    goal = (x + distance * math.cos(yaw), y + distance * math.sin(yaw))
     if not sim.grid().free(*goal):
-        return
+        return False
     try:
         sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False, speed=0.25)
     except ActionFailed:
-        pass
+        return False
+    return True
 
 
 def _back_off(sim: Sim, back: float, rise: float, speed: float, up: bool = False) -> None:

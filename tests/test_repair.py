@@ -313,3 +313,17 @@ def test_a_moved_book_the_level_gripper_cannot_take_is_taken_from_above(robot, t
     assert plans and plans[-1]["grip"] == "top", plans  # pointing down, the wrist rolled
     assert not _actions(events, "PreshapeGripper", "failed")
     assert robot.status().arm_stowed and robot.status().holding is None
+
+
+@pytest.mark.sim
+def test_a_book_the_arm_cannot_reach_over_is_taken_level_and_folded_in_clear_of_the_table(robot, tmp_path):
+    # on the kitchen table the robot stands 0.76 m off (beyond a top grasp's reach): a level
+    # grasp takes it across its thickness, and the base backs off the table before folding in
+    rec, events, _ = _run(robot, tmp_path, "bring-book",
+                          {"kind": "moved_object", "object": "book", "to": [6.9, 3.6, 0.9]}, ("yes",))
+    assert rec.outcome == "success", rec.reason
+    plans = [e.percepts for e in _actions(events, "InvokeArmMotionPlanner", "completed")
+             if e.percepts.get("plan") == "grasp"]
+    assert plans[-1]["grip"] == "side", plans
+    stows = [e.percepts for e in _actions(events, "StowArm", "completed") if e.percepts.get("holding")]
+    assert stows and stows[0].get("backed_off"), stows
