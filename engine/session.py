@@ -154,12 +154,14 @@ class Session:
             # "bring me a coke and a cup": one command per object, in the order said, the
             # robot saying so first ("Two things: I will bring the coke first, then the cup.")
             steps: list[tuple[str, str]] = []
+            doors: list[tuple[str, str]] = []  # (door, the state the task acts on) asked for
             for part in parts:
                 things = None if teach else conjunction(part, self.lexicon)
                 if things is None:
                     steps.append((part, ""))
                 else:
                     steps += [(p, things.note() if j == 0 else "") for j, p in enumerate(things.parts)]
+                    doors += [(d, things.door_state) for d in things.doors]
             parts = [p for p, _ in steps]
             done = ev.Done("failed", "nothing to do")
             for i, (part, note) in enumerate(steps):
@@ -175,8 +177,21 @@ class Session:
                     left = "; ".join(repr(p) for p in parts[i + 1:])
                     done = ev.Done(done.outcome, f"{done.reason} (not done: {left})")
                     break
+            if doors and done.outcome == "success":
+                self._say_undone_doors(doors)
             self.emit(done)
             return done
+
+    def _say_undone_doors(self, doors: Sequence[tuple[str, str]]) -> None:
+        """Several doors closed (or opened) in turn: one the robot had to go back through for a
+        later one is as it was again. Say so rather than let "done" suggest otherwise."""
+        now = {d.id: d.open for d in self.robot.world_facts().doors}
+        undone = [d for d, state in doors if d in now and state and now[d] == (state == "open")]
+        if undone:
+            names = " and the ".join(d.replace("_", " ") for d in undone)
+            self.emit(ev.Reply(f"The {names} door is {'open' if now[undone[0]] else 'closed'} "
+                               "again: I had to go back through it for the next door (I can only "
+                               "push a door, from the side it swings to)."))
 
     def _command(self, text: str) -> ev.Done:
         world = self.robot.world_facts()

@@ -359,3 +359,31 @@ def test_close_the_door_in_the_living_room_asks_which_and_closes_that_one(robot,
     assert asked == ["Which door: the bedroom door or the kitchen door?"]
     doors = {d.id: d.open for d in robot.world_facts().doors}
     assert doors == {"bedroom": True, "kitchen": False}
+
+
+@pytest.mark.parametrize("verb", ["close", "shut", "open"])
+@pytest.mark.parametrize("said", ["{v} the kitchen door and the bedroom door",
+                                  "please {v} the kitchen and bedroom doors",
+                                  "{v} the kitchen door, and the bedroom door too"])
+def test_the_doors_of_two_rooms_are_two_commands_in_the_order_said(verb: str, said: str) -> None:
+    c = conjunction(said.format(v=verb), LEX)
+    assert c is not None and c.parts == (f"{verb} the kitchen door", f"{verb} the bedroom door")
+    assert c.note() == f"Two things: I will {verb} the kitchen door first, then the bedroom door."
+
+
+@pytest.mark.parametrize("said", ["close the door between the kitchen and the living room",
+                                  "close the kitchen door", "open the door"])
+def test_one_door_however_named_is_one_command(said: str) -> None:
+    assert conjunction(said, LEX) is None
+
+
+@pytest.mark.sim
+def test_two_doors_are_closed_in_turn_and_a_door_opened_again_on_the_way_is_said(robot, tmp_path) -> None:
+    dones, events = _run_scenario(robot, tmp_path, "ambiguous_two_doors")
+    assert [d.outcome for d in dones] == ["success"], dones
+    targets = [e.query.get("Target") for e in events if isinstance(e, ev.Understood)]
+    assert targets == ["kitchen", "bedroom"]
+    doors = {d.id: d.open for d in robot.world_facts().doors}
+    said = [e.text for e in events if isinstance(e, ev.Reply)]
+    assert not doors["bedroom"]
+    assert doors["kitchen"] == any("The kitchen door is open again" in t for t in said), said

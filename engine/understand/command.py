@@ -400,6 +400,8 @@ class Conjunction:
     parts: tuple[str, ...]  # "bring me a coke", "bring me a cup"
     kinds: tuple[str, ...]  # "coke", "cup"
     verb: str  # the task's verb as the robot says it: "bring"
+    doors: tuple[str, ...] = ()  # door tasks: the door ids, each to end as `door_state` says not
+    door_state: str = ""  # the state the task acts on (rules/lexicon.yaml): open -> closes it
 
     def note(self) -> str:
         """ "Two things: I will bring the coke first, then the cup." """
@@ -429,6 +431,8 @@ def conjunction(text: str, lexicon: Lexicon | None = None) -> Conjunction | None
     raw = normalise(_COMMAS.sub(" and ", clean)).split()
     mentions = _mentions(_correct(raw, lex, []), lex)
     task = _task(mentions, lex)
+    if task is not None and task.destination_template:
+        return _doors(raw, mentions, task)
     if task is None or task.needs not in ("object", "object_or_person"):
         return None
     items = _items(mentions, _verb_of(mentions, task))
@@ -446,6 +450,21 @@ def conjunction(text: str, lexicon: Lexicon | None = None) -> Conjunction | None
     parts = tuple(" ".join(head + words(*span) + ([] if own else tail))
                   for span, own in zip(items.spans, items.own, strict=True))
     return Conjunction(parts, tuple(_kinds(mentions, items)), task.verbs[0] if task.verbs else "do")
+
+
+def _doors(raw: list[str], mentions: list[_Mention], task: TaskSpec) -> Conjunction | None:
+    """The doors of two or more rooms ("close the kitchen door and the bedroom door", "open
+    the kitchen and bedroom doors"): one command per door, in the order said. A single door
+    named by the rooms it joins ("the door between the kitchen and the living room") is one."""
+    rooms = list(dict.fromkeys(r for m in mentions if (r := m.sense("rooms"))))
+    several = raw.count("doors") > 0 or raw.count("door") >= 2
+    if len(rooms) < 2 or not several or not any(m.text == "and" for m in mentions):
+        return None
+    verb = _verb_of(mentions, task)
+    said = verb.text if verb is not None else (task.verbs[0] if task.verbs else "do")
+    kinds = tuple(f"{r.replace('_', ' ')} door" for r in rooms)
+    return Conjunction(tuple(f"{said} the {k}" for k in kinds), kinds, said, tuple(rooms),
+                       task.door_state)
 
 
 def _handled(m: _Mention, mentions: list[_Mention], verb: _Mention | None) -> bool:
