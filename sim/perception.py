@@ -273,7 +273,9 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     """Recognise the person in view: close by (1.5 m), or across the room when finding them.
 
     A person the robot has identified walks behind it on its next drives (guiding) until it
-    hands them something or identifies someone else.
+    hands them something, identifies someone else, or identifies them again after leading them
+    somewhere (they have arrived: guiding's last check), so that they stay where they were
+    brought and do not trail the robot through the next task.
     """
     names = [n for n in (req.target, req.value) if n]
     pid = next((p for n in names if (p := person_id(sim, req, n))), None) or person_id(
@@ -289,9 +291,20 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     seen, _ = line_of_sight(sim, head, sim.model.body(f"person_{pid}").id)
     if not seen:
         raise ActionFailed(f"{pid} not in view", "not-found", found=False)
+    arrived = False
     if follow:
-        sim.follow(pid)
-    return {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}
+        led = sim.people.led_from
+        x, y, _ = sim.base_pose()
+        arrived = sim.people.follower == pid and led is not None and math.hypot(
+            x - led[0], y - led[1]) > ARRIVED
+        sim.follow(None if arrived else pid)
+    out = {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}
+    if arrived:
+        out["arrived"] = True
+    return out
+
+
+ARRIVED = 1.0  # m the robot has led its follower: identifying them again means they are there
 
 
 @handler("LocalizeSoundSource")

@@ -113,3 +113,22 @@ def test_a_closed_door_to_the_room_searched_is_opened_before_the_search(robot, t
                if isinstance(e, ev.SubtaskEvent) and e.status == "started"]
     assert started[:2] == ["Open_door", "Find_object"]
     assert not any(isinstance(e, ev.Replanned) for e in session.last_events)  # found where believed
+
+
+def test_a_person_guided_somewhere_stays_there_through_the_next_task(robot, tmp_path):
+    # identified again at the destination (guiding's last check), they have arrived: the next
+    # task's drives do not take them along
+    from engine.scenario import Answer, Say
+
+    world = {"base": "default", "people": {
+        "mother": {"room": "kitchen", "position": [6.3, 1.0], "yaw": 90},
+        "grandmother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0}}}
+    interaction = ScriptedInteraction([Say("take grandma to the bedroom"), Answer("yes"),
+                                       Say("vacuum the kitchen")])
+    session = Session(robot, cases_dir=tmp_path / "cases", world=world, interaction=interaction,
+                      context=Context(user="mother", location="kitchen", time="10:00"))
+    done = session.command(interaction.next_command() or "")
+    assert done.outcome == "success", done.reason
+    assert robot.sim.people.follower is None
+    assert session.command(interaction.next_command() or "").outcome == "success"
+    assert robot.world_facts().people["grandmother"] == "bedroom"
