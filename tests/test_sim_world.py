@@ -69,3 +69,39 @@ def test_unknown_fault_kind_lists_the_known_ones():
 def test_fault_on_an_unknown_object_is_refused_at_load():
     with pytest.raises(IdroError, match="no object 'pizza'"):
         SimRobot(faults=[{"kind": "missing_object", "object": "pizza"}])
+
+
+def _in_swing(door, world, x: float, y: float, margin: float = 0.05) -> bool:
+    """(x, y) lies where the door's panel sweeps, opening either way (up to the hinge's 1.75 rad)."""
+    import math
+
+    from sim.house import door_geometry
+
+    g = door_geometry(door, world)
+    dx, dy = x - g["hx"], y - g["hy"]
+    r = math.hypot(dx, dy)
+    if r > g["length"] + margin:
+        return False
+    angle = math.atan2(dy, dx) - g["yaw"]  # 0 along the closed panel, +-: into either room
+    angle = math.remainder(angle, 2 * math.pi)
+    return abs(angle) <= 1.75 + margin / max(r, 0.1)
+
+
+@pytest.mark.parametrize("name", ["default", "closed_door", "party"])
+def test_nothing_in_a_shipped_house_stands_where_a_door_swings(name):
+    """A door that hits furniture or an object cannot open fully: whoever closed it from the far
+    side could not open it again (the chair in front of the bedroom door trapped the robot)."""
+    world = world_mod.load(name)
+    for door in world.doors:
+        for f in world.furniture:
+            x0, y0, x1, y1 = f.rect
+            pts = [(x0, y0), (x1, y0), (x0, y1), (x1, y1), ((x0 + x1) / 2, (y0 + y1) / 2)]
+            assert not any(_in_swing(door, world, *p) for p in pts), (door.id, f.id)
+        for o in [*world.objects, *world.places]:
+            if isinstance(o, world_mod.Place):  # places: full sizes
+                half = max(o.size[:2]) / 2
+            else:  # objects: cylinder radius, box half extents
+                half = o.size[0] if o.shape != "box" else max(o.size[:2])
+            x, y = o.position[:2]
+            pts = [(x, y), (x + half, y), (x - half, y), (x, y + half), (x, y - half)]
+            assert not any(_in_swing(door, world, *p) for p in pts), (door.id, o.id)
