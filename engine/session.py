@@ -30,6 +30,7 @@ from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
 from engine.understand.command import conjunction, split_commands, suggestions, task_phrase, taught_verbs
+from engine.understand.command import negation as negated_task
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from engine.understand.referents import Clarification, pending, reading, referents
@@ -203,6 +204,10 @@ class Session:
             if not task:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
             return self._teach(task, Query(task, "", context=context))
+        denied = negated_task(stripped, self.lexicon)
+        if denied is not None:  # "do not vacuum the kitchen": as asked, nothing is done
+            self.emit(ev.Reply(denied.reply()))
+            return ev.Done("success", f"not done, as asked: {denied.note()}")
         proposal = self._propose(text, context, world)
         if isinstance(proposal, ev.Done):
             return proposal

@@ -238,3 +238,22 @@ noise:
 booleans:
   "true": ["yes", "on", "1", "y"]
   "false": ["no", "off", "0", "n"]
+
+# A command whose task verb is negated is not carried out ("do not vacuum the kitchen"): the
+# robot says it will not, and nothing moves (engine/understand/command.py `negation`).
+# `before_verb`: phrases that, said right before the task verb (politeness may come between),
+# negate it. `not_negations`: phrases ending there that look like one but are not ("don't
+# forget to bring the coke" still brings it). Words are matched normalised: no apostrophes.
+# In a command of several clauses (split at a comma, ";", "but", or "and" before a negation)
+# a negated clause is left out when another clause names a task ("I don't want the can,
+# bring me a glass" brings a glass); "bring me a coke, not a glass" is one thing, a coke.
+negation:
+  before_verb: [do not, dont, don't, never, not, no need to, there is no need to, theres no need to,
+                you dont have to, you do not have to, you dont need to, you do not need to,
+                you needn't, you neednt, need not, dont bother to, do not bother to, dont bother,
+                i dont want you to, i do not want you to, i dont need you to, dont ever, do not ever,
+                stop, quit, no more, not to, dont you dare, better not, forget about, never mind,
+                you shouldnt, you should not, please dont, please do not, i dont want to, no longer]
+  not_negations: [dont forget to, do not forget to, never forget to, dont forget, do not forget,
+                  dont hesitate to, do not hesitate to, why not, dont fail to, do not fail to,
+                  if not, not only]

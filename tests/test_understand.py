@@ -174,3 +174,64 @@ def test_a_pronoun_list_that_is_not_a_list_is_a_one_line_error(tmp_path):
     with pytest.raises(IdroError, match="pronouns.them must be a list") as exc:
         Lexicon.load(path)
     assert "\n" not in str(exc.value)
+
+
+# ---- negated commands: read, noted, and not to be carried out --------------------------------
+
+from engine.understand.command import conjunction, negation  # noqa: E402
+
+NEGATORS = ["do not", "don't", "please don't", "never", "no need to", "you don't have to",
+            "please do not", "i don't want you to", "there is no need to"]
+TASKS = [("vacuum the kitchen", "Vacuuming", "vacuum the kitchen"),
+         ("bring me the coke", "Carrying", "bring you the coke"),
+         ("throw the can away", "Throwing", "throw the can away"),
+         ("open the bedroom door", "OpeningDoor", "open the bedroom door"),
+         ("guide the guest to the kitchen", "Guiding", "guide the guest to the kitchen")]
+
+
+@pytest.mark.parametrize("negator", NEGATORS)
+@pytest.mark.parametrize(("task", "category", "said"), TASKS)
+def test_a_negated_task_verb_is_read_noted_and_not_to_be_done(negator, task, category, said):
+    text = f"{negator} {task}"
+    denied = negation(text)
+    assert denied is not None, text
+    assert denied.reply() == f"All right, I will not {said}."
+    q = understand(text, CTX)
+    assert q.task_category == category
+    assert any("not carried out" in n for n in q.notes), q.notes
+    assert conjunction(text) is None
+
+
+@pytest.mark.parametrize("text", ["stop vacuuming the kitchen", "stop bringing me coke",
+                                  "can you not vacuum the kitchen please", "dont brnig me the coke",
+                                  "don't bring me a coke and a cup"])
+def test_other_negations_of_the_task_verb(text):
+    assert negation(text) is not None
+
+
+@pytest.mark.parametrize(("text", "category", "obj"), [
+    ("don't forget to bring the coke", "Carrying", "coke"),
+    ("do not forget to vacuum the kitchen", "Vacuuming", ""),
+    ("why not bring me a coke", "Carrying", "coke"),
+    ("Bring me a coke", "Carrying", "coke"),
+    ("vacuum the kitchen, not the bedroom", "Vacuuming", ""),
+])
+def test_phrases_that_only_look_negated_are_carried_out(text, category, obj):
+    assert negation(text) is None
+    q = understand(text, CTX)
+    assert (q.task_category, q.obj) == (category, obj)
+
+
+@pytest.mark.parametrize(("text", "category", "obj", "target"), [
+    ("I don't want the can, bring me a glass", "Carrying", "glass", ""),
+    ("bring me a coke, not a glass", "Carrying", "coke", ""),
+    ("don't vacuum the kitchen, vacuum the bedroom", "Vacuuming", "", "bedroom"),
+    ("bring me a coke and don't open the door", "Carrying", "coke", ""),
+])
+def test_a_negated_clause_beside_a_task_is_left_out_with_a_note(text, category, obj, target):
+    assert negation(text) is None
+    q = understand(text, CTX)
+    assert (q.task_category, q.obj, q.target) == (category, obj, target)
+    assert any("left out" in n for n in q.notes), q.notes
+    assert q.state != "glass" or obj == "glass"  # "not a glass" names no state
+    assert conjunction(text) is None  # "a coke, not a glass" is one thing

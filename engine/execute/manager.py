@@ -29,6 +29,7 @@ USER_GRANTED_RETRIES = 1
 # The most atomic actions one run executes, retries and recoveries included: a backstop for a
 # plan whose routes loop (validation bounds RETRIES; a plan built in memory is not validated).
 MAX_ATTEMPTS_PER_RUN = 2000
+UNCLEAR_CONFIRMATIONS = 2  # a confirmation answered unclearly is asked again this many times
 # Actions that plan what the next ones follow: a retry without a route starts again from them.
 
 
@@ -258,15 +259,24 @@ class TaskManager:
             self.emit(ev.Reply(act.value))
             return Outcome(True)
         text = act.value or "What should I do?"
-        q = ev.Question(f"action-{act.name}-{act.id}", text, "interaction", act.name)
-        self.emit(q)
-        answer = self.interaction.ask(q)
-        if answer is None:
-            raise Stop("aborted", f"the robot asked {text!r} and got no answer")
-        self.emit(ev.Said(answer, user="user"))
-        if act.name == "AskUserConfirmation" and self.interpret_yes(answer) is False:
-            return Outcome(False, "the user declined", {"answer": answer})
-        return Outcome(True, "", {"answer": answer})
+        for attempt in range(1, UNCLEAR_CONFIRMATIONS + 2):
+            asked = text if attempt == 1 else f"Sorry, I did not understand. {text}"
+            q = ev.Question(f"action-{act.name}-{act.id}" + (f"#{attempt}" if attempt > 1 else ""),
+                            asked, "interaction", act.name)
+            self.emit(q)
+            answer = self.interaction.ask(q)
+            if answer is None:
+                raise Stop("aborted", f"the robot asked {text!r} and got no answer")
+            self.emit(ev.Said(answer, user="user"))
+            if act.name != "AskUserConfirmation":
+                return Outcome(True, "", {"answer": answer})
+            yes = self.interpret_yes(answer)
+            if yes is False:
+                return Outcome(False, "the user declined", {"answer": answer})
+            if yes:
+                return Outcome(True, "", {"answer": answer})
+            # unclear ("not sure", "what?"): a confirmation is asked again, never taken as a yes
+        return Outcome(False, "no clear answer", {"answer": answer})
 
     def _is_robot_action(self, name: str) -> bool:
         spec = self.taxonomy.actions.get(name)

@@ -16,6 +16,9 @@ Decisions a reader may look for:
   ("a glass of coke", "coke in a glass") is one object.
 - A pronoun where the person goes ("bring her the book", "take the cup to them") is
   `Query.pronoun`, not the speaker; engine/understand/referents.py says whom it means.
+- A negated task verb ("do not vacuum the kitchen") is read as said, with a note; `negation`
+  tells the session not to carry it out. A negated clause beside one that names a task is
+  left out ("I don't want the can, bring me a glass": a glass), with a note.
 """
 from __future__ import annotations
 
@@ -51,7 +54,11 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     notes: list[str] = []
     clean = _sanitise(text, lex.max_command_chars, notes)
     shown = clean[:60] + ("..." if len(clean) > 60 else "")
-    tokens = normalise(_COMMAS.sub(" and ", clean)).split()
+    said = _clauses(clean, lex)
+    if said.negation is not None:
+        notes.append(said.negation.note())
+    notes.extend(f"{d!r} left out: said not to be done" for d in said.dropped)
+    tokens = normalise(_COMMAS.sub(" and ", said.kept)).split()
     if not tokens:
         raise IdroError("empty command: say what to do, e.g. 'bring me a coke'")
     tokens = _correct(tokens, lex, notes)
@@ -428,7 +435,10 @@ def conjunction(text: str, lexicon: Lexicon | None = None) -> Conjunction | None
         clean = _sanitise(text, lex.max_command_chars, [])
     except IdroError:
         return None
-    raw = normalise(_COMMAS.sub(" and ", clean)).split()
+    said = _clauses(clean, lex)
+    if said.negation is not None:
+        return None  # "don't bring me a coke and a cup": neither is brought
+    raw = normalise(_COMMAS.sub(" and ", said.kept)).split()
     mentions = _mentions(_correct(raw, lex, []), lex)
     task = _task(mentions, lex)
     if task is not None and task.destination_template:
@@ -528,3 +538,111 @@ def _pronoun(mentions: list[_Mention], verb: _Mention | None, task: TaskSpec) ->
         elif task.needs != "object" and after_verb and not m.sense("deictic") and not handled_after:
             return word  # "guide her to the kitchen", "find him"
     return ""
+
+
+# ---- a command not to do something ("do not vacuum the kitchen") ----------------------------
+
+_CLAUSE_BREAKS = re.compile(r"\s*(?:[,;]|\bbut\b)\s*", re.I)
+_JOINS = frozenset({"and", "then"})
+_SPEAKER = {"me": "you", "my": "your", "us": "you", "our": "your", "myself": "yourself", "mine": "yours"}
+
+
+@dataclass(frozen=True)
+class Negation:
+    """A command whose task verb is negated: the robot does not carry it out."""
+
+    phrase: str  # the negating words, normalised: "do not"
+    verb: str  # the task verb as read: "vacuum"
+    said: str  # what not to do, in the robot's words: "vacuum the kitchen", "bring you the coke"
+
+    def note(self) -> str:
+        return f"{self.phrase!r} before {self.verb!r}: a command not to {self.verb}; it is not carried out"
+
+    def reply(self) -> str:
+        return f"All right, I will not {self.said}."
+
+
+@dataclass(frozen=True)
+class _Said:
+    kept: str  # the text to read: the command less the clauses left out
+    negation: Negation | None = None
+    dropped: tuple[str, ...] = ()  # negated clauses left out beside one that names a task
+
+
+def negation(text: str, lexicon: Lexicon | None = None) -> Negation | None:
+    """The negation of a command not to do its task ("please do not vacuum the kitchen",
+    "don't bring me the coke"), else None ("don't forget to bring the coke" is no negation)."""
+    lex = lexicon or Lexicon.load()
+    try:
+        clean = _sanitise(text, lex.max_command_chars, [])
+    except IdroError:
+        return None
+    return _clauses(clean, lex).negation
+
+
+def _phrases(lex: Lexicon, key: str) -> tuple[tuple[str, ...], ...]:
+    section = lex.data.get("negation") or {}
+    if not isinstance(section, dict):
+        raise IdroError("negation must map 'before_verb' and 'not_negations' to lists", where=lex.where)
+    found = {tuple(normalise(str(p)).split()) for p in section.get(key) or ()}
+    return tuple(sorted((p for p in found if p), key=lambda p: (-len(p), p)))
+
+
+def _ends_with(words: list[str], table: tuple[tuple[str, ...], ...]) -> tuple[str, ...] | None:
+    return next((p for p in table if len(p) <= len(words) and tuple(words[len(words) - len(p):]) == p), None)
+
+
+def _contains(words: list[str], table: tuple[tuple[str, ...], ...]) -> tuple[str, ...] | None:
+    return next((p for i in range(len(words)) for p in table if tuple(words[i:i + len(p)]) == p), None)
+
+
+def _clauses(clean: str, lex: Lexicon) -> _Said:
+    """Split a command into clauses (a comma, ";", "but", "and" before a negation), find the
+    negated ones and decide: the command negated, some clauses left out, or read as said."""
+    negators, exceptions = _phrases(lex, "before_verb"), _phrases(lex, "not_negations")
+    if not negators:
+        return _Said(clean)
+    clauses: list[list[str]] = []
+    for chunk in _CLAUSE_BREAKS.split(clean):
+        clauses.append([])
+        words = normalise(chunk).split()
+        for i, w in enumerate(words):
+            rest = words[i + 1:]
+            while rest and rest[0] in _JOINS:
+                rest = rest[1:]
+            if w in _JOINS and clauses[-1] and any(tuple(rest[:len(p)]) == p for p in negators):
+                clauses.append([])  # "bring me a coke and don't open the door": two clauses
+            elif not (w in _JOINS and not clauses[-1]):
+                clauses[-1].append(w)
+    clauses = [c for c in clauses if c]
+    read: list[tuple[list[str], bool, Negation | None]] = []  # (words, names a task, negation)
+    for words in clauses:
+        fixed = _correct(words, lex, [])
+        mentions = _mentions(fixed, lex)
+        task = _task(mentions, lex)
+        verb = _verb_of(mentions, task) if task is not None else None
+        if verb is None:
+            hit = _contains(words, negators)
+            negated = hit is not None and _contains(words, exceptions) is None
+            denied = Negation(" ".join(hit), "", "") if negated and hit else None
+            read.append((words, task is not None, denied))
+            continue
+        before = words[:verb.pos]
+        while before and (before[-1],) in lex.polite_phrases:
+            before = before[:-1]
+        hit = None if _ends_with(before, exceptions) else _ends_with(before, negators)
+        if hit is None:
+            read.append((words, True, None))
+            continue
+        said_verb = " ".join(_verb_stem(w, lex) or w for w in verb.text.split())  # "stop vacuuming"
+        doing = [said_verb, *(_SPEAKER.get(w, w) for w in fixed[verb.pos + len(verb.text.split()):])]
+        while doing and (doing[-1],) in lex.polite_phrases:
+            doing = doing[:-1]
+        read.append((words, True, Negation(" ".join(hit), said_verb, " ".join(doing)[:80])))
+    if not any(n for _, _, n in read):
+        return _Said(clean)
+    if any(task and n is None for _, task, n in read):
+        return _Said(", ".join(" ".join(w) for w, _, n in read if n is None),
+                     dropped=tuple(" ".join(w) for w, _, n in read if n is not None))
+    negated = next((n for _, task, n in read if task and n is not None and n.verb), None)
+    return _Said(clean, negated)
