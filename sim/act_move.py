@@ -36,8 +36,11 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     elif target.rect is not None:  # furniture: stand off a spot near its edge, any side
         rings = [sorted((g for g in stand_spots(target.rect, target.standoff) if grid.free(*g)),
                         key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
-    elif target.standoff <= 0:
-        goal = (tx, ty) if grid.free(tx, ty) else grid.nearest_free(tx, ty, 1.5)
+    elif target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
+        reach = reachable(grid, start)  # not a pocket walled off by furniture and people
+        within = reach if reach.any() else None
+        ok = grid.free(tx, ty) and (within is None or within[grid.cell_of(tx, ty)])
+        goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
         rings = [[goal] if goal else []]
     else:  # the nearest ring with a reachable free spot on any side
         rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))

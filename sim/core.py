@@ -422,7 +422,7 @@ class Sim:
 
     def follow(self, pid: str | None) -> None:
         self.people.follower = pid
-        self.people.led_from = self.base_pose()[:2] if pid is not None else None
+        self.people.led_from = self.person_xy(pid) if pid is not None else None
         if pid is not None:
             self.people.trail = [self.person_xy(pid), self.base_pose()[:2]]
 

@@ -273,9 +273,9 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     """Recognise the person in view: close by (1.5 m), or across the room when finding them.
 
     A person the robot has identified walks behind it on its next drives (guiding) until it
-    hands them something, identifies someone else, or identifies them again after leading them
-    somewhere (they have arrived: guiding's last check), so that they stay where they were
-    brought and do not trail the robot through the next task.
+    hands them something, identifies someone else, or identifies them again once they have
+    walked behind it somewhere (they have arrived: guiding's last check), so that they stay
+    where they were brought and do not trail the robot through the next task.
     """
     names = [n for n in (req.target, req.value) if n]
     pid = next((p for n in names if (p := person_id(sim, req, n))), None) or person_id(
@@ -293,10 +293,10 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
         raise ActionFailed(f"{pid} not in view", "not-found", found=False)
     arrived = False
     if follow:
-        led = sim.people.led_from
-        x, y, _ = sim.base_pose()
+        led = sim.people.led_from  # they walked behind the robot: not the robot coming to them
+        px, py = sim.person_xy(pid)
         arrived = sim.people.follower == pid and led is not None and math.hypot(
-            x - led[0], y - led[1]) > ARRIVED
+            px - led[0], py - led[1]) > ARRIVED
         sim.follow(None if arrived else pid)
     out = {"found": True, "person": pid, "distance": round(dist, 3), "room": sim.person_room(pid)}
     if arrived:
@@ -304,7 +304,7 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     return out
 
 
-ARRIVED = 1.0  # m the robot has led its follower: identifying them again means they are there
+ARRIVED = 1.0  # m the follower has walked behind the robot: identified again, they are there
 
 
 @handler("LocalizeSoundSource")

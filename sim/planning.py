@@ -43,13 +43,16 @@ class Grid:
         i1, j1 = self.cell_of(x1 + inflate, y1 + inflate)
         self.blocked[max(i0, 0):max(i1 + 1, 0), max(j0, 0):max(j1 + 1, 0)] = True
 
-    def nearest_free(self, x: float, y: float, radius: float = 0.6) -> tuple[float, float] | None:
+    def nearest_free(self, x: float, y: float, radius: float = 0.6,
+                     within: np.ndarray | None = None) -> tuple[float, float] | None:
+        """The free cell nearest (x, y) within `radius`; only among `within`'s cells (e.g. those
+        reachable from the robot) when given."""
         ci, cj = self.cell_of(x, y)
         r = int(radius / self.cell)
         best, best_d = None, math.inf
         for i in range(ci - r, ci + r + 1):
             for j in range(cj - r, cj + r + 1):
-                if self.inside(i, j) and not self.blocked[i, j]:
+                if self.inside(i, j) and not self.blocked[i, j] and (within is None or within[i, j]):
                     d = (i - ci) ** 2 + (j - cj) ** 2
                     if d < best_d:
                         best, best_d = (i, j), d

@@ -97,4 +97,4 @@ class People:
     handed: dict[str, str] = field(default_factory=dict)  # object -> person it was handed to
     follower: str | None = None
     trail: list[Point2] = field(default_factory=list)
-    led_from: Point2 | None = None  # where the robot stood when the follower began to follow
+    led_from: Point2 | None = None  # where the follower stood when they began to follow

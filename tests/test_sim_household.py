@@ -132,3 +132,20 @@ def test_a_person_guided_somewhere_stays_there_through_the_next_task(robot, tmp_
     assert robot.sim.people.follower is None
     assert session.command(interaction.next_command() or "").outcome == "success"
     assert robot.world_facts().people["grandmother"] == "bedroom"
+
+
+def test_a_room_is_reached_even_when_the_spot_nearest_its_centre_is_walled_off(robot, tmp_path):
+    # the living room's centre is under the coffee table; the free spot nearest it is a pocket
+    # between the table, the chair and grandma: the goal is the nearest spot the robot can reach
+    from engine.scenario import Answer, Say
+
+    world = {"base": "default", "people": {
+        "grandmother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0},
+        "son": {"room": "bedroom", "position": [2.9, 6.5], "yaw": -90}}}
+    interaction = ScriptedInteraction([Say("Lead the boy to the living room"), Answer("yes")])
+    session = Session(robot, cases_dir=tmp_path / "cases", world=world, interaction=interaction,
+                      context=Context(user="grandmother", location="living_room", time="19:30"))
+    done = session.command(interaction.next_command() or "")
+    assert done.outcome == "success", done.reason
+    assert robot.world_facts().people["son"] == "living_room"
+    assert robot.sim.people.follower is None  # arrived: he stays
