@@ -40,7 +40,7 @@ objects:
   - {id: book, kind: book, state: box, shape: box, on: coffee_table, position: [2.6, 2.5], size: [0.03, 0.08, 0.1], mass: 0.4, color: [0.95, 0.75, 0.10]}
   # the chair stands clear of every door's swing (tests/test_sim_world.py): at [3.6, 3.4] it stopped the
   # bedroom door opening into the living room, trapping whoever closed it from the bedroom
-  - {id: chair, kind: chair, state: box, shape: box, room: living_room, position: [1.5, 1.0], size: [0.2, 0.2, 0.23], mass: 3.0, color: [0.60, 0.40, 0.25]}
+  - {id: chair, kind: chair, state: box, shape: box, room: living_room, position: [3.6, 3.0], size: [0.2, 0.2, 0.23], mass: 3.0, color: [0.60, 0.40, 0.25]}
 
 people:
   father: {room: bedroom, position: [3.75, 6.7], yaw: -90}
