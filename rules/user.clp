@@ -139,11 +139,13 @@
     (why (str-cat ?u " said yes to vacuuming the " (spaced ?room) " late before"))
     (key ?room) (priority 20))))
 
+;;; A child's yes lets the robot vacuum this once; it is no standing consent for the household.
 (defrule learn-consent-to-vacuum-late
   (outcome (success TRUE))
   (answer (question ?id) (topic "late-night") (polarity "yes"))
   (question (id ?id) (topic "late-night") (obj ?room&~""))
   (context (user ?u))
+  (age-group (user ?u) (group ?g&~"child"))
   (not (preference (user ?u) (key ?k&:(eq ?k (str-cat "consent:late-vacuuming:" ?room))) (value "yes")))
   (not (decision (rule "learn-consent-to-vacuum-late")))
   =>

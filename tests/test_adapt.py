@@ -423,10 +423,11 @@ def test_a_yes_to_vacuuming_late_is_a_standing_consent_for_that_room(users: User
         late, vacuum_case(), default_world()))
 
 
-@pytest.mark.parametrize("answer, success", [("no", True), ("yes", False)])
-def test_no_consent_is_learned_from_a_no_or_a_failed_run(users: UserStore, answer: str,
-                                                         success: bool) -> None:
-    late = Query("vacuum the living room", "Vacuuming", context=Context(user="father", time="23:40"))
+@pytest.mark.parametrize("answer, success, user", [("no", True, "father"), ("yes", False, "father"),
+                                                   ("yes", True, "daughter")])
+def test_no_consent_is_learned_from_a_no_a_failed_run_or_a_child(users: UserStore, answer: str,
+                                                                  success: bool, user: str) -> None:
+    late = Query("vacuum the living room", "Vacuuming", context=Context(user=user, time="23:40"))
     models = CognitiveModels(users=users)
     ask = only(models.start(late, vacuum_case(), default_world()), "ask-before-vacuuming-late")
     models.answered(ask, answer)
