@@ -114,11 +114,52 @@
     (text "The door is stuck and will not move; someone may need to free it. Shall I try it once more?"))
   (retry-offer (kind "lost") (text "I no longer hold it. Shall I look for it and try again?"))
   (retry-offer (kind "slipped") (text "It slipped out of my gripper. Shall I try to grasp it again?"))
-  (retry-offer (kind "missed") (text "My gripper did not close on it. Shall I try again?")))
+  (retry-offer (kind "missed") (text "Shall I try to take it again?")))
+
+;;; What the robot was doing when it failed, as people say it ("I could not grasp the coke"),
+;;; not the atomic action's name: per sub-task type a verb, and whether it acts on the plan's
+;;; object, the sub-task's place, or nothing.
+(deftemplate subtask-says (slot name) (slot verb) (slot on (default "obj")))   ; obj | target | none
+(deffacts subtask-phrases
+  (subtask-says (name "Find_object") (verb "find"))
+  (subtask-says (name "Move_to_location") (verb "get to") (on "target"))
+  (subtask-says (name "Grasp_object") (verb "grasp"))
+  (subtask-says (name "Throw_object") (verb "throw away"))
+  (subtask-says (name "Open_door") (verb "move") (on "target"))
+  (subtask-says (name "Handover_object") (verb "hand over"))
+  (subtask-says (name "Wait") (verb "wait") (on "none"))
+  (subtask-says (name "Get_command") (verb "get an answer from you") (on "none"))
+  (subtask-says (name "Push_object") (verb "push"))
+  (subtask-says (name "Pull_object") (verb "pull"))
+  (subtask-says (name "Clean_area") (verb "vacuum") (on "target"))
+  (subtask-says (name "Pour_liquid") (verb "water") (on "target"))
+  (subtask-says (name "Place_object") (verb "put down")))
+
+;;; "coke" -> "the coke", "door:kitchen" -> "the kitchen door", "user" -> "you", "" -> "it".
+(deffunction said-as (?x)
+  (bind ?x (str-cat ?x))
+  (if (eq ?x "") then (return "it"))
+  (if (eq ?x "user") then (return "you"))
+  (if (eq (str-index "door:" ?x) 1)
+   then (return (str-cat "the " (spaced (sub-string 6 (str-length ?x) ?x)) " door")))
+  (str-cat "the " (spaced ?x)))
+
+(deffunction doing-phrase (?sn ?a ?target ?obj)
+  (if (not (any-factp ((?p subtask-says)) (eq ?p:name ?sn)))
+   then (return (str-cat "complete " ?a " in " ?sn)))
+  (bind ?p (nth$ 1 (find-fact ((?p subtask-says)) (eq ?p:name ?sn))))
+  (bind ?on (fact-slot-value ?p on))
+  (bind ?what (if (eq ?on "none") then ""
+               else (if (and (eq ?on "obj") (neq ?obj "") (neq ?sn "Find_object")) then ?obj
+               else (if (and (eq ?sn "Find_object") (neq ?obj "") (neq ?target "user")) then ?obj
+               else ?target))))
+  (if (eq ?on "none") then (fact-slot-value ?p verb)
+   else (str-cat (fact-slot-value ?p verb) " " (said-as ?what))))
 
 (defrule ask-to-retry-when-recovery-exhausted
   (declare (salience 10))
-  (failure (n ?n) (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r) (kind ?fk))
+  (failure (n ?n) (subtask ?st) (subtask-name ?sn) (action ?a) (reason ?r) (kind ?fk)
+    (target ?tg) (obj ?ob))
   (not (repairing (n ?n)))
   (not (decision (rule "ask-to-retry-when-recovery-exhausted") (key ?st ?a)))
   =>
@@ -126,7 +167,7 @@
   (bind ?offer (if (any-factp ((?o retry-offer)) (eq ?o:kind ?fk))
                 then (fact-slot-value (nth$ 1 (find-fact ((?o retry-offer)) (eq ?o:kind ?fk))) text)
                 else "Try again?"))
-  (bind ?text (str-cat "I could not complete " ?a " in " ?sn
+  (bind ?text (str-cat "I could not " (doing-phrase ?sn ?a ?tg ?ob)
                        (if (eq ?r "") then "" else (str-cat " (" ?r ")")) ". " ?offer))
   (assert (question (id ?id) (topic "retry") (text ?text) (subtask ?st) (action ?a)
     (options "yes" "no")))

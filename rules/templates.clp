@@ -173,7 +173,7 @@
 ;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
 (deffunction forget-run ()
   (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
-                       retry-offer initial-fact))
+                       retry-offer subtask-says initial-fact))
   (progn$ (?f (get-fact-list))
     (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
 

@@ -339,7 +339,9 @@ def test_exhausted_recovery_asks_to_retry_once(models: CognitiveModels) -> None:
     models.start(coke_query(), case, default_world())
     nav = sub(case, 5).actions[1]
     ask = only(models.exhausted(sub(case, 5), nav, "blocked"), "ask-to-retry-when-recovery-exhausted")
-    assert ask.topic == "retry" and "Navigation" in ask.text and "blocked" in ask.text
+    # what the robot was doing, as people say it, not the action's name (Navigation)
+    assert ask.topic == "retry" and ask.text.startswith("I could not get to you (blocked).")
+    assert "Navigation" not in ask.text and "Move_to_location" not in ask.text
     assert models.answered(ask, "yes, try again") == []  # the manager grants the retry
     assert models.exhausted(sub(case, 5), nav, "blocked") == []  # the manager ends it: failed
 
