@@ -18,7 +18,7 @@ from engine.casebase.store import open_user_casebase
 from engine.clock import now_hhmm, now_iso
 from engine.decisions import Adaptation, Ask
 from engine.errors import IdroError
-from engine.execute.interaction import Interaction
+from engine.execute.interaction import Interaction, ask_until_clear
 from engine.execute.manager import TaskManager
 from engine.retain.teach import TEACH_PREFIX, teach_dialogue
 from engine.retrieve.features import FeatureModel
@@ -266,19 +266,13 @@ class Session:
 
     def _clarify(self, ask: Clarification) -> str | ev.Done:
         """Ask `ask` until an answer names a person or an offered door (or give up, saying why)."""
-        for attempt in range(MAX_UNCLEAR_ANSWERS):
-            text = ask.text if attempt == 0 else f"Sorry, I did not understand. {ask.text}"
-            question = ev.Question(ask.id if attempt == 0 else f"{ask.id}#{attempt + 1}", text,
-                                   "interaction", ask.rule, ask.options)
-            self.emit(question)
-            answer = self.interaction.ask(question)
-            if answer is None:
-                return ev.Done("aborted", f"the robot asked {ask.text!r} and got no answer")
-            self.emit(ev.Said(answer, self.context.user))
-            value = reading(ask, answer, self.lexicon)
-            if value is not None:
-                return value
-        return ev.Done("refused", ask.refusal)
+        got = ask_until_clear(self.interaction, self.emit,
+                              ev.Question(ask.id, ask.text, "interaction", ask.rule, ask.options),
+                              lambda answer: reading(ask, answer, self.lexicon),
+                              MAX_UNCLEAR_ANSWERS, user=self.context.user)
+        if got is None:
+            return ev.Done("aborted", f"the robot asked {ask.text!r} and got no answer")
+        return got[1] if got[1] is not None else ev.Done("refused", ask.refusal)
 
     def _run_case(self, case: Case, query: Query, distance: float, world: WorldFacts,
                   *, taught: bool = False) -> ev.Done:

@@ -120,17 +120,27 @@ def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 
 def _drive_rest(sim: Sim, obj: str, start: np.ndarray, distance: float, sign: float) -> None:
-    """Drive the base along its heading for what the object has not moved yet."""
+    """Drive the base along its heading for what the object has not moved yet (the measured
+    displacement decides, so a drive cut short is no failure here)."""
     rest = distance - float(np.linalg.norm((sim.obj_pos(obj) - start)[:2]))
-    if rest <= 0.02:
-        return
+    if rest > 0.02:
+        drive_straight(sim, sign * rest, only_if_free=False)
+
+
+def drive_straight(sim: Sim, distance: float, *, only_if_free: bool = True) -> bool:
+    """Drive the base `distance` m along its heading (negative: back), still facing the same
+    way; with `only_if_free`, only if the spot it ends at is free. False when it did not get
+    there (or did not go)."""
     x, y, yaw = sim.base_pose()
-    goal = (x + sign * rest * math.cos(yaw), y + sign * rest * math.sin(yaw))
+    goal = (x + distance * math.cos(yaw), y + distance * math.sin(yaw))
+    if only_if_free and not sim.grid().free(*goal):
+        return False
     try:
         sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
                   speed=0.25)
     except ActionFailed:
-        pass  # the measured displacement decides
+        return False
+    return True
 
 
 def _moved(sim: Sim, obj: str, start: np.ndarray, distance: float) -> dict[str, Any]:

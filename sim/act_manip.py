@@ -8,7 +8,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
-from sim.act_household import approach_push, plan_push
+from sim.act_household import approach_push, drive_straight, plan_push
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.perception import surface_below
 from sim.reach import MAX_OPEN, TOP_REACH, extent_along, half_width, held_object, reach, solve_at, stow
@@ -66,9 +66,7 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     top = kind in ("place", "hand") and sim.arm.grip == "top"
     if top:  # what a top grasp took is set down and handed over hanging, as it was taken
         point = (point[0], point[1], point[2] + _hang(sim, sim.arm.holding or ""))
-        yaw, goal = solve_at(sim, point, pitch=arm.TOP)
-        _, pre = solve_at(sim, (point[0], point[1], point[2] + TOP_CLEARANCE), pitch=arm.TOP)
-        _roll_as_held(sim, goal, pre)
+        yaw, goal, pre = _from_above(sim, point, sim.q("wrist_roll"))
     else:
         yaw, goal = solve_at(sim, point)
         # the pre-grasp pose stands clear of the object's near face, however deep it lies (a book
@@ -125,11 +123,20 @@ def _roll_for(yaw: float, closing: float) -> float:
     return -d  # the roll axis points down: a positive roll turns the fingers clockwise from above
 
 
+def _from_above(sim: Sim, point, roll: float | None = None) -> tuple[float, dict, dict]:
+    """(yaw, goal, pre): the gripper pointing down at `point`, and hovering TOP_CLEARANCE over
+    it; the wrist rolled to `roll` (None: to close across the base's lateral)."""
+    yaw, goal = solve_at(sim, point, pitch=arm.TOP)
+    _, pre = solve_at(sim, (point[0], point[1], point[2] + TOP_CLEARANCE), pitch=arm.TOP)
+    if roll is not None:
+        goal["wrist_roll"] = pre["wrist_roll"] = roll
+    return yaw, goal, pre
+
+
 def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
     o = sim.objects[obj]
     grasp_at = (float(point[0]), float(point[1]), float(point[2]) + o.half_height - TOP_DEPTH)
-    yaw, goal = solve_at(sim, grasp_at, pitch=arm.TOP)
-    _, pre = solve_at(sim, (grasp_at[0], grasp_at[1], grasp_at[2] + TOP_CLEARANCE), pitch=arm.TOP)
+    yaw, goal, pre = _from_above(sim, grasp_at)
     roll = _roll_for(yaw, _narrow_axis(sim, obj))
     goal["wrist_roll"] = pre["wrist_roll"] = roll
     sim.arm.plan = ArmPlan("grasp", yaw, pre, goal, grasp_at, sim.base_pose()[:2], "top")
@@ -202,7 +209,7 @@ def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if obj and sim.arm.grip == "side" and not sim.arm_stowed():
         _, _, yaw = sim.base_pose()
         if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH and _near_furniture(sim):
-            backed = _drive_straight(sim, -CLEAR_OF_FURNITURE)
+            backed = drive_straight(sim, -CLEAR_OF_FURNITURE)
     stow(sim)
     out: dict[str, Any] = {"stowed": True, "holding": sim.arm.holding}
     if backed:
@@ -472,21 +479,7 @@ def _step_closer(sim: Sim, px: float, py: float) -> None:
     x, y, _ = sim.base_pose()
     excess = math.hypot(px - x, py - y) - (TOP_REACH - 0.03)
     if excess > 0:
-        _drive_straight(sim, excess)
-
-
-def _drive_straight(sim: Sim, distance: float) -> bool:
-    """Drive the base `distance` m along its heading (negative: back), facing the same way, if
-    the spot it ends at is free; False when it did not go."""
-    x, y, yaw = sim.base_pose()
-    goal = (x + distance * math.cos(yaw), y + distance * math.sin(yaw))
-    if not sim.grid().free(*goal):
-        return False
-    try:
-        sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False, speed=0.25)
-    except ActionFailed:
-        return False
-    return True
+        drive_straight(sim, excess)
 
 
 def _back_off(sim: Sim, back: float, rise: float, speed: float, up: bool = False) -> None:

@@ -23,6 +23,7 @@ from engine.understand.command import conjunction, understand
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context
 from engine.understand.referents import DOOR, pending, reading, referents
+from tests.simsteps import run_scenario
 
 REPO = Path(__file__).resolve().parent.parent
 LEX = Lexicon.load()
@@ -274,22 +275,6 @@ def test_the_chosen_door_is_the_one_the_command_acts_on() -> None:
 
 # ---- whole runs in the sim ---------------------------------------------------------------------
 
-def _run_scenario(robot, tmp_path: Path, name: str, turns=None):
-    from engine.scenario import ScriptedInteraction, load_scenario
-    from engine.session import Session
-
-    scenario = load_scenario(REPO / "scenarios" / f"{name}.yaml")
-    interaction = ScriptedInteraction(scenario.turns if turns is None else turns)
-    session = Session(robot, cases_dir=tmp_path / "cases", context=scenario.context,
-                      interaction=interaction, world=scenario.world, faults=scenario.faults)
-    events: list[ev.Event] = []
-    session.subscribe(events.append)
-    dones = []
-    while (text := interaction.next_command()) is not None:
-        dones.append(session.command(text))
-    return dones, events
-
-
 def _handed(events: list[ev.Event]) -> list[str]:
     """The object of each sub-task in which a HandOver completed, in order."""
     current, out = "", []
@@ -303,7 +288,7 @@ def _handed(events: list[ev.Event]) -> list[str]:
 
 @pytest.mark.sim
 def test_bring_me_a_coke_and_a_cup_brings_both_in_turn(robot, tmp_path) -> None:
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_two_things")
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_two_things")
     assert [d.outcome for d in dones] == ["success"], dones
     said = [e.text for e in events if isinstance(e, ev.Reply)]
     assert "Two things: I will bring the coke first, then the cup." in said
@@ -313,7 +298,7 @@ def test_bring_me_a_coke_and_a_cup_brings_both_in_turn(robot, tmp_path) -> None:
 
 @pytest.mark.sim
 def test_her_is_the_person_named_before(robot, tmp_path) -> None:
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_pronoun")
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_pronoun")
     assert [d.outcome for d in dones] == ["success", "success"], dones
     assert not any(isinstance(e, ev.Question) for e in events)
     last = [e for e in events if isinstance(e, ev.Understood)][-1]
@@ -329,7 +314,7 @@ def test_her_is_the_person_named_before(robot, tmp_path) -> None:
 
 @pytest.mark.sim
 def test_her_with_nobody_named_asks_who_and_brings_it_to_her(robot, tmp_path) -> None:
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_pronoun_unnamed")
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_pronoun_unnamed")
     assert [d.outcome for d in dones] == ["success"], dones
     asked = [e.text for e in events if isinstance(e, ev.Question)]
     assert asked == ["Who is 'her'? Say a name, e.g. 'grandma'."]
@@ -343,7 +328,7 @@ def test_her_unanswered_is_never_delivered_to_the_speaker(robot, tmp_path, answe
     from engine.scenario import Answer, Say
 
     turns = [Say("Bring her the book"), *(Answer(a) for a in answers)]
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_pronoun_unnamed", turns)
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_pronoun_unnamed", turns)
     assert [d.outcome for d in dones] == [outcome]
     assert "\n" not in dones[0].reason and "her" in dones[0].reason
     if outcome == "refused":
@@ -353,7 +338,7 @@ def test_her_unanswered_is_never_delivered_to_the_speaker(robot, tmp_path, answe
 
 @pytest.mark.sim
 def test_close_the_door_in_the_living_room_asks_which_and_closes_that_one(robot, tmp_path) -> None:
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_door")
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_door")
     assert [d.outcome for d in dones] == ["success"], dones
     asked = [e.text for e in events if isinstance(e, ev.Question)]
     assert asked == ["Which door: the bedroom door or the kitchen door?"]
@@ -379,7 +364,7 @@ def test_one_door_however_named_is_one_command(said: str) -> None:
 
 @pytest.mark.sim
 def test_two_doors_are_closed_in_turn_and_a_door_opened_again_on_the_way_is_said(robot, tmp_path) -> None:
-    dones, events = _run_scenario(robot, tmp_path, "ambiguous_two_doors")
+    dones, events = run_scenario(robot, tmp_path, "ambiguous_two_doors")
     assert [d.outcome for d in dones] == ["success"], dones
     targets = [e.query.get("Target") for e in events if isinstance(e, ev.Understood)]
     assert targets == ["kitchen", "bedroom"]

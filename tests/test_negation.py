@@ -6,24 +6,14 @@ from pathlib import Path
 import pytest
 
 from engine import events as ev
+from tests.simsteps import run_scenario
 
 REPO = Path(__file__).resolve().parent.parent
 
 
 def _run(robot, tmp_path: Path, turns):
-    from engine.scenario import ScriptedInteraction, load_scenario
-    from engine.session import Session
-
-    scenario = load_scenario(REPO / "scenarios" / "fig7_bring_coke.yaml")
-    interaction = ScriptedInteraction(turns)
-    session = Session(robot, cases_dir=tmp_path / "cases", context=scenario.context,
-                      interaction=interaction, world=scenario.world)
-    events: list[ev.Event] = []
-    session.subscribe(events.append)
-    dones = []
-    while (text := interaction.next_command()) is not None:
-        dones.append(session.command(text))
-    return dones, events
+    """`turns` in the Fig. 7 setting (the son in the bedroom at 01:00)."""
+    return run_scenario(robot, tmp_path, "fig7_bring_coke", turns)
 
 
 @pytest.mark.sim

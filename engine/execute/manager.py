@@ -14,7 +14,7 @@ from typing import Any
 
 from engine import events as ev
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
-from engine.execute.interaction import Interaction
+from engine.execute.interaction import Interaction, ask_until_clear
 from engine.reuse.plan import Plan, PlanAction, PlanSubtask
 from engine.robot import ActionRequest, Outcome, Robot
 from engine.rtdl.model import AtomicAction
@@ -259,24 +259,21 @@ class TaskManager:
             self.emit(ev.Reply(act.value))
             return Outcome(True)
         text = act.value or "What should I do?"
-        for attempt in range(1, UNCLEAR_CONFIRMATIONS + 2):
-            asked = text if attempt == 1 else f"Sorry, I did not understand. {text}"
-            q = ev.Question(f"action-{act.name}-{act.id}" + (f"#{attempt}" if attempt > 1 else ""),
-                            asked, "interaction", act.name)
-            self.emit(q)
-            answer = self.interaction.ask(q)
-            if answer is None:
-                raise Stop("aborted", f"the robot asked {text!r} and got no answer")
-            self.emit(ev.Said(answer, user="user"))
-            if act.name != "AskUserConfirmation":
-                return Outcome(True, "", {"answer": answer})
-            yes = self.interpret_yes(answer)
-            if yes is False:
-                return Outcome(False, "the user declined", {"answer": answer})
-            if yes:
-                return Outcome(True, "", {"answer": answer})
-            # unclear ("not sure", "what?"): a confirmation is asked again, never taken as a yes
-        return Outcome(False, "no clear answer", {"answer": answer})
+        confirm = act.name == "AskUserConfirmation"
+        # a confirmation answered unclearly ("not sure", "what?") is asked again, never taken as
+        # a yes; any other answer is what it is
+        got = ask_until_clear(self.interaction, self.emit,
+                              ev.Question(f"action-{act.name}-{act.id}", text, "interaction", act.name),
+                              self.interpret_yes if confirm else (lambda a: a),
+                              UNCLEAR_CONFIRMATIONS + 1 if confirm else 1)
+        if got is None:
+            raise Stop("aborted", f"the robot asked {text!r} and got no answer")
+        answer, reading = got
+        if reading is None:
+            return Outcome(False, "no clear answer", {"answer": answer})
+        if reading is False:
+            return Outcome(False, "the user declined", {"answer": answer})
+        return Outcome(True, "", {"answer": answer})
 
     def _is_robot_action(self, name: str) -> bool:
         spec = self.taxonomy.actions.get(name)
