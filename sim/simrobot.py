@@ -95,6 +95,10 @@ class SimRobot:
             raise value
         return value
 
+    def inspect(self, fn: Callable[[Sim], Any]) -> Any:
+        """`fn(sim)` on the sim thread, between actions: how benchmarks read the ground truth."""
+        return self._call(lambda: fn(self.sim))
+
     @property
     def sim(self) -> Sim:
         if self._sim is None:
