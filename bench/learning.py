@@ -10,10 +10,12 @@ demonstration) runs in order on one session and one fresh copy of the shipped ca
 world reset between commands. Four variants on the same sequence, side by side on the sweep
 runner: the full system, no retain, no preference learning, and the nearest case replayed
 without the cognitive models. Per block of ten: successes, questions, demonstrations, case-base
-size, the chosen case's distance. --write-docs writes the table and docs/learning_curve.png into
+size, the chosen case's distance, near-copies. --write-docs writes the table and docs/learning_curve.png into
 docs/benchmarks.md. Targets: questions + demonstrations per command over commands 51-100 at most
 half of those over 1-50, with no fewer successes; each ablation worse than the full system on
-successes or on questions + demonstrations; at most 25 new cases (exit 0, else 1).
+successes or on questions + demonstrations; at most 25 new cases and no near-copies (two cases
+of a task closer than rules/retain.yaml's near_copy, as `idro cases stats` counts them) after
+the sequence (exit 0, else 1).
 The sequence and the figures live in idro_tui/sweeps/learning.py.
 """
 from __future__ import annotations

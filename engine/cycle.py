@@ -6,7 +6,8 @@
     reuse    the case with the query's roles bound in (engine/reuse/roles.py) -> a working plan
              and the cognitive models' first decisions (CLIPS)
     execute  the Robot Task Manager runs the plan on the robot (engine/execute/manager.py)
-    retain   the performed case, stored when it is novel (engine/retain/novelty.py)
+    retain   the performed case, stored when no case of its task holds its plan, under an id
+             its roles give it (engine/retain/novelty.py, ids.py)
 
 The session, `idro retrieve` and the planning benchmark all call these, so the same command
 in the same context gives the same query, distance and explanation everywhere.
@@ -21,13 +22,12 @@ from engine.casebase.store import StoredMeanwhile
 from engine.clock import now_iso
 from engine.decisions import Adaptation, Decision, Refuse
 from engine.errors import IdroError, StorageError
+from engine.retain import ids
 from engine.retain.novelty import (
     Novelty,
     novelty,
+    open_roles_filled,
     performed_case,
-    preferences_learned,
-    preferred_state,
-    readable_id,
     record_use,
     retain,
 )
@@ -142,32 +142,22 @@ def execute(manager: Any, reused: Reuse, query: Query) -> Any:
 def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
          casebase: Any, retriever: Any, feature_model: Any, household: Iterable[str],
          verbs: Mapping[str, str], asked: int = 0, repairs: int = 0) -> tuple[Case, Novelty, Any]:
-    """Retain: a performed case that adds something the base could not reproduce is stored under
-    a readable id; one the same as a stored case (task, roles, steps) updates that case, its use
-    recorded in the provenance (the paper's Task Case Update). Returns the case kept or updated,
-    its novelty and its file."""
+    """Retain: the plan as performed, when no case of its task holds the same roles and steps,
+    is stored under an id its roles give it (engine/retain/ids.py); the same plan updates the
+    case that holds it, its use recorded in the provenance (the paper's Task Case Update).
+    Returns the case kept or updated, its novelty and its file. `asked` and `repairs` are
+    no longer part of the verdict: a difference a question or a repair made is a new case."""
     household = tuple(household)
-    adaptations = list(adaptations)
     records = [(a.model, a.rule, a.change) for a in adaptations]
     done = replace(query, obj=plan.obj or query.obj, state=plan.state, container=plan.container)
     performed = performed_case(reused.case, plan.to_subtasks(), done, records, "performed")
-    # Novel or not is judged without a state the user's preference supplies (the case and the
-    # preference reproduce it); a case that is novel anyway is stored as it was done.
-    judged, base = performed, reused.case
-    preferred = plan.state != base.object_state and preferred_state(
-        adaptations, plan.obj, base.object_state, plan.state)
-    if preferred:
-        judged = performed_case(base, plan.to_subtasks(), replace(
-            done, state=base.object_state, container=base.container), records, "performed")
-    # Automatic: no role rebound, no repair (what a repair did answers this run's world, which
-    # retrieval does not see), and every question asked is one a preference learned in this run
-    # answers next time; retrieving the case again then reproduces the run.
-    automatic = not reused.bindings and not repairs and asked <= preferences_learned(adaptations)
-    nov = novelty(judged, retriever, casebase.cases, feature_model, household,
-                  reused=reused.case.id, automatic=automatic)
+    nov = novelty(performed, retriever, casebase.cases, feature_model, household, reused=reused.case.id)
+    speaker = query.context.user
     if nov.novel:
-        performed = replace(performed, id=casebase.new_id(
-            readable_id(performed, query.context.user, verbs, household)))
+        cases = casebase.cases
+        base = ids.readable_id(performed, speaker, household, Lexicon.load().data, verbs)
+        performed = replace(performed, id=ids.unique_id(
+            performed, base, lambda cid: casebase.new_id(cid) != cid, cases.get, speaker, household))
         try:
             path = retain(casebase, retriever, performed, nov)
         except StoredMeanwhile as same:  # another run stored this very case: update it instead
@@ -180,11 +170,7 @@ def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptati
     c = query.context
     use = Use(when=now_iso(), user=c.user, location=c.location,
               time=c.time, outcome="success", command=query.text[:120])
-    stored = casebase.get(nov.nearest)
-    if stored.id == reused.case.id and automatic:  # the case as it is done: typed grasp, state seen
-        stored = replace(stored, subtasks=performed.subtasks, object_state=stored.object_state
-                         or performed.object_state, container=stored.container or performed.container)
-    updated = record_use(stored, use)
+    updated = record_use(open_roles_filled(casebase.get(nov.nearest), performed), use)
     try:
         return updated, nov, casebase.update(updated)
     except StorageError as exc:

@@ -332,6 +332,16 @@ def _print_stats(stats: Any, cb: CaseBase) -> None:
         for c in stats.closest():
             close.add_row(markup(c.id), markup(c.nearest or ""), f"{c.distance:.3f}")
         console.print(close)
+    if stats.near_copies:
+        nc = Table(title=f"near-copies: {len(stats.near_copies)} pairs of a task closer than "
+                   f"{stats.near_copy:g}", title_justify="left")
+        for col in ("case", "near-copy", "distance"):
+            nc.add_column(col, justify="right" if col == "distance" else "left")
+        for p in stats.near_copies:
+            nc.add_row(markup(p.a), markup(p.b), f"{p.distance:.3f}")
+        console.print(nc)
+    else:
+        console.print(f"near-copies: none (no two cases of a task closer than {stats.near_copy:g})")
     alone = stats.alone()
     if alone:
         console.print("alone in their task category: " + markup(", ".join(alone)))

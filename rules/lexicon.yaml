@@ -50,6 +50,7 @@ prepositions:
 #               with several doors is the one in that state when only one is (close an open door)
 tasks:
   Carrying:
+    id_template: "bring [{state} of] {object} [to {person}]"
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
             bring over, get me, fetch me]
     frames: [i'd like, id like, i would like, i want, i need, can i have, could i have, may i have,
@@ -58,18 +59,21 @@ tasks:
     target: source
     in_means: target
   Throwing:
+    id_template: "throw [{state} of] {object} [into {destination}]"
     verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck,
             chuck out, toss out, dump]
     needs: object
     target: source
     in_means: destination
   Vacuuming:
+    id_template: "vacuum {place}"
     verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep, hoover up, vacuum up,
             do the floor, do the vacuuming, do the hoovering, run the vacuum]
     needs: none
     target: source
     in_means: target
   OpeningDoor:
+    id_template: "open {place} door"
     verbs: [open]
     needs: none
     target: source
@@ -77,6 +81,7 @@ tasks:
     destination_template: "door:{room}"
     door_state: closed
   ClosingDoor:
+    id_template: "close {place} door"
     verbs: [close, shut]
     needs: none
     target: source
@@ -84,27 +89,32 @@ tasks:
     destination_template: "door:{room}"
     door_state: open
   Guiding:
+    id_template: "guide {person} [to {place}]"
     verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
             show me the way, show me to, walk me, lead me, help me get to, help me to]
     needs: none
     target: destination
     in_means: destination
   Pushing:
+    id_template: "push [{state} of] {object} [to {destination}]"
     verbs: [push, shove, push away, nudge, slide]
     needs: object
     target: source
     in_means: destination
   Pulling:
+    id_template: "pull [{state} of] {object} closer"
     verbs: [pull, drag, pull over, draw, pull closer, bring closer]
     needs: object
     target: source
     in_means: destination
   PuttingAway:
+    id_template: "put {object} away [on {destination}] [in {place}]"
     verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow]
     needs: object
     target: destination
     in_means: destination
   Searching:
+    id_template: "find [{state} of] {object}"
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
             where did i leave, where did i put, have you seen, can you see, spot, track down]
     needs: object_or_person

@@ -8,4 +8,4 @@ world: {base: default, people: {son: {room: bedroom, position: [2.9, 6.5], yaw: 
 turns:
   - say: Bring me a coke
   - answer: A can of coke is also O.K.
-expect: {outcome: success, asks: 1, retained: false}   # the glass case is updated: the can is the son's preference
+expect: {outcome: success, asks: 1, retained: true}   # a new case: a can of coke for the son (step 20)

@@ -19,6 +19,7 @@ from engine.rtdl.model import Case
 ORIGINS = {"hand-written": "hand-written", "derived": "retained", "taught": "taught"}
 BIN = 0.1  # width of the nearest-neighbour histogram's bins
 CLOSEST = 5  # the closest pairs listed: the near-duplicates, if any
+NEIGHBOURS = 6  # the nearest cases of its task each case is compared with for near-copies
 
 
 class _Match(Protocol):
@@ -64,10 +65,20 @@ class Day:
 
 
 @dataclass(frozen=True)
+class NearCopy:
+    """Two cases of one task that retrieval hardly tells apart (rules/retain.yaml near_copy)."""
+    a: str
+    b: str
+    distance: float
+
+
+@dataclass(frozen=True)
 class Stats:
     cases: tuple[CaseStat, ...]  # by id
     growth: tuple[Day, ...]  # the days cases were added or used, oldest first
     dated: int  # cases with a creation date (the rest were there from the start)
+    near_copies: tuple[NearCopy, ...] = ()  # nearest first
+    near_copy: float = 0.0  # the distance below which two cases of a task are near-copies
 
     def by_category(self) -> dict[str, Counter[str]]:
         """Per task category: its cases per origin, plus `updated` and `uses`."""
@@ -143,32 +154,49 @@ class Stats:
                                  "histogram": [{"from": a, "to": b, "cases": n}
                                                for a, b, n in self.histogram()],
                                  "alone": self.alone()},
+            "near_copies": {"below": self.near_copy, "count": len(self.near_copies),
+                            "pairs": [vars(p) for p in self.near_copies]},
             "uses": {"total": sum(c.uses for c in self.cases), "histogram": self.uses_histogram()},
             "per_case": [vars(c) | {"updated": c.updated} for c in self.cases],
         }
 
 
-def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValues) -> Stats:
-    """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases)."""
+def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValues,
+               near_copy: float | None = None) -> Stats:
+    """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases).
+    `near_copy`: the distance below which two cases of a task are near-copies (default:
+    rules/retain.yaml's)."""
+    if near_copy is None:
+        from engine.retain.ids import retain_rules  # the one place the threshold is read
+
+        near_copy = float(retain_rules()["near_copy"])
     rows = []
+    pairs: dict[frozenset[str], NearCopy] = {}
     for cid in sorted(cases):
         case = cases[cid]
         prov = case.provenance
-        nearest, distance = _nearest(case, retriever, values, cases)
+        near = _neighbours(case, retriever, values, cases)
+        nearest, distance = near[0] if near else (None, None)
         rows.append(CaseStat(cid, case.task_category, ORIGINS.get(prov.source, prov.source),
                              prov.created or "", prov.use_count, nearest, distance))
-    return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows))
+        for other, d in near:
+            key = frozenset((cid, other))
+            if d < near_copy and (key not in pairs or d < pairs[key].distance):
+                a, b = sorted(key)
+                pairs[key] = NearCopy(a, b, d)
+    copies = tuple(sorted(pairs.values(), key=lambda p: (p.distance, p.a, p.b)))
+    return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows),
+                 copies, near_copy)
 
 
-def _nearest(case: Case, retriever: Retrieval, values: CaseValues,
-             cases: Mapping[str, Case]) -> tuple[str | None, float | None]:
-    """The nearest other case of the case's task category, as retrieval would rank it for a
-    command with the case's own features (itself, at distance 0, is passed over)."""
+def _neighbours(case: Case, retriever: Retrieval, values: CaseValues,
+                cases: Mapping[str, Case]) -> list[tuple[str, float]]:
+    """The nearest other cases of the case's task category, nearest first, as retrieval would
+    rank them for a command with the case's own features (itself, at distance 0, is passed over)."""
     query = {k: str(v) for k, v in values.case_values(case).items()}
-    for m in retriever.retrieve(query, k=min(len(cases), 3), same=("TaskCategory",)):
-        if m.case_id != case.id and m.case_id in cases:
-            return m.case_id, float(m.distance)
-    return None, None
+    return [(m.case_id, float(m.distance))
+            for m in retriever.retrieve(query, k=min(len(cases), NEIGHBOURS + 1), same=("TaskCategory",))
+            if m.case_id != case.id and m.case_id in cases]
 
 
 def _growth(cases: Iterable[Case]) -> tuple[Day, ...]:

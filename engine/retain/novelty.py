@@ -7,6 +7,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from engine.retain.ids import grasp_of
 from engine.reuse.roles import SPEAKER, case_roles, rebind_value, token_map
 from engine.rtdl.model import (
     AdaptationRecord,
@@ -20,7 +21,7 @@ from engine.rtdl.model import (
 )
 from engine.understand.query import Query
 
-# The nearest cases of the same task looked at (the first that is not the case itself decides).
+# The nearest cases of the task looked at when no case was reused (the first not the case itself).
 CANDIDATES = 2
 # A case lists its latest uses; its use count keeps counting.
 MAX_USES_KEPT = 50
@@ -85,78 +86,104 @@ def structure(case: Case) -> Structure:
 
 
 def shape(case: Case) -> tuple:
-    """What a case does, without ids and without the values the models set every run (a grasp
-    type, a hand-over manner): per sub-task its name, target, object and actions' names."""
-    return tuple((st.name, st.target, st.obj, tuple(a.name for a in st.actions)) for st in case.subtasks)
+    """A case's steps without ids and without the values the models set every run (a hand-over
+    manner) or the grasp (a role of its own, see plan_roles): per sub-task its name, target,
+    object and actions' names."""
+    return tuple((st.name, st.target, st.obj, tuple(_untyped(a.name) for a in st.actions))
+                 for st in case.subtasks)
+
+
+def plan_roles(case: Case, household: Iterable[str]) -> dict[str, str]:
+    """The roles a plan binds: object, state, place, destination, person, and the grasp it
+    takes. The person a case serves as "user" is the one who said it (its Identity): the
+    guest's can of coke is not the son's."""
+    roles = {**case_roles(case, household), "grasp": grasp_of(case)}
+    if roles["person"] == SPEAKER:
+        roles["person"] = case.feature("Identity") or SPEAKER
+    return roles
 
 
 def signature(case: Case, household: Iterable[str]) -> tuple:
-    """Task category, role binding and shape: two cases alike in all three are the same case."""
-    roles = case_roles(case, household)
+    """Task category, roles and steps: two cases alike in all three are the same case."""
+    roles = plan_roles(case, household)
     return (case.task_category, tuple(sorted(roles.items())), shape(case))
 
 
+def _untyped(action: str) -> str:
+    return "Grasp" if action.startswith("Grasp") else action
+
+
 def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_model: Any,
-            household: Iterable[str] = (), *, reused: str | None = None, automatic: bool = False) -> Novelty:
-    """Novel unless the nearest case of its task in its context is the same case (same roles and
-    steps), or the run only took the models' automatic decisions on the case `reused` (no role
-    rebound, nothing asked that a preference does not now answer): the same command in the same
-    context retrieves it again and the run is reproduced. docs/architecture.md."""
+            household: Iterable[str] = (), *, reused: str | None = None) -> Novelty:
+    """Novel unless a stored case of the task -- any, whatever case was retrieved -- holds the
+    same roles (object, state, grasp, person, place, destination) and steps: a difference the
+    adaptation, a repair or a user's preference made is a new case (the paper's step 20); the
+    same plan is one case, its use recorded there. docs/architecture.md."""
     household = tuple(household)
     if not cases:
         return Novelty(True, 1.0, None, "the case base is empty")
     values = {k: str(v) for k, v in feature_model.case_values(performed).items()}
-    near = [m for m in retriever.retrieve(values, k=min(len(cases), CANDIDATES), same=("TaskCategory",))
-            if m.case_id != performed.id and m.case_id in cases]
-    if not near:
+    task = [c for c in cases.values() if c.task_category == performed.task_category
+            and c.id != performed.id]
+    if not task:
         return Novelty(True, 1.0, None, f"the first case of the task {performed.task_category}")
-    # The case retrieval would reuse in this context: the same task, roles and steps, and the
-    # use is recorded there; anything else, and that case would be adapted wrongly here.
-    m = near[0]
-    nearest = cases[m.case_id]
-    if automatic and reused in cases and nearest.id != reused:
-        # the same command in the same context retrieves the case reused again, and the models
-        # (with the user's preferences) redo what this run did
-        d = next((x.distance for x in near if x.case_id == reused), m.distance)
-        return Novelty(False, float(d), reused,
-                       f"the case reused, {reused}, with only the models' automatic decisions and the "
-                       "user's preferences, reproduces the run: the use is recorded there")
-    if _same(nearest, performed, household) or (automatic and nearest.id == reused):
-        return Novelty(False, float(m.distance), m.case_id,
-                       f"same task, roles and steps as {m.case_id}, the nearest case in this context "
-                       f"(distance {m.distance:.3f}): the use is recorded there")
-    return Novelty(True, float(m.distance), nearest.id,
-                   f"adds {_what_is_new(performed, nearest, household)} to {nearest.id}, the nearest "
-                   f"case in this context (distance {m.distance:.3f})")
+    same = [c for c in task if c.obj in ("", performed.obj) and _same(c, performed, household)]
+    if same:
+        match = _first(same, reused, retriever, values)
+        d = _distance(retriever, match.id, values)
+        how = ("the case reused" if match.id == reused else
+               f"though {reused} was retrieved" if reused in cases else "the nearest such case")
+        return Novelty(False, d, match.id, f"same task, roles and steps as {match.id} ({how}, "
+                                           f"distance {d:.3f}): the use is recorded there")
+    if reused in cases and cases[reused].task_category == performed.task_category:
+        other = cases[reused]
+        d = _distance(retriever, other.id, values)
+        where = f"the case reused (distance {d:.3f})"
+    else:
+        near = [m for m in retriever.retrieve(values, k=min(len(cases), CANDIDATES), same=("TaskCategory",))
+                if m.case_id != performed.id and m.case_id in cases]
+        if not near:
+            return Novelty(True, 1.0, None, f"the first case of the task {performed.task_category}")
+        other, d = cases[near[0].case_id], float(near[0].distance)
+        where = f"the nearest case of the task (distance {d:.3f})"
+    return Novelty(True, d, other.id, f"adds {_what_is_new(performed, other, household)} to {other.id}, "
+                                      f"{where}; no case of {performed.task_category} holds this plan")
+
+
+def _first(same: Sequence[Case], reused: str | None, retriever: Any, values: Mapping[str, str]) -> Case:
+    """Of the cases holding the plan: the one reused, else the nearest (ties by id)."""
+    for c in same:
+        if c.id == reused:
+            return c
+    return min(same, key=lambda c: (_distance(retriever, c.id, values), c.id))
+
+
+def _distance(retriever: Any, case_id: str, values: Mapping[str, str]) -> float:
+    try:
+        return float(retriever.explain(case_id, values).distance)
+    except KeyError:  # a retriever that does not index it (yet)
+        return 1.0
 
 
 def _same(stored: Case, performed: Case, household: Iterable[str]) -> bool:
     """Same task, steps and roles; a role the stored case leaves open (a taught case names no
-    state: vision tells it each run) is not a difference."""
+    state: vision tells it each run; a shipped case's untyped Grasp) is not a difference."""
     if stored.task_category != performed.task_category or shape(stored) != shape(performed):
         return False
-    a, b = case_roles(stored, household), case_roles(performed, household)
-    return all(a[r] in ("", b[r]) for r in a)
+    a, b = plan_roles(stored, household), plan_roles(performed, household)
+    return all(a[r] in ("", b[r]) or (r == "grasp" and not b[r]) for r in a)
 
 
-STATE_PREFERENCE = "accept-state:"  # the user model's key for an accepted state (rules/user.clp)
-
-
-def preferences_learned(adaptations: Iterable[Any]) -> int:
-    """Preferences the user model learns in this run (an accepted state, a standing consent):
-    each answers a question next time."""
-    return sum(1 for a in adaptations if a.kind == "set-preference")
-
-
-def preferred_state(adaptations: Iterable[Any], obj: str, case_state: str, state: str) -> bool:
-    """The plan's state differs from the case's only because the user prefers it: the user
-    model applied a known preference, or learns one from this run's answer (accept-state:OBJ:
-    CASE_STATE = STATE). The case and the preference together reproduce the run, so the state
-    is no new role binding: the fact lives once, in the user's preferences."""
-    key = f"{STATE_PREFERENCE}{obj}:{case_state}"
-    return any((a.kind == "set-preference" and a.args.get("key") == key and a.args.get("value") == state)
-               or (a.kind == "set-object" and a.model == "user" and a.args.get("state") == state)
-               for a in adaptations)
+def open_roles_filled(stored: Case, performed: Case) -> Case:
+    """The stored case with what it left open and this run settled: the state seen, the grasp
+    taken (its sub-tasks as performed, the same steps)."""
+    if stored.object_state and (grasp_of(stored) or not grasp_of(performed)):
+        return stored
+    out = replace(stored, object_state=stored.object_state or performed.object_state,
+                  container=stored.container or performed.container)
+    if not grasp_of(stored) and grasp_of(performed):
+        out = replace(out, subtasks=performed.subtasks)
+    return out
 
 
 def record_use(case: Case, use: Use) -> Case:
@@ -168,8 +195,9 @@ def record_use(case: Case, use: Use) -> Case:
 
 
 def _what_is_new(mine: Case, other: Case, household: Iterable[str]) -> str:
-    a, b = case_roles(mine, household), case_roles(other, household)
-    changed = [f"{role} {a[role] or '-'} (not {b[role] or '-'})" for role in a if a[role] != b[role]]
+    a, b = plan_roles(mine, household), plan_roles(other, household)
+    changed = [f"{role} {a[role] or '-'} (not {b[role] or '-'})" for role in a
+               if a[role] != b[role] and not (role == "grasp" and not b[role])]
     if changed:
         return "another role binding: " + ", ".join(changed)
     return "another structure: " + _first_difference(structure(mine), structure(other))
@@ -247,32 +275,3 @@ def _first_difference(a: Structure, b: Structure) -> str:
 
 def _acts(actions: tuple[tuple[str, str], ...]) -> str:
     return ", ".join(f"{n}={v}" if v else n for n, v in actions)
-
-
-def readable_id(case: Case, speaker: str, verbs: Mapping[str, str], household: Iterable[str]) -> str:
-    """A case id a person reads as what was done: bring-coke-can-to-son, guide-father-to-kitchen,
-    vacuum-bedroom, open-kitchen-door, find-book. `verbs` maps a task category to its verb."""
-    if case.task_category not in verbs:  # a taught task: its own words ("water-the-plant")
-        words = "".join(c if c.isalnum() else " " for c in case.description.lower()).split()
-        return "-".join(words[:6]) or case.task_category.lower()
-    roles = case_roles(case, household)
-    verb = verbs[case.task_category]
-    person = speaker if roles["person"] in ("", SPEAKER) else roles["person"]
-    obj = roles["object"] if roles["object"] not in ("", "door") else ""
-    state = roles["state"] if roles["state"] not in ("", obj, "open", "closed") else ""
-    place, dest = roles["place"], roles["destination"]
-    cat = case.task_category
-    if cat in ("OpeningDoor", "ClosingDoor"):
-        words = [verb, place, "door"]
-    elif cat == "Guiding":
-        words = [verb, person, "to", place]
-    elif cat == "Vacuuming":
-        words = [verb, place]
-    elif cat == "Carrying":
-        words = [verb, obj, state, "to", person]
-    elif dest:
-        words = [verb, obj, state, "to", dest]
-    else:
-        words = [verb, obj, state]
-    text = "-".join(w for w in words if w)
-    return "".join(c if c.isalnum() or c == "-" else "-" for c in text.lower().replace("_", "-")) or "case"

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -17,6 +17,7 @@ from rapidfuzz import fuzz, process
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.retain.ids import taught_id, unique_id
 from engine.retain.novelty import query_context
 from engine.rtdl.model import AtomicAction, Case, Provenance, Recovery, SubTask
 from engine.understand.query import Query
@@ -489,7 +490,10 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
             session.emit(ev.Said(again, session.context.user))
             step = mapper.map_step(again, mapped)
         mapped.append(step)
-    case = build_case(task, query, mapped, session.casebase.new_id(slug(task)))
+    case = build_case(task, query, mapped, taught_id(task, session.lexicon.data))
+    household = tuple(session.users.ids()) if hasattr(session, "users") else ()
+    case = replace(case, id=unique_id(case, case.id, lambda cid: session.casebase.new_id(cid) != cid,
+                                      session.casebase.cases.get, session.context.user, household))
     tree = "\n".join(render_tree(case))
     confirm = ev.Question("teach-confirm", f"I understood:\n{tree}\nShall I do it this way?",
                           "interaction", "confirm-taught-case", ("yes", "no"))
@@ -553,7 +557,3 @@ def reads_like_a_command(text: str, previous: Sequence[str], mapper: StepMapper,
         return True
     return step.subtask in RELEASES and step.obj != _State.replay(mapped).held
 
-
-def slug(text: str) -> str:
-    words = "".join(c if c.isalnum() else " " for c in text.lower()).split()
-    return "-".join(words[:6]) or "taught-task"

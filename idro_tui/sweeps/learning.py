@@ -407,7 +407,8 @@ class VariantJob:
                                     timeout_s=self.timeout_s, on_event=tally)
         good = sum(s.ending == "success" for s in steps)
         return Ran("success" if not stuck else "hang", reason=f"{good}/{len(steps)} successes",
-                   stuck=stuck, detail={"seed_cases": seed_count, "steps": [asdict(s) for s in steps]})
+                   stuck=stuck, detail={"seed_cases": seed_count, "steps": [asdict(s) for s in steps],
+                                        "near_copies": near_copies(cases_dir)})
 
 
 def _seed_count(cases_dir: Path) -> int:
@@ -417,6 +418,19 @@ def _seed_count(cases_dir: Path) -> int:
     return len(open_user_casebase(cases_dir).cases)
 
 
+def near_copies(cases_dir: Path) -> list[list[Any]]:
+    """The near-copies in the case base after the sequence (`idro cases stats`): [a, b, distance]."""
+    from engine.casebase.stats import case_stats
+    from engine.casebase.store import CaseBase
+    from engine.retrieve.features import FeatureModel
+    from engine.retrieve.similarity import Retriever
+
+    cb = CaseBase(cases_dir)
+    model = FeatureModel.load(cb.directory)
+    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model)
+    return [[p.a, p.b, round(p.distance, 4)] for p in stats.near_copies]
+
+
 @dataclass
 class VariantRun:
     variant: str
@@ -424,11 +438,13 @@ class VariantRun:
     steps: list[Step]
     wall_s: float = 0.0
     error: str = ""
+    near_copies: list[list[Any]] = field(default_factory=list)  # [a, b, distance] after the sequence
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> VariantRun:
         return cls(data["variant"], int(data["seed_cases"]), [Step(**s) for s in data["steps"]],
-                   float(data.get("wall_s", 0.0)), str(data.get("error", "")))
+                   float(data.get("wall_s", 0.0)), str(data.get("error", "")),
+                   [list(p) for p in data.get("near_copies") or ()])
 
 
 def campaign(seed: int, *, commands: int = 100, variants: Sequence[str] = tuple(VARIANTS),
@@ -447,7 +463,8 @@ def _variant_run(job: VariantJob, result: Result) -> VariantRun:
     steps = [Step(**s) for s in result.detail.get("steps", ())]
     return VariantRun(job.variant, int(result.detail.get("seed_cases", 0)), steps,
                       result.timings.get("wall_s", 0.0),
-                      "" if steps else (result.reason or result.ending))
+                      "" if steps else (result.reason or result.ending),
+                      [list(p) for p in result.detail.get("near_copies") or ()])
 
 
 # ---- the figures -------------------------------------------------------------------------------
@@ -524,7 +541,9 @@ def targets(runs: Mapping[str, VariantRun]) -> dict[str, Any]:
     out["ablations"] = abl
     out["full"] = {"successes": total_full, "burden": burden_full}
     out["new_cases"] = {"count": new_cases(full), "met": new_cases(full) <= MAX_NEW_CASES}
-    out["met"] = out["curve"]["met"] and all(v["met"] for v in abl.values()) and out["new_cases"]["met"]
+    out["near_copies"] = {"count": len(full.near_copies), "met": not full.near_copies}
+    out["met"] = (out["curve"]["met"] and all(v["met"] for v in abl.values()) and out["new_cases"]["met"]
+                  and out["near_copies"]["met"])
     return out
 
 
@@ -581,8 +600,8 @@ def block_table(runs: Mapping[str, VariantRun]) -> str:
 
 def summary_table(runs: Mapping[str, VariantRun]) -> str:
     cols = ("variant", "successes 1–50", "51–100", "questions 1–50", "51–100", "demos 1–50", "51–100",
-            "(q+d)/cmd 1–50", "51–100", "refused", "wrong", "new cases", "updates", "from preferences",
-            "mean distance")
+            "(q+d)/cmd 1–50", "51–100", "refused", "wrong", "new cases", "near-copies", "updates",
+            "from preferences", "mean distance")
     rows = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for name, run in runs.items():
         a, b = halves(run.steps)
@@ -591,7 +610,7 @@ def summary_table(runs: Mapping[str, VariantRun]) -> str:
                  b.demonstrations, f"{a.burden:.2f}", f"{b.burden:.2f}",
                  sum(s.ending == "refused" for s in run.steps),
                  sum(s.ending in ("wrong", "misread") for s in run.steps), new_cases(run),
-                 sum(s.retained == "updated" for s in run.steps),
+                 len(run.near_copies), sum(s.retained == "updated" for s in run.steps),
                  sum(s.preferred for s in run.steps),
                  _cell(statistics.fmean(dists) if dists else None, ".3f")]
         rows.append("| " + " | ".join(map(str, cells)) + " |")
@@ -647,6 +666,9 @@ def report(runs: Mapping[str, VariantRun], seed: int, wall_s: float) -> str:
     for name, run in runs.items():
         if run.error:
             lines.append(f"{name}: {run.error}")
+        if run.near_copies:
+            pairs = ", ".join(f"{a} ~ {b} ({d:.3f})" for a, b, d in run.near_copies)
+            lines.append(f"{name}: near-copies: {pairs}")
         bad = [s for s in run.steps if s.ending != "success"]
         if bad:
             lines.append(f"{name}: not successful:")
@@ -671,6 +693,10 @@ def _target_lines(t: Mapping[str, Any]) -> list[str]:
     n = t["new_cases"]
     out.append(f"- New cases after the sequence: {n['count']} (target ≤ {MAX_NEW_CASES}): "
                f"**{'met' if n['met'] else 'NOT met'}**.")
+    nc = t["near_copies"]
+    out.append(f"- Near-copies after the sequence (`idro cases stats`: two cases of a task closer than "
+               f"rules/retain.yaml's near_copy): {nc['count']} (target 0): "
+               f"**{'met' if nc['met'] else 'NOT met'}**.")
     return out
 
 
@@ -700,7 +726,9 @@ def write_docs(runs: Mapping[str, VariantRun], seed: int, wall_s: float, command
              "acted on what the command names (the object, door, room, person; the speaker for \"me\"): "
              "one that did something else is `wrong`. Questions exclude the request for a demonstration, "
              "counted as a demonstration; `from preferences` counts the decisions the user model took "
-             "from a learned preference instead of asking. Variants: `no retain` keeps and updates no "
+             "from a learned preference instead of asking; `near-copies` counts the pairs of cases of "
+             "a task closer than rules/retain.yaml's near_copy after the sequence (`idro cases stats`). "
+             "Variants: `no retain` keeps and updates no "
              "performed case, "
              "`no preferences` learns no user preference, `replay` reuses the nearest case as it is "
              "(no role binding, no cognitive models); `no retain + no preferences` is not one of the "
