@@ -38,6 +38,7 @@ from engine.reuse.roles import SPEAKER, Binding, bind
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
 from engine.understand.command import understand
+from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from engine.understand.referents import resolve, who_refusal
@@ -61,12 +62,13 @@ class Proposal:
 
 
 def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any,
-         previous: str = "", referents: Mapping[str, str] | None = None) -> Query:
+         previous: str = "", referents: Mapping[str, str] | None = None,
+         household: Household | None = None) -> Query:
     """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen).
     `previous` is the object of the last command: "now bring it to me" after "find the cup";
     `referents` what the conversation settled (engine/understand/referents.py): "her" -> the
     person named before, "door" -> the door the user chose."""
-    query = understand(text, context, lexicon, world=world)
+    query = understand(text, context, lexicon, world=world, household=household)
     deictic = next((n for n in query.notes if n.startswith("no object named")), None)
     if not query.obj and deictic and previous:
         notes = tuple(n for n in query.notes if n is not deictic)
@@ -76,6 +78,11 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
     if query.task_category == "Searching" and not query.obj and query.person:
         query = replace(query, obj=query.person)  # "where's dad?": the person is what is searched for
     spec = lexicon.tasks.get(query.task_category)
+    if spec is not None and spec.default_target == "location" and not query.target and \
+            context.location in world.rooms:  # "could you vacuum in here?"
+        return replace(query, target=context.location,
+                       notes=(*query.notes, f"no room named: the {context.location.replace('_', ' ')}, "
+                                            "where the speaker is"))
     if query.target or not query.obj or (spec is not None and spec.target != "source"):
         return query  # a put-away's Target is where the object goes, not where it is
     remembered = sightings.get(query.obj)
@@ -89,9 +96,9 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
 
 def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings, *,
             lexicon: Any, retriever: Any, k: int = 3, previous: str = "",
-            referents: Mapping[str, str] | None = None) -> Proposal:
+            referents: Mapping[str, str] | None = None, household: Household | None = None) -> Proposal:
     try:
-        query = read(text, context, world, sightings, lexicon, previous, referents)
+        query = read(text, context, world, sightings, lexicon, previous, referents, household)
     except IdroError as exc:
         return Proposal(text, None, problem=str(exc))
     features = query.features()

@@ -31,6 +31,7 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
 from engine.understand.command import conjunction, split_commands, suggestions, task_phrase, taught_verbs
 from engine.understand.command import negation as negated_task
+from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from engine.understand.referents import Clarification, pending, reading, referents
@@ -79,6 +80,7 @@ class Session:
         self.verbs = {name: spec.verbs[0].replace(" ", "-") for name, spec in self.lexicon.tasks.items()
                       if spec.verbs}
         self.users = UserStore(learned_path=directory / "preferences.yaml")
+        self.household = Household.of(self.users.get(u) for u in self.users.ids())  # kinship
         # repairs: when recovery runs out, the task model repairs the plan (rules/repair.clp);
         # off, the run asks "try again?" and stops, as the case's routes alone allow
         self.models: Any = (CognitiveModels(users=self.users, similar=self.feature_model.object_similarity,
@@ -253,7 +255,7 @@ class Session:
         for _ in range(MAX_CLARIFICATIONS + 1):
             proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
                                      retriever=self.retriever, previous=self.last_object,
-                                     referents=known)
+                                     referents=known, household=self.household)
             ask = pending(proposal.query, world, self.lexicon) if proposal.query is not None else None
             if ask is None:
                 return proposal

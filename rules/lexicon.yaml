@@ -52,29 +52,37 @@ tasks:
   Carrying:
     id_template: "bring [{state} of] {object} [to {person}]"
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
-            bring over, get me, fetch me]
+            bring over, get me, fetch me, bring back, ferry, take over, run over, hand over, pass over,
+            go get, go fetch, retrieve, collect, let me have, send over, toss me, chuck me,
+            bring along, get hold of]
     frames: [i'd like, id like, i would like, i want, i need, can i have, could i have, may i have,
-             can i get, could i get, i'll have, ill have, i'd love, i would love, i fancy]
+             can i get, could i get, i'll have, ill have, i'd love, i would love, i fancy,
+             could use, could do with, fancy,
+             thirsty, trouble you for, bother you for, craving, dying for, long for]
     needs: object
     target: source
     in_means: target
   Throwing:
     id_template: "throw [{state} of] {object} [into {destination}]"
     verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck,
-            chuck out, toss out, dump]
+            chuck out, toss out, dump, ditch, junk, scrap, pitch, chuck away, toss away,
+            dump out, do away with, throw in, toss in, chuck in, drop in]
     needs: object
     target: source
     in_means: destination
   Vacuuming:
     id_template: "vacuum {place}"
     verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep, hoover up, vacuum up,
-            do the floor, do the vacuuming, do the hoovering, run the vacuum]
+            do the floor, do the vacuuming, do the hoovering, run the vacuum, vac, hoovering,
+            vacuuming, suck up, clean up, run the hoover, go over the floor]
     needs: none
     target: source
     in_means: target
+    # nothing named: the room the speaker is in ("could you vacuum in here?")
+    default_target: location
   OpeningDoor:
     id_template: "open {place} door"
-    verbs: [open]
+    verbs: [open, open up, throw open, prop open, swing open]
     needs: none
     target: source
     in_means: target
@@ -82,7 +90,7 @@ tasks:
     door_state: closed
   ClosingDoor:
     id_template: "close {place} door"
-    verbs: [close, shut]
+    verbs: [close, shut, pull to, push shut, pull shut, push to]
     needs: none
     target: source
     in_means: target
@@ -91,32 +99,38 @@ tasks:
   Guiding:
     id_template: "guide {person} [to {place}]"
     verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
-            show me the way, show me to, walk me, lead me, help me get to, help me to]
+            show me the way, show me to, walk me, lead me, help me get to, help me to, usher,
+            steer, conduct, see me to, get me to, lead the way, take me back]
     needs: none
     target: destination
     in_means: destination
   Pushing:
     id_template: "push [{state} of] {object} [to {destination}]"
-    verbs: [push, shove, push away, nudge, slide]
+    verbs: [push, shove, push away, nudge, slide, slide away, scoot, move away, push aside,
+            push back, budge, shift away, edge away]
     needs: object
     target: source
     in_means: destination
   Pulling:
     id_template: "pull [{state} of] {object} closer"
-    verbs: [pull, drag, pull over, draw, pull closer, bring closer]
+    verbs: [pull, drag, pull over, draw, pull closer, bring closer, tug, haul, draw closer,
+            move closer, slide closer, slide over, pull toward, scoot closer, drag over]
     needs: object
     target: source
     in_means: destination
   PuttingAway:
     id_template: "put {object} away [on {destination}] [in {place}]"
-    verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow]
+    verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow, shelve,
+            tidy away, file away, pack away, clear up]
     needs: object
     target: destination
     in_means: destination
   Searching:
     id_template: "find [{state} of] {object}"
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
-            where did i leave, where did i put, have you seen, can you see, spot, track down]
+            where did i leave, where did i put, have you seen, can you see, spot, track down,
+            hunt for, hunt down, dig out, look around for, seen, whereabouts, check on, go find,
+            got to, gone, ran off to, run off to, wandered off]
     needs: object_or_person
     target: source
     in_means: target
@@ -210,7 +224,8 @@ states:
   closed: [shut]
 
 rooms:
-  bedroom: [bed room, master bedroom]
+  # the household sleeps in the one bedroom: "my room" is it
+  bedroom: [bed room, master bedroom, my room, our room, my bedroom]
   kitchen: [kitchenette]
   living_room: [living room, lounge, sitting room, family room, front room]
   dining_room: [dining room]
@@ -232,13 +247,58 @@ places:
   user: []
 
 persons:
-  father: [dad, daddy, papa, my father]
+  father: [dad, daddy, papa]
   mother: [mom, mum, mummy, mommy, mama]
   son: [boy]
   daughter: [girl]
   grandmother: [grandma, granny, nana, gran]
   grandfather: [grandpa, granddad, grandad]
   guest: [visitor, guests, visitors, friend]
+
+# Kinship said relative to the speaker, read on the household graph of rules/users.yaml
+# (engine/understand/kinship.py): "my wife", "my brother", "my mother-in-law". A word that is also
+# a household name ("mum", "grandma": `persons`) is read as that name unless "my" or "our" comes
+# before it: the father's "my mum" is the grandmother, anyone's "mum" the mother.
+kinship:
+  husband: {rel: spouse, sex: m, words: [hubby]}
+  wife: {rel: spouse, sex: f, words: [missus, missis]}
+  spouse: {rel: spouse, words: [partner, other half, better half]}
+  mother: {rel: parent, sex: f, words: [mum, mom, mummy, mommy, mama, ma, mam]}
+  father: {rel: parent, sex: m, words: [dad, daddy, papa, pa]}
+  parent: {rel: parent, words: [parents, folks]}
+  son: {rel: child, sex: m, words: [boy, lad]}
+  daughter: {rel: child, sex: f, words: [girl]}
+  child: {rel: child, words: [kid, kids, children]}
+  brother: {rel: sibling, sex: m, words: [bro]}
+  sister: {rel: sibling, sex: f, words: [sis]}
+  sibling: {rel: sibling, words: [siblings]}
+  grandmother: {rel: grandparent, sex: f, words: [grandma, granny, gran, nana, nan, grandmum, grandmom]}
+  grandfather: {rel: grandparent, sex: m, words: [grandpa, granddad, grandad, gramps]}
+  grandparent: {rel: grandparent, words: [grandparents]}
+  grandson: {rel: grandchild, sex: m}
+  granddaughter: {rel: grandchild, sex: f}
+  grandchild: {rel: grandchild, words: [grandkid, grandkids, grandchildren]}
+  mother_in_law: {rel: parent_in_law, sex: f, words: [mum in law, mom in law]}
+  father_in_law: {rel: parent_in_law, sex: m, words: [dad in law]}
+  daughter_in_law: {rel: child_in_law, sex: f}
+  son_in_law: {rel: child_in_law, sex: m}
+  aunt: {rel: parents_sibling, sex: f, words: [auntie, aunty]}
+  uncle: {rel: parents_sibling, sex: m}
+
+# People described rather than named, read on the household's ages and sexes: "the young man",
+# "the little one", "the lady of the house" (`head_of_house` after it prefers who heads it: a
+# spouse or a parent here). `pick` chooses among several: youngest | oldest.
+descriptions:
+  man: {sex: m, grown_up: true, words: [gentleman, guy, fellow, chap]}
+  woman: {sex: f, grown_up: true, words: [lady]}
+  young_man: {sex: m, pick: youngest, words: [young gentleman, young fellow, young lad]}
+  old_man: {sex: m, grown_up: true, pick: oldest, words: [old gentleman, elderly gentleman]}
+  young_woman: {sex: f, pick: youngest, words: [young lady]}
+  old_woman: {sex: f, grown_up: true, pick: oldest, words: [old lady, elderly lady]}
+  little_one: {grown_up: false, pick: youngest, words: [youngest, little girl, little boy, baby, tot]}
+  eldest: {pick: oldest, words: [oldest]}
+possessives: [my, our]
+head_of_house: [of the house, of the household]
 
 noise:
   calm: [quiet, silent, still]

@@ -9,6 +9,12 @@ usual_rooms:
   mother: living_room
   grandmother: living_room
   guest: living_room
+# Free floor spots per room [x, y, yaw] where the harness stands the household; the speaker is
+# placed by the robot's own free-spot finder (SimRobot.place_person), as the app places them
+spots:
+  living_room: [[3.5, 1.6, 0], [1.3, 1.6, 90], [3.0, 1.2, 90]]
+  kitchen: [[6.3, 1.0, 90], [7.4, 0.6, 90], [5.9, 0.6, 90]]
+  bedroom: [[2.9, 6.5, -90], [4.4, 6.0, 180], [2.6, 7.5, -90]]
 
 # How the household recognises a thing, a room, a person or a task in what the robot says.
 words:

@@ -9,7 +9,7 @@ import contextlib
 import os
 import tempfile
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +31,9 @@ class UserProfile:
     relation: str
     preferences: Mapping[str, str] = field(default_factory=dict)
     manner: str | None = None  # overrides the user model's hand-over manner
+    sex: str = ""  # m | f | "" (unknown)
+    spouse: str = ""  # the household graph (engine/understand/kinship.py reads it)
+    parents: tuple[str, ...] = ()
 
 
 def _read_yaml(path: Path, what: str) -> object:
@@ -51,7 +54,16 @@ def _profile(raw: object, where: str) -> UserProfile:
     manner = raw.get("manner")
     if manner is not None and manner not in MANNERS:
         raise IdroError(f"user {uid!r}: manner must be one of {', '.join(MANNERS)}", where=where)
+    sex = str(raw.get("sex") or "")
+    if sex not in ("", "m", "f"):
+        raise IdroError(f"user {uid!r}: sex must be m or f (or left out)", where=where)
+    parents = raw.get("parents") or ()
+    if not isinstance(parents, list | tuple) or not all(isinstance(x, str) for x in parents):
+        raise IdroError(f"user {uid!r}: parents must be a list of user ids", where=where)
     return UserProfile(
+        sex=sex,
+        spouse=str(raw.get("spouse") or ""),
+        parents=tuple(parents),
         id=uid,
         name=str(raw.get("name") or uid),
         age=age,
@@ -132,8 +144,7 @@ class UserStore:
         learned = self._learned.get(user_id)
         if not learned:
             return base
-        return UserProfile(base.id, base.name, base.age, base.relation,
-                           {**base.preferences, **learned}, base.manner)
+        return replace(base, preferences={**base.preferences, **learned})
 
     def set_preference(self, user: str, key: str, value: str, source: str = "") -> None:
         """Learn (and persist) a preference; `source` says where it came from (rule, when, command)."""

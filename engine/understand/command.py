@@ -30,7 +30,8 @@ from dataclasses import dataclass
 from engine.errors import IdroError
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
-from engine.understand.lexicon import Lexicon, TaskSpec, normalise, singulars
+from engine.understand.kinship import Household
+from engine.understand.lexicon import Lexicon, TaskSpec, lemma, normalise, singulars
 from engine.understand.query import Context, Query
 
 
@@ -45,7 +46,7 @@ class _Mention:
 
 
 def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
-               world: WorldFacts | None = None) -> Query:
+               world: WorldFacts | None = None, household: Household | None = None) -> Query:
     """Read a command in its context; raises IdroError when no task or no needed object is named.
 
     With the world model, a container word names the one object in it ("the can" is the coke
@@ -86,8 +87,9 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         kinds = ", ".join(_kinds(mentions, items))
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
-    person_hit = first("persons")
-    person = person_hit[1] if person_hit else ""
+    person = _person(mentions, lex, context.user, household, notes)
+    if not person and task.name in ("Carrying", "Guiding", "Searching"):
+        person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
     pronoun = "" if person else _pronoun(mentions, verb, task)
     if pronoun:
         notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
@@ -105,8 +107,6 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
-    if not person and not pronoun and task.name == "Carrying":
-        person = _unknown_recipient(mentions, notes)  # "bring the book to uncle bob"
     target, destination = _places(mentions, task)
     return Query(
         text=clean,
@@ -120,6 +120,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         pronoun=pronoun,
         context=context,
         notes=tuple(notes),
+        rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
     )
 
 
@@ -146,6 +147,10 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
         stem = _verb_stem(tok, lex)
         if stem is not None:  # "would you mind fetching me a coke": the verb's -ing form
             out.append(stem)
+            continue
+        base = lemma(tok)
+        if base != tok and (base,) in lex.verb_phrases or any(p[0] == base for p in lex.verb_phrases):
+            out.append(base)  # "vacuumed", "threw": a task verb's dictionary form (not a noun's)
             continue
         fixed = lex.correct_word(tok)
         if fixed is not None:
@@ -190,12 +195,89 @@ def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
     return out
 
 
+# words that start a sentence without being its verb ("I could really use a coke")
+_NOT_VERBS = frozenset({"i", "im", "id", "ive", "ill", "we", "you", "he", "she", "they", "it", "its",
+                        "there", "theres", "this", "that", "what", "is", "are", "some", "any", "one",
+                        "sorry", "oh", "well", "so", "ah", "um", "excuse", "hello", "hi", "gosh"})
+_AUXILIARIES = frozenset({"did", "does", "do", "is", "are", "was", "were", "has", "have", "had", "got",
+                          "gone", "be", "been", "run", "ran", "off", "went", "get"})
+_REQUESTS = frozenset({"could you", "would you", "can you", "will you", "please", "could you please",
+                       "would you mind", "do you mind", "kindly"})
+_DOOR_TASKS = ("OpeningDoor", "ClosingDoor")
+
+
 def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
-    task = _verb_task(mentions, lex)
+    task = _door_task(mentions, lex) or _light_verb_task(mentions, lex) or \
+        _requested_task(mentions, lex) or _verb_task(mentions, lex)
     if task is None:  # no verb: a frame may name the task ("I'd like some water")
         frame = next((m.sense("frames") for m in mentions if m.sense("frames")), None)
         task = lex.tasks[frame] if frame else None
+    if task is None:
+        task = _task_from_roles(mentions, lex)
     return task
+
+
+def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    """A door named with a door task's word anywhere ("push the kitchen door shut", "throw the
+    door open") is that task; "pull the door to" closes it."""
+    if not any(m.sense("objects") == "door" or m.sense("places") == "door" for m in mentions):
+        return None
+    named = [m.sense("tasks") for m in mentions if m.sense("tasks") in _DOOR_TASKS]
+    if named:
+        return lex.tasks[named[-1]]
+    content = [m for m in mentions if not m.sense("polite")]
+    pushed = any(m.sense("tasks") in ("Pushing", "Pulling") for m in mentions)
+    if content and content[-1].text == "to" and pushed:
+        return lex.tasks.get("ClosingDoor")
+    return None
+
+
+_LIGHT_VERBS = frozenset({"give", "have", "do"})
+
+
+def _light_verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    """ "give the bedroom a quick vacuum", "give the chair a push": a light verb whose object is
+    another task's verb said as a noun is that task."""
+    verbs = [m for m in mentions if m.sense("tasks")]
+    if len(verbs) >= 2 and verbs[0].text in _LIGHT_VERBS:
+        later = next((m for m in verbs[1:] if m.sense("tasks") != verbs[0].sense("tasks")), None)
+        if later is not None and not lex.tasks[later.sense("tasks") or ""].learned:
+            return lex.tasks[later.sense("tasks") or ""]
+    return None
+
+
+def _requested_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    """The verb right after "could you" / "would you" / "please" is the one asked for, whatever
+    the sentence says before it ("the kitchen door has blown shut, would you open it?")."""
+    for i, m in enumerate(mentions[1:], 1):
+        name = m.sense("tasks")
+        if name is not None and not lex.tasks[name].learned and mentions[i - 1].text in _REQUESTS:
+            return lex.tasks[name]
+    return None
+
+
+def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
+    """No task word at all: what is named says it. A place said as the verb ("bin the coke",
+    "shelve the book") puts the object there; a wish naming a thing ("I could really use a
+    coke") is a request to bring it."""
+    content = [m for m in mentions if not (m.sense("polite") or m.sense("fillers"))]
+    if not content:
+        return None
+    has_object = any(m.sense("objects") and m.sense("objects") != "door" for m in content)
+    place = content[0].sense("places")
+    if has_object and place == "wastebasket" and "Throwing" in lex.tasks:
+        return lex.tasks["Throwing"]
+    if has_object and place == "shelf" and "PuttingAway" in lex.tasks:
+        return lex.tasks["PuttingAway"]
+    if has_object and any(m.sense("places") == "wastebasket" for m in content) and "Throwing" in lex.tasks:
+        return lex.tasks["Throwing"]  # "into the bin with that empty coke"
+    first = content[0]
+    if first.sense("objects") is None and not first.senses and first.text.isalpha() and \
+            first is mentions[0] and first.text not in _NOT_VERBS:
+        return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
+    if has_object and "Carrying" in lex.tasks:
+        return lex.tasks["Carrying"]
+    return None
 
 
 def _verb_of(mentions: list[_Mention], task: TaskSpec) -> _Mention | None:
@@ -285,7 +367,7 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
         if m.sense("tasks") or m.sense("ambiguous"):
             seen_verb = True
             continue
-        if seen_verb and not m.senses and m.text.isalpha():
+        if seen_verb and not m.senses and m.text.isalpha() and m.text not in _AUXILIARIES:
             words.append(m.text)
         elif words:
             break
@@ -371,25 +453,88 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
             parts.append(text[last:m.start()].strip(" ,;"))
             last = m.end()
     parts.append(text[last:].strip(" ,;"))
-    return [p for p in parts if p]
+    parts = [p for p in parts if p]
+    # "go and fetch the cup", "be a dear and shut the door", "nip to the kitchen and bring back
+    # the coke": a part that names no task is how the request is put, not a task of its own
+    tasks = [p for p in parts if _names_task(p, lex)]
+    return tasks if tasks and len(tasks) < len(parts) else parts
 
 
-def _unknown_recipient(mentions: list[_Mention], notes: list[str]) -> str:
-    """Words the lexicon does not know right after "to" name a person the robot does not know:
-    they are kept as said (and then refused) rather than dropped for the speaker."""
+def _names_task(part: str, lex: Lexicon) -> bool:
+    words = normalise(part).split()
+    words = [lemma(w) if (w,) not in lex.phrases and any(p[0] == lemma(w) for p in lex.verb_phrases)
+             else w for w in words]
+    for i in range(len(words)):
+        for n in range(1, min(4, len(words) - i) + 1):
+            senses = lex.phrases.get(tuple(words[i:i + n]), ())
+            if any(s in ("tasks", "ambiguous", "frames") for s, _ in senses):
+                return True
+        if _verb_stem(words[i], lex) is not None:
+            return True
+    return False
+
+
+_ADJECTIVES = frozenset({"little", "big", "older", "younger", "elder", "baby", "dear", "darling", "sweet",
+                         "poor", "old", "young", "lovely", "own"})
+
+
+def _possessor(mentions: list[_Mention], i: int) -> str:
+    """ "my" or "our" before mentions[i] (adjectives between: "my little sister"), else ""."""
+    for prev in reversed(mentions[:i]):
+        if prev.sense("possessives"):
+            return prev.text
+        if prev.text not in _ADJECTIVES:
+            return ""
+    return ""
+
+
+def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Household | None,
+            notes: list[str]) -> str:
+    """The person the command names: a household name ("grandma"), kinship relative to the
+    speaker ("my wife": engine/understand/kinship.py), or a description ("the young man").
+    Kinship the household does not have is kept as said ("my uncle"), and so refused."""
     for i, m in enumerate(mentions):
-        if m.sense("prep:destination") is None:
+        name, kin, desc = m.sense("persons"), m.sense("kinship"), m.sense("descriptions")
+        if not (name or kin or desc) or m.sense("tasks"):
             continue
-        words = []
-        for nxt in mentions[i + 1:]:
-            if nxt.senses or not nxt.text.isalpha():
-                if words or not nxt.sense("fillers"):
-                    break
-                continue
-            words.append(nxt.text)
-        if words:
-            notes.append(f"{' '.join(words)!r} is not a person I know")
-            return "_".join(words[:3])
+        mine = _possessor(mentions, i)
+        if kin and (mine or not name) and household is not None and speaker:
+            found = household.relative(speaker, lex.kin[kin])
+            said = f"{mine} {m.text}".strip()
+            if not found:
+                notes.append(f"{said!r}: the {speaker} has no {kin.replace('_', ' ')} in this household")
+                return kin
+            if len(found) > 1:
+                notes.append(f"{said!r} could be the {' or the '.join(found)}: read as the {found[0]}")
+            else:
+                notes.append(f"{said!r} read as the {found[0]} (said by the {speaker})")
+            return found[0]
+        if name:
+            return name
+        if desc and household is not None:
+            head = any(x.sense("head_of_house") for x in mentions[i + 1:i + 2])
+            found = household.described(speaker, lex.descriptions[desc], head)
+            if len(found) == 1:
+                notes.append(f"{m.text!r} read as the {found[0]}")
+                return found[0]
+            if found:
+                notes.append(f"{m.text!r} could be the {' or the '.join(found)}")
+    return ""
+
+
+_NAME = re.compile(r"(?<![.!?]\s)(?<!^)\b([A-Z][a-z]+)\b")
+
+
+def _unknown_name(text: str, mentions: list[_Mention], notes: list[str]) -> str:
+    """A name the household does not have ("take Alice to the kitchen", "bring the book to
+    Margaret"): a capitalised word, not at a sentence's start, that the lexicon does not know.
+    Kept as said, so the robot refuses instead of acting for the speaker."""
+    known = {m.text for m in mentions if m.senses}
+    for hit in _NAME.finditer(text.strip()):
+        word = hit.group(1).lower()
+        if word not in known and word != "i" and hit.start() > 0:
+            notes.append(f"{hit.group(1)!r} is not a person I know")
+            return word
     return ""
 
 

@@ -15,12 +15,13 @@ from rapidfuzz.distance import OSA
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
+from engine.understand.kinship import description_table, kin_table, words_of
 from engine.yamlfile import parsed_once
 
 # Sections whose phrases name a canonical value (a feature value or a task category).
 VALUE_SECTIONS = ("tasks", "objects", "states", "rooms", "places", "persons", "noise", "booleans")
 # Sections of words that carry structure, not a value.
-WORD_SECTIONS = ("polite", "fillers", "deictic")
+WORD_SECTIONS = ("polite", "fillers", "deictic", "possessives", "head_of_house")
 PREPOSITION_KINDS = ("destination", "source", "at")
 NEEDS = ("object", "person", "none", "object_or_person")
 
@@ -47,6 +48,17 @@ def singulars(word: str) -> list[str]:
     return out
 
 
+@lru_cache(maxsize=8192)
+def lemma(word: str) -> str:
+    """The dictionary form of an English word ("vacuumed" -> "vacuum", "threw" -> "throw"), from
+    simplemma's shipped tables (no download); the word itself when it has none."""
+    if len(word) < 4 or not word.isalpha():
+        return word
+    import simplemma
+
+    return str(simplemma.lemmatize(word, lang="en")).lower()
+
+
 @dataclass(frozen=True)
 class TaskSpec:
     """How a task category is read from a command (rules/lexicon.yaml `tasks`)."""
@@ -60,6 +72,7 @@ class TaskSpec:
     door_state: str = ""  # open | closed: the doors it acts on ("close the door": an open one)
     frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
     learned: bool = False  # taught by demonstration: its verb names it only at the command's start
+    default_target: str = ""  # "location": no place named means the room the speaker is in
 
 
 @dataclass(frozen=True)
@@ -105,6 +118,7 @@ class Lexicon:
                 door_state=str(spec.get("door_state", "") or ""),
                 frames=tuple(str(v) for v in spec.get("frames", ()) or ()),
                 learned=bool(spec.get("learned", False)),
+                default_target=str(spec.get("default_target", "") or ""),
             )
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
@@ -142,6 +156,16 @@ class Lexicon:
         for section in WORD_SECTIONS:
             for word in data.get(section, ()) or ():
                 self._add(str(word), section, normalise(str(word)))
+        # kinship and descriptions of people (engine/understand/kinship.py reads them on the household)
+        try:
+            self.kin = kin_table(_mapping(data.get("kinship", {}), "kinship", where))
+            described = _mapping(data.get("descriptions", {}), "descriptions", where)
+            self.descriptions = description_table(described)
+        except ValueError as exc:
+            raise IdroError(str(exc), where=where) from None
+        for section in ("kinship", "descriptions"):
+            for phrase, canon in words_of(data.get(section) or {}):
+                self._add(phrase, section, canon)
         # pronoun -> the profile ids and relations it agrees with (empty: anyone)
         self.pronouns: dict[str, tuple[str, ...]] = {}
         for word, agrees in _mapping(data.get("pronouns", {}), "pronouns", where).items():

@@ -30,6 +30,7 @@ class Query:
     # resolves it to a person named before, else the session asks who
     context: Context = field(default_factory=Context)
     notes: tuple[str, ...] = ()  # how the text was read, e.g. "'brnig' read as 'bring'"
+    rooms: tuple[str, ...] = ()  # every room named, in order ("the door between the kitchen and ...")
 
     def features(self) -> dict[str, str]:
         """The query's values for the feature model (cases/features.yaml)."""

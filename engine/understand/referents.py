@@ -70,6 +70,8 @@ def resolve(query: Query, world: WorldFacts, lexicon: Lexicon,
         said = f"{query.pronoun!r} read as the {spaced(who)}"
         query = replace(query, person=who, notes=(*query.notes, said))
     spec = lexicon.tasks.get(query.task_category)
+    if spec is not None and spec.destination_template and query.destination.startswith(DOOR + ":"):
+        query = _door_by_rooms(query, spec, world)
     if spec is None or not spec.destination_template or query.destination != DOOR:
         return query
     location = query.context.location
@@ -89,6 +91,30 @@ def resolve(query: Query, world: WorldFacts, lexicon: Lexicon,
     room = door_room(chosen, location, world)
     return replace(query, target=room, destination=spec.destination_template.format(room=chosen.id),
                    notes=(*query.notes, f"'the door' read as the {spaced(room)} door: {why}"))
+
+
+def _door_by_rooms(query: Query, spec: TaskSpec, world: WorldFacts) -> Query:
+    """ "the door to the living room", "the door between the bedroom and the living room": a
+    door named by a room that is no door's id is the door of the rooms named (both, when two
+    are); of several, the one on the speaker's side, then the one in the state the task acts on.
+    Left as "the door" (asked which) when that still leaves more than one."""
+    named = query.destination.split(":", 1)[1]
+    if named in {d.id for d in world.doors}:
+        return query
+    rooms = [r for r in query.rooms if r in world.rooms] or [named]
+    doors = [d for d in world.doors if all(r in d.rooms for r in rooms[:2])]
+    location = query.context.location
+    if len(doors) > 1 and location not in rooms[:1]:
+        doors = [d for d in doors if location in d.rooms] or doors
+    if len(doors) > 1 and spec.door_state:
+        doors = [d for d in doors if d.open == (spec.door_state == "open")] or doors
+    if len(doors) != 1:
+        return replace(query, destination=DOOR)
+    door = doors[0]
+    said = " and the ".join(spaced(r) for r in rooms[:2])
+    return replace(query, target=door_room(door, location, world),
+                   destination=spec.destination_template.format(room=door.id),
+                   notes=(*query.notes, f"the door of the {said} read as the {spaced(door.id)} door"))
 
 
 def door_room(door: DoorFact, location: str, world: WorldFacts) -> str:

@@ -38,7 +38,6 @@ from engine import events as ev
 from engine.scenario import parse_scenario
 from engine.session import Session
 
-from .generality import load_grid
 from .pool import run_bounded
 from .results import Ran, Result, ResultsFile, Tally
 from .runner import Runner, local_workers
@@ -91,10 +90,10 @@ def household(path: Path = HOUSEHOLD_FILE) -> dict[str, Any]:
 
 
 def scenario_of(cmd: Command, house: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The run as a scenario file's data: the speaker on their room's first free spot, everyone
-    else in their usual room (the next room with a spot left when theirs is full)."""
+    """The run as a scenario file's data: everyone but the speaker in their usual room (the next
+    room with a spot left when theirs is full); run_one places the speaker."""
     house = house or household()
-    spots = load_grid().spots
+    spots = {r: [tuple(float(v) for v in s) for s in ss] for r, ss in house["spots"].items()}
     used: Counter[str] = Counter()
     people: dict[str, Any] = {}
 
@@ -107,9 +106,8 @@ def scenario_of(cmd: Command, house: Mapping[str, Any] | None = None) -> dict[st
                 people[pid] = {"room": r, "position": [x, y], "yaw": yaw}
                 return
 
-    put(cmd.speaker, cmd.room)
     for pid, room in house["usual_rooms"].items():
-        if pid not in people:
+        if pid != cmd.speaker:
             put(pid, room)
     world: dict[str, Any] = {"base": house.get("world", "default"), "people": people}
     if cmd.closed_doors:
@@ -191,14 +189,16 @@ class OracleUser:
                 return self._say(pick)
         if re.match(r"\s*who\b", low):
             return self._say(self._name("people", e.get("to") or e.get("person")))
-        if re.match(r"\s*which\b", low):
-            if e.get("door"):
+        if re.match(r"\s*(which|what|where)\b", low):
+            if e.get("door") and ("door" in low or not e.get("object")):
                 return self._say(f"the {self._name('doors', e['door'])} door")
-            if e.get("room"):
-                return self._say(f"the {self._name('rooms', e['room'])}")
             if e.get("object"):
                 return self._say(f"the {self._name('objects', e['object'])}")
-            return self._say("neither")
+            if e.get("room"):
+                return self._say(f"the {self._name('rooms', e['room'])}")
+            if e.get("person") or e.get("to"):
+                return self._say(self._name("people", e.get("person") or e.get("to")))
+            return self._say("never mind")
         return self._say("yes" if self._fits(text) else "no")
 
     def _say(self, answer: str) -> str:
@@ -407,6 +407,8 @@ def run_one(robot: Any, cmd: Command, cases_dir: Path, timeout_s: float = 90.0,
         scenario = parse_scenario(scenario_of(cmd), f"held-out command {cmd.id}")
         session = Session(robot, cases_dir=cases_dir, interaction=oracle, context=scenario.context,
                           world=scenario.world, faults=scenario.faults)
+        if not robot.place_person(cmd.speaker, cmd.room):
+            raise RuntimeError(f"cannot place the {cmd.speaker} in the {cmd.room}")
         before = robot.inspect(truth)
     except Exception:
         rec.error = traceback.format_exc()
