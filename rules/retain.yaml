@@ -16,13 +16,13 @@ suffixes:
   added: "with {value}"        # a sub-task adaptation or repair added (with-open-door)
   removed: "without {value}"
   identity: "for {value}"      # who said it (the context's Identity)
-  time: "at {value}"           # the part of the day, from `periods`
+  time: "{value}"              # the part of the day, from `periods` (at-night)
   location: "from {value}"     # where it was said
   noise: "when {value}"
 
-# The parts of the day a suffix names a time by: [from, until) as HH:MM; night wraps midnight.
+# The parts of the day a suffix names a time by: [from, until) as HH:MM; the night wraps midnight.
 periods:
-  morning: ["06:00", "12:00"]
-  afternoon: ["12:00", "18:00"]
-  evening: ["18:00", "22:00"]
-  night: ["22:00", "06:00"]
+  in the morning: ["06:00", "12:00"]
+  in the afternoon: ["12:00", "18:00"]
+  in the evening: ["18:00", "22:00"]
+  at night: ["22:00", "06:00"]

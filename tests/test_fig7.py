@@ -67,17 +67,37 @@ def test_bring_me_a_coke_shows_the_twenty_steps_of_fig7_in_order(case_dir: Path,
                and "normally" in e["change"])  # 18
     i = _index(events, i, _act("HandOver", value="normally"))  # 19
     assert events[i]["percepts"]["at_hand"] < 0.1, "the can must end at the user's hand (sim-measured)"
-    # 20: retained if novel, else the case reused is updated (Task Case Update): the son's
-    # acceptance of a can is his preference, which with the glass case reproduces this run
+    # 20: the adapted plan (a can, a cylinder grasp) is retained as a new case
     i = _index(events, i, lambda e: e["event"] == "retained")  # 20
-    assert (events[i]["novel"], events[i]["case_id"]) == (False, "bring-glass-of-coke")
-    assert "the use is recorded there" in events[i]["reason"]
+    assert (events[i]["novel"], events[i]["case_id"]) == (True, "bring-can-of-coke-to-son")
+    assert "state can (not glass)" in events[i]["reason"] and "bring-glass-of-coke" in events[i]["reason"]
     assert events[-1] == {"event": "done", "outcome": "success", "reason": ""}
     assert list((tmp_path / "snaps").glob("*.png")), "a snapshot after each sub-task"
-    # The use is recorded in the user's case base, not the repository's.
-    kept = (case_dir / "bring-glass-of-coke.xml").read_text(encoding="utf-8")
-    assert "<USE " in kept and "son" in kept
-    assert "<USE " not in (REPO / "cases" / "bring-glass-of-coke.xml").read_text(encoding="utf-8")
+    # The new case is in the user's case base, not the repository's, and says what was done.
+    from engine.rtdl.io import parse_case
+
+    kept = parse_case(case_dir / "bring-can-of-coke-to-son.xml")
+    assert (kept.description, kept.obj, kept.object_state, kept.container) == (
+        "Bring me a can of coke", "coke", "can", "can")
+    grasp = [a for st in kept.subtasks for a in st.actions if a.name.startswith(("Grasp", "Calculate"))]
+    assert [(a.name, a.value) for a in grasp] == [("CalculateGraspType", "cylinder"),
+                                                  ("GraspCylinder", "coke")]
+    assert kept.provenance.derived_from == "bring-glass-of-coke" and kept.feature("Identity") == "son"
+    assert not (REPO / "cases" / "bring-can-of-coke-to-son.xml").exists()
+
+
+def test_fig7_run_again_retrieves_its_case_asks_nothing_and_retains_none(case_dir: Path) -> None:
+    scenario = REPO / "scenarios" / "fig7_bring_coke.yaml"
+    first = _run(scenario, case_dir)
+    code, events, err = _run(scenario, case_dir)
+    assert first[0] == 0 and code == 0, first[2] + err
+    assert [e["novel"] for e in first[1] if e["event"] == "retained"] == [True]
+    assert next(e for e in events if e["event"] == "retrieved")["case_id"] == "bring-can-of-coke-to-son"
+    assert not [e for e in events if e["event"] == "question"]
+    kept = [e for e in events if e["event"] == "retained"]
+    assert [(e["novel"], e["case_id"]) for e in kept] == [(False, "bring-can-of-coke-to-son")]
+    assert sorted(p.name for p in case_dir.glob("bring-can-of-coke*.xml")) == [
+        "bring-can-of-coke-to-guest.xml", "bring-can-of-coke-to-son.xml"]
 
 
 @pytest.mark.parametrize(

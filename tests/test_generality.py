@@ -226,7 +226,7 @@ def test_a_second_command_after_the_first_runs_in_the_same_house(robot, tmp_path
     session, events = _session(robot, tmp_path, "son", "bedroom", "14:00")
     assert session.command("Bring me a coke").outcome == "success"
     first = [e for e in events if isinstance(e, ev.Retained)]
-    assert first and first[0].novel and first[0].case_id == "bring-coke-can-to-son"
+    assert first and first[0].novel and first[0].case_id == "bring-can-of-coke-to-son"
     events.clear()
     done = session.command("close the bedroom door")
     assert done.outcome == "success", done.reason

@@ -87,10 +87,11 @@ def test_a_repeated_command_updates_its_case_and_asks_nothing(robot, tmp_path: P
     assert taught.demonstrations == 1 and taught.retained == "new"
     assert again.demonstrations == 0 and again.case_id == taught.kept  # retrieved like any case
     assert again.retained == "updated" and again.case_count == taught.case_count
-    # "is a can of coke O.K.?" (Fig. 7): the yes is the son's preference, the glass case is updated
-    assert coke.questions and coke.retained == "updated" and coke.kept == "bring-glass-of-coke"
+    # "is a can of coke O.K.?" (Fig. 7): the can is a new case (step 20), retrieved next time
+    assert coke.questions and coke.retained == "new" and coke.kept == "bring-can-of-coke-to-son"
+    assert coke.case_count == taught.case_count + 1
     assert not coke2.questions and coke2.case_id == coke.kept and coke2.retained == "updated"
-    assert coke2.preferred == 1 and coke2.case_count == coke.case_count == taught.case_count
+    assert coke2.kept == coke.kept and coke2.case_count == coke.case_count
 
 
 @pytest.mark.sim
@@ -102,8 +103,9 @@ def test_each_ablation_switch_takes_effect(robot, tmp_path: Path) -> None:
     assert [s.preferred for s in no_retain] == [0, 1]  # ... and read instead of asking
 
     forgetful, _ = run_sequence(robot, [COKE, COKE], tmp_path / "d", VARIANTS["no preferences"])
-    assert forgetful[0].questions and forgetful[1].questions  # the case base does not hold it either
-    assert [s.retained for s in forgetful] == ["updated", "updated"]
+    assert forgetful[0].questions and not forgetful[1].questions  # the retained can case holds it
+    assert [s.retained for s in forgetful] == ["new", "updated"]
+    assert [s.preferred for s in forgetful] == [0, 0]
 
     no_prefs, _ = run_sequence(robot, [COKE, COKE], tmp_path / "b",
                                VARIANTS["no retain + no preferences"])

@@ -167,21 +167,26 @@ def test_a_use_the_base_could_reproduce_updates_its_case_instead_of_a_near_copy(
     assert stored.provenance.use_count == 2 and stored.subtasks == base.subtasks
 
 
-def test_another_role_binding_is_a_genuinely_novel_case(casebase: CaseBase, retriever: Retriever) -> None:
+def test_a_plan_another_case_of_the_task_holds_updates_that_case_whatever_was_retrieved(
+        casebase: CaseBase, retriever: Retriever) -> None:
     from engine.reuse.roles import Binding, rebind_case
 
     model = FeatureModel.load()
-    bound = rebind_case(casebase.get("close-bedroom-door"), Binding("place", "bedroom", "kitchen", ""))
+    reused = casebase.get("close-bedroom-door")
 
-    def verdict(ctx: Context) -> Novelty:
-        q = Query("shut the kitchen door", "ClosingDoor", obj="door", target="kitchen", context=ctx)
+    def verdict(room: str, ctx: Context) -> Novelty:
+        bound = rebind_case(reused, Binding("place", "bedroom", room, ""))
+        q = Query(f"shut the {room} door", "ClosingDoor", obj="door", target=room, context=ctx)
         return novelty(performed_case(bound, bound.subtasks, q, [], "p"), retriever, casebase.cases,
-                       model, ("father", "son"))
+                       model, ("father", "son"), reused=reused.id)
 
-    # the bedroom door's own context: its case would be rebound to the kitchen -> a new case
-    new = verdict(Context("father", "bedroom", "23:00", "calm"))
-    assert new.novel and new.nearest == "close-bedroom-door"
-    assert "another role binding: place kitchen (not bedroom)" in new.reason
-    # near the kitchen door's case, the same binding and steps: an update, not a near-copy
-    same = verdict(Context("son", "kitchen", "14:00", "calm"))
-    assert not same.novel and same.nearest == "close-kitchen-door"
+    for ctx in (Context("father", "bedroom", "23:00", "calm"), Context("son", "kitchen", "14:00", "calm"),
+                Context("grandmother", "living_room", "08:00", "noisy")):
+        # the bedroom door's case rebound to the kitchen is the kitchen door's plan, said anywhere
+        same = verdict("kitchen", ctx)
+        assert not same.novel and same.nearest == "close-kitchen-door", same.reason
+        assert "though close-bedroom-door was retrieved" in same.reason
+        # no case closes the bathroom door: another role binding, a new case
+        new = verdict("bathroom", ctx)
+        assert new.novel and new.nearest == reused.id
+        assert "another role binding: place bathroom (not bedroom)" in new.reason

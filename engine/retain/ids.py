@@ -50,16 +50,28 @@ def templates(lexicon_data: Mapping[str, Any]) -> dict[str, str]:
             if isinstance(spec, Mapping) and spec.get("id_template")}
 
 
-def stop_words(lexicon_data: Mapping[str, Any]) -> frozenset[str]:
-    """Words an id never holds: the lexicon's politeness, fillers and prepositions."""
-    words: set[str] = set()
+def stop_words(lexicon_data: Mapping[str, Any]) -> tuple[tuple[str, ...], ...]:
+    """Phrases an id never holds, longest first: the lexicon's politeness ("could you"),
+    fillers and prepositions ("by", "out of")."""
+    phrases: set[tuple[str, ...]] = {("to",), ("how",)}
     for section in ("polite", "fillers"):
-        for phrase in lexicon_data.get(section) or ():
-            words.update(_words(str(phrase)))
-    for phrases in (lexicon_data.get("prepositions") or {}).values():
-        for phrase in phrases or ():
-            words.update(_words(str(phrase)))
-    return frozenset(words | {"to", "how"})
+        phrases.update(tuple(_words(str(p))) for p in lexicon_data.get(section) or ())
+    for group in (lexicon_data.get("prepositions") or {}).values():
+        phrases.update(tuple(_words(str(p))) for p in group or ())
+    return tuple(sorted((p for p in phrases if p), key=lambda p: (-len(p), p)))
+
+
+def _without(words: list[str], phrases: Iterable[tuple[str, ...]]) -> list[str]:
+    """`words` with every occurrence of the phrases taken out, the longest phrase first."""
+    out = list(words)
+    for phrase in phrases:
+        n, i = len(phrase), 0
+        while i + n <= len(out):
+            if tuple(out[i:i + n]) == phrase:
+                del out[i:i + n]
+            else:
+                i += 1
+    return out
 
 
 def _words(text: str) -> list[str]:
@@ -69,13 +81,15 @@ def _words(text: str) -> list[str]:
 def role_values(case: Case, speaker: str, household: Iterable[str]) -> dict[str, str]:
     """The case's roles as an id says them: the speaker by name, a door by its room, a state
     that the object's name already holds (or a door's open/closed) left out."""
+    household = tuple(household)
     roles = case_roles(case, household)
     if roles["person"] == SPEAKER:
         roles["person"] = speaker
+    household = set(household) | {speaker}
     obj = roles["object"] if roles["object"] != "door" else ""
     state = roles["state"]
-    if state in DOOR_STATES or (state and set(_words(state)) <= set(_words(obj))):
-        state = ""
+    if state in DOOR_STATES or obj in household or (state and set(_words(state)) <= set(_words(obj))):
+        state = ""  # a door's open/closed is the task; a person has no state; watering can, can
     roles |= {"object": obj, "state": state,
               "place": roles["place"].removeprefix("door:"),
               "destination": roles["destination"].removeprefix("door:")}
@@ -83,7 +97,16 @@ def role_values(case: Case, speaker: str, household: Iterable[str]) -> dict[str,
 
 
 def render(template: str, roles: Mapping[str, str]) -> str:
-    """The template with the roles in; an optional part whose slot is empty is dropped."""
+    """The template with the roles in; an optional part whose slot is empty, or says a value
+    an earlier slot said, is dropped (put-book-away-on-shelf, not ...-on-shelf-in-shelf)."""
+    said: set[str] = set()
+    seen: dict[str, str] = {}
+    for m in _SLOT.finditer(template):  # in the template's order: the first slot keeps a value
+        value = roles.get(m.group(1), "")
+        seen[m.group(1)] = "" if value in said else value
+        said.add(value)
+    roles = {**roles, **seen}
+
     def fill(text: str) -> str:
         return _SLOT.sub(lambda m: roles.get(m.group(1), "").replace("_", " "), text)
 
@@ -94,12 +117,11 @@ def render(template: str, roles: Mapping[str, str]) -> str:
     return slug(fill(_GROUP.sub(group, template)).split())
 
 
-def slug(words: Iterable[str], stop: Iterable[str] = ()) -> str:
-    """Words as an id: lower case, hyphens, stop words out, no word twice in a row."""
-    stop = set(stop)
+def slug(words: Iterable[str], stop: Iterable[tuple[str, ...]] = ()) -> str:
+    """Words as an id: lower case, hyphens, stop phrases out, no word twice in a row."""
     out: list[str] = []
-    for w in (x for word in words for x in _words(word)):
-        if w not in stop and (not out or out[-1] != w):
+    for w in _without([x for word in words for x in _words(word)], stop):
+        if not out or out[-1] != w:
             out.append(w)
     return "-".join(out[:MAX_WORDS])
 

@@ -88,18 +88,29 @@ def structure(case: Case) -> Structure:
 def shape(case: Case) -> tuple:
     """A case's steps without ids and without the values the models set every run (a hand-over
     manner) or the grasp (a role of its own, see plan_roles): per sub-task its name, target,
-    object and actions' names."""
-    return tuple((st.name, st.target, st.obj, tuple(_untyped(a.name) for a in st.actions))
+    object and actions' names; "user" is the one who said the case (the guest's "user" is
+    the guest)."""
+    said = case.feature("Identity") or SPEAKER
+
+    def who(value: str) -> str:
+        return said if value == SPEAKER else value
+
+    return tuple((st.name, who(st.target), who(st.obj), tuple(_untyped(a.name) for a in st.actions))
                  for st in case.subtasks)
 
 
 def plan_roles(case: Case, household: Iterable[str]) -> dict[str, str]:
     """The roles a plan binds: object, state, place, destination, person, and the grasp it
     takes. The person a case serves as "user" is the one who said it (its Identity): the
-    guest's can of coke is not the son's."""
+    guest's can of coke is not the son's. The place is the Target room where the plan acts
+    there; a Target that is only where the object goes is the destination's."""
     roles = {**case_roles(case, household), "grasp": grasp_of(case)}
     if roles["person"] == SPEAKER:
         roles["person"] = case.feature("Identity") or SPEAKER
+    place = roles["place"]
+    acted = {st.target.removeprefix("door:") for st in case.subtasks}
+    if place not in acted or place == roles["destination"]:
+        roles["place"] = ""
     return roles
 
 
@@ -167,11 +178,12 @@ def _distance(retriever: Any, case_id: str, values: Mapping[str, str]) -> float:
 
 def _same(stored: Case, performed: Case, household: Iterable[str]) -> bool:
     """Same task, steps and roles; a role the stored case leaves open (a taught case names no
-    state: vision tells it each run; a shipped case's untyped Grasp) is not a difference."""
+    state: vision tells it each run; a shipped case's untyped Grasp) is not a difference, nor
+    is a place either leaves to its steps."""
     if stored.task_category != performed.task_category or shape(stored) != shape(performed):
         return False
     a, b = plan_roles(stored, household), plan_roles(performed, household)
-    return all(a[r] in ("", b[r]) or (r == "grasp" and not b[r]) for r in a)
+    return all(a[r] in ("", b[r]) or (r in ("grasp", "place") and not b[r]) for r in a)
 
 
 def open_roles_filled(stored: Case, performed: Case) -> Case:
@@ -197,10 +209,10 @@ def record_use(case: Case, use: Use) -> Case:
 def _what_is_new(mine: Case, other: Case, household: Iterable[str]) -> str:
     a, b = plan_roles(mine, household), plan_roles(other, household)
     changed = [f"{role} {a[role] or '-'} (not {b[role] or '-'})" for role in a
-               if a[role] != b[role] and not (role == "grasp" and not b[role])]
+               if a[role] != b[role] and b[role] and not (role in ("grasp", "place") and not a[role])]
     if changed:
         return "another role binding: " + ", ".join(changed)
-    return "another structure: " + _first_difference(structure(mine), structure(other))
+    return "another structure: " + _first_difference(shape(mine), shape(other))
 
 
 def retain(casebase: Any, retriever: Any, performed: Case, novelty: Novelty) -> Path | None:
@@ -264,14 +276,16 @@ def _remap(route: Recovery, sub_ids: Mapping[int, int], act_ids: Mapping[int, Ma
     return Recovery(f"{new[0]}.{new[1]}", route.retries)
 
 
-def _first_difference(a: Structure, b: Structure) -> str:
+def _first_difference(a: tuple, b: tuple) -> str:
+    """The first way two shapes (see `shape`) differ, in words."""
     for i, (x, y) in enumerate(zip(a, b, strict=False), start=1):
-        if x != y:
-            if x[0] != y[0]:
-                return f"sub-task {i} is {x[0]}, not {y[0]}"
-            return f"sub-task {i} ({x[0]}) acts {_acts(x[1])}, not {_acts(y[1])}"
+        if x == y:
+            continue
+        if x[0] != y[0]:
+            return f"sub-task {i} is {x[0]}, not {y[0]}"
+        if x[1] != y[1]:
+            return f"sub-task {i} ({x[0]}) acts on {x[1] or '-'}, not {y[1] or '-'}"
+        if x[2] != y[2]:
+            return f"sub-task {i} ({x[0]}) handles {x[2] or '-'}, not {y[2] or '-'}"
+        return f"sub-task {i} ({x[0]}) acts {', '.join(x[3])}, not {', '.join(y[3])}"
     return f"{len(a)} sub-tasks, not {len(b)}"
-
-
-def _acts(actions: tuple[tuple[str, str], ...]) -> str:
-    return ", ".join(f"{n}={v}" if v else n for n, v in actions)
