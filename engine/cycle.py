@@ -37,7 +37,7 @@ from engine.reuse.plan import Plan
 from engine.reuse.roles import SPEAKER, Binding, bind
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
-from engine.understand.command import understand
+from engine.understand.command import UnclearTask, understand
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
@@ -55,6 +55,8 @@ class Proposal:
     passed_over: Match | None = None  # a nearer case of another category, not reused
     problem: str = ""  # why the text was not understood ("" when it was)
     teach: bool = False  # no case of this task is close enough: offer to learn it
+    partial: Query | None = None  # no task named, but what to act on is: ask what to do with it
+    verb: str = ""  # the unknown word that may have named the task
 
     @property
     def best(self) -> Match | None:
@@ -99,6 +101,8 @@ def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings
             referents: Mapping[str, str] | None = None, household: Household | None = None) -> Proposal:
     try:
         query = read(text, context, world, sightings, lexicon, previous, referents, household)
+    except UnclearTask as exc:
+        return Proposal(text, None, problem=str(exc), partial=exc.partial, verb=exc.verb)
     except IdroError as exc:
         return Proposal(text, None, problem=str(exc))
     features = query.features()

@@ -34,12 +34,15 @@ from engine.understand.command import negation as negated_task
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+from engine.understand.readings import readings
 from engine.understand.referents import Clarification, pending, reading, referents
 
 # A command with a pronoun and an unnamed door needs two answers; an answer that names nobody
 # (or no offered door) is asked again once, then the command is refused with a hint.
 MAX_CLARIFICATIONS = 3
 MAX_UNCLEAR_ANSWERS = 2
+MAX_READINGS = 2  # readings offered for a command whose task is unclear, before refusing
+WORD_KEY = "word:"  # a learned verb, as a user preference: word:ditch -> Throwing
 
 
 @dataclass(frozen=True)
@@ -75,12 +78,12 @@ class Session:
         self.lexicon = Lexicon.load()
         self.taxonomy = Taxonomy.load()
         self.retriever = Retriever(self.feature_model, self.lexicon).attach(self.casebase)
-        self._learn_verbs()  # tasks taught earlier are read like the shipped ones
+        self.users = UserStore(learned_path=directory / "preferences.yaml")
+        self.household = Household.of(self.users.get(u) for u in self.users.ids())  # kinship
+        self._learn_verbs()  # tasks taught earlier, and the household's own verbs, are known
         # a task's verb names its cases (bring-coke-can-to-son): the lexicon's first verb
         self.verbs = {name: spec.verbs[0].replace(" ", "-") for name, spec in self.lexicon.tasks.items()
                       if spec.verbs}
-        self.users = UserStore(learned_path=directory / "preferences.yaml")
-        self.household = Household.of(self.users.get(u) for u in self.users.ids())  # kinship
         # repairs: when recovery runs out, the task model repairs the plan (rules/repair.clp);
         # off, the run asks "try again?" and stops, as the case's routes alone allow
         self.models: Any = (CognitiveModels(users=self.users, similar=self.feature_model.object_similarity,
@@ -218,6 +221,10 @@ class Session:
             self.last_object = query.obj
         if query is not None and query.person in self.users.ids() and query.person != context.user:
             self.named = [query.person, *(p for p in self.named if p != query.person)]
+        if query is None and proposal.partial is not None:
+            asked = self._ask_reading(stripped, proposal, context, world)
+            if asked is not None:
+                return asked
         if query is None:
             if task_phrase(stripped, self.lexicon):  # "water the plant": a task it does not know
                 self.emit(ev.Reply(f"I don't know this task yet: {proposal.problem}"))
@@ -313,7 +320,51 @@ class Session:
 
     def _learn_verbs(self) -> None:
         base = Lexicon.load()
-        self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base))
+        self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base)).with_words(self._words())
+
+    def _words(self) -> dict[str, str]:
+        """The household's own verbs, each confirmed by someone (a `word:VERB` preference): what
+        one member taught, the household knows."""
+        out: dict[str, str] = {}
+        for uid in self.users.ids():
+            for key, value in self.users.get(uid).preferences.items():
+                if key.startswith(WORD_KEY):
+                    out.setdefault(key[len(WORD_KEY):], value)
+        return out
+
+    def _ask_reading(self, text: str, proposal: cycle.Proposal, context: Context,
+                     world: WorldFacts) -> ev.Done | None:
+        """The words name what to act on but no task ("ferry that book over to me"): offer the
+        best readings one at a time ("Shall I bring you the book?"). A yes runs it and, when an
+        unknown verb said it, remembers the verb; a no to each refuses and says how to teach it.
+        None when no reading fits (the caller offers to learn a new task)."""
+        partial = proposal.partial
+        if partial is None:
+            return None
+        nearest = self.retriever.retrieve(partial.features(), k=12)
+        ranked = [str(m.features["TaskCategory"].case) for m in nearest if "TaskCategory" in m.features]
+        options = readings(partial, world, self.lexicon, list(dict.fromkeys(ranked)), proposal.verb)
+        if not options:
+            return None
+        for option in options[:MAX_READINGS]:
+            question = ev.Question(f"reading:{option.task}", f"Shall I {option.offer}?", "interaction",
+                                   "ask-the-task-when-the-verb-is-unknown", ("yes", "no"))
+            got = ask_until_clear(self.interaction, self.emit, question, self.yes, MAX_UNCLEAR_ANSWERS,
+                                  user=context.user)
+            if got is None:
+                return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
+            if got[1] is None:
+                return ev.Done("refused", f"I did not understand the answer to {question.text!r}; "
+                                          "I did nothing")
+            if got[1]:
+                if proposal.verb:
+                    self.users.set_preference(context.user, WORD_KEY + proposal.verb, option.task,
+                                              f"confirmed: {text[:60]!r} means {option.command!r}")
+                    self._learn_verbs()
+                return self._command(option.command)
+        verb = f"'{proposal.verb}'" if proposal.verb else "that"
+        return ev.Done("refused", f"I did not know what {verb} asks me to do, so I did nothing; say it "
+                                  f"another way, or teach me: 'teach: {text[:60]}'")
 
     def sightings_now(self) -> dict[str, tuple[str, float]]:
         """Where vision last saw each kind, and how many seconds ago (sim time)."""

@@ -46,11 +46,14 @@ prepositions:
 #             (Carrying: where the object is, as in Fig. 2; Guiding: where to go)
 #   in_means  target | destination -- how "in/on/at PLACE" is read
 #   destination_template  optional; "door:{room}" makes "the bedroom door" door:bedroom
+#   asks      how the robot offers the task when the command's verb is unknown ("Shall I throw
+#             the cup away?"): {object} {person} ("you" for the speaker) {room} {door}
 #   door_state  optional; the state of the doors the task acts on: "the door" said in a room
 #               with several doors is the one in that state when only one is (close an open door)
 tasks:
   Carrying:
     id_template: "bring [{state} of] {object} [to {person}]"
+    asks: "bring {person} the {object}"
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
             bring over, get me, fetch me, bring back, ferry, take over, run over, hand over, pass over,
             go get, go fetch, retrieve, collect, let me have, send over, toss me, chuck me,
@@ -64,14 +67,16 @@ tasks:
     in_means: target
   Throwing:
     id_template: "throw [{state} of] {object} [into {destination}]"
+    asks: "throw the {object} away"
     verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck,
             chuck out, toss out, dump, ditch, junk, scrap, pitch, chuck away, toss away,
-            dump out, do away with, throw in, toss in, chuck in, drop in]
+            dump out, do away with, throw in, toss in, chuck in, drop in, bin, trash]
     needs: object
     target: source
     in_means: destination
   Vacuuming:
     id_template: "vacuum {place}"
+    asks: "vacuum the {room}"
     verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep, hoover up, vacuum up,
             do the floor, do the vacuuming, do the hoovering, run the vacuum, vac, hoovering,
             vacuuming, suck up, clean up, run the hoover, go over the floor]
@@ -82,6 +87,7 @@ tasks:
     default_target: location
   OpeningDoor:
     id_template: "open {place} door"
+    asks: "open the {door} door"
     verbs: [open, open up, throw open, prop open, swing open]
     needs: none
     target: source
@@ -90,6 +96,7 @@ tasks:
     door_state: closed
   ClosingDoor:
     id_template: "close {place} door"
+    asks: "close the {door} door"
     verbs: [close, shut, pull to, push shut, pull shut, push to]
     needs: none
     target: source
@@ -98,6 +105,7 @@ tasks:
     door_state: open
   Guiding:
     id_template: "guide {person} [to {place}]"
+    asks: "take {person} to the {room}"
     verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
             show me the way, show me to, walk me, lead me, help me get to, help me to, usher,
             steer, conduct, see me to, get me to, lead the way, take me back]
@@ -106,6 +114,7 @@ tasks:
     in_means: destination
   Pushing:
     id_template: "push [{state} of] {object} [to {destination}]"
+    asks: "push the {object} away"
     verbs: [push, shove, push away, nudge, slide, slide away, scoot, move away, push aside,
             push back, budge, shift away, edge away]
     needs: object
@@ -113,6 +122,7 @@ tasks:
     in_means: destination
   Pulling:
     id_template: "pull [{state} of] {object} closer"
+    asks: "pull the {object} closer"
     verbs: [pull, drag, pull over, draw, pull closer, bring closer, tug, haul, draw closer,
             move closer, slide closer, slide over, pull toward, scoot closer, drag over]
     needs: object
@@ -120,6 +130,7 @@ tasks:
     in_means: destination
   PuttingAway:
     id_template: "put {object} away [on {destination}] [in {place}]"
+    asks: "put the {object} away"
     verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow, shelve,
             tidy away, file away, pack away, clear up]
     needs: object
@@ -127,6 +138,7 @@ tasks:
     in_means: destination
   Searching:
     id_template: "find [{state} of] {object}"
+    asks: "find the {object}"
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
             where did i leave, where did i put, have you seen, can you see, spot, track down,
             hunt for, hunt down, dig out, look around for, seen, whereabouts, check on, go find,
@@ -134,6 +146,28 @@ tasks:
     needs: object_or_person
     target: source
     in_means: target
+
+# Words said after a verb the lexicon does not know that hint at its task, for the question the
+# robot asks ("shift the book along": push it?); the strongest hint is asked first.
+particles:
+  closer: [Pulling]
+  towards me: [Pulling]
+  toward me: [Pulling]
+  nearer: [Pulling]
+  over here: [Pulling, Carrying]
+  to me: [Carrying]
+  over to me: [Carrying]
+  for me: [Carrying]
+  away: [Pushing, PuttingAway, Throwing]
+  along: [Pushing]
+  aside: [Pushing]
+  out of the way: [Pushing]
+  in the bin: [Throwing]
+  into the bin: [Throwing]
+  in the trash: [Throwing]
+  on the shelf: [PuttingAway]
+  back: [PuttingAway]
+  where: [Searching]
 
 # A verb that means one task or another depending on what else the command names.
 # `when` is checked in order: `has` a section (any value, or `value`) -> `task`.

@@ -35,6 +35,16 @@ from engine.understand.lexicon import Lexicon, TaskSpec, lemma, normalise, singu
 from engine.understand.query import Context, Query
 
 
+class UnclearTask(IdroError):
+    """The words name what to act on (a thing, a room, a door, a person) but no task: `partial`
+    is the reading without a task category, `verb` the word that may have named it ("" none)."""
+
+    def __init__(self, message: str, partial: Query, verb: str) -> None:
+        super().__init__(message)
+        self.partial = partial
+        self.verb = verb
+
+
 @dataclass(frozen=True)
 class _Mention:
     pos: int  # index of the first token
@@ -68,8 +78,12 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     task = _task(mentions, lex)
     if task is None:
         known = ", ".join(lex.tasks)
-        raise IdroError(f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
-                        f"open, guide, find, ...); known tasks: {known}")
+        message = (f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
+                   f"open, guide, find, ...); known tasks: {known}")
+        partial = _partial(clean, mentions, lex, context, household, notes)
+        if partial is not None:  # it names what to act on: the session asks what to do with it
+            raise UnclearTask(message, partial, _unknown_verb(mentions, lex))
+        raise IdroError(message)
 
     def first(section: str, role: str | None = None) -> tuple[_Mention, str] | None:
         for m in mentions:
@@ -232,6 +246,36 @@ def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     return None
 
 
+def _partial(clean: str, mentions: list[_Mention], lex: Lexicon, context: Context,
+             household: Household | None, notes: list[str]) -> Query | None:
+    """What the command names when it names no task: its object, rooms, door and person."""
+    obj, state = _object_and_state(mentions)
+    person = _person(mentions, lex, context.user, household, notes)
+    rooms = tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms")))
+    door = any(m.sense("objects") == "door" or m.sense("places") == "door" for m in mentions)
+    if not (obj or rooms or person):
+        return None
+    return Query(clean, "", obj="" if obj == "door" else obj, state=state, container=state,
+                 target=rooms[0] if rooms else "", destination=f"door:{rooms[0]}" if door and rooms else
+                 ("door" if door else ""), person=person, context=context, notes=tuple(notes), rooms=rooms)
+
+
+def _unknown_verb(mentions: list[_Mention], lex: Lexicon) -> str:
+    """The command's first word the lexicon does not know, when it is an English word: the
+    verb the household used ("ferry that book over"), to remember once its meaning is confirmed."""
+    from engine.understand.lexicon import is_english
+
+    for m in mentions:
+        if m.senses:
+            if m.sense("polite") or m.sense("fillers"):
+                continue
+            return ""
+        if m.text.isalpha() and len(m.text) > 2 and m.text not in _NOT_VERBS and is_english(m.text):
+            return m.text
+        return ""
+    return ""
+
+
 _LIGHT_VERBS = frozenset({"give", "have", "do"})
 
 
@@ -272,8 +316,7 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if has_object and any(m.sense("places") == "wastebasket" for m in content) and "Throwing" in lex.tasks:
         return lex.tasks["Throwing"]  # "into the bin with that empty coke"
     first = content[0]
-    if first.sense("objects") is None and not first.senses and first.text.isalpha() and \
-            first is mentions[0] and first.text not in _NOT_VERBS:
+    if not first.senses and first.text.isalpha() and first.text not in _NOT_VERBS:
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
     if has_object and "Carrying" in lex.tasks:
         return lex.tasks["Carrying"]

@@ -73,6 +73,7 @@ class TaskSpec:
     frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
     learned: bool = False  # taught by demonstration: its verb names it only at the command's start
     default_target: str = ""  # "location": no place named means the room the speaker is in
+    asks: str = ""  # how the robot offers the task when the verb was unknown: "bring {person} the {object}"
 
 
 @dataclass(frozen=True)
@@ -119,6 +120,7 @@ class Lexicon:
                 frames=tuple(str(v) for v in spec.get("frames", ()) or ()),
                 learned=bool(spec.get("learned", False)),
                 default_target=str(spec.get("default_target", "") or ""),
+                asks=str(spec.get("asks", "") or ""),
             )
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
@@ -156,6 +158,9 @@ class Lexicon:
         for section in WORD_SECTIONS:
             for word in data.get(section, ()) or ():
                 self._add(str(word), section, normalise(str(word)))
+        # words after an unknown verb that hint at its task (engine/understand/readings.py)
+        self.particles = {normalise(str(k)): tuple(str(t) for t in (v if isinstance(v, list) else [v]))
+                          for k, v in _mapping(data.get("particles", {}), "particles", where).items()}
         # kinship and descriptions of people (engine/understand/kinship.py reads them on the household)
         try:
             self.kin = kin_table(_mapping(data.get("kinship", {}), "kinship", where))
@@ -204,6 +209,19 @@ class Lexicon:
                 known[name] = {"verbs": sorted(set(verbs)), "needs": "none", "target": "source",
                                "in_means": "target", "learned": True}
         data["tasks"] = known
+        return Lexicon(data, where=self.where)
+
+    def with_words(self, verbs: Mapping[str, str]) -> Lexicon:
+        """This lexicon plus the household's own verbs (verb -> a known task), learned when the
+        user confirmed what an unknown verb meant ("ditch the cup": throw it away)."""
+        fresh = {v: t for v, t in verbs.items() if t in self.tasks and (v,) not in self.verb_phrases}
+        if not fresh:
+            return self
+        data = dict(self.data)
+        tasks = {name: dict(spec) for name, spec in (data.get("tasks") or {}).items()}
+        for verb, task in sorted(fresh.items()):
+            tasks[task]["verbs"] = [*tasks[task].get("verbs", ()), verb]
+        data["tasks"] = tasks
         return Lexicon(data, where=self.where)
 
     @classmethod

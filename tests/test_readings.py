@@ -1,0 +1,106 @@
+"""When the words leave the task open (issue 23): the robot offers the best reading, a yes runs
+it and teaches the household's verb, a no offers the next and then refuses; nothing is guessed."""
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from engine import events as ev
+from engine.robot import DoorFact, ObjectFact, WorldFacts
+from engine.scenario import Answer, ScriptedInteraction
+from engine.understand.command import UnclearTask, understand
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context
+from engine.understand.readings import readings
+
+WORLD = WorldFacts(("living_room", "kitchen", "bedroom"),
+                   (ObjectFact("cup", "cup", "cup", "cylinder", "kitchen", 0.2),
+                    ObjectFact("book", "book", "box", "box", "living_room", 0.4)),
+                   (DoorFact("bedroom", ("living_room", "bedroom"), True),
+                    DoorFact("kitchen", ("living_room", "kitchen"), False)),
+                   {"father": "bedroom", "son": "bedroom"}, "living_room")
+VERBS = ["yank", "schlep", "wobble", "jiggle", "fiddle with"]
+
+
+def _partial(text: str, user: str = "son", location: str = "bedroom"):
+    with pytest.raises(UnclearTask) as caught:
+        understand(text, Context(user=user, location=location))
+    return caught.value
+
+
+@pytest.mark.parametrize(("verb", "thing"), itertools.product(VERBS[:4], ["the cup", "that book"]))
+def test_an_unknown_verb_with_a_thing_is_offered_as_the_things_tasks(verb, thing):
+    unclear = _partial(f"could you {verb} {thing}?")
+    offers = readings(unclear.partial, WORLD, Lexicon.load(), verb=unclear.verb)
+    assert unclear.verb == verb
+    assert {r.task for r in offers} == {"Carrying", "Throwing", "PuttingAway", "Pushing", "Pulling",
+                                        "Searching"}
+    assert all(thing.split()[-1] in r.offer for r in offers)
+
+
+@pytest.mark.parametrize(("tail", "first"), [("closer", "Pulling"), ("towards me", "Pulling"),
+                                             ("along", "Pushing"), ("over to me", "Carrying"),
+                                             ("out of the way", "Pushing"), ("on the shelf", "PuttingAway")])
+@pytest.mark.parametrize("verb", VERBS[:3])
+def test_the_words_after_the_verb_order_the_offers(verb, tail, first):
+    unclear = _partial(f"{verb} the cup {tail}")
+    assert readings(unclear.partial, WORLD, Lexicon.load(), verb=unclear.verb)[0].task == first
+
+
+@pytest.mark.parametrize("verb", VERBS[:3])
+def test_a_door_is_offered_opening_or_closing_by_its_state(verb):
+    for door, first in (("kitchen", "OpeningDoor"), ("bedroom", "ClosingDoor")):
+        unclear = _partial(f"{verb} the {door} door")
+        offers = readings(unclear.partial, WORLD, Lexicon.load(), verb=unclear.verb)
+        assert [r.task for r in offers][:2] == [first, ({"OpeningDoor", "ClosingDoor"} - {first}).pop()]
+
+
+def test_the_offer_names_the_recipient_in_words():
+    unclear = _partial("schlep the cup over to grandma")
+    offer = readings(unclear.partial, WORLD, Lexicon.load(), verb=unclear.verb)[0]
+    assert (offer.offer, offer.command) == ("bring the grandmother the cup", "bring grandmother the cup")
+
+
+def test_nothing_named_is_no_reading_and_no_question():
+    with pytest.raises(Exception) as caught:
+        understand("colourless green ideas sleep furiously", Context(user="son", location="bedroom"))
+    assert not isinstance(caught.value, UnclearTask)
+
+
+# ---- in the sim: asked, done, remembered ------------------------------------------------------
+
+
+def _session(robot, tmp_path, turns, user="son", location="living_room"):
+    from engine.session import Session
+
+    session = Session(robot, cases_dir=tmp_path / "cases", interaction=ScriptedInteraction(turns),
+                      context=Context(user=user, location=location, time="10:00"), world="default")
+    events: list[ev.Event] = []
+    session.subscribe(events.append)
+    return session, events
+
+
+def test_a_yes_runs_the_reading_and_the_verb_is_then_known(robot, tmp_path):
+    session, events = _session(robot, tmp_path, [Answer("yes")])
+    done = session.command("could you yank the book towards me?")
+    asked = [e for e in events if isinstance(e, ev.Question)]
+    assert done.outcome == "success", done.reason
+    assert [q.rule for q in asked] == ["ask-the-task-when-the-verb-is-unknown"]
+    assert "pull" in asked[0].text
+    assert any(isinstance(e, ev.ActionEvent) and e.action == "PullWithArm" and e.status == "completed"
+               for e in events)
+    assert session.users.get("son").preferences.get("word:yank") == "Pulling"
+    # the next time, and for anyone in the household (a fresh session on the same case base)
+    again, later = _session(robot, tmp_path, [], user="mother")
+    again.reset_world("default")
+    assert again.command("yank the book towards me").outcome == "success"
+    assert not [e for e in later if isinstance(e, ev.Question)]
+
+
+def test_a_no_to_each_reading_refuses_and_nothing_moves(robot, tmp_path):
+    session, events = _session(robot, tmp_path, [Answer("no"), Answer("no")])
+    done = session.command("jiggle the cup")
+    assert done.outcome == "refused" and "teach" in done.reason
+    assert len([e for e in events if isinstance(e, ev.Question)]) == 2
+    assert not [e for e in events if isinstance(e, ev.ActionEvent)]
