@@ -54,6 +54,8 @@ tasks:
   Carrying:
     id_template: "bring [{state} of] {object} [to {person}]"
     asks: "bring {person} the {object}"
+    # no thing named, but a person and a room: "bring my wife to the bedroom" guides her there
+    without_object: Guiding
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
             bring over, get me, fetch me, bring back, ferry, take over, run over, hand over, pass over,
             go get, go fetch, retrieve, collect, let me have, send over, toss me, chuck me,

@@ -175,3 +175,27 @@ def test_vacuuming_with_no_room_named_is_where_the_speaker_is(location, text):
 
     q = cycle.read(text, Context(user="mother", location=location), WORLD, {}, Lexicon.load())
     assert (q.task_category, q.target) == ("Vacuuming", location)
+
+
+@pytest.mark.parametrize(("verb", "who", "room"), itertools.product(
+    ["bring", "could you bring", "take", "carry"], ["grandma", "my wife", "the guest", "our daughter"],
+    ["kitchen", "bedroom", "living room"]))
+def test_a_person_and_a_room_with_no_thing_is_guiding_them_there(household, verb, who, room):
+    q = understand(f"{verb} {who} to the {room}", Context(user="father", location="kitchen"),
+                   household=household)
+    assert (q.task_category, q.target) == ("Guiding", room.replace(" ", "_"))
+
+
+@pytest.mark.parametrize("address", ["bro", "sis", "buddy"])
+@pytest.mark.parametrize("command", ["hoover the kitchen", "close the bedroom door", "throw the cup away"])
+def test_a_word_said_to_the_robot_at_the_end_is_nobody(household, address, command):
+    q = understand(f"{command}, {address}", Context(user="son", location="kitchen"), household=household)
+    assert q.person == ""
+
+
+@pytest.mark.parametrize("place", ["by my bed", "under the sofa", "near the table", "round the fridge"])
+@pytest.mark.parametrize("room", ["kitchen", "bedroom", "living room"])
+def test_the_room_named_is_vacuumed_not_the_furniture(place, room):
+    q = understand(f"there are crumbs {place}, would you vacuum the {room}?",
+                   Context(user="son", location="kitchen"))
+    assert (q.task_category, q.target) == ("Vacuuming", room.replace(" ", "_"))

@@ -228,6 +228,12 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         task = lex.tasks[frame] if frame else None
     if task is None:
         task = _task_from_roles(mentions, lex)
+    if task is not None and task.without_object and not any(
+            m.sense("objects") for m in mentions if not m.sense("tasks")) and \
+            any(m.sense("rooms") for m in mentions) and any(
+            m.sense("persons") or m.sense("kinship") or m.sense("descriptions") or m.sense("pronouns")
+            for m in mentions):  # "bring my wife to the bedroom": no thing, a person and a room
+        task = lex.tasks.get(task.without_object, task)
     return task
 
 
@@ -394,6 +400,8 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
             destination = destination or canon
         else:
             source = source or canon
+    if task.default_target == "location" and room:
+        return room, destination  # "crumbs by my bed, vacuum the bedroom": the room, not the bed
     if task.destination_template:
         destination = task.destination_template.format(room=room).rstrip(":") if room else "door"
         if room:  # "shut the door to the kitchen": the kitchen's door, whichever preposition
@@ -541,6 +549,8 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
         if not (name or kin or desc) or m.sense("tasks"):
             continue
         mine = _possessor(mentions, i)
+        if (kin or desc) and not (name or mine) and i == len(mentions) - 1 and mentions[i - 1].text == "and":
+            continue  # "hoover the kitchen, bro": said to the robot, not about anyone
         if kin and (mine or not name) and household is not None and speaker:
             found = household.relative(speaker, lex.kin[kin])
             said = f"{mine} {m.text}".strip()

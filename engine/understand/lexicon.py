@@ -73,6 +73,8 @@ class TaskSpec:
     frames: tuple[str, ...] = ()  # phrases that name the task when no verb does ("i'd like")
     learned: bool = False  # taught by demonstration: its verb names it only at the command's start
     default_target: str = ""  # "location": no place named means the room the speaker is in
+    without_object: str = ""  # the task a command of this one's verbs is when it names no thing but
+    # a person and a room ("bring my wife to the bedroom": Guiding)
     asks: str = ""  # how the robot offers the task when the verb was unknown: "bring {person} the {object}"
 
 
@@ -121,6 +123,7 @@ class Lexicon:
                 learned=bool(spec.get("learned", False)),
                 default_target=str(spec.get("default_target", "") or ""),
                 asks=str(spec.get("asks", "") or ""),
+                without_object=str(spec.get("without_object", "") or ""),
             )
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
