@@ -530,18 +530,18 @@ def library() -> list[Case]:
         ),
         putting_away(
             "put-cup-away",
-            "Put the cup away in the kitchen",
+            "Put the cup away on the shelf",
             "cup",
             "cup",
-            K,
+            "shelf",
             (L, "grandmother", "13:30", K, "normal"),
         ),
         putting_away(
             "put-water-bottle-away",
-            "Put the water back in the kitchen",
+            "Put the water bottle away on the shelf",
             "water",
             "bottle",
-            K,
+            "shelf",
             (B, "son", "23:30", B, "calm"),
         ),
         putting_away(

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <CASE ID="put-cup-away">
-  <DESCRIPTION>Put the cup away in the kitchen</DESCRIPTION>
+  <DESCRIPTION>Put the cup away on the shelf</DESCRIPTION>
   <CTASKCATEGORY>PuttingAway</CTASKCATEGORY>
   <CHANDLINGOBJECT>cup</CHANDLINGOBJECT>
   <COBJECTSTATE>cup</COBJECTSTATE>
@@ -45,27 +45,27 @@
     <ATOMICACTION ID="6" NAME="StowArm" VALUE=""/>
   </SUBTASK>
   <SUBTASK ID="4" NAME="Find_object">
-    <STARGET>kitchen</STARGET>
+    <STARGET>shelf</STARGET>
     <SHOBJECT/>
     <NUMAT>1</NUMAT>
-    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="kitchen"/>
+    <ATOMICACTION ID="1" NAME="FindLocationFromKB" VALUE="shelf"/>
   </SUBTASK>
   <SUBTASK ID="5" NAME="Move_to_location">
-    <STARGET>kitchen</STARGET>
+    <STARGET>shelf</STARGET>
     <SHOBJECT/>
     <NUMAT>2</NUMAT>
-    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="kitchen"/>
-    <ATOMICACTION ID="2" NAME="Navigation" VALUE="kitchen">
+    <ATOMICACTION ID="1" NAME="InvokePathPlanner" VALUE="shelf"/>
+    <ATOMICACTION ID="2" NAME="Navigation" VALUE="shelf">
       <ONFAILURE TARGET="5.1" RETRIES="2"/>
     </ATOMICACTION>
   </SUBTASK>
   <SUBTASK ID="6" NAME="Place_object">
-    <STARGET>kitchen</STARGET>
+    <STARGET>shelf</STARGET>
     <SHOBJECT>cup</SHOBJECT>
     <NUMAT>5</NUMAT>
-    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="kitchen"/>
-    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="kitchen"/>
-    <ATOMICACTION ID="3" NAME="Release" VALUE="kitchen"/>
+    <ATOMICACTION ID="1" NAME="InvokeArmMotionPlanner" VALUE="shelf"/>
+    <ATOMICACTION ID="2" NAME="MoveArm" VALUE="shelf"/>
+    <ATOMICACTION ID="3" NAME="Release" VALUE="shelf"/>
     <ATOMICACTION ID="4" NAME="CheckStability" VALUE="">
       <ONFAILURE TARGET="6.1" RETRIES="1"/>
     </ATOMICACTION>
