@@ -204,7 +204,7 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
     for room in (query.target, query.destination.removeprefix("door:")):
-        if room and _is_room_word(room) and room not in world.rooms:
+        if room and room not in world.rooms and (_is_room_word(room) or not _is_place_word(room)):
             return ("refuse-room-not-in-the-house",
                     f"this house has no {room.replace('_', ' ')} (its rooms: {', '.join(world.rooms)})")
     if query.destination.startswith("door:"):
@@ -221,6 +221,11 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
             return ("refuse-person-not-in-the-house",
                     f"the {person} is not in the house, so I cannot reach them")
     return None
+
+
+def _is_place_word(value: str) -> bool:
+    """A place or furniture the lexicon knows (the sofa, the table), or "door", "user"."""
+    return value in ("door", "user") or value in Lexicon.load().canonicals("places")
 
 
 def _is_room_word(value: str) -> bool:

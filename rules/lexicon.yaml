@@ -118,7 +118,7 @@ tasks:
     id_template: "push [{state} of] {object} [to {destination}]"
     asks: "push the {object} away"
     verbs: [push, shove, push away, nudge, slide, slide away, scoot, move away, push aside,
-            push back, budge, shift away, edge away]
+            push back, budge, shift, shift away, edge away]
     needs: object
     target: source
     in_means: destination
@@ -170,6 +170,10 @@ particles:
   on the shelf: [PuttingAway]
   back: [PuttingAway]
   where: [Searching]
+
+# Verbs that move a thing without saying which way ("slide the book over closer to me"): the
+# particles above decide between pushing and pulling when they name one.
+direction_neutral: [slide, move, shift, scoot, nudge, budge, edge, inch, roll, wheel, drag over]
 
 # A verb that means one task or another depending on what else the command names.
 # `when` is checked in order: `has` a section (any value, or `value`) -> `task`.
@@ -268,6 +272,19 @@ rooms:
   bathroom: [bath room, toilet, restroom, washroom]
   hallway: [hall, corridor, entrance, entryway]
   study: [office]
+  garage: []
+  garden: [back garden, front garden, yard, backyard, lawn]
+  attic: [loft]
+  basement: [cellar]
+  porch: [veranda, verandah]
+  conservatory: [sunroom]
+  utility_room: [utility room, laundry room, laundry]
+  nursery: [playroom, play room]
+  pantry: [larder]
+  landing: [stairs, staircase, upstairs, downstairs]
+  balcony: [terrace, patio]
+  shed: []
+  guest_room: [guest room, spare room, spare bedroom]
 
 places:
   wastebasket: [bin, trash can, dustbin, waste basket, wastebin, waste bin, trash bin,

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from engine import cycle
+from engine.errors import IdroError
 from engine.reuse.users import UserStore
 from engine.robot import DoorFact, ObjectFact, WorldFacts
 from engine.understand.command import split_commands, understand
@@ -199,3 +200,34 @@ def test_the_room_named_is_vacuumed_not_the_furniture(place, room):
     q = understand(f"there are crumbs {place}, would you vacuum the {room}?",
                    Context(user="son", location="kitchen"))
     assert (q.task_category, q.target) == ("Vacuuming", room.replace(" ", "_"))
+
+
+@pytest.mark.parametrize("verb", ["slide", "move", "shift", "nudge"])
+@pytest.mark.parametrize(("way", "category"), [("closer to me", "Pulling"), ("towards me", "Pulling"),
+                                               ("away", "Pushing"), ("aside", "Pushing")])
+@pytest.mark.parametrize("thing", ["the book", "the cup", "that mug"])
+def test_a_verb_that_says_no_direction_goes_the_way_the_words_say(verb, way, category, thing):
+    q = understand(f"{verb} {thing} over {way}", Context(user="mother", location="living_room"))
+    assert q.task_category == category
+
+
+@pytest.mark.parametrize("room", ["garage", "garden", "attic", "snug", "conservatory"])
+@pytest.mark.parametrize("template", ["vacuum the {room}", "could you hoover the {room}?"])
+def test_a_room_the_house_lacks_is_refused_not_swapped_for_this_one(room, template):
+    from engine.understand.lexicon import Lexicon
+
+    q = cycle.read(template.format(room=room), Context(user="son", location="kitchen"), WORLD, {},
+                   Lexicon.load())
+    assert q.target == room
+
+
+@pytest.mark.parametrize(("noun", "thing"), itertools.product(["water", "book", "cup"],
+                                                               ["the plant", "the flowers", "my tomatoes"]))
+def test_a_things_word_said_as_the_verb_is_no_wish(noun, thing):
+    from engine.understand.command import UnclearTask
+
+    with pytest.raises(IdroError) as caught:
+        understand(f"{noun} {thing}", Context(user="son", location="kitchen"))
+    assert isinstance(caught.value, IdroError)
+    if isinstance(caught.value, UnclearTask):
+        assert caught.value.partial.task_category == ""

@@ -122,6 +122,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
+    if not (target or destination) and task.needs == "none" and not task.destination_template:
+        target = _unknown_object(tokens, mentions, notes)  # "vacuum the snug": a room it does not know
     return Query(
         text=clean,
         task_category=task.name,
@@ -228,6 +230,8 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         task = lex.tasks[frame] if frame else None
     if task is None:
         task = _task_from_roles(mentions, lex)
+    if task is not None and task.name in ("Pushing", "Pulling"):
+        task = _direction(mentions, lex, task)
     if task is not None and task.without_object and not any(
             m.sense("objects") for m in mentions if not m.sense("tasks")) and \
             any(m.sense("rooms") for m in mentions) and any(
@@ -282,6 +286,20 @@ def _unknown_verb(mentions: list[_Mention], lex: Lexicon) -> str:
     return ""
 
 
+def _direction(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
+    """A verb that does not say which way ("slide", "move") is pulled or pushed as the particles
+    say ("closer to me": pulled; "away": pushed)."""
+    verb = next((m for m in mentions if m.sense("tasks") == task.name or m.sense("ambiguous")), None)
+    if verb is None or verb.text not in lex.direction_neutral:
+        return task
+    said = " " + " ".join(m.text for m in mentions) + " "
+    for particle, tasks in sorted(lex.particles.items(), key=lambda kv: -len(kv[0])):
+        way = next((t for t in tasks if t in ("Pushing", "Pulling")), None)
+        if way and f" {particle} " in said:
+            return lex.tasks.get(way, task)
+    return task
+
+
 _LIGHT_VERBS = frozenset({"give", "have", "do"})
 
 
@@ -322,6 +340,11 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if has_object and any(m.sense("places") == "wastebasket" for m in content) and "Throwing" in lex.tasks:
         return lex.tasks["Throwing"]  # "into the bin with that empty coke"
     first = content[0]
+    second = content[1] if len(content) > 1 else None
+    det = next((m for m in mentions[mentions.index(first) + 1:mentions.index(first) + 2]), None)
+    if first.sense("objects") and det is not None and det.text in _DETERMINERS and second is not None \
+            and (second.sense("objects") or second.sense("places") or not second.senses):
+        return None  # "water the plant": a thing's word said as the verb of a task not known
     if not first.senses and first.text.isalpha() and first.text not in _NOT_VERBS:
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
     if has_object and "Carrying" in lex.tasks:

@@ -164,6 +164,7 @@ class Lexicon:
         # words after an unknown verb that hint at its task (engine/understand/readings.py)
         self.particles = {normalise(str(k)): tuple(str(t) for t in (v if isinstance(v, list) else [v]))
                           for k, v in _mapping(data.get("particles", {}), "particles", where).items()}
+        self.direction_neutral = frozenset(normalise(str(v)) for v in data.get("direction_neutral", ()) or ())
         # kinship and descriptions of people (engine/understand/kinship.py reads them on the household)
         try:
             self.kin = kin_table(_mapping(data.get("kinship", {}), "kinship", where))
