@@ -268,6 +268,7 @@ def cmd_stats(args: argparse.Namespace) -> int:
     import json
 
     from engine.casebase.stats import case_stats
+    from engine.retain.ids import retain_rules
     from engine.retrieve.features import FeatureModel
     from engine.retrieve.similarity import Retriever
     from engine.understand.lexicon import Lexicon
@@ -275,7 +276,8 @@ def cmd_stats(args: argparse.Namespace) -> int:
     cb = _casebase(args)
     lexicon = Lexicon.load()
     model = FeatureModel.load(cb.directory, lexicon=lexicon)  # the base's own features.yaml, if any
-    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model, lexicon), model)
+    near_copy = float(retain_rules()["near_copy"])
+    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model, lexicon), model, near_copy)
     with _until_the_reader_leaves():
         if args.json:
             print(json.dumps(stats.to_json() | {"directory": str(cb.directory)}, ensure_ascii=False))

@@ -69,7 +69,7 @@ async def test_typed_command_shows_the_robots_question(make_app) -> None:
         await finished(pilot)
 
 
-async def test_answering_continues_the_run_to_success_and_updates_the_case(make_app) -> None:
+async def test_answering_continues_the_run_to_success_and_retains_the_new_case(make_app) -> None:
     """Fig. 7 through the app with the real engine and sim: the can/glass question, success."""
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
@@ -87,8 +87,9 @@ async def test_answering_continues_the_run_to_success_and_updates_the_case(make_
         assert app.chat.texts("user") == ["Bring me a coke"]  # the answer started no command
         assert "Done: success" in app.chat.texts("robot")
         assert not app.chat.has_class("-waiting")
-        # the son's yes is his preference: the glass case is updated, not copied
-        assert app.cases.marks == {"bring-glass-of-coke": "updated"}
+        # the can accepted for the glass is a new case of the speaker's (the paper's step 20)
+        assert app.cases.marks == {"bring-glass-of-coke": "in-use", "bring-can-of-coke-to-father": "retained"}
+        assert any("retained the new case bring-can-of-coke-to-father" in t for t in app.chat.texts("note"))
 
 
 async def test_trace_rows_change_status_through_a_recovery(make_app) -> None:

@@ -267,7 +267,8 @@ def test_periods_name_the_part_of_the_day() -> None:
 
 def test_stats_count_near_copies_of_a_task_and_the_shipped_cases_have_none(casebase: CaseBase) -> None:
     model = FeatureModel.load()
-    stats = case_stats(casebase.cases, Retriever.from_cases(casebase.cases.values(), model), model)
+    near = float(ids.retain_rules()["near_copy"])
+    stats = case_stats(casebase.cases, Retriever.from_cases(casebase.cases.values(), model), model, near)
     assert stats.near_copies == () and stats.to_json()["near_copies"]["count"] == 0
     # each shipped case said again 20 minutes later by the same person: a near-copy each
     copies = {}
@@ -277,12 +278,12 @@ def test_stats_count_near_copies_of_a_task_and_the_shipped_cases_have_none(caseb
         casebase.add(copy)
         copies[copy.id] = case.id
     cb = CaseBase(casebase.directory)
-    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model)
+    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model, near)
     pairs = {(p.a, p.b) for p in stats.near_copies}
     assert pairs == {tuple(sorted((a, b))) for a, b in copies.items()}
     assert all(p.distance < stats.near_copy for p in stats.near_copies)
     # a threshold of 0 counts none
-    assert case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model, 0.0).near_copies == ()
+    assert case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model).near_copies == ()
 
 
 def _later(hhmm: str) -> str:

@@ -162,14 +162,10 @@ class Stats:
 
 
 def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValues,
-               near_copy: float | None = None) -> Stats:
+               near_copy: float = 0.0) -> Stats:
     """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases).
-    `near_copy`: the distance below which two cases of a task are near-copies (default:
-    rules/retain.yaml's)."""
-    if near_copy is None:
-        from engine.retain.ids import retain_rules  # the one place the threshold is read
-
-        near_copy = float(retain_rules()["near_copy"])
+    `near_copy`: the distance below which two cases of a task are near-copies (the callers pass
+    rules/retain.yaml's, engine.retain.ids.retain_rules, a later phase; 0 looks for none)."""
     rows = []
     pairs: dict[frozenset[str], NearCopy] = {}
     for cid in sorted(cases):

@@ -422,12 +422,14 @@ def near_copies(cases_dir: Path) -> list[list[Any]]:
     """The near-copies in the case base after the sequence (`idro cases stats`): [a, b, distance]."""
     from engine.casebase.stats import case_stats
     from engine.casebase.store import CaseBase
+    from engine.retain.ids import retain_rules
     from engine.retrieve.features import FeatureModel
     from engine.retrieve.similarity import Retriever
 
     cb = CaseBase(cases_dir)
     model = FeatureModel.load(cb.directory)
-    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model)
+    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model), model,
+                       float(retain_rules()["near_copy"]))
     return [[p.a, p.b, round(p.distance, 4)] for p in stats.near_copies]
 
 
