@@ -85,10 +85,10 @@ def role_values(case: Case, speaker: str, household: Iterable[str]) -> dict[str,
     roles = case_roles(case, household)
     if roles["person"] == SPEAKER:
         roles["person"] = speaker
-    household = set(household) | {speaker}
+    people = set(household) | {speaker}
     obj = roles["object"] if roles["object"] != "door" else ""
     state = roles["state"]
-    if state in DOOR_STATES or obj in household or (state and set(_words(state)) <= set(_words(obj))):
+    if state in DOOR_STATES or obj in people or (state and set(_words(state)) <= set(_words(obj))):
         state = ""  # a door's open/closed is the task; a person has no state; watering can, can
     roles |= {"object": obj, "state": state,
               "place": roles["place"].removeprefix("door:"),
