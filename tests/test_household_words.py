@@ -231,3 +231,19 @@ def test_a_things_word_said_as_the_verb_is_no_wish(noun, thing):
     assert isinstance(caught.value, IdroError)
     if isinstance(caught.value, UnclearTask):
         assert caught.value.partial.task_category == ""
+
+
+@pytest.mark.parametrize(("first", "then", "category"), [
+    ("get {thing}", "hand it to mum", "Carrying"), ("grab {thing}", "take it to my son", "Carrying"),
+    ("pick up {thing}", "bring it to me", "Carrying"), ("find {thing}", "bring it over here", "Carrying"),
+    ("fetch {thing}", "give it to grandma", "Carrying"), ("get {thing}", "put it in the bin", "Throwing"),
+    ("take {thing}", "throw it away", "Throwing"),
+    ("grab {thing}", "put it away on the shelf", "PuttingAway")])
+@pytest.mark.parametrize(("thing", "kind"), [("the book", "book"), ("that mug", "cup"),
+                                             ("the water bottle", "water"), ("a can of coke", "coke")])
+def test_two_verbs_for_one_thing_are_one_task(household, first, then, category, thing, kind):
+    parts = split_commands(f"{first.format(thing=thing)} and {then}")
+    assert len(parts) == 1
+    q = understand(parts[0], Context(user="daughter", location="bedroom"), household=household)
+    assert (q.task_category, q.obj) == (category, kind)
+    assert q.person != "daughter" or "me" in then or "here" in then

@@ -527,11 +527,40 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
             parts.append(text[last:m.start()].strip(" ,;"))
             last = m.end()
     parts.append(text[last:].strip(" ,;"))
-    parts = [p for p in parts if p]
+    parts = _one_task([p for p in parts if p], lex)
     # "go and fetch the cup", "be a dear and shut the door", "nip to the kitchen and bring back
     # the coke": a part that names no task is how the request is put, not a task of its own
     tasks = [p for p in parts if _names_task(p, lex)]
     return tasks if tasks and len(tasks) < len(parts) else parts
+
+
+_BACK = re.compile(r"\b(it|them)\b", re.I)
+_ACQUIRING = ("Carrying", "Searching")
+
+
+def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
+    """ "get the book and hand it to mum", "find the cup and bring it to me", "grab the can and
+    throw it away": a part that fetches or finds a thing, followed by one that does something
+    with "it", is one task: the second, on the first one's thing."""
+    out: list[str] = []
+    for part in parts:
+        prev = out[-1] if out else None
+        if prev is not None and _BACK.search(part):
+            try:
+                first: Query | None = understand(prev, Context(), lex)
+            except UnclearTask as exc:  # "pick up the cup and bring it to me"
+                first = exc.partial
+            except IdroError:
+                first = None
+            if first is not None and first.obj and first.task_category in ("", *_ACQUIRING) \
+                    and not first.person:
+                thing = first.obj.replace("_", " ")
+                if first.state and first.state != first.obj:
+                    thing = f"{first.state} of {thing}"
+                out[-1] = _BACK.sub(f"the {thing}", part, count=1)
+                continue
+        out.append(part)
+    return out
 
 
 def _names_task(part: str, lex: Lexicon) -> bool:
