@@ -396,6 +396,9 @@ class Session:
     def _resolved_context(self, world: WorldFacts) -> Context:
         c = self.context
         location = c.location or world.people.get(c.user, "") or world.robot_room
+        if location not in world.rooms:  # "lounge": the house's own name for it, when it has one
+            canon = self.lexicon.lookup(location.replace("_", " "), ("rooms",))
+            location = canon if canon in world.rooms else location
         return replace(c, location=location, time=c.time or now_hhmm())
 
     def _place_speaker(self, context: Context, world: WorldFacts) -> WorldFacts:

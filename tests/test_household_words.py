@@ -247,3 +247,15 @@ def test_two_verbs_for_one_thing_are_one_task(household, first, then, category, 
     q = understand(parts[0], Context(user="daughter", location="bedroom"), household=household)
     assert (q.task_category, q.obj) == (category, kind)
     assert q.person != "daughter" or "me" in then or "here" in then
+
+
+@pytest.mark.parametrize(("said", "room"), [("living room", "living_room"), ("Living-Room", "living_room"),
+                                            ("KITCHEN", "kitchen"), (" bed room ", "bed_room"),
+                                            ("dining_room", "dining_room")])
+def test_a_place_is_normalised_where_it_enters(said, room):
+    from engine.scenario import parse_scenario
+
+    assert Context(location=said).location == room
+    scenario = parse_scenario({"name": "x", "user": "son", "context": {"location": said},
+                               "turns": [{"say": "vacuum"}]}, "test")
+    assert scenario.context.location == room

@@ -104,3 +104,14 @@ def test_a_no_to_each_reading_refuses_and_nothing_moves(robot, tmp_path):
     assert done.outcome == "refused" and "teach" in done.reason
     assert len([e for e in events if isinstance(e, ev.Question)]) == 2
     assert not [e for e in events if isinstance(e, ev.ActionEvent)]
+
+
+@pytest.mark.parametrize("written", ["living room", "Living-Room", "lounge"])
+def test_a_location_as_people_write_it_places_the_speaker(robot, tmp_path, written):
+    session, events = _session(robot, tmp_path, [Answer("yes")], user="grandmother", location=written)
+    done = session.command("vacuum in here please")
+    assert done.outcome == "success", done.reason
+    assert robot.world_facts().people["grandmother"] == "living_room"
+    vacuumed = [e.percepts.get("room") for e in events if isinstance(e, ev.ActionEvent)
+                and e.action.startswith("Vacuum") and e.status == "completed"]
+    assert vacuumed == ["living_room"]

@@ -13,6 +13,18 @@ class Context:
     time: str = ""  # HH:MM, 24 h
     noise: str = "calm"  # calm | normal | noisy
 
+    def __post_init__(self) -> None:
+        # a place name is normalised once, where it enters: "living room" and "Living-Room" are
+        # living_room, as world files and cases name rooms (a synonym, "lounge", is mapped to the
+        # house's own room by the session, which knows the house)
+        if self.location:
+            object.__setattr__(self, "location", place_name(self.location))
+
+
+def place_name(value: str) -> str:
+    """A room's id as people write it: lower case, spaces and hyphens as "_"."""
+    return "_".join(value.replace("-", " ").replace("_", " ").lower().split())
+
 
 @dataclass(frozen=True)
 class Query:
