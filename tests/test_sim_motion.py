@@ -93,6 +93,20 @@ def test_vacuum_covers_the_bedroom(robot):
     assert not strict.ok and "below" in strict.reason
 
 
+@pytest.mark.parametrize("people", [
+    {"father": [2.9, 6.5], "son": [4.4, 6.0], "daughter": [2.6, 7.5], "mother": [3.8, 7.2]},
+    {"father": [1.3, 1.6], "grandmother": [3.5, 1.6], "guest": [3.0, 1.2]}], ids=["bedroom", "living_room"])
+def test_vacuum_reaches_the_floor_round_the_people_in_the_room(robot, people):
+    """Rows blocked by people standing in the room leave floor behind them; the touch-up after
+    the rows visits it (found by the held-out corpus: 88% in a bedroom with four people)."""
+    room = "bedroom" if "mother" in people else "living_room"
+    start = [3.75, 5.4] if room == "bedroom" else [4.4, 2.35]
+    robot.load_world({"base": "default", "robot": {"position": start, "yaw": 90},
+                      "people": {p: {"room": room, "position": xy, "yaw": 0} for p, xy in people.items()}})
+    out = run(robot, [req("Vacuum", room), req("CheckCoverage", "0.9")])
+    assert out.percepts["coverage"] >= 0.9
+
+
 @pytest.mark.parametrize("steps", [
     [req("InvokePathPlanner", target="bedroom"), req("Navigation")],
     [req("GoForward", "0.5")],
