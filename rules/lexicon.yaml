@@ -108,7 +108,7 @@ tasks:
   Guiding:
     id_template: "guide {person} [to {place}]"
     asks: "take {person} to the {room}"
-    verbs: [guide, lead, show the way, escort, accompany, show the guest, walk, bring me to,
+    verbs: [guide, lead, show the way, escort, accompany, walk, bring me to,
             show me the way, show me to, walk me, lead me, help me get to, help me to, usher,
             steer, conduct, see me to, get me to, lead the way, take me back]
     needs: none

@@ -149,3 +149,27 @@ def test_a_room_is_reached_even_when_the_spot_nearest_its_centre_is_walled_off(r
     assert done.outcome == "success", done.reason
     assert robot.world_facts().people["son"] == "living_room"
     assert robot.sim.people.follower is None  # arrived: he stays
+
+
+@pytest.mark.parametrize(("speaker", "where", "text", "guided"), [
+    ("daughter", "kitchen", "take grandma to the kitchen", "grandmother"),
+    ("father", "bedroom", "show the guest the way to the kitchen", "guest"),
+    ("guest", "kitchen", "lead me to the living room", "guest")])
+def test_a_person_led_past_the_chair_walks_round_it(robot, tmp_path, speaker, where, text, guided):
+    """The one led walks the robot's way, which keeps clear of things, not a straight line to it
+    (found by the held-out corpus: grandma, led to the kitchen, pushed the chair 0.85 m)."""
+    from engine.scenario import Answer, ScriptedInteraction
+    from engine.session import Session
+    from engine.understand.query import Context
+
+    spots = {"mother": [3.5, 1.6], "grandmother": [1.3, 1.6], "guest": [3.0, 1.2]}
+    world = {"base": "default", "people": {p: {"room": "living_room", "position": xy, "yaw": 90}
+                                           for p, xy in spots.items() if p != speaker}}
+    session = Session(robot, cases_dir=tmp_path / "cases", context=Context(user=speaker, location=where,
+                                                                           time="10:00"),
+                      interaction=ScriptedInteraction([Answer("yes")] * 3), world=world)
+    chair = robot.sim.obj_pos("chair").copy()
+    done = session.command(text)
+    assert done.outcome == "success", done.reason
+    assert robot.world_facts().people[guided] == ("living_room" if "living" in text else "kitchen")
+    assert float(((robot.sim.obj_pos("chair") - chair) ** 2).sum() ** 0.5) < 0.05
