@@ -32,7 +32,7 @@ from engine.understand.answers import interpret
 from engine.understand.command import conjunction, split_commands, suggestions, task_phrase, taught_verbs
 from engine.understand.command import negation as negated_task
 from engine.understand.kinship import Household
-from engine.understand.lexicon import Lexicon
+from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
 from engine.understand.readings import readings
 from engine.understand.referents import Clarification, pending, reading, referents
@@ -76,6 +76,9 @@ class Session:
         own_model = directory / "features.yaml"
         self.feature_model = FeatureModel.load(own_model if own_model.is_file() else None)
         self.lexicon = Lexicon.load()
+        # the lemmatiser's tables take a second or two to load: load them now, off this thread,
+        # not when the first command says "vacuumed"
+        threading.Thread(target=lemma, args=("warming",), name="idro-lemma-warm", daemon=True).start()
         self.taxonomy = Taxonomy.load()
         self.retriever = Retriever(self.feature_model, self.lexicon).attach(self.casebase)
         self.users = UserStore(learned_path=directory / "preferences.yaml")

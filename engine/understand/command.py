@@ -165,7 +165,7 @@ def _correct(tokens: list[str], lex: Lexicon, notes: list[str]) -> list[str]:
             out.append(stem)
             continue
         base = lemma(tok)
-        if base != tok and (base,) in lex.verb_phrases or any(p[0] == base for p in lex.verb_phrases):
+        if base != tok and base in lex.verb_words:
             out.append(base)  # "vacuumed", "threw": a task verb's dictionary form (not a noun's)
             continue
         fixed = lex.correct_word(tok)
@@ -565,8 +565,7 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
 
 def _names_task(part: str, lex: Lexicon) -> bool:
     words = normalise(part).split()
-    words = [lemma(w) if (w,) not in lex.phrases and any(p[0] == lemma(w) for p in lex.verb_phrases)
-             else w for w in words]
+    words = [lemma(w) if (w,) not in lex.phrases and lemma(w) in lex.verb_words else w for w in words]
     for i in range(len(words)):
         for n in range(1, min(4, len(words) - i) + 1):
             senses = lex.phrases.get(tuple(words[i:i + n]), ())

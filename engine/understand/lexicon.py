@@ -197,6 +197,7 @@ class Lexicon:
         # read once here, used by every command: verb phrases (tasks and ambiguous verbs), polite
         # phrases, and the words of nouns (objects, states, rooms, places, persons)
         self.verb_phrases = having("tasks", "ambiguous")
+        self.verb_words = frozenset(p[0] for p in self.verb_phrases)  # a verb phrase's first word
         self.polite_phrases = having("polite")
         self.noun_words = frozenset(w for p in having("objects", "states", "rooms", "places", "persons")
                                     for w in p)
