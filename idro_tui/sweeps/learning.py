@@ -55,6 +55,8 @@ ABLATIONS = ("no retain", "no preferences", "replay")  # the targets are judged 
 # the user model's rules that act on a learned preference (rules/user.clp) instead of asking
 PREFERENCE_RULES = frozenset({"apply-known-state-preference", "vacuum-late-with-standing-consent"})
 MAX_NEW_CASES = 25  # target: at most this many cases added over the whole sequence
+# the session's offer of a reading when the verb is unknown ("Shall I bring you the water?")
+READING_RULE = "ask-the-task-when-the-verb-is-unknown"
 
 
 # ---- the sequence ------------------------------------------------------------------------------
@@ -222,6 +224,8 @@ class Householder:
         if question.rule.startswith("ask-which") and question.options:
             named = self.command.spec.obj if self.command and self.command.spec else ""
             return named if named in question.options else question.options[0]
+        if question.rule == READING_RULE and self.command is not None and self.command.taught:
+            return "no"  # "Shall I bring you the water?" to one who means to water the plant
         return self.answer
 
     def demonstrate(self, prompt: str) -> list[str] | None:
@@ -340,6 +344,9 @@ def run_sequence(robot: Any, commands: Sequence[Command], cases_dir: Path, learn
         user.expect(c)
         t0 = time.perf_counter()
         run = run_bounded(session, c.text, timeout_s, name=f"learning-{c.index}")
+        if c.taught and run.done is not None and run.done.outcome == "refused" \
+                and f"teach: {c.text[:60]}" in run.done.reason:  # as the robot says: "teach: ..."
+            run = run_bounded(session, f"teach: {c.text}", timeout_s, name=f"learning-{c.index}-teach")
         step = Step(c.index, c.text, c.category, c.taught, c.speaker, "exception",
                     wall_s=round(time.perf_counter() - t0, 2))
         seen = list(events)
