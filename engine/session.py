@@ -339,7 +339,8 @@ class Session:
                      world: WorldFacts) -> ev.Done | None:
         """The words name what to act on but no task ("ferry that book over to me"): offer the
         best readings one at a time ("Shall I bring you the book?"). A yes runs it and, when an
-        unknown verb said it, remembers the verb; a no to each refuses and says how to teach it.
+        unknown verb said it, remembers the verb; a no to each offers to learn the task (a text
+        demonstration) when the words read as a task, else refuses and says how to teach it.
         None when no reading fits (the caller offers to learn a new task)."""
         partial = proposal.partial
         if partial is None:
@@ -365,6 +366,9 @@ class Session:
                                               f"confirmed: {text[:60]!r} means {option.command!r}")
                     self._learn_verbs()
                 return self._command(option.command)
+        if task_phrase(text, self.lexicon):  # none of those: a task it does not know, to learn
+            self.emit(ev.Reply(f"Then I don't know this task yet: {text[:60]!r}."))
+            return self._teach(text, Query(text, "", context=context))
         verb = f"'{proposal.verb}'" if proposal.verb else "that"
         return ev.Done("refused", f"I did not know what {verb} asks me to do, so I did nothing; say it "
                                   f"another way, or teach me: 'teach: {text[:60]}'")

@@ -98,11 +98,12 @@ def test_a_yes_runs_the_reading_and_the_verb_is_then_known(robot, tmp_path):
     assert not [e for e in later if isinstance(e, ev.Question)]
 
 
-def test_a_no_to_each_reading_refuses_and_nothing_moves(robot, tmp_path):
+def test_a_no_to_each_reading_offers_to_learn_the_task_and_nothing_moves(robot, tmp_path):
     session, events = _session(robot, tmp_path, [Answer("no"), Answer("no")])
     done = session.command("jiggle the cup")
-    assert done.outcome == "refused" and "teach" in done.reason
-    assert len([e for e in events if isinstance(e, ev.Question)]) == 2
+    asked = [e.rule for e in events if isinstance(e, ev.Question)]
+    assert asked == ["ask-the-task-when-the-verb-is-unknown"] * 2 + ["ask-for-demonstration"]
+    assert done.outcome == "aborted"  # no demonstration came: nothing learned, nothing done
     assert not [e for e in events if isinstance(e, ev.ActionEvent)]
 
 
