@@ -42,8 +42,8 @@ def test_push_and_pull_move_the_object_and_leave_it_standing(robot, case_dir, te
     assert moved >= least and upright(robot, obj) and robot.status().holding is None
 
 
-@pytest.mark.parametrize(("text", "room"), [("Put the cup away", "bedroom"),
-                                            ("tidy up the cup", "kitchen")])
+@pytest.mark.parametrize(("text", "room"), [("Put the cup away in the kitchen", "bedroom"),
+                                            ("tidy up the cup in the kitchen", "kitchen")])
 def test_the_cup_put_away_stands_on_a_kitchen_top(robot, case_dir, text, room):
     # a room as the place: the cup goes onto a top there, never across a table's edge
     robot.load_world("default")
@@ -53,6 +53,20 @@ def test_the_cup_put_away_stands_on_a_kitchen_top(robot, case_dir, text, room):
     tops = [f for f in robot.sim.world.furniture if f.room == "kitchen"
             and f.rect[0] <= x <= f.rect[2] and f.rect[1] <= y <= f.rect[3]]
     assert tops and z == pytest.approx(tops[0].height + 0.05, abs=0.02) and upright(robot, "cup")
+
+
+@pytest.mark.parametrize(("text", "obj", "room"), [("Put the cup away", "cup", "bedroom"),
+                                                   ("tidy up the water bottle", "water_bottle", "kitchen")])
+def test_a_thing_put_away_with_no_place_named_stands_on_the_shelf(robot, case_dir, text, obj, room):
+    # the house's storage: before, the cup was set down again on the table it stood on
+    robot.load_world("default")
+    done = command(robot, case_dir, text, "father", room)
+    assert done.outcome == "success", done.reason
+    x, y, z = (float(v) for v in robot.sim.obj_pos(obj))
+    shelf = next(f for f in robot.sim.world.furniture if f.id == "shelf")
+    x0, y0, x1, y1 = shelf.rect
+    assert x0 - 0.02 <= x <= x1 + 0.02 and y0 - 0.02 <= y <= y1 + 0.02
+    assert z > shelf.height and upright(robot, obj)
 
 
 def test_pulling_the_heavy_wide_chair_is_refused_with_its_weight(robot, case_dir):

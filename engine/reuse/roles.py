@@ -21,6 +21,7 @@ from dataclasses import dataclass, replace
 
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, ContextFeature
+from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
 
 SPEAKER = "user"  # STARGET/VALUE for the person who gave the command
@@ -70,8 +71,13 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
         person = SPEAKER
     if query.task_category in ("Guiding", "Carrying") and not person:
         person = SPEAKER  # "guide me to the kitchen", "I'd like a coke": the speaker
-    destination = query.destination if query.destination and query.destination not in world.rooms \
-        and not query.destination.startswith("door") else ""
+    # a room is where the object goes only for a task whose place is its destination ("put the
+    # cup away in the kitchen": onto a top there); elsewhere a room is the Target ("throw the
+    # can in the kitchen" still throws it into the wastebasket)
+    spec = Lexicon.load().tasks.get(query.task_category)
+    rooms_go = spec is not None and spec.target == "destination" and not spec.destination_template
+    destination = query.destination if query.destination and not query.destination.startswith("door") \
+        and (rooms_go or query.destination not in world.rooms) else ""
     place = query.target if query.target in world.rooms else ""  # a room; a table is a destination
     return {"object": obj, "state": state if (obj or state) else "", "place": place,
             "destination": destination, "person": person}

@@ -64,8 +64,8 @@ words:
   persons:
     father: [dad, father]
     mother: [mom, mother]
-    son: [my son, the boy]
-    daughter: [my daughter, the girl]
+    son: [the son, the boy]  # not "my son": the grandmother's son is the father
+    daughter: [the daughter, the girl]
     grandmother: [grandma, grandmother]
     guest: [the guest, our visitor]
 
