@@ -107,9 +107,12 @@ def test_a_no_to_each_reading_offers_to_learn_the_task_and_nothing_moves(robot, 
     assert not [e for e in events if isinstance(e, ev.ActionEvent)]
 
 
-@pytest.mark.parametrize("written", ["living room", "Living-Room", "lounge"])
-def test_a_location_as_people_write_it_places_the_speaker(robot, tmp_path, written):
-    session, events = _session(robot, tmp_path, [Answer("yes")], user="grandmother", location=written)
+def test_a_location_as_people_write_it_places_the_speaker(robot, tmp_path):
+    # one sim run; the spellings are a grid in tests/test_household_words.py, the synonym below
+    session, events = _session(robot, tmp_path, [Answer("yes")], user="grandmother", location="living room")
+    assert session._resolved_context(robot.world_facts()).location == "living_room"
+    lounge, _ = _session(robot, tmp_path, [], user="grandmother", location="lounge")
+    assert lounge._resolved_context(robot.world_facts()).location == "living_room"
     done = session.command("vacuum in here please")
     assert done.outcome == "success", done.reason
     assert robot.world_facts().people["grandmother"] == "living_room"
