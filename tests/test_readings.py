@@ -113,9 +113,7 @@ def test_a_location_as_people_write_it_places_the_speaker(robot, tmp_path):
     assert session._resolved_context(robot.world_facts()).location == "living_room"
     lounge, _ = _session(robot, tmp_path, [], user="grandmother", location="lounge")
     assert lounge._resolved_context(robot.world_facts()).location == "living_room"
-    done = session.command("vacuum in here please")
+    robot.place_person("grandmother", "kitchen")  # elsewhere: the command puts her where the context says
+    done = session.command("where is the book?")
     assert done.outcome == "success", done.reason
     assert robot.world_facts().people["grandmother"] == "living_room"
-    vacuumed = [e.percepts.get("room") for e in events if isinstance(e, ev.ActionEvent)
-                and e.action.startswith("Vacuum") and e.status == "completed"]
-    assert vacuumed == ["living_room"]

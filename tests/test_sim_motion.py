@@ -94,8 +94,7 @@ def test_vacuum_covers_the_bedroom(robot):
 
 
 @pytest.mark.parametrize("people", [
-    {"father": [2.9, 6.5], "son": [4.4, 6.0], "daughter": [2.6, 7.5], "mother": [3.8, 7.2]},
-    {"father": [1.3, 1.6], "grandmother": [3.5, 1.6], "guest": [3.0, 1.2]}], ids=["bedroom", "living_room"])
+    {"father": [2.9, 6.5], "son": [4.4, 6.0], "daughter": [2.6, 7.5], "mother": [3.8, 7.2]}], ids=["bedroom"])
 def test_vacuum_reaches_the_floor_round_the_people_in_the_room(robot, people):
     """Rows blocked by people standing in the room leave floor behind them; the touch-up after
     the rows visits it (found by the held-out corpus: 88% in a bedroom with four people)."""

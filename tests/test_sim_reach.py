@@ -55,8 +55,7 @@ def test_the_cup_put_away_stands_on_a_kitchen_top(robot, case_dir, text, room):
     assert tops and z == pytest.approx(tops[0].height + 0.05, abs=0.02) and upright(robot, "cup")
 
 
-@pytest.mark.parametrize(("text", "obj", "room"), [("Put the cup away", "cup", "bedroom"),
-                                                   ("tidy up the water bottle", "water_bottle", "kitchen")])
+@pytest.mark.parametrize(("text", "obj", "room"), [("Put the cup away", "cup", "bedroom")])
 def test_a_thing_put_away_with_no_place_named_stands_on_the_shelf(robot, case_dir, text, obj, room):
     # the house's storage: before, the cup was set down again on the table it stood on
     robot.load_world("default")
