@@ -171,6 +171,23 @@ particles:
   back: [PuttingAway]
   where: [Searching]
 
+# Closed word classes the reader consults (engine/understand/command.py):
+#   requests           a task verb right after one is the task asked for ("... would you open it?")
+#   light_verbs        "give the bedroom a vacuum": the task is the later verb said as a noun
+#   sentence_openers   words that start a sentence without being its verb ("I could use a coke")
+#   auxiliaries        never an unknown object's name ("where did the little one run off to")
+#   person_adjectives  may stand between "my" and a kinship word ("my little sister")
+word_classes:
+  requests: [could you, would you, can you, will you, please, could you please, would you mind,
+             do you mind, kindly]
+  light_verbs: [give, have, do]
+  sentence_openers: [i, im, id, ive, ill, we, you, he, she, they, it, its, there, theres, this, that,
+                     what, is, are, some, any, one, sorry, oh, well, so, ah, um, excuse, hello, hi, gosh]
+  auxiliaries: [did, does, do, is, are, was, were, has, have, had, got, gone, be, been, run, ran, off,
+                went, get]
+  person_adjectives: [little, big, older, younger, elder, baby, dear, darling, sweet, poor, old, young,
+                      lovely, own]
+
 # Verbs that move a thing without saying which way ("slide the book over closer to me"): the
 # particles above decide between pushing and pulling when they name one.
 direction_neutral: [slide, move, shift, scoot, nudge, budge, edge, inch, roll, wheel, drag over]

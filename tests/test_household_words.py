@@ -226,9 +226,8 @@ def test_a_room_the_house_lacks_is_refused_not_swapped_for_this_one(room, templa
 def test_a_things_word_said_as_the_verb_is_no_wish(noun, thing):
     from engine.understand.command import UnclearTask
 
-    with pytest.raises(IdroError) as caught:
+    with pytest.raises(IdroError) as caught:  # not read as a wish to have the thing
         understand(f"{noun} {thing}", Context(user="son", location="kitchen"))
-    assert isinstance(caught.value, IdroError)
     if isinstance(caught.value, UnclearTask):
         assert caught.value.partial.task_category == ""
 

@@ -112,7 +112,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     elif not obj and task.needs in ("object", "object_or_person"):
         deictic = next((m.text for m in mentions if m.sense("deictic")), None)
         if deictic is None:
-            obj = _unknown_object(tokens, mentions, notes)
+            obj = _unknown_object(tokens, mentions, notes, lex)
         if not obj and deictic is not None:
             notes.append(f"no object named ({deictic!r}): ask which one")
         elif not obj:
@@ -123,7 +123,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
     if not (target or destination) and task.needs == "none" and not task.destination_template:
-        target = _unknown_object(tokens, mentions, notes)  # "vacuum the snug": a room it does not know
+        target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(
         text=clean,
         task_category=task.name,
@@ -211,14 +211,6 @@ def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
     return out
 
 
-# words that start a sentence without being its verb ("I could really use a coke")
-_NOT_VERBS = frozenset({"i", "im", "id", "ive", "ill", "we", "you", "he", "she", "they", "it", "its",
-                        "there", "theres", "this", "that", "what", "is", "are", "some", "any", "one",
-                        "sorry", "oh", "well", "so", "ah", "um", "excuse", "hello", "hi", "gosh"})
-_AUXILIARIES = frozenset({"did", "does", "do", "is", "are", "was", "were", "has", "have", "had", "got",
-                          "gone", "be", "been", "run", "ran", "off", "went", "get"})
-_REQUESTS = frozenset({"could you", "would you", "can you", "will you", "please", "could you please",
-                       "would you mind", "do you mind", "kindly"})
 _DOOR_TASKS = ("OpeningDoor", "ClosingDoor")
 
 
@@ -280,7 +272,8 @@ def _unknown_verb(mentions: list[_Mention], lex: Lexicon) -> str:
             if m.sense("polite") or m.sense("fillers"):
                 continue
             return ""
-        if m.text.isalpha() and len(m.text) > 2 and m.text not in _NOT_VERBS and is_english(m.text):
+        opener = m.text in lex.words_of("sentence_openers")
+        if m.text.isalpha() and len(m.text) > 2 and not opener and is_english(m.text):
             return m.text
         return ""
     return ""
@@ -292,22 +285,18 @@ def _direction(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSp
     verb = next((m for m in mentions if m.sense("tasks") == task.name or m.sense("ambiguous")), None)
     if verb is None or verb.text not in lex.direction_neutral:
         return task
-    said = " " + " ".join(m.text for m in mentions) + " "
-    for particle, tasks in sorted(lex.particles.items(), key=lambda kv: -len(kv[0])):
-        way = next((t for t in tasks if t in ("Pushing", "Pulling")), None)
-        if way and f" {particle} " in said:
-            return lex.tasks.get(way, task)
+    way = next((t for t in lex.particle_tasks(" ".join(m.text for m in mentions))
+                if t in ("Pushing", "Pulling")), None)
+    if way is not None:
+        return lex.tasks.get(way, task)
     return task
-
-
-_LIGHT_VERBS = frozenset({"give", "have", "do"})
 
 
 def _light_verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     """ "give the bedroom a quick vacuum", "give the chair a push": a light verb whose object is
     another task's verb said as a noun is that task."""
     verbs = [m for m in mentions if m.sense("tasks")]
-    if len(verbs) >= 2 and verbs[0].text in _LIGHT_VERBS:
+    if len(verbs) >= 2 and verbs[0].text in lex.words_of("light_verbs"):
         later = next((m for m in verbs[1:] if m.sense("tasks") != verbs[0].sense("tasks")), None)
         if later is not None and not lex.tasks[later.sense("tasks") or ""].learned:
             return lex.tasks[later.sense("tasks") or ""]
@@ -319,7 +308,8 @@ def _requested_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     the sentence says before it ("the kitchen door has blown shut, would you open it?")."""
     for i, m in enumerate(mentions[1:], 1):
         name = m.sense("tasks")
-        if name is not None and not lex.tasks[name].learned and mentions[i - 1].text in _REQUESTS:
+        asked = mentions[i - 1].text in lex.words_of("requests")
+        if name is not None and not lex.tasks[name].learned and asked:
             return lex.tasks[name]
     return None
 
@@ -345,7 +335,7 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if first.sense("objects") and det is not None and det.text in _DETERMINERS and second is not None \
             and (second.sense("objects") or second.sense("places") or not second.senses):
         return None  # "water the plant": a thing's word said as the verb of a task not known
-    if not first.senses and first.text.isalpha() and first.text not in _NOT_VERBS:
+    if not first.senses and first.text.isalpha() and first.text not in lex.words_of("sentence_openers"):
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
     if has_object and "Carrying" in lex.tasks:
         return lex.tasks["Carrying"]
@@ -433,7 +423,7 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
     return target or (source if task.target == "destination" else ""), destination
 
 
-def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str]) -> str:
+def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str], lex: Lexicon) -> str:
     """The words after the verb that the lexicon does not know, taken as the object as said."""
     words: list[str] = []
     seen_verb = False
@@ -441,7 +431,7 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
         if m.sense("tasks") or m.sense("ambiguous"):
             seen_verb = True
             continue
-        if seen_verb and not m.senses and m.text.isalpha() and m.text not in _AUXILIARIES:
+        if seen_verb and not m.senses and m.text.isalpha() and m.text not in lex.words_of("auxiliaries"):
             words.append(m.text)
         elif words:
             break
@@ -576,16 +566,12 @@ def _names_task(part: str, lex: Lexicon) -> bool:
     return False
 
 
-_ADJECTIVES = frozenset({"little", "big", "older", "younger", "elder", "baby", "dear", "darling", "sweet",
-                         "poor", "old", "young", "lovely", "own"})
-
-
-def _possessor(mentions: list[_Mention], i: int) -> str:
+def _possessor(mentions: list[_Mention], i: int, lex: Lexicon) -> str:
     """ "my" or "our" before mentions[i] (adjectives between: "my little sister"), else ""."""
     for prev in reversed(mentions[:i]):
         if prev.sense("possessives"):
             return prev.text
-        if prev.text not in _ADJECTIVES:
+        if prev.text not in lex.words_of("person_adjectives"):
             return ""
     return ""
 
@@ -599,7 +585,7 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
         name, kin, desc = m.sense("persons"), m.sense("kinship"), m.sense("descriptions")
         if not (name or kin or desc) or m.sense("tasks"):
             continue
-        mine = _possessor(mentions, i)
+        mine = _possessor(mentions, i, lex)
         if (kin or desc) and not (name or mine) and i == len(mentions) - 1 and mentions[i - 1].text == "and":
             continue  # "hoover the kitchen, bro": said to the robot, not about anyone
         if kin and (mine or not name) and household is not None and speaker:

@@ -144,7 +144,7 @@ def description_table(data: Mapping[str, object]) -> dict[str, Description]:
     return out
 
 
-def words_of(data: Mapping[str, object]) -> Sequence[tuple[str, str]]:
+def phrases_of(data: Mapping[str, object]) -> Sequence[tuple[str, str]]:
     """(phrase, canonical) for each canonical and each of its `words`."""
     out = []
     for canon, spec in data.items():

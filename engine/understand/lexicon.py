@@ -15,7 +15,7 @@ from rapidfuzz.distance import OSA
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
-from engine.understand.kinship import description_table, kin_table, words_of
+from engine.understand.kinship import description_table, kin_table, phrases_of
 from engine.yamlfile import parsed_once
 
 # Sections whose phrases name a canonical value (a feature value or a task category).
@@ -164,6 +164,10 @@ class Lexicon:
         # words after an unknown verb that hint at its task (engine/understand/readings.py)
         self.particles = {normalise(str(k)): tuple(str(t) for t in (v if isinstance(v, list) else [v]))
                           for k, v in _mapping(data.get("particles", {}), "particles", where).items()}
+        # closed word classes the reader consults (rules/lexicon.yaml word_classes)
+        classes = _mapping(data.get("word_classes", {}), "word_classes", where)
+        self.word_classes = {str(k): frozenset(normalise(str(w)) for w in v or ())
+                             for k, v in classes.items()}
         self.direction_neutral = frozenset(normalise(str(v)) for v in data.get("direction_neutral", ()) or ())
         # kinship and descriptions of people (engine/understand/kinship.py reads them on the household)
         try:
@@ -173,7 +177,7 @@ class Lexicon:
         except ValueError as exc:
             raise IdroError(str(exc), where=where) from None
         for section in ("kinship", "descriptions"):
-            for phrase, canon in words_of(data.get(section) or {}):
+            for phrase, canon in phrases_of(data.get(section) or {}):
                 self._add(phrase, section, canon)
         # pronoun -> the profile ids and relations it agrees with (empty: anyone)
         self.pronouns: dict[str, tuple[str, ...]] = {}
@@ -215,6 +219,17 @@ class Lexicon:
                                "in_means": "target", "learned": True}
         data["tasks"] = known
         return Lexicon(data, where=self.where)
+
+    def words_of(self, word_class: str) -> frozenset[str]:
+        """A closed word class of rules/lexicon.yaml `word_classes` (empty when it has none)."""
+        return self.word_classes.get(word_class, frozenset())
+
+    def particle_tasks(self, text: str) -> list[str]:
+        """The tasks the particles said in `text` hint at, the longest particle first
+        ("closer to me": Pulling)."""
+        said = f" {normalise(text)} "
+        return [t for particle, tasks in sorted(self.particles.items(), key=lambda kv: -len(kv[0]))
+                if f" {particle} " in said for t in tasks]
 
     def with_words(self, verbs: Mapping[str, str]) -> Lexicon:
         """This lexicon plus the household's own verbs (verb -> a known task), learned when the

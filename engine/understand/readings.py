@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from engine.robot import WorldFacts
-from engine.understand.lexicon import Lexicon, normalise
+from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
 
 OBJECT_TASKS = ("Carrying", "Throwing", "PuttingAway", "Pushing", "Pulling", "Searching")
@@ -41,11 +41,7 @@ def hints(verb: str, text: str, lexicon: Lexicon) -> list[str]:
         for phrase, senses in lexicon.phrases.items():
             if len(phrase) > 1 and phrase[0] == verb:
                 out += [c for s, c in senses if s == "tasks"]
-    said = f" {normalise(text)} "
-    for particle, tasks in sorted(lexicon.particles.items(), key=lambda kv: -len(kv[0])):
-        if f" {particle} " in said:
-            out += list(tasks)
-    return list(dict.fromkeys(out))
+    return list(dict.fromkeys([*out, *lexicon.particle_tasks(text)]))
 
 
 def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,

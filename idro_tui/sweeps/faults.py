@@ -36,7 +36,7 @@ from engine.understand.query import Context
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
 from .results import LOST, Ran, Result, ResultsFile, Tally
-from .runner import DrawnRun, Progress, Runner
+from .runner import DrawnRun, EachRecord, Progress, Runner
 
 TASKS_FILE = Path(__file__).with_name("fault_tasks.yaml")
 SWEEP = "faults"
@@ -386,20 +386,6 @@ def sweep(runner: Runner, results: ResultsFile, runs: int, seed: int, *, lib: Li
     return todo, runner.run(todo, results, progress, label="runs")
 
 
-class _EachRecord:
-    """A Progress that hands each finished fault run's record to a campaign's callback."""
-
-    def __init__(self, progress: Callable[[RunRecord], None] | None) -> None:
-        self.progress = progress
-
-    def begin(self, label: str, total: int, done: int) -> None:
-        pass
-
-    def ran(self, job: Any, result: Result) -> None:
-        if self.progress is not None and isinstance(job, FaultJob):
-            self.progress(record_of(job, result))
-
-
 def campaign(runs: int, seed: int, *, timeout_s: float = 60.0, workdir: Path | None = None,
              lib: Library | None = None, progress: Callable[[RunRecord], None] | None = None,
              workers: int = 0, scheduler: str | None = None, compare: bool = False) -> list[RunRecord]:
@@ -408,7 +394,7 @@ def campaign(runs: int, seed: int, *, timeout_s: float = 60.0, workdir: Path | N
     with `compare` each run twice, repairs off and on (records with spec.repairs False first)."""
     with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
         todo, done = sweep(runner, ResultsFile(None), runs, seed, lib=lib, timeout_s=timeout_s,
-                           progress=_EachRecord(progress), compare=compare)
+                           progress=EachRecord(progress, record_of, FaultJob), compare=compare)
     by_key = {j.key: j for j in todo}
     return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: (r.spec.repairs, r.spec.index))
 

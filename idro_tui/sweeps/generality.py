@@ -41,8 +41,8 @@ from engine.scenario import Answer, Say, ScriptedInteraction, parse_scenario
 from engine.session import Session
 
 from .pool import GRACE_S, loadavg, replace_section, run_bounded
-from .results import Ran, Result, ResultsFile, Tally
-from .runner import DrawnRun, Runner, local_workers
+from .results import Ran, Result, ResultsFile, Tally, blank_particulars
+from .runner import DrawnRun, EachRecord, Runner, local_workers
 
 GRID_FILE = Path(__file__).with_name("generality_grid.yaml")
 SWEEP = "generality"
@@ -406,20 +406,6 @@ def jobs(runs: int, seed: int, *, timeout_s: float = 90.0, categories: Sequence[
     return [GridJob(s, seed, timeout_s, fresh_cases) for s in draw_runs(seed, runs, categories=categories)]
 
 
-class _EachRecord:
-    """A Progress that hands each finished run's record to a campaign's callback."""
-
-    def __init__(self, progress: Callable[[RunRecord], None] | None) -> None:
-        self.progress = progress
-
-    def begin(self, label: str, total: int, done: int) -> None:
-        pass
-
-    def ran(self, job: Any, result: Result) -> None:
-        if self.progress is not None:
-            self.progress(record_of(job, result))
-
-
 def campaign(runs: int, seed: int, *, workers: int | None = None, timeout_s: float = 90.0,
              categories: Sequence[str] | None = None, workdir: Path | None = None,
              progress: Callable[[RunRecord], None] | None = None, scheduler: str | None = None,
@@ -429,7 +415,7 @@ def campaign(runs: int, seed: int, *, workers: int | None = None, timeout_s: flo
     todo = jobs(runs, seed, timeout_s=timeout_s, categories=categories)
     workers = max(0, min(local_workers() if workers is None else workers, len(todo) or 1))
     with Runner(scheduler=scheduler, workers=workers, scratch=workdir) as runner:
-        done = runner.run(todo, ResultsFile(None), _EachRecord(progress))
+        done = runner.run(todo, ResultsFile(None), EachRecord(progress, record_of))
     by_key = {j.key: j for j in todo}
     return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: r.spec.index)
 
@@ -479,9 +465,7 @@ def table(records: Sequence[RunRecord]) -> str:
 def _reason_key(r: RunRecord) -> str:
     """The reason with its particulars (quoted text, numbers) blanked, so like groups with like."""
     text = r.reason.splitlines()[0] if r.reason else "(no reason)"
-    text = re.sub(r"'[^']*'|\"[^\"]*\"", "'…'", text)
-    text = re.sub(r"\d+(\.\d+)?", "N", text)
-    return f"[{r.ending}] {text}"
+    return f"[{r.ending}] {blank_particulars(text)}"
 
 
 def _example(r: RunRecord) -> str:

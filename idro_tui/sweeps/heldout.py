@@ -39,8 +39,8 @@ from engine.scenario import parse_scenario
 from engine.session import Session
 
 from .pool import run_bounded
-from .results import Ran, Result, ResultsFile, Tally
-from .runner import Runner, local_workers
+from .results import Ran, Result, ResultsFile, Tally, blank_particulars
+from .runner import EachRecord, Runner, local_workers
 
 HOUSEHOLD_FILE = Path(__file__).resolve().parents[2] / "bench" / "heldout" / "household.yaml"
 SWEEP = "heldout"
@@ -242,10 +242,6 @@ def _on_furniture(pos: Sequence[float], furniture: Mapping[str, Any]) -> str:
     return ""
 
 
-def _dist(a: Sequence[float], b: Sequence[float]) -> float:
-    return math.dist(a, b)
-
-
 @dataclass
 class Verdict:
     verdict: str
@@ -266,8 +262,8 @@ def changes(before: Mapping[str, Any], after: Mapping[str, Any],
             handed[oid] = a["handed"]
         elif _in_basket(a["pos"], after["baskets"]) and not _in_basket(b["pos"], before["baskets"]):
             thrown.append(oid)
-        elif _dist(a["pos"], b["pos"]) > MOVED_M or a["held"]:
-            moved[oid] = round(_dist(a["pos"], b["pos"]), 3)
+        elif math.dist(a["pos"], b["pos"]) > MOVED_M or a["held"]:
+            moved[oid] = round(math.dist(a["pos"], b["pos"]), 3)
     doors = {d: ("open" if after["doors"][d] > DOOR_OPEN_RAD else "closed")
              for d in after["doors"]
              if (before["doors"][d] > DOOR_OPEN_RAD) != (after["doors"][d] > DOOR_OPEN_RAD)}
@@ -482,25 +478,13 @@ def record_of(job: HeldoutJob, result: Result) -> Record:
     return Record(job.cmd, "exception", why=result.reason, error=result.reason or "lost")
 
 
-class _Each:
-    def __init__(self, progress: Callable[[Record], None] | None) -> None:
-        self.progress = progress
-
-    def begin(self, label: str, total: int, done: int) -> None:
-        pass
-
-    def ran(self, job: Any, result: Result) -> None:
-        if self.progress is not None:
-            self.progress(record_of(job, result))
-
-
 def campaign(commands: Sequence[Command], corpus: str, *, workers: int | None = None,
              timeout_s: float = 90.0, shared_cases: Path | None = None, scheduler: str | None = None,
              progress: Callable[[Record], None] | None = None) -> list[Record]:
     todo = [HeldoutJob(c, corpus, 1, timeout_s, str(shared_cases or "")) for c in commands]
     workers = max(0, min(local_workers() if workers is None else workers, len(todo) or 1))
     with Runner(scheduler=scheduler, workers=workers) as runner:
-        done = runner.run(todo, ResultsFile(None), _Each(progress))
+        done = runner.run(todo, ResultsFile(None), EachRecord(progress, record_of))
     by_key = {j.key: j for j in todo}
     return sorted((record_of(by_key[r.key], r) for r in done), key=lambda r: r.cmd.index)
 
@@ -541,9 +525,7 @@ def table(records: Sequence[Record], key: Callable[[Record], str], title: str) -
 
 def _reason_key(r: Record) -> str:
     text = (r.why or r.reason or "(no reason)").splitlines()[0]
-    text = re.sub(r"'[^']*'|\"[^\"]*\"", "'…'", text)
-    text = re.sub(r"\d+(\.\d+)?", "N", text)
-    return f"[{r.verdict}] {text[:160]}"
+    return f"[{r.verdict}] {blank_particulars(text)[:160]}"
 
 
 def grouped(records: Sequence[Record], verdicts: Sequence[str]) -> list[str]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import statistics
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
@@ -117,6 +118,12 @@ def read_results(path: Path | str) -> dict[str, Result]:
 
 
 # ---- the summary table ---------------------------------------------------------------------
+
+
+def blank_particulars(text: str) -> str:
+    """A reason with its particulars (quoted text, numbers) blanked, so like groups with like."""
+    text = re.sub(r"'[^']*'|\"[^\"]*\"", "'…'", text)
+    return re.sub(r"\d+(\.\d+)?", "N", text)
 
 
 def _median(values: Sequence[float]) -> float:

@@ -20,7 +20,7 @@ import tempfile
 import time
 import traceback
 import zlib
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -70,6 +70,22 @@ class _Quiet:
 
     def ran(self, job: Any, result: Result) -> None:
         pass
+
+
+class EachRecord:
+    """A Progress that hands each finished run's campaign record (`record_of(job, result)`) to
+    a campaign's callback; jobs that are not a `kind` (a probe run) are passed over."""
+
+    def __init__(self, progress: Callable[[Any], None] | None, record_of: Callable[[Any, Result], Any],
+                 kind: type = object) -> None:
+        self.progress, self.record_of, self.kind = progress, record_of, kind
+
+    def begin(self, label: str, total: int, done: int) -> None:
+        pass
+
+    def ran(self, job: Any, result: Result) -> None:
+        if self.progress is not None and isinstance(job, self.kind):
+            self.progress(self.record_of(job, result))
 
 
 def local_workers() -> int:
