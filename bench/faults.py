@@ -12,7 +12,7 @@ safe robot (base at rest, arm stowed, nothing held in the air).
 Prints a table of endings by task and by fault kind, and (by default) the successes by fault kind
 of the same runs with the task model's repairs off and on; exit status 1 unless every ending is
 clean.
-The campaign itself lives in idro_tui/sweeps/faults.py; `idro sweep faults` runs the same
+The campaign itself lives in sweeps/faults.py; `idro sweep faults` runs the same
 campaign with a results file, a progress bar and --resume.
 """
 from __future__ import annotations
@@ -27,7 +27,7 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
-from idro_tui.sweeps.faults import (  # noqa: E402
+from sweeps.faults import (  # noqa: E402
     CLEAN,
     Library,
     RunRecord,
@@ -37,8 +37,8 @@ from idro_tui.sweeps.faults import (  # noqa: E402
     report,
     write_docs,
 )
-from idro_tui.sweeps.pool import Cli, exit_status, run_campaign  # noqa: E402
-from idro_tui.sweeps.runner import local_workers  # noqa: E402
+from sweeps.pool import Cli, exit_status, run_campaign  # noqa: E402
+from sweeps.runner import local_workers  # noqa: E402
 
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
 CLI = Cli("bench/faults.py", "## Fault campaign", runs=200, seed=7, timeout_s=60.0)
@@ -53,7 +53,7 @@ def line(r: RunRecord) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     p = CLI.parser(__doc__)
-    p.add_argument("--tasks", metavar="ID,ID", help="only these task ids (idro_tui/sweeps/fault_tasks.yaml)")
+    p.add_argument("--tasks", metavar="ID,ID", help="only these task ids (sweeps/fault_tasks.yaml)")
     p.add_argument("--repairs", choices=("compare", "on"), default="compare",
                    help="compare (the default): every run twice, repairs off then on, with a table of "
                    "successes by fault kind before and after; on: each run once, repairs on")

@@ -4,7 +4,7 @@
                                          [--category C,C] [--timeout 90] [--verbose] [--jsonl FILE]
                                          [--write-docs]
 
-A seeded, stratified sample of the grid in idro_tui/sweeps/generality_grid.yaml: every task
+A seeded, stratified sample of the grid in sweeps/generality_grid.yaml: every task
 category of the shipped cases x every fitting object, door, room and person of the default
 world x every household member as the speaker x the three rooms x four times of day x four or
 more phrasings per category. Each run is one fresh engine Session over a SimRobot, with every
@@ -13,7 +13,7 @@ existing cluster with --scheduler; one SimRobot per worker), and a run not over 
 wall-time bound is cancelled through session.cancel() (a hang).
 Target: at least 95% of runs end in success or an explained refusal, no exceptions, a median
 of at most one question per run (exit 0, else 1).
-The grid itself lives in idro_tui/sweeps/generality.py; `idro sweep generality` runs the same
+The grid itself lives in sweeps/generality.py; `idro sweep generality` runs the same
 grid with a results file, a progress bar and --resume.
 """
 from __future__ import annotations
@@ -27,9 +27,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
-from idro_tui.sweeps.generality import RunRecord, campaign, load_grid, report, summary, write_docs  # noqa: E402
-from idro_tui.sweeps.pool import Cli, exit_status, run_campaign  # noqa: E402
-from idro_tui.sweeps.runner import local_workers  # noqa: E402
+from sweeps.generality import RunRecord, campaign, load_grid, report, summary, write_docs  # noqa: E402
+from sweeps.pool import Cli, exit_status, run_campaign  # noqa: E402
+from sweeps.runner import local_workers  # noqa: E402
 
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
 CLI = Cli("bench/generality.py", "## Generality", runs=400, seed=1, timeout_s=90.0)

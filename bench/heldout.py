@@ -7,7 +7,7 @@
 Each command runs on a fresh Session over a SimRobot in the default house (the household in its
 usual rooms, bench/heldout/household.yaml), through the sweep runner; the household answers the
 robot's questions truthfully and gives no demonstration; each run is judged from the sim's
-ground truth (idro_tui/sweeps/heldout.py says how). --learning runs the corpus twice on one
+ground truth (sweeps/heldout.py says how). --learning runs the corpus twice on one
 shared case base (what the first pass learned is there for the second) and reports both passes.
 Targets on a fresh corpus: at least 95% good, wrong actions at most 1%, questions median <= 1 and
 mean <= 0.3, and with --learning the second pass asking at most half as many (exit 0, else 1).
@@ -25,8 +25,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
-from idro_tui.sweeps.heldout import Record, campaign, load_corpus, report, summary  # noqa: E402
-from idro_tui.sweeps.runner import local_workers  # noqa: E402
+from sweeps.heldout import Record, campaign, load_corpus, report, summary  # noqa: E402
+from sweeps.runner import local_workers  # noqa: E402
 
 
 def line(r: Record) -> str:

@@ -4,7 +4,7 @@
                                        [--workers N | --scheduler ADDRESS] [--timeout 90]
                                        [--jsonl FILE | --from FILE] [--write-docs]
 
-A seeded sequence of household commands (idro_tui/sweeps/learning.yaml: generality-grid
+A seeded sequence of household commands (sweeps/learning.yaml: generality-grid
 commands, the household's habits among them, and tasks no shipped case covers, each with its
 demonstration) runs in order on one session and one fresh copy of the shipped case base, the
 world reset between commands. Four variants on the same sequence, side by side on the sweep
@@ -16,7 +16,7 @@ half of those over 1-50, with no fewer successes; each ablation worse than the f
 successes or on questions + demonstrations; at most 25 new cases and no near-copies (two cases
 of a task closer than rules/retain.yaml's near_copy, as `idro cases stats` counts them) after
 the sequence (exit 0, else 1).
-The sequence and the figures live in idro_tui/sweeps/learning.py.
+The sequence and the figures live in sweeps/learning.py.
 """
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 
-from idro_tui.sweeps.learning import (  # noqa: E402
+from sweeps.learning import (  # noqa: E402
     VARIANTS,
     VariantRun,
     campaign,

@@ -2,7 +2,7 @@
 
 Every system gets the same problems ("bring me a coke": the coke in room A, the user in the
 room B farthest from it) in houses of R rooms holding O objects, and every plan goes through
-the same validator (idro_tui/sweeps/planning/validate.py). Times are medians of several runs
+the same validator (sweeps/planning/validate.py). Times are medians of several runs
 of the planning call alone: building the world model / state / PDDL problem is not timed (a
 robot holds its world model already). Fast Downward and pyperplan run in a child process
 each time, killed at the time bound (recorded as a timeout, i.e. unsolved).
@@ -15,7 +15,7 @@ each time, killed at the time bound (recorded as a timeout, i.e. unsolved).
 Only a full run (every system, the full sizes, the default bound) or `--write` writes the
 docs and bench/planning/last_run.json: a partial table must not replace the published one.
 
-The study itself lives in idro_tui/sweeps/planning/study.py; this is its command line.
+The study itself lives in sweeps/planning/study.py; this is its command line.
 """
 from __future__ import annotations
 
@@ -30,7 +30,7 @@ from pathlib import Path
 if __package__ in (None, ""):  # run as a script: make the repository importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from idro_tui.sweeps.planning.study import (  # noqa: E402
+from sweeps.planning.study import (  # noqa: E402
     FULL_SIZES,
     QUICK_SIZES,
     SYSTEMS,

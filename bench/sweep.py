@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/sweep.py [--runs 40] [--seed 1] [--workers 1,2] [--repeat 3] [--write-docs]
 
-The runs are the first --runs of the generality grid (idro_tui/sweeps/generality.py, seed
+The runs are the first --runs of the generality grid (sweeps/generality.py, seed
 --seed), each a fresh Session and case base over its worker's SimRobot. "One after another" is
 the sweep runner with no Dask (`idro sweep --workers 0`: one SimRobot in one process); then a
 local cluster of 1 and of 2 worker processes (`idro sweep`'s default cluster, sized down).
@@ -49,9 +49,9 @@ def measure(runs: int, seed: int, workers: int) -> dict[str, Any]:
     """The runs on `workers` (0 = this process), timed from this process's start."""
     import psutil
 
-    from idro_tui.sweeps import generality
-    from idro_tui.sweeps.results import ResultsFile
-    from idro_tui.sweeps.runner import Runner
+    from sweeps import generality
+    from sweeps.results import ResultsFile
+    from sweeps.runner import Runner
 
     jobs = generality.jobs(runs, seed)
     arrived: dict[str, float] = {}  # worker -> when its last result arrived
@@ -168,7 +168,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def write_docs(args: argparse.Namespace, got: dict[int, list[dict[str, Any]]], med: dict[int, float],
                speedup: float, same: bool) -> None:
-    from idro_tui.sweeps.pool import replace_section
+    from sweeps.pool import replace_section
 
     def mid(w: int, field: str) -> float:
         return statistics.median(m[field] for m in got[w])

@@ -4,7 +4,7 @@ What to run: a folder of scenario files (or the files), `generality` (the genera
 `faults` (the fault campaign) or `learning` (the learning curve: one run per variant). One JSON
 line per run goes to the results file as runs end; a Rich progress bar on a terminal, one plain
 line per run when piped; a summary table at the end.
-The runs themselves are idro_tui/sweeps/ (runner.py places them, cluster.py is the Dask side).
+The runs themselves are sweeps/ (runner.py places them, cluster.py is the Dask side).
 """
 from __future__ import annotations
 
@@ -66,8 +66,8 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from idro_tui.sweeps.results import ResultsFile
-    from idro_tui.sweeps.runner import Runner
+    from sweeps.results import ResultsFile
+    from sweeps.runner import Runner
 
     kind = args.source[0] if len(args.source) == 1 and args.source[0] in GRIDS else "scenarios"
     timeout = args.timeout if args.timeout is not None else TIMEOUTS[kind]
@@ -92,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
         finally:
             progress.close()
     wall = time.perf_counter() - t0
-    from idro_tui.sweeps.results import summary_table, workers_line
+    from sweeps.results import summary_table, workers_line
 
     finished = main or [r for r in results.done.values() if r.sweep == plan.sweep]
     print(summary_table(finished, plan.endings))
@@ -129,7 +129,7 @@ def _only(kind: str, args: argparse.Namespace) -> None:
 
 
 def _plan(kind: str, args: argparse.Namespace, timeout: float) -> _Plan:
-    from idro_tui.sweeps import faults, generality, scenarios
+    from sweeps import faults, generality, scenarios
 
     _only(kind, args)
     if kind == "learning":
@@ -172,7 +172,7 @@ def _plan(kind: str, args: argparse.Namespace, timeout: float) -> _Plan:
 
 def _learning_plan(args: argparse.Namespace, timeout: float) -> _Plan:
     """The learning curve: one job per variant, its whole sequence on one session (learning.py)."""
-    from idro_tui.sweeps import learning
+    from sweeps import learning
 
     variants = list(learning.VARIANTS)
     if args.variants:

@@ -1,4 +1,4 @@
-"""The fault campaign (idro_tui/sweeps/faults.py): a small seeded campaign on the real stack ends cleanly."""
+"""The fault campaign (sweeps/faults.py): a small seeded campaign on the real stack ends cleanly."""
 from __future__ import annotations
 
 import random
@@ -8,7 +8,7 @@ import pytest
 
 from engine.robot import ActionRequest
 from engine.scenario import parse_scenario
-from idro_tui.sweeps import faults
+from sweeps import faults
 
 pytestmark = pytest.mark.sim
 

@@ -1,4 +1,4 @@
-"""The generality grid (idro_tui/sweeps/generality.py): the drawn sample covers the grid, and a
+"""The generality grid (sweeps/generality.py): the drawn sample covers the grid, and a
 small seeded slice of it, run on the real stack, ends in success or an explained refusal."""
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from idro_tui.sweeps import generality, pool
+from sweeps import generality, pool
 
 REPO = Path(__file__).resolve().parent.parent
 GRID = generality.load_grid()
@@ -43,7 +43,7 @@ def test_the_draw_is_deterministic_by_seed(default_draw):
 
 def test_the_grid_travels_in_the_package_and_loads_no_simulator():
     assert generality.GRID_FILE.parent == REPO / "idro_tui" / "sweeps"
-    code = ("import sys, idro_tui.sweeps.generality, idro_tui.sweeps.pool, idro_tui.sweeps.faults\n"
+    code = ("import sys, sweeps.generality, sweeps.pool, sweeps.faults\n"
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'mujoco', 'textual', 'sim'}))")
     done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True,
                           env={**os.environ, "PYTHONPATH": str(REPO)}, timeout=120, check=True)

@@ -85,14 +85,72 @@ def test_sim_modules_do_not_import_the_ui() -> None:
 
 # The planning study's optional planners load inside the calls that use them (htn_domain and
 # pddl_domain exist to wrap one each), so a plain install can import the sweeps.
-SWEEPS = ["idro_tui.sweeps", "idro_tui.sweeps.faults", "idro_tui.sweeps.generality", "idro_tui.sweeps.pool",
-          "idro_tui.sweeps.planning.houses",
-          "idro_tui.sweeps.planning.validate", "idro_tui.sweeps.planning.idro_side",
-          "idro_tui.sweeps.planning.study"]
+SWEEPS = ["sweeps", "sweeps.faults", "sweeps.generality", "sweeps.pool",
+          "sweeps.planning.houses",
+          "sweeps.planning.validate", "sweeps.planning.idro_side",
+          "sweeps.planning.study"]
 SWEEPS_FORBIDDEN = ("textual", "rich", "mujoco", "gtpyhop", "unified_planning", "cbrkit", "matplotlib")
 
 
 def test_sweeps_load_neither_the_ui_nor_the_optional_planners() -> None:
-    loaded = loaded_after_importing("idro_tui", SWEEPS)
-    assert "idro_tui" in loaded and "engine" in loaded  # the import really happened
-    assert loaded.isdisjoint(SWEEPS_FORBIDDEN), sorted(loaded & set(SWEEPS_FORBIDDEN))
+    loaded = loaded_after_importing("sweeps", SWEEPS)
+    assert "sweeps" in loaded and "engine" in loaded  # the import really happened
+    forbidden = set(SWEEPS_FORBIDDEN) | {"idro_tui"}  # the harness is not the app's
+    assert loaded.isdisjoint(forbidden), sorted(loaded & forbidden)
+
+
+def _module_level_imports(path: Path, package: str) -> set[str]:
+    """The project modules a file imports at module level (not inside functions)."""
+    import ast
+
+    tree = ast.parse(path.read_text())
+    mod = ".".join(path.relative_to(REPO).with_suffix("").parts)
+    if mod.endswith(".__init__"):
+        mod = mod[: -len(".__init__")]
+    base = mod.split(".") if path.name == "__init__.py" else mod.split(".")[:-1]
+    found: set[str] = set()
+    for node in tree.body:
+        if isinstance(node, ast.If):  # TYPE_CHECKING blocks do not run
+            continue
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                stem = base[: len(base) - node.level + 1]
+                name = ".".join(stem + ([node.module] if node.module else []))
+            else:
+                name = node.module or ""
+            found.add(name)
+            found.update(f"{name}.{a.name}" for a in node.names)
+        elif isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+    return {n for n in found if n.split(".")[0] in PROJECT}
+
+
+PROJECT = ("engine", "sim", "sweeps", "idro_tui")
+
+
+def test_no_import_circle() -> None:
+    """No module imports, at module level, one that imports it back (directly or around)."""
+    graph: dict[str, set[str]] = {}
+    for package in PROJECT:
+        for path in (REPO / package).rglob("*.py"):
+            mod = ".".join(path.relative_to(REPO).with_suffix("").parts).removesuffix(".__init__")
+            graph[mod] = _module_level_imports(path, package)
+    for mod, deps in graph.items():
+        # a package's own modules importing it (its __init__) is how packages work, not a circle
+        graph[mod] = {d for d in deps if d in graph and d != mod and not mod.startswith(d + ".")}
+    circles = []
+    state: dict[str, int] = {}
+
+    def visit(node: str, stack: list[str]) -> None:
+        state[node] = 1
+        for dep in sorted(graph[node]):
+            if state.get(dep) == 1:
+                circles.append(" -> ".join(stack[stack.index(dep):] + [dep]) if dep in stack else dep)
+            elif dep not in state:
+                visit(dep, stack + [dep])
+        state[node] = 2
+
+    for mod in sorted(graph):
+        if mod not in state:
+            visit(mod, [mod])
+    assert circles == []

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from idro_tui.sweeps.learning import (
+from sweeps.learning import (
     VARIANTS,
     Command,
     Step,

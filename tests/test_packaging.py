@@ -21,8 +21,8 @@ def test_the_wheel_carries_cases_rules_and_scenarios_and_runs_from_them(tmp_path
     for needed in ("idro_data/rules/task.clp", "idro_data/rules/taxonomy.yaml",
                    "idro_data/cases/features.yaml", "idro_data/scenarios/fig7_bring_coke.yaml",
                    "engine/rtdl/schema/rtdl.xsd", "sim/worlds/default.yaml", "idro_tui/app.tcss",
-                   "idro_tui/sweeps/fault_tasks.yaml", "idro_tui/sweeps/planning/household.yaml",
-                   "idro_tui/sweeps/planning/bring_skeleton.yaml"):
+                   "sweeps/fault_tasks.yaml", "sweeps/planning/household.yaml",
+                   "sweeps/planning/bring_skeleton.yaml"):
         assert needed in names, needed
     target = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(target),

@@ -5,9 +5,9 @@ from collections import deque
 
 import pytest
 
-from idro_tui.sweeps.planning import study
-from idro_tui.sweeps.planning.houses import make_house
-from idro_tui.sweeps.planning.validate import validate
+from sweeps.planning import study
+from sweeps.planning.houses import make_house
+from sweeps.planning.validate import validate
 
 
 def _bfs(adj, start):

@@ -16,7 +16,7 @@ from engine.reuse.users import UserStore
 from engine.robot import ObjectFact, RobotStatus
 from engine.rtdl.io import parse_case
 from engine.rtdl.model import AtomicAction
-from idro_tui.sweeps import faults
+from sweeps import faults
 from tests.test_adapt import coke_query, default_world, fig2_case
 
 REPO = Path(__file__).resolve().parent.parent

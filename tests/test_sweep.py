@@ -1,4 +1,4 @@
-"""`idro sweep` (idro_tui/sweeps/runner.py, cluster.py, cmd_sweep.py) on a tiny scenario folder:
+"""`idro sweep` (sweeps/runner.py, cluster.py, cmd_sweep.py) on a tiny scenario folder:
 a local Dask cluster gives the same results, run by run, as the same runs one after another;
 an interrupted sweep keeps what finished and --resume does the rest, each run once; a run past
 its bound is cancelled and reported."""
@@ -12,9 +12,9 @@ import pytest
 
 from idro_tui import cmd_sweep
 from idro_tui.cli import main
-from idro_tui.sweeps import scenarios
-from idro_tui.sweeps.results import ResultsFile
-from idro_tui.sweeps.runner import Runner
+from sweeps import scenarios
+from sweeps.results import ResultsFile
+from sweeps.runner import Runner
 
 pytestmark = pytest.mark.sim
 

@@ -1,4 +1,4 @@
-# The shipped tasks the fault campaign (idro_tui/sweeps/faults.py) drives, one command each.
+# The shipped tasks the fault campaign (sweeps/faults.py) drives, one command each.
 # Each was checked with `idro retrieve "SAY"` against the shipped case library.
 # Keys: id; say (the command); user (a profile in rules/users.yaml); context (location, time);
 # world (a world name or a mapping with `base:`, as in a scenario); objects (world object ids the

@@ -1,4 +1,4 @@
-# The learning-curve benchmark's sequence (idro_tui/sweeps/learning.py, issue 13; bench/learning.py
+# The learning-curve benchmark's sequence (sweeps/learning.py, issue 13; bench/learning.py
 # is its command line). A seeded sequence of household commands, run in order on one session and
 # one case base: most are drawn from the generality grid (generality_grid.yaml: mixed speakers,
 # rooms, times, objects and phrasings), and a few name tasks no shipped case covers, each with the

@@ -1,4 +1,4 @@
-# The generality benchmark's grid (idro_tui/sweeps/generality.py, issue 12; bench/generality.py
+# The generality benchmark's grid (sweeps/generality.py, issue 12; bench/generality.py
 # is its command line): every task category of the shipped cases x every fitting object, door,
 # room and person of the default world x every household member as the speaker x the three
 # rooms x four times of day x four or more phrasings per category. draw_runs takes a seeded,

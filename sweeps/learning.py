@@ -728,7 +728,7 @@ def write_docs(runs: Mapping[str, VariantRun], seed: int, wall_s: float, command
              "time; one pinned: the son's coke of Fig. 7), the rest one-off grid draws. "
              f"{sum(t.commands for t in plan.taught)} name {len(taught)} tasks no shipped case covers "
              f"({', '.join(taught)}), first said before command {plan.teach_before}; "
-             "`idro_tui/sweeps/learning.yaml` holds their phrasings and demonstrations. Before each "
+             "`sweeps/learning.yaml` holds their phrasings and demonstrations. Before each "
              "command the world is reset and the speaker, room and time change; the case base and the "
              "learned preferences stay. The householder answers \"yes\" to a question and gives the "
              "demonstration whenever asked to be taught. A success is a run that ends in success having "

@@ -20,8 +20,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from idro_tui.sweeps.planning.houses import COMMAND, USER, Problem, make_house
-from idro_tui.sweeps.planning.validate import Step, validate
+from sweeps.planning.houses import COMMAND, USER, Problem, make_house
+from sweeps.planning.validate import Step, validate
 
 SECTION = "## Planning time vs HTN and PDDL"
 FULL_SIZES = [(r, o) for r in (5, 20, 100) for o in (10, 100, 1000)]
@@ -74,7 +74,7 @@ class IdroRunner:
 
     def __init__(self, system: str = "idro", n_cases: int = 1000) -> None:
         from engine.understand.query import Context
-        from idro_tui.sweeps.planning.idro_side import LocalPlanner, make_cases, make_planner
+        from sweeps.planning.idro_side import LocalPlanner, make_cases, make_planner
 
         cases = make_cases(n_cases)
         self.system = system
@@ -95,7 +95,7 @@ class IdroRunner:
 
     def run(self, problem: Problem, reps: int) -> Cell:
         from engine.understand.query import Context
-        from idro_tui.sweeps.planning.idro_side import to_steps
+        from sweeps.planning.idro_side import to_steps
 
         world = problem.world()
         context = Context(user=USER, location=problem.user_room, time="13:00")
@@ -117,7 +117,7 @@ class IdroRunner:
 
 
 def run_gtpyhop(problem: Problem, reps: int) -> Cell:
-    from idro_tui.sweeps.planning import htn_domain
+    from sweeps.planning import htn_domain
 
     cell = Cell("gtpyhop", problem.size)
     for _ in range(reps):
@@ -137,7 +137,7 @@ def _pddl_child(conn, problem: Problem, engine: str, timeout: float) -> None:
 
     warnings.filterwarnings("ignore")
     try:
-        from idro_tui.sweeps.planning import pddl_domain
+        from sweeps.planning import pddl_domain
 
         up_problem = pddl_domain.build(problem)
         t = time.perf_counter()

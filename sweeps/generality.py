@@ -521,7 +521,7 @@ def write_docs(records: Sequence[RunRecord], runs: int, seed: int, workers: int,
              f"{workers} worker processes on a {os.cpu_count()}-CPU box, load average {loadavg():.1f}; "
              f"one SimRobot per process, a fresh Session and case base per run; per-run bound "
              f"{timeout_s:.0f} s wall, enforced with `session.cancel()`).")
-    rules = ("Each run is one command drawn from `idro_tui/sweeps/generality_grid.yaml` (every task "
+    rules = ("Each run is one command drawn from `sweeps/generality_grid.yaml` (every task "
              "category x every fitting object, door, room and person of the default world x each household "
              "member as the speaker x the three rooms x four times of day x four or more phrasings), "
              "with the speaker standing in their room and every question answered \"yes\". "

@@ -18,8 +18,8 @@ from engine.reuse.routes import room_graph
 from engine.robot import ObjectFact, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
 from engine.understand.query import Context, Query
-from idro_tui.sweeps.planning.houses import USER
-from idro_tui.sweeps.planning.validate import Step
+from sweeps.planning.houses import USER
+from sweeps.planning.validate import Step
 
 SKELETON = Path(__file__).with_name("bring_skeleton.yaml")
 

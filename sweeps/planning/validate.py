@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from idro_tui.sweeps.planning.houses import Problem
+from sweeps.planning.houses import Problem
 
 Step = tuple[str, ...]
 

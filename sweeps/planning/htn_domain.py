@@ -11,8 +11,8 @@ import contextlib
 import io
 from collections import deque
 
-from idro_tui.sweeps.planning.houses import USER, Problem
-from idro_tui.sweeps.planning.validate import Step
+from sweeps.planning.houses import USER, Problem
+from sweeps.planning.validate import Step
 
 with contextlib.redirect_stdout(io.StringIO()):  # GTPyhop prints a banner on import
     import gtpyhop

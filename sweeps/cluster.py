@@ -24,7 +24,7 @@ from distributed.diagnostics.plugin import WorkerPlugin
 from engine.errors import IdroError
 
 from .results import LOST, Result
-from .runner import Job, WorkerState
+from .worker import Job, WorkerState
 
 PLUGIN = "idro-sweep"  # + the sweep's token: two sweeps on one cluster keep their own state
 RETRIES = 2  # a run whose task raised (not its engine: the worker's own setup) runs again elsewhere

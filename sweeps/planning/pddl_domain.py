@@ -9,8 +9,8 @@ from __future__ import annotations
 import unified_planning.shortcuts as ups
 from unified_planning.engines import PlanGenerationResultStatus
 
-from idro_tui.sweeps.planning.houses import Problem
-from idro_tui.sweeps.planning.validate import Step
+from sweeps.planning.houses import Problem
+from sweeps.planning.validate import Step
 
 ENGINES = {"fast-downward": "fast-downward", "pyperplan": "pyperplan"}
 
