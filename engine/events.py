@@ -151,6 +151,17 @@ class Taught(Event):
 
 
 @dataclass(frozen=True)
+class ContextChanged(Event):
+    """The speaker's context moved: the robot guided them to another room, or the user said
+    they are somewhere else (the session placed them there)."""
+
+    event: ClassVar[str] = "context"
+    user: str
+    location: str
+    why: str = ""
+
+
+@dataclass(frozen=True)
 class Done(Event):
     event: ClassVar[str] = "done"
     outcome: str  # success | failed | aborted | refused

@@ -54,7 +54,10 @@ class ObjectFact:
     room: str
     mass: float = 0.0
     hot: bool = False
-    held: bool = False
+    held: bool = False  # in the robot's gripper
+    owner: str = ""  # the person it was handed to: theirs since, in their hand or set down
+    with_person: bool = False  # in its owner's hand now
+    container: str = ""  # the place it is inside ("wastebasket" when thrown away)
 
 
 @dataclass(frozen=True)

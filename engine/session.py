@@ -1,6 +1,6 @@
 """One engine session: the object both the app and the headless mode drive.
 
-It owns the state (case base, models, context, sightings, the robot) and the event stream;
+It owns the state (case base, models, context, the world model, the robot) and the event stream;
 the cycle itself is engine/cycle.py (propose -> reuse -> execute -> retain), and teaching by
 demonstration is engine/retain/teach.py. Every step is an `engine.events` event.
 """
@@ -36,6 +36,7 @@ from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
 from engine.understand.readings import readings
 from engine.understand.referents import Clarification, pending, reading, referents
+from engine.world import WorldModel, people_moved, spaced
 
 # A command with a pronoun and an unnamed door needs two answers; an answer that names nobody
 # (or no offered door) is asked again once, then the command is refused with a hint.
@@ -98,7 +99,7 @@ class Session:
         self.camera = "overview"  # the snapshots' camera unless one is asked for: overview | robot
         self._subscribers: list[Callable[[ev.Event], None]] = []
         self.last_events: list[ev.Event] = []
-        self.sightings: dict[str, tuple[str, float]] = {}  # object kind -> (room, sim time seen)
+        self.world = WorldModel()  # what the robot believes about the house (engine/world.py)
         self.last_object = ""  # the object the last command named: what "it" means next
         self.named: list[str] = []  # household members named in commands, most recent first: "her"
         self._snap_count = 0
@@ -118,14 +119,38 @@ class Session:
 
     # ---- context and world -------------------------------------------------------------
     def set_context(self, **changes: str) -> None:
+        """Change who speaks, where and when. A new location moves the speaker there (the
+        context is where they are), and the session says so."""
         if "user" in changes:
             self.users.get(changes["user"])
         self.context = replace(self.context, **changes)
+        room = changes.get("location")
+        if room and self.context.user and self.robot.world_facts().people.get(self.context.user) != room:
+            if self.robot.place_person(self.context.user, room):
+                self.emit(ev.ContextChanged(self.context.user, room,
+                                            f"the {self.context.user} is in the {spaced(room)} now"))
+
+    def world_now(self) -> WorldFacts:
+        """The house as a plan may act on it: the body's report, through the world model
+        (what was handed to someone or thrown away is left out)."""
+        return self.world.observe_facts(self.robot.world_facts())
+
+    def _follow_speaker(self) -> None:
+        """The context's location follows the speaker when the robot moved them (guided them
+        to another room), so the next command neither puts them back nor asks from the old room."""
+        before = self.world.facts.people if self.world.facts else {}
+        self.world_now()
+        after = self.world.facts.people if self.world.facts else {}
+        user = self.context.user
+        room = people_moved(before, after).get(user) or after.get(user, "")
+        if room and self.context.location and room != self.context.location:
+            self.context = replace(self.context, location=room)
+            self.emit(ev.ContextChanged(user, room, f"the {user} is in the {spaced(room)} now"))
 
     def reset_world(self, world: str | Mapping[str, Any] | None = None,
                     faults: Sequence[Mapping[str, Any]] = ()) -> None:
         self.robot.load_world(world or "default", faults)
-        self.sightings.clear()
+        self.world.reset()
 
     def cancel(self) -> None:
         self._stop.set()  # also honoured when the manager has not started yet
@@ -188,6 +213,7 @@ class Session:
                     break
             if doors and done.outcome == "success":
                 self._say_undone_doors(doors)
+            self._follow_speaker()
             self.emit(done)
             return done
 
@@ -203,7 +229,7 @@ class Session:
                                "push a door, from the side it swings to)."))
 
     def _command(self, text: str) -> ev.Done:
-        world = self.robot.world_facts()
+        world = self.world_now()
         context = self._resolved_context(world)
         world = self._place_speaker(context, world)
         stripped = text.strip()
@@ -239,6 +265,9 @@ class Session:
         self.emit(ev.Understood(query.features() | {"Destination": query.destination,
                                                     "Person": query.person},
                                 tuple(query.notes)))
+        gone = self.world.explain_missing(query.obj, context.user)
+        if gone:  # handed to someone or thrown away: theirs, or rubbish; never taken back
+            return ev.Done("refused", gone)
         best = proposal.best
         if proposal.teach or best is None:
             near = f" (closest of this task: {best.case_id} at {best.distance:.2f})" if best else \
@@ -294,7 +323,7 @@ class Session:
         manager = TaskManager(
             self.robot, self.models, self.taxonomy, self.interaction, self._observe,
             on_preference=self._learn_preference, snapshot=self.snapshot,
-            interpret_yes=self.yes,
+            interpret_yes=self.yes, world=self.world_now,
         )
         manager.cancelled = self._stop  # a stop pressed while understanding/retrieving still counts
         self._manager = manager
@@ -315,7 +344,7 @@ class Session:
         return ev.Done("success", "")
 
     def _teach(self, task: str, query: Query) -> ev.Done:
-        world = self.robot.world_facts()
+        world = self.world_now()
         done = teach_dialogue(task, query, self,
                               lambda case, q: self._run_case(case, q, 0.0, world, taught=True))
         self._learn_verbs()  # the taught task is read and retrieved like any other from now on
@@ -375,15 +404,13 @@ class Session:
 
     def sightings_now(self) -> dict[str, tuple[str, float]]:
         """Where vision last saw each kind, and how many seconds ago (sim time)."""
-        now = self.robot.status().sim_time
-        return {k: (room, max(0.0, now - t)) for k, (room, t) in self.sightings.items()}
+        return self.world.sightings_at(self.robot.status().sim_time)
 
     def _observe(self, event: ev.Event) -> None:
-        """Remember where vision saw objects (the task model's 'known and fresh')."""
+        """Every action's percepts reach the world model (a sighting, a hand-over, a throw)."""
         if isinstance(event, ev.ActionEvent) and event.status == "completed":
-            p = event.percepts
-            if p.get("kind") and p.get("room") and event.action == "FindLocationFromVision":
-                self.sightings[str(p["kind"])] = (str(p["room"]), self.robot.status().sim_time)
+            self.world.observe(event, at=self.context.time or now_hhmm(),
+                               sim_time=self.robot.status().sim_time)
         self.emit(event)
 
     def _learn_preference(self, adaptation: Adaptation) -> None:
@@ -414,5 +441,5 @@ class Session:
         if context.location not in world.rooms or world.people.get(context.user) == context.location:
             return world
         if self.robot.place_person(context.user, context.location):
-            return self.robot.world_facts()
+            return self.world_now()
         return world

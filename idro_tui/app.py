@@ -60,7 +60,6 @@ from idro_tui.widgets.snapshot import (  # probes the terminal: before App.run()
 )
 from idro_tui.widgets.trace import TracePane
 from idro_tui.widgets.world import WorldPane
-from idro_tui.world_log import WorldLog
 
 SessionFactory = Callable[[AppInteraction, Context], AppSession]
 
@@ -129,7 +128,6 @@ class IdroApp(App[int]):
         self.pane = "chat"  # the pane the compact layout shows
         self.camera = "overview"  # the snapshot pane's view: overview | robot (F4)
         self.world_facts: WorldFacts | None = None
-        self.world_log = WorldLog()
         self._steps: Any = None  # reads each demonstration step as typed (engine.retain.teach)
         self._command_in_teach: str | None = None  # a step that read as a command: asked
         self._after_run: str | None = None  # the command to do once the current run ends
@@ -398,7 +396,6 @@ class IdroApp(App[int]):
         if bar.time_error:
             self.chat.add("error", f"{bar.time_error}; then send the command again")
             return
-        self.world_log.run_starts(self.world_facts)
         self.running = True
         self.trace.clear()
         self.cases.clear_in_use()
@@ -450,18 +447,16 @@ class IdroApp(App[int]):
         self.last_done = done
         kind = "robot" if done.outcome == "success" else "error"
         self.chat.add(kind, f"Done: {done.outcome}" + (f" — {done.reason}" if done.reason else ""))
-        why = self.world_log.explain(done, self.context.user)
-        if why:
-            self.chat.add("robot", why)
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="facts")
     def _refresh_world(self, session: AppSession) -> None:
-        self.post_message(WorldChanged(session.robot.world_facts()))
+        session.world_now()  # the world model asks the body
+        self.post_message(WorldChanged(session.world.facts, session.world.belongings()))
 
     @on(WorldChanged)
     def _world(self, msg: WorldChanged) -> None:
         self.world_facts = msg.facts
-        self.query_one(WorldPane).show(msg.facts, self.world_log.gone)
+        self.query_one(WorldPane).show(msg.facts, msg.belongings)
 
     def _mode(self) -> None:
         pending = self.interaction.pending
@@ -511,8 +506,8 @@ class IdroApp(App[int]):
     def show_event(self, ev: events.Event, replay: bool = False, strips: list | None = None) -> None:
         """Route one engine event to its panes (also used to replay the last run)."""
         self.trace.handle(ev)
-        if not replay:
-            self.world_log.observe(ev, self.context.user, self.query_one(ContextBar).time)
+        if isinstance(ev, events.ContextChanged) and not replay:
+            self._context_moved(ev)
         if isinstance(ev, events.Said):
             if ev.text in self._echoed:
                 self._echoed.remove(ev.text)
@@ -574,6 +569,14 @@ class IdroApp(App[int]):
                 self.switch_user(msg.value)
         else:
             self._set_context(msg.field, msg.value)
+
+    def _context_moved(self, ev: events.ContextChanged) -> None:
+        """The session moved the speaker (guided to another room, or placed where the user
+        said): the context bar follows, and the chat says so."""
+        if ev.user == self.context.user and ev.location != self.context.location:
+            self.context = replace(self.context, location=ev.location)
+            self.query_one(ContextBar).set_location(ev.location)
+        self.chat.add("note", ev.why)
 
     @on(ContextBar.Rejected)
     def _context_rejected(self, msg: ContextBar.Rejected) -> None:
@@ -739,7 +742,6 @@ class IdroApp(App[int]):
         if self.session is None or self.running:
             return
         self.trace.clear()
-        self.world_log.reset()
         self.chat.add("note", f"resetting the world '{self.world}': everything back where the "
                               "world file puts it")
         self._reset_world(self.session)

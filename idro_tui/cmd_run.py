@@ -154,6 +154,8 @@ class LinePrinter:
             self._line(f"robot? {e.text}", "bold yellow")
         elif isinstance(e, ev.Reply):
             self._line(f"robot: {e.text}", "yellow")
+        elif isinstance(e, ev.ContextChanged):
+            self._line(f"  context: {e.why}", "dim")
         elif isinstance(e, ev.SubtaskEvent):
             self.total = e.total or self.total
             if e.status in ("started", "skipped"):

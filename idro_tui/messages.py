@@ -47,8 +47,9 @@ class SessionReady(Message):
 class WorldChanged(Message):
     """The robot's world model now (after a run, a reset, a user placed)."""
 
-    def __init__(self, facts: WorldFacts) -> None:
+    def __init__(self, facts: WorldFacts, belongings: list[Any] | None = None) -> None:
         self.facts = facts
+        self.belongings = belongings or []  # engine.world.Belonging: given away or thrown away
         super().__init__()
 
 

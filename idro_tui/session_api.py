@@ -73,6 +73,13 @@ class AppSession(Protocol):
     def robot(self) -> AppRobot: ...
 
     @property
+    def world(self) -> Any:
+        """engine.world.WorldModel: what the robot believes about the house (the World pane)."""
+
+    def world_now(self) -> WorldFacts:
+        """Ask the body and update the world model; the house as a plan may act on it."""
+
+    @property
     def lexicon(self) -> Any:
         """engine.understand.lexicon.Lexicon: reads a demonstration step as a command too."""
 

@@ -50,6 +50,23 @@
                              "InvokeArmMotionPlanner=door:" ?d ";SwingDoor=open;StowArm="))
     (key ?d))))
 
+;;; Doors are left as found: a door the robot opened to pass is closed again when the task is
+;;; done (the robot pushes it shut from the side its panel swung to, and may stay on that
+;;; side). A courtesy: when it fails the robot says why and the task stands. A door the task
+;;; itself is about is not opened by the rule above, so it is left as the task made it.
+(defrule close-door-opened-to-pass
+  (decision (rule "insert-open-door-for-closed-door") (key ?d))
+  (not (decision (rule "close-door-opened-to-pass") (key ?d)))
+  =>
+  (assert (decision (model "task") (rule "close-door-opened-to-pass") (kind "insert-subtask")
+    (priority -10)  ; shown and applied after the doors to open
+    (change (str-cat "insert Open_door door:" ?d " (SwingDoor=close) at the end"))
+    (why (str-cat "the door " ?d " was closed: I opened it to pass, and leave it as I found it"))
+    (args "at" "end" "courtesy" "TRUE" "name" "Open_door" "target" (str-cat "door:" ?d) "obj" ""
+          "actions" (str-cat "InvokePathPlanner=door:" ?d ";Navigation=door:" ?d ";CheckDoorState=;"
+                             "InvokeArmMotionPlanner=door:" ?d ";SwingDoor=close;StowArm="))
+    (key ?d))))
+
 ;;; ---- grasping: the grasp type follows the object's shape (Fig. 7, step 11) ---------------
 
 (defrule shape-from-vision

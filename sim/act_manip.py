@@ -368,6 +368,7 @@ def hand_over(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     dist = float(np.linalg.norm(sim.obj_pos(obj) - sim.site_pos(f"hand_{t.id}")))
     sim.belief.room[obj] = f"with {t.id}"
     sim.people.handed[obj] = t.id
+    sim.people.owned[obj] = t.id  # theirs now, also once set down: the robot never takes it back
     sim.follow(None)
     if dist > HAND_TOLERANCE:
         raise ActionFailed(f"{obj} did not stay at {t.id}'s hand", at_hand=round(dist, 3))
@@ -393,8 +394,8 @@ def _clear_floor(sim: Sim, x: float, y: float) -> bool:
 
 def _free_hand(sim: Sim, pid: str) -> list[str]:
     """A person handed a second thing puts down what they hold first, as anyone would to take
-    it: on the floor at their side away from the robot's approach, where the world model then
-    has it (it is the house's again, to fetch or put away). Without this the new object meets
+    it: on the floor at their side away from the robot's approach. It stays theirs
+    (`people.owned`): the robot does not fetch it for anyone. Without this the new object meets
     the old one at the hand and the arm cannot get there."""
     held = [o for o, to in sim.people.handed.items() if to == pid]
     if not held:

@@ -16,6 +16,7 @@ import numpy as np
 from engine.errors import IdroError
 from engine.robot import ActionRequest, DoorFact, ObjectFact, Outcome, RobotStatus, WorldFacts
 from sim import faults as faults_mod
+from sim import invariants
 from sim import world as world_mod
 from sim.act_manip import release
 from sim.core import CONTROL_DT, ActionFailed, Cancelled, Sim
@@ -37,6 +38,7 @@ class SimRobot:
                  render_size: tuple[int, int] = (320, 240),
                  faults: Sequence[Mapping[str, Any]] = ()) -> None:
         self._render_size = render_size
+        self.world_problems: list[str] = []  # what broke the world invariant (IDRO_CHECK_WORLD=1)
         self._cancel = threading.Event()
         self._inbox: queue.Queue[Any] = queue.Queue()
         self._frames: queue.Queue[tuple[queue.Queue[Any], str]] = queue.Queue()  # (reply, camera)
@@ -148,9 +150,20 @@ class SimRobot:
             self._hold_still(sim)
             return Outcome(False, "cancelled", {}, sim.sim_time - t0)
         except ActionFailed as exc:
+            self._check(sim, req.action)
             return Outcome(False, exc.reason, _plain(dict(exc.percepts)), sim.sim_time - t0, exc.failure)
         self._after(sim, req.action)
+        self._check(sim, req.action)
         return Outcome(True, "", _plain(percepts), sim.sim_time - t0)
+
+    def _check(self, sim: Sim, action: str) -> None:
+        """With IDRO_CHECK_WORLD=1: the world invariant (sim/invariants.py) after the action."""
+        if invariants.enabled():
+            found = invariants.problems(sim)
+            if found:
+                line = f"after {action}: " + "; ".join(found)
+                self.world_problems.append(line)
+                invariants.FOUND.append(line)
 
     @staticmethod
     def _after(sim: Sim, action: str) -> None:
@@ -174,6 +187,7 @@ class SimRobot:
                     p = [float(v) for v in f.to]
                     pos = (p[0], p[1], p[2] if len(p) > 2 else o.half_height + 0.005)
                 sim.teleport(f.obj, pos)
+                sim.settle(0.3)  # it comes to rest where it was put (not left in mid-air)
 
     @staticmethod
     def _hold_still(sim: Sim) -> None:
@@ -195,11 +209,7 @@ class SimRobot:
     def world_facts(self) -> WorldFacts:
         def facts() -> WorldFacts:
             sim = self.sim
-            objects = tuple(
-                ObjectFact(o.id, o.kind, o.state, o.shape,
-                           sim.belief.room.get(o.id, "") if sim.arm.holding != o.id else sim.robot_room(),
-                           o.mass, o.hot, sim.arm.holding == o.id)
-                for o in sim.world.objects if o.id not in sim.people.handed)  # the person's now
+            objects = tuple(_object_fact(sim, o) for o in sim.world.objects)
             doors = tuple(DoorFact(d.id, d.rooms, abs(sim.q(f"door_{d.id}")) > 0.5)
                           for d in sim.world.doors)
             people = {p.id: sim.person_room(p.id) for p in sim.world.people}
@@ -482,3 +492,29 @@ def _free_spot(sim: Sim, pid: str, room: world_mod.Room,
 
 def _yaw_of(quat: np.ndarray) -> float:
     return 2.0 * math.atan2(float(quat[3]), float(quat[0]))
+
+
+def _object_fact(sim: Sim, o: Any) -> ObjectFact:
+    """One object as the body knows it: in the gripper, in a person's hand, given and set down,
+    inside a wastebasket, or in the room where it was last seen."""
+    holder = sim.people.handed.get(o.id, "")
+    if sim.arm.holding == o.id:
+        room = sim.robot_room()
+    elif holder:
+        room = sim.person_room(holder)
+    else:
+        room = sim.belief.room.get(o.id, "")
+    return ObjectFact(o.id, o.kind, o.state, o.shape, room, o.mass, o.hot, sim.arm.holding == o.id,
+                      owner=sim.people.owned.get(o.id, holder), with_person=bool(holder),
+                      container=_inside_basket(sim, o.id))
+
+
+def _inside_basket(sim: Sim, obj: str) -> str:
+    """The wastebasket `obj` lies inside, or ""."""
+    x, y, z = (float(v) for v in sim.obj_pos(obj))
+    for p in sim.world.places:
+        if p.kind == "wastebasket":
+            (cx, cy), (sx, sy, h) = p.position, p.size
+            if abs(x - cx) < sx / 2 and abs(y - cy) < sy / 2 and z < h:
+                return p.id
+    return ""

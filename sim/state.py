@@ -94,7 +94,8 @@ class Pour:
 class People:
     """Objects handed to people, and the person walking behind the robot (guiding)."""
 
-    handed: dict[str, str] = field(default_factory=dict)  # object -> person it was handed to
+    handed: dict[str, str] = field(default_factory=dict)  # object -> person whose hand holds it
+    owned: dict[str, str] = field(default_factory=dict)  # object -> person it was given to (theirs)
     follower: str | None = None
     trail: list[Point2] = field(default_factory=list)
     led_from: Point2 | None = None  # where the follower stood when they began to follow

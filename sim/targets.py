@@ -48,9 +48,10 @@ def choose_object(sim: Sim, kind: str, state: str = "", *, seen_only: bool = Fal
     if kind in sim.objects:
         return kind
     seen = sim.belief.perceived.get(kind)
-    if seen and seen not in sim.people.handed and (not state or sim.objects[seen].state == state):
+    taken = sim.people.owned.keys() | sim.people.handed.keys()  # a person's: never fetched
+    if seen and seen not in taken and (not state or sim.objects[seen].state == state):
         return seen
-    cands = [o for o in sim.objects.values() if o.kind == kind and o.id not in sim.people.handed]
+    cands = [o for o in sim.objects.values() if o.kind == kind and o.id not in taken]
     if seen_only:
         cands = [o for o in cands if o.id in sim.belief.perceived.values()]
     if not cands:

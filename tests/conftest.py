@@ -8,7 +8,25 @@ from pathlib import Path
 import pytest
 
 os.environ.setdefault("MUJOCO_GL", "osmesa")
+# Every sim test checks the world invariant after every action (sim/invariants.py): each
+# object in exactly one place, each person in one room. `_world_stays_true` fails a test that
+# broke it. Subprocesses (idro run, sweep workers) inherit the check.
+os.environ.setdefault("IDRO_CHECK_WORLD", "1")
 REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(autouse=True)
+def _world_stays_true(request: pytest.FixtureRequest):
+    import sys
+
+    invariants = sys.modules.get("sim.invariants")
+    before = len(invariants.FOUND) if invariants else 0
+    yield
+    invariants = sys.modules.get("sim.invariants")
+    found = invariants.FOUND[before:] if invariants else []
+    if found and "breaks_the_world" not in request.keywords:
+        del invariants.FOUND[before:]
+        pytest.fail("the world invariant broke: " + " | ".join(found[:5]), pytrace=False)
 
 
 @pytest.fixture

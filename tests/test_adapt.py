@@ -284,8 +284,15 @@ def test_closed_doors_are_opened_in_route_order_once(models: CognitiveModels) ->
                                  DoorFact("bedroom_door", ("bedroom", "living_room"), False)),
                           robot_room="bedroom")
     start = models.start(coke_query(), fig2_case(), world)
-    assert [(d.args["before"], d.args["target"]) for d in start] == [
+    opened = [d for d in start if d.rule == "insert-open-door-for-closed-door"]
+    assert [(d.args["before"], d.args["target"]) for d in opened] == [
         ("1", "door:bedroom_door"), ("1", "door:kitchen_door")]
+    # and each is closed again at the end (doors are left as found), the robot saying why
+    closed = [d for d in start if d.rule == "close-door-opened-to-pass"]
+    assert sorted(d.args["target"] for d in closed) == ["door:bedroom_door", "door:kitchen_door"]
+    assert all(d.args["at"] == "end" and d.args["courtesy"] == "TRUE" and "SwingDoor=close" in d.args["actions"]
+               for d in closed)
+    assert start.index(closed[0]) > start.index(opened[-1])
 
 
 def test_a_fresh_location_skips_find_object(models: CognitiveModels) -> None:

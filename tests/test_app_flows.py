@@ -273,7 +273,8 @@ async def test_the_real_session_has_every_member_the_app_uses(make_app) -> None:
 @pytest.mark.parametrize("via", ["dropdown", "palette"])
 async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir: Path, via: str) -> None:
     """Switching user says who speaks and where; the location follows them when the world
-    places them (father, son), else stays as the context bar has it (the living room)."""
+    places them (father, son), else stays as the context bar has it (the living room). Picking
+    a location in the bar moves the one speaking there (issue 28: the context is where they are)."""
     app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00", user="guest")  # every switch changes
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
@@ -284,6 +285,7 @@ async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir
         for user, name in household():
             location.value = "living_room"  # as a user picks it in the bar
             await until(pilot, lambda: app.session.context.location == "living_room")
+            people = app.session.robot.world_facts().people  # a speaker the bar moved is there now
             await switch_user(pilot, user, via)
             room = people.get(user, "living_room")
             assert app.session.context.user == user and app.query_one("#ctx-user", Select).value == user
@@ -404,12 +406,14 @@ async def test_a_second_coke_says_where_the_first_went_and_ctrl_w_brings_it_back
         await asked(pilot)
         await say(pilot, "a can is fine")
         await finished(pilot)
-        await until(pilot, lambda: "given to father" in world.text())
-        assert "can of coke given to father at 12:00" in world.text()
+        await until(pilot, lambda: "the father's" in world.text())
+        assert "can of coke: the father's, given at 12:00, in the father's hand" in world.text()
+        assert not [ln for ln in world.text().splitlines() if ln.startswith("kitchen") and "coke" in ln]
         await say(pilot, "Bring me a coke")
         await finished(pilot)
-        assert app.chat.texts("robot")[-1] == (
-            "I gave you the only can of coke at 12:00; ctrl+w resets the world and puts it back.")
+        assert app.chat.texts("error")[-1].endswith(
+            "I gave you the only can of coke at 12:00; it is yours, in your hand. "
+            "There is no other coke in the house.")
         assert app.focused is app.chat.input  # ctrl+w is the Input's "delete a word" too
         await pilot.press("ctrl+w")
         await finished(pilot)

@@ -189,11 +189,17 @@ def test_a_handed_can_is_not_fetched_again(robot):
     assert not again.ok and again.reason == "no coke in the world model"
 
 
-def test_world_facts_drop_the_can_once_handed_over(robot):
+def test_world_facts_say_the_can_is_the_persons_once_handed_over(robot):
+    """The body reports the can in the father's hand, his since; the engine's world model
+    leaves it out of what a plan may act on (engine/world.py)."""
+    from engine.world import WorldModel
+
     robot.load_world("default")
     assert "coke_can" in {o.id for o in robot.world_facts().objects}
     run(robot, FIG2)
-    assert "coke_can" not in {o.id for o in robot.world_facts().objects}
+    can = next(o for o in robot.world_facts().objects if o.id == "coke_can")
+    assert (can.owner, can.with_person, can.room, can.held) == ("father", True, "bedroom", False)
+    assert "coke_can" not in {o.id for o in WorldModel().observe_facts(robot.world_facts()).objects}
 
 
 def test_book_deep_on_the_coffee_table_is_reached_from_a_farther_ring_and_grasped(robot):

@@ -16,7 +16,7 @@ from engine import events as ev
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.execute.interaction import Interaction, ask_until_clear
 from engine.reuse.plan import Plan, PlanAction, PlanSubtask
-from engine.robot import ActionRequest, Outcome, Robot
+from engine.robot import ActionRequest, Outcome, Robot, WorldFacts
 from engine.rtdl.model import AtomicAction
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.query import Query
@@ -64,8 +64,12 @@ class TaskManager:
         on_preference: Callable[[Adaptation], None] = lambda a: None,
         snapshot: Callable[[str], None] = lambda label: None,
         interpret_yes: Callable[[str], bool | None] = lambda text: None,
+        world: Callable[[], WorldFacts] | None = None,
     ) -> None:
         self.robot = robot
+        # the house as the plan may act on it (the session's world model); the body's report
+        # when the manager runs alone
+        self.world = world or robot.world_facts
         self.models = models
         self.taxonomy = taxonomy
         self.interaction = interaction
@@ -112,6 +116,12 @@ class TaskManager:
                 self.emit(ev.Adapted(d.model, d.rule, f"give up: {d.reason}", "give-up", d.reason))
                 raise Stop("failed", d.reason)
         return answers
+
+    def _courtesy_failed(self, st: Any, reason: str) -> None:
+        door = st.target.removeprefix("door:").replace("_", " ")
+        self.emit(ev.SubtaskEvent(st.id, st.name, "failed", st.target, st.obj, 0))
+        self.emit(ev.Reply(f"I could not close the {door} door behind me ({reason}), so I left it "
+                           "open; close it yourself or ask me again."))
 
     # ---- the run -----------------------------------------------------------------------
     def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
@@ -165,6 +175,10 @@ class TaskManager:
                                     plan, result)
                     ai += 1
                     continue
+                if st.courtesy:  # closing a door opened to pass: say why not, the task stands
+                    self._courtesy_failed(st, outcome.reason)
+                    si, ai, entered = si + 1, 0, None
+                    continue
                 failures[key] = attempt
                 route = act.on_failure
                 limit = (route.retries if route else 0) + (USER_GRANTED_RETRIES if key in granted else 0)
@@ -185,7 +199,7 @@ class TaskManager:
                     st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
                     obj=_handled(st, plan, query), repairs=result.repairs,
                     plan=[s.frozen() for s in plan.subtasks], status=status,
-                    world=self.robot.world_facts()), plan, result)
+                    world=self.world()), plan, result)
                 if self._resume is not None:
                     repair, self._resume = self._resume, None
                     result.repairs += 1

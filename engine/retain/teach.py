@@ -527,8 +527,9 @@ def _locations(session: Any) -> dict[str, str]:
     robot = getattr(session, "robot", None)
     if robot is None:
         return {}
+    world = getattr(session, "world_now", robot.world_facts)  # the world model's view
     out: dict[str, str] = {}
-    for o in robot.world_facts().objects:
+    for o in world().objects:
         if o.room and not o.held:
             out.setdefault(o.kind, o.room)
     return out

@@ -30,6 +30,9 @@ class PlanSubtask:
     target: str = ""
     obj: str = ""
     actions: list[PlanAction] = field(default_factory=list)
+    # a courtesy the task model added (closing a door the robot opened to pass): when it
+    # fails, the robot says so and the task stands
+    courtesy: bool = False
 
     def frozen(self) -> SubTask:
         return SubTask(
@@ -107,7 +110,6 @@ class Plan:
                 self.container = self.state  # the container was the state ("glass")
             self._rebind(token_map(old_obj, self.obj) if old_obj != self.obj else {})
         elif kind == "insert-subtask":
-            before = int(a["before"])
             name = a["name"]
             new = PlanSubtask(
                 id=max(st.id for st in self.subtasks) + 1,
@@ -121,7 +123,11 @@ class Plan:
             )
             if "actions" in a:
                 new.actions = _parse_actions(a["actions"])
-            self.subtasks.insert(self.index(before), new)
+            new.courtesy = a.get("courtesy", "") == "TRUE"
+            if a.get("at") == "end":  # after every sub-task of the plan
+                self.subtasks.append(new)
+            else:
+                self.subtasks.insert(self.index(int(a["before"])), new)
         elif kind == "remove-subtask":
             self.subtasks.pop(self.index(int(a["subtask"])))
         elif kind == "substitute":
@@ -150,10 +156,13 @@ class Plan:
                 act.value = rebind_value(act.value, names)
 
     def to_subtasks(self) -> tuple[SubTask, ...]:
-        """Frozen, renumbered 1..n, with recovery targets renumbered to match."""
-        id_map = {st.id: i + 1 for i, st in enumerate(self.subtasks)}
+        """Frozen, renumbered 1..n, with recovery targets renumbered to match. A courtesy
+        (closing a door opened to pass) is the task model's for this run's house, not the
+        case's: it is left out."""
+        kept = [st for st in self.subtasks if not st.courtesy]
+        id_map = {st.id: i + 1 for i, st in enumerate(kept)}
         out = []
-        for st in self.subtasks:
+        for st in kept:
             actions = []
             for act in st.actions:
                 rec = act.on_failure

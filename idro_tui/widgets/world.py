@@ -6,42 +6,21 @@ are open, and what left the house (given away or thrown away) and when.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
 from textual.widgets import Static
 
-from engine.robot import ObjectFact, WorldFacts
-
-
-@dataclass(frozen=True)
-class Gone:
-    """An object that left the world model in a run: given to a person or thrown away."""
-
-    kind: str
-    name: str  # as people say it: "can of coke"
-    how: str  # given | thrown away
-    to: str  # the person it was given to ("" when thrown away)
-    at: str  # HH:MM
-    only: bool  # it was the only one of its kind
-
-
-def object_name(obj: ObjectFact) -> str:
-    """'can of coke', 'bottle of water', 'cup', 'watering can'."""
-    kind = obj.kind.replace("_", " ")
-    if obj.state and obj.state not in (obj.kind, "box") and obj.state not in kind.split():
-        return f"{obj.state} of {kind}"
-    return kind
+from engine.robot import WorldFacts
+from engine.world import Belonging, object_name
 
 
 def _room(name: str) -> str:
     return name.replace("_", " ")
 
 
-def world_rows(facts: WorldFacts, gone: list[Gone]) -> list[tuple[str, Text]]:
+def world_rows(facts: WorldFacts, gone: list[Belonging]) -> list[tuple[str, Text]]:
     """(label, what) per line: the robot, the people, each room's objects, the doors, the gone."""
     rows: list[tuple[str, Text]] = []
     held = [object_name(o) for o in facts.objects if o.held]
@@ -50,7 +29,8 @@ def world_rows(facts: WorldFacts, gone: list[Gone]) -> list[tuple[str, Text]]:
     people = " · ".join(f"{p} {_room(r)}" for p, r in facts.people.items()) or "nobody home"
     rows.append(("people", Text(people)))
     for room in facts.rooms:
-        here = [object_name(o) for o in facts.objects if o.room == room and not o.held]
+        here = [object_name(o) for o in facts.objects
+                if o.room == room and not (o.held or o.owner or o.container)]
         if here:
             rows.append((_room(room), Text(", ".join(here))))
     doors = Text()
@@ -62,8 +42,10 @@ def world_rows(facts: WorldFacts, gone: list[Gone]) -> list[tuple[str, Text]]:
     if facts.doors:
         rows.append(("doors", doors))
     for g in gone:
-        what = f"{g.name} given to {g.to}" if g.how == "given" else f"{g.name} thrown away"
-        rows.append(("gone", Text(f"{what} at {g.at}", style="dim")))
+        when = f" at {g.at}" if g.at else ""
+        what = (f"{g.name}: the {g.to}'s, given{when}, {g.where()}" if g.how == "given"
+                else f"{g.name} thrown away{when}")
+        rows.append(("given" if g.how == "given" else "gone", Text(what, style="dim")))
     return rows
 
 
@@ -80,7 +62,7 @@ class WorldPane(VerticalScroll):
     def compose(self) -> ComposeResult:
         yield Static("the house is being built…", id="world-text")
 
-    def show(self, facts: WorldFacts, gone: list[Gone]) -> None:
+    def show(self, facts: WorldFacts, gone: list[Belonging]) -> None:
         self.facts = facts
         self.rows = world_rows(facts, gone)
         table = Table(show_header=False, box=None, padding=(0, 1, 0, 0), expand=True)
