@@ -290,8 +290,8 @@ def test_closed_doors_are_opened_in_route_order_once(models: CognitiveModels) ->
     # and each is closed again at the end (doors are left as found), the robot saying why
     closed = [d for d in start if d.rule == "close-door-opened-to-pass"]
     assert sorted(d.args["target"] for d in closed) == ["door:bedroom_door", "door:kitchen_door"]
-    assert all(d.args["at"] == "end" and d.args["courtesy"] == "TRUE" and "SwingDoor=close" in d.args["actions"]
-               for d in closed)
+    assert all(d.args["at"] == "end" and d.args["courtesy"] == "TRUE"
+               and "SwingDoor=close" in d.args["actions"] for d in closed)
     assert start.index(closed[0]) > start.index(opened[-1])
 
 
