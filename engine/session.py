@@ -18,7 +18,7 @@ from engine.casebase.store import open_user_casebase
 from engine.clock import now_hhmm, now_iso
 from engine.decisions import Adaptation, Ask
 from engine.errors import IdroError
-from engine.execute.interaction import Interaction, ask_until_clear
+from engine.execute.interaction import Conversation, Interaction
 from engine.execute.manager import TaskManager
 from engine.retain.teach import TEACH_PREFIX, teach_dialogue
 from engine.retrieve.features import FeatureModel
@@ -72,6 +72,8 @@ class Session:
         self.robot = robot
         self.learning = learning or Learning()
         self.interaction = interaction
+        # the one road of every question and answer, recording who answered
+        self.conversation = Conversation(interaction, self.emit, lambda: self.context.user)
         self.casebase = open_user_casebase(cases_dir)
         directory = Path(self.casebase.directory)
         own_model = directory / "features.yaml"
@@ -307,10 +309,9 @@ class Session:
 
     def _clarify(self, ask: Clarification) -> str | ev.Done:
         """Ask `ask` until an answer names a person or an offered door (or give up, saying why)."""
-        got = ask_until_clear(self.interaction, self.emit,
-                              ev.Question(ask.id, ask.text, "interaction", ask.rule, ask.options),
-                              lambda answer: reading(ask, answer, self.lexicon),
-                              MAX_UNCLEAR_ANSWERS, user=self.context.user)
+        got = self.conversation.ask_until_clear(
+            ev.Question(ask.id, ask.text, "interaction", ask.rule, ask.options),
+            lambda answer: reading(ask, answer, self.lexicon), MAX_UNCLEAR_ANSWERS)
         if got is None:
             return ev.Done("aborted", f"the robot asked {ask.text!r} and got no answer")
         return got[1] if got[1] is not None else ev.Done("refused", ask.refusal)
@@ -321,7 +322,7 @@ class Session:
                              household=self.users.ids(), sightings=self.sightings_now(),
                              bind_roles=self.learning.adapt)
         manager = TaskManager(
-            self.robot, self.models, self.taxonomy, self.interaction, self._observe,
+            self.robot, self.models, self.taxonomy, self.conversation, self._observe,
             on_preference=self._learn_preference, snapshot=self.snapshot,
             interpret_yes=self.yes, world=self.world_now,
         )
@@ -382,8 +383,7 @@ class Session:
         for option in options[:MAX_READINGS]:
             question = ev.Question(f"reading:{option.task}", f"Shall I {option.offer}?", "interaction",
                                    "ask-the-task-when-the-verb-is-unknown", ("yes", "no"))
-            got = ask_until_clear(self.interaction, self.emit, question, self.yes, MAX_UNCLEAR_ANSWERS,
-                                  user=context.user)
+            got = self.conversation.ask_until_clear(question, self.yes, MAX_UNCLEAR_ANSWERS)
             if got is None:
                 return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
             if got[1] is None:

@@ -14,7 +14,7 @@ from typing import Any
 
 from engine import events as ev
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
-from engine.execute.interaction import Interaction, ask_until_clear
+from engine.execute.interaction import Conversation, Interaction
 from engine.reuse.plan import Plan, PlanAction, PlanSubtask
 from engine.robot import ActionRequest, Outcome, Robot, WorldFacts
 from engine.rtdl.model import AtomicAction
@@ -72,7 +72,10 @@ class TaskManager:
         self.world = world or robot.world_facts
         self.models = models
         self.taxonomy = taxonomy
-        self.interaction = interaction
+        # every question goes through one Conversation (the session's, or one of its own)
+        self.conversation = interaction if isinstance(interaction, Conversation) else \
+            Conversation(interaction, emit, lambda: self._speaker)
+        self._speaker = "user"
         self.emit = emit
         self.on_preference = on_preference
         self.snapshot = snapshot
@@ -102,11 +105,9 @@ class TaskManager:
                 self.emit(ev.Adapted(d.model, d.rule, d.change, d.kind, d.why))
             elif isinstance(d, Ask):
                 result.asked += 1
-                self.emit(ev.Question(d.id, d.text, d.model, d.rule, d.options))
-                text = self.interaction.ask(ev.Question(d.id, d.text, d.model, d.rule, d.options))
+                text = self.conversation.ask(ev.Question(d.id, d.text, d.model, d.rule, d.options))
                 if text is None:
                     raise Stop("aborted", f"the robot asked {d.text!r} and got no answer")
-                self.emit(ev.Said(text, user="user"))
                 answers.append(text)
                 answers.extend(self.handle(self.models.answered(d, text), plan, result))
             elif isinstance(d, Refuse):
@@ -126,6 +127,7 @@ class TaskManager:
     # ---- the run -----------------------------------------------------------------------
     def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
         result = RunResult("success", "", plan)
+        self._speaker = query.context.user or "user"
         moved = False  # `cancelled` is not cleared: a stop that came before the run still counts
         try:
             if self.cancelled.is_set():
@@ -170,7 +172,7 @@ class TaskManager:
                 if self.cancelled.is_set():
                     raise Stop("aborted", "stopped by the user")
                 if outcome.ok:
-                    if outcome.percepts and self._sensed(act.name):
+                    if outcome.percepts and self._sensed(act.name) and self.models.reads(outcome.percepts):
                         self.handle(self.models.perceived(st.frozen(), _frozen(act), outcome.percepts),
                                     plan, result)
                     ai += 1
@@ -276,10 +278,9 @@ class TaskManager:
         confirm = act.name == "AskUserConfirmation"
         # a confirmation answered unclearly ("not sure", "what?") is asked again, never taken as
         # a yes; any other answer is what it is
-        got = ask_until_clear(self.interaction, self.emit,
-                              ev.Question(f"action-{act.name}-{act.id}", text, "interaction", act.name),
-                              self.interpret_yes if confirm else (lambda a: a),
-                              UNCLEAR_CONFIRMATIONS + 1 if confirm else 1)
+        got = self.conversation.ask_until_clear(
+            ev.Question(f"action-{act.name}-{act.id}", text, "interaction", act.name),
+            self.interpret_yes if confirm else (lambda a: a), UNCLEAR_CONFIRMATIONS + 1 if confirm else 1)
         if got is None:
             raise Stop("aborted", f"the robot asked {text!r} and got no answer")
         answer, reading = got

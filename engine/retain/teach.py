@@ -463,7 +463,7 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
               "one per line (e.g. 'find the watering can', 'grasp it', 'go to the plant'), "
               "then 'done'; Escape cancels.")
     session.emit(ev.Question("teach", prompt, "interaction", "ask-for-demonstration"))
-    steps = session.interaction.demonstrate(prompt)
+    steps = session.conversation.demonstrate(prompt)
     if steps is None:
         return ev.Done("aborted", f"the demonstration of {task!r} was cancelled before 'done'; "
                                   "nothing was learned")
@@ -483,11 +483,9 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
                             f"I could not map {step.text!r} to an action I know. "
                             f"Did you mean {hint}? Type the step again.", "interaction",
                             "ask-again-for-unmapped-step", tuple(step.suggestions))
-            session.emit(q)
-            again = session.interaction.ask(q)
+            again = session.conversation.ask(q)
             if again is None:
                 return ev.Done("aborted", f"the step {step.text!r} maps to nothing and no new step came")
-            session.emit(ev.Said(again, session.context.user))
             step = mapper.map_step(again, mapped)
         mapped.append(step)
     case = build_case(task, query, mapped, taught_id(task, session.lexicon.data))
@@ -497,11 +495,9 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
     tree = "\n".join(render_tree(case))
     confirm = ev.Question("teach-confirm", f"I understood:\n{tree}\nShall I do it this way?",
                           "interaction", "confirm-taught-case", ("yes", "no"))
-    session.emit(confirm)
-    answer = session.interaction.ask(confirm)
+    answer = session.conversation.ask(confirm)
     if answer is None:
         return ev.Done("aborted", "the robot asked to confirm the taught steps and got no answer")
-    session.emit(ev.Said(answer, session.context.user))
     if session.yes(answer) is False:
         return ev.Done("aborted", "the user did not confirm the taught steps")
     problems = validate_case(case, session.casebase.cases, session.taxonomy)

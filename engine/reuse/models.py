@@ -118,6 +118,9 @@ def capability_facts(caps: Mapping[str, Any]) -> tuple[list[tuple[str, str]],
     return symbols, limits, grasps
 
 
+# the percepts a `percept` fact (rules/templates.clp) is made of, besides the object's id
+PERCEPT_SLOTS = ("found", "kind", "state", "shape")
+
 class CognitiveModels:
     def __init__(self, rules_dir: Path | None = None, users: UserStore | None = None,
                  capabilities: Mapping | None = None, *,
@@ -236,6 +239,13 @@ class CognitiveModels:
             put("current-action", subtask=subtask.id, id=a.id, name=a.name,
                                             value=a.value, turn=self._turn)
         return self._run()
+
+    @staticmethod
+    def reads(percepts: Mapping[str, Any]) -> bool:
+        """Whether `percepts` say something the rules' `percept` facts hold: whether a thing was
+        found, and its kind, state or shape. Other percepts (a grip force, a door's angle)
+        need no round trip to the models."""
+        return any(k in percepts for k in PERCEPT_SLOTS)
 
     def perceived(self, subtask: SubTask, action: AtomicAction,
                   percepts: Mapping[str, Any]) -> list[Decision]:
@@ -446,6 +456,10 @@ class Replay:
 
     def perceived(self, *args: Any) -> list[Decision]:
         return []
+
+    @staticmethod
+    def reads(percepts: Mapping[str, Any]) -> bool:
+        return False
 
     def answered(self, *args: Any) -> list[Decision]:
         return []
