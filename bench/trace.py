@@ -3,8 +3,9 @@
 Runs one scenario (default: the paper's Fig. 7, "Bring me a coke") through a real Session on
 the MuJoCo sim and counts, by wrapping the functions in place for the run:
 
-    text reads        split_commands, conjunction, negation, understand (and the lexical
-                      passes under them, _mentions and _clauses)
+    text reads        split_commands, conjunction, negation, understand (views of one
+                      reading), and the lexical passes really computed under them
+                      (_scan_mentions, _scan_clauses: each text once, then kept)
     retrievals        Retriever.retrieve
     questions         Question events, and how many came through Conversation.ask (the one road)
     models calls      the manager's and the session's calls into the cognitive models
@@ -32,7 +33,7 @@ from engine.retrieve import similarity  # noqa: E402
 from engine.reuse import models as models_mod  # noqa: E402
 from engine.understand import command  # noqa: E402
 
-READS = ("split_commands", "conjunction", "negation", "understand", "_mentions", "_clauses")
+READS = ("split_commands", "conjunction", "negation", "understand", "_scan_mentions", "_scan_clauses")
 MODEL_CALLS = ("start", "before_subtask", "perceived", "answered", "exhausted", "finished")
 
 

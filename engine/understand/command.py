@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from engine.errors import IdroError
 from engine.robot import WorldFacts
@@ -190,8 +191,28 @@ def _verb_stem(word: str, lex: Lexicon) -> str | None:
     return None
 
 
+MAX_READINGS_KEPT = 4096  # texts whose lexical passes a lexicon keeps (a long session's worth)
+
+
+def read_once(kind: str, text: str, lex: Lexicon, compute: Callable[[], Any]) -> Any:
+    """The `kind` pass over `text` under `lex`, computed the first time and kept: splitting,
+    negation, conjunction and understanding read the same clauses and mentions of a command
+    once, however many of them look at it."""
+    key = (kind, text)
+    memo = lex.readings
+    if key not in memo:
+        if len(memo) >= MAX_READINGS_KEPT:
+            memo.clear()
+        memo[key] = compute()
+    return memo[key]
+
+
 def _mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
-    """Greedy longest-phrase matching; a plural falls back to its singular."""
+    """Greedy longest-phrase matching; a plural falls back to its singular (read once per text)."""
+    return list(read_once("mentions", " ".join(tokens), lex, lambda: tuple(_scan_mentions(tokens, lex))))
+
+
+def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
     out: list[_Mention] = []
     i = 0
     while i < len(tokens):
@@ -833,7 +854,12 @@ def _contains(words: list[str], table: tuple[tuple[str, ...], ...]) -> tuple[str
 
 def _clauses(clean: str, lex: Lexicon) -> _Said:
     """Split a command into clauses (a comma, ";", "but", "and" before a negation), find the
-    negated ones and decide: the command negated, some clauses left out, or read as said."""
+    negated ones and decide: the command negated, some clauses left out, or read as said
+    (read once per text)."""
+    return read_once("clauses", clean, lex, lambda: _scan_clauses(clean, lex))
+
+
+def _scan_clauses(clean: str, lex: Lexicon) -> _Said:
     negators, exceptions = _phrases(lex, "before_verb"), _phrases(lex, "not_negations")
     if not negators:
         return _Said(clean)
