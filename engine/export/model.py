@@ -7,7 +7,8 @@ second way back. Both become the tree's own structure (engine/export/tree.py).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from typing import Any
 
 from engine.reuse.plan import Plan
 from engine.rtdl.model import Case, Recovery
@@ -72,3 +73,17 @@ def from_case(case: Case, cases: Mapping[str, Case] | None = None) -> ExportPlan
         for st in plan.subtasks)
     return ExportPlan(case.id, case.task_category, plan.obj, plan.state,
                       case.feature("Identity") or "", parts)
+
+
+def to_dict(plan: ExportPlan) -> dict[str, Any]:
+    """Plain data (JSON, a Python literal) that `from_dict` reads back."""
+    return asdict(plan)
+
+
+def from_dict(data: dict[str, Any]) -> ExportPlan:
+    def step(s: dict[str, Any]) -> Step:
+        route = Recovery(**s["route"]) if s.get("route") else None
+        return Step(**{**s, "route": route, "repairs": tuple(Repair(**r) for r in s.get("repairs", ()))})
+
+    parts = tuple(Part(**{**p, "steps": tuple(step(s) for s in p["steps"])}) for p in data["parts"])
+    return ExportPlan(**{**data, "parts": parts})
