@@ -12,3 +12,12 @@ ports:
   object: "SHOBJECT: the object kind the action handles (coke)"
   state: "the object's state or container the plan expects (can, glass)"
   user: "who a 'user' target means: the user's profile id"
+# The goal of a task in the planning study's domain (bring_domain.pddl), by task category:
+# {object} is the world's object the plan handles, {object_room} where it is, {destination_room}
+# the room of the place or room the plan puts it (the domain knows rooms, not places). A
+# category not listed has no goal the domain can state (it has no door, vacuum or guide action).
+pddl_goals:
+  Carrying: ["(user_has {object})"]
+  Throwing: ["(at {object} {destination_room})", "(hand_empty)"]
+  PuttingAway: ["(at {object} {destination_room})", "(hand_empty)"]
+  Searching: ["(robot_at {object_room})"]

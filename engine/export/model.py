@@ -57,6 +57,7 @@ class ExportPlan:
     state: str
     user: str  # whom "user" targets mean: the case's Identity, or the run's speaker
     parts: tuple[Part, ...]
+    location: str = ""  # where the user is: the case's Location, or the command's
     source: str = "case"  # case | run
     outcome: str = ""  # a run's outcome
 
@@ -72,7 +73,7 @@ def from_case(case: Case, cases: Mapping[str, Case] | None = None) -> ExportPlan
              tuple(Step(st.id, a.id, a.name, a.value, a.on_failure) for a in st.actions))
         for st in plan.subtasks)
     return ExportPlan(case.id, case.task_category, plan.obj, plan.state,
-                      case.feature("Identity") or "", parts)
+                      case.feature("Identity") or "", parts, location=case.feature("Location") or "")
 
 
 def to_dict(plan: ExportPlan) -> dict[str, Any]:

@@ -70,6 +70,7 @@ class _Reading:
 
     case_id: str = ""
     category: str = ""
+    location: str = ""
     user: str = ""
     obj: str = ""
     state: str = ""
@@ -103,6 +104,7 @@ def _on_event(r: _Reading, e: dict[str, Any]) -> None:
         q = e.get("query") or {}
         r.obj, r.state = str(q.get("Object", "")), str(q.get("State", ""))
         r.category = str(q.get("TaskCategory", ""))
+        r.location = str(q.get("Location", ""))
     elif kind == "retrieved":
         r.case_id = str(e.get("case_id", ""))
     elif kind == "adapted":
@@ -178,7 +180,7 @@ def from_run(path: Path, cases: Mapping[str, Case], command: int = 0) -> ExportP
             steps.append(s)
         parts.append(Part(sid, p["name"], p["target"], p["obj"], tuple(steps)))
     return ExportPlan(r.case_id, case.task_category if case else r.category, r.obj, r.state, r.user,
-                      tuple(parts), source="run", outcome=r.outcome)
+                      tuple(parts), location=r.location, source="run", outcome=r.outcome)
 
 
 def _case_routes(case: Case, cases: Mapping[str, Case]) -> dict[tuple[int, int], Recovery]:
