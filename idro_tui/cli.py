@@ -1,4 +1,4 @@
-"""`idro`: the app with no arguments; `run`, `retrieve`, `cases` and `sweep` sub-commands.
+"""`idro`: the app with no arguments; `run`, `retrieve`, `cases`, `users`, `sweep` and `export` sub-commands.
 
 Each sub-command lives in its own module exposing `add_parser(subparsers)`, which sets
 `func` (args -> exit code). Errors a user caused (IdroError) print one line, exit 2.
@@ -14,7 +14,7 @@ from engine.errors import IdroError
 from idro_tui.terminal import plain, reader_left
 
 _SUBCOMMANDS = ("idro_tui.cmd_run", "idro_tui.cmd_retrieve", "idro_tui.cmd_cases", "idro_tui.cmd_users",
-                "idro_tui.cmd_sweep")
+                "idro_tui.cmd_sweep", "idro_tui.cmd_export")
 
 
 class _Parser(argparse.ArgumentParser):

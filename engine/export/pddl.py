@@ -57,7 +57,7 @@ def to_pddl(plan: ExportPlan, world: WorldFacts, places: Mapping[str, str] | Non
     goals = wording()["pddl_goals"]
     if plan.task_category not in goals:
         raise IdroError(f"the planning domain (move, pick, place, handover) states no goal for a "
-                        f"{plan.task_category or 'task of unknown category'}; export it as btcpp or "
+                        f"{plan.task_category or 'unknown'} task; export it as btcpp or "
                         f"pytrees (PDDL goals: {', '.join(goals)})")
     obj = _the_object(plan, world)
     person = _person(plan)
