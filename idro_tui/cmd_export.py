@@ -81,6 +81,7 @@ def _render(plan: Any, args: argparse.Namespace, taxonomy: Any) -> list[tuple[st
         return [(f"{module}.py", to_module(plan, module))]
     from engine.export import pddl
 
+    pddl.stateable(plan)  # before the world loads
     world, places = _world(args.world or "default")
     return [(f"{stem}.problem.pddl", pddl.to_pddl(plan, world, places)),
             (pddl.DOMAIN.name, pddl.domain_text())]

@@ -97,12 +97,17 @@ def tick_in_btcpp(xml_text: str, taxonomy: Taxonomy,
         raise IdroError("BehaviorTree.CPP's Python binding is not installed; "
                         "`pip install behaviortreepy` to check a tree with it") from exc
     nodes = _nodes(taxonomy)
-    doc = etree.fromstring(xml_text.encode())
-    for el in doc.iter():
-        if isinstance(el.tag, str) and el.tag not in BUILTINS and el.getparent() is not None \
-                and el.getparent().tag != "TreeNodesModel" and el.tag in nodes:
-            for key in [k for k in el.attrib if k != "name"]:
-                del el.attrib[key]
+    try:
+        doc = etree.fromstring(xml_text.encode())
+    except etree.XMLSyntaxError:
+        text = xml_text  # not XML: BehaviorTree.CPP's parser says so itself
+    else:
+        for el in doc.iter():
+            if isinstance(el.tag, str) and el.tag not in BUILTINS and el.getparent() is not None \
+                    and el.getparent().tag != "TreeNodesModel" and el.tag in nodes:
+                for key in [k for k in el.attrib if k != "name"]:
+                    del el.attrib[key]
+        text = etree.tostring(doc).decode()
     ticked: list[str] = []
     factory = btpy.BehaviorTreeFactory()
 
@@ -114,7 +119,7 @@ def tick_in_btcpp(xml_text: str, taxonomy: Taxonomy,
         if name not in BUILTINS:
             factory.register_simple_action(name, tick)
     try:
-        tree = factory.create_tree_from_text(etree.tostring(doc).decode())
+        tree = factory.create_tree_from_text(text)
     except RuntimeError as exc:
         raise IdroError(f"BehaviorTree.CPP refuses the tree: {exc}") from exc
     result = tree.tick_while_running(0)

@@ -54,11 +54,7 @@ def problem_text(problem: str, world: WorldFacts, user_room: str, goal: Sequence
 def to_pddl(plan: ExportPlan, world: WorldFacts, places: Mapping[str, str] | None = None) -> str:
     """The PDDL problem of the plan's task in `world`; `places` maps a place (shelf, wastebasket)
     to its room. IdroError when the domain cannot state the task's goal."""
-    goals = wording()["pddl_goals"]
-    if plan.task_category not in goals:
-        raise IdroError(f"the planning domain (move, pick, place, handover) states no goal for a "
-                        f"{plan.task_category or 'unknown'} task; export it as btcpp or "
-                        f"pytrees (PDDL goals: {', '.join(goals)})")
+    goals = stateable(plan)
     obj = _the_object(plan, world)
     person = _person(plan)
     user_room = world.people.get(person, "") if person != plan.user or not plan.location else plan.location
@@ -66,6 +62,16 @@ def to_pddl(plan: ExportPlan, world: WorldFacts, places: Mapping[str, str] | Non
               "destination_room": name(_destination(plan, world, places or {}))}
     goal = [g.format(**values) for g in goals[plan.task_category]]
     return problem_text(plan.case_id or "plan", world, user_room, goal)
+
+
+def stateable(plan: ExportPlan) -> dict[str, list[str]]:
+    """The goal templates, when the domain can state the plan's task; else IdroError."""
+    goals = wording()["pddl_goals"]
+    if plan.task_category not in goals:
+        raise IdroError(f"the planning domain (move, pick, place, handover) states no goal for a "
+                        f"{plan.task_category or 'unknown'} task; export it as btcpp or "
+                        f"pytrees (PDDL goals: {', '.join(goals)})")
+    return goals
 
 
 def _the_object(plan: ExportPlan, world: WorldFacts) -> ObjectFact:

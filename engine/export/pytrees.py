@@ -169,7 +169,7 @@ def tick(root: py_trees.behaviour.Behaviour, period: float = 0.002, timeout: flo
         if root.status in (Status.SUCCESS, Status.FAILURE):
             return root.status
         if time.monotonic() > deadline:
-            tree.interrupt()
+            root.stop(Status.INVALID)  # every running leaf's terminate: the action is cancelled
             return Status.FAILURE
         time.sleep(period)
 
