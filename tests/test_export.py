@@ -319,6 +319,42 @@ def test_a_run_export_without_the_case_bounds_routes_by_the_attempts_used(tmp_pa
     assert steps["3.q1"].name == CONFIRM and steps["3.q1"].asked_by == "ask-when"
 
 
+def test_a_repair_that_searches_another_room_is_a_fallback_branch_with_the_new_target(tmp_path):
+    find = {"event": "subtask", "subtask": 1, "name": "Find_object", "status": "started", "target": "kitchen",
+            "obj": "coke"}
+
+    def look(status: str) -> dict:
+        return {"event": "action", "subtask": 1, "action": "FindLocationFromVision", "status": status,
+                "action_id": 2, "value": "far-field"}
+
+    def search(room: str, before: str) -> dict:
+        return {"event": "replanned", "rule": "search-nearest-unsearched-room", "resume": "1.2",
+                "rebound": [f"1 Find_object target {before} -> {room}"]}
+
+    events = _events()[:4] + [find, look("failed"), search("living_room", "kitchen"), look("failed"),
+                              search("bedroom", "living_room"), dict(find, target="bedroom"),
+                              look("completed"), _events()[-1]]
+    plan = from_run(_write(tmp_path, events), SHIPPED.cases)
+    assert plan.parts[0].target == "kitchen"  # where the plan looked first
+    guard = _find(build(plan), FALLBACK, "recover 1.2")
+    rooms = [b.leaves()[0].part.target for b in guard.children]
+    assert rooms == ["kitchen", "living_room", "bedroom"]  # first the case's room, then each repair's
+
+
+def test_the_retry_question_a_run_asked_is_the_trees_own(tmp_path):
+    asked = "I could not move the bedroom door (door stuck). Shall I try it once more?"
+    path = _write(tmp_path, _events(
+        _act(2, "InvokeArmMotionPlanner", "completed"), _act(4, "PreshapeGripper", "failed"),
+        {"event": "recovery", "subtask": 3, "action": "PreshapeGripper", "to": "3.2", "attempt": 1},
+        _act(4, "PreshapeGripper", "failed", 2),
+        {"event": "question", "id": "retry:3:PreshapeGripper", "text": asked,
+         "rule": "ask-to-retry-when-recovery-exhausted"}))
+    plan = from_run(path, SHIPPED.cases)
+    assert [s.key for s in plan.parts[0].steps] == ["3.2", "3.4"]  # no confirmation step for it
+    ask = _find(build(plan), FALLBACK, "recover 3.4").children[-1]
+    assert ask.leaves()[0].step.value == asked
+
+
 @pytest.mark.parametrize(("text", "message"), [
     ("not json\n", "run.jsonl:1: not a JSON line"),
     ('{"event": "said", "text": "hi", "user": "son"}\n[1]\n', "run.jsonl:2: a line without an \"event\""),

@@ -21,6 +21,8 @@ class Repair:
     rule: str  # the rules/repair.clp rule that repaired the plan
     resume: str  # "SUBTASK.ACTION" where the run went on
     times: int = 1  # how often the run took it
+    # what it changed in sub-tasks kept: (sub-task id, "target" | "obj", the new value)
+    changes: tuple[tuple[int, str, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -32,6 +34,7 @@ class Step:
     route: Recovery | None = None
     repairs: tuple[Repair, ...] = ()
     asked_by: str = ""  # a confirmation the cognitive models put in the run: the rule (id < 0)
+    ask: str = ""  # the retry question a run asked when this step's recovery ran out
 
     @property
     def key(self) -> str:
@@ -84,7 +87,9 @@ def to_dict(plan: ExportPlan) -> dict[str, Any]:
 def from_dict(data: dict[str, Any]) -> ExportPlan:
     def step(s: dict[str, Any]) -> Step:
         route = Recovery(**s["route"]) if s.get("route") else None
-        return Step(**{**s, "route": route, "repairs": tuple(Repair(**r) for r in s.get("repairs", ()))})
+        repairs = tuple(Repair(**{**r, "changes": tuple(tuple(c) for c in r.get("changes", ()))})
+                        for r in s.get("repairs", ()))
+        return Step(**{**s, "route": route, "repairs": repairs})
 
     parts = tuple(Part(**{**p, "steps": tuple(step(s) for s in p["steps"])}) for p in data["parts"])
     return ExportPlan(**{**data, "parts": parts})

@@ -8,6 +8,7 @@ attempts the run used.
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -20,6 +21,8 @@ from engine.rtdl.model import Case, Recovery
 
 GRANTED = "the user asked to try again"  # a RecoveryEvent the retry question gave, not a route
 MAX_BYTES = 64 * 1024 * 1024
+RETRY_RULE = "ask-to-retry-when-recovery-exhausted"  # rules/interaction.clp
+REBOUND = re.compile(r"^(\d+) \S+ (target|object) .* -> (.*)$")  # engine/execute/manager.py _diff
 
 
 def read_events(path: Path) -> list[dict[str, Any]]:
@@ -83,7 +86,7 @@ class _Reading:
 
     def part(self, sid: int, name: str = "", target: str = "", obj: str = "") -> dict[str, Any]:
         p = self.parts.setdefault(sid, {"name": name, "target": target, "obj": obj, "order": []})
-        if name:
+        if name and not p["name"]:  # as first entered: a repair's changes are the repair's branch
             p.update(name=name, target=target, obj=obj)
         return p
 
@@ -120,22 +123,37 @@ def _on_event(r: _Reading, e: dict[str, Any]) -> None:
     elif kind == "question" and r.case_id and r.current is not None and "#" not in str(e.get("id", "")):
         if str(e.get("id", "")).startswith("action-"):
             return  # the case's own AskUserConfirmation step, already a step
+        if e.get("rule") == RETRY_RULE and r.failed:  # the tree's own retry question, as asked
+            r.steps[r.failed] = replace(r.steps[r.failed], ask=str(e.get("text", "")))
+            return
         r.questions += 1
-        r.step(r.current, -r.questions, CONFIRM, str(e.get("text", "")))
-        r.steps[(r.current, -r.questions)] = replace(r.steps[(r.current, -r.questions)],
-                                                     asked_by=str(e.get("rule", "")))
+        key = (r.current, -r.questions)
+        r.step(*key, CONFIRM, str(e.get("text", "")))
+        r.steps[key] = replace(r.steps[key], asked_by=str(e.get("rule", "")))
     elif kind == "recovery" and r.failed and e.get("reason") != GRANTED:
         s = r.steps[r.failed]
         retries = max(int(e.get("attempt", 1)), s.route.retries if s.route else 0)
         r.steps[r.failed] = replace(s, route=Recovery(str(e["to"]), retries))
     elif kind == "replanned" and r.failed:
         s = r.steps[r.failed]
-        rule, resume = str(e.get("rule", "")), str(e.get("resume", ""))
-        kept = [x for x in s.repairs if (x.rule, x.resume) != (rule, resume)]
-        times = 1 + sum(x.times for x in s.repairs if (x.rule, x.resume) == (rule, resume))
-        r.steps[r.failed] = replace(s, repairs=(*kept, Repair(rule, resume, times)))
+        new = Repair(str(e.get("rule", "")), str(e.get("resume", "")), 1, _changes(e.get("rebound") or ()))
+        same = [x for x in s.repairs if replace(x, times=1) == new]
+        kept = tuple(x for x in s.repairs if x not in same)
+        r.steps[r.failed] = replace(s, repairs=(*kept, replace(new, times=1 + sum(x.times for x in same))))
     elif kind == "done":
         r.outcome = str(e.get("outcome", ""))
+
+
+def _changes(rebound: list[str] | tuple[str, ...]) -> tuple[tuple[int, str, str], ...]:
+    """A `replanned` event's "1 Find_object target kitchen -> bedroom" as (1, "target", "bedroom")."""
+    out = []
+    for text in rebound:
+        m = REBOUND.match(str(text))
+        if m:
+            value = m.group(3)
+            out.append((int(m.group(1)), "target" if m.group(2) == "target" else "obj",
+                        "" if value == "-" else value))
+    return tuple(out)
 
 
 def _adapted(r: _Reading, e: dict[str, Any]) -> None:

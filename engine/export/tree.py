@@ -9,7 +9,7 @@ and ends after it) are widened to start where the outer one starts: a tree nests
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -140,19 +140,35 @@ def _guard(flat: list[tuple[Part, Step]], spans: dict[int, _Span], span: _Span) 
     else:
         branches.append(steps_from(span.start, f"{start_key} to {step.key}"))
     index = {s.key: i for i, (_, s) in enumerate(flat)}
-    for r in step.repairs:
-        again = steps_from(index.get(r.resume, span.start), f"{r.resume} to {step.key}")
+    changed = flat
+    for r in step.repairs:  # each with what it and the repairs before it changed
+        changed = _changed(changed, r.changes)
+        again = Node(SEQUENCE, f"{r.resume} to {step.key}",
+                     _group(_items(changed, spans, index.get(r.resume, span.start), span.end, span.end),
+                            changed, own))
         node = Node(RETRY, f"repair {r.rule}", (again,), attempts=r.times) if r.times > 1 else \
             Node(SEQUENCE, f"repair {r.rule}", (again,))
         branches.append(node)
     if step.route:
-        question = wording()["retry_question"].format(action=step.name)
+        question = step.ask or wording()["retry_question"].format(action=step.name)
         ask = Step(step.subtask, 0, CONFIRM, question, asked_by="ask-to-retry-when-recovery-exhausted")
         part = flat[span.end][0]
         branches.append(Node(SEQUENCE, "ask to try again",
                              (Node(ACTION, _label(ask), step=ask, part=part),
                               steps_from(span.start, f"{start_key} to {step.key} once more"))))
     return Node(FALLBACK, f"recover {step.key} {step.name}", tuple(branches))
+
+
+def _changed(flat: list[tuple[Part, Step]], changes: tuple[tuple[int, str, str], ...]
+             ) -> list[tuple[Part, Step]]:
+    """The plan as a repair left it: its sub-tasks' new targets and objects."""
+    if not changes:
+        return flat
+    parts = {p.id: p for p, _ in flat}
+    for sid, key, value in changes:
+        if sid in parts:
+            parts[sid] = replace(parts[sid], **{key: value})
+    return [(parts[p.id], s) for p, s in flat]
 
 
 def _label(step: Step) -> str:
