@@ -418,6 +418,18 @@ def test_idro_export_writes_named_files_for_each_format(tmp_path, case_dir, caps
     assert btcpp_check.problems((tmp_path / "bring-glass-of-coke.xml").read_text(), TAXONOMY) == []
 
 
+def test_idro_export_of_a_run_names_the_file_for_the_run(tmp_path, case_dir, capsys):
+    run = _write(tmp_path, _events(_act(2, "InvokeArmMotionPlanner", "completed")))
+    out = tmp_path / "out"
+    out.mkdir()
+    assert _cli("export", "--run", str(run), "--cases", str(case_dir), "-o", str(out), "--check") == 0
+    written = out / "run-bring-glass-of-coke.xml"
+    assert capsys.readouterr().out.strip() == str(written)
+    assert 'name="3.2 InvokeArmMotionPlanner"' in written.read_text()
+    assert _cli("export", "--run", str(run), "--command", "2", "--cases", str(case_dir)) == 2
+    assert "give --command 1..1" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize(("argv", "message"), [
     (("export", "no-such-case"), "no case 'no-such-case'"),
     (("export",), "give a case id or --run"),

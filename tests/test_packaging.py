@@ -21,6 +21,8 @@ def test_the_wheel_carries_cases_rules_and_scenarios_and_runs_from_them(tmp_path
     for needed in ("idro_data/rules/task.clp", "idro_data/rules/taxonomy.yaml",
                    "idro_data/cases/features.yaml", "idro_data/scenarios/fig7_bring_coke.yaml",
                    "engine/rtdl/schema/rtdl.xsd", "sim/worlds/default.yaml", "idro_tui/app.tcss",
+                   "engine/export/export.yaml", "engine/export/bring_domain.pddl",
+                   "engine/export/btcpp_common.xsd",
                    "sweeps/fault_tasks.yaml", "sweeps/planning/household.yaml",
                    "sweeps/planning/bring_skeleton.yaml"):
         assert needed in names, needed
