@@ -360,7 +360,7 @@ def test_the_retry_question_a_run_asked_is_the_trees_own(tmp_path):
     ('{"event": "said", "text": "hi", "user": "son"}\n[1]\n', "run.jsonl:2: a line without an \"event\""),
     ('{"event": "done", "outcome": "failed"}\n', "no command in this run reused a case"),
     ('{"event": "retrieved", "case_id": "x"}\n{"event": "action", "status": "failed", "action": "Wait"}\n',
-     "an 'action' event IDRO did not write"),
+     "an event IDRO did not write ('action'"),
 ])
 def test_a_file_that_is_no_run_is_one_clear_error(tmp_path, text, message):
     path = tmp_path / "run.jsonl"

@@ -186,7 +186,7 @@ def from_run(path: Path, cases: Mapping[str, Case], command: int = 0) -> ExportP
         try:
             _on_event(r, e)
         except (KeyError, TypeError, ValueError) as exc:
-            raise IdroError(f"a {e['event']!r} event IDRO did not write ({type(exc).__name__}: {exc}); "
+            raise IdroError(f"an event IDRO did not write ({e['event']!r}, {type(exc).__name__}: {exc}); "
                             "export reads what `idro run --json` writes", where=str(path)) from exc
     case = cases.get(r.case_id)
     routes = _case_routes(case, cases) if case is not None else {}
