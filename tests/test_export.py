@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import re
 import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -232,8 +233,11 @@ def test_interrupting_the_tree_cancels_the_running_action_and_waits_for_it():
     tree_body = pytrees.Body(body)
     root = pytrees.to_pytrees(fig7(), tree_body, TAXONOMY)
     tree = py_trees.trees.BehaviourTree(root)
-    while not body.requests or body.requests[-1].action != "Navigation":
+    for _ in range(5000):  # until the tree is running Navigation (each tick is quick)
         tree.tick()
+        if body.requests and body.requests[-1].action == "Navigation":
+            break
+        time.sleep(0.001)
     tree.tick()
     root.stop(py_trees.common.Status.INVALID)  # a higher priority interrupts: terminate(INVALID)
     assert body.cancelled.is_set()  # cancelled, and stop() returned only once the action ended
@@ -468,3 +472,21 @@ def test_the_pytrees_replay_of_the_fig7_run_with_its_recovery_does_what_the_mana
     assert handed == {"coke_can"}
     problem = pddl.to_pddl(trip.plan, trip.world_before)
     assert "(user_has coke_can)" in problem and "(user_at bedroom)" in problem  # the run's goal
+
+
+def test_the_btcpp_and_pytrees_trees_have_the_same_structure():
+    from lxml import etree
+
+    xml = etree.fromstring(fig7_xml().encode()).find("BehaviorTree")
+    tags = {"Sequence": "Sequence", "Fallback": "Selector", "RetryUntilSuccessful": "Retry"}
+
+    def shape_xml(el):
+        kind = tags.get(el.tag, "leaf")
+        return (kind, el.get("name"), tuple(shape_xml(c) for c in el if isinstance(c.tag, str)))
+
+    def shape_bt(b):
+        kind = type(b).__name__ if type(b).__name__ in ("Sequence", "Selector", "Retry") else "leaf"
+        return (kind, b.name, tuple(shape_bt(c) for c in b.children))
+
+    root = pytrees.to_pytrees(fig7(), pytrees.Body(None), TAXONOMY)
+    assert shape_xml(xml[0]) == shape_bt(root)
