@@ -35,7 +35,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--cases", dest="export_cases", metavar="DIR", help="the case base to use")
     p.add_argument("--check", action="store_true",
                    help="btcpp: validate the tree (its XSD, and BehaviorTree.CPP when behaviortreepy is "
-                        "installed); pddl: solve the problem with a PDDL planner (needs the bench extra)")
+                        "installed); pytrees: build the module's tree; pddl: solve the problem with a "
+                        "PDDL planner (needs the bench extra)")
     p.set_defaults(func=run)
 
 
@@ -120,7 +121,10 @@ def _check(args: argparse.Namespace, files: list[tuple[str, str]], taxonomy: Any
         if steps is None:
             raise IdroError(f"{files[0][0]}: the planner found no plan")
         return f"{files[0][0]}: pyperplan's plan: " + " ".join(steps)
-    return f"{files[0][0]}: nothing to check for pytrees (run it: python {files[0][0]})"
+    namespace: dict[str, Any] = {}
+    exec(compile(files[0][1], files[0][0], "exec"), namespace)  # the module we just wrote
+    root = namespace["create_tree"](None)  # no robot: built, not ticked
+    return f"{files[0][0]}: builds a py_trees tree of {sum(1 for _ in root.iterate())} behaviours"
 
 
 def _write(output: str | None, name: str, text: str) -> None:

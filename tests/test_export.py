@@ -418,9 +418,13 @@ def _cli(*argv: str) -> int:
 
 def test_idro_export_writes_named_files_for_each_format(tmp_path, case_dir, capsys):
     for fmt, name in (("btcpp", "bring-glass-of-coke.xml"), ("pytrees", "bring_glass_of_coke_bt.py")):
-        assert _cli("export", FIG7, "--format", fmt, "--cases", str(case_dir), "-o", str(tmp_path)) == 0
+        assert _cli("export", FIG7, "--format", fmt, "--cases", str(case_dir), "-o", str(tmp_path),
+                    "--check") == 0
         assert (tmp_path / name).is_file()
-        assert capsys.readouterr().out.strip() == str(tmp_path / name)
+        said = capsys.readouterr()
+        assert said.out.strip() == str(tmp_path / name)
+        assert ("BehaviorTree.CPP loaded it" if fmt == "btcpp" else "builds a py_trees tree") in said.err \
+            or "not loaded in BehaviorTree.CPP" in said.err
     assert btcpp_check.problems((tmp_path / "bring-glass-of-coke.xml").read_text(), TAXONOMY) == []
 
 
