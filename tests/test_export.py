@@ -9,6 +9,7 @@ import json
 import re
 import threading
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -472,10 +473,11 @@ def test_the_pytrees_replay_of_the_fig7_run_with_its_recovery_does_what_the_mana
     assert (tree.outcome, tree.world, tree.holding) == (manager.outcome, manager.world, manager.holding)
     grasp = {s.name for p in trip.plan.parts for s in p.steps if p.name == "Grasp_object"}
     assert "GraspCylinder" in grasp and trip.plan.state == "can"  # the adapted plan, not the case
-    handed = {o.id for o in trip.world_before.objects} - {o.id for o in manager.world.objects}
-    assert handed == {"coke_can"}
+    handed = [o for o in manager.world.objects if o.owner]
+    assert [(o.id, o.owner) for o in handed] == [("coke_can", "son")]  # what the run achieved
     problem = pddl.to_pddl(trip.plan, trip.world_before)
-    assert "(user_has coke_can)" in problem and "(user_at bedroom)" in problem  # the run's goal
+    assert "(user_has coke_can)" in problem and "(user_at bedroom)" in problem  # its goal in PDDL
+    assert "coke_can" not in pddl.to_pddl(replace(trip.plan, obj="cup"), manager.world)  # the son's now
 
 
 def test_the_btcpp_and_pytrees_trees_have_the_same_structure():

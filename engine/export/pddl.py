@@ -14,6 +14,7 @@ from engine.errors import IdroError
 from engine.export.model import ExportPlan
 from engine.export.tree import wording
 from engine.robot import ObjectFact, WorldFacts
+from engine.world import WorldModel
 
 DOMAIN = Path(__file__).with_name("bring_domain.pddl")
 PLACING = ("Place_object", "Throw_object")  # the sub-tasks whose target is where the object goes
@@ -52,9 +53,11 @@ def problem_text(problem: str, world: WorldFacts, user_room: str, goal: Sequence
 
 
 def to_pddl(plan: ExportPlan, world: WorldFacts, places: Mapping[str, str] | None = None) -> str:
-    """The PDDL problem of the plan's task in `world`; `places` maps a place (shelf, wastebasket)
-    to its room. IdroError when the domain cannot state the task's goal."""
+    """The PDDL problem of the plan's task in `world` (as the engine's world model lets a plan see
+    it); `places` maps a place (shelf, wastebasket) to its room. IdroError when the domain cannot
+    state the task's goal."""
     goals = stateable(plan)
+    world = WorldModel().observe_facts(world)  # what a plan may act on: not a person's, not thrown away
     obj = _the_object(plan, world)
     person = _person(plan)
     user_room = world.people.get(person, "") if person != plan.user or not plan.location else plan.location
