@@ -41,7 +41,8 @@ def timings(repeat: int) -> dict[str, list[float]]:
     formats = {
         "btcpp": lambda c: btcpp.to_xml(from_case(c, cb.cases), taxonomy),
         "pytrees": lambda c: pytrees.to_module(from_case(c, cb.cases), "bt"),
-        "pytrees tree": lambda c: pytrees.to_pytrees(from_case(c, cb.cases), pytrees.Body(None), taxonomy),
+        "pytrees tree": lambda c: pytrees.release(
+            pytrees.to_pytrees(from_case(c, cb.cases), pytrees.Body(None), taxonomy)),
         "pddl": lambda c: pddl.to_pddl(from_case(c, cb.cases), world, places),
     }
     out: dict[str, list[float]] = {name: [] for name in formats}

@@ -496,3 +496,11 @@ def test_the_btcpp_and_pytrees_trees_have_the_same_structure():
 
     root = pytrees.to_pytrees(fig7(), pytrees.Body(None), TAXONOMY)
     assert shape_xml(xml[0]) == shape_bt(root)
+
+
+def test_a_replayed_tree_leaves_nothing_on_the_process_wide_blackboard():
+    import py_trees
+
+    before = set(py_trees.blackboard.Blackboard.clients)
+    pytrees.replay(fig7(), Body(), TAXONOMY)
+    assert set(py_trees.blackboard.Blackboard.clients) == before

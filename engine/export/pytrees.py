@@ -160,6 +160,14 @@ def to_pytrees(plan: ExportPlan, body: Body, taxonomy: Taxonomy) -> py_trees.beh
     return make(t.build(plan))
 
 
+def release(root: py_trees.behaviour.Behaviour) -> None:
+    """Take the tree's keys and clients off py_trees' process-wide blackboard (a process that
+    builds many trees would otherwise keep them all)."""
+    for behaviour in root.iterate():
+        for client in behaviour.blackboards:
+            client.unregister(clear=True)
+
+
 def tick(root: py_trees.behaviour.Behaviour, period: float = 0.002, timeout: float = 600.0) -> Status:
     """Tick until the tree ends (SUCCESS or FAILURE); `timeout` wall seconds bound a stuck body."""
     tree = py_trees.trees.BehaviourTree(root)
@@ -179,16 +187,22 @@ def replay(plan: ExportPlan, robot: Robot, taxonomy: Taxonomy,
     """Run the plan's py_trees tree on `robot`: "success" | "failed", and the body's log of what
     ran (`log`) and what it asked (`asked`)."""
     body = Body(robot, interaction)
+    root = to_pytrees(plan, body, taxonomy)
     try:
-        status = tick(to_pytrees(plan, body, taxonomy))
+        status = tick(root)
     finally:
         body.pool.shutdown(wait=True)
+        release(root)
     return ("success" if status == Status.SUCCESS else "failed"), body
 
 
 def describe(plan: ExportPlan, taxonomy: Taxonomy) -> str:
     """The tree as py_trees draws it in text."""
-    return py_trees.display.unicode_tree(to_pytrees(plan, Body(None), taxonomy), show_status=False)
+    root = to_pytrees(plan, Body(None), taxonomy)
+    try:
+        return py_trees.display.unicode_tree(root, show_status=False)
+    finally:
+        release(root)
 
 
 MODULE = '''"""py_trees tree of the IDRO plan {case_id} ({source}), written by `idro export`.
