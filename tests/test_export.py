@@ -317,11 +317,22 @@ def test_a_run_export_without_the_case_bounds_routes_by_the_attempts_used(tmp_pa
         _act(4, "PreshapeGripper", "failed"),
         {"event": "recovery", "subtask": 3, "action": "PreshapeGripper", "to": "3.2", "attempt": 1},
         {"event": "question", "id": "object-state:coke", "text": "Is a can O.K.?", "rule": "ask-when"},
+        {"event": "said", "text": "no, leave it", "user": "user"},
         _act(2, "InvokeArmMotionPlanner", "completed"), _act(4, "PreshapeGripper", "completed", 2)))
     plan = from_run(path, {})
     steps = {s.key: s for s in plan.parts[0].steps}
     assert steps["3.4"].route == Recovery("3.2", 1)
     assert steps["3.q1"].name == CONFIRM and steps["3.q1"].asked_by == "ask-when"
+    assert steps["3.q1"].answer == "no, leave it"  # the tree goes on on a no, as the run did
+    from engine.scenario import ScriptedInteraction, parse_scenario
+
+    for said, ok in (("no", True), ("yes", False)):
+        answers = ScriptedInteraction(parse_scenario(
+            {"user": "son", "turns": [{"say": "bring me a coke"}, {"answer": said}]}, "t").turns)
+        answers.next_command()
+        outcome, body = pytrees.replay(replace(plan, parts=(replace(plan.parts[0], steps=(steps["3.q1"],)),)),
+                                       Body(), TAXONOMY, answers)
+        assert body.asked == ["Is a can O.K.?"] and (outcome == "success") == ok
 
 
 def test_a_repair_that_searches_another_room_is_a_fallback_branch_with_the_new_target(tmp_path):

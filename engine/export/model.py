@@ -35,6 +35,7 @@ class Step:
     repairs: tuple[Repair, ...] = ()
     asked_by: str = ""  # a confirmation the cognitive models put in the run: the rule (id < 0)
     ask: str = ""  # the retry question a run asked when this step's recovery ran out
+    answer: str = ""  # what the user answered the run's confirmation (the tree goes on on the same)
 
     @property
     def key(self) -> str:

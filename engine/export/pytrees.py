@@ -118,6 +118,9 @@ class Action(py_trees.behaviour.Behaviour):
         if name != "AskUserConfirmation":
             return Outcome(True, "", {"answer": answer})
         agreed = self.body.read_yes(answer)
+        if self.step.answer:  # a question the run asked: go on when the answer reads as it did then
+            same = agreed is not None and agreed == self.body.read_yes(self.step.answer)
+            return Outcome(same, "" if same else "answered otherwise than in the run", {"answer": answer})
         return Outcome(bool(agreed), "" if agreed else "the user declined", {"answer": answer})
 
 

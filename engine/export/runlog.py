@@ -83,6 +83,7 @@ class _Reading:
     failed: tuple[int, int] | None = None  # the step that failed last
     current: int | None = None
     questions: int = 0
+    asking: tuple[int, int] | None = None  # the confirmation step whose answer comes next
 
     def part(self, sid: int, name: str = "", target: str = "", obj: str = "") -> dict[str, Any]:
         p = self.parts.setdefault(sid, {"name": name, "target": target, "obj": obj, "order": []})
@@ -101,8 +102,11 @@ class _Reading:
 
 def _on_event(r: _Reading, e: dict[str, Any]) -> None:
     kind = e["event"]
-    if kind == "said" and not r.user:
-        r.user = str(e.get("user", ""))
+    if kind == "said":
+        r.user = r.user or str(e.get("user", ""))
+        if r.asking is not None:
+            r.steps[r.asking] = replace(r.steps[r.asking], answer=str(e.get("text", "")))
+            r.asking = None
     elif kind == "understood":
         q = e.get("query") or {}
         r.obj, r.state = str(q.get("Object", "")), str(q.get("State", ""))
@@ -130,6 +134,7 @@ def _on_event(r: _Reading, e: dict[str, Any]) -> None:
         key = (r.current, -r.questions)
         r.step(*key, CONFIRM, str(e.get("text", "")))
         r.steps[key] = replace(r.steps[key], asked_by=str(e.get("rule", "")))
+        r.asking = key
     elif kind == "recovery" and r.failed and e.get("reason") != GRANTED:
         s = r.steps[r.failed]
         retries = max(int(e.get("attempt", 1)), s.route.retries if s.route else 0)
