@@ -31,7 +31,8 @@ def add_parser(sub: Any) -> None:
                    help="with --run: the run's Nth command that ran a plan (default: the last)")
     p.add_argument("--format", choices=FORMATS, default="btcpp", help="the format (default: btcpp)")
     p.add_argument("-o", "--output", metavar="PATH",
-                   help="a file, a directory, or - for standard output (default: the current directory)")
+                   help="a file, a directory (made when it ends with /), or - for standard output (the "
+                        "main file only) (default: the current directory)")
     p.add_argument("--cases", dest="export_cases", metavar="DIR", help="the case base to use")
     p.add_argument("--check", action="store_true",
                    help="btcpp: validate the tree (its XSD, and BehaviorTree.CPP when behaviortreepy is "
@@ -59,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     taxonomy = Taxonomy.load()
     files = _render(plan, args, taxonomy)
     checked = _check(args, files, taxonomy) if args.check else None
-    for name, text in files:
+    for name, text in files[:1] if args.output == "-" else files:  # stdout: the problem, not the domain
         _write(args.output, name, text)
     if checked:
         print(checked, file=sys.stderr)
@@ -132,6 +133,8 @@ def _write(output: str | None, name: str, text: str) -> None:
         sys.stdout.write(text)
         return
     target = Path(output) if output else Path.cwd()
+    if output and output.endswith(("/", "\\")) and not target.exists():
+        target.mkdir(parents=True)  # "out/": a directory to make
     path = target / name if target.is_dir() else target
     if output and not target.is_dir() and name.endswith("domain.pddl"):
         path = target.parent / name  # the domain beside the problem file named

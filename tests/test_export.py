@@ -438,6 +438,10 @@ def test_idro_export_writes_named_files_for_each_format(tmp_path, case_dir, caps
         assert ("BehaviorTree.CPP loaded it" if fmt == "btcpp" else "builds a py_trees tree") in said.err \
             or "not loaded in BehaviorTree.CPP" in said.err
     assert btcpp_check.problems((tmp_path / "bring-glass-of-coke.xml").read_text(), TAXONOMY) == []
+    assert _cli("export", FIG7, "--cases", str(case_dir), "-o", str(tmp_path / "new") + "/") == 0
+    assert (tmp_path / "new" / "bring-glass-of-coke.xml").is_file()
+    assert _cli("export", FIG7, "--cases", str(case_dir), "-o", "-") == 0
+    assert capsys.readouterr().out.count("<root BTCPP_format") == 1
 
 
 def test_idro_export_of_a_run_names_the_file_for_the_run(tmp_path, case_dir, capsys):
