@@ -19,11 +19,12 @@ FORMATS = ("btcpp", "pytrees", "pddl")
 def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "export", help="write a case's plan, or the plan a run carried out, for a robot",
-        description="Export a plan as a BehaviorTree.CPP v4 tree (btcpp: Groot2 opens it), a py_trees "
-                    "module (pytrees: create_tree(robot) builds a tree to tick) or a PDDL problem "
-                    "against the planning study's domain (pddl). The plan is a case of the case base, "
-                    "or with --run the plan a run carried out (what `idro run --json` wrote), as the "
-                    "models adapted it and repairs changed it. Prints the files written.")
+        description=(
+            "Export a plan as a BehaviorTree.CPP v4 tree (btcpp, with the TreeNodesModel Groot2 reads), "
+            "a py_trees module (pytrees: create_tree(robot) builds a tree to tick) or a PDDL problem "
+            "against the planning study's domain (pddl). The plan is a case of the case base, or with "
+            "--run the plan a run carried out (what `idro run --json` wrote), as the models adapted it "
+            "and repairs changed it. Prints the files written."))
     p.add_argument("case", nargs="?", metavar="CASE_ID", help="a case id (see `idro cases list`)")
     p.add_argument("--run", metavar="RUN.jsonl",
                    help="a run's events, as `idro run SCENARIO --json` writes them")

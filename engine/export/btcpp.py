@@ -1,4 +1,4 @@
-"""The plan as a BehaviorTree.CPP v4 XML tree (Groot2 opens it), its TreeNodesModel and its XSD.
+"""The plan as a BehaviorTree.CPP v4 XML tree, with the TreeNodesModel Groot2 reads, and its XSD.
 
 Every atomic action of rules/taxonomy.yaml is an Action node whose ports are its `value`
 (typed from its params) and what the Robot interface's ActionRequest carries (export.yaml
