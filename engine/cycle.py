@@ -77,7 +77,7 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
         said = f"'it' read as the {previous} of the last command"
         query = replace(query, obj=previous, notes=(*notes, said))
     query = resolve(query, world, lexicon, referents)  # "her", "the door"
-    if query.task_category == "Searching" and not query.obj and query.person:
+    if lexicon.has_trait(query.task_category, "searches") and not query.obj and query.person:
         query = replace(query, obj=query.person)  # "where's dad?": the person is what is searched for
     spec = lexicon.tasks.get(query.task_category)
     if spec is not None and spec.default_target == "location" and not query.target and \
@@ -91,7 +91,7 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
     rooms = sorted({o.room for o in world.objects if o.kind == query.obj
                     and (not query.state or o.state == query.state) and not o.held})
     room = remembered[0] if remembered else (rooms[0] if rooms else "")
-    if not room and query.task_category == "Searching" and query.obj in world.people:
+    if not room and lexicon.has_trait(query.task_category, "searches") and query.obj in world.people:
         room = world.people[query.obj]
     return replace(query, target=room) if room else query
 

@@ -50,8 +50,23 @@ prepositions:
 #             the cup away?"): {object} {person} ("you" for the speaker) {room} {door}
 #   door_state  optional; the state of the doors the task acts on: "the door" said in a room
 #               with several doors is the one in that state when only one is (close an open door)
+#   traits    what kind of task it is, for the reader and role binding (`task_traits` below)
+#   named_by_place  optional; a thing and this place with no verb name the task ("into the
+#               bin with that can": Throwing; "the book onto the shelf": PuttingAway)
+# Adding a category ("set the table") is an entry here (and its cases); no Python changes.
+task_traits:
+  delivers: "the thing is handed to a person: the one named, else the speaker"
+  leads: "a person is led somewhere: the one named, else the speaker"
+  searches: "a thing or a person is looked for; a person named is what is searched for"
+  acquires: "it gets hold of a thing (fetches or finds it): 'and hand it to mum' goes on with that thing"
+  moves: "the thing is moved along the floor; a direction-neutral verb takes its way from the particles"
+  wish: "a wish naming a thing with no verb ('I could do with a coke') is a request for this task"
+  on_thing: "offered when a command names only a thing ('ferry the book over')"
+  on_room: "offered when a command names only a room"
+  on_person: "offered when a command names only a person"
 tasks:
   Carrying:
+    traits: [delivers, acquires, wish, on_thing]
     id_template: "bring [{state} of] {object} [to {person}]"
     asks: "bring {person} the {object}"
     # no thing named, but a person and a room: "bring my wife to the bedroom" guides her there
@@ -68,6 +83,8 @@ tasks:
     target: source
     in_means: target
   Throwing:
+    traits: [on_thing]
+    named_by_place: wastebasket
     id_template: "throw [{state} of] {object} [into {destination}]"
     asks: "throw the {object} away"
     verbs: [throw, toss, discard, throw away, throw out, get rid of, dispose of, chuck,
@@ -77,6 +94,7 @@ tasks:
     target: source
     in_means: destination
   Vacuuming:
+    traits: [on_room]
     id_template: "vacuum {place}"
     asks: "vacuum the {room}"
     verbs: [vacuum, hoover, clean the floor, clean, vacuum clean, sweep, hoover up, vacuum up,
@@ -106,6 +124,7 @@ tasks:
     destination_template: "door:{room}"
     door_state: open
   Guiding:
+    traits: [leads, on_room]
     id_template: "guide {person} [to {place}]"
     asks: "take {person} to the {room}"
     verbs: [guide, lead, show the way, escort, accompany, walk, bring me to,
@@ -115,6 +134,7 @@ tasks:
     target: destination
     in_means: destination
   Pushing:
+    traits: [moves, on_thing]
     id_template: "push [{state} of] {object} [to {destination}]"
     asks: "push the {object} away"
     verbs: [push, shove, push away, nudge, slide, slide away, scoot, move away, push aside,
@@ -123,6 +143,7 @@ tasks:
     target: source
     in_means: destination
   Pulling:
+    traits: [moves, on_thing]
     id_template: "pull [{state} of] {object} closer"
     asks: "pull the {object} closer"
     verbs: [pull, drag, pull over, draw, pull closer, bring closer, tug, haul, draw closer,
@@ -131,6 +152,8 @@ tasks:
     target: source
     in_means: destination
   PuttingAway:
+    traits: [on_thing]
+    named_by_place: shelf
     id_template: "put {object} away [on {destination}] [in {place}]"
     asks: "put the {object} away"
     verbs: [put away, put back, tidy, tidy up, place, store, return, clear away, stow, shelve,
@@ -139,6 +162,7 @@ tasks:
     target: destination
     in_means: destination
   Searching:
+    traits: [searches, acquires, on_thing, on_person]
     id_template: "find [{state} of] {object}"
     asks: "find the {object}"
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,

@@ -42,7 +42,7 @@ def test_the_draw_is_deterministic_by_seed(default_draw):
 
 
 def test_the_grid_travels_in_the_package_and_loads_no_simulator():
-    assert generality.GRID_FILE.parent == REPO / "idro_tui" / "sweeps"
+    assert generality.GRID_FILE.parent == REPO / "sweeps"
     code = ("import sys, sweeps.generality, sweeps.pool, sweeps.faults\n"
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'mujoco', 'textual', 'sim'}))")
     done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True,

@@ -30,7 +30,7 @@ def test_every_shipped_case_round_trips_and_is_canonical(path: Path) -> None:
     case = parse_case(path)
     written = write_case(case)
     assert parse_case(written) == case
-    assert written == path.read_bytes(), "shipped files are in canonical form (bench/make_seed_cases.py)"
+    assert written == path.read_bytes(), "shipped files are in canonical form (cases/*.xml: the seed library)"
 
 
 def test_fig2_case_is_the_papers_bring_me_a_coke() -> None:

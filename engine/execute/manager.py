@@ -118,6 +118,45 @@ class TaskManager:
                 raise Stop("failed", d.reason)
         return answers
 
+    def _exhausted(self, plan: Plan, query: Query, result: RunResult, st: Any, ai: int,
+                   outcome: Outcome, granted: set[tuple[int, int]], si: int,
+                   entered: int | None, attempt: int) -> tuple[int, int, int | None]:
+        """Where the run goes on when an action's recovery route is spent: a repair's resume
+        point, or the route's start again when the user agreed to try again; else Stop."""
+        act = st.actions[ai]
+        key, route = (st.id, act.id), act.on_failure
+        before = result.asked
+        shape = _shape(plan)
+        self._resume = None
+        answers = self.handle(self.models.exhausted(
+            st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
+            obj=_handled(st, plan, query), repairs=result.repairs,
+            plan=[s.frozen() for s in plan.subtasks], status=self.robot.status(),
+            world=self.world()), plan, result)
+        if self._resume is not None:
+            repair, self._resume = self._resume, None
+            result.repairs += 1
+            si2, ai2 = _repair_point(plan, repair, st, ai, self.taxonomy, outcome.reason)
+            at = plan.subtasks[si2] if si2 < len(plan.subtasks) else None
+            removed, added, rebound = _diff(shape, _shape(plan))
+            self.emit(ev.Replanned(repair.rule, repair.why, repair.change,
+                                   f"{at.id}.{at.actions[ai2].id}" if at and ai2 < len(at.actions)
+                                   else "end", removed, added, rebound))
+            return si2, ai2, (entered if at is st else None)  # a sub-task entered afresh: say so
+        agreed = any(self.interpret_yes(a) for a in answers)
+        if result.asked > before and agreed and key not in granted:
+            granted.add(key)
+            # Try again from where the route starts; without one, from the last planning
+            # step before the failed action (a lone Navigation retry finds its planned
+            # path gone), else the action itself (re-running a pull after a failed
+            # release would find nothing held).
+            again = route.target if route else _replan_point(st, ai, self.taxonomy)
+            si2, ai2 = _resume_at(plan, again, act.name, outcome.reason)
+            self.emit(ev.RecoveryEvent(st.id, act.name, again, attempt, "the user asked to try again"))
+            return si2, ai2, (plan.subtasks[si2].id if si2 != si else entered)
+        raise Stop("failed", f"{act.name} failed: {outcome.reason}"
+                   + (" (recovery routes exhausted)" if route else ""))
+
     def _courtesy_failed(self, st: Any, reason: str) -> None:
         door = st.target.removeprefix("door:").replace("_", " ")
         self.emit(ev.SubtaskEvent(st.id, st.name, "failed", st.target, st.obj, 0))
@@ -192,46 +231,9 @@ class TaskManager:
                     si, ai = si2, ai2
                     continue
                 # The route is exhausted (or there is none): the task model may repair the plan
-                # from the robot's state now; else the interaction model may ask.
-                before = result.asked
-                shape = _shape(plan)
-                self._resume = None
-                status = self.robot.status()
-                answers = self.handle(self.models.exhausted(
-                    st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
-                    obj=_handled(st, plan, query), repairs=result.repairs,
-                    plan=[s.frozen() for s in plan.subtasks], status=status,
-                    world=self.world()), plan, result)
-                if self._resume is not None:
-                    repair, self._resume = self._resume, None
-                    result.repairs += 1
-                    si2, ai2 = _repair_point(plan, repair, st, ai, self.taxonomy, outcome.reason)
-                    at = plan.subtasks[si2] if si2 < len(plan.subtasks) else None
-                    removed, added, rebound = _diff(shape, _shape(plan))
-                    self.emit(ev.Replanned(repair.rule, repair.why, repair.change,
-                                           f"{at.id}.{at.actions[ai2].id}" if at and ai2 < len(at.actions)
-                                           else "end", removed, added, rebound))
-                    if at is not st:
-                        entered = None  # a sub-task the run enters afresh: say so
-                    si, ai = si2, ai2
-                    continue
-                agreed = any(self.interpret_yes(a) for a in answers)
-                if result.asked > before and agreed and key not in granted:
-                    granted.add(key)
-                    # Try again from where the route starts; without one, from the last planning
-                    # step before the failed action (a lone Navigation retry finds its planned
-                    # path gone), else the action itself (re-running a pull after a failed
-                    # release would find nothing held).
-                    again = route.target if route else _replan_point(st, ai, self.taxonomy)
-                    si2, ai2 = _resume_at(plan, again, act.name, outcome.reason)
-                    self.emit(ev.RecoveryEvent(st.id, act.name, again, attempt,
-                                               "the user asked to try again"))
-                    if si2 != si:
-                        entered = plan.subtasks[si2].id
-                    si, ai = si2, ai2
-                    continue
-                raise Stop("failed", f"{act.name} failed: {outcome.reason}"
-                           + (" (recovery routes exhausted)" if route else ""))
+                # from the robot's state now; else the interaction model may ask; else it fails.
+                si, ai, entered = self._exhausted(plan, query, result, st, ai, outcome, granted,
+                                                  si, entered, attempt)
             self.handle(self.models.finished(True), plan, result)
         except Stop as stop:
             result.outcome, result.reason = stop.outcome, stop.reason

@@ -59,7 +59,8 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     obj, person = query.obj, query.person
     if obj and obj != case.obj and any(st.target == obj for st in case.subtasks):
         obj = ""  # "water the plants": the plant is where the case acts, not what it handles
-    if query.task_category == "Searching" and person and obj in ("", person):
+    lex = Lexicon.load()
+    if lex.has_trait(query.task_category, "searches") and person and obj in ("", person):
         obj, person = person, ""  # "find dad": the person is what is searched for, told the speaker
     state = query.state
     if obj and obj != case.obj and not state:
@@ -69,12 +70,12 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     speaker = query.context.user
     if person == speaker:
         person = SPEAKER
-    if query.task_category in ("Guiding", "Carrying") and not person:
+    if not person and any(lex.has_trait(query.task_category, t) for t in ("delivers", "leads")):
         person = SPEAKER  # "guide me to the kitchen", "I'd like a coke": the speaker
     # a room is where the object goes only for a task whose place is its destination ("put the
     # cup away in the kitchen": onto a top there); elsewhere a room is the Target ("throw the
     # can in the kitchen" still throws it into the wastebasket)
-    spec = Lexicon.load().tasks.get(query.task_category)
+    spec = lex.tasks.get(query.task_category)
     rooms_go = spec is not None and spec.target == "destination" and not spec.destination_template
     destination = query.destination if query.destination and not query.destination.startswith("door") \
         and (rooms_go or query.destination not in world.rooms) else ""

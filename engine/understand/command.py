@@ -103,7 +103,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
     person = _person(mentions, lex, context.user, household, notes)
-    if not person and task.name in ("Carrying", "Guiding", "Searching"):
+    if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
     pronoun = "" if person else _pronoun(mentions, verb, task)
     if pronoun:
@@ -232,7 +232,6 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
     return out
 
 
-_DOOR_TASKS = ("OpeningDoor", "ClosingDoor")
 
 
 def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
@@ -243,7 +242,7 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         task = lex.tasks[frame] if frame else None
     if task is None:
         task = _task_from_roles(mentions, lex)
-    if task is not None and task.name in ("Pushing", "Pulling"):
+    if task is not None and task.has("moves"):
         task = _direction(mentions, lex, task)
     if task is not None and task.without_object and not any(
             m.sense("objects") for m in mentions if not m.sense("tasks")) and \
@@ -259,13 +258,13 @@ def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     door open") is that task; "pull the door to" closes it."""
     if not any(m.sense("objects") == "door" or m.sense("places") == "door" for m in mentions):
         return None
-    named = [m.sense("tasks") for m in mentions if m.sense("tasks") in _DOOR_TASKS]
+    named = [m.sense("tasks") for m in mentions if m.sense("tasks") in lex.door_tasks()]
     if named:
         return lex.tasks[named[-1]]
     content = [m for m in mentions if not m.sense("polite")]
-    pushed = any(m.sense("tasks") in ("Pushing", "Pulling") for m in mentions)
-    if content and content[-1].text == "to" and pushed:
-        return lex.tasks.get("ClosingDoor")
+    pushed = any(lex.has_trait(m.sense("tasks") or "", "moves") for m in mentions)
+    if content and content[-1].text == "to" and pushed:  # "push the door to": shut it
+        return next((lex.tasks[t] for t in lex.door_tasks() if lex.tasks[t].door_state == "open"), None)
     return None
 
 
@@ -307,7 +306,7 @@ def _direction(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSp
     if verb is None or verb.text not in lex.direction_neutral:
         return task
     way = next((t for t in lex.particle_tasks(" ".join(m.text for m in mentions))
-                if t in ("Pushing", "Pulling")), None)
+                if lex.has_trait(t, "moves")), None)
     if way is not None:
         return lex.tasks.get(way, task)
     return task
@@ -343,13 +342,15 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if not content:
         return None
     has_object = any(m.sense("objects") and m.sense("objects") != "door" for m in content)
+    by_place = [t for t in lex.tasks.values() if t.named_by_place]
     place = content[0].sense("places")
-    if has_object and place == "wastebasket" and "Throwing" in lex.tasks:
-        return lex.tasks["Throwing"]
-    if has_object and place == "shelf" and "PuttingAway" in lex.tasks:
-        return lex.tasks["PuttingAway"]
-    if has_object and any(m.sense("places") == "wastebasket" for m in content) and "Throwing" in lex.tasks:
-        return lex.tasks["Throwing"]  # "into the bin with that empty coke"
+    said = next((t for t in by_place if has_object and place == t.named_by_place), None)
+    if said is None and has_object:  # "into the bin with that empty coke": the place it goes to
+        goes_to = {m.sense("places") for prev, m in zip(content, content[1:], strict=False)
+                   if prev.sense("prep:destination") is not None}
+        said = next((t for t in by_place if t.named_by_place in goes_to), None)
+    if said is not None:
+        return said
     first = content[0]
     second = content[1] if len(content) > 1 else None
     det = next((m for m in mentions[mentions.index(first) + 1:mentions.index(first) + 2]), None)
@@ -358,9 +359,8 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         return None  # "water the plant": a thing's word said as the verb of a task not known
     if not first.senses and first.text.isalpha() and first.text not in lex.words_of("sentence_openers"):
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
-    if has_object and "Carrying" in lex.tasks:
-        return lex.tasks["Carrying"]
-    return None
+    wished = lex.tasks_with("wish")
+    return lex.tasks[wished[0]] if has_object and wished else None
 
 
 def _verb_of(mentions: list[_Mention], task: TaskSpec) -> _Mention | None:
@@ -546,7 +546,6 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
 
 
 _BACK = re.compile(r"\b(it|them)\b", re.I)
-_ACQUIRING = ("Carrying", "Searching")
 
 
 def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
@@ -563,7 +562,7 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
                 first = exc.partial
             except IdroError:
                 first = None
-            if first is not None and first.obj and first.task_category in ("", *_ACQUIRING) \
+            if first is not None and first.obj and first.task_category in ("", *lex.tasks_with("acquires")) \
                     and not first.person:
                 thing = first.obj.replace("_", " ")
                 if first.state and first.state != first.obj:
@@ -788,7 +787,7 @@ def _pronoun(mentions: list[_Mention], verb: _Mention | None, task: TaskSpec) ->
         after_to = prev is not None and (prev.sense("prep:destination") is not None or prev.text == "for")
         handled_after = any(x.sense("objects") for x in mentions[i + 1:])
         something_after = handled_after or any(x.sense("deictic") for x in mentions[i + 1:])
-        if task.name == "Carrying":
+        if task.has("delivers"):
             if after_to or (after_verb and something_after):
                 return word
         elif task.needs != "object" and after_verb and not m.sense("deictic") and not handled_after:

@@ -76,6 +76,11 @@ class TaskSpec:
     without_object: str = ""  # the task a command of this one's verbs is when it names no thing but
     # a person and a room ("bring my wife to the bedroom": Guiding)
     asks: str = ""  # how the robot offers the task when the verb was unknown: "bring {person} the {object}"
+    traits: tuple[str, ...] = ()  # rules/lexicon.yaml `task_traits`: delivers, leads, searches, ...
+    named_by_place: str = ""  # a thing and this place, with no verb, name the task
+
+    def has(self, trait: str) -> bool:
+        return trait in self.traits
 
 
 @dataclass(frozen=True)
@@ -112,6 +117,7 @@ class Lexicon:
         self.ambiguous: dict[str, AmbiguousVerb] = {}
         self._canonicals: dict[str, list[str]] = {s: [] for s in VALUE_SECTIONS}
 
+        known_traits = tuple(_mapping(data.get("task_traits", {}), "task_traits", where))
         for name, spec in _mapping(data.get("tasks", {}), "tasks", where).items():
             spec = _mapping(spec, f"tasks.{name}", where)
             task = TaskSpec(
@@ -127,7 +133,13 @@ class Lexicon:
                 default_target=str(spec.get("default_target", "") or ""),
                 asks=str(spec.get("asks", "") or ""),
                 without_object=str(spec.get("without_object", "") or ""),
+                traits=tuple(str(t) for t in spec.get("traits", ()) or ()),
+                named_by_place=str(spec.get("named_by_place", "") or ""),
             )
+            unknown = [t for t in task.traits if t not in known_traits]
+            if unknown:
+                raise IdroError(f"tasks.{name}.traits has {unknown[0]!r}; use one of "
+                                f"{', '.join(known_traits)} (task_traits)", where=where)
             if task.needs not in NEEDS:
                 raise IdroError(f"tasks.{name}.needs is {task.needs!r}; use one of {', '.join(NEEDS)}",
                                 where=where)
@@ -246,6 +258,18 @@ class Lexicon:
             tasks[task]["verbs"] = [*tasks[task].get("verbs", ()), verb]
         data["tasks"] = tasks
         return Lexicon(data, where=self.where)
+
+    def tasks_with(self, trait: str) -> tuple[str, ...]:
+        """The task categories with `trait` (rules/lexicon.yaml `task_traits`), in file order."""
+        return tuple(name for name, spec in self.tasks.items() if spec.has(trait))
+
+    def door_tasks(self) -> tuple[str, ...]:
+        """The tasks that act on a door (those with a `door_state`)."""
+        return tuple(name for name, spec in self.tasks.items() if spec.door_state)
+
+    def has_trait(self, task: str, trait: str) -> bool:
+        spec = self.tasks.get(task)
+        return spec is not None and spec.has(trait)
 
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:

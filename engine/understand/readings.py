@@ -16,10 +16,6 @@ from engine.robot import WorldFacts
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
 
-OBJECT_TASKS = ("Carrying", "Throwing", "PuttingAway", "Pushing", "Pulling", "Searching")
-ROOM_TASKS = ("Vacuuming", "Guiding")
-PERSON_TASKS = ("Searching",)
-
 
 @dataclass(frozen=True)
 class Reading:
@@ -55,14 +51,17 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
     if door:
         named = partial.destination.partition(":")[2]
         state = next((d.open for d in world.doors if d.id == named), True)
-        fits: tuple[str, ...] = ("ClosingDoor", "OpeningDoor") if state else ("OpeningDoor", "ClosingDoor")
+        # the tasks for a door in its state first ("ferry the kitchen door": an open one is closed)
+        doors = lexicon.door_tasks()
+        fits: tuple[str, ...] = tuple(sorted(doors, key=lambda t: lexicon.tasks[t].door_state
+                                             != ("open" if state else "closed")))
         ranked = [t for t in ranked[:1] if t in fits]  # the door's state, unless the words say
     elif obj:
-        fits = OBJECT_TASKS
+        fits = lexicon.tasks_with("on_thing")
     elif partial.target in world.rooms:
-        fits = ROOM_TASKS
+        fits = lexicon.tasks_with("on_room")
     elif partial.person and partial.person in world.people:
-        fits = PERSON_TASKS
+        fits = lexicon.tasks_with("on_person")
     else:
         return []
     order = [t for t in ranked if t in fits] + [t for t in fits if t not in ranked]
@@ -73,7 +72,7 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
         if spec is None or not spec.asks:
             continue
         person = partial.person or speaker
-        if task == "Guiding" and not partial.target:
+        if spec.has("leads") and not partial.target:  # led where?
             continue
         slots = {"object": _spaced(obj or partial.person), "room": _spaced(partial.target),
                  "door": _spaced(partial.destination.partition(":")[2] or partial.target)}

@@ -195,9 +195,10 @@ def example_name(pronoun: str, lexicon: Lexicon) -> str:
 
 def example_command(query: Query, name: str) -> str:
     """The command said with a name in place of the pronoun, as a hint."""
-    if query.task_category == "Carrying":
+    lex = Lexicon.load()
+    if lex.has_trait(query.task_category, "delivers"):
         return f"bring {name} the {spaced(query.obj)}" if query.obj else f"bring {name} a coke"
-    if query.task_category == "Guiding":
+    if lex.has_trait(query.task_category, "leads"):
         return f"guide {name} to the {spaced(query.target or 'kitchen')}"
     return f"find {name}"
 
