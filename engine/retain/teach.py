@@ -515,10 +515,30 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
         session.emit(ev.Taught(case.id, tuple(steps)))
         session.emit(ev.Retained(case.id, True, 1.0, "taught, not stored: retaining is off", None))
         return done
-    path = session.casebase.add(case)
-    session.emit(ev.Taught(case.id, tuple(steps)))
-    session.emit(ev.Retained(case.id, True, 1.0, "taught by demonstration", str(path)))
+    case_id, novel, reason, path = store_taught(session.casebase, case)
+    session.emit(ev.Taught(case_id, tuple(steps)))
+    session.emit(ev.Retained(case_id, novel, 1.0 if novel else 0.0, reason, path))
     return done
+
+
+def store_taught(casebase: Any, case: Case) -> tuple[str, bool, str, str | None]:
+    """Store a taught case on the retained cases' race-free path: its id is decided under the
+    case base's lock (another process's taught case of the same name makes this one the next
+    free id), and the very same case taught meanwhile elsewhere is not stored twice.
+    Returns (case id, novel, reason, path); a write the disk refuses is said in the reason
+    (path None) and kept in `casebase.write_error`, which the front ends report."""
+    from engine.casebase.store import StoredMeanwhile
+    from engine.errors import StorageError
+
+    try:
+        path = casebase.add(case, retained=True)
+    except StoredMeanwhile as same:
+        return (same.case_id, False,
+                f"taught by demonstration: the same case as {same.case_id}, which another run "
+                "stored meanwhile", str(same.path))
+    except StorageError as exc:
+        return case.id, True, f"not stored: {exc}", None
+    return path.stem, True, "taught by demonstration", str(path)
 
 
 def _locations(session: Any) -> dict[str, str]:
