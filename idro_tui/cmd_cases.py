@@ -18,7 +18,7 @@ from engine.paths import default_user_cases_dir
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.rtdl.validate import Problem, check_file, validate_casebase
-from idro_tui.terminal import markup, plain, reader_left
+from idro_tui.terminal import console, markup, plain, reader_left
 
 
 def add_parser(sub: Any) -> None:
@@ -94,10 +94,8 @@ def skipped_note(cb: CaseBase) -> str | None:
 
 
 def _console() -> Any:
-    from rich.console import Console
-
     # Piped output is not cut to 80 columns: a table row stays one line for grep.
-    return Console(highlight=False, width=None if sys.stdout.isatty() else 200)
+    return console(highlight=False, width=None if sys.stdout.isatty() else 200)
 
 
 def context_summary(case: Case) -> str:

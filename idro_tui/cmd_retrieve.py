@@ -25,6 +25,7 @@ from engine.robot import DoorFact, ObjectFact, WorldFacts
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from idro_tui.cmd_cases import skipped_note
+from idro_tui.terminal import console as quiet_console
 from idro_tui.terminal import markup, plain
 
 DEFAULT_USER = "father"
@@ -153,12 +154,11 @@ def to_json(query: dict[str, str], matches: list[Match], notes: list[str]) -> di
 
 
 def _print_tables(query: Query, values: dict[str, str], matches: list[Match], notes: list[str]) -> None:
-    from rich.console import Console
     from rich.table import Table
 
     # The command and the case base's values are user and file text: escaped for Rich (a `[/]`
     # or `[link=...]` is shown as typed) and stripped of control characters.
-    console = Console(file=sys.stdout, highlight=False)
+    console = quiet_console(file=sys.stdout, highlight=False)
     said = ", ".join(f"{k}={v}" for k, v in values.items() if v)
     console.print(f"[bold]Understood[/bold] {markup(repr(query.text))}: {markup(said)}")
     for note in notes:

@@ -13,7 +13,7 @@ from engine.errors import IdroError
 from engine.paths import scenarios_dir
 from engine.understand.query import Context
 from idro_tui.cmd_cases import skipped_note
-from idro_tui.terminal import markup, plain, reader_left
+from idro_tui.terminal import console, markup, plain, reader_left
 
 
 def add_parser(sub: Any) -> None:
@@ -113,9 +113,7 @@ class LinePrinter:
     """Plain lines when piped; on a terminal, colour and a live line for the running action."""
 
     def __init__(self) -> None:
-        from rich.console import Console
-
-        self.console = Console(highlight=False)
+        self.console = console(highlight=False)
         self.live = self.console.is_terminal
         self.status: Any = None
         self.total = 0
