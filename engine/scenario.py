@@ -24,6 +24,9 @@ from engine.understand.query import Context
 from engine.yamlfile import bounded, load_yaml
 
 MAX_BYTES = 1 << 20  # a scenario is a short script; anything bigger is a mistake
+MAX_NODES = 20_000  # YAML nodes (keys, values, items): the shipped scenarios have under 100
+MAX_TURNS = 1_000
+MAX_STEPS = 100  # steps of one taught demonstration
 FAULT_KINDS = ("slip", "blocked_path", "moved_object", "missing_object", "stuck_door")
 # the field each kind of fault cannot do without, and what it holds (sim/faults.py reads them)
 _FAULT_NEEDS = {"moved_object": ("object", "OBJECT_ID"), "missing_object": ("object", "OBJECT_ID"),
@@ -262,6 +265,9 @@ class _Validator:
             self.fail("turns", "missing; add a list such as `turns: [say: Bring me a coke]`")
         if not isinstance(turns, list) or not turns:
             self.fail("turns", f"must be a non-empty list of say/answer/teach, not {_show(turns)}")
+        if len(turns) > MAX_TURNS:
+            self.fail("turns", f"has {len(turns)} turns, over the {MAX_TURNS} a scenario may have; "
+                      "split it into several scenarios")
         out: list[Turn] = []
         for i, turn in enumerate(turns):
             here = f"turns[{i}]"
@@ -278,6 +284,9 @@ class _Validator:
             elif key == "teach":
                 if not isinstance(value, list) or not value:
                     self.fail(f"{here}.teach", f"must be a non-empty list of steps, not {_show(value)}")
+                if len(value) > MAX_STEPS:
+                    self.fail(f"{here}.teach", f"has {len(value)} steps, over the {MAX_STEPS} one "
+                              "demonstration may have; teach a shorter task")
                 steps = []
                 for j, step in enumerate(value):
                     if not isinstance(step, str) or not step.strip():
@@ -320,7 +329,7 @@ class _Validator:
 
 def _safe_load(text: str, where: str) -> Any:
     """YAML with bounded aliases and no key given twice (engine/yamlfile.py)."""
-    return load_yaml(text, where, what="the scenario")
+    return load_yaml(text, where, what="the scenario", max_nodes=MAX_NODES)
 
 
 def _with_line(exc: IdroError, text: str, where: str) -> IdroError:
@@ -339,7 +348,7 @@ def _line_of(text: str, path: str) -> int | None:
     if not path or " " in path:
         return None
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except (yaml.YAMLError, RecursionError):
         return None
     line = None

@@ -73,8 +73,7 @@ class Session:
         self.interaction = interaction
         self.casebase = open_user_casebase(cases_dir)
         directory = Path(self.casebase.directory)
-        own_model = directory / "features.yaml"
-        self.feature_model = FeatureModel.load(own_model if own_model.is_file() else None)
+        self.feature_model = FeatureModel.load(directory)  # its own features.yaml, else the shipped
         self.lexicon = Lexicon.load()
         # the lemmatiser's tables take a second or two to load: load them now, off this thread,
         # not when the first command says "vacuumed"

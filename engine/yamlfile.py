@@ -32,6 +32,10 @@ _MERGE = "tag:yaml.org,2002:merge"
 #: Parses remembered (the shipped data files and a case base's own are a few dozen).
 MAX_PARSED = 128
 
+#: libyaml's loader when PyYAML has it: ten times faster, so an 800 kB file with 60k keys is
+#: refused in a second, not ten (the checks below read the same nodes either way).
+_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 T = TypeVar("T")
 _parsed: OrderedDict[tuple[str, str], tuple[bytes, Any]] = OrderedDict()
 _parsed_lock = threading.Lock()
@@ -85,11 +89,13 @@ def plain_copy(value: T) -> T:
     return copy(value)
 
 
-def read_yaml_file(path: Path, *, what: str, limit: int = 1 << 20) -> Any:
+def read_yaml_file(path: Path, *, what: str, limit: int = 1 << 20, follow: bool = True,
+                   max_nodes: int | None = None) -> Any:
     """Read, decode and load a YAML file: a regular file of at most `limit` bytes, UTF-8.
+    `follow=False`: a symbolic link is refused (a file the product finds inside a directory).
 
     Parsed once per content (`parsed_once`); every call gets its own copy of the values."""
-    raw = read_regular(path, limit=limit, what=what)
+    raw = read_regular(path, limit=limit, what=what, follow=follow)
 
     def parse(data: bytes) -> Any:
         try:
@@ -97,9 +103,9 @@ def read_yaml_file(path: Path, *, what: str, limit: int = 1 << 20) -> Any:
         except UnicodeDecodeError as exc:
             raise IdroError(f"{what} is not UTF-8 text (byte {exc.start}); save it as UTF-8",
                             where=str(path)) from None
-        return load_yaml(text, str(path), what=what)
+        return load_yaml(text, str(path), what=what, max_nodes=max_nodes)
 
-    return plain_copy(parsed_once(path, raw, parse, kind="yaml"))
+    return plain_copy(parsed_once(path, raw, parse, kind=f"yaml:{max_nodes}"))
 
 
 def safe_load_file(path: Path, *, kind: str = "safe_load") -> Any:
@@ -109,11 +115,15 @@ def safe_load_file(path: Path, *, kind: str = "safe_load") -> Any:
     return plain_copy(parsed_once(path, raw, lambda b: yaml.safe_load(b.decode("utf-8")), kind=kind))
 
 
-def load_yaml(text: str, where: str, *, what: str = "the file") -> Any:
-    """The values of one YAML document, checked as the module says; None for an empty one."""
-    loader: yaml.SafeLoader | None = None
+def load_yaml(text: str, where: str, *, what: str = "the file", max_nodes: int | None = None) -> Any:
+    """The values of one YAML document, checked as the module says; None for an empty one.
+    `max_nodes`: a document of more nodes (keys, values, items) is refused before any value
+    is built (a 60k-key map under a misspelt key costs memory and time for nothing)."""
+    loader: Any = None
     try:
-        loader = yaml.SafeLoader(text)
+        if max_nodes is not None:
+            _count_nodes(text, where, what, max_nodes)
+        loader = _LOADER(text)
         node = loader.get_single_node()
         if node is None:
             return None
@@ -133,6 +143,21 @@ def load_yaml(text: str, where: str, *, what: str = "the file") -> Any:
     finally:
         if loader is not None:
             loader.dispose()
+
+
+_NODE_EVENTS = (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent, yaml.AliasEvent)
+
+
+def _count_nodes(text: str, where: str, what: str, max_nodes: int) -> None:
+    """Refuse a document of over `max_nodes` nodes from the parser's events, before anything
+    is composed: a 60k-entry map is refused in a fraction of a second."""
+    count = 0
+    for event in yaml.parse(text, Loader=_LOADER):
+        if isinstance(event, _NODE_EVENTS):
+            count += 1
+            if count > max_nodes:
+                raise IdroError(f"{what} has over {max_nodes} entries, far more than it needs; "
+                                "remove what it does not use", where=f"{where}:{event.start_mark.line + 1}")
 
 
 def _check(root: yaml.Node, where: str) -> None:

@@ -14,6 +14,7 @@ from typing import Any
 
 from engine.casebase.store import open_user_casebase
 from engine.reuse.users import UserStore
+from idro_tui.terminal import plain
 
 
 def add_parser(sub: Any) -> None:
@@ -36,29 +37,33 @@ def store(args: argparse.Namespace) -> UserStore:
     return UserStore(learned_path=Path(casebase.directory) / "preferences.yaml")
 
 
+def _say(line: str) -> None:
+    print(plain(line))  # a profile or preferences file's text: no control characters
+
+
 def run(args: argparse.Namespace) -> int:
     users = store(args)
     if args.users_cmd == "list":
         for uid in users.ids():
             p = users.get(uid)
             age = "age unknown" if p.age is None else f"{p.age}"
-            print(f"{uid:<12} {p.name:<12} {age:<12} {p.relation:<12} {len(users.learned(uid))} learned")
+            _say(f"{uid:<12} {p.name:<12} {age:<12} {p.relation:<12} {len(users.learned(uid))} learned")
         return 0
     if args.users_cmd == "show":
         p = users.get(args.name)
-        print(f"{p.id}: {p.name}, {'age unknown' if p.age is None else f'{p.age} years'}, {p.relation}"
+        _say(f"{p.id}: {p.name}, {'age unknown' if p.age is None else f'{p.age} years'}, {p.relation}"
               + (f", hand-over manner {p.manner}" if p.manner else ""))
         learned = users.learned(p.id)
         learned_keys = {k for k, _, _ in learned}
         shipped = {k: v for k, v in p.preferences.items() if k not in learned_keys}
         for k, v in sorted(shipped.items()):
-            print(f"  {k} = {v}   (written in {users.path_shipped})")
+            _say(f"  {k} = {v}   (written in {users.path_shipped})")
         if not learned:
-            print("  nothing learned yet")
+            _say("  nothing learned yet")
         for k, v, source in learned:
-            print(f"  {k} = {v}   (learned: {source or 'no record of where'})")
+            _say(f"  {k} = {v}   (learned: {source or 'no record of where'})")
         return 0
-    forgotten = users.forget(args.name, args.key)
-    print(f"forgot {', '.join(forgotten)} for {args.name}" if forgotten
+    forgotten = users.forget(args.name, args.key)  # a write the disk refuses raises: exit 2
+    _say(f"forgot {', '.join(forgotten)} for {args.name} ({users.learned_path})" if forgotten
           else f"nothing learned about {args.name}")
     return 0

@@ -1,7 +1,9 @@
 """The retrieval feature model (cases/features.yaml) and its local distances, each in [0, 1]."""
 from __future__ import annotations
 
+import difflib
 import math
+import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -88,13 +90,18 @@ class FeatureModel:
         `paper`: the model must define exactly the paper's eight features, the query's, each
         once (what a case base's model is for); False admits any, for queries built by hand."""
         path = Path(path) if path else shipped_cases_dir() / "features.yaml"
+        follow = True
         if path.is_dir():
+            # A case base's own model, found there: read only when a regular file inside it (a
+            # link, a FIFO or a directory there is an error, not a silent fall-back).
             own = path / "features.yaml"
-            path = own if own.is_file() else shipped_cases_dir() / "features.yaml"
-        data = read_yaml_file(path, what="the feature model") or {}
+            shipped = shipped_cases_dir() / "features.yaml"
+            path, follow = (own, False) if os.path.lexists(own) else (shipped, True)
+        data = read_yaml_file(path, what="the feature model", follow=follow, max_nodes=MAX_NODES) or {}
         lex = lexicon or Lexicon.load()
         if not isinstance(data, dict) or not isinstance(data.get("features"), list):
             raise IdroError("expected a top-level `features:` list", where=str(path))
+        _known_keys(data, ("features",), "the feature model", str(path))
         specs = [_spec(item, i, str(path), lex) for i, item in enumerate(data["features"])]
         _check_names(specs, str(path), paper=paper)
         return cls(specs, where=str(path))
@@ -217,6 +224,25 @@ def _check_names(specs: list[FeatureSpec], where: str, *, paper: bool) -> None:
                         f"missing; the model needs all of {', '.join(PAPER_FEATURES)}", where=where)
 
 
+#: YAML nodes a feature model may have (the shipped one has under 300).
+MAX_NODES = 10_000
+#: What a feature may say (the comment atop cases/features.yaml explains each).
+FEATURE_KEYS = ("name", "type", "weight", "source", "missing", "range", "vocabulary", "similar")
+
+
+def _known_keys(data: Mapping[Any, Any], known: tuple[str, ...], what: str, where: str) -> None:
+    """A key the model does not know is a mistake (`wieght:`), never ignored: name it, with
+    the nearest known key."""
+    unknown = [k for k in data if k not in known]
+    if not unknown:
+        return
+    first = unknown[0]
+    near = difflib.get_close_matches(str(first), known, n=1, cutoff=0.6)
+    hint = f"did you mean {near[0]!r}?" if near else f"the keys are {', '.join(known)}"
+    more = f" (and {len(unknown) - 1} more unknown keys)" if len(unknown) > 1 else ""
+    raise IdroError(f"{what}: unknown key {_shown(first)}{more}; {hint}", where=where)
+
+
 def _shown(value: Any) -> str:
     return bounded(value, 40)
 
@@ -269,6 +295,7 @@ def _spec(item: Any, i: int, where: str, lex: Lexicon) -> FeatureSpec:
             raise IdroError(f"similar distance {_shown(row[2])} for {_shown(row[0])}~{_shown(row[1])} "
                             "must be in [0, 1]", where=at)
         similar[frozenset((a, b))] = d
+    _known_keys(item, FEATURE_KEYS, f"feature {name}", at)  # last: each known key's problem first
     return FeatureSpec(name, type_, weight, source, missing, range_, vocabulary, similar)
 
 

@@ -104,7 +104,8 @@ class UserStore:
         """(preferences, sources) as preferences.yaml holds them now."""
         if not os.path.lexists(self.learned_path):
             return {}, {}
-        data = _read_yaml(self.learned_path, "the learned preferences")
+        # Kept beside the case base, so found there, not named by the user: a link is refused.
+        data = read_yaml_file(self.learned_path, what="the learned preferences", follow=False)
         if data is None:
             return {}, {}
         where = str(self.learned_path)
@@ -114,24 +115,35 @@ class UserStore:
         return _by_user(data.get("preferences"), "preferences", where), \
             _by_user(data.get("sources"), "sources", where)
 
-    def _update(self, change: Callable[[dict[str, dict[str, str]], dict[str, dict[str, str]]], None]) -> None:
-        """Apply `change` to the learned preferences: here at once, and on disk read-modify-
-        written under a lock on its directory, so another process's preference learned meanwhile is
-        kept. A write the disk refuses keeps the change for this session (`write_error`)."""
-        change(self._learned, self._sources)
+    def _update(self, change: Callable[[dict[str, dict[str, str]], dict[str, dict[str, str]]], None],
+                *, doing: str = "") -> None:
+        """Apply `change` to the learned preferences on disk, read-modify-written under a lock
+        on its directory (another process's preference learned meanwhile is kept), and here.
+
+        A write the disk refuses is one StorageError line naming the file. With `doing` (a
+        forget the user asked for) it is raised and nothing changes, here or on disk;
+        without it (a preference learned in a run) the change is kept for this session and
+        the error in `write_error`, which the front ends report at the end."""
+        if not doing:
+            change(self._learned, self._sources)
         path = self.learned_path
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             with locked_directory(path.parent):
                 learned, sources = self._read_file()
                 change(learned, sources)
-                self._learned, self._sources = learned, sources
                 _remove_stale_temps(path.parent)
-                self._write_learned()
+                self._write_learned(learned, sources)
+                self._learned, self._sources = learned, sources
+            return
         except StorageError as exc:
-            self.write_error = exc
+            cause = str(exc).removeprefix(f"{exc.where}: ")
         except OSError as exc:
-            self.write_error = storage_error(path.parent, exc, "save the learned preferences")
+            cause = str(storage_error(path, exc, "save the learned preferences")).removeprefix(f"{path}: ")
+        error = StorageError(f"{doing}: {cause}" if doing else cause, where=str(path))
+        if doing:
+            raise error
+        self.write_error = error
 
     def ids(self) -> list[str]:
         return list(self._profiles)
@@ -182,15 +194,14 @@ class UserStore:
                 learned.pop(user, None)
                 sources.pop(user, None)
         if keys:
-            self._update(change)
+            self._update(change, doing=f"cannot forget {', '.join(keys)} for {user}")
         return keys
 
-    def _write_learned(self) -> None:
+    def _write_learned(self, learned: dict[str, dict[str, str]], sources: dict[str, dict[str, str]]) -> None:
         path = self.learned_path
-        path.parent.mkdir(parents=True, exist_ok=True)
-        data: dict[str, Any] = {"preferences": self._learned}
-        if self._sources:
-            data["sources"] = self._sources
+        data: dict[str, Any] = {"preferences": learned}
+        if sources:
+            data["sources"] = sources
         text = yaml.safe_dump(data, sort_keys=True, allow_unicode=True)
         fd, tmp = tempfile.mkstemp(prefix=".preferences.", suffix=".tmp", dir=path.parent)
         try:
@@ -231,10 +242,13 @@ def _by_user(section: object, name: str, where: str) -> dict[str, dict[str, str]
         for key, value in learned.items():
             if not isinstance(key, str) or not key:
                 raise bad(f"{name}.{_part(user)}", f"key {bounded(key)} must be text")
+            field = f"{name}.{_part(user)}.{_part(key)}"
             if isinstance(value, dict | list) or value is None:
-                raise bad(f"{name}.{_part(user)}.{_part(key)}", f"must be a plain value, not "
-                          f"{bounded(value)}")
-        out[user] = {k: str(v) for k, v in learned.items()}
+                raise bad(field, f"must be a plain value, not {bounded(value)}")
+            if not isinstance(value, str):  # the product writes text: YAML read `true`, `.nan`
+                raise bad(field, f"must be text, not {bounded(value)} (YAML reads it as a "
+                          f"{type(value).__name__}); put it in quotes")
+        out[user] = dict(learned)
     return out
 
 
