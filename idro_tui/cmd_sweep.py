@@ -9,6 +9,7 @@ The runs themselves are sweeps/ (runner.py places them, cluster.py is the Dask s
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from collections import Counter
@@ -20,6 +21,11 @@ GRIDS = ("generality", "faults", "learning")
 DEFAULT_OUT = "sweep-results.jsonl"
 TIMEOUTS = {"scenarios": 120.0, "generality": 90.0, "faults": 60.0, "learning": 90.0}  # learning: per command
 SWEEP_FAULTS = ("lost", "exception", "timeout", "hang")  # endings that make the exit status 1
+# Drawing runs takes time before the first one starts (the generality draw balances every
+# pick over the whole grid: 2,000 runs take over 15 s), so more is refused, not waited for.
+MAX_RUNS = 5_000
+MAX_TIMEOUT_S = 24 * 3600.0
+MAX_WORKERS = 256
 
 
 def add_parser(sub: Any) -> None:
@@ -66,15 +72,20 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sweeps.results import ResultsFile
+    from sweeps.results import ResultsFile, check_results_path
     from sweeps.runner import Runner
 
     kind = args.source[0] if len(args.source) == 1 and args.source[0] in GRIDS else "scenarios"
     timeout = args.timeout if args.timeout is not None else TIMEOUTS[kind]
-    if timeout <= 0:
-        raise IdroError("--timeout must be a positive number of seconds")
-    if args.runs is not None and args.runs < 1:
-        raise IdroError("--runs must be at least 1")
+    if not (math.isfinite(timeout) and 0 < timeout <= MAX_TIMEOUT_S):
+        raise IdroError(f"--timeout must be a number of seconds above 0 and at most {MAX_TIMEOUT_S:g}, "
+                        f"not {args.timeout}")
+    if args.runs is not None and not 1 <= args.runs <= MAX_RUNS:
+        raise IdroError(f"--runs must be from 1 to {MAX_RUNS}, not {args.runs}; split a bigger "
+                        "campaign into seeds (--seed)")
+    if args.workers is not None and not 0 <= args.workers <= MAX_WORKERS:
+        raise IdroError(f"--workers must be from 0 (in this process) to {MAX_WORKERS}, not {args.workers}")
+    check_results_path(args.out)  # a FIFO or a directory is refused before any worker starts
     plan = _plan(kind, args, timeout)  # bad input fails here, before any worker starts
     t0 = time.perf_counter()
     main: list[Any] = []

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import stat
 import statistics
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
@@ -19,6 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from engine import events as ev
+from engine.errors import IdroError, StorageError
+from engine.files import kind_of, storage_error
 
 LOST = "lost"  # the sweep could not finish the run (its worker kept dying, or the job raised)
 TIMEOUT = "timeout"
@@ -33,6 +36,12 @@ class Ran:
     timed_out: bool = False  # past its time bound: cancelled through session.cancel()
     stuck: bool = False  # still running after the cancel: the worker's robot must be replaced
     detail: dict[str, Any] = field(default_factory=dict)  # the campaign's own record, as JSON
+
+
+def ending_of(ran: Ran) -> str:
+    """A run's ending in the results file: a campaign's `hang` for a run that stopped at the
+    cancel past its bound is a `timeout`; `hang` stays for one still running after the cancel."""
+    return TIMEOUT if ran.ending == "hang" and ran.timed_out and not ran.stuck else ran.ending
 
 
 @dataclass
@@ -78,7 +87,11 @@ class Tally:
 
 
 class ResultsFile:
-    """The JSON-lines file a sweep writes as runs end (None: results kept in memory only)."""
+    """The JSON-lines file a sweep writes as runs end (None: results kept in memory only).
+
+    Only a regular file (or a missing one) is used: a FIFO, a device or a directory named by
+    `--out` is refused at once, never opened (a FIFO would block the sweep). A write the disk
+    refuses is one StorageError line naming the file."""
 
     def __init__(self, path: Path | str | None, *, resume: bool = False) -> None:
         self.path = Path(path) if path is not None else None
@@ -86,11 +99,16 @@ class ResultsFile:
         self.added: list[Result] = []  # the runs this sweep did (not those kept from before)
         if self.path is None:
             return
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        if resume and self.path.is_file():
-            self.done = {k: r for k, r in read_results(self.path).items() if r.ending != LOST}
-        elif not resume:
-            self.path.write_text("", encoding="utf-8")
+        check_results_path(self.path)
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            if resume and self.path.is_file():
+                self.done = {k: r for k, r in read_results(self.path).items() if r.ending != LOST}
+                _mend_torn_tail(self.path)
+            elif not resume:
+                self.path.write_text("", encoding="utf-8")
+        except OSError as exc:
+            raise storage_error(self.path, exc, "write the results file") from None
 
     def add(self, result: Result) -> None:
         self.done[result.key] = result
@@ -98,22 +116,62 @@ class ResultsFile:
         if self.path is None:
             return
         line = json.dumps(result.to_json(), ensure_ascii=False, default=str) + "\n"
-        with open(self.path, "a", encoding="utf-8") as f:
-            f.write(line)
-            f.flush()
-            os.fsync(f.fileno())
+        try:
+            with open(self.path, "a", encoding="utf-8", errors="backslashreplace") as f:
+                f.write(line)
+                f.flush()
+                os.fsync(f.fileno())
+        except OSError as exc:
+            error = storage_error(self.path, exc, f"add the result of {result.key} to the results file")
+            raise StorageError(f"{str(error).removeprefix(f'{self.path}: ')}; the runs before it are "
+                               "kept: run the same command with --resume", where=str(self.path)) from None
+
+
+def check_results_path(path: Path | str) -> None:
+    """A results file must be a regular file or not exist yet; IdroError otherwise."""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise storage_error(path, exc, "use the results file") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise IdroError(f"the results file is {kind_of(st.st_mode)}, not a regular file; give a "
+                        "file name to --out", where=str(path))
+
+
+def _mend_torn_tail(path: Path) -> None:
+    """A last line cut short (the sweep killed mid-write, a full disk) is dropped from the file,
+    so the next result starts a line of its own instead of being glued onto the fragment; a
+    last line that is whole but for its newline gets one."""
+    with open(path, "rb+") as f:
+        data = f.read()
+        if not data or data.endswith(b"\n"):
+            return
+        last = data[data.rfind(b"\n") + 1:]
+        if _parse_line(last) is not None:
+            f.write(b"\n")
+        else:
+            f.truncate(len(data) - len(last))
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def _parse_line(raw: bytes) -> Result | None:
+    try:
+        data = json.loads(raw.decode("utf-8"))
+        return Result.from_json(data) if isinstance(data, dict) else None
+    except (ValueError, TypeError):  # torn, not UTF-8, or another program's line
+        return None
 
 
 def read_results(path: Path | str) -> dict[str, Result]:
-    """The results in a file, by key; a torn or foreign line is skipped."""
+    """The results in a file, by key; a torn, foreign or non-UTF-8 line is skipped."""
     out: dict[str, Result] = {}
-    for line in Path(path).read_text(encoding="utf-8").splitlines():
-        try:
-            data = json.loads(line)
-            result = Result.from_json(data)
-        except (ValueError, TypeError):
-            continue
-        out[result.key] = result
+    for raw in Path(path).read_bytes().splitlines():
+        result = _parse_line(raw)
+        if result is not None:
+            out[result.key] = result
     return out
 
 

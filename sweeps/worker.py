@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, Protocol
 
-from .results import Ran, Result, Tally
+from .results import Ran, Result, Tally, ending_of
 
 
 class Job(Protocol):
@@ -85,7 +85,7 @@ class WorkerState:
             shutil.rmtree(workdir, ignore_errors=True)
         if ran.stuck:  # its sim thread is busy for good: leave it behind
             self.robot = _new_robot()
-        return Result(job.key, job.sweep, job.scenario, job.group, job.seed, job.index, ran.ending,
+        return Result(job.key, job.sweep, job.scenario, job.group, job.seed, job.index, ending_of(ran),
                       ran.outcome, ran.reason, tally.questions, ran.timed_out,
                       {"wall_s": round(wall, 3), "cpu_s": round(cpu, 3), "sim_s": round(tally.sim_s, 3),
                        "setup_s": round(setup_s, 3)},
