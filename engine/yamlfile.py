@@ -119,16 +119,15 @@ def load_yaml(text: str, where: str, *, what: str = "the file", max_nodes: int |
     """The values of one YAML document, checked as the module says; None for an empty one.
     `max_nodes`: a document of more nodes (keys, values, items) is refused before any value
     is built (a 60k-key map under a misspelt key costs memory and time for nothing)."""
-    loader: Any = None
     try:
-        if max_nodes is not None:
-            _count_nodes(text, where, what, max_nodes)
-        loader = _LOADER(text)
-        node = loader.get_single_node()
-        if node is None:
-            return None
-        _check(node, where)
-        return loader.construct_document(node)
+        try:
+            return _load(text, where, what, max_nodes, _LOADER)
+        except yaml.YAMLError:
+            if _LOADER is yaml.SafeLoader:
+                raise
+            # libyaml refuses a little that PyYAML reads (a "\ud800" escape): PyYAML decides,
+            # and says what is wrong in its own words.
+            return _load(text, where, what, max_nodes, yaml.SafeLoader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = f":{mark.line + 1}" if mark else ""
@@ -140,19 +139,30 @@ def load_yaml(text: str, where: str, *, what: str = "the file", max_nodes: int |
         raise IdroError(f"{what} is not valid YAML ({reason}); fix the file", where=where) from None
     except RecursionError:
         raise IdroError(f"{what} is nested too deeply; flatten it", where=where) from None
+
+
+def _load(text: str, where: str, what: str, max_nodes: int | None, loader_class: Any) -> Any:
+    if max_nodes is not None:
+        _count_nodes(text, where, what, max_nodes, loader_class)
+    loader = loader_class(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        _check(node, where)
+        return loader.construct_document(node)
     finally:
-        if loader is not None:
-            loader.dispose()
+        loader.dispose()
 
 
 _NODE_EVENTS = (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent, yaml.AliasEvent)
 
 
-def _count_nodes(text: str, where: str, what: str, max_nodes: int) -> None:
+def _count_nodes(text: str, where: str, what: str, max_nodes: int, loader_class: Any) -> None:
     """Refuse a document of over `max_nodes` nodes from the parser's events, before anything
     is composed: a 60k-entry map is refused in a fraction of a second."""
     count = 0
-    for event in yaml.parse(text, Loader=_LOADER):
+    for event in yaml.parse(text, Loader=loader_class):
         if isinstance(event, _NODE_EVENTS):
             count += 1
             if count > max_nodes:

@@ -11,7 +11,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from engine.casebase.store import SEEDING, CaseBase, open_user_casebase
+from engine.casebase.store import SEEDING, CaseBase, needs_seeding, open_user_casebase
 from engine.errors import IdroError
 from engine.files import kind_of
 from engine.paths import default_user_cases_dir
@@ -76,12 +76,19 @@ def _casebase(args: argparse.Namespace) -> CaseBase:
     directory = _directory(args)
     if directory is None:
         return open_user_casebase()
-    # An interrupted seeding is the product's own unfinished write: finish it first.
-    return open_user_casebase(directory) if seeding_interrupted(directory) else CaseBase(directory)
+    # An empty case base is seeded, as by every command (README), and an interrupted seeding,
+    # the product's own unfinished write, is finished first; a missing one is refused (CaseBase):
+    # a mistyped --cases DIR of a command that only looks is not made a case base.
+    return open_user_casebase(directory) if to_seed(directory) else CaseBase(directory)
 
 
 def seeding_interrupted(directory: Path) -> bool:
     return os.path.lexists(directory / SEEDING)
+
+
+def to_seed(directory: Path) -> bool:
+    """An existing directory that holds no case yet, or whose seeding was cut short."""
+    return directory.is_dir() and needs_seeding(directory)
 
 
 def skipped_note(cb: CaseBase) -> str | None:
@@ -238,8 +245,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
             raise IdroError(
                 "the case base directory does not exist; give an existing --cases DIR", where=str(directory)
             )
-        elif seeding_interrupted(directory):
-            open_user_casebase(directory, taxonomy)  # finish it, then check what it holds
+        elif to_seed(directory):
+            open_user_casebase(directory, taxonomy)  # seed or finish it, then check what it holds
         files, special = _expand([str(directory)])
     problems: list[Problem] = list(special)
     valid: list[tuple[Case, Path]] = []

@@ -1,5 +1,6 @@
-"""Issue 27 items 3 and 5: what the headless run prints. A reader that leaves (`| head -1`)
-ends the output, not the run; a lone surrogate in a command is shown, never a crash."""
+"""Issue 27 items 3, 5 and 10: what the commands print. A reader that leaves (`| head -1`)
+ends the output, not the run; a lone surrogate in a command is shown, never a crash; the
+`cases` commands seed an empty case base as the README says."""
 from __future__ import annotations
 
 import io
@@ -10,7 +11,7 @@ from pathlib import Path
 import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
-from test_hardening_support import idro, no_traceback
+from test_hardening_support import N_SHIPPED, idro, no_traceback
 
 from engine import events as ev
 from idro_tui.cmd_run import LinePrinter
@@ -67,3 +68,14 @@ def test_idro_run_with_a_lone_surrogate_in_a_command_prints_it(tmp_path: Path, c
     done = idro(tmp_path, "run", str(scenario), "--cases", str(case_dir))
     no_traceback(done)
     assert "father> frobnicate \ufffd" in done.stdout and "done: failed" in done.stdout
+
+
+@pytest.mark.parametrize("command", [["cases", "list"], ["cases", "validate"], ["cases", "stats"]])
+def test_the_cases_commands_seed_an_empty_case_base_as_the_readme_says(
+        tmp_path: Path, command: list[str]) -> None:
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    result = idro(tmp_path, *command, "--cases", str(empty))
+    assert result.returncode == 0, result.stderr
+    assert len(list(empty.glob("*.xml"))) == N_SHIPPED  # it printed "0 cases" on an empty directory
+    assert f"{N_SHIPPED} case" in result.stdout
