@@ -55,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
         raise IdroError(f"--k {args.k}: give a positive number of cases, e.g. --k 5")
     time = args.time if args.time is not None else now_hhmm()
     minute = parse_time(time)
-    if minute is None:
+    if minute is None or time.strip().isdigit():  # "7": seven in the morning or the evening?
         raise IdroError(f"--time {time!r} is not a time of day; use HH:MM, e.g. --time 01:00")
     lexicon = Lexicon.load()
     user = getattr(args, "sub_user", None) or getattr(args, "user", None) or DEFAULT_USER
@@ -66,9 +66,13 @@ def run(args: argparse.Namespace) -> int:
         time=f"{minute // 60:02d}:{minute % 60:02d}",
         noise=lexicon.lookup(args.noise, ("noise",)) or args.noise,
     )
+    _check_context(context, args, lexicon)
     directory = getattr(args, "sub_cases", None) or getattr(args, "cases", None)
     retriever = _retriever(Path(directory) if directory else None, lexicon)
     world = world_beliefs(getattr(args, "world", None) or "default", context)
+    if context.location not in world.rooms and context.location not in lexicon.canonicals("places"):
+        raise IdroError(f"--location {plain(context.location)!r}: this house has no such room; its "
+                        f"rooms: {', '.join(world.rooms)}")
     proposal = cycle.propose(args.text, context, world, {}, lexicon=lexicon, retriever=retriever, k=args.k)
     if proposal.query is None:
         raise IdroError(proposal.problem)
@@ -83,6 +87,19 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_tables(query, retriever.query_values, matches, notes)
     return 0
+
+
+def _check_context(context: Context, args: argparse.Namespace, lexicon: Lexicon) -> None:
+    """The speaker is one of the household, the noise one of the levels: said, not compared as typed."""
+    from engine.reuse.users import read_profiles
+    from engine.scenario import NOISE_LEVELS
+
+    household = read_profiles()
+    if context.user not in household:
+        raise IdroError(f"--user {plain(context.user)!r} is no one in the household; use one of "
+                        f"{', '.join(household)}")
+    if context.noise not in NOISE_LEVELS:
+        raise IdroError(f"--noise {plain(args.noise)!r} is not one of {', '.join(NOISE_LEVELS)}")
 
 
 def world_beliefs(name: str, context: Context) -> WorldFacts:

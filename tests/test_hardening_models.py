@@ -91,3 +91,14 @@ def test_a_preferences_yaml_that_links_out_of_the_case_base_is_refused(case_dir:
     (case_dir / "preferences.yaml").symlink_to(outside)
     with pytest.raises(IdroError, match="is a symbolic link"):
         UserStore(learned_path=case_dir / "preferences.yaml")
+
+
+@pytest.mark.parametrize("option,value", [("--user", "nosuch"), ("--noise", "nan"), ("--time", "7"),
+                                          ("--location", "attic")])
+def test_retrieve_refuses_a_context_value_it_would_compare_as_typed(
+        case_dir: Path, capsys: pytest.CaptureFixture[str], option: str, value: str) -> None:
+    from idro_tui.cli import main
+
+    assert main(["retrieve", "Bring me a coke", option, value, "--cases", str(case_dir)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{option} '{value}'" in err

@@ -73,6 +73,22 @@ def _profile(raw: object, where: str) -> UserProfile:
     )
 
 
+def read_profiles(path: Path | None = None) -> dict[str, UserProfile]:
+    """The household's profiles by id, as rules/users.yaml (or `path`) writes them."""
+    path = Path(path) if path else rules_dir() / "users.yaml"
+    data = _read_yaml(path, "the user profiles")
+    users = data.get("users") if isinstance(data, dict) else None
+    if not isinstance(users, list):
+        raise IdroError("expected 'users:' with a list of profiles", where=str(path))
+    profiles: dict[str, UserProfile] = {}
+    for raw in users:
+        p = _profile(raw, str(path))
+        if p.id in profiles:
+            raise IdroError(f"user {p.id!r} is listed twice; keep one", where=str(path))
+        profiles[p.id] = p
+    return profiles
+
+
 class UserStore:
     """Profiles by id; `set_preference` persists what the user model learns."""
 
@@ -81,16 +97,7 @@ class UserStore:
         self.learned_path = (
             Path(learned_path) if learned_path else default_state_dir() / "preferences.yaml"
         )
-        data = _read_yaml(self.path_shipped, "the user profiles")
-        users = data.get("users") if isinstance(data, dict) else None
-        if not isinstance(users, list):
-            raise IdroError("expected 'users:' with a list of profiles", where=str(self.path_shipped))
-        self._profiles: dict[str, UserProfile] = {}
-        for raw in users:
-            p = _profile(raw, str(self.path_shipped))
-            if p.id in self._profiles:
-                raise IdroError(f"user {p.id!r} is listed twice; keep one", where=str(self.path_shipped))
-            self._profiles[p.id] = p
+        self._profiles = read_profiles(self.path_shipped)
         self._sources: dict[str, dict[str, str]] = {}  # user -> key -> where it was learned
         self._learned = self._read_learned()
         #: The last write of the learned preferences the disk refused (None: all landed).
