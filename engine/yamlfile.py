@@ -112,7 +112,18 @@ def safe_load_file(path: Path, *, kind: str = "safe_load") -> Any:
     """`yaml.safe_load` of a UTF-8 file, parsed once per content, a fresh copy per call. Raises
     what `path.read_text` and `yaml.safe_load` raise (OSError, UnicodeDecodeError, YAMLError)."""
     raw = Path(path).read_bytes()
-    return plain_copy(parsed_once(path, raw, lambda b: yaml.safe_load(b.decode("utf-8")), kind=kind))
+    return plain_copy(parsed_once(path, raw, lambda b: _safe_load(b.decode("utf-8")), kind=kind))
+
+
+def _safe_load(text: str) -> Any:
+    """`yaml.safe_load`, through libyaml when PyYAML has it (the shipped world and rules files
+    took over a second in pure Python); PyYAML decides what libyaml refuses."""
+    try:
+        return yaml.load(text, Loader=_LOADER)  # noqa: S506 - a safe loader
+    except yaml.YAMLError:
+        if _LOADER is yaml.SafeLoader:
+            raise
+        return yaml.safe_load(text)
 
 
 def load_yaml(text: str, where: str, *, what: str = "the file", max_nodes: int | None = None) -> Any:

@@ -526,7 +526,13 @@ def open_user_casebase(directory: Path | None = None, taxonomy: Taxonomy | None 
 
 def needs_seeding(directory: Path) -> bool:
     """Missing, holding no case file, or seeded only in part."""
-    return not (directory.is_dir() and _seed_files(directory)) or os.path.lexists(directory / SEEDING)
+    return not (directory.is_dir() and _holds_a_case(directory)) or os.path.lexists(directory / SEEDING)
+
+
+def _holds_a_case(directory: Path) -> bool:
+    """Any case file at all: the first one found ends the look (50k files sorted took seconds)."""
+    with os.scandir(directory) as entries:
+        return any(e.name.endswith(".xml") and not e.name.startswith(".") for e in entries)
 
 
 def _seed(directory: Path, shipped: Path) -> None:
@@ -539,7 +545,7 @@ def _seed(directory: Path, shipped: Path) -> None:
     with locked(directory / LOCK_FILE) as lock:
         marker = directory / SEEDING
         resuming = os.path.lexists(marker)
-        if _seed_files(directory) and not resuming:
+        if _holds_a_case(directory) and not resuming:
             return  # another process seeded it meanwhile
         if not resuming:
             write_atomically(marker, b"seeding from the shipped cases; an idro command finishes it\n")
