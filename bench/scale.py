@@ -5,6 +5,8 @@ The library (the seed cases under new ids, with Location, Identity, Time and Noi
 random, seeded) is generated once into DIR (default $TMPDIR/idro-scale-N) and reused; each
 run copies nothing, it only deletes the cache and the cases a previous run added.
 Target: a session starts (warm load + Retriever build) in <= 2 s with 100k cases.
+`--answers --n 50000`: issue 27's targets, what a user waits for: the first answer of a fresh
+`idro retrieve` <= 3 s, a later one <= 0.3 s, <= 250 MiB, and `idro cases stats` at 20k <= 2 s.
 """
 
 from __future__ import annotations
@@ -131,6 +133,79 @@ def measure(directory: Path, n: int, warm_runs: int = 3, cold: dict | None = Non
     return {"n": n, "cache_mib": cache_bytes / 2**20, "steps": clock.steps}
 
 
+# ---- issue 27's figures: what a user waits for ------------------------------------------------
+#: Targets for a 50k-case base (first answer cold and warm, memory) and `cases stats` at 20k.
+TARGETS = {"first_cold_s": 3.0, "second_s": 0.3, "rss_mib": 250.0, "stats_s": 2.0}
+COMMAND = "Bring me a coke"
+
+
+def _child(args: list[str]) -> tuple[float, float]:
+    """Wall seconds and peak RSS (MiB) of one `idro ARGS` process (this worktree's code)."""
+    import os
+    import subprocess
+
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "MUJOCO_GL": "osmesa"}
+    t = time.perf_counter()
+    proc = subprocess.Popen([sys.executable, "-m", "idro_tui.cli", *args], cwd=ROOT, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - t
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    err = proc.stderr.read().decode() if proc.stderr else ""
+    assert proc.returncode == 0, err[-500:]
+    return wall, usage.ru_maxrss / 1024
+
+
+def answers(directory: Path, stats_dir: Path | None) -> dict:
+    """`idro retrieve` in a fresh process with no index (cold) and with it (warm), a second
+    answer in the same process, and `idro cases stats` (cold, then with its index)."""
+    retrieve = ["retrieve", COMMAND, "--json", "--k", "5", "--cases", str(directory)]
+    shutil.rmtree(directory / CACHE_DIR, ignore_errors=True)
+    out: dict = {"no_index": _child(retrieve), "first": _child(retrieve)}
+    from engine import cycle
+    from engine.understand.query import Context
+    from idro_tui.cmd_retrieve import world_beliefs
+
+    cb = CaseBase(directory)
+    lexicon = Lexicon.load()
+    retriever = Retriever(lexicon=lexicon).attach(cb)
+    context = Context(user="son", location="bedroom", time="01:00")
+    world = world_beliefs("default", context)
+    ask = lambda: cycle.propose(COMMAND, context, world, {}, lexicon=lexicon, retriever=retriever, k=5)  # noqa: E731
+    first = time.perf_counter()
+    ask()
+    out["first_in_process_s"] = time.perf_counter() - first
+    t = time.perf_counter()
+    assert ask().matches
+    out["second_s"] = time.perf_counter() - t
+    if stats_dir is not None:
+        stats = ["cases", "stats", "--json", "--cases", str(stats_dir)]
+        shutil.rmtree(stats_dir / CACHE_DIR, ignore_errors=True)
+        out["stats_no_index"] = _child(stats)
+        out["stats"] = _child(stats)
+    return out
+
+
+def answer_rows(a: dict) -> list[tuple[str, str, str]]:
+    met = lambda v, t: "met" if v <= t else "missed"  # noqa: E731
+    rows = [
+        ("`idro retrieve`, fresh process, no index yet (parse + validate every file)",
+         f"{a['no_index'][0]:.2f} s, {a['no_index'][1]:.0f} MiB", ""),
+        ("`idro retrieve`, fresh process, index on disk: the first answer",
+         f"{a['first'][0]:.2f} s, {a['first'][1]:.0f} MiB",
+         f"≤ {TARGETS['first_cold_s']:g} s: {met(a['first'][0], TARGETS['first_cold_s'])}; "
+         f"≤ {TARGETS['rss_mib']:g} MiB: {met(a['first'][1], TARGETS['rss_mib'])}"),
+        ("a later answer in the same process", f"{a['second_s'] * 1000:.0f} ms",
+         f"≤ {TARGETS['second_s'] * 1000:g} ms: {met(a['second_s'], TARGETS['second_s'])}"),
+    ]
+    if "stats" in a:
+        rows += [("`idro cases stats` (20k), no index yet", f"{a['stats_no_index'][0]:.2f} s", ""),
+                 ("`idro cases stats` (20k), index on disk",
+                  f"{a['stats'][0]:.2f} s, {a['stats'][1]:.0f} MiB",
+                  f"≤ {TARGETS['stats_s']:g} s: {met(a['stats'][0], TARGETS['stats_s'])}")]
+    return rows
+
+
 def _fmt(pair: tuple[float, float], unit: str = "s") -> str:
     wall, cpu = pair
     if unit == "ms":
@@ -209,7 +284,23 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--json", type=Path, help="write the figures here (or read them)")
     parser.add_argument("--from-json", action="store_true", help="re-render the figures in --json, no run")
     parser.add_argument("--skip-cold", action="store_true", help="keep the cold-load figure in --json")
+    parser.add_argument("--answers", action="store_true",
+                        help="issue 27's figures only: the first and a later answer, memory, and "
+                             "`cases stats` on a --stats-n library")
+    parser.add_argument("--stats-n", type=int, default=20_000)
     args = parser.parse_args(argv)
+    if args.answers:
+        directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
+        make_library(directory, args.n)
+        stats_dir = Path(tempfile.gettempdir()) / f"idro-scale-{args.stats_n}"
+        make_library(stats_dir, args.stats_n)
+        a = answers(directory, stats_dir)
+        print(f"{args.n:,} cases in {directory}; stats on {args.stats_n:,}")
+        for name, value, target in answer_rows(a):
+            print(f"{name:<78} {value:<18} {target}")
+        if args.json:
+            args.json.write_text(json.dumps(a, indent=1), encoding="utf-8")
+        return 0
     if args.from_json:
         r = json.loads(args.json.read_text(encoding="utf-8"))
     else:

@@ -282,7 +282,7 @@ def cmd_stats(args: argparse.Namespace) -> int:
     lexicon = Lexicon.load()
     model = FeatureModel.load(cb.directory, lexicon=lexicon)  # the base's own features.yaml, if any
     near_copy = float(retain_rules()["near_copy"])
-    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model, lexicon), model, near_copy)
+    stats = case_stats(cb.cases, lambda cases: Retriever.from_cases(cases, model, lexicon), model, near_copy)
     with _until_the_reader_leaves():
         if args.json:
             print(json.dumps(stats.to_json() | {"directory": str(cb.directory)}, ensure_ascii=False))

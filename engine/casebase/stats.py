@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import statistics
 from collections import Counter
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -161,17 +161,22 @@ class Stats:
         }
 
 
-def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValues,
-               near_copy: float = 0.0) -> Stats:
-    """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases).
+def case_stats(cases: Mapping[str, Case], retriever: Retrieval | Callable[[list[Case]], Retrieval],
+               values: CaseValues, near_copy: float = 0.0) -> Stats:
+    """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases), or
+    builds an index of the cases it is given: then each task category gets its own, and a
+    case's neighbours are looked for among its category's cases only (the same ranks and
+    distances: retrieval compares a case only with cases of its own task), so a 20k-case base
+    costs the sum of the categories' squares, not the square of the whole.
     `near_copy`: the distance below which two cases of a task are near-copies (the callers pass
     rules/retain.yaml's, engine.retain.ids.retain_rules, a later phase; 0 looks for none)."""
     rows = []
     pairs: dict[frozenset[str], NearCopy] = {}
+    index = _by_category(cases, retriever)
     for cid in sorted(cases):
         case = cases[cid]
         prov = case.provenance
-        near = _neighbours(case, retriever, values, cases)
+        near = _neighbours(case, index(case), values, cases)
         nearest, distance = near[0] if near else (None, None)
         rows.append(CaseStat(cid, case.task_category, ORIGINS.get(prov.source, prov.source),
                              prov.created or "", prov.use_count, nearest, distance))
@@ -183,6 +188,19 @@ def case_stats(cases: Mapping[str, Case], retriever: Retrieval, values: CaseValu
     copies = tuple(sorted(pairs.values(), key=lambda p: (p.distance, p.a, p.b)))
     return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows),
                  copies, near_copy)
+
+
+def _by_category(cases: Mapping[str, Case],
+                 retriever: Retrieval | Callable[[list[Case]], Retrieval]) -> Callable[[Case], Retrieval]:
+    """The index to look a case's neighbours up in."""
+    if hasattr(retriever, "retrieve"):
+        return lambda case: retriever  # type: ignore[return-value]
+    build = retriever
+    groups: dict[str, list[Case]] = {}
+    for case in cases.values():
+        groups.setdefault(case.task_category, []).append(case)
+    built = {category: build(members) for category, members in groups.items()}
+    return lambda case: built[case.task_category]
 
 
 def _neighbours(case: Case, retriever: Retrieval, values: CaseValues,
