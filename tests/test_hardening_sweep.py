@@ -70,10 +70,13 @@ def test_out_that_is_no_regular_file_is_refused_at_once(tmp_path: Path, plant: s
 
 @pytest.mark.parametrize("option,value", [("--timeout", "nan"), ("--timeout", "inf"), ("--timeout", "-1"),
                                           ("--workers", "-3"), ("--runs", "1000000"), ("--runs", "0")])
-def test_bad_sweep_numbers_are_refused_before_anything_runs(tmp_path: Path, option: str, value: str) -> None:
-    result = idro(tmp_path, "sweep", "generality", option, value, "--out", str(tmp_path / "r.jsonl"),
-                  timeout=60)
-    assert result.returncode == 2 and option in one_line_error(result)
+def test_bad_sweep_numbers_are_refused_before_anything_runs(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], option: str, value: str) -> None:
+    from idro_tui.cli import main
+
+    assert main(["sweep", "generality", option, value, "--out", str(tmp_path / "r.jsonl")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"idro: {option} ")
     assert not (tmp_path / "r.jsonl").exists()
 
 
