@@ -11,14 +11,14 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from engine.casebase.store import SEEDING, CaseBase, open_user_casebase
+from engine.casebase.store import SEEDING, CaseBase, needs_seeding, open_user_casebase
 from engine.errors import IdroError
 from engine.files import kind_of
 from engine.paths import default_user_cases_dir
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.rtdl.validate import Problem, check_file, validate_casebase
-from idro_tui.terminal import markup, plain, reader_left
+from idro_tui.terminal import console, markup, plain, reader_left
 
 
 def add_parser(sub: Any) -> None:
@@ -76,12 +76,19 @@ def _casebase(args: argparse.Namespace) -> CaseBase:
     directory = _directory(args)
     if directory is None:
         return open_user_casebase()
-    # An interrupted seeding is the product's own unfinished write: finish it first.
-    return open_user_casebase(directory) if seeding_interrupted(directory) else CaseBase(directory)
+    # An empty case base is seeded, as by every command (README), and an interrupted seeding,
+    # the product's own unfinished write, is finished first; a missing one is refused (CaseBase):
+    # a mistyped --cases DIR of a command that only looks is not made a case base.
+    return open_user_casebase(directory) if to_seed(directory) else CaseBase(directory)
 
 
 def seeding_interrupted(directory: Path) -> bool:
     return os.path.lexists(directory / SEEDING)
+
+
+def to_seed(directory: Path) -> bool:
+    """An existing directory that holds no case yet, or whose seeding was cut short."""
+    return directory.is_dir() and needs_seeding(directory)
 
 
 def skipped_note(cb: CaseBase) -> str | None:
@@ -94,10 +101,8 @@ def skipped_note(cb: CaseBase) -> str | None:
 
 
 def _console() -> Any:
-    from rich.console import Console
-
     # Piped output is not cut to 80 columns: a table row stays one line for grep.
-    return Console(highlight=False, width=None if sys.stdout.isatty() else 200)
+    return console(highlight=False, width=None if sys.stdout.isatty() else 200)
 
 
 def context_summary(case: Case) -> str:
@@ -240,8 +245,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
             raise IdroError(
                 "the case base directory does not exist; give an existing --cases DIR", where=str(directory)
             )
-        elif seeding_interrupted(directory):
-            open_user_casebase(directory, taxonomy)  # finish it, then check what it holds
+        elif to_seed(directory):
+            open_user_casebase(directory, taxonomy)  # seed or finish it, then check what it holds
         files, special = _expand([str(directory)])
     problems: list[Problem] = list(special)
     valid: list[tuple[Case, Path]] = []
@@ -277,7 +282,7 @@ def cmd_stats(args: argparse.Namespace) -> int:
     lexicon = Lexicon.load()
     model = FeatureModel.load(cb.directory, lexicon=lexicon)  # the base's own features.yaml, if any
     near_copy = float(retain_rules()["near_copy"])
-    stats = case_stats(cb.cases, Retriever.from_cases(cb.cases.values(), model, lexicon), model, near_copy)
+    stats = case_stats(cb.cases, lambda cases: Retriever.from_cases(cases, model, lexicon), model, near_copy)
     with _until_the_reader_leaves():
         if args.json:
             print(json.dumps(stats.to_json() | {"directory": str(cb.directory)}, ensure_ascii=False))
