@@ -1,4 +1,4 @@
-"""`idro`: the app with no arguments; `run`, `retrieve`, `cases` and `sweep` sub-commands.
+"""`idro`: the app with no arguments; `run`, `retrieve`, `cases`, `users`, `sweep` and `worlds` sub-commands.
 
 Each sub-command lives in its own module exposing `add_parser(subparsers)`, which sets
 `func` (args -> exit code). Errors a user caused (IdroError) print one line, exit 2.
@@ -14,7 +14,7 @@ from engine.errors import IdroError
 from idro_tui.terminal import plain, reader_left
 
 _SUBCOMMANDS = ("idro_tui.cmd_run", "idro_tui.cmd_retrieve", "idro_tui.cmd_cases", "idro_tui.cmd_users",
-                "idro_tui.cmd_sweep")
+                "idro_tui.cmd_sweep", "idro_tui.cmd_worlds")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -28,7 +28,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--cases", metavar="DIR",
                         help="the case base to use (default: $IDRO_CASES or ~/.local/share/idro/cases)")
     parser.add_argument("--user", default=None, help="the current user's profile id (default: father)")
-    parser.add_argument("--world", default=None, help="the world to load (default: default)")
+    parser.add_argument("--world", default=None, metavar="WORLD",
+                        help="the house: a shipped name (see `idro worlds list`) or a world file's "
+                             "path (docs/houses.md); default: default")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in _SUBCOMMANDS:
         try:

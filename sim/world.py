@@ -1,7 +1,13 @@
-"""World files: load sim/worlds/*.yaml, merge `base:` overrides, validate into plain values."""
+"""World files: a shipped name (sim/worlds/NAME.yaml), a YAML file anywhere, or a mapping;
+`base:` overrides merged by id; every value checked (sim/worldspec.py) into plain values.
+
+The format is docs/houses.md; the layout checks (overlaps, doors on walls, reachability) are
+sim/worldcheck.py's, run by `idro worlds validate`.
+"""
 from __future__ import annotations
 
 import copy
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -11,12 +17,12 @@ import yaml
 
 from engine.errors import IdroError
 from engine.paths import rules_dir
-from engine.yamlfile import parsed_once, safe_load_file
+from engine.yamlfile import load_yaml, parsed_once, plain_copy, read_yaml_file
 
 WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
+MAX_WORLD_BYTES = 1 << 20  # a house is a few kilobytes; anything bigger is a mistake
 _KEYED_LISTS = ("doors", "furniture", "places", "objects")
-_KNOWN_KEYS = {"base", "rooms", "doors", "furniture", "places", "objects", "people", "robot",
-               "blocked"}
+_KEYED_MAPS = ("rooms", "people", "synonyms")
 SHAPES = ("cylinder", "box", "sphere")
 
 
@@ -76,10 +82,16 @@ class Obj:
     hot: bool
     water: float | None
     color: tuple[float, float, float]
+    on: str = ""  # the furniture it stands on ("" on the floor, or placed by height)
 
     @property
     def half_height(self) -> float:
         return self.size[1] if self.shape == "cylinder" else self.size[-1]
+
+    @property
+    def radius(self) -> float:
+        """Half its widest horizontal extent."""
+        return max(self.size[:2]) if self.shape == "box" else self.size[0]
 
 
 @dataclass(frozen=True)
@@ -104,6 +116,8 @@ class World:
     # Every household member (rules/users.yaml, plus anyone the file places): each has a
     # person body; one not in `people` is away (parked out of the house).
     household: tuple[str, ...] = field(default=())
+    synonyms: tuple[tuple[str, str], ...] = field(default=())  # the house's own words -> names
+    description: str = ""
 
     @property
     def away(self) -> tuple[str, ...]:
@@ -117,48 +131,104 @@ class World:
         return "outside"
 
 
-def load(world: str | Mapping[str, Any]) -> World:
-    """A world by name (sim/worlds/NAME.yaml) or a mapping (optionally `base:` + overrides)."""
-    raw = _resolve(world, depth=0)
-    name = world if isinstance(world, str) else str(world.get("base", "custom"))
-    return _validate(raw, name)
+def load(world: str | Path | Mapping[str, Any]) -> World:
+    """A world by name (sim/worlds/NAME.yaml), by path (a .yaml file anywhere) or a mapping
+    (optionally `base:` + overrides); any problem is one IdroError naming the key."""
+    from sim.worldspec import build  # the value checks; they use this module's dataclasses
+
+    raw, name = resolve(world)
+    return build(raw, name)
 
 
-def _read(name: str) -> dict[str, Any]:
-    path = WORLDS_DIR / f"{name}.yaml"
-    if not path.is_file():
-        known = ", ".join(sorted(p.stem for p in WORLDS_DIR.glob("*.yaml")))
-        raise IdroError(f"unknown world {name!r}; known worlds: {known}")
-    try:
-        data = safe_load_file(path, kind="world")  # parsed once per content; the caller's own copy
-    except yaml.YAMLError as exc:
-        raise IdroError(f"{path}: not valid YAML ({exc})") from None
+def resolve(world: str | Path | Mapping[str, Any], here: Path | None = None) -> tuple[dict[str, Any], str]:
+    """The merged raw data of a world (its `base:` chain applied) and its name."""
+    return _resolve(world, here, depth=0), world_name(world)
+
+
+def world_name(world: str | Path | Mapping[str, Any]) -> str:
+    if isinstance(world, Mapping):
+        base = world.get("base", "custom")
+        return world_name(base) if isinstance(base, str | Path) else "custom"
+    text = str(world)
+    stem = Path(text).stem if is_path(text) else text
+    return re.sub(r"[^A-Za-z0-9_-]", "_", stem)[:60] or "custom"
+
+
+def is_path(ref: str | Path) -> bool:
+    """A world reference that is a file path, not a shipped world's name."""
+    text = str(ref)
+    return isinstance(ref, Path) or "/" in text or "\\" in text or text.endswith((".yaml", ".yml"))
+
+
+def shipped() -> tuple[str, ...]:
+    return tuple(sorted(p.stem for p in WORLDS_DIR.glob("*.yaml")))
+
+
+def world_file(ref: str | Path, here: Path | None = None) -> Path:
+    """The file a world reference names: a shipped name, or a path (relative to `here`)."""
+    if not is_path(ref):
+        path = WORLDS_DIR / f"{ref}.yaml"
+        if not path.is_file():
+            raise IdroError(f"unknown world {str(ref)!r}; known worlds: {', '.join(shipped())} "
+                            "(or give the path of a world file, e.g. ./my_house.yaml)")
+        return path
+    path = Path(ref).expanduser()
+    if not path.is_absolute() and here is not None:
+        path = here / path
+    return path
+
+
+def read_file(path: Path) -> dict[str, Any]:
+    """One world file's own data (no `base:` applied): a YAML mapping."""
+    if path.parent == WORLDS_DIR:  # shipped: parsed once per process
+        try:
+            data = plain_copy(parsed_once(path, path.read_bytes(), _parse_shipped, kind="world"))
+        except yaml.YAMLError as exc:
+            raise IdroError(f"not valid YAML ({exc})", where=str(path)) from None
+    else:
+        if not path.exists() and not path.is_symlink():
+            raise IdroError(f"no world file {str(path)!r}; check the path, or name a shipped "
+                            f"world: {', '.join(shipped())}")
+        data = read_yaml_file(path, what="the world file", limit=MAX_WORLD_BYTES)
     if not isinstance(data, dict):
-        raise IdroError(f"{path}: a world file must be a mapping of keys")
-    return data
+        raise IdroError("a world file must be a mapping of keys (rooms:, doors:, ...); "
+                        "see docs/houses.md", where=str(path))
+    return {("on" if k is True else k): v for k, v in data.items()}
 
 
-def _resolve(world: str | Mapping[str, Any], depth: int) -> dict[str, Any]:
+def _parse_shipped(raw: bytes) -> Any:
+    return load_yaml(raw.decode("utf-8"), "world")
+
+
+def _resolve(world: str | Path | Mapping[str, Any], here: Path | None, depth: int) -> dict[str, Any]:
     if depth > 4:
-        raise IdroError("world: `base:` chain is too deep (a world that bases on itself?)")
-    data = _read(world) if isinstance(world, str) else copy.deepcopy(dict(world))
+        raise IdroError("world: the `base:` chain is too deep (a world that bases on itself?); "
+                        "base a world on a shipped one or on a file without `base:`")
+    if isinstance(world, Mapping):
+        data, folder = copy.deepcopy(dict(world)), here
+    elif isinstance(world, str | Path):
+        path = world_file(world, here)
+        data, folder = read_file(path), path.parent
+    else:
+        raise IdroError(f"world: expected a world name, a file path or a mapping, not "
+                        f"{type(world).__name__}")
     base = data.pop("base", None)
     if base is None:
         return data
-    if not isinstance(base, str):
-        raise IdroError(f"world key 'base': expected a world name, got {base!r}")
-    return _merge(_resolve(base, depth + 1), data)
+    if not isinstance(base, str) or not base.strip():
+        raise IdroError(f"world key base: expected a world name or a file path, got {base!r}")
+    return _merge(_resolve(base.strip(), folder, depth + 1), data)
 
 
 def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     out = copy.deepcopy(base)
     for key, value in over.items():
-        if key in _KEYED_LISTS:
-            out[key] = _merge_keyed(out.get(key) or [], value, key)
-        elif key in ("rooms", "people") and isinstance(value, dict):
+        if key in _KEYED_LISTS and isinstance(value, list) and isinstance(out.get(key, []), list):
+            out[key] = _merge_keyed(out.get(key) or [], value)
+        elif key in _KEYED_MAPS and isinstance(value, dict) and isinstance(out.get(key, {}), dict):
             merged = dict(out.get(key) or {})
             for k, v in value.items():
-                if v is None or (isinstance(v, dict) and v.get("remove")):
+                if v is None or (isinstance(v, dict) and v.get("remove") is True):
                     merged.pop(k, None)
                 elif isinstance(v, dict) and isinstance(merged.get(k), dict):
                     merged[k] = {**merged[k], **v}
@@ -166,114 +236,35 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
                     merged[k] = v
             out[key] = merged
         else:
-            out[key] = value
+            out[key] = value  # the value checks say what is wrong with it
     return out
 
 
-def _merge_keyed(base: list[Any], over: Any, key: str) -> list[Any]:
-    if not isinstance(over, list):
-        raise IdroError(f"world key {key!r}: expected a list of entries with an 'id'")
-    items = {item["id"]: _fix_on(item) for item in base}
-    for entry in over:
-        if not isinstance(entry, dict) or "id" not in entry:
-            raise IdroError(f"world key {key!r}: each entry needs an 'id' (got {entry!r})")
-        entry = _fix_on(entry)
-        ident = entry["id"]
-        if entry.get("remove"):
+def _merge_keyed(base: list[Any], over: list[Any]) -> list[Any]:
+    items: dict[Any, Any] = {}
+    for n, item in enumerate([*base, *over]):
+        entry = fix_on(item) if isinstance(item, dict) else item
+        ident = entry.get("id") if isinstance(entry, dict) else None
+        if not isinstance(ident, str):  # the value checks say what is wrong with it
+            items[("#", n)] = entry
+        elif entry.get("remove") is True:
             items.pop(ident, None)
         elif ident in items:
             updated = {**items[ident], **entry}
             if "position" in entry and "on" not in entry and "room" in entry:
-                updated.pop("on", None)
+                updated.pop("on", None)  # moved off its furniture onto the floor
             items[ident] = updated
         else:
             items[ident] = dict(entry)
     return list(items.values())
 
 
-def _fix_on(entry: Mapping[Any, Any]) -> dict[Any, Any]:
+def fix_on(entry: Mapping[Any, Any]) -> dict[Any, Any]:
     """YAML 1.1 reads an unquoted `on:` key as True; give it back its name."""
     out = dict(entry)
     if True in out:
         out["on"] = out.pop(True)
     return out
-
-
-def _num(value: Any, where: str, n: int | None = None) -> tuple[float, ...]:
-    seq = value if isinstance(value, list | tuple) else [value]
-    if n is not None and len(seq) != n:
-        raise IdroError(f"world key {where}: expected {n} numbers, got {value!r}")
-    try:
-        return tuple(float(v) for v in seq)
-    except (TypeError, ValueError):
-        raise IdroError(f"world key {where}: expected numbers, got {value!r}") from None
-
-
-def _need(entry: Mapping[str, Any], key: str, where: str) -> Any:
-    if key not in entry:
-        raise IdroError(f"world key {where}: missing {key!r}")
-    return entry[key]
-
-
-def _validate(raw: dict[str, Any], name: str) -> World:
-    unknown = set(raw) - _KNOWN_KEYS
-    if unknown:
-        raise IdroError(f"world key {sorted(unknown)[0]!r} is not known; "
-                        f"use one of: {', '.join(sorted(_KNOWN_KEYS - {'base'}))}")
-    rooms_raw = raw.get("rooms") or {}
-    if not isinstance(rooms_raw, dict) or not rooms_raw:
-        raise IdroError("world key 'rooms': expected a mapping of room name -> {rect: [...]}")
-    rooms = tuple(
-        Room(n, _num(_need(r, "rect", f"rooms.{n}"), f"rooms.{n}.rect", 4),  # type: ignore[arg-type]
-             _num(r.get("floor", [0.8, 0.8, 0.8]), f"rooms.{n}.floor", 3))  # type: ignore[arg-type]
-        for n, r in rooms_raw.items())
-    names = {r.name for r in rooms}
-
-    def room_of(entry: Mapping[str, Any], where: str) -> str:
-        room = _need(entry, "room", where)
-        if room not in names:
-            raise IdroError(f"world key {where}.room: unknown room {room!r}; rooms: "
-                            f"{', '.join(sorted(names))}")
-        return str(room)
-
-    doors = []
-    for d in raw.get("doors") or []:
-        where = f"doors[{d.get('id')}]"
-        between = tuple(_need(d, "between", where))
-        if len(between) != 2 or not set(between) <= names:
-            raise IdroError(f"world key {where}.between: expected two known rooms, got {between!r}")
-        doors.append(Door(str(d["id"]), between, _num(_need(d, "at", where), f"{where}.at", 2),  # type: ignore[arg-type]
-                          float(d.get("width", 1.0)), bool(d.get("open", True)),
-                          bool(d.get("stuck", False))))
-    furniture = tuple(
-        Furniture(str(f["id"]), room_of(f, f"furniture[{f['id']}]"),
-                  _num(_need(f, "rect", f"furniture[{f['id']}]"), f"furniture[{f['id']}].rect", 4),  # type: ignore[arg-type]
-                  float(_need(f, "height", f"furniture[{f['id']}]")),
-                  _num(f.get("color", [0.5, 0.4, 0.3]), f"furniture[{f['id']}].color", 3))  # type: ignore[arg-type]
-        for f in raw.get("furniture") or [])
-    tops = {f.id: f for f in furniture}
-    places = tuple(
-        Place(str(p["id"]), str(p.get("kind", p["id"])), room_of(p, f"places[{p['id']}]"),
-              _num(_need(p, "position", f"places[{p['id']}]"), f"places[{p['id']}].position", 2),  # type: ignore[arg-type]
-              _num(p.get("size", [0.4, 0.4, 0.35]), f"places[{p['id']}].size", 3))  # type: ignore[arg-type]
-        for p in raw.get("places") or [])
-    objects = tuple(_object(o, tops, names) for o in raw.get("objects") or [])
-    ids = [o.id for o in objects]
-    if len(set(ids)) != len(ids):
-        raise IdroError("world key 'objects': object ids must be unique")
-    people_raw = raw.get("people") or {}
-    people = tuple(
-        Person(str(pid), room_of(p, f"people.{pid}"),
-               _num(_need(p, "position", f"people.{pid}"), f"people.{pid}.position", 2),  # type: ignore[arg-type]
-               float(p.get("yaw", 0.0)))
-        for pid, p in people_raw.items())
-    robot = raw.get("robot") or {}
-    rxy = _num(robot.get("position", [0.0, 0.0]), "robot.position", 2)
-    blocked = tuple(_num(b, "blocked[]", 4) for b in raw.get("blocked") or [])
-    household = tuple(dict.fromkeys([*household_ids(), *(p.id for p in people)]))
-    return World(name, rooms, tuple(doors), furniture, places, objects, people,
-                 (rxy[0], rxy[1], float(robot.get("yaw", 0.0))), blocked,  # type: ignore[arg-type]
-                 household)
 
 
 def household_ids() -> tuple[str, ...]:
@@ -290,35 +281,3 @@ def _household(raw: bytes) -> tuple[str, ...]:
     users = data.get("users") if isinstance(data, dict) else None
     return tuple(dict.fromkeys(str(u["id"]) for u in users or []
                                if isinstance(u, dict) and isinstance(u.get("id"), str) and u["id"]))
-
-
-def _object(o: Mapping[str, Any], tops: Mapping[str, Furniture], rooms: set[str]) -> Obj:
-    o = _fix_on(o)
-    where = f"objects[{o.get('id')}]"
-    ident = str(_need(o, "id", where))
-    shape = str(o.get("shape", "box"))
-    if shape not in SHAPES:
-        raise IdroError(f"world key {where}.shape: {shape!r} is not one of {', '.join(SHAPES)}")
-    size = _num(_need(o, "size", where), f"{where}.size")
-    if len(size) != {"cylinder": 2, "box": 3, "sphere": 1}[shape]:
-        raise IdroError(f"world key {where}.size: a {shape} needs "
-                        f"{ {'cylinder': 2, 'box': 3, 'sphere': 1}[shape]} numbers")
-    half = size[1] if shape == "cylinder" else size[-1]
-    if "on" in o:
-        top = tops.get(o["on"])
-        if top is None:
-            raise IdroError(f"world key {where}.on: unknown furniture {o['on']!r}; "
-                            f"furniture: {', '.join(sorted(tops))}")
-        x0, y0, x1, y1 = top.rect
-        xy = _num(o.get("position", [(x0 + x1) / 2, (y0 + y1) / 2]), f"{where}.position")[:2]
-        pos = (xy[0], xy[1], top.height + half + 0.002)
-    else:
-        p = _num(_need(o, "position", where), f"{where}.position")
-        pos = (p[0], p[1], p[2] if len(p) > 2 else half + 0.002)
-    if "room" in o and o["room"] not in rooms:
-        raise IdroError(f"world key {where}.room: unknown room {o['room']!r}")
-    water = o.get("water")
-    return Obj(ident, str(_need(o, "kind", where)), str(o.get("state", shape)), shape, pos, size,
-               float(o.get("mass", 0.3)), bool(o.get("hot", False)),
-               None if water is None else float(water),
-               _num(o.get("color", [0.8, 0.2, 0.2]), f"{where}.color", 3))  # type: ignore[arg-type]
