@@ -35,3 +35,9 @@ def default_user_cases_dir() -> Path:
 def default_state_dir() -> Path:
     """Per-user learned state (preferences): beside the user's case base."""
     return default_user_cases_dir().parent
+
+
+def is_world_path(ref: object) -> bool:
+    """A world reference that is a file's path (`./flat.yaml`), not a shipped world's name."""
+    text = str(ref)
+    return isinstance(ref, Path) or "/" in text or "\\" in text or text.endswith((".yaml", ".yml"))

@@ -19,7 +19,7 @@ from engine.clock import hhmm, is_hhmm
 from engine.errors import IdroError
 from engine.events import Question
 from engine.files import read_regular
-from engine.paths import rules_dir
+from engine.paths import is_world_path, rules_dir
 from engine.understand.query import Context
 from engine.yamlfile import bounded, load_yaml
 
@@ -206,18 +206,30 @@ class _Validator:
         return Context(user=user, location=location, time=time, noise=noise)
 
     def world(self, world: Any) -> str | Mapping[str, Any]:
+        """A shipped world's name, a world file's path (relative to the scenario file: made
+        absolute here), or a mapping whose `base:` is either."""
         if isinstance(world, str) and world.strip():
-            return world.strip()
+            return self._world_ref(world.strip())
         if isinstance(world, Mapping):
             for key in world:
                 if not isinstance(key, str):
                     self.fail("world", f"keys must be text, not {_show(key)}")
             base = world.get("base", "default")
             if not isinstance(base, str) or not base.strip():
-                self.fail("world.base", f"must be a world name such as `default`, not {_show(base)}")
-            return dict(world)
-        self.fail("world", f"must be a world name or a mapping with `base:`, not {_show(world)}")
+                self.fail("world.base", f"must be a world name such as `default` or a world file's "
+                          f"path, not {_show(base)}")
+            return {**world, "base": self._world_ref(base.strip())} if "base" in world else dict(world)
+        self.fail("world", f"must be a world name, a world file's path or a mapping with `base:`, "
+                  f"not {_show(world)}")
         raise AssertionError  # unreachable
+
+    def _world_ref(self, ref: str) -> str:
+        if not is_world_path(ref):
+            return ref
+        path = Path(ref).expanduser()
+        if not path.is_absolute() and self.source and Path(self.source).parent.is_dir():
+            path = Path(self.source).parent / path
+        return str(path.resolve())
 
     def faults(self, faults: Any) -> tuple[Mapping[str, Any], ...]:
         if faults is None:

@@ -28,6 +28,7 @@ from textual.worker import Worker, WorkerState
 from engine import events
 from engine.decisions import Ask
 from engine.errors import IdroError
+from engine.paths import is_world_path
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
 from engine.understand.answers import interpret
@@ -799,14 +800,16 @@ def check_start_options(user: str, world: str) -> None:
 
     UserStore().get(user)
     if world != "default":  # the default is shipped; another is read (this imports MuJoCo)
-        from sim.world import load
+        from sim.worldcheck import load_checked
 
-        load(world)
+        load_checked(world)
 
 
 def run_app(args: argparse.Namespace) -> int:
     """Run the app; called by idro_tui.cli with args.cases, args.user and args.world."""
     user, world = args.user or "father", args.world or "default"
+    if is_world_path(world):  # a world file: the app's reset reads it again, from anywhere
+        world = str(Path(world).expanduser().resolve())
     check_start_options(user, world)
     app = IdroApp(cases_dir=Path(args.cases) if args.cases else None, user=user, world=world)
     app.run()

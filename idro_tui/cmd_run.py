@@ -10,7 +10,7 @@ from typing import Any
 
 from engine import events as ev
 from engine.errors import IdroError
-from engine.paths import scenarios_dir
+from engine.paths import is_world_path, scenarios_dir
 from engine.understand.query import Context
 from idro_tui.cmd_cases import skipped_note
 from idro_tui.terminal import markup, plain, reader_left
@@ -29,6 +29,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object per event, one per line")
     p.add_argument("--cases", dest="run_cases", metavar="DIR", help="the case base to use (default: yours)")
     p.add_argument("--snapshots", metavar="DIR", help="write a PNG snapshot after each sub-task into DIR")
+    p.add_argument("--world", dest="run_world", metavar="WORLD",
+                   help="run in this house instead of the scenario's: a shipped name or a world "
+                        "file's path (docs/houses.md)")
     p.add_argument("--camera", choices=("overview", "robot"), default="overview",
                    help="the snapshots' camera: the house from above, or the robot's head camera")
     p.set_defaults(func=run)
@@ -45,14 +48,24 @@ def resolve_scenario(name: str) -> Path:
     raise IdroError(f"no scenario file {name!r}; give a path or one of: {known}")
 
 
+def world_option(args: argparse.Namespace) -> str:
+    """`--world` (after `run`, or before it): a shipped name, or a path made absolute."""
+    world = getattr(args, "run_world", None) or getattr(args, "world", None) or ""
+    return str(Path(world).expanduser().resolve()) if world and is_world_path(world) else world
+
+
 def run(args: argparse.Namespace) -> int:
     from engine.scenario import ScriptedInteraction, load_scenario
     from engine.session import Session
 
     scenario = load_scenario(resolve_scenario(args.scenario))
     cases = args.run_cases or args.cases
-    printer = JsonPrinter() if args.json else LinePrinter()
     from sim import SimRobot  # after the scenario validated: bad input fails fast
+    from sim.worldcheck import load_checked
+
+    world = world_option(args) or scenario.world
+    load_checked(world, scenario.source)  # a wrong value: one line at its line, never MuJoCo's
+    printer = JsonPrinter() if args.json else LinePrinter()
 
     interaction = ScriptedInteraction(scenario.turns)
     ctx = scenario.context
@@ -61,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
             robot, cases_dir=Path(cases) if cases else None,
             context=Context(user=scenario.user, location=ctx.location, time=ctx.time, noise=ctx.noise),
             interaction=interaction, snapshots_dir=Path(args.snapshots) if args.snapshots else None,
-            world=scenario.world, faults=scenario.faults,
+            world=world, faults=scenario.faults,
         )
         session.camera = args.camera
         skipped = skipped_note(session.casebase)

@@ -16,7 +16,7 @@ from typing import Any
 import yaml
 
 from engine.errors import IdroError
-from engine.paths import rules_dir
+from engine.paths import is_world_path, rules_dir
 from engine.yamlfile import load_yaml, parsed_once, plain_copy, read_yaml_file
 
 WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
@@ -156,8 +156,7 @@ def world_name(world: str | Path | Mapping[str, Any]) -> str:
 
 def is_path(ref: str | Path) -> bool:
     """A world reference that is a file path, not a shipped world's name."""
-    text = str(ref)
-    return isinstance(ref, Path) or "/" in text or "\\" in text or text.endswith((".yaml", ".yml"))
+    return is_world_path(ref)
 
 
 def shipped() -> tuple[str, ...]:

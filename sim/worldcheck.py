@@ -9,16 +9,17 @@ doorways from where it starts.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from engine.errors import IdroError
 from sim import world as world_mod
 from sim.world import Door, World
-from sim.worldspec import ENTRY_KEYS, Problem, collect
+from sim.worldspec import ENTRY_KEYS, Problem, WorldError, collect
 
 BASE_RADIUS = 0.27  # the robot's base (0.25 m) and a little clearance: the footprint checks
 PERSON_RADIUS = 0.2
@@ -380,3 +381,27 @@ def _where(problem: Problem, chain: list[tuple[Path, yaml.Node | None]]) -> str:
         if line is not None:
             return f"{path}:{line}"
     return f"{chain[0][0]}:1"
+
+
+def load_checked(world: str | Path | Mapping[str, Any], scenario: str | None = None) -> World:
+    """`sim.world.load`, its first problem said at its line: in the world file, or in the
+    scenario file whose `world:` mapping holds the wrong value."""
+    try:
+        return world_mod.load(world)
+    except WorldError as exc:
+        problem = exc.problems[0]
+        if isinstance(world, Mapping):
+            where = None
+            if scenario:
+                try:
+                    root = yaml.compose(Path(scenario).read_text(encoding="utf-8"), Loader=yaml.SafeLoader)
+                except (OSError, UnicodeDecodeError, yaml.YAMLError):
+                    root = None
+                line = line_of(_value(root, "world"), problem.path)
+                where = f"{scenario}:{line}" if line else scenario
+            base = world.get("base")
+            if where is None and isinstance(base, str):
+                where = _where(problem, _chain(world_mod.world_file(base)))
+            raise IdroError(f"world: {problem.line()}", where=where) from None
+        where = _where(problem, _chain(world_mod.world_file(world)))
+        raise IdroError(problem.line(), where=where) from None

@@ -39,13 +39,14 @@ class ScenarioJob:
     timeout_s: float
     fresh_cases: bool = True
     sweep: str = SWEEP
+    source: str = ""  # the file's real path: a `world:` file is found relative to it
 
     @property
     def group(self) -> str:
         return self.scenario
 
     def run(self, robot: Any, cases_dir: Path, tally: Tally) -> Ran:
-        scenario = parse_scenario(yaml.safe_load(self.text), self.key)
+        scenario = parse_scenario(yaml.safe_load(self.text), self.source or self.key)
         interaction = ScriptedInteraction(scenario.turns)
         ctx = scenario.context
         session = Session(robot, cases_dir=cases_dir, interaction=interaction,
@@ -126,6 +127,7 @@ def jobs(paths: Sequence[Path | str], *, seed: int = 0, timeout_s: float = 120.0
          fresh_cases: bool = True) -> list[ScenarioJob]:
     """One job per scenario file; every file is validated here (IdroError on the first bad one)."""
     from engine.reuse.users import UserStore
+    from sim.worldcheck import load_checked  # a bad world is refused here, not in a worker
 
     users = UserStore()
     out = []
@@ -135,6 +137,7 @@ def jobs(paths: Sequence[Path | str], *, seed: int = 0, timeout_s: float = 120.0
             users.get(scenario.user)
         except IdroError as exc:
             raise IdroError(f"{path}: {exc}") from exc
+        load_checked(scenario.world, str(path))
         out.append(ScenarioJob(key, scenario.name or path.stem, path.read_text(encoding="utf-8"),
-                               seed, i, timeout_s, fresh_cases))
+                               seed, i, timeout_s, fresh_cases, source=str(path)))
     return out
