@@ -204,7 +204,8 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
     for room in (query.target, query.destination.removeprefix("door:")):
-        if room and room not in world.rooms and (_is_room_word(room) or not _is_place_word(room)):
+        if room and room not in world.rooms and room not in world.furniture and room not in world.places \
+                and (_is_room_word(room) or not _is_place_word(room)):
             return ("refuse-room-not-in-the-house",
                     f"this house has no {room.replace('_', ' ')} (its rooms: {', '.join(world.rooms)})")
     if query.destination.startswith("door:"):

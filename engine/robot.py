@@ -73,6 +73,11 @@ class WorldFacts:
     doors: tuple[DoorFact, ...]
     people: Mapping[str, str]  # user id -> room
     robot_room: str
+    # the house's own names (docs/houses.md), words the robot understands: each piece of
+    # furniture and each place (by id and by kind) -> its room; the world file's synonyms
+    furniture: Mapping[str, str] = field(default_factory=dict)
+    places: Mapping[str, str] = field(default_factory=dict)
+    synonyms: Mapping[str, str] = field(default_factory=dict)  # word -> the name it stands for
 
 
 @dataclass(frozen=True)

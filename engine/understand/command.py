@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from engine.errors import IdroError
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
+from engine.understand.house import house_lexicon, source_room
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, TaskSpec, lemma, normalise, singulars
 from engine.understand.query import Context, Query
@@ -61,7 +62,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     With the world model, a container word names the one object in it ("the can" is the coke
     can when it is the only can; with two candidates the object is left for a question)."""
-    lex = lexicon or Lexicon.load()
+    lex = house_lexicon(lexicon or Lexicon.load(), world)  # the house's own words too
     notes: list[str] = []
     clean = _sanitise(text, lex.max_command_chars, notes)
     shown = clean[:60] + ("..." if len(clean) > 60 else "")
@@ -122,6 +123,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
+    if world is not None and task.target == "source":  # "the book on the nightstand": the bedroom
+        target = source_room(target, world, notes)
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(

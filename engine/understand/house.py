@@ -1,0 +1,88 @@
+"""The house's own words: every room, piece of furniture, place and object kind the world
+declares, and the world file's `synonyms:`, are words of the lexicon for commands said in it.
+
+The world's description reaches the engine as `WorldFacts` (the Robot seam); nothing here
+names a house's words. A house's word wins over the shipped lexicon's reading of the same
+phrase: in a house with a `coffee_table`, "the coffee table" is that piece, not any table.
+A piece of furniture or a place said as where a thing is ("the book on the nightstand",
+"the remote from the coffee table") names the room it stands in: the Target is a room.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+from engine.robot import WorldFacts
+from engine.understand.lexicon import Lexicon, normalise
+
+Entry = tuple[str, str, tuple[str, ...]]  # lexicon section, canonical name, phrases said for it
+
+
+def spoken(name: str) -> str:
+    """A name as people say it: `coffee_table` -> "coffee table"."""
+    return normalise(name)
+
+
+def house_words(world: WorldFacts) -> tuple[Entry, ...]:
+    """The lexicon entries a world declares, the file's synonyms with the name they stand for."""
+    names: dict[tuple[str, str], list[str]] = {}
+
+    def add(section: str, name: str, phrase: str) -> None:
+        phrases = names.setdefault((section, name), [])
+        if phrase and phrase not in phrases:
+            phrases.append(phrase)
+
+    for room in world.rooms:
+        add("rooms", room, spoken(room))
+    for thing in (*world.furniture, *world.places):
+        add("places", thing, spoken(thing))
+    for kind in dict.fromkeys(o.kind for o in world.objects):
+        add("objects", kind, spoken(kind))
+    for word, name in sorted(world.synonyms.items()):
+        section = _section_of(name, world)
+        if section:
+            add(section, name, normalise(word))
+    return tuple((section, name, tuple(phrases)) for (section, name), phrases in names.items())
+
+
+def _section_of(name: str, world: WorldFacts) -> str:
+    if name in world.rooms:
+        return "rooms"
+    if name in world.furniture or name in world.places:
+        return "places"
+    if any(o.kind == name for o in world.objects):
+        return "objects"
+    return "persons" if name in world.people else ""
+
+
+def house_lexicon(lexicon: Lexicon, world: WorldFacts | None) -> Lexicon:
+    """`lexicon` with the words of the house `world` describes (the same lexicon without one)."""
+    if world is None:
+        return lexicon
+    return _with_house(lexicon, house_words(world))
+
+
+@lru_cache(maxsize=16)
+def _with_house(lexicon: Lexicon, entries: tuple[Entry, ...]) -> Lexicon:
+    """Built once per lexicon and house: a house's entries first in their sections, so that a
+    phrase both know is read as the house's name."""
+    fresh = [(s, n, p) for s, n, p in entries
+             if any(lexicon.lookup(phrase, (s,)) != n for phrase in p)]
+    if not fresh:
+        return lexicon
+    data = dict(lexicon.data)
+    for section in dict.fromkeys(s for s, _, _ in fresh):
+        shipped = {str(k): list(v or ()) for k, v in (data.get(section) or {}).items()}
+        house = {name: [*phrases, *shipped.get(name, ())] for s, name, phrases in fresh if s == section}
+        data[section] = {**house, **{k: v for k, v in shipped.items() if k not in house}}
+    return Lexicon(data, where=lexicon.where)
+
+
+def source_room(target: str, world: WorldFacts, notes: list[str]) -> str:
+    """A piece of furniture or a place said as where the thing is: the room it stands in."""
+    if not target or target in world.rooms:
+        return target
+    room = world.furniture.get(target) or world.places.get(target)
+    if not room:
+        return target
+    notes.append(f"the {spoken(target)} is in the {spoken(room)}: the thing is looked for there")
+    return room
