@@ -745,6 +745,25 @@ class IdroApp(App[int]):
                               "world file puts it")
         self._reset_world(self.session)
 
+    def action_load_world_file(self) -> None:
+        from idro_tui.widgets.world_file import WorldFileScreen
+
+        self.push_screen(WorldFileScreen(), self.load_world_file)
+
+    def load_world_file(self, world: str | None) -> None:
+        """Check the house (one line in the chat when it is wrong), then reset the sim into it."""
+        if not world:
+            return
+        if is_world_path(world):
+            world = str(Path(world).expanduser().resolve())
+        try:
+            check_start_options(self.context.user, world)
+        except IdroError as exc:
+            self.chat.add("note", f"not loaded: {exc}")
+            return
+        self.world = world
+        self.action_reset_world()
+
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
     def _reset_world(self, session: AppSession) -> None:
         session.reset_world(self.world)

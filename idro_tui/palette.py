@@ -22,6 +22,8 @@ class IdroCommands(Provider):
         out: list[Command] = [
             ("Replay last run", app.action_replay, "show the last run's events again in the trace"),
             ("Reset the world", app.action_reset_world, "put the house back as the world file says"),
+            ("Load a world file", app.action_load_world_file,
+             "run in another house: a world file's path (docs/houses.md) or a shipped name"),
             ("Context: user, location, time, noise", app.action_focus_context,
              "F2: change who speaks, where, when, how noisy"),
             ("Show the world", app.action_show_world, "F3: who is where, what is held, the doors"),

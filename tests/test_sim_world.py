@@ -71,37 +71,38 @@ def test_fault_on_an_unknown_object_is_refused_at_load():
         SimRobot(faults=[{"kind": "missing_object", "object": "pizza"}])
 
 
-def _in_swing(door, world, x: float, y: float, margin: float = 0.05) -> bool:
-    """(x, y) lies where the door's panel sweeps, opening either way (up to the hinge's 1.75 rad)."""
-    import math
-
-    from sim.house import door_geometry
-
-    g = door_geometry(door, world)
-    dx, dy = x - g["hx"], y - g["hy"]
-    r = math.hypot(dx, dy)
-    if r > g["length"] + margin:
-        return False
-    angle = math.atan2(dy, dx) - g["yaw"]  # 0 along the closed panel, +-: into either room
-    angle = math.remainder(angle, 2 * math.pi)
-    return abs(angle) <= 1.75 + margin / max(r, 0.1)
-
-
-@pytest.mark.parametrize("name", ["default", "closed_door", "party"])
-def test_nothing_in_a_shipped_house_stands_where_a_door_swings(name):
+def test_the_chair_where_it_trapped_the_robot_is_found_in_the_bedroom_doors_swing():
     """A door that hits furniture or an object cannot open fully: whoever closed it from the far
-    side could not open it again (the chair in front of the bedroom door trapped the robot)."""
-    world = world_mod.load(name)
-    for door in world.doors:
-        for f in world.furniture:
-            x0, y0, x1, y1 = f.rect
-            pts = [(x0, y0), (x1, y0), (x0, y1), (x1, y1), ((x0 + x1) / 2, (y0 + y1) / 2)]
-            assert not any(_in_swing(door, world, *p) for p in pts), (door.id, f.id)
-        for o in [*world.objects, *world.places]:
-            if isinstance(o, world_mod.Place):  # places: full sizes
-                half = max(o.size[:2]) / 2
-            else:  # objects: cylinder radius, box half extents
-                half = o.size[0] if o.shape != "box" else max(o.size[:2])
-            x, y = o.position[:2]
-            pts = [(x, y), (x + half, y), (x - half, y), (x, y + half), (x, y - half)]
-            assert not any(_in_swing(door, world, *p) for p in pts), (door.id, o.id)
+    side could not open it again (the chair at [3.6, 3.4] trapped the robot). Every shipped house
+    is checked for this by `idro worlds validate` (tests/test_worlds_cli.py)."""
+    from sim.worldcheck import layout
+
+    moved = world_mod.load({"base": "default", "objects": [{"id": "chair", "position": [3.6, 3.4]}]})
+    assert [p.path for p in layout(moved) if "door swings" in p.message] == [("objects", "chair", "position")]
+    assert not layout(world_mod.load("default"))
+
+
+def test_a_world_file_anywhere_loads_by_path_and_bases_on_a_path(tmp_path):
+    (tmp_path / "home.yaml").write_text("base: default\ndescription: mine\n", encoding="utf-8")
+    (tmp_path / "away.yaml").write_text("base: ./home.yaml\npeople: {father: null}\n", encoding="utf-8")
+    w = world_mod.load(str(tmp_path / "away.yaml"))
+    assert (w.name, w.description, {p.id for p in w.people}) == ("away", "mine", {"son"})
+
+
+@pytest.mark.parametrize("world, needle", [
+    ({"base": "default", "people": {"p1": 1}}, "people.p1: expected a mapping"),
+    ({"base": "default", "people": [1, 2]}, "people: expected a mapping"),
+    ({"base": "default", "robot": {"position": [float("nan"), 1.0]}}, "robot.position: nan is not a finite"),
+    ({"base": "default", "robot": {"yaw": float("inf")}}, "robot.yaw: inf is not a finite"),
+    ({"base": "default", "people": {"son": {"room": "bedroom", "position": [1e300, -1e300]}}},
+     "people.son.position: 1e+300 is out of range"),
+    ({"base": "default", "objects": [{"id": "cup", "size": [0, 0]}]}, "objects[cup].size: 0 is out of range"),
+    ({"base": "default", "objects": [{"id": "cup", "size": [-1, -1]}]}, "objects[cup].size: -1 is out"),
+    ({"base": "default", "furniture": [{"id": "bed", "height": True}]}, "furniture[bed].height: expected a number"),
+    ({"base": "default", "doors": "open"}, "doors: expected a list"),
+    ({"base": "default", "synonyms": {"telly": "tv"}}, "synonyms.telly: 'tv' is not a room"),
+])
+def test_wrong_values_are_one_idro_error_never_a_crash(world, needle):
+    with pytest.raises(IdroError) as err:
+        world_mod.load(world)
+    assert needle in str(err.value)

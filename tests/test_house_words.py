@@ -1,0 +1,105 @@
+"""The house's vocabulary: what a world file declares (rooms, furniture, places, object kinds,
+its synonyms) is read in commands said in that house, and only there."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from engine.robot import DoorFact, ObjectFact, WorldFacts
+from engine.understand.command import understand
+from engine.understand.house import house_lexicon, house_words
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context
+from sim import world as world_mod
+from tests.test_worlds_cli import docs_example
+
+
+def facts_of(world: world_mod.World) -> WorldFacts:
+    """The world model a freshly loaded house gives (what SimRobot.world_facts says before any action)."""
+    places = {**{p.kind: p.room for p in world.places}, **{p.id: p.room for p in world.places}}
+    return WorldFacts(
+        tuple(r.name for r in world.rooms),
+        tuple(ObjectFact(o.id, o.kind, o.state, o.shape, world.room_at(*o.position[:2]), o.mass, o.hot)
+              for o in world.objects),
+        tuple(DoorFact(d.id, d.rooms, d.open) for d in world.doors),
+        {p.id: p.room for p in world.people}, world.room_at(*world.robot[:2]),
+        {f.id: f.room for f in world.furniture}, places, dict(world.synonyms))
+
+
+@pytest.fixture(scope="module")
+def flat(tmp_path_factory) -> WorldFacts:
+    path = Path(tmp_path_factory.mktemp("house")) / "flat.yaml"
+    path.write_text(docs_example(), encoding="utf-8")
+    return facts_of(world_mod.load(str(path)))
+
+
+def read(text: str, world: WorldFacts, user: str = "son"):
+    return understand(text, Context(user=user), world=world)
+
+
+@pytest.mark.parametrize("text, task, obj, target, destination", [
+    ("bring me the remote", "Carrying", "remote", "", ""),
+    ("bring me the book on the nightstand", "Carrying", "book", "bedroom", ""),
+    ("bring me the remote from the coffee table", "Carrying", "remote", "living_room", ""),
+    ("find the book on the nightstand", "Searching", "book", "bedroom", ""),
+    ("put the book on the nightstand", "PuttingAway", "book", "nightstand", "nightstand"),
+    ("put the cup on the kitchen table", "PuttingAway", "cup", "kitchen_table", "kitchen_table"),
+    ("vacuum the hallway", "Vacuuming", "", "hallway", ""),
+    ("close the bathroom door", "ClosingDoor", "door", "bathroom", "door:bathroom"),
+])
+def test_every_name_the_house_declares_is_understood(flat, text, task, obj, target, destination):
+    q = read(text, flat)
+    assert (q.task_category, q.obj, q.target, q.destination) == (task, obj, target, destination)
+
+
+@pytest.mark.parametrize("text, target, destination", [
+    ("close the loo door", "bathroom", "door:bathroom"),
+    ("vacuum the loo", "bathroom", ""),
+    ("bring me the book from the bedside table", "bedroom", ""),
+    ("put the book on the telly stand", "tv_stand", "tv_stand"),
+])
+def test_the_world_files_own_synonyms_are_understood(flat, text, target, destination):
+    q = read(text, flat)
+    assert (q.target, q.destination) == (target, destination)
+
+
+def test_a_house_word_is_not_a_word_in_another_house(flat):
+    default = facts_of(world_mod.load("default"))
+    assert read("vacuum the loo", flat).target == "bathroom"
+    assert read("vacuum the loo", default).target != "bathroom"
+    assert read("put the book on the nightstand", default).destination != "nightstand"
+
+
+def test_the_house_reading_wins_over_the_shipped_one(flat):
+    """The shipped lexicon reads "coffee table" as any table; in a house with one, it is that piece."""
+    assert Lexicon.load().lookup("coffee table", ("places",)) == "table"
+    assert house_lexicon(Lexicon.load(), flat).lookup("coffee table", ("places",)) == "coffee_table"
+
+
+def test_a_misspelt_house_word_is_corrected_to_it(flat):
+    q = read("find the book on the nightstnd", flat)
+    assert q.target == "bedroom" and any("nightstand" in n for n in q.notes)
+
+
+def test_the_house_lexicon_is_built_once_per_house(flat):
+    base = Lexicon.load()
+    assert house_lexicon(base, flat) is house_lexicon(base, flat)
+    assert house_lexicon(base, None) is base
+
+
+def test_house_words_list_rooms_furniture_places_kinds_and_synonyms(flat):
+    words = {(s, n): p for s, n, p in house_words(flat)}
+    assert words["rooms", "hallway"] == ("hallway",)
+    assert words["places", "coffee_table"] == ("coffee table",)
+    assert words["objects", "remote"] == ("remote",)
+    assert words["rooms", "bathroom"] == ("bathroom", "loo")
+    assert "bedside table" in words["places", "nightstand"]
+
+
+def test_a_new_object_kind_of_the_house_is_a_word(flat, tmp_path):
+    text = docs_example().replace("kind: remote,", "kind: tv_remote,")
+    path = tmp_path / "flat2.yaml"
+    path.write_text(text, encoding="utf-8")
+    house = facts_of(world_mod.load(str(path)))
+    assert read("bring me the tv remote", house).obj == "tv_remote"
