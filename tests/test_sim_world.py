@@ -98,7 +98,8 @@ def test_a_world_file_anywhere_loads_by_path_and_bases_on_a_path(tmp_path):
      "people.son.position: 1e+300 is out of range"),
     ({"base": "default", "objects": [{"id": "cup", "size": [0, 0]}]}, "objects[cup].size: 0 is out of range"),
     ({"base": "default", "objects": [{"id": "cup", "size": [-1, -1]}]}, "objects[cup].size: -1 is out"),
-    ({"base": "default", "furniture": [{"id": "bed", "height": True}]}, "furniture[bed].height: expected a number"),
+    ({"base": "default", "furniture": [{"id": "bed", "height": True}]},
+     "furniture[bed].height: expected a number"),
     ({"base": "default", "doors": "open"}, "doors: expected a list"),
     ({"base": "default", "synonyms": {"telly": "tv"}}, "synonyms.telly: 'tv' is not a room"),
 ])

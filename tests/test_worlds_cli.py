@@ -155,7 +155,8 @@ def test_a_base_by_path_adds_and_removes(tmp_path, capsys):
     (tmp_path / "flat.yaml").write_text(docs_example(), encoding="utf-8")
     (tmp_path / "sub").mkdir()
     (tmp_path / "sub" / "away.yaml").write_text(
-        "base: ../flat.yaml\npeople: {father: null}\nobjects:\n  - {id: cup, remove: true}\n", encoding="utf-8")
+        "base: ../flat.yaml\npeople: {father: null}\nobjects:\n  - {id: cup, remove: true}\n",
+        encoding="utf-8")
     assert main(["worlds", "validate", str(tmp_path / "sub" / "away.yaml")]) == 0
     out = capsys.readouterr().out
     assert "3 objects" in out and "father" not in out
@@ -205,7 +206,8 @@ def test_a_scenarios_world_path_is_relative_to_the_scenario_file(tmp_path, monke
     assert load_scenario(path).world == str(tmp_path / "houses" / "flat.yaml")
     path.write_text("user: son\nworld: {base: ../houses/flat.yaml, people: {son: null}}\nturns: [say: hi]\n",
                     encoding="utf-8")
-    assert load_scenario(path).world == {"base": str(tmp_path / "houses" / "flat.yaml"), "people": {"son": None}}
+    assert load_scenario(path).world == {"base": str(tmp_path / "houses" / "flat.yaml"),
+                                         "people": {"son": None}}
     path.write_text("user: son\nworld: party\nturns: [say: hi]\n", encoding="utf-8")
     assert load_scenario(path).world == "party"
 
