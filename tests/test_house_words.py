@@ -103,3 +103,28 @@ def test_a_new_object_kind_of_the_house_is_a_word(flat, tmp_path):
     path.write_text(text, encoding="utf-8")
     house = facts_of(world_mod.load(str(path)))
     assert read("bring me the tv remote", house).obj == "tv_remote"
+
+
+@pytest.mark.sim
+def test_a_word_only_this_house_has_is_understood_and_done_in_the_sim(tmp_path, capsys):
+    """The docs' flat, from a scenario's `world:` path relative to it: "the counter" is no word of
+    the shipped lexicon, only of this house; the son is handed the can (the sim's percepts say)."""
+    import json
+
+    from idro_tui.cli import main
+
+    (tmp_path / "houses").mkdir()
+    (tmp_path / "houses" / "flat.yaml").write_text(docs_example(), encoding="utf-8")
+    scenario = tmp_path / "coke.yaml"
+    scenario.write_text('user: son\ncontext: {location: living_room, time: "20:00"}\n'
+                        "world: houses/flat.yaml\nturns:\n  - say: bring me the coke from the counter\n",
+                        encoding="utf-8")
+    assert Lexicon.load().lookup("counter", ("places", "rooms", "objects")) is None
+    code = main(["run", str(scenario), "--json", "--cases", str(tmp_path / "cases")])
+    events = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    understood = next(e for e in events if e["event"] == "understood")
+    assert understood["query"]["Target"] == "kitchen"
+    handed = [e["percepts"] for e in events if e["event"] == "action" and e["action"] == "HandOver"
+              and e["status"] == "completed"]
+    assert handed and handed[-1]["object"] == "coke_can" and handed[-1]["to"] == "son"
+    assert code == 0 and events[-1] == {"event": "done", "outcome": "success", "reason": ""}
