@@ -128,3 +128,10 @@ def test_a_word_only_this_house_has_is_understood_and_done_in_the_sim(tmp_path, 
               and e["status"] == "completed"]
     assert handed and handed[-1]["object"] == "coke_can" and handed[-1]["to"] == "son"
     assert code == 0 and events[-1] == {"event": "done", "outcome": "success", "reason": ""}
+
+
+def test_a_pieces_last_word_names_it_when_no_other_piece_ends_so():
+    default = facts_of(world_mod.load("default"))
+    assert read("bring me the water from the counter", default).target == "kitchen"  # kitchen_counter
+    lex = house_lexicon(Lexicon.load(), default)
+    assert lex.lookup("table", ("places",)) == "table"  # kitchen_table and coffee_table: either

@@ -4,7 +4,9 @@ declares, and the world file's `synonyms:`, are words of the lexicon for command
 The world's description reaches the engine as `WorldFacts` (the Robot seam); nothing here
 names a house's words. A house's word wins over the shipped lexicon's reading of the same
 phrase: in a house with a `coffee_table`, "the coffee table" is that piece, not any table.
-A piece of furniture or a place said as where a thing is ("the book on the nightstand",
+A piece's last word names it too when no other piece ends so ("the counter" is the
+kitchen_counter; "the table" stays any table in a house with two). A piece of furniture or a
+place said as where a thing is ("the book on the nightstand",
 "the remote from the coffee table") names the room it stands in: the Target is a room.
 """
 from __future__ import annotations
@@ -33,8 +35,12 @@ def house_words(world: WorldFacts) -> tuple[Entry, ...]:
 
     for room in world.rooms:
         add("rooms", room, spoken(room))
-    for thing in (*world.furniture, *world.places):
+    things = tuple(dict.fromkeys((*world.furniture, *world.places)))
+    heads = [spoken(t).split()[-1] for t in things]
+    for thing, head in zip(things, heads, strict=True):
         add("places", thing, spoken(thing))
+        if heads.count(head) == 1 and head != spoken(thing):  # "the counter": the one counter
+            add("places", thing, head)
     for kind in dict.fromkeys(o.kind for o in world.objects):
         add("objects", kind, spoken(kind))
     for word, name in sorted(world.synonyms.items()):
