@@ -216,7 +216,10 @@ def _resolve(world: str | Path | Mapping[str, Any], here: Path | None, depth: in
         return data
     if not isinstance(base, str) or not base.strip():
         raise IdroError(f"world key base: expected a world name or a file path, got {base!r}")
-    return _merge(_resolve(base.strip(), folder, depth + 1), data)
+    merged = _merge(_resolve(base.strip(), folder, depth + 1), data)
+    if "description" not in data:  # a description says what this file is, not its base
+        merged.pop("description", None)
+    return merged
 
 
 def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:

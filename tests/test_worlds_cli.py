@@ -219,3 +219,23 @@ def test_a_sweep_refuses_a_scenario_with_a_bad_world_before_any_run(tmp_path, ca
     code = main(["sweep", str(folder), "--out", str(tmp_path / "out.jsonl"), "--workers", "1"])
     err = capsys.readouterr().err
     assert code == 2 and "people.p1: expected a mapping" in err and "Traceback" not in err
+
+
+def test_the_app_refuses_a_bad_world_file_before_it_starts(tmp_path, capsys):
+    bad = tmp_path / "flat.yaml"
+    bad.write_text(docs_example().replace("people:\n", "people: [1, 2]\nplaces_: 1\n", 1), encoding="utf-8")
+    assert main(["--world", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"idro: {bad}:") and "Traceback" not in err[0], err
+
+
+def test_run_world_option_is_a_name_or_an_absolute_path(tmp_path, monkeypatch):
+    import argparse
+
+    from idro_tui.cmd_run import world_option
+
+    monkeypatch.chdir(tmp_path)
+    assert world_option(argparse.Namespace(run_world="party", world=None)) == "party"
+    given = argparse.Namespace(run_world=None, world="h/flat.yaml")
+    assert world_option(given) == str(tmp_path / "h" / "flat.yaml")
+    assert world_option(argparse.Namespace(run_world=None, world=None)) == ""

@@ -1,4 +1,5 @@
 # The default house with the bedroom door closed.
 base: default
+description: the default house with the bedroom door closed
 doors:
   - {id: bedroom, open: false}

@@ -1,15 +1,7 @@
 # The default IDRO house: three rooms, two hinged doors, furniture, objects and people.
-# Coordinates in metres on the floor plane (x east, y north); heights in metres; yaw in degrees.
-# A domain expert edits this file; sim/world.py validates it and sim/house.py builds MJCF.
-#
-# Keys: rooms (name -> rect [x0, y0, x1, y1], floor colour); doors (id, between two rooms, at:
-# the doorway centre on the shared wall, width, open, stuck); furniture (id, room, rect, height);
-# places (wastebasket, plant: id, kind, room, position, size [sx, sy, height]); objects (id, kind,
-# state, shape cylinder|box|sphere, size (cylinder: radius, half-height; box: half extents),
-# `on: FURNITURE` with an optional [x, y], or `position: [x, y(, z)]`, mass, hot, water level);
-# people (user id -> room, position, yaw); robot (position, yaw); blocked (obstacle rects).
-# Another world may start with `base: default` and override: entries with the same id are
-# updated, new ids added, `remove: true` removes one; a person set to null leaves the house.
+# The world format is docs/houses.md (coordinates in metres, x east, y north; yaw in degrees);
+# sim/worldspec.py checks the values, `idro worlds validate` the layout, sim/house.py builds MJCF.
+description: the paper's house, a can of coke in the kitchen, the father and the son in the bedroom
 rooms:
   living_room: {rect: [0.0, 0.0, 5.0, 4.5], floor: [0.80, 0.72, 0.55]}
   kitchen:     {rect: [5.0, 0.0, 9.0, 4.5], floor: [0.62, 0.78, 0.86]}
