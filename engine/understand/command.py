@@ -124,7 +124,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
     if world is not None and task.target == "source":  # "the book on the nightstand": the bedroom
-        target = source_room(target, world, notes)
+        target = source_room(target, obj, world, notes)
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(

@@ -71,8 +71,7 @@ def house_lexicon(lexicon: Lexicon, world: WorldFacts | None) -> Lexicon:
 def _with_house(lexicon: Lexicon, entries: tuple[Entry, ...]) -> Lexicon:
     """Built once per lexicon and house: a house's entries first in their sections, so that a
     phrase both know is read as the house's name."""
-    fresh = [(s, n, p) for s, n, p in entries
-             if any(lexicon.lookup(phrase, (s,)) != n for phrase in p)]
+    fresh = [(s, n, new) for s, n, p in entries if (new := tuple(x for x in p if not _known(lexicon, x, n)))]
     if not fresh:
         return lexicon
     data = dict(lexicon.data)
@@ -83,9 +82,16 @@ def _with_house(lexicon: Lexicon, entries: tuple[Entry, ...]) -> Lexicon:
     return Lexicon(data, where=lexicon.where)
 
 
-def source_room(target: str, world: WorldFacts, notes: list[str]) -> str:
-    """A piece of furniture or a place said as where the thing is: the room it stands in."""
-    if not target or target in world.rooms:
+def _known(lexicon: Lexicon, phrase: str, name: str) -> bool:
+    """The lexicon reads `phrase` as `name` already, in some section ("plant": an object the
+    shipped tasks act on; the house adds nothing)."""
+    return any(canon == name for _, canon in lexicon.phrases.get(tuple(normalise(phrase).split()), ()))
+
+
+def source_room(target: str, obj: str, world: WorldFacts, notes: list[str]) -> str:
+    """A piece of furniture or a place said as where the thing `obj` is: the room it stands in
+    (not the place acted on itself: "water the plant")."""
+    if not target or target in world.rooms or target == obj:
         return target
     room = world.furniture.get(target) or world.places.get(target)
     if not room:
