@@ -215,7 +215,8 @@ def _resolve(world: str | Path | Mapping[str, Any], here: Path | None, depth: in
     if base is None:
         return data
     if not isinstance(base, str) or not base.strip():
-        raise IdroError(f"world key base: expected a world name or a file path, got {base!r}")
+        raise IdroError(f"world key base: expected a world name or a file path, got {base!r}",
+                        where=None if isinstance(world, Mapping) else str(world_file(world, here)))
     merged = _merge(_resolve(base.strip(), folder, depth + 1), data)
     if "description" not in data:  # a description says what this file is, not its base
         merged.pop("description", None)

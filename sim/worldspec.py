@@ -45,7 +45,8 @@ class Problem:
     def key(self) -> str:
         out = ""
         for i, part in enumerate(self.path):
-            if i == 1 and self.path[0] in ENTRY_KEYS and self.path[0] not in ("rooms", "people", "robot"):
+            if isinstance(part, int) or (i == 1 and self.path[0] in ENTRY_KEYS
+                                         and self.path[0] not in ("rooms", "people", "robot")):
                 out += f"[{part}]"
             else:
                 out += f".{part}" if out else str(part)
