@@ -239,3 +239,32 @@ def test_run_world_option_is_a_name_or_an_absolute_path(tmp_path, monkeypatch):
     given = argparse.Namespace(run_world=None, world="h/flat.yaml")
     assert world_option(given) == str(tmp_path / "h" / "flat.yaml")
     assert world_option(argparse.Namespace(run_world=None, world=None)) == ""
+
+
+@pytest.mark.sim
+async def test_the_palettes_load_a_world_file_runs_the_app_in_that_house(case_dir, tmp_path) -> None:
+    """The dialog takes a path; a wrong house is one line in the chat, a valid one resets the sim into it."""
+    import os
+
+    os.environ["IDRO_IMAGE"] = "halfcell"  # pinned: terminal probing under pytest picks text
+    from idro_tui.app import IdroApp
+    from idro_tui.widgets.world_file import WorldFileScreen
+    from tests.appsteps import started, until
+
+    (tmp_path / "flat.yaml").write_text(docs_example(), encoding="utf-8")
+    (tmp_path / "bad.yaml").write_text(docs_example().replace("yaw: 180}", "yaw: .nan}"), encoding="utf-8")
+    app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
+    async with app.run_test(size=(160, 48)) as pilot:
+        await started(pilot)
+        for path in (tmp_path / "bad.yaml", tmp_path / "flat.yaml"):
+            app.action_load_world_file()
+            await until(pilot, lambda: isinstance(app.screen, WorldFileScreen)
+                        and bool(app.screen.query("#world-path")))
+            box = app.screen.query_one("#world-path")
+            box.value = str(path)
+            await box.action_submit()
+            await pilot.pause()
+        assert any("not loaded" in t and "people.son.yaw" in t for t in app.chat.texts("note"))
+        await until(pilot, lambda: "hallway" in app.session.robot.world_facts().rooms)
+        await app.workers.wait_for_complete()
+        assert app.world == str(tmp_path / "flat.yaml")
