@@ -91,7 +91,7 @@ def test_the_house_lexicon_is_built_once_per_house(flat):
 def test_house_words_list_rooms_furniture_places_kinds_and_synonyms(flat):
     words = {(s, n): p for s, n, p in house_words(flat)}
     assert words["rooms", "hallway"] == ("hallway",)
-    assert words["places", "coffee_table"] == ("coffee table",)
+    assert words["places", "coffee_table"] == ("coffee table",)  # "table": another piece ends so
     assert words["objects", "remote"] == ("remote",)
     assert words["rooms", "bathroom"] == ("bathroom", "loo")
     assert "bedside table" in words["places", "nightstand"]
@@ -135,3 +135,6 @@ def test_a_pieces_last_word_names_it_when_no_other_piece_ends_so():
     assert read("bring me the water from the counter", default).target == "kitchen"  # kitchen_counter
     lex = house_lexicon(Lexicon.load(), default)
     assert lex.lookup("table", ("places",)) == "table"  # kitchen_table and coffee_table: either
+    flat_place = facts_of(world_mod.load({"base": "default", "places": [
+        {"id": "bin_kitchen", "kind": "wastebasket", "room": "kitchen", "position": [7.5, 0.4]}]}))
+    assert house_lexicon(Lexicon.load(), flat_place).lookup("kitchen", ("places",)) is None  # a room word

@@ -17,6 +17,7 @@ from engine.robot import WorldFacts
 from engine.understand.lexicon import Lexicon, normalise
 
 Entry = tuple[str, str, tuple[str, ...]]  # lexicon section, canonical name, phrases said for it
+HEAD = "\u2190"  # marks a piece's last word, a phrase only where the lexicon has no other reading
 
 
 def spoken(name: str) -> str:
@@ -40,7 +41,7 @@ def house_words(world: WorldFacts) -> tuple[Entry, ...]:
     for thing, head in zip(things, heads, strict=True):
         add("places", thing, spoken(thing))
         if heads.count(head) == 1 and head != spoken(thing):  # "the counter": the one counter
-            add("places", thing, head)
+            add("places", thing, HEAD + head)
     for kind in dict.fromkeys(o.kind for o in world.objects):
         add("objects", kind, spoken(kind))
     for word, name in sorted(world.synonyms.items()):
@@ -71,7 +72,7 @@ def house_lexicon(lexicon: Lexicon, world: WorldFacts | None) -> Lexicon:
 def _with_house(lexicon: Lexicon, entries: tuple[Entry, ...]) -> Lexicon:
     """Built once per lexicon and house: a house's entries first in their sections, so that a
     phrase both know is read as the house's name."""
-    fresh = [(s, n, new) for s, n, p in entries if (new := tuple(x for x in p if not _known(lexicon, x, n)))]
+    fresh = [(s, n, new) for s, n, p in entries if (new := tuple(_new_phrases(lexicon, p, n)))]
     if not fresh:
         return lexicon
     data = dict(lexicon.data)
@@ -80,6 +81,20 @@ def _with_house(lexicon: Lexicon, entries: tuple[Entry, ...]) -> Lexicon:
         house = {name: [*phrases, *shipped.get(name, ())] for s, name, phrases in fresh if s == section}
         data[section] = {**house, **{k: v for k, v in shipped.items() if k not in house}}
     return Lexicon(data, where=lexicon.where)
+
+
+def _new_phrases(lexicon: Lexicon, phrases: tuple[str, ...], name: str) -> list[str]:
+    """The phrases that tell the lexicon something new: not already read as `name`; a last word
+    only when the lexicon knows it for nothing at all ("counter", not "table" nor "kitchen")."""
+    out = []
+    for phrase in phrases:
+        if phrase.startswith(HEAD):
+            head = phrase.removeprefix(HEAD)
+            if tuple(head.split()) not in lexicon.phrases:
+                out.append(head)
+        elif not _known(lexicon, phrase, name):
+            out.append(phrase)
+    return out
 
 
 def _known(lexicon: Lexicon, phrase: str, name: str) -> bool:
