@@ -123,8 +123,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
     target, destination = _places(mentions, task)
-    if world is not None and task.target == "source":  # "the book on the nightstand": the bedroom
-        target = source_room(target, obj, world, notes)
+    if world is not None and task.target == "source" and not task.destination_template:
+        target = source_room(target, obj, world, notes)  # "the book on the nightstand": the bedroom
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(
