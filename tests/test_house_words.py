@@ -138,3 +138,10 @@ def test_a_pieces_last_word_names_it_when_no_other_piece_ends_so():
     flat_place = facts_of(world_mod.load({"base": "default", "places": [
         {"id": "bin_kitchen", "kind": "wastebasket", "room": "kitchen", "position": [7.5, 0.4]}]}))
     assert house_lexicon(Lexicon.load(), flat_place).lookup("kitchen", ("places",)) is None  # a room word
+
+
+def test_a_door_tasks_furniture_is_not_read_as_its_rooms_door():
+    """"Open the fridge" must not open the kitchen's door: a wrong action is worse than a refusal."""
+    default = facts_of(world_mod.load("default"))
+    q = read("open the fridge", default)
+    assert q.target != "kitchen" and q.destination != "door:kitchen"
