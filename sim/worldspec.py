@@ -17,6 +17,8 @@ from engine.yamlfile import bounded
 from sim.world import SHAPES, Door, Furniture, Obj, Person, Place, Room, World, fix_on, household_ids
 
 COORD = 200.0  # metres from the origin: a house, not a city
+MAX_SPAN = 40.0  # metres a house may measure each way (the robot's maps of it stay small)
+MAX_ENTRIES = 1000  # entries per list or mapping: a house has far fewer
 SIZES = {"cylinder": ("radius", "half-height"), "box": ("half x", "half y", "half z"),
          "sphere": ("radius",)}
 TOP_KEYS = ("base", "description", "rooms", "doors", "furniture", "places", "objects", "people",
@@ -198,6 +200,9 @@ class _Checker:  # noqa: PLR0904 - one method per kind of value
         value = raw.get(key)
         if value is None:
             return ()
+        if isinstance(value, list) and len(value) > MAX_ENTRIES:
+            self.bad((key,), f"{len(value)} entries; a house has at most {MAX_ENTRIES}: describe fewer")
+            return ()
         if not isinstance(value, list):
             self.bad((key,), f"expected a list of entries, each with an `id`, not {show(value)}; "
                              f"write `{key}:` then lines starting `- {{id: ...}}`")
@@ -218,6 +223,9 @@ class _Checker:  # noqa: PLR0904 - one method per kind of value
             return {}
         if not isinstance(value, Mapping):
             self.bad((key,), f"expected a mapping of {example}, not {show(value)}")
+            return {}
+        if len(value) > MAX_ENTRIES:
+            self.bad((key,), f"{len(value)} entries; a house has at most {MAX_ENTRIES}: describe fewer")
             return {}
         return value
 
@@ -240,6 +248,12 @@ class _Checker:  # noqa: PLR0904 - one method per kind of value
                 out.append(Room(name, rect, self.color(entry, "floor", path, (0.8, 0.8, 0.8))))
             except _Bad:
                 continue
+        if out:
+            span = (max(r.rect[2] for r in out) - min(r.rect[0] for r in out),
+                    max(r.rect[3] for r in out) - min(r.rect[1] for r in out))
+            if max(span) > MAX_SPAN:
+                self.bad(("rooms",), f"the rooms span {span[0]:g} m by {span[1]:g} m; a house is at most "
+                                     f"{MAX_SPAN:g} m each way: check for a misplaced room or a typo")
         return tuple(out)
 
     def room_of(self, entry: Mapping[str, Any], path: Path_, names: set[str]) -> str:
@@ -357,6 +371,9 @@ class _Checker:  # noqa: PLR0904 - one method per kind of value
             return ()
         if not isinstance(value, list):
             self.bad(("blocked",), f"expected a list of rects [x0, y0, x1, y1], not {show(value)}")
+            return ()
+        if len(value) > MAX_ENTRIES:
+            self.bad(("blocked",), f"{len(value)} entries; a house has at most {MAX_ENTRIES}: describe fewer")
             return ()
         out = []
         for n, rect in enumerate(value):

@@ -86,7 +86,8 @@ def test_a_world_file_anywhere_loads_by_path_and_bases_on_a_path(tmp_path):
     (tmp_path / "home.yaml").write_text("base: default\ndescription: mine\n", encoding="utf-8")
     (tmp_path / "away.yaml").write_text("base: ./home.yaml\npeople: {father: null}\n", encoding="utf-8")
     w = world_mod.load(str(tmp_path / "away.yaml"))
-    assert (w.name, w.description, {p.id for p in w.people}) == ("away", "mine", {"son"})
+    assert (w.name, w.description, {p.id for p in w.people}) == ("away", "", {"son"})
+    assert world_mod.load(str(tmp_path / "home.yaml")).description == "mine"  # a file's own, not inherited
 
 
 @pytest.mark.parametrize("world, needle", [
@@ -107,3 +108,13 @@ def test_wrong_values_are_one_idro_error_never_a_crash(world, needle):
     with pytest.raises(IdroError) as err:
         world_mod.load(world)
     assert needle in str(err.value)
+
+
+def test_a_house_too_big_or_too_long_is_refused_at_once():
+    """A typo that puts one room 100 m away, or a list of thousands, is refused, not mapped."""
+    far = {"base": "default", "rooms": {"attic": {"rect": [100.0, 0.0, 103.0, 3.0]}}}
+    with pytest.raises(IdroError, match="rooms: the rooms span 103 m by 8 m"):
+        world_mod.load(far)
+    many = {"base": "default", "blocked": [[1.0, 1.0, 1.1, 1.1]] * 1001}
+    with pytest.raises(IdroError, match="blocked: 1001 entries"):
+        world_mod.load(many)
