@@ -316,8 +316,9 @@ class _Checker:  # noqa: PLR0904 - one method per kind of value
             x0, y0, x1, y1 = top.rect
             xy = self.nums(o.get("position", [(x0 + x1) / 2, (y0 + y1) / 2]), (*path, "position"),
                            None, "[x, y] on the furniture's top")
-            if len(xy) not in (2, 3):
-                raise self.bad((*path, "position"), "expected [x, y] on the furniture's top")
+            if len(xy) != 2:
+                raise self.bad((*path, "position"), f"expected [x, y] on the {on}'s top (it stands on "
+                                                    "the top: give no height)")
             pos = (xy[0], xy[1], top.height + half + 0.002)
         else:
             p = self.nums(self.need(o, "position", path, "[x, y]"), (*path, "position"), None,
