@@ -204,9 +204,8 @@ class SimRobot:
                           for d in sim.world.doors)
             people = {p.id: sim.person_room(p.id) for p in sim.world.people}
             w = sim.world
-            places = {**{p.kind: p.room for p in reversed(w.places)}, **{p.id: p.room for p in w.places}}
             return WorldFacts(tuple(r.name for r in w.rooms), objects, doors, people, sim.robot_room(),
-                              {f.id: f.room for f in w.furniture}, places, dict(w.synonyms))
+                              {f.id: f.room for f in w.furniture}, w.place_rooms(), dict(w.synonyms))
         return self._call(facts)
 
     def place_person(self, person: str, room: str) -> bool:

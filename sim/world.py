@@ -124,6 +124,10 @@ class World:
         placed = {p.id for p in self.people}
         return tuple(pid for pid in self.household if pid not in placed)
 
+    def place_rooms(self) -> dict[str, str]:
+        """Each place, by id and by kind (the first of a kind), -> its room: the names said."""
+        return {**{p.kind: p.room for p in reversed(self.places)}, **{p.id: p.room for p in self.places}}
+
     def room_at(self, x: float, y: float) -> str:
         for room in self.rooms:
             if room.contains(x, y):

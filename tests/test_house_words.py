@@ -17,14 +17,13 @@ from tests.test_worlds_cli import docs_example
 
 def facts_of(world: world_mod.World) -> WorldFacts:
     """The world model a freshly loaded house gives (what SimRobot.world_facts says before any action)."""
-    places = {**{p.kind: p.room for p in world.places}, **{p.id: p.room for p in world.places}}
     return WorldFacts(
         tuple(r.name for r in world.rooms),
         tuple(ObjectFact(o.id, o.kind, o.state, o.shape, world.room_at(*o.position[:2]), o.mass, o.hot)
               for o in world.objects),
         tuple(DoorFact(d.id, d.rooms, d.open) for d in world.doors),
         {p.id: p.room for p in world.people}, world.room_at(*world.robot[:2]),
-        {f.id: f.room for f in world.furniture}, places, dict(world.synonyms))
+        {f.id: f.room for f in world.furniture}, world.place_rooms(), dict(world.synonyms))
 
 
 @pytest.fixture(scope="module")
