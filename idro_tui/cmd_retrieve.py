@@ -11,17 +11,16 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
-
-import yaml
 
 from engine import cycle
 from engine.clock import now_hhmm, parse_time
 from engine.errors import IdroError
 from engine.retrieve.features import FeatureModel, Match
 from engine.retrieve.similarity import Retriever
-from engine.robot import DoorFact, ObjectFact, WorldFacts
+from engine.robot import WorldFacts
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from idro_tui.cmd_cases import skipped_note
@@ -87,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
 def world_beliefs(name: str, context: Context) -> WorldFacts:
     """What a run's robot believes at the start, from the world file alone (no physics):
     the speaker placed where the context says, as a run places them."""
-    from sim.world import load
+    from sim.world import facts, load
 
     try:
         w = load(name)
@@ -95,26 +94,21 @@ def world_beliefs(name: str, context: Context) -> WorldFacts:
         raise
     except Exception as exc:  # noqa: BLE001 - any unreadable world file is bad input
         raise IdroError(f"cannot read the world {name!r} ({exc}); use --world default") from exc
-    objects = tuple(ObjectFact(o.id, o.kind, o.state, o.shape, w.room_at(o.position[0], o.position[1]),
-                               o.mass, o.hot) for o in w.objects)
-    doors = tuple(DoorFact(d.id, d.rooms, d.open) for d in w.doors)
-    people = {p.id: p.room for p in w.people}
-    rooms = tuple(r.name for r in w.rooms)
-    if context.location in rooms:
+    beliefs = facts(w)
+    people = dict(beliefs.people)
+    if context.location in beliefs.rooms:
         people[context.user] = context.location
-    return WorldFacts(rooms, objects, doors, people, w.room_at(w.robot[0], w.robot[1]))
+    return replace(beliefs, people=people)
 
 
 def _user_room(user: str, world: str) -> str:
-    """The user's room in sim/worlds/WORLD.yaml (read as data), else DEFAULT_LOCATION."""
-    import engine
+    """The user's room in the world (a shipped name or a file), else DEFAULT_LOCATION."""
+    from sim.world import load
 
-    path = Path(engine.__file__).resolve().parent.parent / "sim" / "worlds" / f"{world}.yaml"
     try:
-        people = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("people") or {}
-        return str(people[user]["room"])
-    except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError):
-        return DEFAULT_LOCATION
+        return next((p.room for p in load(world).people if p.id == user), DEFAULT_LOCATION)
+    except IdroError:
+        return DEFAULT_LOCATION  # world_beliefs says what is wrong with it
 
 
 def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:

@@ -11,13 +11,16 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
 from engine.errors import IdroError
 from engine.paths import is_world_path, rules_dir
 from engine.yamlfile import load_yaml, parsed_once, plain_copy, read_yaml_file
+
+if TYPE_CHECKING:
+    from engine.robot import WorldFacts
 
 WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
 MAX_WORLD_BYTES = 1 << 20  # a house is a few kilobytes; anything bigger is a mistake
@@ -133,6 +136,20 @@ class World:
             if room.contains(x, y):
                 return room.name
         return "outside"
+
+
+def facts(world: World) -> WorldFacts:
+    """What the robot believes of a house before any action, from its file alone (no physics);
+    SimRobot.world_facts says the same of the live sim."""
+    from engine.robot import DoorFact, ObjectFact, WorldFacts
+
+    return WorldFacts(
+        tuple(r.name for r in world.rooms),
+        tuple(ObjectFact(o.id, o.kind, o.state, o.shape, world.room_at(*o.position[:2]), o.mass, o.hot)
+              for o in world.objects),
+        tuple(DoorFact(d.id, d.rooms, d.open) for d in world.doors),
+        {p.id: p.room for p in world.people}, world.room_at(*world.robot[:2]),
+        {f.id: f.room for f in world.furniture}, world.place_rooms(), dict(world.synonyms))
 
 
 def load(world: str | Path | Mapping[str, Any]) -> World:

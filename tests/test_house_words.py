@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.robot import DoorFact, ObjectFact, WorldFacts
+from engine.robot import WorldFacts
 from engine.understand.command import understand
 from engine.understand.house import house_lexicon, house_words
 from engine.understand.lexicon import Lexicon
@@ -16,14 +16,7 @@ from tests.test_worlds_cli import docs_example
 
 
 def facts_of(world: world_mod.World) -> WorldFacts:
-    """The world model a freshly loaded house gives (what SimRobot.world_facts says before any action)."""
-    return WorldFacts(
-        tuple(r.name for r in world.rooms),
-        tuple(ObjectFact(o.id, o.kind, o.state, o.shape, world.room_at(*o.position[:2]), o.mass, o.hot)
-              for o in world.objects),
-        tuple(DoorFact(d.id, d.rooms, d.open) for d in world.doors),
-        {p.id: p.room for p in world.people}, world.room_at(*world.robot[:2]),
-        {f.id: f.room for f in world.furniture}, world.place_rooms(), dict(world.synonyms))
+    return world_mod.facts(world)
 
 
 @pytest.fixture(scope="module")

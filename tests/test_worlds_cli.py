@@ -268,3 +268,12 @@ async def test_the_palettes_load_a_world_file_runs_the_app_in_that_house(case_di
         await until(pilot, lambda: "hallway" in app.session.robot.world_facts().rooms)
         await app.workers.wait_for_complete()
         assert app.world == str(tmp_path / "flat.yaml")
+
+
+def test_retrieve_reads_a_world_files_words_and_places_the_user_there(flat, capsys, tmp_path):
+    import json
+
+    code = main(["--world", str(flat), "retrieve", "bring me the book from the bedside table",
+                 "--user", "son", "--json", "--cases", str(tmp_path / "cases")])
+    query = json.loads(capsys.readouterr().out)["query"]
+    assert code == 0 and query["Target"] == "bedroom" and query["Location"] == "living_room", query
