@@ -28,6 +28,7 @@ from textual.worker import Worker, WorkerState
 from engine import events
 from engine.decisions import Ask
 from engine.errors import IdroError
+from engine.paths import is_world_path
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
 from engine.understand.answers import interpret
@@ -746,6 +747,25 @@ class IdroApp(App[int]):
                               "world file puts it")
         self._reset_world(self.session)
 
+    def action_load_world_file(self) -> None:
+        from idro_tui.widgets.world_file import WorldFileScreen
+
+        self.push_screen(WorldFileScreen(), self.load_world_file)
+
+    def load_world_file(self, world: str | None) -> None:
+        """Check the house (one line in the chat when it is wrong), then reset the sim into it."""
+        if not world:
+            return
+        if is_world_path(world):
+            world = str(Path(world).expanduser().resolve())
+        try:
+            check_start_options(self.context.user, world)
+        except IdroError as exc:
+            self.chat.add("note", f"not loaded: {exc}")
+            return
+        self.world = world
+        self.action_reset_world()
+
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
     def _reset_world(self, session: AppSession) -> None:
         session.reset_world(self.world)
@@ -801,14 +821,16 @@ def check_start_options(user: str, world: str) -> None:
 
     UserStore().get(user)
     if world != "default":  # the default is shipped; another is read (this imports MuJoCo)
-        from sim.world import load
+        from sim.worldcheck import load_checked
 
-        load(world)
+        load_checked(world)
 
 
 def run_app(args: argparse.Namespace) -> int:
     """Run the app; called by idro_tui.cli with args.cases, args.user and args.world."""
     user, world = args.user or "father", args.world or "default"
+    if is_world_path(world):  # a world file: the app's reset reads it again, from anywhere
+        world = str(Path(world).expanduser().resolve())
     check_start_options(user, world)
     app = IdroApp(cases_dir=Path(args.cases) if args.cases else None, user=user, world=world)
     app.run()

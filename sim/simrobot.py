@@ -213,8 +213,9 @@ class SimRobot:
             doors = tuple(DoorFact(d.id, d.rooms, abs(sim.q(f"door_{d.id}")) > 0.5)
                           for d in sim.world.doors)
             people = {p.id: sim.person_room(p.id) for p in sim.world.people}
-            return WorldFacts(tuple(r.name for r in sim.world.rooms), objects, doors, people,
-                              sim.robot_room())
+            w = sim.world
+            return WorldFacts(tuple(r.name for r in w.rooms), objects, doors, people, sim.robot_room(),
+                              {f.id: f.room for f in w.furniture}, w.place_rooms(), dict(w.synonyms))
         return self._call(facts)
 
     def place_person(self, person: str, room: str) -> bool:
