@@ -1,4 +1,5 @@
-"""`idro`: the app with no arguments; `run`, `retrieve`, `cases`, `users`, `sweep`, `export` and `worlds` sub-commands.
+"""`idro`: the app with no arguments; `run`, `retrieve`, `cases`, `users`, `sweep`, `export`,
+`worlds` sub-commands.
 
 Each sub-command lives in its own module exposing `add_parser(subparsers)`, which sets
 `func` (args -> exit code). Errors a user caused (IdroError) print one line, exit 2.
