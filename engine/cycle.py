@@ -22,6 +22,7 @@ from engine.casebase.store import StoredMeanwhile
 from engine.clock import now_iso
 from engine.decisions import Adaptation, Decision, Refuse
 from engine.errors import IdroError, StorageError
+from engine.execute.manager import RunResult, TaskManager
 from engine.retain import ids
 from engine.retain.novelty import (
     Novelty,
@@ -32,11 +33,12 @@ from engine.retain.novelty import (
     retain,
 )
 from engine.retain.teach import TEACH_THRESHOLD
-from engine.retrieve.features import Match
+from engine.retrieve.features import FeatureModel, Match
 from engine.reuse.plan import Plan
 from engine.reuse.roles import SPEAKER, Binding, bind
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
+from engine.seams import CaseStore, Models, Retrieval
 from engine.understand.command import UnclearTask, understand
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
@@ -63,7 +65,7 @@ class Proposal:
         return self.matches[0] if self.matches else None
 
 
-def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Any,
+def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, lexicon: Lexicon,
          previous: str = "", referents: Mapping[str, str] | None = None,
          household: Household | None = None) -> Query:
     """Understand the command, then fill the Target from the world model (Fig. 4: Kitchen).
@@ -97,7 +99,7 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
 
 
 def propose(text: str, context: Context, world: WorldFacts, sightings: Sightings, *,
-            lexicon: Any, retriever: Any, k: int = 3, previous: str = "",
+            lexicon: Lexicon, retriever: Retrieval, k: int = 3, previous: str = "",
             referents: Mapping[str, str] | None = None, household: Household | None = None) -> Proposal:
     try:
         query = read(text, context, world, sightings, lexicon, previous, referents, household)
@@ -130,7 +132,7 @@ class Reuse:
     bindings: tuple[Binding, ...]
 
 
-def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Mapping[str, Case],
+def reuse(case: Case, query: Query, world: WorldFacts, *, models: Models, cases: Mapping[str, Case],
           household: Iterable[str], sightings: Sightings | None = None, bind_roles: bool = True) -> Reuse:
     bound, bindings = bind(case, query, world, household) if bind_roles else (case, [])
     start: list[Decision] = [
@@ -145,13 +147,13 @@ def reuse(case: Case, query: Query, world: WorldFacts, *, models: Any, cases: Ma
     return Reuse(bound, plan, tuple(start), tuple(bindings))
 
 
-def execute(manager: Any, reused: Reuse, query: Query) -> Any:
+def execute(manager: TaskManager, reused: Reuse, query: Query) -> RunResult:
     """The Robot Task Manager runs the plan (returns its RunResult)."""
     return manager.run(reused.plan, query, list(reused.start))
 
 
 def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
-         casebase: Any, retriever: Any, feature_model: Any, household: Iterable[str],
+         casebase: CaseStore, retriever: Retrieval, feature_model: FeatureModel, household: Iterable[str],
          verbs: Mapping[str, str], asked: int = 0, repairs: int = 0) -> tuple[Case, Novelty, Any]:
     """Retain: the plan as performed, when no case of its task holds the same roles and steps,
     is stored under an id its roles give it (engine/retain/ids.py); the same plan updates the

@@ -19,6 +19,7 @@ from engine.reuse.plan import Plan, PlanAction, PlanSubtask
 from engine.robot import ActionRequest, Outcome, Robot, WorldFacts
 from engine.rtdl.model import AtomicAction
 from engine.rtdl.taxonomy import Taxonomy
+from engine.seams import Models
 from engine.understand.query import Query
 
 # Verifications that make an outcome's percepts something the robot sensed, which the
@@ -56,7 +57,7 @@ class TaskManager:
     def __init__(
         self,
         robot: Robot,
-        models: Any,  # engine.reuse.models.CognitiveModels
+        models: Models,  # engine.reuse.models.CognitiveModels (or Replay)
         taxonomy: Taxonomy,
         interaction: Interaction,
         emit: Callable[[ev.Event], None],
@@ -118,7 +119,7 @@ class TaskManager:
                 raise Stop("failed", d.reason)
         return answers
 
-    def _exhausted(self, plan: Plan, query: Query, result: RunResult, st: Any, ai: int,
+    def _exhausted(self, plan: Plan, query: Query, result: RunResult, st: PlanSubtask, ai: int,
                    outcome: Outcome, granted: set[tuple[int, int]], si: int,
                    entered: int | None, attempt: int) -> tuple[int, int, int | None]:
         """Where the run goes on when an action's recovery route is spent: a repair's resume
@@ -157,7 +158,7 @@ class TaskManager:
         raise Stop("failed", f"{act.name} failed: {outcome.reason}"
                    + (" (recovery routes exhausted)" if route else ""))
 
-    def _courtesy_failed(self, st: Any, reason: str) -> None:
+    def _courtesy_failed(self, st: PlanSubtask, reason: str) -> None:
         door = st.target.removeprefix("door:").replace("_", " ")
         self.emit(ev.SubtaskEvent(st.id, st.name, "failed", st.target, st.obj, 0))
         self.emit(ev.Reply(f"I could not close the {door} door behind me ({reason}), so I left it "

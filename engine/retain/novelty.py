@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from engine.retain.ids import grasp_of
+from engine.retrieve.features import FeatureModel
 from engine.reuse.roles import SPEAKER, case_roles, rebind_value, token_map
 from engine.rtdl.model import (
     AdaptationRecord,
@@ -19,6 +20,7 @@ from engine.rtdl.model import (
     SubTask,
     Use,
 )
+from engine.seams import CaseStore, Retrieval
 from engine.understand.query import Query
 
 # The nearest cases of the task looked at when no case was reused (the first not the case itself).
@@ -124,7 +126,7 @@ def _untyped(action: str) -> str:
     return "Grasp" if action.startswith("Grasp") else action
 
 
-def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_model: Any,
+def novelty(performed: Case, retriever: Retrieval, cases: Mapping[str, Case], feature_model: FeatureModel,
             household: Iterable[str] = (), *, reused: str | None = None) -> Novelty:
     """Novel unless a stored case of the task -- any, whatever case was retrieved -- holds the
     same roles (object, state, grasp, person, place, destination) and steps: a difference the
@@ -161,7 +163,7 @@ def novelty(performed: Case, retriever: Any, cases: Mapping[str, Case], feature_
                                       f"{where}; no case of {performed.task_category} holds this plan")
 
 
-def _first(same: Sequence[Case], reused: str | None, retriever: Any, values: Mapping[str, str]) -> Case:
+def _first(same: Sequence[Case], reused: str | None, retriever: Retrieval, values: Mapping[str, str]) -> Case:
     """Of the cases holding the plan: the one reused, else the nearest (ties by id)."""
     for c in same:
         if c.id == reused:
@@ -169,7 +171,7 @@ def _first(same: Sequence[Case], reused: str | None, retriever: Any, values: Map
     return min(same, key=lambda c: (_distance(retriever, c.id, values), c.id))
 
 
-def _distance(retriever: Any, case_id: str, values: Mapping[str, str]) -> float:
+def _distance(retriever: Retrieval, case_id: str, values: Mapping[str, str]) -> float:
     try:
         return float(retriever.explain(case_id, values).distance)
     except KeyError:  # a retriever that does not index it (yet)
@@ -215,7 +217,7 @@ def _what_is_new(mine: Case, other: Case, household: Iterable[str]) -> str:
     return "another structure: " + _first_difference(shape(mine), shape(other))
 
 
-def retain(casebase: Any, retriever: Any, performed: Case, novelty: Novelty) -> Path | None:
+def retain(casebase: CaseStore, retriever: Retrieval, performed: Case, novelty: Novelty) -> Path | None:
     """Store a novel case; retrieval sees it at once.
 
     A retriever subscribed to the case base (`Retriever.attach`) is told by `casebase.add`;

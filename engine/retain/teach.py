@@ -6,7 +6,7 @@ threshold below which the robot asks to be taught are data: rules/teach.yaml.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -15,12 +15,16 @@ from typing import Any
 import yaml
 from rapidfuzz import fuzz, process
 
+from engine import events as ev
 from engine.errors import IdroError
 from engine.paths import rules_dir
 from engine.retain.ids import taught_id, unique_id
 from engine.retain.novelty import query_context
 from engine.rtdl.model import AtomicAction, Case, Provenance, Recovery, SubTask
-from engine.understand.query import Query
+from engine.rtdl.taxonomy import Taxonomy
+from engine.seams import CaseStore, TeachingSession
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context, Query
 from engine.yamlfile import safe_load_file
 
 MAX_STEP_CHARS = 200  # a step is a short phrase; longer text is cut before matching
@@ -74,7 +78,7 @@ class TeachRules:
     categories: Mapping[str, str]
 
     @classmethod
-    def load(cls, path: Path | None = None, taxonomy: Any = None) -> TeachRules:
+    def load(cls, path: Path | None = None, taxonomy: Taxonomy | None = None) -> TeachRules:
         path = path or rules_dir() / "teach.yaml"
         try:
             data = safe_load_file(path, kind="teach")  # parsed once per content, a copy each call
@@ -98,7 +102,7 @@ def _words(values: Any, what: str) -> tuple[str, ...]:
     return tuple(out)
 
 
-def _parse_rules(data: Mapping[str, Any], taxonomy: Any) -> TeachRules:
+def _parse_rules(data: Mapping[str, Any], taxonomy: Taxonomy | None) -> TeachRules:
     known_actions = set(taxonomy.actions) if taxonomy is not None else None
     subtasks: dict[str, SubtaskRule] = {}
     for name, spec in data["subtasks"].items():
@@ -184,7 +188,7 @@ class StepMapper:
     room as its STARGET, as the shipped cases have it; without it the object's kind is used.
     """
 
-    def __init__(self, taxonomy: Any = None, lexicon: Any = None, *,
+    def __init__(self, taxonomy: Taxonomy | None = None, lexicon: Lexicon | None = None, *,
                  locations: Mapping[str, str] | None = None, rules: TeachRules | None = None) -> None:
         self.rules = rules or TeachRules.load(taxonomy=taxonomy)
         self.locations = dict(locations or {})
@@ -330,7 +334,7 @@ class StepMapper:
         return tuple(out)
 
 
-def _lexicon_nouns(lexicon: Any) -> dict[str, str]:
+def _lexicon_nouns(lexicon: Lexicon) -> dict[str, str]:
     """phrase -> canonical value from the command lexicon (objects, places, rooms, persons)."""
     sections = ("objects", "places", "rooms", "persons")
     if lexicon is None:
@@ -446,17 +450,17 @@ def taught_case_for(text: str, cases: Mapping[str, Case]) -> Case | None:
     return cases[best[1]] if best else None
 
 
-def query_from_case(text: str, case: Case, context: Any) -> Query:
+def query_from_case(text: str, case: Case, context: Context) -> Query:
     return Query(text, case.task_category, case.obj, case.object_state,
                  case.container, case.feature("Target") or "", context=context)
 
 
-def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
+def teach_dialogue(task: str, query: Query, session: TeachingSession,
+                   run_case: Callable[[Case, Query], ev.Done]) -> ev.Done:
     """Ask for a text demonstration of `task`, map its steps, confirm, run it, store it.
 
     `session` gives emit, interaction, taxonomy, lexicon, casebase, user and yes(text);
     `run_case(case, query)` runs the taught case and returns its Done event."""
-    from engine import events as ev
     from engine.rtdl.validate import validate_case
 
     prompt = (f"I don't know how to {task!r}. Please teach me: type its steps in plain words, "
@@ -517,7 +521,7 @@ def teach_dialogue(task: str, query: Query, session: Any, run_case: Any) -> Any:
     return done
 
 
-def store_taught(casebase: Any, case: Case) -> tuple[str, bool, str, str | None]:
+def store_taught(casebase: CaseStore, case: Case) -> tuple[str, bool, str, str | None]:
     """Store a taught case on the retained cases' race-free path: its id is decided under the
     case base's lock (another process's taught case of the same name makes this one the next
     free id), and the very same case taught meanwhile elsewhere is not stored twice.
@@ -537,7 +541,7 @@ def store_taught(casebase: Any, case: Case) -> tuple[str, bool, str, str | None]
     return path.stem, True, "taught by demonstration", str(path)
 
 
-def _locations(session: Any) -> dict[str, str]:
+def _locations(session: TeachingSession) -> dict[str, str]:
     """Object kind -> the room the world model has it in (Find_object's STARGET, and where
     "put it back" puts it); empty when the session has no robot to ask."""
     robot = getattr(session, "robot", None)
@@ -552,7 +556,7 @@ def _locations(session: Any) -> dict[str, str]:
 
 
 def reads_like_a_command(text: str, previous: Sequence[str], mapper: StepMapper,
-                         lexicon: Any, context: Any) -> bool:
+                         lexicon: Lexicon, context: Context) -> bool:
     """A demonstration step that reads as a new command rather than a step ("Bring me a
     coke" while teaching to water the plant): the command reader finds a task in it, and as
     a step it maps to nothing, or gives away an object the demonstration does not hold."""
