@@ -32,6 +32,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--world", default=None, metavar="WORLD",
                         help="the house: a shipped name (see `idro worlds list`) or a world file's "
                              "path (docs/houses.md); default: default")
+    parser.add_argument("--check-world", action="store_true",
+                        help="check after every action that each object is in exactly one place "
+                             "and each person in one room (sim/invariants.py), and say when not")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in _SUBCOMMANDS:
         try:
@@ -48,6 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("MUJOCO_GL", "osmesa")
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.check_world:
+        os.environ["IDRO_CHECK_WORLD"] = "1"
     try:
         if args.command is None:
             from idro_tui.app import run_app

@@ -82,9 +82,13 @@ def run(args: argparse.Namespace) -> int:
             printer.note(skipped)
         session.subscribe(printer)
         outcomes: list[str] = []
+        broke: list[str] = []
         while (text := interaction.next_command()) is not None:
             done = session.command(text)
             outcomes.append(done.outcome)
+            for problem in robot.world_problems[len(broke):]:  # --check-world
+                broke.append(problem)
+                printer.note(f"the world invariant broke {problem}")
             if interaction.unanswered is not None:
                 printer.note(f"the robot asked {interaction.unanswered.text!r} and the scenario "
                              "has no answer for it")
