@@ -70,7 +70,7 @@ class TaskManager:
         self.robot = robot
         # the house as the plan may act on it (the session's world model); the body's report
         # when the manager runs alone
-        self.world = world or robot.world_facts
+        self.world = world or (lambda: robot.world_facts())
         self.models = models
         self.taxonomy = taxonomy
         # every question goes through one Conversation (the session's, or one of its own)
