@@ -42,7 +42,7 @@ from .pool import run_bounded
 from .results import Ran, Result, ResultsFile, Tally, blank_particulars
 from .runner import EachRecord, Runner, local_workers
 
-HOUSEHOLD_FILE = Path(__file__).resolve().parents[2] / "bench" / "heldout" / "household.yaml"
+HOUSEHOLD_FILE = Path(__file__).resolve().parents[1] / "bench" / "heldout" / "household.yaml"
 SWEEP = "heldout"
 VERDICTS = ("success", "asked_right", "refused_ok", "refused", "wrong", "failed", "exception", "hang")
 GOOD = frozenset({"success", "asked_right", "refused_ok"})
@@ -395,12 +395,16 @@ class Record:
 
 
 def run_one(robot: Any, cmd: Command, cases_dir: Path, timeout_s: float = 90.0,
-            on_event: Callable[[ev.Event], None] | None = None) -> Record:
+            on_event: Callable[[ev.Event], None] | None = None, *,
+            scenario_data: Mapping[str, Any] | None = None,
+            house: Mapping[str, Any] | None = None) -> Record:
+    """One command judged from the sim: `scenario_data` (default: scenario_of(cmd), the corpus's
+    house) is the run's scenario data, `house` the household words the oracle answers with."""
     rec = Record(cmd, "exception")
     t0 = time.perf_counter()
-    oracle = OracleUser(cmd)
+    oracle = OracleUser(cmd, house)
     try:
-        scenario = parse_scenario(scenario_of(cmd), f"held-out command {cmd.id}")
+        scenario = parse_scenario(scenario_data or scenario_of(cmd), f"held-out command {cmd.id}")
         session = Session(robot, cases_dir=cases_dir, interaction=oracle, context=scenario.context,
                           world=scenario.world, faults=scenario.faults)
         if not robot.place_person(cmd.speaker, cmd.room):
