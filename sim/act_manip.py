@@ -83,6 +83,9 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 # ---- a top grasp: pointing down, the wrist rolled to close across the object's narrow side ----
 TOP_DEPTH = 0.05  # m below the object's top the grasp point goes (the pads reach 0.05 lower)
+PAD_REACH = 0.05  # m the pads reach past the grasp point along the gripper (pads 0.07-0.17, grasp 0.12)
+PAD_HALF = 0.022  # m: a pad's half height across the gripper (sim/house.py pad size)
+TIP_CLEARANCE = 0.006  # m the pads' tips keep above the surface a flat object lies on
 TOP_CLEARANCE = 0.10  # m above the grasp point the pre-pose hovers
 SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
 
@@ -100,7 +103,8 @@ def _side_grasp(sim: Sim, obj: str, point) -> str:
         return "level"
     x, y, _ = sim.base_pose()
     yaw = math.atan2(point[1] - y, point[0] - x)
-    if extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT:
+    if (extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT
+            or sim.objects[obj].half_height < PAD_HALF + TIP_CLEARANCE):  # flat: level pads hit the top
         return "no"
     return "rather not" if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH else "level"
 
@@ -135,7 +139,7 @@ def _from_above(sim: Sim, point, roll: float | None = None) -> tuple[float, dict
 
 def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
     o = sim.objects[obj]
-    grasp_at = (float(point[0]), float(point[1]), float(point[2]) + o.half_height - TOP_DEPTH)
+    grasp_at = (float(point[0]), float(point[1]), float(point[2]) + _hang(sim, o.id))
     yaw, goal, pre = _from_above(sim, grasp_at)
     roll = _roll_for(yaw, _narrow_axis(sim, obj))
     goal["wrist_roll"] = pre["wrist_roll"] = roll
@@ -146,8 +150,13 @@ def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
 
 
 def _hang(sim: Sim, obj: str) -> float:
-    """How far above the held object's centre the grasp point is (a top grasp)."""
-    return sim.objects[obj].half_height - TOP_DEPTH if obj else 0.0
+    """How far above the object's centre the grasp point of a top grasp is: TOP_DEPTH below its
+    top, or higher for a flat object (a remote), so that the pads' tips stay clear of what it
+    lies on."""
+    if not obj:
+        return 0.0
+    half = sim.objects[obj].half_height
+    return max(half - TOP_DEPTH, PAD_REACH + TIP_CLEARANCE - half)
 
 
 def _roll_as_held(sim: Sim, *poses: dict[str, float]) -> None:
@@ -245,7 +254,7 @@ def straddles(sim: Sim, obj: str, opening: float) -> bool:
         top = p[0] - o.half_height  # the object's top, along the down-pointing gripper
         across = sim.data.body("gripper").xmat.reshape(3, 3)[:, 2]
         length = extent_along(sim, obj, math.atan2(across[1], across[0]))
-        return lateral_ok and 0.05 <= top <= 0.13 and abs(p[2]) < length
+        return lateral_ok and 0.05 <= top <= 0.12 + PAD_REACH - 0.015 and abs(p[2]) < length
     along_ok = 0.07 <= p[0] <= 0.17
     vertical_ok = abs(p[2]) < o.half_height
     return lateral_ok and along_ok and vertical_ok

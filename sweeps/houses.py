@@ -95,14 +95,10 @@ def load_grid(path: Path = GRID_FILE) -> dict[str, Any]:
     return yaml.safe_load(path.read_text(encoding="utf-8"))
 
 
-def _door_words(spec: world_mod.World, door: world_mod.Door) -> str:
-    """A door as the household says it: by its room ("the bathroom door"), else by the two
-    rooms it joins."""
-    rooms = {r.name for r in spec.rooms}
-    if door.id in rooms:
-        return f"the {_spaced(door.id)} door"
-    a, b = door.rooms
-    return f"the door between the {_spaced(a)} and the {_spaced(b)}"
+def _door_words(door: world_mod.Door) -> str:
+    """A door as the household says it: by its id, which a house names after its room or its
+    own word ("the bathroom door", "the pantry door")."""
+    return f"the {_spaced(door.id)} door"
 
 
 def items(spec: world_mod.World, grid: Mapping[str, Any]) -> dict[str, list[dict[str, str]]]:
@@ -131,7 +127,7 @@ def _text(house: House, grid: Mapping[str, Any], cat: Mapping[str, Any], slots: 
             "door": ""}
     if "door" in slots:
         door = next(d for d in house.spec.doors if d.id == slots["door"])
-        fill["door"] = _door_words(house.spec, door)
+        fill["door"] = _door_words(door)
     template = cat["me"] if cat.get("me") and slots.get("person") == speaker else cat["template"]
     return template.format(**fill)
 

@@ -87,7 +87,7 @@ def _in_swing(door, world, x: float, y: float, margin: float = 0.05) -> bool:
     return abs(angle) <= 1.75 + margin / max(r, 0.1)
 
 
-@pytest.mark.parametrize("name", ["default", "closed_door", "party"])
+@pytest.mark.parametrize("name", ["default", "closed_door", "party", "flat", "dining"])
 def test_nothing_in_a_shipped_house_stands_where_a_door_swings(name):
     """A door that hits furniture or an object cannot open fully: whoever closed it from the far
     side could not open it again (the chair in front of the bedroom door trapped the robot)."""

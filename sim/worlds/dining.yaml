@@ -31,7 +31,7 @@ furniture:
 
 places:
   - {id: wastebasket, kind: wastebasket, room: kitchen, position: [3.6, 3.6], size: [0.4, 0.4, 0.35]}
-  - {id: plant, kind: plant, room: dining_room, position: [7.6, 3.6], size: [0.3, 0.3, 0.35]}
+  - {id: plant, kind: plant, room: living_room, position: [12.2, 3.7], size: [0.3, 0.3, 0.35]}
 
 objects:
   - {id: coke_can, kind: coke, state: can, shape: cylinder, on: kitchen_counter, position: [0.35, 2.6], size: [0.033, 0.06], mass: 0.35, color: [0.85, 0.05, 0.05]}
@@ -40,12 +40,12 @@ objects:
   - {id: cup, kind: cup, state: cup, shape: cylinder, on: dining_table, position: [6.0, 1.9], size: [0.04, 0.05], mass: 0.2, color: [0.95, 0.95, 0.95]}
   - {id: book, kind: book, state: box, shape: box, on: bookshelf, position: [9.2, 3.75], size: [0.08, 0.03, 0.1], mass: 0.4, color: [0.95, 0.75, 0.10]}
   - {id: remote, kind: remote, state: box, shape: box, on: side_table, position: [12.22, 1.85], size: [0.025, 0.08, 0.0125], mass: 0.15, color: [0.10, 0.10, 0.12]}
-  - {id: chair, kind: chair, state: box, shape: box, room: dining_room, position: [7.0, 2.9], size: [0.2, 0.2, 0.23], mass: 3.0, color: [0.60, 0.40, 0.25]}
+  - {id: chair, kind: chair, state: box, shape: box, room: dining_room, position: [7.45, 0.5], size: [0.2, 0.2, 0.23], mass: 3.0, color: [0.60, 0.40, 0.25]}
 
 people:
   father: {room: living_room, position: [10.5, 2.2], yaw: 180}
-  grandmother: {room: dining_room, position: [4.9, 3.1], yaw: 0}
+  grandmother: {room: dining_room, position: [7.3, 3.4], yaw: 180}
   son: {room: bedroom, position: [6.8, 5.8], yaw: -90}
   daughter: {room: kitchen, position: [2.0, 2.0], yaw: 0}
 
-robot: {position: [6.5, 3.2], yaw: 0}
+robot: {position: [5.0, 3.2], yaw: 0}
