@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from engine.robot import ActionRequest
+from sim import survey
 from sim.act_move import ensure_stowed, plan_to
 from sim.core import ActionFailed, Sim
 from sim.planning import astar, line_free, path_length
@@ -103,16 +104,19 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if found is None and not near:
         believed = [c for c in cands if room is None or sim.belief.room.get(c) == room]
         found = look_from_vantage(sim, believed)
-    looked = False
+    looked, surveyed = False, {}
     if found is None and not near and room is not None:
-        found, looked = search_room(sim, room, cands)  # not where believed: look all round the room
+        found, looked, surveyed = search_room(sim, room, cands)  # not where believed: look all round
         if found is None and not looked:
             raise ActionFailed(f"{kind} not visible, and no way to where the {room.replace('_', ' ')} "
                                "can be looked into", "no-path", found=False)
     if found is None:
         where = f" in the {room.replace('_', ' ')}" if looked else ""
+        unseen = surveyed.get("surfaces_unseen") or []
+        if unseen:
+            where += f" (could not see the {', the '.join(u.replace('_', ' ') for u in unseen)})"
         raise ActionFailed(f"{kind} not visible{where}", "not-found", found=False,
-                           **({"searched": room} if looked else {}))
+                           **({"searched": room, **surveyed} if looked else {}))
     return found
 
 
@@ -186,27 +190,62 @@ def look_from_vantage(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
 SCAN_STEP = 2 * HALF_FOV  # rad between the headings of a scan: the view cones just meet
 
 
-def search_room(sim: Sim, room: str, cands: list[str]) -> tuple[dict[str, Any] | None, bool]:
-    """Active perception for an object not where the world model has it: from each point the
-    room can be looked into, turn all the way round in view-cone steps and look for every
-    candidate at each heading (only what is in view, in range and in line of sight counts).
-    Returns the find (or None) and whether any such point was reached at all."""
-    looked = []
+def search_room(sim: Sim, room: str, cands: list[str]) -> tuple[dict[str, Any] | None, bool, dict[str, Any]]:
+    """Active perception for an object not where the world model has it: look from the spot
+    (in the room, or just inside a doorway) that brings the most of the room's surfaces not
+    seen yet into view (sim/survey.py), turning all the way round in view-cone steps and looking
+    for every candidate at each heading (only what is in view, in range and in line of sight
+    counts); then from the next such spot, until every surface has been in view or no reachable
+    spot shows one more. Returns the find (or None), whether any spot was reached, and which
+    surfaces were seen and which not (percepts)."""
+    surfs = survey.surfaces(sim, room)
+    seen: set[str] = set()
+    tried: set[tuple[float, float]] = set()
+    looked = False
+    doorways = vantage_points(sim, room)[:-1]
 
-    def scan() -> dict[str, Any] | None:
-        looked.append(True)
-        _, _, yaw0 = sim.base_pose()
-        for k in range(round(2 * math.pi / SCAN_STEP)):
-            if k:
-                sim.turn_to(yaw0 + k * SCAN_STEP)
-            found = _seen_now(sim, cands)
-            if found is not None:
-                return found
-        return None
+    def surveyed() -> dict[str, Any]:
+        return {"surfaces_seen": sorted(seen),
+                "surfaces_unseen": sorted(s.id for s in surfs if s.id not in seen)}
 
-    centre = next(r.centre for r in sim.world.rooms if r.name == room)
-    found = _from_vantage(sim, room, centre, scan)
-    return found, bool(looked)
+    for _ in range(MAX_VANTAGES):
+        spot = survey.next_vantage(sim, room, surfs, seen, tried, FAR_RANGE, doorways)
+        if spot is None:
+            break
+        tried.add(spot)
+        centre = next(r.centre for r in sim.world.rooms if r.name == room)
+        try:
+            path, _ = plan_to(sim, Target("room", room, (spot[0], spot[1], 0.0), 0.0, room))
+            ensure_stowed(sim)
+            end = path[-1]
+            sim.drive(path, final_yaw=math.atan2(centre[1] - end[1], centre[0] - end[0]))
+        except ActionFailed:
+            continue
+        looked = True
+        x, y, _ = sim.base_pose()
+        seen |= survey.seen_from(sim, survey.eye_at(sim, x, y), surfs, FAR_RANGE)
+        found = _scan(sim, cands)
+        if found is not None:
+            return {**found, "looked_from": [round(x, 2), round(y, 2)], "vantage": room,
+                    **surveyed()}, True, surveyed()
+        if len(seen) == len(surfs):
+            break
+    return None, looked, surveyed()
+
+
+MAX_VANTAGES = 8  # spots a room search looks from at most
+
+
+def _scan(sim: Sim, cands: list[str]) -> dict[str, Any] | None:
+    """Turn all the way round in view-cone steps, looking for the candidates at each heading."""
+    _, _, yaw0 = sim.base_pose()
+    for k in range(round(2 * math.pi / SCAN_STEP)):
+        if k:
+            sim.turn_to(yaw0 + k * SCAN_STEP)
+        found = _seen_now(sim, cands)
+        if found is not None:
+            return found
+    return None
 
 
 def _seen_now(sim: Sim, cands: list[str]) -> dict[str, Any] | None:

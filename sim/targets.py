@@ -104,7 +104,30 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     obj = choose_object(sim, name, req.state)
     if obj is not None:
         return object_target(sim, obj)
+    top = stand_in_for(sim, name) if sim.arm.holding else None
+    if top is not None:  # "the shelf" in a house with none: where this house puts things
+        return furniture_target(top)
     raise ActionFailed(f"unknown target {name!r}")
+
+
+def stand_in_for(sim: Sim, name: str) -> Furniture | None:
+    """The furniture that serves as `name` (a kind of furniture this house has no piece called
+    so) for putting the held object down: one whose id has `name` in it (a bookshelf for "the
+    shelf"), else the nearest top at a height the arm puts things down on, other than the one
+    the object was taken from. None when the house has no such top."""
+    word = name.replace(" ", "_")
+    named = [f for f in sim.world.furniture if word in f.id.split("_") or f.id.endswith(word)]
+    lo, hi = PUT_DOWN_HEIGHTS
+    named = [f for f in named if lo <= f.height <= hi]
+    held = sim.arm.holding
+    hx, hy = sim.objects[held].position[:2] if held else (math.inf, math.inf)
+    tops = named or [f for f in sim.world.furniture if lo <= f.height <= hi and not (
+        f.rect[0] <= hx <= f.rect[2] and f.rect[1] <= hy <= f.rect[3])]
+    if not tops:
+        return None
+    x, y, _ = sim.base_pose()
+    return min(tops, key=lambda f: (math.hypot(x - min(max(x, f.rect[0]), f.rect[2]),
+                                               y - min(max(y, f.rect[1]), f.rect[3])), f.id))
 
 
 def furniture_target(furniture: Furniture) -> Target:
