@@ -29,7 +29,9 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
             raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
         prefix, start = [(x, y)], free
     tx, ty = target.point[0], target.point[1]
-    if target.approach is not None:
+    if target.spots:  # a door: the first ring with a reachable free spot
+        rings = [[g for g in ring if grid.free(*g)] for ring in target.spots]
+    elif target.approach is not None:
         ax, ay = target.approach
         goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
         rings = [[goal] if goal else []]
@@ -52,7 +54,7 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
     best = None
     for goals in rings:
-        best = astar(grid, start, goals[:12]) if goals else None
+        best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
         if best is not None:
             break
     if best is None:

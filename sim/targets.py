@@ -30,6 +30,7 @@ class Target:
     approach: tuple[float, float] | None = None  # a fixed spot to stand (doors)
     reach: float = 0.0  # when > standoff: the robot may stand up to this far (arm's reach)
     rect: tuple[float, float, float, float] | None = None  # furniture: act at its near edge
+    spots: tuple[tuple[tuple[float, float], ...], ...] = ()  # rings of spots to stand at (doors)
 
 
 def person_id(sim: Sim, req: ActionRequest, name: str) -> str | None:
@@ -82,7 +83,7 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
             raise ActionFailed(f"no door {ident!r} in this house")
         handle = sim.site_pos(f"handle_{door.id}")
         return Target("door", door.id, tuple(float(v) for v in handle), 0.6, door.rooms[0],
-                      door_approach(sim, door.id))
+                      door_approach(sim, door.id), spots=door_spots(sim, door.id))
     place = next((p for p in world.places if name in (p.id, p.kind)), None)
     if place is not None:
         return Target("place", place.id, (place.position[0], place.position[1], place.size[2]),
@@ -239,3 +240,60 @@ def in_base_frame(sim: Sim, point: np.ndarray | tuple[float, ...]) -> tuple[floa
     dx, dy = point[0] - x, point[1] - y
     return (math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy,
             float(point[2]))
+
+
+DOOR_RINGS = ((0.6, 30), (0.5, 30), (0.7, 30), (0.6, 70), (0.5, 70), (0.7, 70))  # m off, deg slant
+SWEEP_CLEARANCE = 0.36  # m from the swinging panel to the base centre: its radius and a margin
+
+
+def door_spots(sim: Sim, door_id: str) -> tuple[tuple[tuple[float, float], ...], ...]:
+    """Rings of spots to swing the door from, tried in order: in front of the handle's face
+    that moves away from the robot, straight then at a slant, nearer and farther (DOOR_RINGS);
+    a spot counts only when the panel's swing from there (open -> shut, or shut -> open away
+    from that side) passes clear of the base. The first is the classic spot (door_approach), when clear."""
+    body = sim.data.body(f"door_{door_id}")
+    rot = body.xmat.reshape(3, 3)
+    normal = rot[:2, 1]
+    handle = sim.site_pos(f"handle_{door_id}")[:2]
+    angle = sim.q(f"door_{door_id}")
+    # the face that moves away from the robot: an open door is shut from the side it leaves
+    # (the panel pushes the arm otherwise); a shut one opens away from either side
+    sides = (math.copysign(1.0, angle),) if abs(angle) > 0.5 else (1.0, -1.0)
+    rings: list[tuple[tuple[float, float], ...]] = []
+    for dist, slant in DOOR_RINGS:
+        ring = []
+        for side in sides:
+            for deg in range(-slant, slant + 1, 10):
+                a = math.radians(deg)
+                n = side * normal
+                d = (n[0] * math.cos(a) - n[1] * math.sin(a), n[0] * math.sin(a) + n[1] * math.cos(a))
+                spot = (float(handle[0] + d[0] * dist), float(handle[1] + d[1] * dist))
+                if _clear_of_swing(sim, door_id, spot):
+                    ring.append(spot)
+        rings.append(tuple(ring))
+    first = door_approach(sim, door_id)
+    return ((first,),) + tuple(rings) if _clear_of_swing(sim, door_id, first) else tuple(rings)
+
+
+def _clear_of_swing(sim: Sim, door_id: str, spot: tuple[float, float]) -> bool:
+    """Whether the panel, swung as SwingDoor would from `spot` (an open door shut; a shut one
+    open, away from that side), stays SWEEP_CLEARANCE from it."""
+    body = sim.data.body(f"door_{door_id}")
+    rot = body.xmat.reshape(3, 3)
+    hinge = body.xpos[:2]
+    angle = sim.q(f"door_{door_id}")
+    heading = math.atan2(rot[1, 0], rot[0, 0])  # the panel's direction now
+    closed = heading - angle
+    length = float(np.linalg.norm(sim.site_pos(f"handle_{door_id}")[:2] - hinge)) + 0.06
+    if abs(angle) > 0.5:
+        goal = 0.0
+    else:
+        local_y = -math.sin(closed) * (spot[0] - hinge[0]) + math.cos(closed) * (spot[1] - hinge[1])
+        goal = -math.copysign(math.pi / 2, local_y)
+    for k in range(11):
+        phi = closed + angle + (goal - angle) * k / 10
+        for s in np.linspace(0.0, length, 8):
+            if math.hypot(hinge[0] + s * math.cos(phi) - spot[0],
+                          hinge[1] + s * math.sin(phi) - spot[1]) < SWEEP_CLEARANCE:
+                return False
+    return True
