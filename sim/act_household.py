@@ -25,6 +25,8 @@ PAD_CLEAR = 0.035  # the pads' centre (half-height 0.022) at least this far abov
 LOW_HAND = 0.45
 LOW_FORWARD = 0.46
 HIGH_FORWARD = 0.30  # above it, only the retract pose's distance
+EDGE_MARGIN = 0.03  # m a push stops short of its support's edge
+MIN_PUSH = 0.05  # m: a push that cannot go this far (nor half as far as asked) is not done
 
 
 @dataclass(frozen=True)
@@ -39,6 +41,7 @@ class Push:
     contact: float
     back: float
     q_pre: dict[str, float]
+    distance: float = 0.0  # how far it goes: as asked, or to EDGE_MARGIN short of the edge
 
 
 def plan_push(sim: Sim, obj: str, distance: float) -> Push:
@@ -65,12 +68,14 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
         raise ActionFailed(f"{obj} is out of reach for a push ({contact:.2f} m ahead, "
                            f"{height:.2f} m high)", forward=round(contact, 3), height=round(height, 3))
     top = _support(sim, obj, bottom)
-    if top is not None:
+    if top is not None:  # as far as asked, or as far as the top goes (a book against a wall)
         ahead = _to_edge(top.rect, float(pos[0]), float(pos[1]), yaw) - depth
-        if distance > ahead:
-            raise ActionFailed(f"pushing {obj} {distance:.2f} m would push it off the {top.id} "
-                               f"(its edge is {max(ahead, 0.0):.2f} m ahead)", edge=round(ahead, 3))
-    return Push(obj, yaw, height, pre, contact, back, q_pre)
+        if distance > ahead - EDGE_MARGIN:
+            if distance and ahead - EDGE_MARGIN < max(MIN_PUSH, distance / 2):
+                raise ActionFailed(f"pushing {obj} {distance:.2f} m would push it off the {top.id} "
+                                   f"(its edge is {max(ahead, 0.0):.2f} m ahead)", edge=round(ahead, 3))
+            distance = max(0.0, min(distance, ahead - EDGE_MARGIN))
+    return Push(obj, yaw, height, pre, contact, back, q_pre, distance)
 
 
 def approach_push(sim: Sim, push: Push) -> None:
@@ -102,11 +107,12 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     push = plan_push(sim, obj, distance)
     approach_push(sim, push)
     start = sim.obj_pos(obj)
-    _extend_arm(sim, push.pre, push.contact + distance, push.height)
+    _extend_arm(sim, push.pre, push.contact + push.distance, push.height)
     sim.settle(0.2)
-    _drive_rest(sim, obj, start, distance, +1.0)
+    _drive_rest(sim, obj, start, push.distance, +1.0)
     stow(sim)
-    return _moved(sim, obj, start, distance)
+    out = _moved(sim, obj, start, push.distance)
+    return {**out, "to_edge": True} if push.distance < distance else out
 
 
 @handler("PullWithArm")

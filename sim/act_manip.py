@@ -215,6 +215,8 @@ def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     push the object into it."""
     obj = sim.arm.holding
     backed = False
+    if obj and not sim.arm_stowed():
+        backed = _back_out_of_margin(sim)  # came in close to a table: fold in from where it plans
     if obj and sim.arm.grip == "side" and not sim.arm_stowed():
         _, _, yaw = sim.base_pose()
         if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH and _near_furniture(sim):
@@ -224,6 +226,20 @@ def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if backed:
         out["backed_off"] = CLEAR_OF_FURNITURE
     return out
+
+
+def _back_out_of_margin(sim: Sim) -> bool:
+    """A base that came nearer furniture than the planner's margin (a straight move in, for an
+    object deep on a table) backs straight out to the first free spot behind it before the arm
+    folds in what it holds over the table's edge. False when it stood clear already."""
+    x, y, yaw = sim.base_pose()
+    grid = sim.grid()
+    if grid.free(x, y):
+        return False
+    for d in np.arange(0.05, 0.45, 0.05):
+        if grid.free(x - d * math.cos(yaw), y - d * math.sin(yaw)):
+            return drive_straight(sim, -float(d))
+    return False
 
 
 def _near_furniture(sim: Sim, within: float = 0.45) -> bool:

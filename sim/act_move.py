@@ -57,6 +57,8 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
         if best is not None:
             break
+    if best is None and target.kind == "object":
+        best = _close_in(sim, target, grid, start)
     if best is None:
         raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
     end = best[-1]
@@ -65,6 +67,40 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
     return prefix + best, yaw
+
+
+CLOSE_IN = 0.28  # m: the base's radius and 3 cm, how near furniture a last straight move may go
+CLOSE_IN_RUN = 0.35  # m: the longest such move
+# m: how far the object may be after it; the arm reaches ~0.87 m at table heights (sim/arm.py),
+# and a slow straight move ends nearer its goal than a navigation (GRASP_REACH keeps 0.1 m)
+CLOSE_REACH = 0.84
+
+
+def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> list | None:
+    """An object deep on a table (its grasp ring lies inside the planner's margin round the
+    table, on every side): a path to a free spot on the planner's grid, then a short straight
+    move in toward the object, on the grid of the base's own size, to a spot within reach.
+    Tried on the side the path reaches first; None when no side serves."""
+    tight = sim.grid((target.id,), inflate=CLOSE_IN)
+    tx, ty = target.point[0], target.point[1]
+    pairs: dict[tuple[float, float], tuple[float, float]] = {}
+    for a in np.linspace(0, 2 * math.pi, 32, endpoint=False):
+        ux, uy = math.cos(a), math.sin(a)
+        near = next(((tx + r * ux, ty + r * uy)
+                     for r in np.arange(target.standoff, CLOSE_REACH + 1e-9, 0.03)
+                     if tight.free(tx + r * ux, ty + r * uy)), None)
+        if near is None:
+            continue
+        r0 = math.hypot(near[0] - tx, near[1] - ty)
+        out = next(((tx + (r0 + d) * ux, ty + (r0 + d) * uy)
+                    for d in np.arange(0.05, CLOSE_IN_RUN + 1e-9, 0.05)
+                    if grid.free(tx + (r0 + d) * ux, ty + (r0 + d) * uy)), None)
+        if out is not None and line_free(tight, out, near):
+            pairs[out] = near
+    if not pairs:
+        return None
+    path = astar(grid, start, list(pairs))
+    return None if path is None else [*path, pairs[path[-1]]]
 
 
 def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],

@@ -11,7 +11,7 @@ import numpy as np
 from sim import arm, state
 from sim.faults import Faults
 from sim.house import build_mjcf, door_geometry
-from sim.planning import CELL, Grid, build_grid
+from sim.planning import CELL, INFLATE, Grid, build_grid
 from sim.world import World
 
 CONTROL_DT = 0.02  # 50 Hz control loop
@@ -221,13 +221,13 @@ class Sim:
             self.tick()
 
     # ---- grid ------------------------------------------------------------------------------
-    def grid(self, skip: tuple[str, ...] = ()) -> Grid:
+    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE) -> Grid:
         skip_ids = set(self.robot_bodies)
         if self.arm.holding:
             skip_ids.add(self.obj_ids[self.arm.holding])
         for name in skip:
             skip_ids.add(self.model.body(name).id)
-        return build_grid(self.model, self.data, self.bounds, skip_ids)
+        return build_grid(self.model, self.data, self.bounds, skip_ids, inflate)
 
     # ---- base motion -----------------------------------------------------------------------
     def turn_to(self, yaw: float) -> None:

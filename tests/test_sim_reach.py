@@ -86,7 +86,7 @@ def test_what_the_body_cannot_do_fails_before_anything_moves(robot):
     assert step("InvokePathPlanner", obj="book", subtask="Move_to_location").ok
     assert step("Navigation", obj="book", subtask="Move_to_location").ok
     book = robot.sim.obj_pos("book")
-    off_the_edge = step("PushWithArm", "0.4", obj="book", subtask="Push_object")
+    off_the_edge = step("PushWithArm", "0.9", obj="book", subtask="Push_object")
     assert not off_the_edge.ok and "off the coffee_table" in off_the_edge.reason
     assert step("InvokePathPlanner", obj="chair", subtask="Move_to_location").ok
     assert step("Navigation", obj="chair", subtask="Move_to_location").ok
