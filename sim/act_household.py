@@ -212,6 +212,7 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
                 "already": True}
     handle = handle_point(sim, t.id)
     yaw, q = solve_at(sim, handle)
+    q["wrist_roll"] = math.pi / 2  # fingers one above the other: none pokes the panel from a slant
     reach(sim, yaw, q, speed=0.7)
     sim.settle(0.2)
     if np.linalg.norm(sim.grasp_point() - np.array(handle)) > 0.1:
