@@ -36,7 +36,9 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
         rings = [[goal] if goal else []]
     elif target.rect is not None:  # furniture: stand off a spot near its edge, any side
-        rings = [sorted((g for g in stand_spots(target.rect, target.standoff) if grid.free(*g)),
+        rings = [sorted((g for g in stand_spots(target.rect, target.standoff)
+                         if grid.free(*g) and top_clear(sim, target, top_spot(target.rect, *g))
+                         and not wall_between(sim, g, top_spot(target.rect, *g))),
                         key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
     elif target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
         reach = reachable(grid, start)  # not a pocket walled off by furniture and people
@@ -47,7 +49,7 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     else:  # the nearest ring with a reachable free spot on any side
         rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
                                       for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
-                         if grid.free(*g)),
+                         if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
                         key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
                  for r in standoffs(target)]
     if target.kind == "object" and sim.objects[target.id].shape == "box":
@@ -101,6 +103,50 @@ def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) 
         return None
     path = astar(grid, start, list(pairs))
     return None if path is None else [*path, pairs[path[-1]]]
+
+
+_WALLS: dict[tuple[int, int, float], np.ndarray] = {}  # one model's wall rects
+
+
+def wall_between(sim: Sim, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Whether a wall stands between two floor points (a spot behind a shelf's wall, in the
+    next room, is no spot to reach the shelf from)."""
+    m = sim.model
+    key = (id(m), m.ngeom, float(m.geom_size.sum()))  # an id alone may be a freed model's
+    walls = _WALLS.get(key)
+    if walls is None:
+        ids = [g for g in range(m.ngeom) if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "")
+               .startswith("wall_")]
+        walls = np.array([[*(sim.data.geom_xpos[g][:2] - m.geom_size[g][:2]),
+                           *(sim.data.geom_xpos[g][:2] + m.geom_size[g][:2])] for g in ids]).reshape(-1, 4)
+        _WALLS.clear()
+        _WALLS[key] = walls
+    t = np.linspace(0.0, 1.0, max(2, int(math.dist(a, b) / 0.02) + 1))[:, None]
+    pts = np.asarray(a) + t * (np.asarray(b) - np.asarray(a))
+    inside = ((pts[:, None, 0] >= walls[None, :, 0]) & (pts[:, None, 0] <= walls[None, :, 2])
+              & (pts[:, None, 1] >= walls[None, :, 1]) & (pts[:, None, 1] <= walls[None, :, 3]))
+    return bool(inside.any())
+
+
+def top_clear(sim: Sim, target: Target, spot: tuple[float, float]) -> bool:
+    """Whether the held object can be put down at `spot` on the target's top: nothing else
+    stands there (a book on the shelf is not put down upon). True when nothing is held."""
+    held = sim.arm.holding
+    if not held:
+        return True
+
+    def radius(obj: str) -> float:
+        o = sim.objects[obj]
+        return o.size[0] if o.shape != "box" else max(o.size[:2])
+
+    for other in sim.objects:
+        if other in (held, *sim.missing):
+            continue
+        p = sim.obj_pos(other)
+        if abs(p[2] - sim.objects[other].half_height - target.point[2]) < 0.03 and math.hypot(
+                p[0] - spot[0], p[1] - spot[1]) < radius(held) + radius(other) + 0.04:
+            return False
+    return True
 
 
 def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
