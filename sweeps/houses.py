@@ -65,11 +65,23 @@ def load_house(where: str | Path) -> House:
         name = path.stem
     else:
         data, name = {"base": str(where)}, str(where)
+    data = {k: v for k, v in data.items() if k not in _NOT_READ}
     try:
         spec = world_mod.load(data)
     except IdroError as exc:
         raise IdroError(f"{where}: {exc}") from None
     return House(name, data, house_words(spec), spec)
+
+
+def _not_read() -> frozenset[str]:
+    """Keys of the documented world format (docs/houses.md) that this checkout's sim/world.py
+    does not read yet: the house's one-line description and its own synonyms (the benchmark's
+    phrasings use the house's ids, never its synonyms). Empty once sim/world.py reads them."""
+    known = set(getattr(world_mod, "_KNOWN_KEYS", ()))
+    return frozenset({"description", "synonyms"} - known) if known else frozenset()
+
+
+_NOT_READ = _not_read()
 
 
 def house_words(spec: world_mod.World) -> dict[str, Any]:
