@@ -86,6 +86,7 @@ TOP_DEPTH = 0.05  # m below the object's top the grasp point goes (the pads reac
 PAD_REACH = 0.05  # m the pads reach past the grasp point along the gripper (pads 0.07-0.17, grasp 0.12)
 PAD_HALF = 0.022  # m: a pad's half height across the gripper (sim/house.py pad size)
 TIP_CLEARANCE = 0.006  # m the pads' tips keep above the surface a flat object lies on
+MIN_OVERLAP = 0.008  # m of a top-grasped object's height the pads must cover
 TOP_CLEARANCE = 0.10  # m above the grasp point the pre-pose hovers
 SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
 
@@ -270,7 +271,7 @@ def straddles(sim: Sim, obj: str, opening: float) -> bool:
         top = p[0] - o.half_height  # the object's top, along the down-pointing gripper
         across = sim.data.body("gripper").xmat.reshape(3, 3)[:, 2]
         length = extent_along(sim, obj, math.atan2(across[1], across[0]))
-        return lateral_ok and 0.05 <= top <= 0.12 + PAD_REACH - 0.015 and abs(p[2]) < length
+        return lateral_ok and 0.05 <= top <= 0.12 + PAD_REACH - MIN_OVERLAP and abs(p[2]) < length
     along_ok = 0.07 <= p[0] <= 0.17
     vertical_ok = abs(p[2]) < o.half_height
     return lateral_ok and along_ok and vertical_ok

@@ -9,6 +9,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
+from sim.make_way import make_way, spared
 from sim.planning import Grid, astar, line_free, path_length, reachable
 from sim.reach import box_graspable_from, stow
 from sim.registry import handler, number
@@ -17,7 +18,9 @@ from sim.targets import Target, resolve, stand_spots, top_spot
 
 # ---- planning and driving ---------------------------------------------------------------
 def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
-    """A path from the robot to an approach point for the target, and the final heading."""
+    """A path from the robot to an approach point for the target, and the final heading. With
+    no way past the people standing about, those in the way are asked to step aside
+    (sim/make_way.py; who did is kept in sim.people.made_way for the planner's percepts)."""
     skip = (target.id,) if target.kind == "object" else ()
     grid = sim.grid(skip)
     x, y, _ = sim.base_pose()
@@ -28,32 +31,32 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         if free is None:
             raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
         prefix, start = [(x, y)], free
+    best, rings = _search(sim, target, grid, start)
+    if best is None:
+        moved = make_way(sim, lambda g: _search(sim, target, g, start)[0], skip,
+                         spared(sim, target.kind, target.id))
+        if moved:
+            sim.people.made_way = [*sim.people.made_way, *moved]
+            grid = sim.grid(skip)
+            best, rings = _search(sim, target, grid, start)
+    if best is None:
+        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
+    end = best[-1]
     tx, ty = target.point[0], target.point[1]
-    if target.spots:  # a door: the first ring with a reachable free spot
-        rings = [[g for g in ring if grid.free(*g)] for ring in target.spots]
-    elif target.approach is not None:
-        ax, ay = target.approach
-        goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
-        rings = [[goal] if goal else []]
-    elif target.rect is not None:  # furniture: stand off a spot near its edge, any side
-        rings = [sorted((g for g in stand_spots(target.rect, target.standoff)
-                         if grid.free(*g) and top_clear(sim, target, top_spot(target.rect, *g))
-                         and not wall_between(sim, g, top_spot(target.rect, *g))),
-                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
-    elif target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
-        reach = reachable(grid, start)  # not a pocket walled off by furniture and people
-        within = reach if reach.any() else None
-        ok = grid.free(tx, ty) and (within is None or within[grid.cell_of(tx, ty)])
-        goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
-        rings = [[goal] if goal else []]
-    else:  # the nearest ring with a reachable free spot on any side
-        rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
-                                      for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
-                         if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
-                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
-                 for r in standoffs(target)]
-    if target.kind == "object" and sim.objects[target.id].shape == "box":
-        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
+    if target.rect is not None:
+        tx, ty = top_spot(target.rect, *end)
+    yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
+        end[1] - start[1], end[0] - start[0])
+    return prefix + best, yaw
+
+
+Rings = list[list[tuple[float, float]]]
+
+
+def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> tuple[list | None, Rings]:
+    """The path on `grid` to the first ring of spots with a reachable one (or, for an object
+    deep on a table, a straight move in), and the rings."""
+    rings = _rings(sim, target, grid, start)
     best = None
     for goals in rings:
         best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
@@ -61,14 +64,37 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
             break
     if best is None and target.kind == "object":
         best = _close_in(sim, target, grid, start)
-    if best is None:
-        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
-    end = best[-1]
-    if target.rect is not None:
-        tx, ty = top_spot(target.rect, *end)
-    yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
-        end[1] - start[1], end[0] - start[0])
-    return prefix + best, yaw
+    return best, rings
+
+
+def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> Rings:
+    """Where to stand for the target, as rings of free spots tried in order."""
+    tx, ty = target.point[0], target.point[1]
+    if target.spots:  # a door: the first ring with a reachable free spot
+        return [[g for g in ring if grid.free(*g)] for ring in target.spots]
+    if target.approach is not None:
+        ax, ay = target.approach
+        goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
+        return [[goal] if goal else []]
+    if target.rect is not None:  # furniture: stand off a spot near its edge, any side
+        return [sorted((g for g in stand_spots(target.rect, target.standoff)
+                        if grid.free(*g) and top_clear(sim, target, top_spot(target.rect, *g))
+                        and not wall_between(sim, g, top_spot(target.rect, *g))),
+                       key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
+    if target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
+        reach = reachable(grid, start)  # not a pocket walled off by furniture and people
+        within = reach if reach.any() else None
+        ok = grid.free(tx, ty) and (within is None or within[grid.cell_of(tx, ty)])
+        goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
+        return [[goal] if goal else []]
+    rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
+                                 for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
+                     if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
+                    key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
+             for r in standoffs(target)]  # the nearest ring with a reachable free spot on any side
+    if target.kind == "object" and sim.objects[target.id].shape == "box":
+        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
+    return rings
 
 
 CLOSE_IN = 0.28  # m: the base's radius and 3 cm, how near furniture a last straight move may go
@@ -189,10 +215,14 @@ def invoke_path_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     target = resolve(sim, req, object_in_room=True)
     if target.kind == "object":
         sim.belief.located = target.id
+    sim.people.made_way = []
     path, yaw = plan_to(sim, target)
     sim.route.waypoints, sim.route.goal, sim.route.target = path, (*path[-1], yaw), target.id
-    return {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
-            "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
+    out = {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
+           "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
+    if sim.people.made_way:  # "excuse me": who stepped aside to let the robot by
+        out["made_way"] = list(sim.people.made_way)
+    return out
 
 
 def ensure_stowed(sim: Sim) -> None:

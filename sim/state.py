@@ -98,3 +98,4 @@ class People:
     follower: str | None = None
     trail: list[Point2] = field(default_factory=list)
     led_from: Point2 | None = None  # where the follower stood when they began to follow
+    made_way: list[str] = field(default_factory=list)  # who stepped aside for the last plan
