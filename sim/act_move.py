@@ -249,8 +249,33 @@ def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise
     sim.route.clear()
     x, y, _ = sim.base_pose()
-    return {"arrived": True, "target": sim.route.target, "travelled": round(travelled, 2),
-            "room": sim.robot_room(), "error": round(math.hypot(goal[0] - x, goal[1] - y), 3)}
+    out = {"arrived": True, "target": sim.route.target, "travelled": round(travelled, 2),
+           "room": sim.robot_room(), "error": round(math.hypot(goal[0] - x, goal[1] - y), 3)}
+    if _bring_in_follower(sim, sim.route.target):
+        out["follower_in"] = sim.route.target
+    return out
+
+
+CLOSE_GAP = 0.55  # m behind the robot a person being led walks up to once it has stopped
+CLOSE_UP_S = 3.0  # s they take at most
+
+
+def _bring_in_follower(sim: Sim, room: str) -> bool:
+    """Led into a small room, the person walking FOLLOW_GAP behind would stop in the doorway:
+    once the robot stands in the room, they walk up close behind it, into the room too."""
+    pid = sim.people.follower
+    rooms = {r.name for r in sim.world.rooms}
+    if pid is None or room not in rooms or sim.robot_room() != room or sim.person_room(pid) == room:
+        return False
+    sim.people.gap = CLOSE_GAP
+    try:
+        for _ in range(int(CLOSE_UP_S / 0.1)):
+            sim.settle(0.1)
+            if sim.person_room(pid) == room:
+                return True
+    finally:
+        sim.people.gap = None
+    return False
 
 
 def _place_blocking_obstacle(sim: Sim, path: list[tuple[float, float]]):

@@ -397,12 +397,13 @@ class Sim:
         x, y, _ = self.base_pose()
         if math.hypot(x - people.trail[-1][0], y - people.trail[-1][1]) > 0.05:
             people.trail.append((x, y))  # the way the robot went, which keeps clear of things
-        if math.hypot(x - px, y - py) <= self.FOLLOW_GAP + 0.2:
+        gap = people.gap if people.gap is not None else self.FOLLOW_GAP
+        if math.hypot(x - px, y - py) <= gap + 0.2:
             return  # close enough: stand. Not a straight line to the robot from here, which
             # cut corners round the chair the robot had driven round, and pushed it aside
         seg = [math.hypot(b[0] - a[0], b[1] - a[1])
                for a, b in zip(people.trail, people.trail[1:], strict=False)]
-        walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - self.FOLLOW_GAP)
+        walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - gap)
         if walk <= 0:
             return
         while walk > 1e-9 and len(people.trail) > 1:  # advance along the track, dropping walked parts

@@ -99,3 +99,4 @@ class People:
     trail: list[Point2] = field(default_factory=list)
     led_from: Point2 | None = None  # where the follower stood when they began to follow
     made_way: list[str] = field(default_factory=list)  # who stepped aside for the last plan
+    gap: float | None = None  # how far the follower keeps behind (None: Sim.FOLLOW_GAP)
