@@ -457,7 +457,8 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         yaw_, q = plan.yaw, plan.goal
         surface = plan.point[2] - hang - sim.objects[obj].half_height - 0.03
     else:
-        px, py, surface = put_down_spot(sim, obj)
+        # pulled closer: set down as near as it stands wholly on the surface, not back out where it was
+        px, py, surface = put_down_spot(sim, obj, nearest=req.subtask == "Pull_object")
         if hang > 0:
             _step_closer(sim, px, py)
         yaw_, q = _carrying_pose(sim, obj, (px, py, surface + sim.objects[obj].half_height + 0.015))
@@ -523,8 +524,9 @@ PUT_DOWN_AHEAD = (0.58, 0.64, 0.70, 0.76, 0.52, 0.46)  # m ahead of the base, in
 FOOTPRINT_MARGIN = 0.03  # m around the object's footprint that must be on the same surface
 
 
-def put_down_spot(sim: Sim, obj: str) -> tuple[float, float, float]:
-    """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface."""
+def put_down_spot(sim: Sim, obj: str, *, nearest: bool = False) -> tuple[float, float, float]:
+    """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface; with
+    `nearest`, the nearest such spot first."""
     x, y, yaw = sim.base_pose()
     c, s = math.cos(yaw), math.sin(yaw)
     half = sim.objects[obj].size[0] if sim.objects[obj].shape != "box" else max(
@@ -532,7 +534,7 @@ def put_down_spot(sim: Sim, obj: str) -> tuple[float, float, float]:
     r = half + FOOTPRINT_MARGIN
     ignore = sim.obj_ids[obj]
     first = None
-    for ahead in PUT_DOWN_AHEAD:
+    for ahead in sorted(PUT_DOWN_AHEAD) if nearest else PUT_DOWN_AHEAD:
         px, py = x + ahead * c, y + ahead * s
         under = [surface_below(sim, px + du * c - dv * s, py + du * s + dv * c, ignore)
                  for du, dv in ((0, 0), (r, 0), (-r, 0), (0, r), (0, -r))]
