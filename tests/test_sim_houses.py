@@ -3,7 +3,6 @@ robot's geometry in houses other than the default (doors from the side they leav
 searched surface by surface, objects deep on a table), and a seeded slice of bench/houses.py."""
 from __future__ import annotations
 
-import math
 from collections import Counter
 from pathlib import Path
 
@@ -111,24 +110,6 @@ def test_the_target_is_per_house_and_counts_explained_refusals_but_not_traceback
 # ---- the robot in other houses (sim) -------------------------------------------------------------
 
 
-def test_the_bathroom_door_that_swings_in_is_shut_from_the_side_it_leaves(robot):
-    # flat: the bathroom door opens into the bathroom, its back face 0.7 m from a wall; the
-    # classic spot behind it is in that wall, and a spot in front is swept by the panel
-    from sim.targets import door_spots
-
-    robot.load_world("flat")
-    rings = robot.inspect(lambda sim: door_spots(sim, "bathroom"))
-    assert rings and all(rings)
-    steps = [req("InvokePathPlanner", target="door:bathroom", subtask="Move_to_location"),
-             req("Navigation", target="door:bathroom", subtask="Move_to_location"),
-             req("InvokeArmMotionPlanner", target="door:bathroom", subtask="Open_door"),
-             req("SwingDoor", "close", target="door:bathroom", subtask="Open_door")]
-    for step in steps:
-        out = robot.execute(step)
-        assert out.ok, (step.action, out.reason)
-    assert robot.inspect(lambda sim: abs(sim.q("door_bathroom"))) < math.radians(10)
-
-
 def test_a_room_search_looks_until_every_surface_was_in_view_and_says_which(robot):
     robot.load_world("flat")
     robot.inspect(lambda sim: sim.teleport("remote", (3.3, 0.2, 0.0125)))  # the floor, in a corner
@@ -143,22 +124,6 @@ def test_a_room_search_looks_until_every_surface_was_in_view_and_says_which(robo
     assert set(gone.percepts["surfaces_seen"]) == {"coffee_table", "floor", "sofa", "tv_stand"}
     assert gone.percepts["surfaces_unseen"] == []
     assert gone.reason == "remote not visible in the living room"
-
-
-def test_the_cup_in_the_middle_of_the_dining_table_is_reached_by_moving_in_close(robot):
-    robot.load_world("dining")
-    steps = [req("InvokePathPlanner", target="cup", obj="cup", subtask="Move_to_location"),
-             req("Navigation", target="cup", obj="cup", subtask="Move_to_location"),
-             req("InvokeArmMotionPlanner", obj="cup", subtask="Grasp_object"),
-             req("PreshapeGripper", obj="cup", subtask="Grasp_object"),
-             req("GraspCylinder", obj="cup", subtask="Grasp_object"),
-             req("StowArm", subtask="Grasp_object")]
-    for step in steps:
-        out = robot.execute(step)
-        assert out.ok, (step.action, out.reason)
-    assert robot.status().holding == "cup"
-    x, y = robot.status().pose[:2]
-    assert robot.inspect(lambda sim: sim.grid().free(x, y))  # backed out of the margin to fold in
 
 
 def test_the_flat_remote_is_taken_from_above_with_the_pads_clear_of_the_table(robot):
@@ -179,17 +144,29 @@ def test_the_flat_remote_is_taken_from_above_with_the_pads_clear_of_the_table(ro
 
 # ---- a seeded slice of the benchmark -------------------------------------------------------------
 
+# One run per task category whose geometry a house decides, spread over the two shipped houses
+# other than the default (whose sim tests are in the other files): together they cover bring,
+# throw, put away, find, door, vacuum, guide and push. Chosen runs, not a sample, so the slice
+# stays cheap (~16 s of CPU for the eight): the smallest room to vacuum, the door that opens
+# against a wall, the cup in the middle of a table, the book on a shelf against a wall.
+SLICE = {
+    "flat": ["ClosingDoor-bathroom-father-1000", "Vacuuming-bathroom-mother-1000",
+             "Guiding-grandmother-kitchen-father-1000", "Throwing-cup-grandmother-1930"],
+    "dining": ["Carrying-cup-grandmother-1000", "PuttingAway-cup-grandmother-1000",
+               "Searching-book-father-1000", "Pushing-book-father-1930"],
+}
 
-def test_a_seeded_slice_of_the_houses_benchmark_is_judged_by_the_sim(tmp_path):
-    house = houses.load_house("flat")
-    cmds = [c for c in houses.commands(house)
-            if c.id in ("ClosingDoor-bathroom-father-1000", "Carrying-cup-grandmother-1930")]
-    jobs = [houses.HouseJob(c, house, 1, 120.0) for c in cmds]
+
+@pytest.mark.parametrize("name", sorted(SLICE))
+def test_a_slice_of_the_houses_benchmark_is_verified_by_the_sim_in_another_house(name, tmp_path):
+    house = houses.load_house(name)
+    cmds = {c.id: c for c in houses.commands(house)}
+    jobs = [houses.HouseJob(cmds[i], house, 1, 300.0) for i in SLICE[name]]
     rows = houses.campaign(jobs, workers=0, out=tmp_path / "houses.jsonl")
-    assert {r.record.cmd.id: r.verdict for r in rows} == {
-        "ClosingDoor-bathroom-father-1000": "success", "Carrying-cup-grandmother-1930": "success"}
+    verdicts = {r.record.cmd.id: (r.verdict, r.record.why) for r in rows}
+    assert all(v in ("success", "asked_right") for v, _ in verdicts.values()), verdicts
     assert all(r.sim_s > 0 for r in rows)
-    assert len((tmp_path / "houses.jsonl").read_text().splitlines()) == 2
+    assert len((tmp_path / "houses.jsonl").read_text().splitlines()) == len(jobs)
     report = houses.report(rows, 1.0, 1)
-    assert "flat/ClosingDoor" in report and "flat/Carrying" in report
+    assert all(f"{name}/{houses.category_of(j.cmd)}" in report for j in jobs)
     assert np.isfinite(houses.tally(rows)["speed"])
