@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import mujoco
@@ -9,6 +10,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
+from sim.house import PERSON_HAND
 from sim.make_way import make_way, spared
 from sim.planning import Grid, astar, line_free, path_length, reachable
 from sim.reach import box_graspable_from, stow
@@ -39,6 +41,8 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
             sim.people.made_way = [*sim.people.made_way, *moved]
             grid = sim.grid(skip)
             best, rings = _search(sim, target, grid, start)
+    if best is None and target.kind == "person":  # their hand faces a wall or a bed
+        best, target = _turn_to_robot(sim, target, grid, start)
     if best is None:
         raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
     end = best[-1]
@@ -51,6 +55,28 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
 
 
 Rings = list[list[tuple[float, float]]]
+
+
+def _turn_to_robot(sim: Sim, target: Target, grid: Grid,
+                   start: tuple[float, float]) -> tuple[list | None, Target]:
+    """A person whose hand can be reached from no free spot (they face a wall or the bed) turns
+    toward the robot, as someone about to be handed a thing or led would: the headings nearest
+    the one facing the robot first; the first with a reachable spot by the hand is taken (the
+    person turns then). (None, target) when no heading serves."""
+    pid = target.id
+    px, py = sim.person_xy(pid)
+    hx, hy = PERSON_HAND[0], PERSON_HAND[2]
+    toward = math.atan2(start[1] - py, start[0] - px)
+    for k in sorted(range(-6, 7), key=abs):
+        yaw = toward + k * math.pi / 6
+        turned = replace(target, point=(px + hx * math.cos(yaw), py + hx * math.sin(yaw), hy))
+        best, _ = _search(sim, turned, grid, start)
+        if best is not None:
+            mocap = sim.model.body(f"person_{pid}").mocapid[0]
+            sim.data.mocap_quat[mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+            mujoco.mj_forward(sim.model, sim.data)
+            return best, turned
+    return None, target
 
 
 def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> tuple[list | None, Rings]:
