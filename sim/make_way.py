@@ -1,6 +1,6 @@
 """People in the robot's way step aside when it asks ("excuse me"), as a household would.
 
-Used by the path planner (sim/act_move.py plan_to) when no path exists with everyone where they
+Used by the path planner (sim/approach.py plan_to) when no path exists with everyone where they
 stand: the path is planned as if the people were not there, and each person standing on it
 walks to the nearest free spot in their own room clear of it. Nobody is moved into another
 room, nobody the robot is leading or heading for, and nothing changes when even an empty house

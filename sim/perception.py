@@ -11,7 +11,8 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import survey
-from sim.act_move import ensure_stowed, plan_to
+from sim.act_move import ensure_stowed
+from sim.approach import plan_to
 from sim.core import ActionFailed, Sim
 from sim.planning import astar, line_free, path_length
 from sim.registry import handler

@@ -473,7 +473,7 @@ def _free_spot(sim: Sim, pid: str, room: world_mod.Room,
                                        for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
                            if after.free(*g)),
                           key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))  # type: ignore[index]
-            if any(reach1[after.cell_of(*g)] for g in ring[:12]):  # as act_move.plan_to tries
+            if any(reach1[after.cell_of(*g)] for g in ring[:12]):  # as approach.plan_to tries
                 return (x, y), yaw
     d.mocap_pos[mocap], d.mocap_quat[mocap] = saved
     _pose(sim, pid, (float(saved[0][0]), float(saved[0][1])), _yaw_of(saved[1]), visible=present)

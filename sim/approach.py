@@ -1,0 +1,234 @@
+"""Where the base stands to act on a target, and the way there: the rings of spots for a person,
+an object, a piece of furniture, a place, a door or a room, A* to the first ring with a reachable
+one, a straight move in for an object deep on a table, people asked to step aside or to turn."""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import mujoco
+import numpy as np
+
+from sim.core import ActionFailed, Sim
+from sim.house import PERSON_HAND
+from sim.make_way import make_way, spared
+from sim.planning import Grid, astar, line_free, reachable
+from sim.reach import box_graspable_from
+from sim.targets import Target, stand_spots, top_spot
+
+
+def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
+    """A path from the robot to an approach point for the target, and the final heading. With
+    no way past the people standing about, those in the way are asked to step aside
+    (sim/make_way.py; who did is kept in sim.people.made_way for the planner's percepts)."""
+    skip = (target.id,) if target.kind == "object" else ()
+    grid = sim.grid(skip)
+    x, y, _ = sim.base_pose()
+    start = (x, y)
+    prefix: list[tuple[float, float]] = []
+    if not grid.free(x, y):
+        free = grid.nearest_free(x, y, 0.5)
+        if free is None:
+            raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
+        prefix, start = [(x, y)], free
+    best, rings = _search(sim, target, grid, start)
+    if best is None:
+        moved = make_way(sim, lambda g: _search(sim, target, g, start)[0], skip,
+                         spared(sim, target.kind, target.id))
+        if moved:
+            sim.people.made_way = [*sim.people.made_way, *moved]
+            grid = sim.grid(skip)
+            best, rings = _search(sim, target, grid, start)
+    if best is None and target.kind == "person":  # their hand faces a wall or a bed
+        best, target = _turn_to_robot(sim, target, grid, start)
+    if best is None:
+        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
+    end = best[-1]
+    tx, ty = target.point[0], target.point[1]
+    if target.rect is not None:
+        tx, ty = top_spot(target.rect, *end)
+    yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
+        end[1] - start[1], end[0] - start[0])
+    return prefix + best, yaw
+
+
+Rings = list[list[tuple[float, float]]]
+
+
+def _turn_to_robot(sim: Sim, target: Target, grid: Grid,
+                   start: tuple[float, float]) -> tuple[list | None, Target]:
+    """A person whose hand can be reached from no free spot (they face a wall or the bed) turns
+    toward the robot, as someone about to be handed a thing or led would: the headings nearest
+    the one facing the robot first; the first with a reachable spot by the hand is taken (the
+    person turns then). (None, target) when no heading serves."""
+    pid = target.id
+    px, py = sim.person_xy(pid)
+    hx, hy = PERSON_HAND[0], PERSON_HAND[2]
+    toward = math.atan2(start[1] - py, start[0] - px)
+    for k in sorted(range(-6, 7), key=abs):
+        yaw = toward + k * math.pi / 6
+        turned = replace(target, point=(px + hx * math.cos(yaw), py + hx * math.sin(yaw), hy))
+        best, _ = _search(sim, turned, grid, start)
+        if best is not None:
+            mocap = sim.model.body(f"person_{pid}").mocapid[0]
+            sim.data.mocap_quat[mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+            mujoco.mj_forward(sim.model, sim.data)
+            return best, turned
+    return None, target
+
+
+def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> tuple[list | None, Rings]:
+    """The path on `grid` to the first ring of spots with a reachable one (or, for an object
+    deep on a table, a straight move in), and the rings."""
+    rings = _rings(sim, target, grid, start)
+    best = None
+    for goals in rings:
+        best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
+        if best is not None:
+            break
+    if best is None and target.kind == "object":
+        best = _close_in(sim, target, grid, start)
+    return best, rings
+
+
+def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> Rings:
+    """Where to stand for the target, as rings of free spots tried in order."""
+    tx, ty = target.point[0], target.point[1]
+    if target.spots:  # a door: the first ring with a reachable free spot
+        return [[g for g in ring if grid.free(*g)] for ring in target.spots]
+    if target.approach is not None:
+        ax, ay = target.approach
+        goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
+        return [[goal] if goal else []]
+    if target.rect is not None:  # furniture: stand off a spot near its edge, any side
+        return [sorted((g for g in stand_spots(target.rect, target.standoff)
+                        if grid.free(*g) and top_clear(sim, target, top_spot(target.rect, *g))
+                        and not wall_between(sim, g, top_spot(target.rect, *g))),
+                       key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
+    if target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
+        reach = reachable(grid, start)  # not a pocket walled off by furniture and people
+        within = reach if reach.any() else None
+        ok = grid.free(tx, ty) and (within is None or within[grid.cell_of(tx, ty)])
+        goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
+        return [[goal] if goal else []]
+    rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
+                                 for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
+                     if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
+                    key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
+             for r in standoffs(target)]  # the nearest ring with a reachable free spot on any side
+    if target.kind == "object" and sim.objects[target.id].shape == "box":
+        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
+    return rings
+
+
+CLOSE_IN = 0.28  # m: the base's radius and 3 cm, how near furniture a last straight move may go
+CLOSE_IN_RUN = 0.35  # m: the longest such move
+# m: how far the object may be after it; the arm reaches ~0.87 m at table heights (sim/arm.py),
+# and a slow straight move ends nearer its goal than a navigation (GRASP_REACH keeps 0.1 m)
+CLOSE_REACH = 0.84
+
+
+def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> list | None:
+    """An object deep on a table (its grasp ring lies inside the planner's margin round the
+    table, on every side): a path to a free spot on the planner's grid, then a short straight
+    move in toward the object, on the grid of the base's own size, to a spot within reach.
+    Tried on the side the path reaches first; None when no side serves."""
+    tight = sim.grid((target.id,), inflate=CLOSE_IN)
+    tx, ty = target.point[0], target.point[1]
+    pairs: dict[tuple[float, float], tuple[float, float]] = {}
+    for a in np.linspace(0, 2 * math.pi, 32, endpoint=False):
+        ux, uy = math.cos(a), math.sin(a)
+        near = next(((tx + r * ux, ty + r * uy)
+                     for r in np.arange(target.standoff, CLOSE_REACH + 1e-9, 0.03)
+                     if tight.free(tx + r * ux, ty + r * uy)), None)
+        if near is None:
+            continue
+        r0 = math.hypot(near[0] - tx, near[1] - ty)
+        out = next(((tx + (r0 + d) * ux, ty + (r0 + d) * uy)
+                    for d in np.arange(0.05, CLOSE_IN_RUN + 1e-9, 0.05)
+                    if grid.free(tx + (r0 + d) * ux, ty + (r0 + d) * uy)), None)
+        if out is not None and line_free(tight, out, near):
+            pairs[out] = near
+    if not pairs:
+        return None
+    path = astar(grid, start, list(pairs))
+    return None if path is None else [*path, pairs[path[-1]]]
+
+
+_WALLS: dict[tuple[int, int, float], np.ndarray] = {}  # one model's wall rects
+
+
+def wall_between(sim: Sim, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Whether a wall stands between two floor points (a spot behind a shelf's wall, in the
+    next room, is no spot to reach the shelf from)."""
+    m = sim.model
+    key = (id(m), m.ngeom, float(m.geom_size.sum()))  # an id alone may be a freed model's
+    walls = _WALLS.get(key)
+    if walls is None:
+        ids = [g for g in range(m.ngeom) if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "")
+               .startswith("wall_")]
+        walls = np.array([[*(sim.data.geom_xpos[g][:2] - m.geom_size[g][:2]),
+                           *(sim.data.geom_xpos[g][:2] + m.geom_size[g][:2])] for g in ids]).reshape(-1, 4)
+        _WALLS.clear()
+        _WALLS[key] = walls
+    t = np.linspace(0.0, 1.0, max(2, int(math.dist(a, b) / 0.02) + 1))[:, None]
+    pts = np.asarray(a) + t * (np.asarray(b) - np.asarray(a))
+    inside = ((pts[:, None, 0] >= walls[None, :, 0]) & (pts[:, None, 0] <= walls[None, :, 2])
+              & (pts[:, None, 1] >= walls[None, :, 1]) & (pts[:, None, 1] <= walls[None, :, 3]))
+    return bool(inside.any())
+
+
+def top_clear(sim: Sim, target: Target, spot: tuple[float, float]) -> bool:
+    """Whether the held object can be put down at `spot` on the target's top: nothing else
+    stands there (a book on the shelf is not put down upon). True when nothing is held."""
+    held = sim.arm.holding
+    if not held:
+        return True
+
+    def radius(obj: str) -> float:
+        o = sim.objects[obj]
+        return o.size[0] if o.shape != "box" else max(o.size[:2])
+
+    for other in sim.objects:
+        if other in (held, *sim.missing):
+            continue
+        p = sim.obj_pos(other)
+        if abs(p[2] - sim.objects[other].half_height - target.point[2]) < 0.03 and math.hypot(
+                p[0] - spot[0], p[1] - spot[1]) < radius(held) + radius(other) + 0.04:
+            return False
+    return True
+
+
+def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
+                    rings: list[list[tuple[float, float]]]) -> tuple[str]:
+    """Why the planner found no way: an open doorway something fills (a closed door fills its
+    own: that is not "blocked"), or something not in the house's map (not furniture, not a
+    wall) with no way round it, or just no way."""
+    shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
+    if shut:
+        return (f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked and the "
+                "house has no other way",)
+    skip = (target.id,) if target.kind == "object" else ()
+    clear = sim.grid((*skip, "fault_obstacle"))  # the map without what is not furniture or wall
+    if any(astar(clear, start, [g for g in goals if clear.free(*g)][:12]) for goals in rings if goals):
+        return (f"no path to {target.id}: something in the way, and no way round it",)
+    return (f"no path to {target.id}",)
+
+
+def _fitting(sim: Sim, obj: str, at: tuple[float, float],
+             spots: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The spots from which the arm can take a box (a book seen from its spine's end, or near
+    enough to take it from above): tried before the others, which may still serve a push."""
+    return [g for g in spots if box_graspable_from(sim, obj, at, g)]
+
+
+STANDOFF_STEP = 0.06
+
+
+def standoffs(target: Target) -> list[float]:
+    """Rings to stand on, nearest first: an object deep on a table (its inflated footprint
+    covers the grasp ring) is approached from farther out, but never beyond the arm's reach."""
+    out = [target.standoff]
+    while out[-1] + STANDOFF_STEP <= target.reach + 1e-9:
+        out.append(out[-1] + STANDOFF_STEP)
+    return out
