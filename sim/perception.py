@@ -24,7 +24,7 @@ USER_RANGE = 1.5
 HALF_FOV = math.radians(30)
 EARSHOT = 12.0  # m of walking path a voice carries through the house
 # mj_ray geom groups: 0 world/objects, 1 robot (excluded), 2 floors and decorations
-RAY_GROUPS = np.array([1, 0, 1, 0, 0, 0], dtype=np.uint8)
+RAY_GROUPS = survey.RAY_GROUPS
 
 
 # ---- the sensor model -------------------------------------------------------------------

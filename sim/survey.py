@@ -25,7 +25,8 @@ SEEN_SHARE = 0.6  # a surface is in view when this share of its points is
 FLOOR = "floor"
 LOOK_DOWN = math.radians(44)  # the head camera's view reaches this far below level (tilt + fovy/2)
 VANTAGE_STEP = 0.4  # m between the spots considered for looking from
-RAY_GROUPS = np.array([1, 0, 1, 0, 0, 0], dtype=np.uint8)  # as sim/perception.py: not the robot
+# mj_ray geom groups: 0 world/objects, 1 robot (excluded), 2 floors and decorations
+RAY_GROUPS = np.array([1, 0, 1, 0, 0, 0], dtype=np.uint8)
 
 
 @dataclass(frozen=True)
