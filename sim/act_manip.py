@@ -83,6 +83,10 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 # ---- a top grasp: pointing down, the wrist rolled to close across the object's narrow side ----
 TOP_DEPTH = 0.05  # m below the object's top the grasp point goes (the pads reach 0.05 lower)
+PAD_REACH = 0.05  # m the pads reach past the grasp point along the gripper (pads 0.07-0.17, grasp 0.12)
+PAD_HALF = 0.022  # m: a pad's half height across the gripper (sim/house.py pad size)
+TIP_CLEARANCE = 0.006  # m the pads' tips keep above the surface a flat object lies on
+MIN_OVERLAP = 0.008  # m of a top-grasped object's height the pads must cover
 TOP_CLEARANCE = 0.10  # m above the grasp point the pre-pose hovers
 SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
 
@@ -100,7 +104,8 @@ def _side_grasp(sim: Sim, obj: str, point) -> str:
         return "level"
     x, y, _ = sim.base_pose()
     yaw = math.atan2(point[1] - y, point[0] - x)
-    if extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT:
+    if (extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT
+            or sim.objects[obj].half_height < PAD_HALF + TIP_CLEARANCE):  # flat: level pads hit the top
         return "no"
     return "rather not" if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH else "level"
 
@@ -135,7 +140,7 @@ def _from_above(sim: Sim, point, roll: float | None = None) -> tuple[float, dict
 
 def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
     o = sim.objects[obj]
-    grasp_at = (float(point[0]), float(point[1]), float(point[2]) + o.half_height - TOP_DEPTH)
+    grasp_at = (float(point[0]), float(point[1]), float(point[2]) + _hang(sim, o.id))
     yaw, goal, pre = _from_above(sim, grasp_at)
     roll = _roll_for(yaw, _narrow_axis(sim, obj))
     goal["wrist_roll"] = pre["wrist_roll"] = roll
@@ -146,8 +151,13 @@ def _plan_top_grasp(sim: Sim, obj: str, point) -> dict[str, Any]:
 
 
 def _hang(sim: Sim, obj: str) -> float:
-    """How far above the held object's centre the grasp point is (a top grasp)."""
-    return sim.objects[obj].half_height - TOP_DEPTH if obj else 0.0
+    """How far above the object's centre the grasp point of a top grasp is: TOP_DEPTH below its
+    top, or higher for a flat object (a remote), so that the pads' tips stay clear of what it
+    lies on."""
+    if not obj:
+        return 0.0
+    half = sim.objects[obj].half_height
+    return max(half - TOP_DEPTH, PAD_REACH + TIP_CLEARANCE - half)
 
 
 def _roll_as_held(sim: Sim, *poses: dict[str, float]) -> None:
@@ -206,6 +216,8 @@ def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     push the object into it."""
     obj = sim.arm.holding
     backed = False
+    if obj and not sim.arm_stowed():
+        backed = _back_out_of_margin(sim)  # came in close to a table: fold in from where it plans
     if obj and sim.arm.grip == "side" and not sim.arm_stowed():
         _, _, yaw = sim.base_pose()
         if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH and _near_furniture(sim):
@@ -215,6 +227,20 @@ def stow_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     if backed:
         out["backed_off"] = CLEAR_OF_FURNITURE
     return out
+
+
+def _back_out_of_margin(sim: Sim) -> bool:
+    """A base that came nearer furniture than the planner's margin (a straight move in, for an
+    object deep on a table) backs straight out to the first free spot behind it before the arm
+    folds in what it holds over the table's edge. False when it stood clear already."""
+    x, y, yaw = sim.base_pose()
+    grid = sim.grid()
+    if grid.free(x, y):
+        return False
+    for d in np.arange(0.05, 0.45, 0.05):
+        if grid.free(x - d * math.cos(yaw), y - d * math.sin(yaw)):
+            return drive_straight(sim, -float(d))
+    return False
 
 
 def _near_furniture(sim: Sim, within: float = 0.45) -> bool:
@@ -245,7 +271,7 @@ def straddles(sim: Sim, obj: str, opening: float) -> bool:
         top = p[0] - o.half_height  # the object's top, along the down-pointing gripper
         across = sim.data.body("gripper").xmat.reshape(3, 3)[:, 2]
         length = extent_along(sim, obj, math.atan2(across[1], across[0]))
-        return lateral_ok and 0.05 <= top <= 0.13 and abs(p[2]) < length
+        return lateral_ok and 0.05 <= top <= 0.12 + PAD_REACH - MIN_OVERLAP and abs(p[2]) < length
     along_ok = 0.07 <= p[0] <= 0.17
     vertical_ok = abs(p[2]) < o.half_height
     return lateral_ok and along_ok and vertical_ok
@@ -432,7 +458,8 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         yaw_, q = plan.yaw, plan.goal
         surface = plan.point[2] - hang - sim.objects[obj].half_height - 0.03
     else:
-        px, py, surface = put_down_spot(sim, obj)
+        # pulled closer: set down as near as it stands wholly on the surface, not back out where it was
+        px, py, surface = put_down_spot(sim, obj, nearest=req.subtask == "Pull_object")
         if hang > 0:
             _step_closer(sim, px, py)
         yaw_, q = _carrying_pose(sim, obj, (px, py, surface + sim.objects[obj].half_height + 0.015))
@@ -498,8 +525,9 @@ PUT_DOWN_AHEAD = (0.58, 0.64, 0.70, 0.76, 0.52, 0.46)  # m ahead of the base, in
 FOOTPRINT_MARGIN = 0.03  # m around the object's footprint that must be on the same surface
 
 
-def put_down_spot(sim: Sim, obj: str) -> tuple[float, float, float]:
-    """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface."""
+def put_down_spot(sim: Sim, obj: str, *, nearest: bool = False) -> tuple[float, float, float]:
+    """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface; with
+    `nearest`, the nearest such spot first."""
     x, y, yaw = sim.base_pose()
     c, s = math.cos(yaw), math.sin(yaw)
     half = sim.objects[obj].size[0] if sim.objects[obj].shape != "box" else max(
@@ -507,7 +535,7 @@ def put_down_spot(sim: Sim, obj: str) -> tuple[float, float, float]:
     r = half + FOOTPRINT_MARGIN
     ignore = sim.obj_ids[obj]
     first = None
-    for ahead in PUT_DOWN_AHEAD:
+    for ahead in sorted(PUT_DOWN_AHEAD) if nearest else PUT_DOWN_AHEAD:
         px, py = x + ahead * c, y + ahead * s
         under = [surface_below(sim, px + du * c - dv * s, py + du * s + dv * c, ignore)
                  for du, dv in ((0, 0), (r, 0), (-r, 0), (0, r), (0, -r))]

@@ -8,107 +8,28 @@ import mujoco
 import numpy as np
 
 from engine.robot import ActionRequest
+from sim.approach import plan_to
 from sim.core import ActionFailed, Sim
-from sim.planning import Grid, astar, line_free, path_length, reachable
-from sim.reach import box_graspable_from, stow
+from sim.planning import astar, line_free, path_length, reachable
+from sim.reach import stow
 from sim.registry import handler, number
-from sim.targets import Target, resolve, stand_spots, top_spot
+from sim.targets import Target, resolve
 
 
 # ---- planning and driving ---------------------------------------------------------------
-def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
-    """A path from the robot to an approach point for the target, and the final heading."""
-    skip = (target.id,) if target.kind == "object" else ()
-    grid = sim.grid(skip)
-    x, y, _ = sim.base_pose()
-    start = (x, y)
-    prefix: list[tuple[float, float]] = []
-    if not grid.free(x, y):
-        free = grid.nearest_free(x, y, 0.5)
-        if free is None:
-            raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
-        prefix, start = [(x, y)], free
-    tx, ty = target.point[0], target.point[1]
-    if target.approach is not None:
-        ax, ay = target.approach
-        goal = (ax, ay) if grid.free(ax, ay) else grid.nearest_free(ax, ay, 0.3)
-        rings = [[goal] if goal else []]
-    elif target.rect is not None:  # furniture: stand off a spot near its edge, any side
-        rings = [sorted((g for g in stand_spots(target.rect, target.standoff) if grid.free(*g)),
-                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))]
-    elif target.standoff <= 0:  # a room: its centre, else the nearest spot the robot can get to
-        reach = reachable(grid, start)  # not a pocket walled off by furniture and people
-        within = reach if reach.any() else None
-        ok = grid.free(tx, ty) and (within is None or within[grid.cell_of(tx, ty)])
-        goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
-        rings = [[goal] if goal else []]
-    else:  # the nearest ring with a reachable free spot on any side
-        rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
-                                      for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
-                         if grid.free(*g)),
-                        key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
-                 for r in standoffs(target)]
-    if target.kind == "object" and sim.objects[target.id].shape == "box":
-        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
-    best = None
-    for goals in rings:
-        best = astar(grid, start, goals[:12]) if goals else None
-        if best is not None:
-            break
-    if best is None:
-        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
-    end = best[-1]
-    if target.rect is not None:
-        tx, ty = top_spot(target.rect, *end)
-    yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
-        end[1] - start[1], end[0] - start[0])
-    return prefix + best, yaw
-
-
-def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
-                    rings: list[list[tuple[float, float]]]) -> tuple[str]:
-    """Why the planner found no way: an open doorway something fills (a closed door fills its
-    own: that is not "blocked"), or something not in the house's map (not furniture, not a
-    wall) with no way round it, or just no way."""
-    shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
-    if shut:
-        return (f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked and the "
-                "house has no other way",)
-    skip = (target.id,) if target.kind == "object" else ()
-    clear = sim.grid((*skip, "fault_obstacle"))  # the map without what is not furniture or wall
-    if any(astar(clear, start, [g for g in goals if clear.free(*g)][:12]) for goals in rings if goals):
-        return (f"no path to {target.id}: something in the way, and no way round it",)
-    return (f"no path to {target.id}",)
-
-
-def _fitting(sim: Sim, obj: str, at: tuple[float, float],
-             spots: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """The spots from which the arm can take a box (a book seen from its spine's end, or near
-    enough to take it from above): tried before the others, which may still serve a push."""
-    return [g for g in spots if box_graspable_from(sim, obj, at, g)]
-
-
-STANDOFF_STEP = 0.06
-
-
-def standoffs(target: Target) -> list[float]:
-    """Rings to stand on, nearest first: an object deep on a table (its inflated footprint
-    covers the grasp ring) is approached from farther out, but never beyond the arm's reach."""
-    out = [target.standoff]
-    while out[-1] + STANDOFF_STEP <= target.reach + 1e-9:
-        out.append(out[-1] + STANDOFF_STEP)
-    return out
-
-
 @handler("InvokePathPlanner")
 def invoke_path_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     target = resolve(sim, req, object_in_room=True)
     if target.kind == "object":
         sim.belief.located = target.id
+    sim.people.made_way = []
     path, yaw = plan_to(sim, target)
     sim.route.waypoints, sim.route.goal, sim.route.target = path, (*path[-1], yaw), target.id
-    return {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
-            "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
+    out = {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
+           "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
+    if sim.people.made_way:  # "excuse me": who stepped aside to let the robot by
+        out["made_way"] = list(sim.people.made_way)
+    return out
 
 
 def ensure_stowed(sim: Sim) -> None:
@@ -135,8 +56,33 @@ def navigation(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise
     sim.route.clear()
     x, y, _ = sim.base_pose()
-    return {"arrived": True, "target": sim.route.target, "travelled": round(travelled, 2),
-            "room": sim.robot_room(), "error": round(math.hypot(goal[0] - x, goal[1] - y), 3)}
+    out = {"arrived": True, "target": sim.route.target, "travelled": round(travelled, 2),
+           "room": sim.robot_room(), "error": round(math.hypot(goal[0] - x, goal[1] - y), 3)}
+    if _bring_in_follower(sim, sim.route.target):
+        out["follower_in"] = sim.route.target
+    return out
+
+
+CLOSE_GAP = 0.55  # m behind the robot a person being led walks up to once it has stopped
+CLOSE_UP_S = 3.0  # s they take at most
+
+
+def _bring_in_follower(sim: Sim, room: str) -> bool:
+    """Led into a small room, the person walking FOLLOW_GAP behind would stop in the doorway:
+    once the robot stands in the room, they walk up close behind it, into the room too."""
+    pid = sim.people.follower
+    rooms = {r.name for r in sim.world.rooms}
+    if pid is None or room not in rooms or sim.robot_room() != room or sim.person_room(pid) == room:
+        return False
+    sim.people.gap = CLOSE_GAP
+    try:
+        for _ in range(int(CLOSE_UP_S / 0.1)):
+            sim.settle(0.1)
+            if sim.person_room(pid) == room:
+                return True
+    finally:
+        sim.people.gap = None
+    return False
 
 
 def _place_blocking_obstacle(sim: Sim, path: list[tuple[float, float]]):

@@ -11,7 +11,7 @@ import numpy as np
 from sim import arm, state
 from sim.faults import Faults
 from sim.house import build_mjcf, door_geometry
-from sim.planning import CELL, Grid, build_grid
+from sim.planning import CELL, INFLATE, Grid, build_grid
 from sim.world import World
 
 CONTROL_DT = 0.02  # 50 Hz control loop
@@ -221,13 +221,13 @@ class Sim:
             self.tick()
 
     # ---- grid ------------------------------------------------------------------------------
-    def grid(self, skip: tuple[str, ...] = ()) -> Grid:
+    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE) -> Grid:
         skip_ids = set(self.robot_bodies)
         if self.arm.holding:
             skip_ids.add(self.obj_ids[self.arm.holding])
         for name in skip:
             skip_ids.add(self.model.body(name).id)
-        return build_grid(self.model, self.data, self.bounds, skip_ids)
+        return build_grid(self.model, self.data, self.bounds, skip_ids, inflate)
 
     # ---- base motion -----------------------------------------------------------------------
     def turn_to(self, yaw: float) -> None:
@@ -397,12 +397,13 @@ class Sim:
         x, y, _ = self.base_pose()
         if math.hypot(x - people.trail[-1][0], y - people.trail[-1][1]) > 0.05:
             people.trail.append((x, y))  # the way the robot went, which keeps clear of things
-        if math.hypot(x - px, y - py) <= self.FOLLOW_GAP + 0.2:
+        gap = people.gap if people.gap is not None else self.FOLLOW_GAP
+        if math.hypot(x - px, y - py) <= gap + 0.2:
             return  # close enough: stand. Not a straight line to the robot from here, which
             # cut corners round the chair the robot had driven round, and pushed it aside
         seg = [math.hypot(b[0] - a[0], b[1] - a[1])
                for a, b in zip(people.trail, people.trail[1:], strict=False)]
-        walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - self.FOLLOW_GAP)
+        walk = min(self.WALK_SPEED * CONTROL_DT, sum(seg) - gap)
         if walk <= 0:
             return
         while walk > 1e-9 and len(people.trail) > 1:  # advance along the track, dropping walked parts
