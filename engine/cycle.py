@@ -205,8 +205,10 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         known = ", ".join(sorted(kinds))
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
+    door_ids = {d.id for d in world.doors}
     for room in (query.target, query.destination.removeprefix("door:")):
         if room and room not in world.rooms and room not in world.furniture and room not in world.places \
+                and room not in door_ids \
                 and (_is_room_word(room) or not _is_place_word(room)):
             return ("refuse-room-not-in-the-house",
                     f"this house has no {room.replace('_', ' ')} (its rooms: {', '.join(world.rooms)})")

@@ -137,3 +137,29 @@ def test_a_door_tasks_furniture_is_not_read_as_its_rooms_door():
     default = facts_of(world_mod.load("default"))
     q = read("open the fridge", default)
     assert q.target != "kitchen" and q.destination != "door:kitchen"
+
+
+def test_a_door_is_named_by_its_own_id_when_that_is_no_room():
+    """'the pantry door', 'the back door': a house's door ids are words for those doors; a door
+    named after its room still reads through the room."""
+    from engine.robot import DoorFact, ObjectFact, WorldFacts
+    from engine.understand.command import understand
+    from engine.understand.house import house_lexicon
+    from engine.understand.lexicon import Lexicon
+    from engine.understand.query import Context
+    from engine.understand.referents import resolve
+
+    cup = ObjectFact("cup", "cup", "cup", "cylinder", "kitchen")
+    doors = (DoorFact("kitchen", ("hallway", "kitchen"), True),
+             DoorFact("pantry", ("kitchen", "larder"), True),
+             DoorFact("back_door", ("hallway", "kitchen"), False))
+    world = WorldFacts(("hallway", "kitchen", "larder"), (cup,), doors, {"father": "hallway"}, "hallway")
+    lex = house_lexicon(Lexicon.load(), world)
+    said = {}
+    for text in ("close the pantry door", "open the back door", "close the kitchen door"):
+        read = understand(text, Context(user="father", location="hallway"), lex, world=world)
+        q = resolve(read, world, lex, {})
+        said[text] = (q.task_category, q.destination)
+    assert said == {"close the pantry door": ("ClosingDoor", "door:pantry"),
+                    "open the back door": ("OpeningDoor", "door:back_door"),
+                    "close the kitchen door": ("ClosingDoor", "door:kitchen")}

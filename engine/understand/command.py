@@ -421,10 +421,13 @@ def _role(m: _Mention, mentions: list[_Mention]) -> str | None:
 
 
 def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
-    source = destination = room = ""
+    source = destination = room = door = ""
     for m in mentions:
         canon = m.sense("rooms") or m.sense("places")
         if canon is None or m.sense("tasks") or m.sense("ambiguous"):
+            continue
+        if canon.startswith("door:"):  # a door the house names by its own word ("the pantry door")
+            door = door or canon
             continue
         role = _role(m, mentions)
         if role == "at":
@@ -439,6 +442,8 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
             source = source or canon
     if task.default_target == "location" and room:
         return room, destination  # "crumbs by my bed, vacuum the bedroom": the room, not the bed
+    if task.destination_template and door:
+        return room, door
     if task.destination_template:
         destination = task.destination_template.format(room=room).rstrip(":") if room else "door"
         if room:  # "shut the door to the kitchen": the kitchen's door, whichever preposition

@@ -42,6 +42,10 @@ def house_words(world: WorldFacts) -> tuple[Entry, ...]:
         add("places", thing, spoken(thing))
         if heads.count(head) == 1 and head != spoken(thing):  # "the counter": the one counter
             add("places", thing, HEAD + head)
+    for door in world.doors:  # "the pantry door", "the back door": a door by its own name
+        if door.id not in world.rooms:
+            said = spoken(door.id)
+            add("places", f"door:{door.id}", said if said.endswith(" door") else f"{said} door")
     for kind in dict.fromkeys(o.kind for o in world.objects):
         add("objects", kind, spoken(kind))
     for word, name in sorted(world.synonyms.items()):

@@ -99,8 +99,10 @@ def _door_by_rooms(query: Query, spec: TaskSpec, world: WorldFacts) -> Query:
     are); of several, the one on the speaker's side, then the one in the state the task acts on.
     Left as "the door" (asked which) when that still leaves more than one."""
     named = query.destination.split(":", 1)[1]
-    if named in {d.id for d in world.doors}:
-        return query
+    door = next((d for d in world.doors if d.id == named), None)
+    if door is not None:  # a door by its id: the room it is named for, when none was said
+        return query if query.target else \
+            replace(query, target=door_room(door, query.context.location, world))
     rooms = [r for r in query.rooms if r in world.rooms] or [named]
     doors = [d for d in world.doors if all(r in d.rooms for r in rooms[:2])]
     location = query.context.location
