@@ -47,6 +47,6 @@ people:
   father: {room: bedroom, position: [1.0, 6.0], yaw: 0}
   mother: {room: kitchen, position: [4.3, 0.6], yaw: 0}
   son: {room: study, position: [6.5, 8.2], yaw: 0}
-  grandmother: {room: living_room, position: [1.9, 1.6], yaw: 90}
+  grandmother: {room: living_room, position: [2.2, 2.4], yaw: 90}
 
 robot: {position: [4.5, 5.5], yaw: -90}
