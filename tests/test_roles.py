@@ -112,3 +112,20 @@ def test_bring_it_to_someone_else_rebinds_the_recipient() -> None:
     assert any(b.role == "person" and b.new == "grandmother" for b in bindings)
     hand = next(st for st in bound.subtasks if st.name == "Handover_object")
     assert hand.target == "grandmother"
+
+
+def test_a_put_away_looks_for_the_thing_where_the_world_model_has_it():
+    """'put the remote away': the Target names where a put-away ends, so its search is bound to
+    the room the world model has the thing in, not the case's own room (found by the held-out
+    flat of bench/houses/set_a, where the case's bedroom and then the bathroom were searched)."""
+    from engine.reuse.roles import query_roles
+    from engine.robot import WorldFacts
+    from engine.rtdl.io import parse_case
+
+    case = parse_case(Path(__file__).resolve().parent.parent / "cases" / "put-water-bottle-away.xml")
+    world = WorldFacts(("bedroom", "living_room"),
+                       (ObjectFact("remote", "remote", "box", "box", "living_room"),), (),
+                       {"father": "bedroom"}, "bedroom")
+    query = Query("put the remote away", "PuttingAway", obj="remote", state="box",
+                  context=Context(user="father", location="bedroom"))
+    assert query_roles(query, case, world)["place"] == "living_room"
