@@ -58,6 +58,8 @@ class ObjectFact:
     owner: str = ""  # the person it was handed to: theirs since, in their hand or set down
     with_person: bool = False  # in its owner's hand now
     container: str = ""  # the place it is inside ("wastebasket" when thrown away)
+    width: float = 0.0  # m across where a grasp closes on it
+    fits_gripper: bool = True  # the body's gripper opens wide enough to take it
 
 
 @dataclass(frozen=True)

@@ -52,6 +52,21 @@
                      ?max " kg."))
     (key ?k) (priority 30))))
 
+;;; The body says which things its gripper cannot open around (too wide): a plan that grasps
+;;; one is refused before the robot drives there, as an object too heavy is.
+(defrule refuse-too-wide-for-the-gripper
+  (declare (salience 30))
+  (subtask (name "Grasp_object"))
+  (plan-object (kind ?k&~""))
+  (thing (kind ?k) (fits-gripper FALSE) (width ?w))
+  (not (thing (kind ?k) (fits-gripper TRUE)))
+  (not (decision (rule "refuse-too-wide-for-the-gripper")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-too-wide-for-the-gripper") (kind "refuse")
+    (change (str-cat "I cannot take the " (spaced ?k) ": it is " (integer (round (* 100 ?w)))
+                     " cm across, wider than my gripper opens."))
+    (key ?k) (priority 30))))
+
 ;;; Introspect capability (Fig. 7, step 12): a generic Grasp needs a multi-fingered hand;
 ;;; IDRO's two grippers perform a grasp typed by the object's shape.
 (defrule typed-grasp-for-two-grippers

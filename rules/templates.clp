@@ -56,7 +56,9 @@
   (slot id) (slot kind (default "")) (slot state (default "")) (slot shape (default ""))
   (slot room (default "")) (slot mass (type FLOAT INTEGER) (default 0.0))
   (slot hot (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE))
-  (slot held (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE)))
+  (slot held (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE))
+  (slot width (type FLOAT INTEGER) (default 0.0))   ; m across where a grasp closes on it
+  (slot fits-gripper (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE)))
 (deftemplate door
   (slot id) (slot room-a) (slot room-b)
   (slot open (type SYMBOL) (allowed-symbols FALSE TRUE) (default TRUE)))

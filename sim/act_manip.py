@@ -176,10 +176,19 @@ def _plan_push(sim: Sim, obj: str) -> dict[str, Any]:
             "height": round(push.height, 3), "back_off": round(push.back, 3)}
 
 
+def grip_width(o: Any) -> float:
+    """The narrowest width a grasp closes across: a cylinder's diameter, a box's smaller side."""
+    return 2 * (o.size[0] if o.shape != "box" else min(o.size[0], o.size[1]))
+
+
+def fits_the_gripper(o: Any) -> bool:
+    return grip_width(o) / 2 + 0.02 <= MAX_OPEN
+
+
 def _check_fits_the_gripper(sim: Sim, obj: str) -> None:
     o = sim.objects[obj]
-    width = 2 * (o.size[0] if o.shape != "box" else min(o.size[0], o.size[1]))
-    if width / 2 + 0.02 > MAX_OPEN:
+    width = grip_width(o)
+    if not fits_the_gripper(o):
         raise ActionFailed(f"{obj} is too wide for the gripper ({width:.2f} m; it opens "
                            f"{2 * MAX_OPEN - 0.04:.2f} m)", width=round(width, 3))
 

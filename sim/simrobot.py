@@ -18,7 +18,7 @@ from engine.robot import ActionRequest, DoorFact, ObjectFact, Outcome, RobotStat
 from sim import faults as faults_mod
 from sim import invariants
 from sim import world as world_mod
-from sim.act_manip import release
+from sim.act_manip import fits_the_gripper, grip_width, release
 from sim.core import CONTROL_DT, ActionFailed, Cancelled, Sim
 from sim.house import HIDDEN_GROUP, PERSON_GEOMS, PERSON_HAND, members, parking_spot
 from sim.planning import Grid, build_grid, reachable
@@ -507,7 +507,8 @@ def _object_fact(sim: Sim, o: Any) -> ObjectFact:
         room = sim.belief.room.get(o.id, "")
     return ObjectFact(o.id, o.kind, o.state, o.shape, room, o.mass, o.hot, sim.arm.holding == o.id,
                       owner=sim.people.owned.get(o.id, holder), with_person=bool(holder),
-                      container=_inside_basket(sim, o.id))
+                      container=_inside_basket(sim, o.id), width=round(grip_width(o), 3),
+                      fits_gripper=fits_the_gripper(o))
 
 
 def _inside_basket(sim: Sim, obj: str) -> str:

@@ -361,6 +361,15 @@ def test_an_object_over_the_payload_is_refused(models: CognitiveModels) -> None:
     assert isinstance(d, Refuse) and d.model == "needs" and "1.5 kg" in d.reason
 
 
+def test_an_object_too_wide_for_the_gripper_is_refused_before_driving_there(models: CognitiveModels) -> None:
+    wide = ObjectFact("tin", "coke", "can", "cylinder", "kitchen", 0.35, width=0.16, fits_gripper=False)
+    d = only(models.start(coke_query(), fig2_case(), default_world(wide)), "refuse-too-wide-for-the-gripper")
+    assert isinstance(d, Refuse) and d.model == "needs" and "16 cm across" in d.reason
+    narrow = replace(wide, id="can2", width=0.066, fits_gripper=True)  # another of the kind fits: no refusal
+    assert not [x for x in models.start(coke_query(), fig2_case(), default_world(wide, narrow))
+                if x.rule == "refuse-too-wide-for-the-gripper"]
+
+
 def test_hot_drink_for_a_child_is_refused_but_not_for_an_adult(models: CognitiveModels) -> None:
     tea = ObjectFact("tea_cup", "tea", "cup", "cylinder", "kitchen", 0.3, hot=True)
     case = replace(fig2_case(), obj="tea", object_state="cup")

@@ -210,7 +210,8 @@ class CognitiveModels:
             put("room", id=room)
         for o in objects:
             put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
-                mass=float(o.mass), hot=_TRUE if o.hot else _FALSE, held=_TRUE if o.held else _FALSE)
+                mass=float(o.mass), hot=_TRUE if o.hot else _FALSE, held=_TRUE if o.held else _FALSE,
+                width=float(o.width), **{"fits-gripper": _TRUE if o.fits_gripper else _FALSE})
         for d in doors:
             put("door", id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
                                   open=_TRUE if d.open else _FALSE)
