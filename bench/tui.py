@@ -45,36 +45,36 @@ def child(t0: float) -> None:
 
     async def drive() -> dict[str, object]:
         async with app.run_test(size=(160, 48)) as pilot:
-            while app.first_frame_at is None:
+            while app.main.first_frame_at is None:
                 await pilot.pause(0.001)
             first_cpu = time.process_time()  # CPU the process used: what load cannot inflate
-            while app.session is None:
+            while app.main.session is None:
                 await pilot.pause(0.01)
             app.set_interval(1 / 60, lambda: ticks.append(time.perf_counter()))
-            app.chat.input.value = "Bring me a coke"
-            await app.chat.input.action_submit()
+            app.main.chat.input.value = "Bring me a coke"
+            await app.main.chat.input.action_submit()
             run_start = time.perf_counter()
             answered = False
-            while app.running or not answered and time.perf_counter() - run_start < 120:
-                if isinstance(app.interaction.pending, Asked) and not answered:
-                    app.chat.input.value = "A can of coke is also O.K."
-                    await app.chat.input.action_submit()
+            while app.main.running or not answered and time.perf_counter() - run_start < 120:
+                if isinstance(app.main.interaction.pending, Asked) and not answered:
+                    app.main.chat.input.value = "A can of coke is also O.K."
+                    await app.main.chat.input.action_submit()
                     answered = True
                 await pilot.pause(0.05)
             run_end = time.perf_counter()
             during = [t for t in ticks if run_start <= t <= run_end]
             gaps = [b - a for a, b in zip(during, during[1:], strict=False)]
-            outcome = app.last_done.outcome if app.last_done else "none"
+            outcome = app.main.last_done.outcome if app.main.last_done else "none"
             return {
-                "first_frame": app.first_frame_at + offset - t0,
+                "first_frame": app.main.first_frame_at + offset - t0,
                 "first_frame_cpu": first_cpu,
-                "ready": app.ready_at + offset - t0,
+                "ready": app.main.ready_at + offset - t0,
                 "run_s": run_end - run_start,
                 "worst_gap_ms": 1000 * max(gaps) if gaps else float("nan"),
                 "p99_gap_ms": 1000 * sorted(gaps)[int(0.99 * (len(gaps) - 1))] if gaps else float("nan"),
                 "ticks": len(during),
                 "outcome": outcome,
-                "trace_rows": len(app.trace.rows()),
+                "trace_rows": len(app.main.trace.rows()),
             }
 
     result = asyncio.run(drive())

@@ -64,23 +64,23 @@ async def until(pilot, predicate, timeout: float = 120.0) -> None:
 
 
 async def say(app: IdroApp, text: str) -> None:
-    app.chat.input.value = text
-    await app.chat.input.action_submit()
+    app.main.chat.input.value = text
+    await app.main.chat.input.action_submit()
 
 
 async def ready(app: IdroApp, pilot) -> None:
     """The app with its session up and a still cursor (screenshots without a blink)."""
     await pilot.pause()
-    await until(pilot, lambda: app.session is not None)
-    app.chat.input.cursor_blink = False
+    await until(pilot, lambda: app.main.session is not None)
+    app.main.chat.input.cursor_blink = False
 
 
 async def coke_with_a_can(app: IdroApp, pilot) -> None:
     """Fig. 7 to its end: "Bring me a coke", the can accepted for the glass."""
     await say(app, "Bring me a coke")
-    await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+    await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
     await say(app, "A can of coke is also O.K.")
-    await until(pilot, lambda: not app.running)
+    await until(pilot, lambda: not app.main.running)
 
 
 async def mid_run(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
@@ -88,15 +88,15 @@ async def mid_run(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
         await say(app, "Bring me a coke")
-        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
         await pilot.pause(0.3)
         shots = [Path(app.save_screenshot(f"question-{size[0]}x{size[1]}.svg", str(out)))]
         await say(app, "A can of coke is also O.K.")
-        await until(pilot, lambda: any(r[2] == "GraspCylinder" for r in app.trace.rows()))
-        app.action_snapshot()
+        await until(pilot, lambda: any(r[2] == "GraspCylinder" for r in app.main.trace.rows()))
+        app.main.action_snapshot()
         await pilot.pause(0.5)
         shots.append(Path(app.save_screenshot(f"mid-run-{size[0]}x{size[1]}.svg", str(out))))
-        await until(pilot, lambda: not app.running)
+        await until(pilot, lambda: not app.main.running)
         await pilot.pause(0.3)
         shots.append(Path(app.save_screenshot(f"done-{size[0]}x{size[1]}.svg", str(out))))
     return shots
@@ -111,7 +111,7 @@ async def second_coke(out: Path, size: tuple[int, int], cases: Path) -> list[Pat
         await coke_with_a_can(app, pilot)
         await app.workers.wait_for_complete()
         await say(app, "Bring me a coke")
-        await until(pilot, lambda: not app.running)
+        await until(pilot, lambda: not app.main.running)
         await app.workers.wait_for_complete()
         await pilot.pause(0.3)
         return [Path(app.save_screenshot(f"second-coke-{size[0]}x{size[1]}.svg", str(out)))]
@@ -122,18 +122,18 @@ async def teach(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
         await say(app, "teach: water the plant")
-        await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, DemonstrationWanted))
         for step in ("find the watering can", "grasp it", "go to the plant", "pour water",
                      "put the can back", "done"):
             await say(app, step)
             await pilot.pause(0.1)
-        await until(pilot, lambda: isinstance(app.interaction.pending, Asked)
-                    or not app.running)
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked)
+                    or not app.main.running)
         await pilot.pause(0.3)
         shots = [Path(app.save_screenshot(f"teach-confirm-{size[0]}x{size[1]}.svg", str(out)))]
-        if isinstance(app.interaction.pending, Asked):
+        if isinstance(app.main.interaction.pending, Asked):
             await say(app, "yes")
-        await until(pilot, lambda: not app.running)
+        await until(pilot, lambda: not app.main.running)
         await pilot.pause(0.3)
         shots.append(Path(app.save_screenshot(f"teach-done-{size[0]}x{size[1]}.svg", str(out))))
     return shots
@@ -146,7 +146,7 @@ async def camera(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
         pane = app.query_one("SnapshotPane")
-        app.action_snapshot()
+        app.main.action_snapshot()
         await until(pilot, lambda: pane.count >= 1)
         await pilot.pause(0.3)
         shots = [Path(app.save_screenshot(f"overview-{size[0]}x{size[1]}.svg", str(out)))]
@@ -155,8 +155,8 @@ async def camera(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
         await pilot.pause(0.3)
         shots.append(Path(app.save_screenshot(f"robot-view-{size[0]}x{size[1]}.svg", str(out))))
         if not (out / "robot-view.png").exists() or size == (160, 48):
-            app.session.robot.snapshot(str(out / "robot-view.png"), camera="robot")
-            app.session.robot.snapshot(str(out / "overview.png"), camera="overview")
+            app.main.session.robot.snapshot(str(out / "robot-view.png"), camera="robot")
+            app.main.session.robot.snapshot(str(out / "overview.png"), camera="overview")
     return shots
 
 
@@ -166,13 +166,13 @@ async def repair(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
-        app.session.reset_world("default", faults=({"kind": "moved_object", "object": "coke_can",
+        app.main.session.reset_world("default", faults=({"kind": "moved_object", "object": "coke_can",
                                                      "to": "bedroom"},))
         await coke_with_a_can(app, pilot)
         await app.workers.wait_for_complete()
-        rows = app.trace.rows()
+        rows = app.main.trace.rows()
         first = next(i for i, r in enumerate(rows) if r[0].startswith("⟳ repair"))
-        app.trace.table.move_cursor(row=first)  # the first repair, shown whole below the table
+        app.main.trace.table.move_cursor(row=first)  # the first repair, shown whole below the table
         await pilot.pause(0.3)
         return [Path(app.save_screenshot(f"repair-{size[0]}x{size[1]}.svg", str(out)))]
 
@@ -183,16 +183,16 @@ async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
-        app.session.reset_world({"base": "default", "people": {
+        app.main.session.reset_world({"base": "default", "people": {
             "mother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0}}})
         app.switch_user("mother")  # as the context bar does: the house says where she is
-        await until(pilot, lambda: app.context.location == "living_room")
+        await until(pilot, lambda: app.main.context.location == "living_room")
         await say(app, "Close the door")
-        await until(pilot, lambda: isinstance(app.interaction.pending, Asked))
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
         await pilot.pause(0.3)
         shots = [Path(app.save_screenshot(f"which-door-{size[0]}x{size[1]}.svg", str(out)))]
         await say(app, "the kitchen one")
-        await until(pilot, lambda: not app.running)
+        await until(pilot, lambda: not app.main.running)
         await app.workers.wait_for_complete()
         await pilot.pause(0.3)
         shots.append(Path(app.save_screenshot(f"which-door-done-{size[0]}x{size[1]}.svg", str(out))))

@@ -17,6 +17,6 @@ async def started(pilot) -> IdroApp:
     """The app once its session is up; fails with the chat's error if the engine did not start."""
     await pilot.pause()
     app = pilot.app
-    await until(pilot, lambda: app.session is not None or bool(app.chat.texts("error")))
-    assert not app.chat.texts("error"), app.chat.texts("error")
+    await until(pilot, lambda: app.main.session is not None or bool(app.main.chat.texts("error")))
+    assert not app.main.chat.texts("error"), app.main.chat.texts("error")
     return app

@@ -22,7 +22,7 @@ SIZE = (160, 48)
 
 
 def frames(app: IdroApp) -> list[ev.Snapshot]:
-    return [e for e in app.session.last_events if isinstance(e, ev.Snapshot)]
+    return [e for e in app.main.session.last_events if isinstance(e, ev.Snapshot)]
 
 
 async def test_f4_switches_the_snapshot_pane_to_the_robots_view_and_back(case_dir: Path) -> None:
@@ -30,16 +30,16 @@ async def test_f4_switches_the_snapshot_pane_to_the_robots_view_and_back(case_di
     shown: list[ev.Snapshot] = []
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        app.session.subscribe(lambda e: shown.append(e) if isinstance(e, ev.Snapshot) else None)
+        app.main.session.subscribe(lambda e: shown.append(e) if isinstance(e, ev.Snapshot) else None)
         pane = app.query_one(SnapshotPane)
         assert pane.border_title == "Snapshot · overview"
 
         await pilot.press("f4")
         await until(pilot, lambda: pane.count >= 1)
-        assert app.camera == app.session.camera == "robot"
+        assert app.main.camera == app.main.session.camera == "robot"
         assert pane.camera == "robot" and pane.border_title == "Snapshot · robot's view"
         assert shown[-1].camera == "robot"
-        assert any("robot's view" in t for t in app.chat.texts("note"))
+        assert any("robot's view" in t for t in app.main.chat.texts("note"))
 
         await pilot.press("ctrl+t")  # an on-demand snapshot keeps to the view chosen
         await until(pilot, lambda: pane.count >= 2)
@@ -64,4 +64,4 @@ async def test_the_palette_switches_the_camera_too(case_dir: Path) -> None:
         await pilot.press("enter")
         pane = app.query_one(SnapshotPane)
         await until(pilot, lambda: pane.count >= 1)
-        assert app.camera == "robot" and pane.border_title == "Snapshot · robot's view"
+        assert app.main.camera == "robot" and pane.border_title == "Snapshot · robot's view"

@@ -37,17 +37,17 @@ def make_app(case_dir: Path):
 
 async def say(pilot, text: str) -> None:
     """Set the chat Input's value, submit it, and let the app handle the submission."""
-    pilot.app.chat.input.value = text
-    await pilot.app.chat.input.action_submit()
+    pilot.app.main.chat.input.value = text
+    await pilot.app.main.chat.input.action_submit()
     await pilot.pause()
 
 
 async def asked(pilot) -> None:
-    await until(pilot, lambda: isinstance(pilot.app.interaction.pending, Asked))
+    await until(pilot, lambda: isinstance(pilot.app.main.interaction.pending, Asked))
 
 
 async def finished(pilot) -> None:
-    await until(pilot, lambda: not pilot.app.running)
+    await until(pilot, lambda: not pilot.app.main.running)
     await pilot.app.workers.wait_for_complete()
     await pilot.pause()
 
@@ -60,12 +60,12 @@ async def test_typed_command_shows_the_robots_question(make_app) -> None:
         await pilot.press(*"Bring me a coke", "enter")  # the one test that types real keys
         await asked(pilot)
         await pilot.pause()
-        assert app.chat.texts("user") == ["Bring me a coke"]
-        questions = app.chat.texts("question")
+        assert app.main.chat.texts("user") == ["Bring me a coke"]
+        questions = app.main.chat.texts("question")
         assert len(questions) == 1 and "can of coke" in questions[0]
-        assert app.chat.has_class("-waiting")
-        assert "can / glass" in app.chat.input.placeholder
-        app.interaction.abort()
+        assert app.main.chat.has_class("-waiting")
+        assert "can / glass" in app.main.chat.input.placeholder
+        app.main.interaction.abort()
         await finished(pilot)
 
 
@@ -76,34 +76,36 @@ async def test_answering_continues_the_run_to_success_and_retains_the_new_case(m
         await started(pilot)
         await say(pilot, "Bring me a coke")
         await asked(pilot)
-        question = app.chat.texts("question")[-1].lower()
+        question = app.main.chat.texts("question")[-1].lower()
         assert "can" in question and "glass" in question
         await say(pilot, "A can of coke is also O.K.")
         await finished(pilot)
-        actions = [r for r in app.trace.rows() if not r[0].startswith("⚙")]
+        actions = [r for r in app.main.trace.rows() if not r[0].startswith("⚙")]
         assert len(actions) >= 10 and all(r[0] == "✓ done" for r in actions)
         assert any(r[2] == "HandOver" for r in actions)
-        assert app.chat.texts("answer") == ["A can of coke is also O.K."]
-        assert app.chat.texts("user") == ["Bring me a coke"]  # the answer started no command
-        assert "Done: success" in app.chat.texts("robot")
-        assert not app.chat.has_class("-waiting")
+        assert app.main.chat.texts("answer") == ["A can of coke is also O.K."]
+        assert app.main.chat.texts("user") == ["Bring me a coke"]  # the answer started no command
+        assert "Done." in app.main.chat.texts("robot")
+        assert not app.main.chat.has_class("-waiting")
         # the can accepted for the glass is a new case of the speaker's (the paper's step 20)
-        assert app.cases.marks == {"bring-glass-of-coke": "in-use", "bring-can-of-coke-to-father": "retained"}
-        assert any("retained the new case bring-can-of-coke-to-father" in t for t in app.chat.texts("note"))
+        assert app.main.cases.marks == {"bring-glass-of-coke": "in-use",
+                                        "bring-can-of-coke-to-father": "retained"}
+        assert any("I keep this as a new case, bring-can-of-coke-to-father" in t
+                   for t in app.main.chat.texts("note"))
 
 
 async def test_trace_rows_change_status_through_a_recovery(make_app) -> None:
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        app.session.reset_world("default", faults=({"action": "PreshapeGripper", "times": 1},))
+        app.main.session.reset_world("default", faults=({"action": "PreshapeGripper", "times": 1},))
         await say(pilot, "Bring me a coke")
         await asked(pilot)
-        assert list(app.trace.statuses.values())[-1] == "completed"  # vision saw the can: asks
+        assert list(app.main.trace.statuses.values())[-1] == "completed"  # vision saw the can: asks
         await say(pilot, "can is fine")
         await finished(pilot)
-        rows = app.trace.rows()
-        statuses = list(app.trace.statuses.values())
+        rows = app.main.trace.rows()
+        statuses = list(app.main.trace.statuses.values())
         assert "running" not in statuses and "retried" not in statuses
         failed = [r for r in rows if r[0].startswith("✗")]
         assert [r[2] for r in failed] == ["PreshapeGripper"]
@@ -125,8 +127,8 @@ async def test_retrieval_explains_the_chosen_case_per_feature(make_app) -> None:
         rows = {r[0]: r for r in pane.rows()}
         assert rows["Object"][2:4] == ("coke", "coke") and rows["Location"][2:4] == ("bedroom", "bedroom")
         assert rows["Time"][2:4] == ("12:00", "01:00")
-        assert app.cases.marks.get("bring-glass-of-coke") == "in-use"
-        app.interaction.abort()
+        assert app.main.cases.marks.get("bring-glass-of-coke") == "in-use"
+        app.main.interaction.abort()
         await finished(pilot)
 
 
@@ -152,17 +154,17 @@ async def test_case_filter_keeps_matching_cases_only(make_app) -> None:
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        total = len(app.cases.cases)
+        total = len(app.main.cases.cases)
         app.query_one("#case-filter").value = "vacuum"
         await pilot.pause()
-        shown = [n.data for n in app.cases.tree.root.children]
+        shown = [n.data for n in app.main.cases.tree.root.children]
         assert shown and all(cid.startswith("vacuum") for cid in shown)
         app.query_one("#case-filter").value = "coke glass"
         await pilot.pause()
-        assert [n.data for n in app.cases.tree.root.children] == ["bring-glass-of-coke"]
+        assert [n.data for n in app.main.cases.tree.root.children] == ["bring-glass-of-coke"]
         app.query_one("#case-filter").value = ""
         await pilot.pause()
-        assert len(app.cases.tree.root.children) == total
+        assert len(app.main.cases.tree.root.children) == total
 
 
 async def test_bad_case_files_are_listed_by_name_and_line(case_dir: Path) -> None:
@@ -179,26 +181,27 @@ async def test_teach_flow_collects_steps_until_done_and_marks_the_taught_case(ma
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
         await say(pilot, "teach: water the plant")
-        await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
-        assert "teach me" in app.chat.texts("question")[0]
-        assert len(app.chat.texts("question")) == 1  # the Question event and the request: once
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, DemonstrationWanted))
+        assert "teach me" in app.main.chat.texts("question")[0]
+        assert len(app.main.chat.texts("question")) == 1  # the Question event and the request: once
         for step in WATERING:
             await say(pilot, step)
-            assert isinstance(app.interaction.pending, DemonstrationWanted)
-        assert "step 6" in app.chat.input.placeholder
+            assert isinstance(app.main.interaction.pending, DemonstrationWanted)
+        assert "step 6" in app.main.chat.input.placeholder
         await say(pilot, "done")
         await asked(pilot)
-        confirm = app.chat.texts("question")[-1]
+        confirm = app.main.chat.texts("question")[-1]
         assert "Shall I do it this way?" in confirm and "Pour" in confirm
         # "put the can back": where it was taken from (the kitchen), not the can itself
         assert "Place_object  obj=watering_can  target=kitchen" in confirm, confirm
         await say(pilot, "yes")
         await finished(pilot)
-        assert "Done: success" in app.chat.texts("robot")
-        taught = [cid for cid, m in app.cases.marks.items() if m == "taught"]
+        assert "Done." in app.main.chat.texts("robot")
+        taught = [cid for cid, m in app.main.cases.marks.items() if m == "taught"]
         assert len(taught) == 1
-        assert any(str(n.label).startswith(f"✎ taught {taught[0]}") for n in app.cases.tree.root.children)
-        assert app.chat.texts("user") == ["teach: water the plant"]
+        assert any(str(n.label).startswith(f"✎ taught {taught[0]}")
+                   for n in app.main.cases.tree.root.children)
+        assert app.main.chat.texts("user") == ["teach: water the plant"]
 
 
 async def test_escape_stops_the_run_and_the_robot_ends_safe(make_app) -> None:
@@ -209,13 +212,13 @@ async def test_escape_stops_the_run_and_the_robot_ends_safe(make_app) -> None:
         await asked(pilot)
         await say(pilot, "a can is fine")
         await until(pilot, lambda: any(r[2] == "GraspCylinder" and r[0].startswith("✓")
-                                       for r in app.trace.rows()))
-        assert app.running
+                                       for r in app.main.trace.rows()))
+        assert app.main.running
         await pilot.press("escape")
         await finished(pilot)
-        done = [t for t in app.chat.texts("error") if t.startswith("Done:")]
-        assert done and "aborted" in done[0]
-        status = app.session.robot.status()
+        done = [t for t in app.main.chat.texts("error") if t.startswith("Stopped:")]
+        assert done and app.main.last_done.outcome == "aborted"
+        status = app.main.session.robot.status()
         assert status.holding is None and status.arm_stowed
 
 
@@ -228,8 +231,8 @@ async def test_escape_while_a_question_waits_releases_the_worker(make_app) -> No
         await pilot.press("escape")
         await asyncio.wait_for(app.workers.wait_for_complete(), 10)
         await finished(pilot)
-        assert app.interaction.pending is None
-        assert any(t.startswith("Done:") for t in app.chat.texts("error"))
+        assert app.main.interaction.pending is None
+        assert any(t.startswith("Stopped:") for t in app.main.chat.texts("error"))
 
 
 async def test_snapshot_key_shows_the_rendered_frame(make_app) -> None:
@@ -258,7 +261,7 @@ async def switch_user(pilot, user: str, via: str) -> None:
         await pilot.press(*[ch if ch != " " else "space" for ch in f"Switch user to {user}"])
         await pilot.pause(0.3)
         await pilot.press("enter")
-    await until(pilot, lambda: app.context.user == user)
+    await until(pilot, lambda: app.main.context.user == user)
     await app.workers.wait_for_complete()  # the worker asking the sim where they are
     await pilot.pause()
 
@@ -267,7 +270,7 @@ async def test_the_real_session_has_every_member_the_app_uses(make_app) -> None:
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        assert isinstance(app.session, AppSession)
+        assert isinstance(app.main.session, AppSession)
 
 
 @pytest.mark.parametrize("via", ["dropdown", "palette"])
@@ -277,18 +280,18 @@ async def test_each_household_member_speaks_from_their_room_or_the_bars(case_dir
     app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00", user="guest")  # every switch changes
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        assert not [t for t in app.chat.texts("note") if "is speaking" in t]  # no switch yet
-        people = app.session.robot.world_facts().people
+        assert not [t for t in app.main.chat.texts("note") if "is speaking" in t]  # no switch yet
+        people = app.main.session.robot.world_facts().people
         assert people.get("son") == "bedroom" and "grandmother" not in people  # both kinds
         location = app.query_one("#ctx-location", Select)
         for user, name in household():
             location.value = "living_room"  # as a user picks it in the bar
-            await until(pilot, lambda: app.session.context.location == "living_room")
+            await until(pilot, lambda: app.main.session.context.location == "living_room")
             await switch_user(pilot, user, via)
             room = people.get(user, "living_room")
-            assert app.session.context.user == user and app.query_one("#ctx-user", Select).value == user
-            assert location.value == room and app.session.context.location == room
-            said = app.chat.texts("note")[-1]
+            assert app.main.session.context.user == user and app.query_one("#ctx-user", Select).value == user
+            assert location.value == room and app.main.session.context.location == room
+            said = app.main.chat.texts("note")[-1]
             assert said.startswith(f"{name} is speaking from the {room.replace('_', ' ')}"), said
             assert ("not in the house yet" in said) is (user not in people), said
 
@@ -301,11 +304,11 @@ async def test_replay_last_run_refills_the_trace(make_app) -> None:
         await asked(pilot)
         await say(pilot, "yes")
         await finished(pilot)
-        before = [r[:5] for r in app.trace.rows()]  # all but the wall times
-        app.trace.clear()
+        before = [r[:5] for r in app.main.trace.rows()]  # all but the wall times
+        app.main.trace.clear()
         await pilot.press("ctrl+r")
         await pilot.pause()
-        assert [r[:5] for r in app.trace.rows()] == before
+        assert [r[:5] for r in app.main.trace.rows()] == before
 
 
 # ---- context and focus ------------------------------------------------------------------------
@@ -346,9 +349,9 @@ async def test_a_time_that_is_not_one_is_refused_with_the_reason(make_app) -> No
         await field.action_submit()
         await pilot.pause()
         assert field.has_class("-invalid")
-        assert app.chat.texts("error")[-1].startswith("time 'q' is not a time of day; type HH:MM")
+        assert app.main.chat.texts("error")[-1].startswith("time 'q' is not a time of day; type HH:MM")
         await say(pilot, "Bring me a coke")
-        assert not app.running and "not a time of day" in app.chat.texts("error")[-1]
+        assert not app.main.running and "not a time of day" in app.main.chat.texts("error")[-1]
         field.value = "1 pm"
         await field.action_submit()
         await pilot.pause()
@@ -357,7 +360,7 @@ async def test_a_time_that_is_not_one_is_refused_with_the_reason(make_app) -> No
         await asked(pilot)
         rows = {r[0]: r for r in app.query_one(RetrievalPane).rows()}
         assert rows["Time"][2] == "13:00"
-        app.interaction.abort()
+        app.main.interaction.abort()
         await finished(pilot)
 
 
@@ -371,11 +374,11 @@ async def test_text_typed_while_the_case_tree_has_the_focus_goes_to_the_chat(mak
         await pilot.pause(0.3)
         await pilot.press("enter")
         await pilot.pause()
-        app.cases.tree.focus()  # as a click on the case would
+        app.main.cases.tree.focus()  # as a click on the case would
         await pilot.pause()
         await pilot.press(*[c if c != " " else "space" for c in "Bring me"])
         await pilot.pause()
-        assert app.focused is app.chat.input and app.chat.input.value == "Bring me"
+        assert app.focused is app.main.chat.input and app.main.chat.input.value == "Bring me"
 
 
 async def test_question_mark_on_an_empty_chat_line_opens_help_and_types_later(make_app) -> None:
@@ -388,7 +391,7 @@ async def test_question_mark_on_an_empty_chat_line_opens_help_and_types_later(ma
         await pilot.press("escape")
         await pilot.pause()
         await pilot.press("w", "h", "y", "question_mark")
-        assert app.chat.input.value == "why?"
+        assert app.main.chat.input.value == "why?"
 
 
 # ---- the world between commands ------------------------------------------------------------
@@ -408,9 +411,9 @@ async def test_a_second_coke_says_where_the_first_went_and_ctrl_w_brings_it_back
         assert "can of coke given to father at 12:00" in world.text()
         await say(pilot, "Bring me a coke")
         await finished(pilot)
-        assert app.chat.texts("robot")[-1] == (
+        assert app.main.chat.texts("robot")[-1] == (
             "I gave you the only can of coke at 12:00; ctrl+w resets the world and puts it back.")
-        assert app.focused is app.chat.input  # ctrl+w is the Input's "delete a word" too
+        assert app.focused is app.main.chat.input  # ctrl+w is the Input's "delete a word" too
         await pilot.press("ctrl+w")
         await finished(pilot)
         await until(pilot, lambda: "given" not in world.text())
@@ -424,7 +427,7 @@ async def test_a_second_coke_says_where_the_first_went_and_ctrl_w_brings_it_back
 async def teaching(pilot) -> IdroApp:
     app = pilot.app
     await say(pilot, "teach: water the plant")
-    await until(pilot, lambda: isinstance(app.interaction.pending, DemonstrationWanted))
+    await until(pilot, lambda: isinstance(app.main.interaction.pending, DemonstrationWanted))
     return app
 
 
@@ -433,13 +436,13 @@ async def test_escape_cancels_a_demonstration_and_says_so(make_app) -> None:
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
         await teaching(pilot)
-        assert "Escape cancels" in app.chat.texts("question")[-1]
+        assert "Escape cancels" in app.main.chat.texts("question")[-1]
         for step in WATERING[:2]:
             await say(pilot, step)
         await pilot.press("escape")
         await finished(pilot)
-        assert "teaching cancelled: the 2 steps typed are dropped" in app.chat.texts("note")[-1]
-        done = app.chat.texts("error")[-1]
+        assert "teaching cancelled: the 2 steps typed are dropped" in app.main.chat.texts("note")[-1]
+        done = app.main.chat.texts("error")[-1]
         assert "was cancelled before 'done'" in done and "got no steps" not in done
 
 
@@ -450,17 +453,17 @@ async def test_a_step_that_reads_like_a_command_asks_whether_to_stop_teaching(ma
         await teaching(pilot)
         await say(pilot, "find the watering can")
         await say(pilot, "Bring me a coke")
-        assert "reads like a new command" in app.chat.texts("question")[-1]
-        assert app.interaction.steps == ["find the watering can"]
+        assert "reads like a new command" in app.main.chat.texts("question")[-1]
+        assert app.main.interaction.steps == ["find the watering can"]
         await say(pilot, "no")
-        assert app.interaction.steps == ["find the watering can", "Bring me a coke"]  # a step
+        assert app.main.interaction.steps == ["find the watering can", "Bring me a coke"]  # a step
         await say(pilot, "where did I leave my book")
-        assert "reads like a new command" in app.chat.texts("question")[-1]
+        assert "reads like a new command" in app.main.chat.texts("question")[-1]
         await say(pilot, "yes")
-        await until(pilot, lambda: app.chat.texts("user")[-1:] == ["where did I leave my book"])
+        await until(pilot, lambda: app.main.chat.texts("user")[-1:] == ["where did I leave my book"])
         await finished(pilot)
-        assert any("was cancelled" in t for t in app.chat.texts("error"))
-        assert app.session.last_events[0].text == "where did I leave my book"
+        assert any("was cancelled" in t for t in app.main.chat.texts("error"))
+        assert app.main.session.last_events[0].text == "where did I leave my book"
 
 
 # ---- small screens ---------------------------------------------------------------------------
@@ -470,20 +473,20 @@ async def test_80x24_shows_one_pane_at_a_time_and_a_question_brings_the_chat_bac
     app = make_app()
     async with app.run_test(size=(80, 24)) as pilot:
         await started(pilot)
-        assert app.compact and app.pane == "chat"
+        assert app.main.compact and app.main.pane == "chat"
         assert app.query_one("#chat").region.height >= 16  # the chat has the screen
         assert not app.query_one("#trace").display or app.query_one("#trace").region.height == 0
         status = app.query_one("#ctx-status")
         assert status.region.right <= 80 and "ready" in str(status.render())
         for n in range(20):
-            app.chat.add("note", f"line {n}")
+            app.main.chat.add("note", f"line {n}")
         await pilot.press("f6")
-        assert app.pane == "trace" and app.query_one("#trace").region.height >= 16
+        assert app.main.pane == "trace" and app.query_one("#trace").region.height >= 16
         await say(pilot, "Bring me a coke")
         await asked(pilot)
         await pilot.pause()
-        assert app.pane == "chat" and app.focused is app.chat.input
+        assert app.main.pane == "chat" and app.focused is app.main.chat.input
         log = app.query_one("#chat-log")
         assert log.scroll_y == log.max_scroll_y > 0  # scrolled to the question
-        app.interaction.abort()
+        app.main.interaction.abort()
         await finished(pilot)

@@ -32,7 +32,7 @@ async def test_f5_lists_a_learned_preference_with_its_source_and_forgets_it(case
     app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        app.session.users.set_preference("father", KEY, "can", SOURCE)
+        app.main.session.users.set_preference("father", KEY, "can", SOURCE)
         await pilot.press("f5")
         await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
         screen = app.screen
@@ -43,10 +43,10 @@ async def test_f5_lists_a_learned_preference_with_its_source_and_forgets_it(case
         await pilot.press("d")  # the cursor is on the learned row, listed first
         await until(pilot, lambda: not screen.learned_keys())
         assert KEY not in [row[0] for row in cells(screen)]
-        assert app.session.users.learned("father") == []
+        assert app.main.session.users.learned("father") == []
         on_disk = UserStore(learned_path=case_dir / "preferences.yaml")
         assert on_disk.learned("father") == []  # the store's file, as `idro users show` reads it
-        assert any(f"forgot {KEY} for father" in t for t in app.chat.texts("note"))
+        assert any("I forgot 1 thing I had learned about father" in t for t in app.main.chat.texts("note"))
 
         await pilot.press("escape")
         await until(pilot, lambda: not isinstance(app.screen, PreferencesScreen))
@@ -56,11 +56,11 @@ async def test_forget_all_empties_the_speakers_learned_preferences(case_dir: Pat
     app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00")
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
-        users = app.session.users
+        users = app.main.session.users
         users.set_preference("father", KEY, "can", SOURCE)
         users.set_preference("father", "accept-state:water:glass", "bottle", "")
         users.set_preference("son", KEY, "can", SOURCE)
-        app.action_show_preferences()
+        app.main.action_show_preferences()
         await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
         await pilot.pause()
         assert any(row[2] == "learned: no record of where" for row in cells(app.screen))
@@ -68,4 +68,4 @@ async def test_forget_all_empties_the_speakers_learned_preferences(case_dir: Pat
         await until(pilot, lambda: not app.screen.learned_keys())
         assert users.learned("father") == [] and [k for k, _, _ in users.learned("son")] == [KEY]
         note = str(app.screen.query_one("#prefs-note").render())
-        assert "forgot accept-state:coke:glass, accept-state:water:glass for father" in note
+        assert "I forgot 2 things I had learned about father" in note

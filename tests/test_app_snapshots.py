@@ -64,19 +64,19 @@ def fig7_midrun_events() -> list[ev.Event]:
 
 async def _ready(pilot) -> None:
     await pilot.pause()
-    while pilot.app.session is None:
+    while pilot.app.main.session is None:
         await pilot.pause(0.02)
-    pilot.app.chat.input.cursor_blink = False  # a blinking cursor makes the SVG flaky
+    pilot.app.main.chat.input.cursor_blink = False  # a blinking cursor makes the SVG flaky
     await pilot.pause()
 
 
 async def _midrun(pilot) -> None:
     await _ready(pilot)
     app = pilot.app
-    app.chat.input.value = ""
+    app.main.chat.input.value = ""
     for event in fig7_midrun_events():
-        app.show_event(event)
-    app.cases.show_case("bring-glass-of-coke")
+        app.main.show_event(event)
+    app.main.cases.show_case("bring-glass-of-coke")
     await pilot.pause(0.2)
 
 
@@ -102,7 +102,7 @@ def test_main_screen_mid_run_80x24_is_compact(snap_compare, make_app) -> None:
     async def run_before(pilot) -> None:
         await _ready(pilot)
         for event in fig7_midrun_events():
-            pilot.app.show_event(event)
+            pilot.app.main.show_event(event)
         await pilot.pause(0.2)
 
     assert snap_compare(make_app(), terminal_size=(80, 24), run_before=run_before)
@@ -127,7 +127,7 @@ def test_robots_view_in_the_snapshot_pane(snap_compare, make_app) -> None:
         frame[35:70, 30:130] = (110, 75, 45)  # the counter
         frame[25:35, 100:106] = (200, 20, 30)  # the can on it
         pilot.app.query_one("SnapshotPane").set_camera("robot")
-        pilot.app.show_event(ev.Snapshot("on demand", None, frame, "robot"))
+        pilot.app.main.show_event(ev.Snapshot("on demand", None, frame, "robot"))
         await pilot.pause(0.2)
 
     assert snap_compare(make_app(), terminal_size=(160, 48), run_before=run_before)
@@ -137,7 +137,7 @@ def test_what_i_know_about_the_user_screen(snap_compare, make_app) -> None:
     """F5: the speaker's learned preferences with their source, and the written ones."""
     async def run_before(pilot) -> None:
         await _ready(pilot)
-        pilot.app.session.users.set_preference(
+        pilot.app.main.session.users.set_preference(
             "father", "accept-state:coke:glass", "can",
             "rule ask-when-object-state-differs, 12:03, 'Bring me a coke'")
         await pilot.press("f5")

@@ -1,6 +1,7 @@
 """The chat pane: the user's commands and answers, the robot's replies and questions."""
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 from rich.text import Text
@@ -67,7 +68,11 @@ class Line:
     text: str
 
 
-_PREFIX = {"user": "you", "answer": "you", "robot": "IDRO", "question": "IDRO asks", "error": "!"}
+_PREFIX = {"user": "you", "answer": "you", "robot": "IDRO", "question": "IDRO asks", "error": "IDRO"}
+# The log keeps this many lines on screen: a long session's hundreds of commands do not make
+# each new line's layout slower (the older lines stay in `lines`, up to KEEP).
+SHOWN = 300
+KEEP = 5000
 
 
 class ChatPane(Vertical):
@@ -81,13 +86,13 @@ class ChatPane(Vertical):
     def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
         super().__init__(id=id)
         self.lines: list[Line] = []
+        self._shown: deque[Static] = deque()
         self.border_title = "Chat"
 
     def compose(self) -> ComposeResult:
         yield VerticalScroll(id="chat-log")
         # select_on_focus off: text typed elsewhere is moved here, and must not be overtyped
-        yield HistoryInput(placeholder="Tell IDRO what to do (e.g. Bring me a coke; teach: water the plant)",
-                           id="chat-input", select_on_focus=False)
+        yield HistoryInput(placeholder="Tell IDRO what to do", id="chat-input", select_on_focus=False)
 
     @property
     def input(self) -> HistoryInput:
@@ -101,13 +106,19 @@ class ChatPane(Vertical):
     def add(self, kind: str, text: str) -> None:
         text = for_people(text)
         self.lines.append(Line(kind, text))
+        if len(self.lines) > KEEP:
+            del self.lines[: len(self.lines) - KEEP]
         who = _PREFIX.get(kind, "")
         body = Text()
         if who:
             body.append(f"{who}: ", style="bold #ffb74d" if kind == "question" else "bold")
         body.append(text)
         log = self.query_one("#chat-log", VerticalScroll)
-        log.mount(Static(body, classes=f"msg msg-{kind}"))
+        line = Static(body, classes=f"msg msg-{kind}")
+        self._shown.append(line)
+        log.mount(line)
+        if len(self._shown) > SHOWN:
+            self._shown.popleft().remove()
         log.call_after_refresh(log.scroll_end, animate=False)  # once the new line is laid out
 
     def texts(self, kind: str | None = None) -> list[str]:

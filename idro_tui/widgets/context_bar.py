@@ -5,6 +5,7 @@ from collections.abc import Callable, Iterable
 
 from textual import on
 from textual.app import ComposeResult
+from textual.binding import Binding
 from textual.containers import Horizontal
 from textual.message import Message
 from textual.validation import Function
@@ -31,9 +32,23 @@ def as_hhmm(text: str) -> str:
     return "" if minute is None else f"{minute // 60:02d}:{minute % 60:02d}"
 
 
+class TimeField(Input):
+    """The time: Enter takes it, Escape leaves it as it is; either way typing goes on in the chat."""
+
+    BINDINGS = [Binding("escape", "leave", "Back to the chat", show=False)]
+
+    def action_leave(self) -> None:
+        self.post_message(ContextBar.Left())
+
+
 class ContextBar(Horizontal):
-    """Posts `ContextBar.Changed(field, value)` when the user changes one of the four, and
-    `ContextBar.Rejected(field, why)` when what they typed is not a value (the time)."""
+    """Posts `ContextBar.Changed(field, value)` when the user changes one of the four,
+    `ContextBar.Rejected(field, why)` when what they typed is not a value (the time), and
+    `ContextBar.Left()` when they are done with the bar (a drop-down's choice, Enter or Escape
+    in the time): the app puts the focus back in the chat, so the next keys are a command."""
+
+    class Left(Message):
+        pass
 
     class Changed(Message):
         def __init__(self, field: str, value: str) -> None:
@@ -65,7 +80,7 @@ class ContextBar(Horizontal):
         yield Select([(r, r) for r in self._rooms], value=self._location or Select.NULL,
                      allow_blank=not self._location, compact=True, id="ctx-location")
         yield Label("time", classes="ctx-label")
-        yield Input(placeholder=self._clock(), compact=True, id="ctx-time", max_length=8,
+        yield TimeField(placeholder=self._clock(), compact=True, id="ctx-time", max_length=8,
                     tooltip="empty: the clock; or HH:MM to pretend it is another time",
                     validators=[Function(lambda v: not time_problem(v), "not a time of day")],
                     validate_on=("changed", "submitted", "blur"))
@@ -76,6 +91,14 @@ class ContextBar(Horizontal):
 
     def on_mount(self) -> None:
         self.set_interval(15, self._tick)
+        for sel in self.query(Select):
+            self.watch(sel, "expanded", self._closed, init=False)
+
+    def _closed(self, expanded: bool) -> None:
+        """A drop-down closed (a choice, or Escape): done with the bar, unless a click moved on."""
+        focused = self.screen.focused
+        if not expanded and (focused is None or self in focused.ancestors_with_self):
+            self.post_message(self.Left())
 
     def _tick(self) -> None:
         self.query_one("#ctx-time", Input).placeholder = self._clock()
@@ -135,21 +158,24 @@ class ContextBar(Horizontal):
     @on(Input.Submitted, "#ctx-time")
     def _time(self, event: Input.Submitted) -> None:
         event.stop()
-        self._take_time(event.input)
+        if self._take_time(event.input):
+            self.post_message(self.Left())
 
     @on(Input.Blurred, "#ctx-time")
     def _time_left(self, event: Input.Blurred) -> None:
         self._take_time(event.input)
 
-    def _take_time(self, field: Input) -> None:
+    def _take_time(self, field: Input) -> bool:
+        """Post the time typed, or why it is none (then False: the field keeps the focus)."""
         why = time_problem(field.value)
         if why:
             if field.value != self._rejected:  # once, not again on leaving the field
                 self.post_message(self.Rejected("time", why))
             self._rejected = field.value
-            return
+            return False
         self._rejected = ""
         value = as_hhmm(field.value)
         if field.value != value:
             field.value = value  # "1 pm" reads back as 13:00
         self.post_message(self.Changed("time", value))
+        return True
