@@ -225,7 +225,7 @@ class MainScreen(Screen[None]):
             return
         focused = self.focused
         bound = self.active_bindings.get(event.key)
-        if isinstance(focused, Input) or (bound is not None and bound.namespace in (self, self.app)):
+        if isinstance(focused, Input) or (bound is not None and bound.node in (self, self.app)):
             return  # a text field types it; ? is help outside one
         if isinstance(focused, Select) and event.key == "space":
             return

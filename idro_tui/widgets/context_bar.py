@@ -92,9 +92,9 @@ class ContextBar(Horizontal):
     def on_mount(self) -> None:
         self.set_interval(15, self._tick)
         for sel in self.query(Select):
-            self.watch(sel, "expanded", self._closed, init=False)
+            self.watch(sel, "expanded", self._dropdown_closed, init=False)
 
-    def _closed(self, expanded: bool) -> None:
+    def _dropdown_closed(self, expanded: bool) -> None:
         """A drop-down closed (a choice, or Escape): done with the bar, unless a click moved on."""
         focused = self.screen.focused
         if not expanded and (focused is None or self in focused.ancestors_with_self):
