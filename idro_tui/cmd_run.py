@@ -12,6 +12,7 @@ from engine import events as ev
 from engine.errors import IdroError
 from engine.paths import scenarios_dir
 from engine.understand.query import Context
+from idro_tui import wording
 from idro_tui.cmd_cases import skipped_note
 from idro_tui.terminal import markup, plain, reader_left
 
@@ -136,15 +137,9 @@ class LinePrinter:
         if isinstance(e, ev.Said):
             self._line(f"{e.user}> {e.text}", "bold")
         elif isinstance(e, ev.Understood):
-            q = e.query
-            parts = [q.get("TaskCategory", ""), q.get("Object", "")]
-            extra = ", ".join(f"{k.lower()} {v}" for k, v in q.items()
-                              if v and k in ("State", "Target", "Destination", "Person"))
-            self._line(f"  understood: {' '.join(p for p in parts if p)}" + (f" ({extra})" if extra else ""))
-            for note in e.notes:
-                self._line(f"  note: {note}", "dim")
+            self._line(f"  {wording.understood(e, {str(e.query.get('Identity', '')): 'you'})}")
         elif isinstance(e, ev.Retrieved):
-            self._line(f"  retrieved case {e.case_id} (distance {e.distance:.3f})", "cyan")
+            self._line(f"  {wording.retrieved(e)}", "cyan")
             if e.passed_over:
                 p = e.passed_over
                 self._line(f"  passed over {p['case_id']} (distance {p['distance']:.3f}): {p['why']}", "dim")
@@ -176,17 +171,12 @@ class LinePrinter:
         elif isinstance(e, ev.Snapshot):
             if e.path:
                 self._line(f"    snapshot {e.path}", "dim")
-        elif isinstance(e, ev.Retained):
-            verdict = ("retained as a new case" if e.novel and e.path else
-                       "updated the case" if e.path else
-                       "not retained" if e.reason.startswith("not stored") else "not retained (not novel)")
-            self._line(f"  {verdict}: {e.case_id} (distance {e.distance:.3f}; {e.reason})", "green")
-        elif isinstance(e, ev.Taught):
-            self._line(f"  learned a new case {e.case_id} from {len(e.steps)} taught steps", "green")
+        elif isinstance(e, ev.Retained | ev.Taught):
+            self._line(f"  {wording.stored(e)}", "green")
         elif isinstance(e, ev.Done):
             style = "bold green" if e.outcome == "success" else "bold red"
             self._stop_status()
-            self._line(f"done: {e.outcome}" + (f" — {e.reason}" if e.reason else ""), style)
+            self._line(wording.done(e), style)
 
     def _action(self, e: ev.ActionEvent) -> None:
         label = f"{e.action}" + (f"({e.value})" if e.value else "")

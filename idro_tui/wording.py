@@ -105,6 +105,8 @@ def stored(ev: events.Retained | events.Taught) -> str:
     if isinstance(ev, events.Taught):
         return f"✎ I learned the task you taught me as the case {ev.case_id} ({len(ev.steps)} steps)."
     reason = _DISTANCE.sub("", ev.reason or "").strip(" ;,")
+    if not ev.path and reason.startswith("not stored"):
+        return f"The case {ev.case_id} is not retained: {reason}."
     if ev.novel and ev.path:
         return f"★ I keep this as a new case, {ev.case_id}" + (f": it {reason}." if reason else ".")
     if ev.path:

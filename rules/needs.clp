@@ -127,7 +127,7 @@
   (not (decision (rule "stop-vacuuming-when-user-declines")))
   =>
   (assert (decision (model "needs") (rule "stop-vacuuming-when-user-declines") (kind "refuse")
-    (change "the user decided not to vacuum at night"))))
+    (change "you decided not to vacuum at night"))))
 
 ;;; Common sense: a door already as the command wants it needs no trip ("open the kitchen
 ;;; door" when it is open). The door is the one the command names (its id, else the only door of

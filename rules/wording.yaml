@@ -15,7 +15,7 @@ tasks:
   Pulling: "I will pull {object} closer"
   PuttingAway: "I will put {object} away[ on the {destination}]"
   Searching: "I will look for {object}[ in the {place}]"
-  default: "I will {task}"
+  default: "I will do the {task} task you taught me"
 
 # A learned or written preference (users.yaml, preferences.yaml) in words: the key's parts after
 # its kind are {1}, {2}, ...; {value} is its value.

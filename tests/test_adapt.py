@@ -390,7 +390,7 @@ def test_vacuuming_late_asks_first(models: CognitiveModels, time: str) -> None:
     assert models.answered(ask, "yes") == []
     models.start(q, vacuum_case(), default_world())
     stop = only(models.answered(ask, "no"), "stop-vacuuming-when-user-declines")
-    assert isinstance(stop, Refuse) and stop.reason == "the user decided not to vacuum at night"
+    assert isinstance(stop, Refuse) and stop.reason == "you decided not to vacuum at night"
 
 
 def test_a_yes_to_vacuuming_late_is_a_standing_consent_for_that_room(users: UserStore) -> None:

@@ -38,11 +38,11 @@ async def test_f5_lists_a_learned_preference_with_its_source_and_forgets_it(case
         screen = app.screen
         await pilot.pause()
         assert screen.learned_keys() == [KEY]
-        assert [KEY, "can", f"learned: {SOURCE}"] in cells(screen)
+        assert ["you accept a can when you ask for a glass of coke", f"learned: {SOURCE}"] in cells(screen)
 
         await pilot.press("d")  # the cursor is on the learned row, listed first
         await until(pilot, lambda: not screen.learned_keys())
-        assert KEY not in [row[0] for row in cells(screen)]
+        assert "you accept a can when you ask for a glass of coke" not in [row[0] for row in cells(screen)]
         assert app.main.session.users.learned("father") == []
         on_disk = UserStore(learned_path=case_dir / "preferences.yaml")
         assert on_disk.learned("father") == []  # the store's file, as `idro users show` reads it
@@ -63,7 +63,7 @@ async def test_forget_all_empties_the_speakers_learned_preferences(case_dir: Pat
         app.main.action_show_preferences()
         await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
         await pilot.pause()
-        assert any(row[2] == "learned: no record of where" for row in cells(app.screen))
+        assert any(row[1] == "learned: no record of where" for row in cells(app.screen))
         await pilot.click("#prefs-forget-all")
         await until(pilot, lambda: not app.screen.learned_keys())
         assert users.learned("father") == [] and [k for k, _, _ in users.learned("son")] == [KEY]

@@ -18,6 +18,7 @@ from textual.screen import ModalScreen
 from textual.widgets import Button, DataTable, Static
 
 from engine.reuse.users import UserProfile
+from idro_tui.wording import for_people, preference
 
 
 def profile_line(p: UserProfile) -> str:
@@ -63,7 +64,7 @@ class PreferencesScreen(ModalScreen[None]):
 
     def on_mount(self) -> None:
         table = self.query_one(DataTable)
-        table.add_columns("preference", "value", "where it came from")
+        table.add_columns("what I know", "where it came from")
         self.show(self.profile, self.learned)
         table.focus()
 
@@ -76,10 +77,11 @@ class PreferencesScreen(ModalScreen[None]):
         table.clear()
         learned_keys = {k for k, _, _ in learned}
         for key, value, source in learned:
-            table.add_row(key, value, Text(f"learned: {source or 'no record of where'}"), key=key)
+            table.add_row(preference(key, value),
+                          Text(for_people(f"learned: {source or 'no record of where'}")), key=key)
         for key, value in sorted(profile.preferences.items()):
             if key not in learned_keys:
-                table.add_row(key, value, Text(f"written in {self.shipped_in}", style="dim"))
+                table.add_row(preference(key, value), Text(f"written in {self.shipped_in}", style="dim"))
         if not learned:
             note = note or "nothing learned yet"
         note = note or "a forgotten preference is asked for again the next time it matters"
