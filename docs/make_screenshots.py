@@ -185,7 +185,7 @@ async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path
         await ready(app, pilot)
         app.main.session.reset_world({"base": "default", "people": {
             "mother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0}}})
-        app.switch_user("mother")  # as the context bar does: the house says where she is
+        app.main.switch_user("mother")  # as the context bar does: the house says where she is
         await until(pilot, lambda: app.main.context.location == "living_room")
         await say(app, "Close the door")
         await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))

@@ -39,7 +39,8 @@ PANES = (
 KEYS = (
     ("Escape / ctrl+s", "stop the run (the robot stops, puts down what it holds, stows its arm); "
                         "cancel a demonstration"),
-    ("F2", "the context bar: user, then Tab to location, time, noise"),
+    ("F2", "the context bar: user, then Tab to location, time, noise; a choice made, or Enter "
+           "or Escape in the time, brings you back to the chat"),
     ("F3", "the world pane"),
     ("F4", "switch the snapshot pane: overview / robot's view"),
     ("F5", "what the robot knows about the user speaking: learned preferences and where each "

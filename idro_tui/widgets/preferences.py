@@ -63,10 +63,15 @@ class PreferencesScreen(ModalScreen[None]):
                 yield Button("Close (Esc)", id="prefs-close")
 
     def on_mount(self) -> None:
-        table = self.query_one(DataTable)
-        table.add_columns("what I know", "where it came from")
-        self.show(self.profile, self.learned)
-        table.focus()
+        self.query_one(DataTable).focus()
+        self.call_after_refresh(self.show, self.profile, self.learned)
+
+    def _fit_columns(self, table: DataTable) -> None:
+        """Two columns sharing the table's width; a longer text wraps in its row, none is cut."""
+        width = max(40, table.size.width - 4 * table.cell_padding - 1)
+        table.clear(columns=True)
+        table.add_column("what I know", key="what", width=width * 9 // 20)
+        table.add_column("where it came from", key="source", width=width - width * 9 // 20)
 
     def show(self, profile: UserProfile, learned: list[tuple[str, str, str]], note: str = "") -> None:
         """Fill the table: learned rows first (keyed by their key, forgettable), then written ones."""
@@ -74,14 +79,15 @@ class PreferencesScreen(ModalScreen[None]):
         self.query_one("#prefs-who", Static).update(
             Text.assemble(("What I know about ", ""), (profile_line(profile), "bold")))
         table = self.query_one(DataTable)
-        table.clear()
+        self._fit_columns(table)
         learned_keys = {k for k, _, _ in learned}
         for key, value, source in learned:
-            table.add_row(preference(key, value),
-                          Text(for_people(f"learned: {source or 'no record of where'}")), key=key)
+            table.add_row(preference(key, value), Text(for_people(
+                f"learned: {source or 'no record of where'}")), key=key, height=None)
         for key, value in sorted(profile.preferences.items()):
             if key not in learned_keys:
-                table.add_row(preference(key, value), Text(f"written in {self.shipped_in}", style="dim"))
+                table.add_row(preference(key, value), Text(f"written in {self.shipped_in}", style="dim"),
+                              height=None)
         if not learned:
             note = note or "nothing learned yet"
         note = note or "a forgotten preference is asked for again the next time it matters"

@@ -22,6 +22,9 @@ STATUS = {
 }
 
 COLUMNS = ("status", "step", "action", "value", "try", "time", "note")
+WIDTHS = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
+# The note takes the rest of the table's width, and a longer one wraps onto more lines of its row.
+MIN_NOTE = 16
 
 
 class TracePane(Vertical):
@@ -51,17 +54,26 @@ class TracePane(Vertical):
     def on_mount(self) -> None:
         self.query_one("#trace-bar", ProgressBar).display = False
         self.query_one("#trace-detail").display = False
+        self._fit_columns()
+
+    def on_resize(self) -> None:
+        if not self.table.row_count:  # with rows, the next run's clear() fits them
+            self._fit_columns()
+
+    def _fit_columns(self) -> None:
         table = self.table
-        widths = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
+        padding = 2 * table.cell_padding * len(COLUMNS)
+        rest = table.size.width - sum(WIDTHS.values()) - padding - 1  # the scrollbar's column
+        table.clear(columns=True)
         for col in COLUMNS:
-            table.add_column(col, key=col, width=widths.get(col))
+            table.add_column(col, key=col, width=WIDTHS.get(col, max(MIN_NOTE, rest)))
 
     @property
     def table(self) -> DataTable[Text | str]:
         return self.query_one("#trace-table", DataTable)
 
     def clear(self) -> None:
-        self.table.clear()
+        self._fit_columns()
         self.statuses.clear()
         self.details.clear()
         detail = self.query_one("#trace-detail", Static)
@@ -86,7 +98,8 @@ class TracePane(Vertical):
         self._n += 1
         key = f"r{self._n}"
         note = for_people(note)
-        self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key)
+        self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key,
+                           height=None)
         self.statuses[key] = status
         self.details[key] = self._detail_text(status, step, action, value, note, why)
         self.table.move_cursor(row=self.table.row_count - 1, animate=False)

@@ -1,0 +1,283 @@
+"""A long household session in one app: does it stay fast, idle quietly and never stick?
+
+    .venv/bin/python bench/soak.py [--commands 200] [--idle 10] [--no-headless] [--json OUT]
+
+One IdroApp, headless through Textual's pilot, with the real engine, CLIPS and MuJoCo on a
+temporary copy of cases/. The commands go round a cycle of ten (CYCLE: every household member,
+every room, carrying, vacuuming, guiding, doors, finding, putting away); each cycle starts with
+Ctrl+W (the world as the file has it), so command k of one cycle meets the world command k of
+every other cycle met, and the terminal switches between 160x48 and 80x24 every other cycle. A
+question is answered with its first option (else "yes"); a request to teach is cancelled (Escape).
+
+Measured:
+  latency      Enter -> the run's end is shown, per command; command 10 against command 200
+               (the same slot of the cycle), and the first two cycles' median against the last two's
+  start        Enter -> the robot's first atomic action starts (the engine's read, retrieval, plan)
+  worst gap    the longest interval between ticks of a 60 Hz UI-thread timer (event-loop lag), over
+               the whole session, and its 99th percentile
+  idle CPU     after the last command and a resize to 80x24, `--idle` seconds with no input: the
+               process's CPU time and the UI thread's, as a share of one core
+  stuck        a command whose run has not ended after STUCK_SECONDS (then Escape), and each
+               failure's reason with how often it came
+Then the same commands, contexts, answers and resets drive the engine's Session without the app
+(the object `idro run` drives), and its outcomes are compared command by command.
+"""
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+os.environ.setdefault("MUJOCO_GL", "osmesa")
+os.environ.setdefault("IDRO_IMAGE", "halfcell")
+
+# (speaker, where they speak from, what they say): every member and every room in ten commands.
+CYCLE = (
+    ("father", "bedroom", "bring me a coke"),
+    ("mother", "living_room", "bring me the book"),
+    ("son", "bedroom", "vacuum the bedroom"),
+    ("daughter", "kitchen", "take me to the living room"),
+    ("grandmother", "living_room", "find the book"),
+    ("guest", "kitchen", "open the bedroom door"),
+    ("father", "kitchen", "close the bedroom door"),
+    ("mother", "bedroom", "bring me the cup"),
+    ("son", "living_room", "put the book away"),
+    ("daughter", "living_room", "vacuum the living room"),
+)
+SIZES = ((160, 48), (80, 24))
+STUCK_SECONDS = 180.0
+
+
+@dataclass
+class Run:
+    n: int
+    user: str
+    text: str
+    outcome: str = ""
+    reason: str = ""
+    seconds: float = 0.0
+    start: float | None = None  # Enter -> the first atomic action started
+    worst_gap: float = 0.0
+    answers: list[str] = field(default_factory=list)
+
+
+def plan(commands: int) -> list[tuple[int, str, str, str]]:
+    """(n, user, location, text) for each command, n from 1."""
+    return [(n, *CYCLE[(n - 1) % len(CYCLE)]) for n in range(1, commands + 1)]
+
+
+def answer_for(options: tuple[str, ...]) -> str:
+    return options[0] if options else "yes"
+
+
+class Ticks:
+    """A 60 Hz UI-thread timer's tick times: the gaps between them are the event loop's lag."""
+
+    def __init__(self) -> None:
+        self.times: list[float] = []
+
+    def __call__(self) -> None:
+        self.times.append(time.perf_counter())
+
+    def gaps(self, since: float = 0.0) -> list[float]:
+        t = [x for x in self.times if x >= since]
+        return [b - a for a, b in zip(t, t[1:], strict=False)]
+
+
+async def until(pilot, predicate, timeout: float) -> bool:
+    end = time.perf_counter() + timeout
+    while time.perf_counter() < end:
+        if predicate():
+            return True
+        await pilot.pause(0.01)
+    return False
+
+
+async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action: list[float]) -> None:
+    from idro_tui.interaction_ui import Asked, DemonstrationWanted
+    from idro_tui.modes import BUSY, InputMode
+
+    main = pilot.app.main
+    if main.context.user != run.user:
+        main.switch_user(run.user)
+        await until(pilot, lambda: main.context.user == run.user, 30)
+        await pilot.app.workers.wait_for_complete()
+    if main.context.location != location:
+        pilot.app.query_one("#ctx-location").value = location
+        await until(pilot, lambda: main.context.location == location, 30)
+    first_action.clear()
+    before = main.last_done
+    t0 = time.perf_counter()
+    main.chat.input.value = run.text
+    await main.chat.input.action_submit()
+    await until(pilot, lambda: main.mode in BUSY or main.last_done is not before, 30)
+    end = t0 + STUCK_SECONDS
+    while time.perf_counter() < end:
+        pending = main.interaction.pending
+        if isinstance(pending, Asked) and main.mode is InputMode.ANSWER:
+            run.answers.append(answer_for(pending.question.options))
+            main.chat.input.value = run.answers[-1]
+            await main.chat.input.action_submit()
+        elif isinstance(pending, DemonstrationWanted):
+            main.action_stop()
+        elif main.mode not in BUSY:
+            break
+        await pilot.pause(0.01)
+    else:
+        run.outcome, run.reason = "stuck", f"no end after {STUCK_SECONDS:.0f} s"
+        main.action_stop()
+        await until(pilot, lambda: main.mode not in BUSY, 60)
+    run.seconds = time.perf_counter() - t0
+    run.start = first_action[0] - t0 if first_action else None
+    run.worst_gap = max(ticks.gaps(t0), default=0.0)
+    if not run.outcome:
+        done = main.last_done
+        run.outcome, run.reason = (done.outcome, done.reason) if done else ("none", "")
+
+
+async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], dict[str, float]]:
+    from engine import events
+    from idro_tui.app import IdroApp
+
+    app = IdroApp(cases_dir=cases)
+    ticks = Ticks()
+    first_action: list[float] = []
+    runs: list[Run] = []
+
+    def seen(ev: events.Event) -> None:  # on the engine's thread
+        if isinstance(ev, events.ActionEvent) and ev.status == "started" and not first_action:
+            first_action.append(time.perf_counter())
+
+    async with app.run_test(size=SIZES[0]) as pilot:
+        main = app.main
+        await until(pilot, lambda: main.session is not None or bool(main.failed), 120)
+        if main.session is None:
+            raise SystemExit(f"the engine did not start: {main.failed}")
+        main.session.subscribe(seen)
+        app.set_interval(1 / 60, ticks)
+        for n, user, location, text in plan(commands):
+            if (n - 1) % len(CYCLE) == 0:
+                cycle = (n - 1) // len(CYCLE)
+                await pilot.resize_terminal(*SIZES[(cycle // 2) % 2])
+                await pilot.press("ctrl+w")
+                await until(pilot, lambda: not main.running, 60)
+            run = Run(n, user, text)
+            await one_command(pilot, run, location, ticks, first_action)
+            runs.append(run)
+            print(f"{n:4d} {user:12s} {text:28s} {run.outcome:8s} {run.seconds:6.2f} s", file=sys.stderr)
+        await pilot.resize_terminal(*SIZES[1])
+        await pilot.pause(1.0)
+        idle_stats = await measure_idle(pilot, idle)
+    gaps = ticks.gaps()
+    idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
+    idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
+    return runs, idle_stats
+
+
+async def measure_idle(pilot, seconds: float) -> dict[str, float]:
+    """The CPU the app spends doing nothing for `seconds`: the process's and the UI thread's."""
+    wall, proc, thread = time.perf_counter(), time.process_time(), time.thread_time()
+    await pilot.pause(seconds)
+    wall = time.perf_counter() - wall
+    return {"idle_cpu_process_pct": 100 * (time.process_time() - proc) / wall,
+            "idle_cpu_ui_thread_pct": 100 * (time.thread_time() - thread) / wall}
+
+
+class Answering:
+    """The headless session's Interaction: the same answers as the app's (first option, else yes)."""
+
+    def ask(self, question) -> str:  # noqa: ANN001 - engine.events.Question
+        return answer_for(question.options)
+
+    def demonstrate(self, prompt: str) -> None:
+        return None
+
+
+def soak_headless(commands: int, cases: Path) -> list[Run]:
+    from engine.session import Session
+    from engine.understand.query import Context
+    from sim import SimRobot
+
+    runs: list[Run] = []
+    with SimRobot(world=None) as robot:
+        session = Session(robot, cases_dir=cases, context=Context(user="father", location="bedroom"),
+                          interaction=Answering(), snapshots_dir=None, world="default")
+        for n, user, location, text in plan(commands):
+            if (n - 1) % len(CYCLE) == 0:
+                session.reset_world("default")
+            session.set_context(user=user, location=location, time=time.strftime("%H:%M"))
+            t0 = time.perf_counter()
+            done = session.command(text)
+            runs.append(Run(n, user, text, done.outcome, done.reason, time.perf_counter() - t0))
+    return runs
+
+
+def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> dict[str, object]:
+    k = len(CYCLE)
+    cycles = len(runs) // k
+    early = [r.seconds for r in runs[: 2 * k]]
+    late = [r.seconds for r in runs[(cycles - 2) * k: cycles * k]] if cycles >= 4 else []
+    starts = [r.start for r in runs if r.start is not None]
+    out: dict[str, object] = {
+        "commands": len(runs),
+        "latency_cmd10_s": runs[9].seconds if len(runs) >= 10 else None,
+        "latency_last_s": runs[-1].seconds if runs else None,
+        "latency_first2cycles_median_s": statistics.median(early) if early else None,
+        "latency_last2cycles_median_s": statistics.median(late) if late else None,
+        "start_median_s": statistics.median(starts) if starts else None,
+        "start_worst_s": max(starts, default=None),
+        "outcomes": dict(Counter(r.outcome for r in runs)),
+        "failure_reasons": dict(Counter(r.reason for r in runs if r.outcome not in ("success",))),
+        "stuck": [r.n for r in runs if r.outcome == "stuck"],
+        **{key: round(v, 2) for key, v in stats.items()},
+    }
+    if headless:
+        out["headless_outcomes"] = dict(Counter(r.outcome for r in headless))
+        out["headless_differs"] = [(a.n, a.text, a.outcome, b.outcome) for a, b in
+                                   zip(runs, headless, strict=False) if a.outcome != b.outcome]
+        out["headless_last2cycles_median_s"] = (statistics.median(
+            [r.seconds for r in headless[(cycles - 2) * k: cycles * k]]) if cycles >= 4 else None)
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--commands", type=int, default=200)
+    ap.add_argument("--idle", type=float, default=10.0, help="seconds of idle to measure the CPU over")
+    ap.add_argument("--no-headless", action="store_true", help="skip the run without the app")
+    ap.add_argument("--json", metavar="OUT", help="also write the summary and every command there")
+    args = ap.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="idro-soak-"))
+    os.environ["XDG_DATA_HOME"] = str(tmp / "xdg")  # learned preferences: not the user's
+    try:
+        shutil.copytree(REPO / "cases", tmp / "app-cases")
+        runs, stats = asyncio.run(soak_app(args.commands, args.idle, tmp / "app-cases"))
+        headless: list[Run] = []
+        if not args.no_headless:
+            shutil.copytree(REPO / "cases", tmp / "headless-cases")
+            os.environ["XDG_DATA_HOME"] = str(tmp / "xdg-headless")
+            headless = soak_headless(args.commands, tmp / "headless-cases")
+        out = summary(runs, stats, headless)
+        print(json.dumps(out, indent=2))
+        if args.json:
+            Path(args.json).write_text(json.dumps({"summary": out, "runs": [r.__dict__ for r in runs],
+                                                   "headless": [r.__dict__ for r in headless]},
+                                                  indent=1), encoding="utf-8")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
