@@ -68,6 +68,7 @@ class Run:
     reason: str = ""
     seconds: float = 0.0
     start: float | None = None  # Enter -> the first atomic action started
+    engine: float | None = None  # the engine's own time: its Said event -> its Done event
     worst_gap: float = 0.0
     answers: list[str] = field(default_factory=list)
 
@@ -104,7 +105,8 @@ async def until(pilot, predicate, timeout: float) -> bool:
     return False
 
 
-async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action: list[float]) -> None:
+async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action: list[float],
+                      engine: dict[str, float]) -> None:
     from idro_tui.interaction_ui import Asked, DemonstrationWanted
     from idro_tui.modes import BUSY, InputMode
 
@@ -117,6 +119,7 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
         pilot.app.query_one("#ctx-location").value = location
         await until(pilot, lambda: main.context.location == location, 30)
     first_action.clear()
+    engine.clear()
     before = main.last_done
     t0 = time.perf_counter()
     main.chat.input.value = run.text
@@ -140,6 +143,8 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
         await until(pilot, lambda: main.mode not in BUSY, 60)
     run.seconds = time.perf_counter() - t0
     run.start = first_action[0] - t0 if first_action else None
+    if "said" in engine and "done" in engine:
+        run.engine = engine["done"] - engine["said"]
     run.worst_gap = max(ticks.gaps(t0), default=0.0)
     if not run.outcome:
         done = main.last_done
@@ -153,11 +158,16 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
     app = IdroApp(cases_dir=cases)
     ticks = Ticks()
     first_action: list[float] = []
+    engine: dict[str, float] = {}
     runs: list[Run] = []
 
     def seen(ev: events.Event) -> None:  # on the engine's thread
         if isinstance(ev, events.ActionEvent) and ev.status == "started" and not first_action:
             first_action.append(time.perf_counter())
+        elif isinstance(ev, events.Said):
+            engine.setdefault("said", time.perf_counter())
+        elif isinstance(ev, events.Done):
+            engine["done"] = time.perf_counter()
 
     async with app.run_test(size=SIZES[0]) as pilot:
         main = app.main
@@ -173,9 +183,10 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
                 await pilot.press("ctrl+w")
                 await until(pilot, lambda: not main.running, 60)
             run = Run(n, user, text)
-            await one_command(pilot, run, location, ticks, first_action)
+            await one_command(pilot, run, location, ticks, first_action, engine)
             runs.append(run)
-            print(f"{n:4d} {user:12s} {text:28s} {run.outcome:8s} {run.seconds:6.2f} s", file=sys.stderr)
+            print(f"{n:4d} {user:12s} {text:28s} {run.outcome:8s} {run.seconds:6.2f} s "
+                  f"(engine {run.engine or 0:6.2f} s, start {run.start or 0:5.2f} s)", file=sys.stderr)
         await pilot.resize_terminal(*SIZES[1])
         await pilot.pause(1.0)
         idle_stats = await measure_idle(pilot, idle)
@@ -229,12 +240,18 @@ def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> di
     early = [r.seconds for r in runs[: 2 * k]]
     late = [r.seconds for r in runs[(cycles - 2) * k: cycles * k]] if cycles >= 4 else []
     starts = [r.start for r in runs if r.start is not None]
+    # what the app adds to the engine's own time (robust to the box's load, which both share)
+    over = [r.seconds - r.engine for r in runs if r.engine is not None]
+    early_over, late_over = over[: 2 * k], over[-2 * k:] if len(over) >= 4 * k else []
     out: dict[str, object] = {
         "commands": len(runs),
         "latency_cmd10_s": runs[9].seconds if len(runs) >= 10 else None,
         "latency_last_s": runs[-1].seconds if runs else None,
         "latency_first2cycles_median_s": statistics.median(early) if early else None,
         "latency_last2cycles_median_s": statistics.median(late) if late else None,
+        "app_overhead_first2cycles_median_s": statistics.median(early_over) if early_over else None,
+        "app_overhead_last2cycles_median_s": statistics.median(late_over) if late_over else None,
+        "app_overhead_worst_s": max(over, default=None),
         "start_median_s": statistics.median(starts) if starts else None,
         "start_worst_s": max(starts, default=None),
         "outcomes": dict(Counter(r.outcome for r in runs)),

@@ -76,7 +76,8 @@ FRAME_SIZE = {"graphics": (640, 480)}
 # A run shorter than this still shows its busy sign this long (a refusal takes 50 ms).
 MIN_BUSY_SECONDS = 0.6
 # The compact layout's footer has 80 columns: these keys work there but are not listed.
-_WIDE_FOOTER_ONLY = frozenset({"show_world", "snapshot", "replay", "focus_filter", "show_preferences"})
+_WIDE_FOOTER_ONLY = frozenset({"show_world", "switch_camera", "snapshot", "replay", "focus_filter",
+                               "show_preferences"})
 
 
 class MainScreen(Screen[None]):
@@ -99,6 +100,7 @@ class MainScreen(Screen[None]):
         Binding("ctrl+l", "focus_chat", "Chat", show=False),
         # the same keys, unlisted: the compact footer hides the ones above (check_action)
         Binding("f3", "key('show_world')", show=False),
+        Binding("f4", "key('switch_camera')", show=False),
         Binding("f5", "key('show_preferences')", show=False),
         Binding("ctrl+t", "key('snapshot')", show=False),
         Binding("ctrl+r", "key('replay')", show=False),
@@ -605,6 +607,8 @@ class MainScreen(Screen[None]):
         if msg.field == "user":
             if msg.value != self.context.user:  # a Select posts its first value on mount too
                 self.switch_user(msg.value)
+        elif msg.field == "location" and msg.value == self.context.location:
+            return  # a Select's first value on mount, or the bar following the speaker
         elif self._set_context(msg.field, msg.value) and msg.field == "location":
             self.chat.add("note", wording.moved(self._names().get(self.context.user, "you"), msg.value))
 
