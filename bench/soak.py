@@ -189,7 +189,10 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
                   f"(engine {run.engine or 0:6.2f} s, start {run.start or 0:5.2f} s)", file=sys.stderr)
         await pilot.resize_terminal(*SIZES[1])
         await pilot.pause(1.0)
+        idle_from = time.perf_counter()
         idle_stats = await measure_idle(pilot, idle)
+        idle_stats["idle_worst_gap_ms"] = 1000 * max(ticks.gaps(idle_from), default=0.0)
+        idle_stats["load_average_1min"] = os.getloadavg()[0]  # the box's other work: it lags the loop too
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
