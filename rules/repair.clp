@@ -119,7 +119,7 @@
   (thing (kind ?alt) (state ?s) (room ?r&~"") (held FALSE))
   (not (decision (rule "use-similar-object-when-accepted") (key ?id)))
   =>
-  (bind ?why (str-cat "there is no " ?k " in the house; the user accepts the " ?alt))
+  (bind ?why (str-cat "there is no " ?k " in the house; you accept the " ?alt))
   (assert (decision (model "task") (rule "use-similar-object-when-accepted") (kind "set-object")
     (change (str-cat ?k " -> " ?alt "/" ?s)) (why ?why) (args "obj" ?alt "state" ?s) (key ?id)))
   (assert (decision (model "task") (rule "use-similar-object-when-accepted") (kind "set-target")
@@ -267,7 +267,7 @@
   (stuck-door (n ?n) (subtask ?st))
   (not (decision (rule "use-object-elsewhere-when-accepted") (key ?id)))
   =>
-  (bind ?why (str-cat "the door to the " ?k " is stuck; the user accepts the " ?alt " from the " (spaced ?r)))
+  (bind ?why (str-cat "the door to the " ?k " is stuck; you accept the " ?alt " from the " (spaced ?r)))
   (assert (decision (model "task") (rule "use-object-elsewhere-when-accepted") (kind "remove-subtask")
     (change (str-cat "drop sub-task " ?st " Open_door")) (why ?why) (args "subtask" (str-cat ?st))
     (key ?id)))

@@ -113,7 +113,7 @@
   =>
   (assert (decision (model "task") (rule "accept-perceived-state") (kind "set-object")
     (change (str-cat ?k "/" ?p " -> " ?k "/" ?s))
-    (why (str-cat "the user accepts a " ?s " of " ?k " instead of a " ?p))
+    (why (str-cat "you accept a " ?s " of " ?k " instead of a " ?p))
     (args "obj" ?k "state" ?s) (key ?id))))
 
 (defrule keep-case-state-when-user-declines
@@ -124,7 +124,7 @@
   (bind ?want (if (and (neq ?v "") (neq ?v ?s)) then ?v else ?p))
   (assert (decision (model "task") (rule "keep-case-state-when-user-declines") (kind "set-object")
     (change (str-cat "keep " ?k "/" ?want))
-    (why (str-cat "the user does not want a " ?s " of " ?k "; look for a " ?want))
+    (why (str-cat "you do not want a " ?s " of " ?k "; look for a " ?want))
     (args "obj" ?k "state" ?want) (key ?id))))
 
 ;;; Declined, and the house has no such object (the world model knows none, and vision found
@@ -139,7 +139,7 @@
   (assert (decision (model "task") (rule "stop-when-declined-object-is-nowhere") (kind "refuse")
     (change (str-cat "you did not want the " ?s " of " ?k ", and there is no " ?want " of " ?k
                      " in the house that I know of, so I stopped"))
-    (why (str-cat "the user declined the " ?s "; the world model has no " ?k " as a " ?want))
+    (why (str-cat "you declined the " ?s "; the world model has no " ?k " as a " ?want))
     (key ?id))))
 
 (defrule set-object-from-choice
@@ -150,7 +150,7 @@
   =>
   (assert (decision (model "task") (rule "set-object-from-choice") (kind "set-object")
     (change (str-cat ?k " -> " ?k "/" ?v))
-    (why (str-cat "the user chose the " ?v " of " ?k))
+    (why (str-cat "you chose the " ?v " of " ?k))
     (args "obj" ?k "state" ?v) (key ?id))))
 
 (defrule set-object-from-named-object
@@ -161,5 +161,5 @@
   =>
   (assert (decision (model "task") (rule "set-object-from-named-object") (kind "set-object")
     (change (str-cat "object := " ?v))
-    (why (str-cat "the command did not say what; the user named the " ?v))
+    (why (str-cat "the command did not say what; you named the " ?v))
     (args "obj" ?v "state" ?s) (key ?id))))

@@ -120,7 +120,7 @@
   (bind ?key (str-cat "accept-state:" ?k ":" ?p))
   (assert (decision (model "user") (rule "learn-accepted-substitution") (kind "set-preference")
     (change (str-cat "remember: " ?u " accepts a " ?s " of " ?k " for a " ?p))
-    (why "the user accepted the substitution and the task succeeded")
+    (why "you accepted the substitution and the task succeeded")
     (args "user" ?u "key" ?key "value" ?s) (key ?k ?p))))
 
 ;;; A standing consent: the user said yes to vacuuming this room late, and it went well. Asking
@@ -151,5 +151,5 @@
   =>
   (assert (decision (model "user") (rule "learn-consent-to-vacuum-late") (kind "set-preference")
     (change (str-cat "remember: " ?u " is fine with vacuuming the " (spaced ?room) " late"))
-    (why "the user said yes to vacuuming late and the task succeeded")
+    (why "you said yes to vacuuming late and the task succeeded")
     (args "user" ?u "key" (str-cat "consent:late-vacuuming:" ?room) "value" "yes") (key ?room))))
