@@ -114,7 +114,8 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
     if main.context.user != run.user:
         main.switch_user(run.user)
         await until(pilot, lambda: main.context.user == run.user, 30)
-        await pilot.app.workers.wait_for_complete()
+        placing = lambda: [w for w in pilot.app.workers if w.group == "user" and w.is_running]  # noqa: E731
+        await until(pilot, lambda: not placing(), 30)
     if main.context.location != location:
         pilot.app.query_one("#ctx-location").value = location
         await until(pilot, lambda: main.context.location == location, 30)

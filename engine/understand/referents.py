@@ -82,7 +82,7 @@ def resolve(query: Query, world: WorldFacts, lexicon: Lexicon,
         why = (f"the only door of the {spaced(location)}" if len(_doors_of(location, world)) == 1 else
                f"the only {spec.door_state} door of the {spaced(location)}")
     else:
-        why = "the one the user chose"
+        why = "the one you chose"
     if chosen is None:
         if len(doors) > 1:
             return replace(query, notes=(*query.notes, f"'the door' could be "

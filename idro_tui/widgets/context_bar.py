@@ -32,6 +32,11 @@ def as_hhmm(text: str) -> str:
     return "" if minute is None else f"{minute // 60:02d}:{minute % 60:02d}"
 
 
+def _rooms(rooms: Iterable[str]) -> list[tuple[str, str]]:
+    """(as people say it, the room's id): 'living room' for living_room."""
+    return [(r.replace("_", " "), r) for r in rooms]
+
+
 class TimeField(Input):
     """The time: Enter takes it, Escape leaves it as it is; either way typing goes on in the chat."""
 
@@ -77,7 +82,7 @@ class ContextBar(Horizontal):
         yield Select([(u, u) for u in self._users], value=self._user, allow_blank=False,
                      compact=True, id="ctx-user")
         yield Label("location", classes="ctx-label")
-        yield Select([(r, r) for r in self._rooms], value=self._location or Select.NULL,
+        yield Select(_rooms(self._rooms), value=self._location or Select.NULL,
                      allow_blank=not self._location, compact=True, id="ctx-location")
         yield Label("time", classes="ctx-label")
         yield TimeField(placeholder=self._clock(), compact=True, id="ctx-time", max_length=8,
@@ -130,7 +135,7 @@ class ContextBar(Horizontal):
         sel = self.query_one("#ctx-location", Select)
         self._rooms = list(dict.fromkeys([*rooms, current] if current else rooms))
         with self.prevent(Select.Changed):
-            sel.set_options([(r, r) for r in self._rooms])
+            sel.set_options(_rooms(self._rooms))
             if current:
                 sel.value = current
 
