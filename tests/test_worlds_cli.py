@@ -257,17 +257,17 @@ async def test_the_palettes_load_a_world_file_runs_the_app_in_that_house(case_di
     async with app.run_test(size=(160, 48)) as pilot:
         await started(pilot)
         for path in (tmp_path / "bad.yaml", tmp_path / "flat.yaml"):
-            app.action_load_world_file()
+            app.main.action_load_world_file()
             await until(pilot, lambda: isinstance(app.screen, WorldFileScreen)
                         and bool(app.screen.query("#world-path")))
             box = app.screen.query_one("#world-path")
             box.value = str(path)
             await box.action_submit()
             await pilot.pause()
-        assert any("not loaded" in t and "people.son.yaw" in t for t in app.chat.texts("note"))
-        await until(pilot, lambda: "hallway" in app.session.robot.world_facts().rooms)
+        assert any("not loaded" in t and "people.son.yaw" in t for t in app.main.chat.texts("note"))
+        await until(pilot, lambda: "hallway" in app.main.session.robot.world_facts().rooms)
         await app.workers.wait_for_complete()
-        assert app.world == str(tmp_path / "flat.yaml")
+        assert app.main.world == str(tmp_path / "flat.yaml")
 
 
 def test_retrieve_reads_a_world_files_words_and_places_the_user_there(flat, capsys, tmp_path):
