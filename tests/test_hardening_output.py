@@ -67,7 +67,7 @@ def test_idro_run_with_a_lone_surrogate_in_a_command_prints_it(tmp_path: Path, c
                         'turns:\n  - say: "frobnicate \\ud800"\n', encoding="utf-8")
     done = idro(tmp_path, "run", str(scenario), "--cases", str(case_dir))
     no_traceback(done)
-    assert "father> frobnicate \ufffd" in done.stdout and "done: failed" in done.stdout
+    assert "father> frobnicate \ufffd" in done.stdout and "I could not do it" in done.stdout
 
 
 @pytest.mark.parametrize("command", [["cases", "list"], ["cases", "validate"], ["cases", "stats"]])

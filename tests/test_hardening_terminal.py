@@ -33,7 +33,8 @@ def test_a_run_prints_no_control_character_of_the_users_text(tmp_path: Path, cas
     no_traceback(result)
     assert not CONTROL.search(result.stdout), repr(result.stdout[:500])
     lines = result.stdout.splitlines()
-    assert [ln for ln in lines if ln.startswith("done:")] == [lines[-1]]  # only the real one
+    assert not [ln for ln in lines if ln.startswith("done:")]  # the text's forged ends are no lines
+    assert lines[-1].startswith(("Done", "I did not do it", "Stopped", "I could not do it"))  # the real one
 
 
 @pytest.mark.parametrize("text", ["Bring me a [/] coke", "[link=http://evil.example]Bring me a coke[/link]",

@@ -45,7 +45,9 @@ def house_words(world: WorldFacts) -> tuple[Entry, ...]:
     for door in world.doors:  # "the pantry door", "the back door": a door by its own name
         if door.id not in world.rooms:
             said = spoken(door.id)
-            add("places", f"door:{door.id}", said if said.endswith(" door") else f"{said} door")
+            phrase = said if said.endswith(" door") else f"{said} door"
+            add("places", f"door:{door.id}", phrase)
+            add("objects", "door", phrase)  # and it is a door, what the door tasks act on
     for kind in dict.fromkeys(o.kind for o in world.objects):
         add("objects", kind, spoken(kind))
     for word, name in sorted(world.synonyms.items()):
