@@ -35,7 +35,7 @@ from engine.retain.novelty import (
 from engine.retain.teach import TEACH_THRESHOLD
 from engine.retrieve.features import FeatureModel, Match
 from engine.reuse.plan import Plan
-from engine.reuse.roles import SPEAKER, Binding, bind
+from engine.reuse.roles import SPEAKER, Binding, bind, where_it_is
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
 from engine.seams import CaseStore, Models, Retrieval
@@ -90,9 +90,7 @@ def read(text: str, context: Context, world: WorldFacts, sightings: Sightings, l
     if query.target or not query.obj or (spec is not None and spec.target != "source"):
         return query  # a put-away's Target is where the object goes, not where it is
     remembered = sightings.get(query.obj)
-    rooms = sorted({o.room for o in world.objects if o.kind == query.obj
-                    and (not query.state or o.state == query.state) and not o.held})
-    room = remembered[0] if remembered else (rooms[0] if rooms else "")
+    room = remembered[0] if remembered else where_it_is(query.obj, query.state, world)
     if not room and lexicon.has_trait(query.task_category, "searches") and query.obj in world.people:
         room = world.people[query.obj]
     return replace(query, target=room) if room else query

@@ -35,8 +35,8 @@ from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
 from engine.understand.readings import readings
-from engine.understand.referents import Clarification, pending, reading, referents
-from engine.world import WorldModel, people_moved, spaced
+from engine.understand.referents import Clarification, pending, reading, referents, spaced
+from engine.world import WorldModel
 
 # A command with a pronoun and an unnamed door needs two answers; an answer that names nobody
 # (or no offered door) is asked again once, then the command is refused with a hint.
@@ -128,8 +128,7 @@ class Session:
         room = changes.get("location")
         if room and self.context.user and self.robot.world_facts().people.get(self.context.user) != room:
             if self.robot.place_person(self.context.user, room):
-                self.emit(ev.ContextChanged(self.context.user, room,
-                                            f"the {self.context.user} is in the {spaced(room)} now"))
+                self._moved(self.context.user, room)
 
     def world_now(self) -> WorldFacts:
         """The house as a plan may act on it: the body's report, through the world model
@@ -139,14 +138,13 @@ class Session:
     def _follow_speaker(self) -> None:
         """The context's location follows the speaker when the robot moved them (guided them
         to another room), so the next command neither puts them back nor asks from the old room."""
-        before = self.world.facts.people if self.world.facts else {}
-        self.world_now()
-        after = self.world.facts.people if self.world.facts else {}
-        user = self.context.user
-        room = people_moved(before, after).get(user) or after.get(user, "")
+        room = self.world_now().people.get(self.context.user, "")
         if room and self.context.location and room != self.context.location:
             self.context = replace(self.context, location=room)
-            self.emit(ev.ContextChanged(user, room, f"the {user} is in the {spaced(room)} now"))
+            self._moved(self.context.user, room)
+
+    def _moved(self, user: str, room: str) -> None:
+        self.emit(ev.ContextChanged(user, room, f"the {user} is in the {spaced(room)} now"))
 
     def reset_world(self, world: str | Mapping[str, Any] | None = None,
                     faults: Sequence[Mapping[str, Any]] = ()) -> None:

@@ -18,11 +18,11 @@ where theirs is (`explain_missing`). The same words headless and in the app.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from engine import events as ev
 from engine.robot import ObjectFact, WorldFacts
+from engine.understand.referents import spaced
 
 
 def object_name(obj: ObjectFact) -> str:
@@ -31,10 +31,6 @@ def object_name(obj: ObjectFact) -> str:
     if obj.state and obj.state not in (obj.kind, "box") and obj.state not in kind.split():
         return f"{obj.state} of {kind}"
     return kind
-
-
-def spaced(name: str) -> str:
-    return name.replace("_", " ")
 
 
 @dataclass(frozen=True)
@@ -151,7 +147,3 @@ class WorldModel:
     def _free(o: ObjectFact) -> bool:
         return not (o.owner or o.container)
 
-
-def people_moved(before: Mapping[str, str], after: Mapping[str, str]) -> dict[str, str]:
-    """Who is in another room now: person -> the new room."""
-    return {p: r for p, r in after.items() if r and before.get(p) != r}

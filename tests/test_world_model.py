@@ -11,7 +11,7 @@ import pytest
 
 from engine import events as ev
 from engine.robot import DoorFact, ObjectFact, WorldFacts
-from engine.world import WorldModel, object_name, people_moved
+from engine.world import WorldModel, object_name
 
 COKE = ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen")
 CUP = ObjectFact("cup", "cup", "cup", "cylinder", "kitchen")
@@ -75,10 +75,8 @@ def test_sightings_age_and_reset_forgets_everything():
     assert model.sightings == {} and model.given == {} and model.facts is None
 
 
-def test_names_and_moves():
+def test_object_names():
     assert object_name(COKE) == "can of coke" and object_name(CUP) == "cup"
-    moved = people_moved({"a": "bedroom", "b": "kitchen"}, {"a": "kitchen", "b": "kitchen"})
-    assert moved == {"a": "kitchen"}
 
 
 # ---- the invariant, on the physics -----------------------------------------------------------

@@ -81,12 +81,12 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
         and (rooms_go or query.destination not in world.rooms) else ""
     place = query.target if query.target in world.rooms else ""  # a room; a table is a destination
     if rooms_go:  # the Target says where it goes: the case acts first where the thing is
-        place = _where_it_is(obj or case.obj, state, world) or place
+        place = where_it_is(obj or case.obj, state, world) or place
     return {"object": obj, "state": state if (obj or state) else "", "place": place,
             "destination": destination, "person": person}
 
 
-def _where_it_is(kind: str, state: str, world: WorldFacts) -> str:
+def where_it_is(kind: str, state: str, world: WorldFacts) -> str:
     """The room the world model has a free thing of `kind` in (of several rooms, the first by
     name, as the cycle's Target does); "" when it knows none."""
     rooms = sorted({o.room for o in world.objects if o.kind == kind and not o.held

@@ -202,7 +202,7 @@ def read_once(kind: str, text: str, lex: Lexicon, compute: Callable[[], Any]) ->
     negation, conjunction and understanding read the same clauses and mentions of a command
     once, however many of them look at it."""
     key = (kind, text)
-    memo = lex.readings
+    memo = lex.text_passes
     if key not in memo:
         if len(memo) >= MAX_READINGS_KEPT:
             memo.clear()

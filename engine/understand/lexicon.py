@@ -105,7 +105,7 @@ class Lexicon:
         self.data = data
         # a command's text is read once under this lexicon: the lexical passes over a text
         # (engine/understand/command.py `read_once`) are kept here, as a Lexicon never changes
-        self.readings: dict[tuple[str, str], Any] = {}
+        self.text_passes: dict[tuple[str, str], Any] = {}
         fuzzy = _mapping(data.get("fuzzy", {}), "fuzzy", where)
         self.min_similarity = float(fuzzy.get("min_similarity", 0.75))
         self.value_similarity = float(fuzzy.get("value_similarity", self.min_similarity))
