@@ -26,7 +26,7 @@ polite: [please, pls, plz, could you, can you, would you, will you, kindly, i wa
          would you mind, do you mind, could you please, i'd love, i would love, maybe, perhaps,
          buddy, mate, sweetie, honey, if you can, when you can, for a moment, a bit]
 fillers: [me, us, myself, a, an, the, some, my, our, your, his, her, of, up, here, there, with, over,
-          little, bit, real, quick, this way, that way]
+          little, bit, real, quick, this way, that way, this room, in here]
 # A command naming no object but one of these ("bring me that") is understood with an empty
 # object; the caller asks which.
 deictic: [that, this, it, those, these, them, one, something]
@@ -69,7 +69,7 @@ tasks:
     traits: [delivers, acquires, wish, on_thing]
     id_template: "bring [{state} of] {object} [to {person}]"
     asks: "bring {person} the {object}"
-    # no thing named, but a person and a room: "bring my wife to the bedroom" guides her there
+    # no thing named, but a person and a room they go to: "bring my wife to the bedroom" guides her there
     without_object: Guiding
     verbs: [bring, fetch, get, carry, hand me, give me, grab, deliver, pass me, give, hand, pass,
             bring over, get me, fetch me, bring back, ferry, take over, run over, hand over, pass over,
@@ -165,6 +165,9 @@ tasks:
     traits: [searches, acquires, on_thing, on_person]
     id_template: "find [{state} of] {object}"
     asks: "find the {object}"
+    # no thing named, but a person and a room they go to: "help grandma find her way to the
+    # kitchen" guides her there
+    without_object: Guiding
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
             where did i leave, where did i put, have you seen, can you see, spot, track down,
             hunt for, hunt down, dig out, look around for, seen, whereabouts, check on, go find,
@@ -209,6 +212,16 @@ word_classes:
                      what, is, are, some, any, one, sorry, oh, well, so, ah, um, excuse, hello, hi, gosh]
   auxiliaries: [did, does, do, is, are, was, were, has, have, had, got, gone, be, been, run, ran, off,
                 went, get]
+  # a clause after the request opening with one of these says why, not what ("..., she wants a
+  # snack"; "... before I turn in"): engine/understand/command.py _without_reasons
+  reason_openers: [she, he, they, we, i, im, ive, id, its, it, theres, there, thats, my, our, his,
+                   her, nobody, everyone, everybody, dust, crumbs]
+  subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
+  subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
+                  until, till, otherwise, or else]
+  # a modal next to a personal pronoun is the verb, not the container ("can u vacuum", "i can")
+  modals: [can, could, will, would, shall, should, may, might, must]
+  personal_pronouns: [i, u, you, ya, we, he, she, they, someone, somebody, anyone, anybody]
   person_adjectives: [little, big, older, younger, elder, baby, dear, darling, sweet, poor, old, young,
                       lovely, own]
 

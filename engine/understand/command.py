@@ -71,7 +71,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if said.negation is not None:
         notes.append(said.negation.note())
     notes.extend(f"{d!r} left out: said not to be done" for d in said.dropped)
-    tokens = normalise(_COMMAS.sub(" and ", said.kept)).split()
+    tokens = normalise(_COMMAS.sub(" and ", _without_reasons(said.kept, lex, notes))).split()
     if not tokens:
         raise IdroError("empty command: say what to do, e.g. 'bring me a coke'")
     tokens = _correct(tokens, lex, notes)
@@ -226,6 +226,8 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
                 senses = next((lex.phrases[c] for c in ((*toks[:-1], s) for s in singulars(toks[-1]))
                                if c in lex.phrases), None)
             if senses is not None:
+                if n == 1 and _modal(tokens, i, lex):  # "can u vacuum", "i can": not a can
+                    senses = [("polite", toks[0])]
                 out.append(_Mention(i, " ".join(toks), tuple(senses)))
                 i += n
                 break
@@ -237,6 +239,64 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
 
 
 
+def _modal(tokens: list[str], i: int, lex: Lexicon) -> bool:
+    """tokens[i] is a modal verb ("can", "could") by the subject it asks about: right before or
+    after a personal pronoun ("can u vacuum", "so i can"), or opening the command before a
+    determiner ("can that book go in the bin")."""
+    if tokens[i] not in lex.words_of("modals"):
+        return False
+    pronouns = lex.words_of("personal_pronouns")
+    after = tokens[i + 1] if i + 1 < len(tokens) else ""
+    if i == 0 and after in _DETERMINERS:  # "can the cup go on the shelf": asked, not a can
+        return True
+    return after in pronouns or (i > 0 and tokens[i - 1] in pronouns)
+
+
+_SENTENCE_BREAKS = re.compile(r"\s*(?:[,;.!?]+|\s-\s|\s\u2013\s)\s*")
+
+
+def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
+    """The request without the reasons said after it: "take my sister to the kitchen, she wants
+    a snack", "vacuum this room before I turn in", "walk me to the kitchen, my eyes aren't what
+    they were". A clause after the one that names the task, naming no task itself and opening
+    with a subject or a subordinator (`word_classes` reason_openers, subordinators), is why the
+    thing is asked, not what is asked: its words fill no role."""
+    openers, subordinators = lex.words_of("reason_openers"), lex.words_of("subordinators")
+    if not (openers or subordinators):
+        return text
+    clauses: list[str] = []
+    for chunk in _SENTENCE_BREAKS.split(text):
+        words = chunk.split()
+        start = 0
+        for i, w in enumerate(words[1:], 1):  # "... to the kitchen she wants cookies"
+            bare = normalise(w)
+            if bare in subordinators or (bare in lex.words_of("subjects") and i + 1 < len(words)
+                                         and _ends_noun(words[i - 1], lex)):
+                clauses.append(" ".join(words[start:i]))
+                start = i
+        clauses.append(" ".join(words[start:]))
+    clauses = [c for c in clauses if c.strip()]
+    asked = next((i for i, c in enumerate(clauses) if _names_task(c, lex)), None)
+    if asked is None:
+        return text
+    kept, dropped = clauses[:asked + 1], []
+    for c in clauses[asked + 1:]:
+        first = normalise(c).split()[:1]
+        if first and (first[0] in openers or first[0] in subordinators) and not _names_task(c, lex):
+            dropped.append(c)
+        else:
+            kept.append(c)
+    if not dropped:
+        return text
+    notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
+    return ", ".join(kept)
+
+
+def _ends_noun(word: str, lex: Lexicon) -> bool:
+    nouns = ("rooms", "objects", "places", "persons", "kinship", "states")
+    return any(s in nouns for s, _ in lex.phrases.get((normalise(word),), ()))
+
+
 def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     task = _door_task(mentions, lex) or _light_verb_task(mentions, lex) or \
         _requested_task(mentions, lex) or _verb_task(mentions, lex)
@@ -245,14 +305,66 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         task = lex.tasks[frame] if frame else None
     if task is None:
         task = _task_from_roles(mentions, lex)
+    if task is not None and task.has("acquires"):
+        task = _chained(mentions, lex, task)
     if task is not None and task.has("moves"):
         task = _direction(mentions, lex, task)
     if task is not None and task.without_object and not any(
             m.sense("objects") for m in mentions if not m.sense("tasks")) and \
-            any(m.sense("rooms") for m in mentions) and any(
-            m.sense("persons") or m.sense("kinship") or m.sense("descriptions") or m.sense("pronouns")
-            for m in mentions):  # "bring my wife to the bedroom": no thing, a person and a room
+            any(m.sense("rooms") and _role(m, mentions) == "destination" for m in mentions) and any(
+            _is_person(m) for m in mentions):
+        # "bring my wife to the bedroom", "help grandma find her way to the kitchen": no thing,
+        # a person, and a room they go to
         task = lex.tasks.get(task.without_object, task)
+    if task is not None and task.has("delivers"):
+        task = _placed(mentions, lex, task)
+    return task
+
+
+def _is_person(m: _Mention) -> bool:
+    return bool(m.sense("persons") or m.sense("kinship") or m.sense("descriptions") or m.sense("pronouns"))
+
+
+def _chained(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
+    """ "get that mug, push it off to the side", "fetch the cup and bin it": a task that only gets
+    hold of the thing, followed by another task's verb said as the next request, is that later
+    task (what the thing is got for)."""
+    first = next((i for i, m in enumerate(mentions) if m.sense("tasks") == task.name), None)
+    if first is None:
+        return task
+    for j in range(first + 1, len(mentions)):
+        m = mentions[j]
+        if not (m.sense("tasks") or m.sense("ambiguous")):
+            continue
+        before = next((p for p in reversed(mentions[first + 1:j]) if not p.sense("polite")
+                       or p.text == "and"), None)
+        if before is None or before.text != "and":
+            continue  # "bring me the cup so I can throw it away": the later verb is the user's
+        later = _verb_task(mentions[j:], lex)
+        if later is not None and later.name != task.name and not later.learned:
+            return later
+    return task
+
+
+def _recipient(mentions: list[_Mention]) -> bool:
+    """Someone is named to receive the thing: a person, or "me"/"us" not after "from"."""
+    for i, m in enumerate(mentions):
+        after_from = i > 0 and mentions[i - 1].sense("prep:source") is not None
+        if (_is_person(m) or m.text in ("me", "us")) and not after_from:
+            return True
+    return False
+
+
+def _placed(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
+    """ "get that mug into the bin", "the book back on the shelf": a thing said to go to the
+    place another task is named by is that task, when nobody is named to receive it."""
+    if _recipient(mentions):
+        return task
+    by_place = {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
+    for m in mentions:
+        placed = by_place.get(m.sense("places") or "")
+        if placed is not None and _role(m, mentions) in ("destination", "at"):
+            return placed
     return task
 
 
@@ -264,6 +376,11 @@ def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     named = [m.sense("tasks") for m in mentions if m.sense("tasks") in lex.door_tasks()]
     if named:
         return lex.tasks[named[-1]]
+    # "draw the bedroom door closed": the state it is left in names the task that leaves it so
+    results = {m.sense("states") for m in mentions} & {lex.tasks[t].door_state for t in lex.door_tasks()}
+    if len(results) == 1:
+        left = results.pop()
+        return next((lex.tasks[t] for t in lex.door_tasks() if lex.tasks[t].door_state != left), None)
     content = [m for m in mentions if not m.sense("polite")]
     pushed = any(lex.has_trait(m.sense("tasks") or "", "moves") for m in mentions)
     if content and content[-1].text == "to" and pushed:  # "push the door to": shut it
@@ -349,8 +466,12 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     place = content[0].sense("places")
     said = next((t for t in by_place if has_object and place == t.named_by_place), None)
     if said is None and has_object:  # "into the bin with that empty coke": the place it goes to
+        # "book back on the shelf": "on" too, unless a verb the lexicon does not know leads
+        # ("yank the cup on the shelf" is asked about)
+        known_lead = bool(content[0].senses)
         goes_to = {m.sense("places") for prev, m in zip(content, content[1:], strict=False)
-                   if prev.sense("prep:destination") is not None}
+                   if prev.sense("prep:destination") is not None
+                   or (known_lead and prev.sense("prep:at") is not None)}
         said = next((t for t in by_place if t.named_by_place in goes_to), None)
     if said is not None:
         return said
@@ -755,6 +876,7 @@ def _items(mentions: list[_Mention], verb: _Mention | None) -> _Items | None:
         else:
             segments[-1].append(i)
     found = [seg for seg in segments if any(_handled(mentions[i], mentions, verb) for i in seg)]
+    found = [seg for k, seg in enumerate(found) if not (k and _restated(mentions, seg, found[:k], verb))]
     if len(found) < 2:
         return None
     spans, own = [], []
@@ -767,6 +889,22 @@ def _items(mentions: list[_Mention], verb: _Mention | None) -> _Items | None:
         own.append(seg is not found[-1] and seg[-1] + 1 > noun_end)
     own[-1] = False
     return _Items(tuple(spans), tuple(own), (spans[-1][1], found[-1][-1] + 1))
+
+
+def _restated(mentions: list[_Mention], seg: list[int], earlier: list[list[int]],
+              verb: _Mention | None) -> bool:
+    """ "fancies a cola, so do carry the can to him": a later request naming only a container
+    ("the can") after a thing was named is that thing again, in its container, not a second one."""
+    if not any(mentions[i].sense("tasks") or mentions[i].sense("ambiguous") for i in seg):
+        return False  # "a coke and a cup": two things
+    handled = [mentions[i] for i in seg if _handled(mentions[i], mentions, verb)]
+    if not handled or not all(m.sense("states") for m in handled):
+        return False
+    first = mentions.index(handled[0])
+    if first == 0 or mentions[first - 1].text not in ("the", "that", "this"):
+        return False  # "... and bring me a cup": a new one
+    return any(mentions[i].sense("objects") and not mentions[i].sense("states")
+               for seg0 in earlier for i in seg0)
 
 
 def _in_phrase(mentions: list[_Mention], i: int) -> bool:

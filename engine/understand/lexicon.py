@@ -298,9 +298,11 @@ class Lexicon:
         toks = tuple(normalise(phrase).split())
         if not toks:
             return
-        entry = self.phrases.setdefault(toks, [])
-        if (section, canonical) not in entry:
-            entry.append((section, canonical))
+        forms = compound_forms(toks) if section in COMPOUND_SECTIONS else (toks,)
+        for form in forms:
+            entry = self.phrases.setdefault(form, [])
+            if (section, canonical) not in entry:
+                entry.append((section, canonical))
 
     def canonicals(self, section: str) -> tuple[str, ...]:
         return tuple(self._canonicals.get(section, ()))
@@ -357,6 +359,32 @@ def _english() -> Any:
     from spellchecker import SpellChecker  # its English word list, loaded once, on first need
 
     return SpellChecker(language="en", distance=1)
+
+
+# A noun is written joined, hyphenated or spaced ("wastepaper basket", "waste-paper basket",
+# "waste paper basket"; "book shelf", "bookshelf"): each form of these sections' phrases is read.
+COMPOUND_SECTIONS = frozenset({"objects", "states", "rooms", "places"})
+
+
+def compound_forms(toks: tuple[str, ...]) -> tuple[tuple[str, ...], ...]:
+    """The phrase, each adjacent pair of its words joined, and each of its words that is two
+    common English words (of three letters or more) split."""
+    forms = [toks]
+    for i in range(len(toks) - 1):
+        forms.append(toks[:i] + (toks[i] + toks[i + 1],) + toks[i + 2:])
+    for i, word in enumerate(toks):
+        for cut in range(3, len(word) - 2):
+            head, tail = word[:cut], word[cut:]
+            if _common(head) and _common(tail):
+                forms.append(toks[:i] + (head, tail) + toks[i + 1:])
+    return tuple(dict.fromkeys(forms))
+
+
+COMMON_WORD = 5000  # pyspellchecker's count of a word at least this: "dust"+"bin", not "garb"+"age"
+
+
+def _common(word: str) -> bool:
+    return int(_english().word_frequency[word] or 0) >= COMMON_WORD
 
 
 @lru_cache(maxsize=8192)

@@ -1,0 +1,143 @@
+"""What a request's frame says about its task (issue 23), grids over verbs, things, places,
+people and the reasons said with them, read without the sim:
+
+- where the thing is said to go decides the task (the bin: thrown; the shelf: put away),
+  unless someone is named to receive it;
+- a verb that only gets hold of the thing, followed by another task's verb, is that later task;
+- a person and a room they go to, with no thing, is guiding whatever the verb;
+- a reason said after the request fills no role;
+- "can" next to a pronoun is the modal, not the container;
+- a compound noun is read joined, hyphenated or spaced;
+- a door said to be left closed is closed;
+- a container said again after a drink is that drink, not a second thing.
+"""
+from __future__ import annotations
+
+import itertools
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from engine.reuse.users import UserStore
+from engine.understand.command import split_commands, understand
+from engine.understand.kinship import Household
+from engine.understand.query import Context
+
+THINGS = {"the mug": "cup", "that book": "book", "the coke": "coke", "the water bottle": "water"}
+BINS = ["into the bin", "in the rubbish", "into the waste-paper basket", "in the trash",
+        "into the dust bin", "in the wastepaper basket"]
+SHELVES = ["back on the shelf", "onto the bookshelf", "on the book shelf", "back onto the shelves"]
+GETS = ["get", "take", "carry", "bring"]
+SPEAKERS = {"father": "bedroom", "mother": "kitchen", "son": "living_room", "daughter": "bedroom",
+            "grandmother": "living_room", "guest": "kitchen"}
+
+
+@pytest.fixture(scope="module")
+def household() -> Household:
+    users = UserStore(learned_path=Path(tempfile.mkdtemp()) / "preferences.yaml")
+    return Household.of(users.get(u) for u in users.ids())
+
+
+def _read(text: str, household: Household, speaker: str = "mother"):
+    return understand(text, Context(user=speaker, location=SPEAKERS[speaker]), household=household)
+
+
+@pytest.mark.parametrize(("verb", "thing", "where"), itertools.product(GETS, THINGS, BINS))
+def test_a_thing_said_to_go_into_the_bin_is_thrown(verb, thing, where, household):
+    q = _read(f"{verb} {thing} {where}", household)
+    assert (q.task_category, q.obj) == ("Throwing", THINGS[thing])
+
+
+@pytest.mark.parametrize(("verb", "thing", "where"), itertools.product(GETS[:2], THINGS, SHELVES))
+def test_a_thing_said_to_go_onto_the_shelf_is_put_away(verb, thing, where, household):
+    q = _read(f"{verb} {thing} {where}", household)
+    assert (q.task_category, q.obj) == ("PuttingAway", THINGS[thing])
+
+
+@pytest.mark.parametrize(("thing", "where"), itertools.product(THINGS, SHELVES + BINS[:2]))
+def test_a_thing_and_where_it_goes_with_no_verb_names_the_task(thing, where, household):
+    q = _read(f"{thing.split()[-1]} {where}, please", household)
+    assert q.task_category == ("Throwing" if where in BINS else "PuttingAway")
+
+
+@pytest.mark.parametrize(("verb", "thing"), itertools.product(GETS, THINGS))
+def test_someone_named_to_receive_it_keeps_it_a_delivery(verb, thing, household):
+    for said in (f"{verb} me {thing} from the shelf", f"{verb} {thing} on the shelf to my husband"):
+        q = _read(said, household)
+        assert q.task_category == "Carrying", said
+
+
+@pytest.mark.parametrize(("first", "then", "task"), [
+    (f, t, task) for f in ("get", "grab", "fetch")
+    for t, task in (("push it off to the side", "Pushing"), ("throw it away", "Throwing"),
+                    ("put it away", "PuttingAway"), ("pull it closer", "Pulling"))])
+@pytest.mark.parametrize("join", [", ", " and "])
+def test_getting_hold_of_a_thing_for_another_task_is_that_task(first, then, task, join, household):
+    text = f"{first} that mug{join}{then}"
+    tasks = {_read(part, household).task_category for part in split_commands(text)}
+    assert tasks == {task}, text
+
+
+@pytest.mark.parametrize(("said", "person"), [
+    ("help grandma find her way to the {room}", "grandmother"),
+    ("help my son find his way to the {room}", "son"),
+    ("bring my husband to the {room}", "father"),
+    ("show the guest into the {room}", "guest"),
+])
+@pytest.mark.parametrize("room", ["kitchen", "bedroom", "living room"])
+def test_a_person_and_a_room_they_go_to_is_guiding(said, person, room, household):
+    q = _read(said.format(room=room), household)
+    assert (q.task_category, q.person, q.target) == ("Guiding", person, room.replace(" ", "_"))
+
+
+def test_finding_a_person_in_a_room_is_still_a_search(household):
+    for room in ("kitchen", "bedroom"):
+        q = _read(f"find grandma in the {room}", household)
+        assert (q.task_category, q.obj or q.person) == ("Searching", "grandmother")
+
+
+REQUESTS = ["take my daughter to the kitchen", "vacuum the bedroom", "bring me the book",
+            "close the kitchen door", "throw the mug away", "push the chair aside"]
+REASONS = ["she wants a snack", "there's dust everywhere", "I'm afraid", "before I turn in",
+           "because it's late", "my eyes aren't what they were", "nobody reads it"]
+
+
+@pytest.mark.parametrize(("request_", "reason"), itertools.product(REQUESTS, REASONS))
+@pytest.mark.parametrize("join", [", ", ". ", " "])
+def test_a_reason_said_after_the_request_fills_no_role(request_, reason, join, household):
+    if join == " " and not reason.startswith(("before", "because")):
+        pytest.skip("without a break only a subordinator (or 'she' after a noun) starts a reason")
+    alone, said = _read(request_, household), _read(f"{request_}{join}{reason}", household)
+    assert (said.task_category, said.obj, said.person, said.target) == \
+        (alone.task_category, alone.obj, alone.person, alone.target)
+
+
+@pytest.mark.parametrize("opener", ["can u", "can you", "can i get you to", "so i can"])
+@pytest.mark.parametrize("request_", ["vacuum the bedroom", "tidy the mug away", "open the bedroom door"])
+def test_can_next_to_a_pronoun_is_the_modal_not_a_can(opener, request_, household):
+    said = f"{opener} {request_}" if opener != "so i can" else f"{request_} so i can rest"
+    assert _read(said, household).state != "can"
+
+
+@pytest.mark.parametrize(("said", "joined"), [("waste-paper basket", "wastepaper basket"),
+                                               ("waste paper basket", "wastepaper basket"),
+                                               ("dust bin", "dustbin"), ("book shelf", "bookshelf")])
+def test_a_compound_is_read_joined_hyphenated_or_spaced(said, joined, household):
+    a, b = _read(f"put the mug in the {said}", household), _read(f"put the mug in the {joined}", household)
+    assert a.task_category == b.task_category != "" and a.destination == b.destination
+
+
+@pytest.mark.parametrize("verb", ["draw", "pull", "push", "get"])
+@pytest.mark.parametrize("door", ["bedroom", "kitchen"])
+def test_a_door_said_to_be_left_closed_is_closed(verb, door, household):
+    q = _read(f"{verb} the {door} door closed", household)
+    assert (q.task_category, q.target) == ("ClosingDoor", door)
+
+
+@pytest.mark.parametrize("drink", ["cola", "coke", "coca-cola"])
+@pytest.mark.parametrize("speaker", ["grandmother", "father"])
+def test_a_container_said_after_a_drink_is_that_drink(drink, speaker, household):
+    q = _read(f"my son fancies a {drink}, so do carry the can to him", household, speaker)
+    assert (q.task_category, q.obj) == ("Carrying", "coke")
+    assert not any("things named" in n for n in q.notes)
