@@ -77,7 +77,8 @@ tasks:
             bring along, get hold of]
     frames: [i'd like, id like, i would like, i want, i need, can i have, could i have, may i have,
              can i get, could i get, i'll have, ill have, i'd love, i would love, i fancy,
-             could use, could do with, fancy,
+             could use, could do with, fancy, might i have, might i get, could we have, can we have,
+             may we have, might we have,
              thirsty, trouble you for, bother you for, craving, dying for, long for]
     needs: object
     target: source
@@ -216,6 +217,9 @@ word_classes:
   # snack"; "... before I turn in"): engine/understand/command.py _without_reasons
   reason_openers: [she, he, they, we, i, im, ive, id, its, it, theres, there, thats, my, our, his,
                    her, nobody, everyone, everybody, dust, crumbs]
+  # a clause after the request opening with a subject and "is" states how things are, whatever
+  # its words ("open the bedroom door, it's rather close in here")
+  statement_openers: [its, thats, theres, hes, shes, im, ive]
   subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
   subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
                   until, till, otherwise, or else]

@@ -141,3 +141,32 @@ def test_a_container_said_after_a_drink_is_that_drink(drink, speaker, household)
     q = _read(f"my son fancies a {drink}, so do carry the can to him", household, speaker)
     assert (q.task_category, q.obj) == ("Carrying", "coke")
     assert not any("things named" in n for n in q.notes)
+
+
+@pytest.mark.parametrize("statement", ["it's rather close in here", "that's the one to close",
+                                       "it's stuffy in here", "I'm too hot"])
+@pytest.mark.parametrize("door", ["bedroom", "kitchen"])
+def test_a_statement_after_the_request_names_no_task(statement, door, household):
+    q = _read(f"might you open the {door} door? {statement}.", household)
+    assert (q.task_category, q.target) == ("OpeningDoor", door)
+
+
+@pytest.mark.parametrize(("verb", "room"), itertools.product(
+    ["bring", "get", "take"], ["my bedroom", "the kitchen", "the living room"]))
+def test_me_and_a_room_i_go_back_to_is_guiding(verb, room, household):
+    q = _read(f"{verb} me back to {room} please", household, "daughter")
+    assert (q.task_category, q.obj) == ("Guiding", "")
+
+
+@pytest.mark.parametrize(("verb", "thing"), itertools.product(["bring", "get", "fetch"], THINGS))
+@pytest.mark.parametrize("way", ["a bit closer", "nearer", "closer"])
+def test_a_thing_got_closer_with_no_recipient_is_pulled(verb, thing, way, household):
+    assert _read(f"{verb} {thing} {way}", household).task_category == "Pulling"
+    assert _read(f"{verb} {thing} over here", household).task_category == "Carrying"
+
+
+@pytest.mark.parametrize("modal", ["might", "could", "can", "may"])
+@pytest.mark.parametrize("who", ["i", "we"])
+def test_asking_to_have_a_thing_with_any_modal_is_a_delivery(modal, who, household):
+    q = _read(f"{modal} {who} have the bottle of water?", household, "guest")
+    assert (q.task_category, q.obj) == ("Carrying", "water")

@@ -282,7 +282,9 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     kept, dropped = clauses[:asked + 1], []
     for c in clauses[asked + 1:]:
         first = normalise(c).split()[:1]
-        if first and (first[0] in openers or first[0] in subordinators) and not _names_task(c, lex):
+        statement = bool(first) and first[0] in lex.words_of("statement_openers")
+        if statement or (first and (first[0] in openers or first[0] in subordinators)
+                         and not _names_task(c, lex)):  # "it's rather close in here": a statement
             dropped.append(c)
         else:
             kept.append(c)
@@ -312,12 +314,17 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if task is not None and task.without_object and not any(
             m.sense("objects") for m in mentions if not m.sense("tasks")) and \
             any(m.sense("rooms") and _role(m, mentions) == "destination" for m in mentions) and any(
-            _is_person(m) for m in mentions):
+            _is_person(m) or {"me", "us"} & set(m.text.split()) for m in mentions):
         # "bring my wife to the bedroom", "help grandma find her way to the kitchen": no thing,
         # a person, and a room they go to
         task = lex.tasks.get(task.without_object, task)
     if task is not None and task.has("delivers"):
         task = _placed(mentions, lex, task)
+    if task is not None and task.has("delivers") and not _recipient(mentions):
+        # "bring the chair a bit closer": toward the speaker along the floor, nobody handed it
+        way = lex.particle_tasks(" ".join(m.text for m in mentions))
+        if way and lex.has_trait(way[0], "moves") and task.name not in way:  # "over here" may be either
+            task = lex.tasks[way[0]]
     return task
 
 
