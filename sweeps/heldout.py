@@ -133,6 +133,7 @@ class OracleUser:
         self.words = (house or household())["words"]
         self.asked: list[str] = []
         self.answers: list[str] = []
+        self.confirmations: list[str] = []
         self.demonstrations = 0
 
     def _expected(self) -> dict[str, str]:
@@ -180,7 +181,10 @@ class OracleUser:
 
     def ask(self, question: ev.Question) -> str | None:
         text = question.text
-        self.asked.append(text)
+        if question.id.startswith("action-") and question.rule == "AskUserConfirmation":
+            self.confirmations.append(text)  # a step of the plan ("ready?" before a guide)
+        else:
+            self.asked.append(text)  # the robot asking what the words or the world left open
         e = self._expected()
         low = text.lower()
         if question.options:
@@ -371,7 +375,8 @@ class Record:
     why: str = ""
     outcome: str = ""
     reason: str = ""
-    questions: list[str] = field(default_factory=list)
+    questions: list[str] = field(default_factory=list)  # clarifications (what the target counts)
+    confirmations: list[str] = field(default_factory=list)  # the plan's own AskUserConfirmation steps
     answers: list[str] = field(default_factory=list)
     demonstrations: int = 0
     understood: dict[str, str] = field(default_factory=dict)
@@ -421,6 +426,7 @@ def run_one(robot: Any, cmd: Command, cases_dir: Path, timeout_s: float = 90.0,
     run = run_bounded(session, cmd.text, timeout_s, name=f"heldout-{cmd.id}")
     rec.wall_s = round(time.perf_counter() - t0, 2)
     rec.questions, rec.answers, rec.demonstrations = oracle.asked, oracle.answers, oracle.demonstrations
+    rec.confirmations = oracle.confirmations
     for e in events:
         if isinstance(e, ev.Understood) and not rec.understood:
             rec.understood = {k: str(v) for k, v in e.query.items()}
@@ -505,7 +511,8 @@ def summary(records: Sequence[Record]) -> dict[str, Any]:
             "good_or_refused_rate": (sum(c[v] for v in GOOD) + c["refused"]) / n,
             "wrong_rate": c["wrong"] / n,
             "q_median": float(statistics.median(asked)) if asked else 0.0,
-            "q_mean": sum(asked) / n, "questions": sum(asked)}
+            "q_mean": sum(asked) / n, "questions": sum(asked),
+            "confirmations": sum(len(r.confirmations) for r in records)}
 
 
 def table(records: Sequence[Record], key: Callable[[Record], str], title: str) -> str:
@@ -556,8 +563,9 @@ def report(records: Sequence[Record], label: str, wall_s: float, workers: int) -
              f"{100 * s['good_or_refused_rate']:.1f}%",
              f"Wrong actions: {s['wrong']} ({100 * s['wrong_rate']:.1f}%); exceptions {s['exception']}, "
              f"hangs {s['hang']}",
-             f"Questions per command: median {s['q_median']:.1f}, mean {s['q_mean']:.2f} "
-             f"(total {s['questions']})"]
+             f"Questions per command (asked because the words or the world left something open): "
+             f"median {s['q_median']:.1f}, mean {s['q_mean']:.2f} (total {s['questions']}); besides, "
+             f"{s['confirmations']} confirmations the plans themselves ask (a guide's 'ready?')"]
     for title, verdicts in (("Wrong actions", ("wrong",)), ("Failures", ("failed", "exception", "hang")),
                             ("Refusals of doable commands", ("refused",))):
         g = grouped(records, verdicts)
