@@ -184,66 +184,10 @@ def case_from_tree(tree: etree._ElementTree, source: str) -> Case:
             ContextFeature(name=name, type=(f.get("TYPE") or "string").strip(), value=(f.text or "").strip())
         )
 
-    subtasks = []
-    for st in root.findall("SUBTASK"):
-        actions = []
-        for aa in st.findall("ATOMICACTION"):
-            on_failure = None
-            of = aa.find("ONFAILURE")
-            if of is not None:
-                retries = of.get("RETRIES")
-                on_failure = Recovery(
-                    target=(of.get("TARGET") or "").strip(),
-                    retries=1 if retries is None else _int(of, retries, "RETRIES", source, minimum=0),
-                )
-            name = (aa.get("NAME") or "").strip()
-            if not name:
-                raise IdroError("<ATOMICACTION> needs a NAME attribute", where=where(aa))
-            actions.append(
-                AtomicAction(
-                    id=_int(aa, aa.get("ID"), "ATOMICACTION ID", source),
-                    name=name,
-                    value=aa.get("VALUE") or "",
-                    on_failure=on_failure,
-                )
-            )
-        _count(st, "NUMAT", len(actions), source)
-        name = (st.get("NAME") or "").strip()
-        if not name:
-            raise IdroError("<SUBTASK> needs a NAME attribute", where=where(st))
-        subtasks.append(
-            SubTask(
-                id=_int(st, st.get("ID"), "SUBTASK ID", source),
-                name=name,
-                target=_text(st, "STARGET"),
-                obj=_text(st, "SHOBJECT"),
-                actions=tuple(actions),
-                case_ref=(st.get("CASEREF") or "").strip() or None,
-            )
-        )
+    subtasks = [_subtask(st, source) for st in root.findall("SUBTASK")]
     _count(root, "NUMST", len(subtasks), source)
 
-    provenance = Provenance()
-    prov = root.find("PROVENANCE")
-    if prov is not None:
-        provenance = Provenance(
-            source=(prov.get("SOURCE") or "hand-written").strip(),
-            derived_from=prov.get("DERIVEDFROM") or None,
-            created=prov.get("CREATED") or None,
-            adaptations=tuple(
-                AdaptationRecord(
-                    model=a.get("MODEL") or "", rule=a.get("RULE") or "", change=(a.text or "").strip()
-                )
-                for a in prov.findall("ADAPTATION")
-            ),
-            uses=tuple(
-                Use(when=u.get("WHEN") or "", user=u.get("USER") or "", location=u.get("LOCATION") or "",
-                    time=u.get("TIME") or "", outcome=u.get("OUTCOME") or "success",
-                    command=u.get("COMMAND") or "")
-                for u in prov.findall("USE")
-            ),
-            use_count=_int(prov, prov.get("USES"), "USES", source, minimum=0) if prov.get("USES") else 0,
-        )
+    provenance = _provenance(root.find("PROVENANCE"), source)
 
     return Case(
         id=case_id,
@@ -255,6 +199,72 @@ def case_from_tree(tree: etree._ElementTree, source: str) -> Case:
         subtasks=tuple(subtasks),
         provenance=provenance,
         description=_text(root, "DESCRIPTION"),
+    )
+
+
+def _where(el: etree._Element, source: str) -> str:
+    return f"{source}:{el.sourceline or 1}"
+
+
+def _subtask(st: etree._Element, source: str) -> SubTask:
+    def where(el: etree._Element) -> str:
+        return _where(el, source)
+
+    actions = []
+    for aa in st.findall("ATOMICACTION"):
+        on_failure = None
+        of = aa.find("ONFAILURE")
+        if of is not None:
+            retries = of.get("RETRIES")
+            on_failure = Recovery(
+                target=(of.get("TARGET") or "").strip(),
+                retries=1 if retries is None else _int(of, retries, "RETRIES", source, minimum=0),
+            )
+        name = (aa.get("NAME") or "").strip()
+        if not name:
+            raise IdroError("<ATOMICACTION> needs a NAME attribute", where=where(aa))
+        actions.append(
+            AtomicAction(
+                id=_int(aa, aa.get("ID"), "ATOMICACTION ID", source),
+                name=name,
+                value=aa.get("VALUE") or "",
+                on_failure=on_failure,
+            )
+        )
+    _count(st, "NUMAT", len(actions), source)
+    name = (st.get("NAME") or "").strip()
+    if not name:
+        raise IdroError("<SUBTASK> needs a NAME attribute", where=where(st))
+    return SubTask(
+        id=_int(st, st.get("ID"), "SUBTASK ID", source),
+        name=name,
+        target=_text(st, "STARGET"),
+        obj=_text(st, "SHOBJECT"),
+        actions=tuple(actions),
+        case_ref=(st.get("CASEREF") or "").strip() or None,
+    )
+
+
+def _provenance(prov: etree._Element | None, source: str) -> Provenance:
+    if prov is None:
+        return Provenance()
+    return Provenance(
+        source=(prov.get("SOURCE") or "hand-written").strip(),
+        derived_from=prov.get("DERIVEDFROM") or None,
+        created=prov.get("CREATED") or None,
+        adaptations=tuple(
+            AdaptationRecord(
+                model=a.get("MODEL") or "", rule=a.get("RULE") or "", change=(a.text or "").strip()
+            )
+            for a in prov.findall("ADAPTATION")
+        ),
+        uses=tuple(
+            Use(when=u.get("WHEN") or "", user=u.get("USER") or "", location=u.get("LOCATION") or "",
+                time=u.get("TIME") or "", outcome=u.get("OUTCOME") or "success",
+                command=u.get("COMMAND") or "")
+            for u in prov.findall("USE")
+        ),
+        use_count=_int(prov, prov.get("USES"), "USES", source, minimum=0) if prov.get("USES") else 0,
     )
 
 

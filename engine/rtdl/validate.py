@@ -83,6 +83,13 @@ def validate_tree(tree: etree._ElementTree, source: str, taxonomy: Taxonomy | No
 
     subtasks = root.findall("SUBTASK")
     _check_count(root, "NUMST", len(subtasks), report)
+    order = _check_steps(subtasks, taxonomy, report)
+    _check_routes(subtasks, order, report)
+    return problems
+
+
+def _check_steps(subtasks: list[etree._Element], taxonomy: Taxonomy, report) -> dict[tuple[int, int], int]:
+    """Sub-task and atomic-action ids, names and counts; (sub-task id, action id) -> position."""
     order: dict[tuple[int, int], int] = {}  # (sub-task id, action id) -> position in the plan
     seen_st: set[int] = set()
     for st in subtasks:
@@ -118,6 +125,11 @@ def validate_tree(tree: etree._ElementTree, source: str, taxonomy: Taxonomy | No
                     "fix the NAME or add it there",
                 )
 
+    return order
+
+
+def _check_routes(subtasks: list[etree._Element], order: dict[tuple[int, int], int], report) -> None:
+    """Each recovery route goes back to an action of this case, within the retry bound."""
     for st in subtasks:
         sid = _int(st.get("ID"))
         for aa in st.findall("ATOMICACTION"):
@@ -145,7 +157,6 @@ def validate_tree(tree: etree._ElementTree, source: str, taxonomy: Taxonomy | No
                     f"recovery target {target!r} points forward; "
                     "a route must go back to this or an earlier action",
                 )
-    return problems
 
 
 def _check_count(parent: etree._Element, tag: str, real: int, report) -> None:

@@ -87,13 +87,6 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
             raise UnclearTask(message, partial, _unknown_verb(mentions, lex))
         raise IdroError(message)
 
-    def first(section: str, role: str | None = None) -> tuple[_Mention, str] | None:
-        for m in mentions:
-            canon = m.sense(section)
-            if canon is not None and (role is None or _role(m, mentions) == role):
-                return m, canon
-        return None
-
     verb = _verb_of(mentions, task)
     items = _items(mentions, verb) if task.needs in ("object", "object_or_person") else None
     if items is None:

@@ -117,6 +117,42 @@ class Lexicon:
         self.ambiguous: dict[str, AmbiguousVerb] = {}
         self._canonicals: dict[str, list[str]] = {s: [] for s in VALUE_SECTIONS}
 
+        self._read_tasks(data, where)
+        self._read_ambiguous(data, where)
+        for section in VALUE_SECTIONS[1:]:
+            for canon, synonyms in _mapping(data.get(section, {}), section, where).items():
+                canon = str(canon)
+                self._canonicals[section].append(canon)
+                self._add(canon, section, canon)
+                for syn in synonyms or ():
+                    self._add(str(syn), section, canon)
+        for section in WORD_SECTIONS:
+            for word in data.get(section, ()) or ():
+                self._add(str(word), section, normalise(str(word)))
+        # words after an unknown verb that hint at its task (engine/understand/readings.py)
+        self.particles = {normalise(str(k)): tuple(str(t) for t in (v if isinstance(v, list) else [v]))
+                          for k, v in _mapping(data.get("particles", {}), "particles", where).items()}
+        # closed word classes the reader consults (rules/lexicon.yaml word_classes)
+        classes = _mapping(data.get("word_classes", {}), "word_classes", where)
+        self.word_classes = {str(k): frozenset(normalise(str(w)) for w in v or ())
+                             for k, v in classes.items()}
+        self.direction_neutral = frozenset(normalise(str(v)) for v in data.get("direction_neutral", ()) or ())
+        self._read_people(data, where)
+        self.max_phrase_len = max((len(p) for p in self.phrases), default=1)
+        self.known_words = sorted({w for p in self.phrases for w in p})
+
+        def having(*sections: str) -> frozenset[tuple[str, ...]]:
+            return frozenset(p for p, senses in self.phrases.items() if any(s in sections for s, _ in senses))
+
+        # read once here, used by every command: verb phrases (tasks and ambiguous verbs), polite
+        # phrases, and the words of nouns (objects, states, rooms, places, persons)
+        self.verb_phrases = having("tasks", "ambiguous")
+        self.verb_words = frozenset(p[0] for p in self.verb_phrases)  # a verb phrase's first word
+        self.polite_phrases = having("polite")
+        self.noun_words = frozenset(w for p in having("objects", "states", "rooms", "places", "persons")
+                                    for w in p)
+
+    def _read_tasks(self, data: dict[str, Any], where: str) -> None:
         known_traits = tuple(_mapping(data.get("task_traits", {}), "task_traits", where))
         for name, spec in _mapping(data.get("tasks", {}), "tasks", where).items():
             spec = _mapping(spec, f"tasks.{name}", where)
@@ -151,6 +187,7 @@ class Lexicon:
             for frame in task.frames:
                 self._add(frame, "frames", task.name)
 
+    def _read_ambiguous(self, data: dict[str, Any], where: str) -> None:
         for verb, spec in _mapping(data.get("ambiguous_verbs", {}), "ambiguous_verbs", where).items():
             spec = _mapping(spec, f"ambiguous_verbs.{verb}", where)
             conds = []
@@ -166,24 +203,7 @@ class Lexicon:
             self.ambiguous[normalise(str(verb))] = amb
             self._add(str(verb), "ambiguous", normalise(str(verb)))
 
-        for section in VALUE_SECTIONS[1:]:
-            for canon, synonyms in _mapping(data.get(section, {}), section, where).items():
-                canon = str(canon)
-                self._canonicals[section].append(canon)
-                self._add(canon, section, canon)
-                for syn in synonyms or ():
-                    self._add(str(syn), section, canon)
-        for section in WORD_SECTIONS:
-            for word in data.get(section, ()) or ():
-                self._add(str(word), section, normalise(str(word)))
-        # words after an unknown verb that hint at its task (engine/understand/readings.py)
-        self.particles = {normalise(str(k)): tuple(str(t) for t in (v if isinstance(v, list) else [v]))
-                          for k, v in _mapping(data.get("particles", {}), "particles", where).items()}
-        # closed word classes the reader consults (rules/lexicon.yaml word_classes)
-        classes = _mapping(data.get("word_classes", {}), "word_classes", where)
-        self.word_classes = {str(k): frozenset(normalise(str(w)) for w in v or ())
-                             for k, v in classes.items()}
-        self.direction_neutral = frozenset(normalise(str(v)) for v in data.get("direction_neutral", ()) or ())
+    def _read_people(self, data: dict[str, Any], where: str) -> None:
         # kinship and descriptions of people (engine/understand/kinship.py reads them on the household)
         try:
             self.kin = kin_table(_mapping(data.get("kinship", {}), "kinship", where))
@@ -206,20 +226,6 @@ class Lexicon:
         for kind in PREPOSITION_KINDS:
             for word in preps.get(kind, ()) or ():
                 self._add(str(word), "prep:" + kind, kind)
-
-        self.max_phrase_len = max((len(p) for p in self.phrases), default=1)
-        self.known_words = sorted({w for p in self.phrases for w in p})
-
-        def having(*sections: str) -> frozenset[tuple[str, ...]]:
-            return frozenset(p for p, senses in self.phrases.items() if any(s in sections for s, _ in senses))
-
-        # read once here, used by every command: verb phrases (tasks and ambiguous verbs), polite
-        # phrases, and the words of nouns (objects, states, rooms, places, persons)
-        self.verb_phrases = having("tasks", "ambiguous")
-        self.verb_words = frozenset(p[0] for p in self.verb_phrases)  # a verb phrase's first word
-        self.polite_phrases = having("polite")
-        self.noun_words = frozenset(w for p in having("objects", "states", "rooms", "places", "persons")
-                                    for w in p)
 
     def with_learned(self, tasks: Mapping[str, Iterable[str]]) -> Lexicon:
         """This lexicon plus tasks taught by demonstration (category -> verbs), read like the
