@@ -65,7 +65,8 @@ def run(args: argparse.Namespace) -> int:
     from sim.worldcheck import load_checked
 
     world = world_option(args) or scenario.world
-    load_checked(world, scenario.source)  # a wrong value: one line at its line, never MuJoCo's
+    house = load_checked(world, scenario.source)  # a wrong value: one line at its line, never MuJoCo's
+    _check_location(scenario.context.location, [r.name for r in house.rooms], scenario.source)
     printer = JsonPrinter() if args.json else LinePrinter()
 
     interaction = ScriptedInteraction(scenario.turns)
@@ -221,3 +222,18 @@ class LinePrinter:
 
     def close(self) -> None:
         self._stop_status()
+
+
+def _check_location(location: str, rooms: list[str], source: str) -> None:
+    """The scenario's `context.location` is a room of the house it runs in (as people write it:
+    "living room", or a synonym the lexicon knows: "lounge"), else one line naming the rooms."""
+    if not location:
+        return
+    from engine.understand.lexicon import Lexicon, normalise
+
+    said = normalise(location).replace(" ", "_")
+    canon = Lexicon.load().lookup(location, ("rooms",)) or said
+    if said in rooms or canon in rooms:
+        return
+    raise IdroError(f"context.location: {location!r} is not a room of this house; use one of "
+                    f"{', '.join(rooms)}", where=source)
