@@ -234,6 +234,7 @@ def test_a_key_given_twice_in_a_scenario_is_an_error_at_its_line(tmp_path: Path,
 def test_a_scenario_location_not_in_its_house_is_one_line(tmp_path: Path, location: str,
                                                            world: str) -> None:
     path = tmp_path / "where.yaml"
-    path.write_text(f"user: father\n{world}context: {{location: {location}}}\nturns: [say: bring me a coke]\n")
+    path.write_text(f"user: father\n{world}context: {{location: {location}}}\n"
+                    "turns: [say: bring me a coke]\n")
     line = one_line_error(result := idro(tmp_path, "run", str(path), timeout=60))
     assert result.returncode == 2 and f"{location!r} is not a room of this house; use one of" in line
