@@ -92,7 +92,7 @@ class Previewer:
         take(reused.start)
         if not refused:
             for st in list(plan.subtasks):
-                if any(x is st for x in plan.subtasks):
+                if any(x is st for x in plan.subtasks) and self.models.watches(st.name):
                     take(self.models.before_subtask(st.frozen()))
         route = [world.robot_room]
         for leg in plan_legs(plan.to_subtasks(), world, obj=plan.obj, state=plan.state,

@@ -561,3 +561,17 @@ def test_the_hand_over_manner_is_the_recipients_not_the_speakers(models: Cogniti
     case = fig2_case()
     models.start(coke_query(speaker, person=recipient), case, default_world())
     assert rule in rules(models.before_subtask(sub(case, 6)))
+
+
+def test_the_models_say_which_sub_tasks_their_rules_watch():
+    from engine.reuse.models import CognitiveModels, watched_subtasks
+
+    models = CognitiveModels()
+    assert models.watches("Grasp_object") and models.watches("Handover_object")
+    assert not models.watches("Move_to_location") and not models.watches("Find_object")
+    named = '(defrule r (current (subtask ?s) (name "Pour_object")) => (assert (x)))'
+    assert watched_subtasks([named]) == {"Pour_object"}
+    # a rule on whatever sub-task is current watches them all; a commented-out one does not count
+    anyone = '(defrule r (current (subtask ?s) (target "kitchen")) => (assert (x)))'
+    assert watched_subtasks([named, anyone]) is None
+    assert watched_subtasks([named, ";; " + anyone]) == {"Pour_object"}

@@ -183,7 +183,7 @@ class TaskManager:
                     raise Stop("aborted", "stopped by the user")
                 st = plan.subtasks[si]
                 if entered != st.id:
-                    if ai == 0:
+                    if ai == 0 and self.models.watches(st.name):  # only a sub-task a rule watches
                         self.handle(self.models.before_subtask(st.frozen()), plan, result)
                         if not any(x is st for x in plan.subtasks):  # the models removed it
                             self.emit(ev.SubtaskEvent(st.id, st.name, "skipped", st.target, st.obj,

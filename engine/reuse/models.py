@@ -9,8 +9,10 @@ text and world names are string values, never rule text (tests/test_rules_safety
 """
 from __future__ import annotations
 
+import re
+
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -118,6 +120,26 @@ def capability_facts(caps: Mapping[str, Any]) -> tuple[list[tuple[str, str]],
     return symbols, limits, grasps
 
 
+_CURRENT = re.compile(r"\(current\s+((?:\([^()]*\)\s*)*)\)")
+_NAMED = re.compile(r'\(name\s+"([^"]+)"\)')
+
+
+def watched_subtasks(texts: Iterable[str]) -> frozenset[str] | None:
+    """The sub-task names the rules' `current` patterns match (rules/templates.clp `current`:
+    the sub-task about to run); None when a pattern names none (it watches every sub-task)."""
+    names: set[str] = set()
+    for text in texts:
+        body = "\n".join(line.split(";", 1)[0] for line in text.splitlines())
+        for m in _CURRENT.finditer(body):
+            named = _NAMED.search(m.group(1))
+            if named is None:
+                if "(turn" in m.group(1):
+                    continue  # templates.clp's own bookkeeping: forgetting the last turn's facts
+                return None
+            names.add(named.group(1))
+    return frozenset(names)
+
+
 # the percepts a `percept` fact (rules/templates.clp) is made of, besides the object's id
 PERCEPT_SLOTS = ("found", "kind", "state", "shape")
 
@@ -135,8 +157,10 @@ class CognitiveModels:
         self._words = load_words(self.rules_dir / "answers.yaml")
         self._env = clips.Environment()
         self.repairs = repairs
-        for name in RULE_FILES + ((REPAIR_RULES,) if repairs else ()):
+        files = RULE_FILES + ((REPAIR_RULES,) if repairs else ())
+        for name in files:
             self._env.load(str(self.rules_dir / name))
+        self._watched = watched_subtasks((self.rules_dir / n).read_text(encoding="utf-8") for n in files)
         self._put = _Asserter(self._env)
         self._decisions_after = self._env.find_function("decisions-after")
         self._fact_rows = self._env.find_function("fact-rows")
@@ -240,6 +264,11 @@ class CognitiveModels:
             put("current-action", subtask=subtask.id, id=a.id, name=a.name,
                                             value=a.value, turn=self._turn)
         return self._run()
+
+    def watches(self, name: str) -> bool:
+        """Whether a rule watches the sub-task `name` as the current one (a `current` pattern
+        naming it, or naming none): for the others before_subtask has nothing to decide."""
+        return self._watched is None or name in self._watched
 
     @staticmethod
     def reads(percepts: Mapping[str, Any]) -> bool:
@@ -454,6 +483,9 @@ class Replay:
 
     def before_subtask(self, *args: Any) -> list[Decision]:
         return []
+
+    def watches(self, name: str) -> bool:
+        return False
 
     def perceived(self, *args: Any) -> list[Decision]:
         return []
