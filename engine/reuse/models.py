@@ -10,7 +10,6 @@ text and world names are string values, never rule text (tests/test_rules_safety
 from __future__ import annotations
 
 import re
-
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
