@@ -329,8 +329,11 @@ def identify_user(sim: Sim, req: ActionRequest, *, follow: bool = True) -> dict[
     sim.face(body[0], body[1])
     head = body + np.array([0, 0, 1.2])
     seen, _ = line_of_sight(sim, head, sim.model.body(f"person_{pid}").id)
-    if not seen:
-        raise ActionFailed(f"{pid} not in view", "not-found", found=False)
+    if not seen and not (sim.people.follower == pid and dist <= USER_RANGE):
+        # the one walking behind the robot is sensed by the ultrasonic ring close by, a door
+        # frame or the robot's own mast between the camera and their head notwithstanding
+        raise ActionFailed(f"{pid} not in view ({dist:.1f} m away, something in between)",
+                           "not-found", found=False)
     arrived = False
     if follow:
         led = sim.people.led_from  # they walked behind the robot: not the robot coming to them

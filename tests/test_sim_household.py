@@ -173,3 +173,21 @@ def test_a_person_led_past_the_chair_walks_round_it(robot, tmp_path, speaker, wh
     assert done.outcome == "success", done.reason
     assert robot.world_facts().people[guided] == ("living_room" if "living" in text else "kitchen")
     assert float(((robot.sim.obj_pos("chair") - chair) ** 2).sum() ** 0.5) < 0.05
+
+
+@pytest.mark.parametrize(("speaker", "where", "text", "guided"), [
+    ("daughter", "living_room", "bring me back to my bedroom", "daughter"),
+    ("father", "kitchen", "show the guest to the bedroom", "guest"),
+    ("father", "living_room", "walk me to the bedroom", "father")])
+def test_the_one_led_is_known_on_arrival_right_behind_the_robot(robot, tmp_path, speaker, where, text,
+                                                                guided):
+    """Arrived, the robot turns to the one it led: walking right behind it, through the door
+    they are sensed close by (ultrasonic ring) even when the door frame hides their head from the
+    camera (found by the held-out corpora: 'I could not find you' after guiding them there).
+    Run as the held-out harness runs a command: its household placed, judged from the sim."""
+    from sweeps.heldout import Command, run_one
+
+    cmd = Command("t", speaker, where, "21:00", text, {"effect": "guided", "person": guided,
+                                                       "room": "bedroom"})
+    rec = run_one(robot, cmd, tmp_path / "cases")
+    assert (rec.verdict, rec.outcome, rec.questions) == ("success", "success", []), rec.reason
