@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from engine.casebase.store import SEEDING, CaseBase, needs_seeding, open_user_casebase
+from engine.casebase.summary import CaseSummary
 from engine.errors import IdroError
 from engine.files import kind_of
 from engine.paths import default_user_cases_dir
@@ -105,7 +106,7 @@ def _console() -> Any:
     return console(highlight=False, width=None if sys.stdout.isatty() else 200)
 
 
-def context_summary(case: Case) -> str:
+def context_summary(case: Case | CaseSummary) -> str:
     return ", ".join(f.value for f in case.context if f.value)
 
 
@@ -118,13 +119,13 @@ def cmd_list(args: argparse.Namespace) -> int:
         table.add_column(
             col, no_wrap=col in ("id", "sub-tasks"), justify="right" if col == "sub-tasks" else "left"
         )
-    for case in cb:
+    for case in cb.summaries.values():  # what a row shows: no case is built
         table.add_row(  # cells are markup to Rich: a case's `[/]` must show, not stop the table
             markup(case.id),
             markup(case.task_category),
             markup(case.obj),
             markup(case.object_state),
-            str(len(case.subtasks)),
+            str(case.subtasks),
             markup(context_summary(case)),
         )
     console = _console()
@@ -272,8 +273,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_stats(args: argparse.Namespace) -> int:
     import json
 
-    from engine.casebase.stats import case_stats
+    from engine.casebase.stats import case_stats, setting
+    from engine.paths import rules_dir
     from engine.retain.ids import retain_rules
+    from engine.retrieve import features, similarity
     from engine.retrieve.features import FeatureModel
     from engine.retrieve.similarity import Retriever
     from engine.understand.lexicon import Lexicon
@@ -282,7 +285,12 @@ def cmd_stats(args: argparse.Namespace) -> int:
     lexicon = Lexicon.load()
     model = FeatureModel.load(cb.directory, lexicon=lexicon)  # the base's own features.yaml, if any
     near_copy = float(retain_rules()["near_copy"])
-    stats = case_stats(cb.cases, lambda cases: Retriever.from_cases(cases, model, lexicon), model, near_copy)
+    # Each task category's rows come from the index while none of its files changed.
+    memo = cb.stats_memo(setting(model, near_copy, (similarity.__file__, features.__file__,
+                                                    rules_dir() / "lexicon.yaml")))
+    stats = case_stats(cb.summaries, lambda cases: Retriever.from_cases(cases, model, lexicon), model,
+                       near_copy, memo)
+    cb.save_stats()
     with _until_the_reader_leaves():
         if args.json:
             print(json.dumps(stats.to_json() | {"directory": str(cb.directory)}, ensure_ascii=False))

@@ -136,11 +136,9 @@ def _retriever(directory: Path | None, lexicon: Lexicon) -> Retriever:
     skipped = skipped_note(casebase)
     if skipped:
         print(f"idro: {plain(skipped)}", file=sys.stderr)
-    model = FeatureModel.load(casebase.directory if hasattr(casebase, "directory") else directory,
-                              lexicon=lexicon)
+    model = FeatureModel.load(casebase.directory, lexicon=lexicon)
     retriever = Retriever(model, lexicon)
-    for case in casebase.cases.values():
-        retriever.add(case)
+    retriever.add_many(casebase.summaries.values())  # what retrieval reads: no case is built
     return retriever
 
 

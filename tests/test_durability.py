@@ -205,11 +205,11 @@ def test_cached_load_serves_unchanged_files_and_reparses_changed_ones(
         return real(path, *args, **kwargs)  # type: ignore[arg-type]
 
     monkeypatch.setattr(store, "check_file", counting)
-    assert CaseBase(case_dir, cache=True).get(BASE).description == "Bring me a glass of coke"
+    assert CaseBase(case_dir, cache=True).cases[BASE].description == "Bring me a glass of coke"
     assert parsed == []  # every file came from the cache
     # An in-place edit of the same size with the mtime put back still shows: the ctime moved.
     _rewrite_in_place_keeping_the_stamp(path := case_dir / f"{BASE}.xml", b"glass of coke", b"GLASS OF COKE")
-    assert CaseBase(case_dir, cache=True).get(BASE).description == "Bring me a GLASS OF COKE"
+    assert CaseBase(case_dir, cache=True).cases[BASE].description == "Bring me a GLASS OF COKE"
     assert parsed == [path.name]
 
 

@@ -1,14 +1,22 @@
-"""A cache of parsed case files, `<casebase>/.index/cases.pickle`, so that a session over a
-large case base starts without parsing and validating every file again.
+"""The case base's index, `<casebase>/.index/cases.sqlite`: what listing, statistics and
+retrieval read of every case file, so a command over a large case base neither parses nor
+validates the files again.
 
-Each entry is keyed by its file's (mtime_ns, size, inode, ctime_ns): a file that changed is
+Why SQLite (the standard library's sqlite3), and not a file of our own: the index holds a
+small part read whole at every start (each file's stamp, problems and CaseSummary, as
+columns in one JSON value) and a large part read a row at a time (each case in full, for a
+session that walks every case, and the statistics per task category); SQLite gives the rows
+by key, and its file is read into memory (Connection.deserialize) through a descriptor that
+never follows a link. Nothing in it is unpickled or run: JSON and zlib only.
+
+Each file's entry is keyed by its (mtime_ns, size, inode, ctime_ns): a file that changed is
 parsed again, even when an in-place edit kept its size and put its mtime back (the ctime
-cannot be put back). The cache as a whole carries a fingerprint of what decides how a file parses (the
-value classes, the reader, the validator, the schema, the taxonomy's names) and the case
-base's directory; a cache with another fingerprint, or one that does not unpickle, is
-ignored and rebuilt. Unpickling admits only the case value classes, so a planted cache
-cannot run code. `.index` is used only when it is a real directory: a symbolic link there
-is never followed (the cache would otherwise write, and clean temp files, where it points).
+cannot be put back). The index as a whole carries a fingerprint of what decides how a file
+parses (the value classes, the reader, the validator, the schema, the taxonomy's names), the
+case base's directory and a SHA-256 of its columns: an index with another fingerprint, a
+damaged one or one that is not SQLite at all is ignored and rebuilt. It is written whole
+(temp file, fsync, rename) under the case base's lock. `.index` is used only when it is a real
+directory: a symbolic link there is never followed.
 """
 
 from __future__ import annotations
@@ -16,17 +24,18 @@ from __future__ import annotations
 import contextlib
 import errno
 import hashlib
-import io
+import json
 import os
-import pickle
 import secrets
+import sqlite3
 import stat
+import zlib
 from array import array
-from collections.abc import Callable
-from dataclasses import fields, is_dataclass, replace
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any, NamedTuple
 
+from engine.casebase.summary import CaseSummary, Decoder, dumps, from_columns, to_columns, to_plain
 from engine.files import fsync_dir, open_directory
 from engine.rtdl import io as rtdl
 from engine.rtdl import model, validate
@@ -35,9 +44,12 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.rtdl.validate import Problem
 
 CACHE_DIR = ".index"
-CACHE_FILE = "cases.pickle"
-#: Bumped when the cache's layout changes.
-FORMAT = 2
+CACHE_FILE = "cases.sqlite"
+LEGACY_FILE = "cases.pickle"
+#: Bumped when the index's layout changes.
+FORMAT = 3
+#: The largest index read (a 100k-case base's is about 50 MiB).
+MAX_INDEX_BYTES = 1 << 30
 
 Stamp = tuple[int, int, int, int]  # st_mtime_ns, st_size, st_ino, st_ctime_ns
 STAMP_LEN = 4
@@ -50,46 +62,25 @@ def stamp_of(st: os.stat_result) -> Stamp:
     return (st.st_mtime_ns, st.st_size, st.st_ino, st.st_ctime_ns)
 
 
-#: One case file as last read: its stamp, its case (None when invalid) and its problems.
-#: A plain tuple, not a class: 100k of them unpickle several times faster.
-Entry = tuple[Stamp, "Case | None", tuple[Problem, ...]]
+#: One case file as last read: its stamp, its summary (None when invalid) and its problems.
+Entry = tuple[Stamp, "CaseSummary | None", tuple[Problem, ...]]
 
 
 class Cached(NamedTuple):
-    """What the cache holds: every file's entry, and the problems found between the files."""
+    """What the index holds: every file's entry, the problems found between the files (None:
+    not known for these entries), and the index itself for the rows read on demand."""
 
     entries: dict[str, Entry]
-    between: list[Problem]
-
-
-_ALLOWED = {
-    (cls.__module__, cls.__name__)
-    for cls in (
-        model.ContextFeature,
-        model.Recovery,
-        model.AtomicAction,
-        model.SubTask,
-        model.AdaptationRecord,
-        model.Provenance,
-        *([model.Use] if hasattr(model, "Use") else []),
-        model.Case,
-        Problem,
-    )
-}
-
-
-class _Unpickler(pickle.Unpickler):
-    def find_class(self, module: str, name: str) -> Any:
-        if (module, name) not in _ALLOWED:
-            raise pickle.UnpicklingError(f"{module}.{name} is not a case value class")
-        return super().find_class(module, name)
+    between: list[Problem] | None
+    index: Index | None = None
 
 
 def fingerprint(taxonomy: Taxonomy) -> str:
-    """What a cached entry depends on besides its file: change any of it and the cache is rebuilt."""
+    """What a cached entry depends on besides its file: change any of it and the index is rebuilt."""
     h = hashlib.sha256(f"format {FORMAT}\n".encode())
     for module in (model, rtdl, validate):
         h.update(Path(module.__file__ or "").read_bytes())
+    h.update(Path(__file__).with_name("summary.py").read_bytes())
     h.update(validate.SCHEMA_PATH.read_bytes())
     h.update("\n".join(sorted(taxonomy.actions)).encode())
     h.update(b"\0")
@@ -99,6 +90,60 @@ def fingerprint(taxonomy: Taxonomy) -> str:
 
 def cache_path(directory: Path) -> Path:
     return Path(directory) / CACHE_DIR / CACHE_FILE
+
+
+# ---- the body of a case: the whole case, for a session that walks every case ----------------
+def encode_case(case: Case) -> bytes:
+    return zlib.compress(dumps(case).encode("utf-8"), 6)
+
+
+def decode_case(body: bytes, decoder: Decoder) -> Case:
+    return decoder.build(Case, json.loads(zlib.decompress(body, bufsize=1 << 16)))
+
+
+def _stamp_text(stamp: Stamp) -> str:
+    return ",".join(map(str, stamp))
+
+
+class Index:
+    """An index read into memory: the rows it holds are read by key, each checked against
+    the stamp its caller expects (a row of another version of the file is not served)."""
+
+    def __init__(self, db: sqlite3.Connection) -> None:
+        self.db = db
+        self._decoder = Decoder()
+
+    @classmethod
+    def from_bytes(cls, data: bytes) -> Index:
+        db = sqlite3.connect(":memory:", check_same_thread=False)
+        db.deserialize(data)
+        db.execute("PRAGMA trusted_schema = OFF")
+        return cls(db)
+
+    def case(self, name: str, stamp: Stamp) -> Case | None:
+        """The case of file `name` as of `stamp`, or None when the index does not hold it."""
+        try:
+            row = self.db.execute("SELECT body FROM bodies WHERE name = ? AND stamp = ?",
+                                  (name, _stamp_text(stamp))).fetchone()
+            return None if row is None else decode_case(row[0], self._decoder)
+        except Exception:  # a damaged row: the caller parses the file
+            return None
+
+    def stats(self, category: str, digest: str) -> Any | None:
+        """What `cases stats` stored for a task category whose cases give `digest`, or None."""
+        try:
+            row = self.db.execute("SELECT rows FROM stats WHERE category = ? AND digest = ?",
+                                  (category, digest)).fetchone()
+            return None if row is None else json.loads(zlib.decompress(row[0]))
+        except Exception:
+            return None
+
+
+_SCHEMA = """
+CREATE TABLE meta (key TEXT PRIMARY KEY, value BLOB) WITHOUT ROWID;
+CREATE TABLE bodies (name TEXT PRIMARY KEY, stamp TEXT NOT NULL, body BLOB NOT NULL) WITHOUT ROWID;
+CREATE TABLE stats (category TEXT PRIMARY KEY, digest TEXT NOT NULL, rows BLOB NOT NULL) WITHOUT ROWID;
+"""
 
 
 def _open_index(directory: Path, *, create: bool) -> int | None:
@@ -129,86 +174,128 @@ def _read_index_file(directory: Path) -> bytes | None:
     finally:
         os.close(folder)
     with os.fdopen(fd, "rb") as f:
-        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+        st = os.fstat(f.fileno())
+        if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_INDEX_BYTES:
             return None
         return f.read()
 
 
+def _columns_digest(columns: bytes, stamps: bytes, between: bytes) -> str:
+    h = hashlib.sha256()
+    for part in (columns, stamps, between):
+        h.update(len(part).to_bytes(8, "little"))
+        h.update(part)
+    return h.hexdigest()
+
+
 def read_cache(directory: Path, key: str) -> Cached | None:
-    """The cached entries by file name, or None when the cache is missing, corrupt or stale."""
+    """The indexed entries by file name, or None when the index is missing, damaged or stale."""
     try:
         data = _read_index_file(directory)
-        if data is None:
+        if not data:
             return None
-        header, names, stamps, cases, problems, between = _Unpickler(io.BytesIO(data)).load()
-        if header != (FORMAT, key, str(directory)):
+        index = Index.from_bytes(data)
+        del data
+        meta = dict(index.db.execute("SELECT key, value FROM meta"))
+        if (meta.get("format"), meta.get("key"), meta.get("directory")) != (str(FORMAT), key, str(directory)):
             return None
+        columns, stamps, between = meta["columns"], meta["stamps"], meta["between"]
+        if meta.get("digest") != _columns_digest(columns, stamps, between):
+            return None
+        doc = json.loads(zlib.decompress(columns))
+        names, problems = doc["names"], doc["problems"]
         flat = array("q")
         flat.frombytes(stamps)
         n = STAMP_LEN
-        quads = zip(*(flat[i::n] for i in range(n)), strict=True)
+        quads = list(zip(*(flat[i::n] for i in range(n)), strict=True))
+        summaries = from_columns(doc)
+        if not (len(names) == len(quads) == len(summaries)) or len(set(names)) != len(names):
+            return None
         none: tuple[Problem, ...] = ()
         entries = {
-            name: (stamp, case, problems.get(name, none))
-            for name, stamp, case in zip(names, quads, cases, strict=True)
+            name: (stamp, summary, tuple(Problem(*p) for p in problems[name]) if name in problems else none)
+            for name, stamp, summary in zip(names, quads, summaries, strict=True)
         }
-        return Cached(entries, list(between))
+        known = json.loads(between)
+        return Cached(entries, None if known is None else [Problem(*p) for p in known], index)
     except Exception:  # missing, truncated, foreign or planted: start afresh
         return None
 
 
-def write_cache(directory: Path, key: str, cached: Cached, fresh: set[str] | None = None) -> bool:
-    """Replace the cache atomically; False (and no cache) when the directory is not writable.
+def write_cache(directory: Path, key: str, cached: Cached, bodies: Mapping[str, bytes],
+                stats: Mapping[str, tuple[str, Any]] | None = None) -> bytes | None:
+    """Replace the index atomically; its bytes, or None (and no index) when the directory is
+    not writable.
 
-    `fresh` names the entries parsed since the cache was read (None: all of them); only
-    those are interned. Call it holding the case base's lock: a temp file seen under the
-    lock is then stale. A `.index` that is not a real directory (a planted symbolic link) is
-    left alone: no cache is written."""
-    shared: dict[Any, Any] = {}
-    names = list(cached.entries)
-    flat = array("q", (n for stamp, _, _ in cached.entries.values() for n in stamp))
-    # Equal sub-trees (sub-tasks, actions, features) are stored once: a far smaller file that
-    # unpickles several times faster, and the loaded cases share them in memory too.
-    cases = [
-        _intern(case, shared) if fresh is None or name in fresh else case
-        for name, (_, case, _) in cached.entries.items()
-    ]
-    problems = {name: found for name, (_, _, found) in cached.entries.items() if found}
-    body = ((FORMAT, key, str(directory)), names, flat.tobytes(), cases, problems, tuple(cached.between))
+    `bodies`: the encoded cases (encode_case) of the entries the index does not hold yet;
+    the rows of the others are taken from `cached.index` when their stamps still match.
+    `stats`: the statistics rows to store, by task category: (digest, rows). Call it holding
+    the case base's lock: a temp file seen under the lock is then stale. A `.index` that is
+    not a real directory (a planted symbolic link) is left alone: no index is written."""
+    try:
+        data = _index_bytes(directory, key, cached, bodies, stats or {})
+    except (sqlite3.Error, MemoryError):
+        return None
     try:
         folder = _open_index(Path(directory), create=True)
     except OSError:
-        return False
+        return None
     if folder is None:
-        return False
+        return None
     try:
         remove_stale_temps(folder, owned=is_cache_temp)
-        write_atomically(Path(directory) / CACHE_DIR / CACHE_FILE,
-                         pickle.dumps(body, protocol=pickle.HIGHEST_PROTOCOL), dir_fd=folder)
+        write_atomically(Path(directory) / CACHE_DIR / CACHE_FILE, data, dir_fd=folder)
+        with contextlib.suppress(OSError):  # the pickled cache of FORMAT 2, never read again
+            os.unlink(LEGACY_FILE, dir_fd=folder)
     except OSError:
-        return False
+        return None
     finally:
         os.close(folder)
-    return True
+    return data
 
 
-def _intern(value: Any, shared: dict[Any, Any]) -> Any:
-    if isinstance(value, tuple):
-        value = tuple(_intern(v, shared) for v in value)
-    elif is_dataclass(value) and not isinstance(value, type):
-        changes = {}
-        for f in fields(value):
-            old = getattr(value, f.name)
-            new = _intern(old, shared)
-            if new is not old:
-                changes[f.name] = new
-        if changes:
-            value = replace(value, **changes)
-        if isinstance(value, Case):
-            return value  # ids are unique: nothing to share
-    elif not isinstance(value, str):
-        return value
-    return shared.setdefault(value, value)
+def _index_bytes(directory: Path, key: str, cached: Cached, bodies: Mapping[str, bytes],
+                 stats: Mapping[str, tuple[str, Any]]) -> bytes:
+    names = list(cached.entries)
+    flat = array("q", (n for stamp, _, _ in cached.entries.values() for n in stamp))
+    doc = to_columns([summary for _, summary, _ in cached.entries.values()])
+    doc["names"] = names
+    doc["problems"] = {name: to_plain(found) for name, (_, _, found) in cached.entries.items() if found}
+    columns = zlib.compress(json.dumps(doc, ensure_ascii=False, separators=(",", ":")).encode(), 1)
+    stamps = flat.tobytes()
+    between = json.dumps(None if cached.between is None else to_plain(tuple(cached.between))).encode()
+    old = cached.index.db if cached.index is not None else None
+    db = sqlite3.connect(":memory:")
+    try:
+        db.executescript(_SCHEMA)
+        meta = {"format": str(FORMAT), "key": key, "directory": str(directory), "columns": columns,
+                "stamps": stamps, "between": between,
+                "digest": _columns_digest(columns, stamps, between)}
+        db.executemany("INSERT INTO meta VALUES (?, ?)", meta.items())
+        wanted = {name: _stamp_text(stamp) for name, (stamp, summary, _) in cached.entries.items()
+                  if summary is not None}
+        db.executemany("INSERT INTO bodies VALUES (?, ?, ?)",
+                       ((name, wanted[name], body) for name, body in bodies.items() if name in wanted))
+        if old is not None:
+            kept = ((name, s, body) for name, s, body in _rows(old, "SELECT name, stamp, body FROM bodies")
+                    if wanted.get(name) == s and name not in bodies)
+            db.executemany("INSERT INTO bodies VALUES (?, ?, ?)", kept)
+            db.executemany("INSERT OR IGNORE INTO stats VALUES (?, ?, ?)",
+                           _rows(old, "SELECT category, digest, rows FROM stats"))
+        db.executemany("INSERT OR REPLACE INTO stats VALUES (?, ?, ?)",
+                       ((cat, digest, zlib.compress(json.dumps(rows).encode(), 6))
+                        for cat, (digest, rows) in stats.items()))
+        db.commit()
+        return db.serialize()
+    finally:
+        db.close()
+
+
+def _rows(db: sqlite3.Connection, query: str) -> Iterable[tuple[Any, ...]]:
+    try:
+        yield from db.execute(query)
+    except sqlite3.Error:  # a damaged old index: its rows are parsed again
+        return
 
 
 # ---- atomic files ---------------------------------------------------------------------------

@@ -3,14 +3,18 @@ category and provenance, cases added per day, each case's distance to its neares
 the same task, and uses per case.
 
 The distance is the retrieval's own (engine/retrieve/): the caller hands in the retriever, so
-this module, earlier in the road than retrieve/, does not import it.
+this module, earlier in the road than retrieve/, does not import it. The rows of a task
+category can be kept (a `Memo`: the case base's index) and given back while none of its cases
+changed: a 20k-case base's neighbours take 20k retrievals, its statistics from the index none.
 """
 from __future__ import annotations
 
+import hashlib
 import statistics
 from collections import Counter
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 from engine.rtdl.model import Case
@@ -38,6 +42,24 @@ class CaseValues(Protocol):
     """engine.retrieve.features.FeatureModel: a case's values as a query."""
 
     def case_values(self, case: Case) -> dict[str, str]: ...
+
+
+class Memo(Protocol):
+    """Where the rows of each task category are kept (CaseBase.stats_memo): given back while
+    the category holds the same cases, read from the same files."""
+
+    def recall(self, category: str, ids: Sequence[str]) -> Any | None: ...
+
+    def keep(self, category: str, ids: Sequence[str], rows: Any) -> None: ...
+
+
+def setting(values: Any, near_copy: float, sources: Iterable[str | Path]) -> str:
+    """What a category's rows depend on besides its cases: the feature model as read, the
+    near-copy distance and the code and files that compute them (`sources`)."""
+    h = hashlib.sha256(repr((getattr(values, "features", values), near_copy)).encode())
+    for path in (__file__, *sources):
+        h.update(Path(path).read_bytes())
+    return h.hexdigest()
 
 
 @dataclass(frozen=True)
@@ -162,21 +184,55 @@ class Stats:
 
 
 def case_stats(cases: Mapping[str, Case], retriever: Retrieval | Callable[[list[Case]], Retrieval],
-               values: CaseValues, near_copy: float = 0.0) -> Stats:
+               values: CaseValues, near_copy: float = 0.0, memo: Memo | None = None) -> Stats:
     """The statistics of `cases`; `retriever` indexes the same cases (Retriever.from_cases), or
     builds an index of the cases it is given: then each task category gets its own, and a
     case's neighbours are looked for among its category's cases only (the same ranks and
     distances: retrieval compares a case only with cases of its own task), so a 20k-case base
     costs the sum of the categories' squares, not the square of the whole.
     `near_copy`: the distance below which two cases of a task are near-copies (the callers pass
-    rules/retain.yaml's, engine.retain.ids.retain_rules, a later phase; 0 looks for none)."""
+    rules/retain.yaml's, engine.retain.ids.retain_rules, a later phase; 0 looks for none).
+    `memo` (with a builder only): each category's rows are taken from it when it has them,
+    and kept there when computed."""
+    rows: list[CaseStat] = []
+    pairs: dict[frozenset[str], NearCopy] = {}
+    groups: dict[str, list[str]] = {}
+    for cid in sorted(cases):
+        groups.setdefault(cases[cid].task_category, []).append(cid)
+    one = retriever if hasattr(retriever, "retrieve") else None
+    for category, ids in groups.items():
+        known = memo.recall(category, ids) if memo is not None and one is None else None
+        if known is not None:
+            try:
+                found = [CaseStat(*r) for r in known["rows"]], [NearCopy(*p) for p in known["pairs"]]
+            except (TypeError, KeyError):
+                known = None
+        if known is None:
+            index = one or retriever([cases[cid] for cid in ids])  # type: ignore[operator]
+            found = _category_stats(ids, cases, index, values, near_copy)
+            if memo is not None and one is None:
+                memo.keep(category, ids, {"rows": [list(vars(r).values()) for r in found[0]],
+                                          "pairs": [list(vars(p).values()) for p in found[1]]})
+        rows += found[0]
+        for p in found[1]:
+            key = frozenset((p.a, p.b))
+            if key not in pairs or p.distance < pairs[key].distance:
+                pairs[key] = p
+    rows.sort(key=lambda r: r.id)
+    copies = tuple(sorted(pairs.values(), key=lambda p: (p.distance, p.a, p.b)))
+    return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows),
+                 copies, near_copy)
+
+
+def _category_stats(ids: list[str], cases: Mapping[str, Case], index: Retrieval, values: CaseValues,
+                    near_copy: float) -> tuple[list[CaseStat], list[NearCopy]]:
+    """The rows of one task category's cases, and its near-copy pairs."""
     rows = []
     pairs: dict[frozenset[str], NearCopy] = {}
-    index = _by_category(cases, retriever)
-    for cid in sorted(cases):
+    for cid in ids:
         case = cases[cid]
         prov = case.provenance
-        near = _neighbours(case, index(case), values, cases)
+        near = _neighbours(case, index, values, cases)
         nearest, distance = near[0] if near else (None, None)
         rows.append(CaseStat(cid, case.task_category, ORIGINS.get(prov.source, prov.source),
                              prov.created or "", prov.use_count, nearest, distance))
@@ -185,22 +241,7 @@ def case_stats(cases: Mapping[str, Case], retriever: Retrieval | Callable[[list[
             if d < near_copy and (key not in pairs or d < pairs[key].distance):
                 a, b = sorted(key)
                 pairs[key] = NearCopy(a, b, d)
-    copies = tuple(sorted(pairs.values(), key=lambda p: (p.distance, p.a, p.b)))
-    return Stats(tuple(rows), _growth(cases.values()), sum(bool(r.created) for r in rows),
-                 copies, near_copy)
-
-
-def _by_category(cases: Mapping[str, Case],
-                 retriever: Retrieval | Callable[[list[Case]], Retrieval]) -> Callable[[Case], Retrieval]:
-    """The index to look a case's neighbours up in."""
-    if hasattr(retriever, "retrieve"):
-        return lambda case: retriever  # type: ignore[return-value]
-    build = retriever
-    groups: dict[str, list[Case]] = {}
-    for case in cases.values():
-        groups.setdefault(case.task_category, []).append(case)
-    built = {category: build(members) for category, members in groups.items()}
-    return lambda case: built[case.task_category]
+    return rows, list(pairs.values())
 
 
 def _neighbours(case: Case, retriever: Retrieval, values: CaseValues,

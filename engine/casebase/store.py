@@ -5,8 +5,10 @@ processes by an exclusive flock on `<dir>/.lock`; invalid files are reported and
 so is anything in the directory that is not a regular file (a symbolic link, a FIFO, a
 device): only regular files inside the case base are read. A write the disk refuses is one
 StorageError line, and nothing is half-stored.
-A large case base keeps its parsed cases in `<dir>/.index/` (engine.casebase.cache), so a
-session starts without parsing every file again.
+A large case base keeps an index in `<dir>/.index/` (engine.casebase.cache): each file's
+CaseSummary, what listing, statistics and retrieval read, and the case itself, so a command
+starts without parsing every file again. A case that is run or shown (`get`) is parsed from
+its file and validated against the schema, whatever the index holds.
 """
 
 from __future__ import annotations
@@ -14,21 +16,26 @@ from __future__ import annotations
 import bisect
 import contextlib
 import gc
+import hashlib
 import os
 import re
 import secrets
 import shutil
 import stat
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
 from types import MappingProxyType
+from typing import Any
 
 from engine.casebase.cache import (
     Cached,
     Entry,
+    Index,
     Stamp,
+    decode_case,
+    encode_case,
     fingerprint,
     is_case_temp,
     read_cache,
@@ -37,6 +44,7 @@ from engine.casebase.cache import (
     write_atomically,
     write_cache,
 )
+from engine.casebase.summary import CaseSummary, Decoder, ref_view, summarise
 from engine.errors import IdroError, StorageError
 from engine.files import fsync_dir, kind_of, locked, read_regular, storage_error
 from engine.paths import default_user_cases_dir, shipped_cases_dir
@@ -46,9 +54,9 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.rtdl.validate import Problem, check_file, validate_case, validate_casebase
 
 _SLUG = re.compile(r"[^a-z0-9]+")
-#: From this many case files on, the parsed cases are cached (below it parsing takes < 0.5 s).
+#: From this many case files on, the case base is indexed (below it parsing takes < 0.5 s).
 CACHE_MIN_FILES = 500
-#: Files parsed since the cache was written before it is rewritten (or 1% of the files).
+#: Files parsed since the index was written before it is rewritten (or 1% of the files).
 REWRITE_AFTER = 200
 
 
@@ -65,9 +73,11 @@ class StoredMeanwhile(IdroError):  # noqa: N818 - not an error of the user's: a 
 class CaseBase:
     """The valid cases of one directory, by id; `.problems` lists the files skipped.
 
-    `cache`: keep the parsed cases in `<dir>/.index/` (True), never (False), or from
-    CACHE_MIN_FILES files on (None). The cases in memory are always those of the files as
-    last scanned: a file that changed is parsed again, whatever the cache says.
+    `cache`: keep the index in `<dir>/.index/` (True), never (False), or from CACHE_MIN_FILES
+    files on (None). The cases are always those of the files as last scanned: a file that
+    changed is parsed again, whatever the index says. `.summaries` gives every case's
+    CaseSummary at once; `.cases` the cases themselves, each built when first asked for (from
+    the index, without parsing, when it holds it); `get` parses and validates the file.
     """
 
     def __init__(
@@ -77,8 +87,14 @@ class CaseBase:
         self.taxonomy = taxonomy or Taxonomy.load()
         self.problems: list[Problem] = []
         self.cache = cache
-        self._cases: dict[str, Case] = {}
+        self._cases: dict[str, CaseSummary] = {}  # in id order
         self._names: dict[str, str] = {}  # case id -> its file's name
+        self._full: dict[str, tuple[Stamp | None, Case, bool]] = {}  # id -> (stamp, case, parsed now)
+        self._bodies: dict[str, bytes] = {}  # file name -> its case encoded, not in the index yet
+        self._index: Index | None = None
+        self._decoder = Decoder()
+        self._key = ""
+        self._stats_rows: dict[str, tuple[str, Any]] = {}  # task category -> statistics to index
         self._subscribers: list[Callable[[Case], None]] = []
         self._entries: dict[str, Entry] = {}  # file name -> as last read
         self._stamps: dict[str, Stamp] = {}  # file name -> stamp, to see at once that nothing changed
@@ -145,8 +161,8 @@ class CaseBase:
     def _caching(self, files: int) -> bool:
         return self.cache if self.cache is not None else files >= CACHE_MIN_FILES
 
-    def _load(self, *, locked: bool) -> list[Case]:
-        """(Re)read the directory; returns the cases that were not loaded before."""
+    def _load(self, *, locked: bool) -> list[str]:
+        """(Re)read the directory; returns the ids of the cases that were not loaded before."""
         with _gc_paused():
             stamps, temps, special = self._scan()
             if locked and temps:
@@ -158,21 +174,29 @@ class CaseBase:
             self._special = special
             return self._reread(stamps, locked)
 
-    def _reread(self, stamps: dict[str, Stamp], locked: bool) -> list[Case]:
+    def _reread(self, stamps: dict[str, Stamp], locked: bool) -> list[str]:
         caching = self._caching(len(stamps))
-        key = fingerprint(self.taxonomy) if caching else ""
+        key = self._key = fingerprint(self.taxonomy) if caching else ""
         previous, between = self._entries, self._between
         if not self._scanned:
             cached = read_cache(self.directory, key) if caching else None
             previous, between = (cached.entries, cached.between) if cached else ({}, None)
+            self._index = cached.index if cached else None
         entries: dict[str, Entry] = {}
         fresh: list[str] = []  # files parsed now: new or changed
+        parsed: dict[str, Case] = {}
         for name in sorted(stamps):
             entry = previous.get(name)
             if entry is None or entry[0] != stamps[name]:
                 case, found = check_file(self.directory / name, self.taxonomy, follow=False)
-                entry = (stamps[name], case, tuple(found))
+                entry = (stamps[name], None if case is None else summarise(case), tuple(found))
                 fresh.append(name)
+                self._bodies.pop(name, None)
+                if case is not None:
+                    if caching:  # encoded, not kept whole: 50k parsed cases would take 500 MB
+                        self._bodies[name] = encode_case(case)
+                    else:
+                        parsed[name] = case
             entries[name] = entry
         changed = sum(name in previous for name in fresh)
         removed = len(previous) - (len(entries) - len(fresh)) - changed
@@ -184,43 +208,96 @@ class CaseBase:
             between = self._between_new(entries, fresh, prefix)
         if between is None:
             between = validate_casebase(
-                (case, prefix + name) for name, (_, case, _) in entries.items() if case is not None
+                (ref_view(s), prefix + name) for name, (_, s, _) in entries.items() if s is not None
             )
-        # A few new files are cheaper to parse again next time than the whole cache to rewrite.
-        if caching and (removed or len(fresh) >= min(REWRITE_AFTER, len(entries) / 100 + 1)):
-            cached = Cached(entries, between)
-            self._write_cache(key, cached, set(fresh) if len(fresh) < len(entries) else None, locked)
+        self._entries, self._stamps, self._between = entries, stamps, between
+        # A few new files are cheaper to parse again next time than the whole index to rewrite.
+        many = len(fresh) >= min(REWRITE_AFTER, len(entries) / 100 + 1)
+        if caching and (removed or many or self._index is None):
+            self._write_cache(locked)
 
         bad = {p.file for p in between}
         valid = [
-            (case, name)
-            for name, (_, case, _) in entries.items()
-            if case is not None and (not bad or prefix + name not in bad)
+            (s, name)
+            for name, (_, s, _) in entries.items()
+            if s is not None and (not bad or prefix + name not in bad)
         ]
         before = set(self._cases)
-        self._replace({case.id: case for case, _ in valid})
-        self._names = {case.id: name for case, name in valid}
-        self._entries, self._stamps, self._between, self._scanned = entries, stamps, between, True
+        self._replace({s.id: s for s, _ in valid})
+        self._names = {s.id: name for s, name in valid}
+        full = {cid: v for cid, v in self._full.items()
+                if cid in self._names and v[0] == stamps[self._names[cid]]}
+        full.update((s.id, (stamps[name], parsed[name], True)) for s, name in valid if name in parsed)
+        self._full = full
+        self._scanned = True
         self.problems = sorted([p for _, _, found in entries.values() for p in found] + between
                                + self._special_problems())
-        return [c for cid, c in self._cases.items() if cid not in before]
+        return [cid for cid in self._cases if cid not in before]
 
     def _between_new(self, entries: dict[str, Entry], fresh: list[str], prefix: str) -> list[Problem] | None:
         """The problems between files when only `fresh` ones were added to files with none
         between them; None when that takes the full check (a new case reuses an old id)."""
         new = set(fresh)
-        old = {c.id: c for name, (_, c, _) in entries.items() if c is not None and name not in new}
+        old = {s.id: s for name, (_, s, _) in entries.items() if s is not None and name not in new}
         pairs = [(entries[name][1], prefix + name) for name in fresh if entries[name][1] is not None]
-        if any(case.id in old for case, _ in pairs):
+        if any(s.id in old for s, _ in pairs):
             return None  # which file keeps the id depends on the order of all files
-        return validate_casebase(pairs, also_known=_referred(old, [case for case, _ in pairs]))
+        return validate_casebase([(ref_view(s), path) for s, path in pairs],
+                                 also_known=_referred(old, [s for s, _ in pairs]))
 
-    def _write_cache(self, key: str, cached: Cached, fresh: set[str] | None, locked: bool) -> None:
+    def _write_cache(self, locked: bool) -> None:
+        """Write the index of the entries as last read (under the lock; skipped, as the index
+        is only a help, when the lock cannot be had)."""
         if locked:
-            write_cache(self.directory, key, cached, fresh)
+            self._write_index()
             return
         with contextlib.suppress(OSError, StorageError), self._locked():
-            write_cache(self.directory, key, cached, fresh)
+            self._write_index()
+
+    def _write_index(self) -> None:
+        data = write_cache(self.directory, self._key, Cached(self._entries, self._between, self._index),
+                           self._bodies, self._stats_rows)
+        self._stats_rows = {}
+        if data is not None:
+            self._index = Index.from_bytes(data)
+            self._bodies = {}
+
+    # ---- the cases themselves -----------------------------------------------------------------
+    def _case(self, case_id: str) -> Case:
+        """The case `case_id` names, as its file was last scanned: built once, from what this
+        process parsed, the index or, failing both, the file itself."""
+        held = self._full.get(case_id)
+        if held is not None:
+            return held[1]
+        name = self._names[case_id]
+        stamp = self._entries[name][0]
+        body = self._bodies.get(name)
+        case = decode_case(body, self._decoder) if body is not None else None
+        if case is None and self._index is not None:
+            case = self._index.case(name, stamp)
+        if case is None or case.id != case_id:
+            return self._parse(case_id)
+        self._full[case_id] = (stamp, case, False)
+        return case
+
+    def _parse(self, case_id: str) -> Case:
+        """Parse and validate the case's file now; IdroError naming the file and the fix when
+        it no longer holds a valid case of that id (it changed since the last scan)."""
+        name = self._names[case_id]
+        path = self.directory / name
+        try:
+            stamp: Stamp | None = stamp_of(os.stat(path, follow_symlinks=False))
+        except OSError:
+            stamp = None
+        case, found = check_file(path, self.taxonomy, follow=False)
+        if case is None or case.id != case_id:
+            why = (f"{found[0].message} (line {found[0].line})" if found
+                   else f"it now holds the case {case.id!r}" if case is not None else "it cannot be read")
+            raise IdroError(f"the case {case_id!r} changed since the case base was read and is no "
+                            f"longer valid: {why}; fix the file (`idro cases validate`) or restore it",
+                            where=str(path))
+        self._full[case_id] = (stamp, case, True)
+        return case
 
     def _replace(self, cases: dict[str, Case]) -> None:
         # In place and in id order, so a `.cases` view handed out earlier stays current.
@@ -232,15 +309,16 @@ class CaseBase:
         """Add one case keeping id order: appended when it sorts last, else the dict is rebuilt
         around it (linear, no sort)."""
         ids = list(self._cases)
+        summary = summarise(case)
         if not ids or case.id > ids[-1]:
-            self._cases[case.id] = case
+            self._cases[case.id] = summary
             return
         at = bisect.bisect(ids, case.id)
         with _gc_paused():  # 100k new tuples would set off a full collection
             items = list(self._cases.items())
             self._cases.clear()
             self._cases.update(items[:at])
-            self._cases[case.id] = case
+            self._cases[case.id] = summary
             self._cases.update(items[at:])
 
     def reload(self) -> list[Case]:
@@ -253,28 +331,59 @@ class CaseBase:
                 self._generation = generation
         except StorageError:
             new = self._load(locked=False)
-        self._notify(new)
-        return new
+        cases = [self._case(cid) for cid in new]
+        self._notify(cases)
+        return cases
 
     @property
     def cases(self) -> Mapping[str, Case]:
+        """Every valid case by id, in id order; a view that stays current. A case is built
+        when first asked for: walk `.summaries` when its summary is all that is needed."""
+        return _Cases(self)
+
+    @property
+    def summaries(self) -> Mapping[str, CaseSummary]:
+        """Every valid case's summary by id, in id order (what listing and retrieval read)."""
         return MappingProxyType(self._cases)
 
     def get(self, case_id: str) -> Case:
-        try:
-            return self._cases[case_id]
-        except KeyError:
-            raise IdroError(f"no case with id {case_id!r}; see `idro cases list` for the ids") from None
+        """The case, parsed from its file and validated now unless this process did so since
+        the file last changed: what is run or shown. IdroError when there is no such case, or
+        its file no longer holds it."""
+        if case_id not in self._cases:
+            raise IdroError(f"no case with id {case_id!r}; see `idro cases list` for the ids")
+        held = self._full.get(case_id)
+        if held is not None and held[2]:
+            try:
+                now = stamp_of(os.stat(self.directory / self._names[case_id], follow_symlinks=False))
+            except OSError:
+                now = None
+            if now == held[0]:
+                return held[1]
+        return self._parse(case_id)
+
+    def stats_memo(self, setting: str) -> _StatsMemo | None:
+        """Where `idro cases stats` keeps each task category's rows (engine.casebase.stats.Memo):
+        the index, for the category's cases as read from these very files; None when the case
+        base has no index. `save_stats` writes what was kept."""
+        return _StatsMemo(self, setting) if self._key else None
+
+    def save_stats(self) -> None:
+        """Write the statistics kept since the last write into the index (skipped when the
+        lock cannot be had: they are computed again next time)."""
+        if self._key and self._stats_rows:
+            self._write_cache(locked=False)
 
     def path_of(self, case_id: str) -> Path:
-        self.get(case_id)
+        if case_id not in self._cases:
+            self.get(case_id)  # raises: no such case
         return self.directory / self._names[case_id]
 
     def __len__(self) -> int:
         return len(self._cases)
 
     def __iter__(self) -> Iterator[Case]:
-        return iter(list(self._cases.values()))
+        return (self._case(cid) for cid in list(self._cases))
 
     def __contains__(self, case_id: object) -> bool:
         return case_id in self._cases
@@ -319,7 +428,7 @@ class CaseBase:
                 generation = _generation(lock)
                 if generation != self._generation:  # another process added cases since we loaded
                     seen = set(self._stamps)
-                    new = self._load(locked=True)
+                    new = [self._case(cid) for cid in self._load(locked=True)]
                     self._generation = generation
                     if retained:
                         same = next((c for c in new if _essence(c) == _essence(case)), None)
@@ -392,8 +501,11 @@ class CaseBase:
             self._stamps = {}  # the next scan reads the directory again
             return
         # What a reload would read back (the writer's output parses to an equal case).
-        self._entries[name] = (stamp, case, ())
+        self._entries[name] = (stamp, summarise(case), ())
         self._stamps[name] = stamp
+        self._full[case.id] = (stamp, case, True)
+        if self._key:  # indexed: the next write of the index holds it
+            self._bodies[name] = encode_case(case)
 
     def update(self, case: Case) -> Path:
         """Replace a stored case by a new version of itself (same id), atomically, under the lock:
@@ -405,7 +517,7 @@ class CaseBase:
             with self._locked() as lock:
                 generation = _generation(lock)
                 if generation != self._generation:
-                    new = self._load(locked=True)
+                    new = [self._case(cid) for cid in self._load(locked=True)]
                     self._generation = generation
                     self._notify(new)
                 if case.id not in self._cases:
@@ -416,7 +528,7 @@ class CaseBase:
                 except OSError as exc:
                     raise storage_error(self.directory, exc, f"update the case {case.id!r}") from None
                 self._committed(case, path.name, lock, generation)
-                self._cases[case.id] = case  # the id is there: its place in the order stays
+                self._cases[case.id] = summarise(case)  # the id is there: its place in the order stays
         except StorageError as exc:
             raise self._refused(_doing(exc, f"cannot update the case {case.id!r}")) from None
         self._notify([case])
@@ -489,11 +601,58 @@ def _gc_paused() -> Iterator[None]:
             gc.enable()
 
 
-def _referred(cases: Mapping[str, Case], new: list[Case]) -> dict[str, Case]:
-    """The cases that `new` cases refer to. A CASEREF cycle through a new case needs an old
-    case referring to a new id, and no valid old case does, so these are all the checks need."""
-    refs = {st.case_ref for case in new for st in case.subtasks if st.case_ref}
-    return {ref: cases[ref] for ref in refs if ref in cases}
+def _referred(cases: Mapping[str, CaseSummary], new: list[Case] | list[CaseSummary]) -> dict[str, Any]:
+    """The cases that `new` cases refer to, as validate_casebase reads them (ids and CASEREFs).
+    A CASEREF cycle through a new case needs an old case referring to a new id, and no valid
+    old case does, so these are all the checks need."""
+    refs = {st.case_ref for case in new
+            for st in (case.refs if isinstance(case, CaseSummary) else case.subtasks) if st.case_ref}
+    return {ref: ref_view(cases[ref]) for ref in refs if ref in cases}
+
+
+class _StatsMemo:
+    """A task category's statistics in the index, keyed by a digest of the setting and of each
+    of its cases' id, file and stamp: any change to one of its files misses."""
+
+    def __init__(self, casebase: CaseBase, setting: str) -> None:
+        self._cb = casebase
+        self._setting = setting
+
+    def _digest(self, ids: Sequence[str]) -> str:
+        cb = self._cb
+        h = hashlib.sha256(f"{cb._key}\n{self._setting}\n".encode())
+        for cid in ids:
+            name = cb._names[cid]
+            h.update(f"{cid}\0{name}\0{cb._entries[name][0]}\n".encode())
+        return h.hexdigest()
+
+    def recall(self, category: str, ids: Sequence[str]) -> Any | None:
+        index = self._cb._index
+        return None if index is None else index.stats(category, self._digest(ids))
+
+    def keep(self, category: str, ids: Sequence[str], rows: Any) -> None:
+        self._cb._stats_rows[category] = (self._digest(ids), rows)
+
+
+class _Cases(Mapping[str, Case]):
+    """CaseBase.cases: the ids as the case base holds them; each case built when asked for."""
+
+    def __init__(self, casebase: CaseBase) -> None:
+        self._cb = casebase
+
+    def __getitem__(self, case_id: str) -> Case:
+        if case_id not in self._cb._cases:
+            raise KeyError(case_id)
+        return self._cb._case(case_id)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._cb._cases)
+
+    def __len__(self) -> int:
+        return len(self._cb._cases)
+
+    def __contains__(self, case_id: object) -> bool:
+        return case_id in self._cb._cases
 
 
 def _seed_files(source: Path) -> list[Path]:

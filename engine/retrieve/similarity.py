@@ -171,16 +171,60 @@ class Retriever:
     def from_cases(cls, cases: Iterable[Case], model: FeatureModel | None = None,
                    lexicon: Lexicon | None = None) -> Retriever:
         r = cls(model, lexicon)
-        for case in cases:
-            r.add(case)
+        r.add_many(cases)
         return r
 
     def attach(self, casebase: Any) -> Retriever:
-        """Index every case of `casebase` and follow it (`casebase.subscribe(self.add)`)."""
-        for case in casebase.cases.values():
-            self.add(case)
+        """Index every case of `casebase` and follow it (`casebase.subscribe(self.add)`); its
+        `summaries` when it has them (what retrieval reads, without building every case)."""
+        summaries = getattr(casebase, "summaries", None)
+        self.add_many((summaries if summaries is not None else casebase.cases).values())
         casebase.subscribe(self.add)
         return self
+
+    def add_many(self, cases: Iterable[Any]) -> None:
+        """Index many cases (Case, or anything the feature model reads as one: a CaseSummary)
+        as `add` would one by one, with each distinct raw value canonicalised once and the
+        columns filled by numpy: 50k cases in a fraction of the time."""
+        cases = list(cases)
+        ids = [case.id for case in cases]
+        if len(set(ids)) != len(ids) or any(cid in self._row for cid in ids):
+            for case in cases:  # re-indexed ids: the one-by-one path keeps its bookkeeping
+                self.add(case)
+            return
+        if not cases:
+            return
+        rows = [(case.id, self.model.case_values(case)) for case in cases]
+        m = len(rows)
+        codes: list[np.ndarray] = []
+        for col in self._coded:
+            seen: dict[str, int] = {}
+            name = col.spec.name
+            column = np.empty(m, np.int64)
+            for r, (_, values) in enumerate(rows):
+                raw = values[name]
+                code = seen.get(raw)
+                if code is None:
+                    code = seen[raw] = col.encode(raw)
+                column[r] = code
+            codes.append(column)
+        if any(c.size > 1 << b for c, b in zip(self._coded, self._planned_bits, strict=True)):
+            self._plan()  # new values no longer fit their bits: re-pack (existing rows too)
+        start = self._n
+        self._grow(start + m)
+        self._ids.extend(ids)
+        self._row.update((cid, start + r) for r, cid in enumerate(ids))
+        self._n += m
+        for i, column in enumerate(codes):
+            self._missing[i] += int(np.count_nonzero(column == 0))
+        for g, members in enumerate(self._groups):
+            joint = np.zeros(m, np.int64)
+            for idx, shift in zip(members, self._shifts[g], strict=True):
+                joint |= codes[idx] << shift
+            self._joint[g][start: start + m] = joint
+        for num in self._numbers:
+            name = num.spec.name
+            num.column[start: start + m] = [num.encode(values[name]) for _, values in rows]
 
     def __len__(self) -> int:
         return self._n
