@@ -6,8 +6,10 @@ Why SQLite (the standard library's sqlite3), and not a file of our own: the inde
 small part read whole at every start (each file's stamp, problems and CaseSummary, as
 columns in one JSON value) and a large part read a row at a time (each case in full, for a
 session that walks every case, and the statistics per task category); SQLite gives the rows
-by key, and its file is read into memory (Connection.deserialize) through a descriptor that
-never follows a link. Nothing in it is unpickled or run: JSON and zlib only.
+by key without reading the rest (a 50k-case index is 28 MiB, its columns 0.8 MiB). It is
+opened read-only and immutable through a descriptor that never follows a link
+(/proc/self/fd/N): a writer replaces the file by a rename, so the version opened stays whole.
+Nothing in it is unpickled or run: JSON and zlib only.
 
 Each file's entry is keyed by its (mtime_ns, size, inode, ctime_ns): a file that changed is
 parsed again, even when an in-place edit kept its size and put its mtime back (the ctime
@@ -114,9 +116,17 @@ class Index:
         self._decoder = Decoder()
 
     @classmethod
-    def from_bytes(cls, data: bytes) -> Index:
-        db = sqlite3.connect(":memory:", check_same_thread=False)
-        db.deserialize(data)
+    def open(cls, directory: Path) -> Index | None:
+        """The index of `directory` as it is now, or None when there is none (or it is not a
+        regular file inside a real `.index` directory); sqlite3.Error when it is not SQLite."""
+        fd = _open_index_file(directory)
+        if fd is None:
+            return None
+        try:  # SQLite opens the file the descriptor holds, not whatever the name leads to
+            db = sqlite3.connect(f"file:/proc/self/fd/{fd}?mode=ro&immutable=1", uri=True,
+                                 check_same_thread=False)
+        finally:
+            os.close(fd)
         db.execute("PRAGMA trusted_schema = OFF")
         return cls(db)
 
@@ -164,20 +174,22 @@ def _open_index(directory: Path, *, create: bool) -> int | None:
         os.close(base)
 
 
-def _read_index_file(directory: Path) -> bytes | None:
+def _open_index_file(directory: Path) -> int | None:
     folder = _open_index(directory, create=False)
     if folder is None:
         return None
     try:
         fd = os.open(CACHE_FILE, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC,
                      dir_fd=folder)
+    except FileNotFoundError:
+        return None
     finally:
         os.close(folder)
-    with os.fdopen(fd, "rb") as f:
-        st = os.fstat(f.fileno())
-        if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_INDEX_BYTES:
-            return None
-        return f.read()
+    st = os.fstat(fd)
+    if not stat.S_ISREG(st.st_mode) or not 0 < st.st_size <= MAX_INDEX_BYTES:
+        os.close(fd)
+        return None
+    return fd
 
 
 def _columns_digest(columns: bytes, stamps: bytes, between: bytes) -> str:
@@ -191,11 +203,9 @@ def _columns_digest(columns: bytes, stamps: bytes, between: bytes) -> str:
 def read_cache(directory: Path, key: str) -> Cached | None:
     """The indexed entries by file name, or None when the index is missing, damaged or stale."""
     try:
-        data = _read_index_file(directory)
-        if not data:
+        index = Index.open(directory)
+        if index is None:
             return None
-        index = Index.from_bytes(data)
-        del data
         meta = dict(index.db.execute("SELECT key, value FROM meta"))
         if (meta.get("format"), meta.get("key"), meta.get("directory")) != (str(FORMAT), key, str(directory)):
             return None
@@ -223,9 +233,9 @@ def read_cache(directory: Path, key: str) -> Cached | None:
 
 
 def write_cache(directory: Path, key: str, cached: Cached, bodies: Mapping[str, bytes],
-                stats: Mapping[str, tuple[str, Any]] | None = None) -> bytes | None:
-    """Replace the index atomically; its bytes, or None (and no index) when the directory is
-    not writable.
+                stats: Mapping[str, tuple[str, Any]] | None = None) -> Index | None:
+    """Replace the index atomically; the new index, or None (and no index) when the directory
+    is not writable.
 
     `bodies`: the encoded cases (encode_case) of the entries the index does not hold yet;
     the rows of the others are taken from `cached.index` when their stamps still match.
@@ -251,7 +261,10 @@ def write_cache(directory: Path, key: str, cached: Cached, bodies: Mapping[str, 
         return None
     finally:
         os.close(folder)
-    return data
+    try:
+        return Index.open(Path(directory))
+    except (OSError, sqlite3.Error):
+        return None
 
 
 def _index_bytes(directory: Path, key: str, cached: Cached, bodies: Mapping[str, bytes],

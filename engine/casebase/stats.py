@@ -9,6 +9,7 @@ changed: a 20k-case base's neighbours take 20k retrievals, its statistics from t
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import statistics
 from collections import Counter
@@ -56,10 +57,25 @@ class Memo(Protocol):
 def setting(values: Any, near_copy: float, sources: Iterable[str | Path]) -> str:
     """What a category's rows depend on besides its cases: the feature model as read, the
     near-copy distance and the code and files that compute them (`sources`)."""
-    h = hashlib.sha256(repr((getattr(values, "features", values), near_copy)).encode())
+    h = hashlib.sha256(repr(_canonical((getattr(values, "features", values), near_copy))).encode())
     for path in (__file__, *sources):
         h.update(Path(path).read_bytes())
     return h.hexdigest()
+
+
+def _canonical(value: Any) -> Any:
+    """`value` with its sets and mappings in a fixed order: a frozenset's repr follows the
+    process's string hashing, which differs from one process to the next."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        fields = dataclasses.fields(value)
+        return (type(value).__name__, *(_canonical(getattr(value, f.name)) for f in fields))
+    if isinstance(value, Mapping):
+        return sorted((repr(_canonical(k)), _canonical(v)) for k, v in value.items())
+    if isinstance(value, (set, frozenset)):
+        return sorted(repr(_canonical(v)) for v in value)
+    if isinstance(value, (list, tuple)):
+        return tuple(_canonical(v) for v in value)
+    return value
 
 
 @dataclass(frozen=True)

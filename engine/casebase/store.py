@@ -255,11 +255,11 @@ class CaseBase:
             self._write_index()
 
     def _write_index(self) -> None:
-        data = write_cache(self.directory, self._key, Cached(self._entries, self._between, self._index),
-                           self._bodies, self._stats_rows)
+        index = write_cache(self.directory, self._key, Cached(self._entries, self._between, self._index),
+                            self._bodies, self._stats_rows)
         self._stats_rows = {}
-        if data is not None:
-            self._index = Index.from_bytes(data)
+        if index is not None:
+            self._index = index
             self._bodies = {}
 
     # ---- the cases themselves -----------------------------------------------------------------

@@ -165,17 +165,21 @@ def from_columns(doc: dict[str, Any], decoder: Decoder | None = None) -> list[Ca
                                 "subtasks", "provenance")]
     if len(at) != len(ids) + 1 or any(len(c) != valid for c in columns) or at[-1] != len(context):
         raise ValueError("the columns differ in length")
-    out: list[CaseSummary | None] = []
-    k = 0
     cats, objs, states, conts, descs, subs, provs = columns
-    for row, cid in enumerate(ids):
-        if cid is None:
-            out.append(None)
-            continue
-        if type(cid) is not str or type(subs[k]) is not int:
-            raise ValueError("a case id is a text, a sub-task count a number")
-        out.append(CaseSummary(cid, texts[cats[k]], texts[objs[k]], texts[states[k]], texts[conts[k]],
-                               tuple(features[i] for i in context[at[row]:at[row + 1]]),
-                               texts[descs[k]], subs[k], refs.get(row, ()), provenances[provs[k]]))
-        k += 1
+    rows = [row for row, cid in enumerate(ids) if cid is not None]
+    valid_ids = [ids[row] for row in rows]
+    if not all(type(cid) is str for cid in valid_ids) or not all(type(n) is int for n in subs):
+        raise ValueError("a case id is a text, a sub-task count a number")
+    # Column by column, and the rows made by map(_make, zip(...)): a loop over 50k rows that
+    # indexed every column took four times as long.
+    contexts = [tuple(map(features.__getitem__, context[at[row]:at[row + 1]])) for row in rows]
+    made = map(CaseSummary._make, zip(
+        valid_ids, *([texts[i] for i in col] for col in (cats, objs, states, conts)), contexts,
+        [texts[i] for i in descs], subs, [refs.get(row, ()) for row in rows],
+        [provenances[i] for i in provs], strict=True))
+    if len(rows) == len(ids):
+        return list(made)
+    out: list[CaseSummary | None] = [None] * len(ids)
+    for row, summary in zip(rows, made, strict=True):
+        out[row] = summary
     return out
