@@ -1,12 +1,14 @@
-"""Benchmark: a 100k-case RTCD: cold and warm (cached) load, Retriever build, retrieve, add.
+"""Benchmark: a 100k-case RTCD: cold and warm (indexed) load, Retriever build, retrieve, add.
 
 Run: .venv/bin/python bench/scale.py [--n 100000] [--dir DIR] [--write-docs]
 The library (the seed cases under new ids, with Location, Identity, Time and Noise drawn at
 random, seeded) is generated once into DIR (default $TMPDIR/idro-scale-N) and reused; each
-run copies nothing, it only deletes the cache and the cases a previous run added.
+run copies nothing, it only deletes the index and the cases a previous run added.
 Target: a session starts (warm load + Retriever build) in <= 2 s with 100k cases.
 `--answers --n 50000`: issue 27's targets, what a user waits for: the first answer of a fresh
 `idro retrieve` <= 3 s, a later one <= 0.3 s, <= 250 MiB, and `idro cases stats` at 20k <= 2 s.
+Each process's wall time is given with its CPU time: on a shared machine the wall time is
+the CPU time plus the wait for a core.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from engine.casebase.cache import CACHE_DIR  # noqa: E402
+from engine.casebase.cache import CACHE_DIR, CACHE_FILE  # noqa: E402
 from engine.casebase.store import CaseBase  # noqa: E402
 from engine.paths import shipped_cases_dir  # noqa: E402
 from engine.retrieve.similarity import Retriever  # noqa: E402
@@ -36,6 +38,7 @@ from engine.understand.lexicon import Lexicon  # noqa: E402
 
 DOCS = ROOT / "docs" / "benchmarks.md"
 SECTION = "## Case base scale"
+ANSWERS_SECTION = "### What a user waits for: a 50k-case base (issue 27)"
 _DONE = ".generated"  # written last: a library without it is regenerated
 
 
@@ -98,13 +101,13 @@ def measure(directory: Path, n: int, warm_runs: int = 3, cold: dict | None = Non
         clock.steps["cold"] = tuple(cold["steps"]["cold"])
         CaseBase(directory)  # brings the cache up to date with the files
         reference = dict(CaseBase(directory, cache=False).cases) if n <= 10_000 else None
-    cache_bytes = (directory / CACHE_DIR / "cases.pickle").stat().st_size
+    cache_bytes = (directory / CACHE_DIR / CACHE_FILE).stat().st_size
     warm = []
     for i in range(warm_runs):
         cb = clock(f"warm{i}", lambda: CaseBase(directory))
         warm.append(clock.steps[f"warm{i}"])
         assert len(cb) == n and cb.problems == []
-    assert reference is None or dict(cb.cases) == reference  # the cache serves the parsed cases
+    assert reference is None or dict(cb.cases) == reference  # the index serves the parsed cases
     clock.steps["warm"] = sorted(warm)[len(warm) // 2]
     clock.steps["warm_worst"] = max(warm)
     retriever = clock("model", Retriever)
@@ -139,8 +142,8 @@ TARGETS = {"first_cold_s": 3.0, "second_s": 0.3, "rss_mib": 250.0, "stats_s": 2.
 COMMAND = "Bring me a coke"
 
 
-def _child(args: list[str]) -> tuple[float, float]:
-    """Wall seconds and peak RSS (MiB) of one `idro ARGS` process (this worktree's code)."""
+def _child(args: list[str]) -> tuple[float, float, float]:
+    """Wall seconds, peak RSS (MiB) and CPU seconds of one `idro ARGS` process (this worktree's code)."""
     import os
     import subprocess
 
@@ -153,7 +156,7 @@ def _child(args: list[str]) -> tuple[float, float]:
     proc.returncode = os.waitstatus_to_exitcode(status)
     err = proc.stderr.read().decode() if proc.stderr else ""
     assert proc.returncode == 0, err[-500:]
-    return wall, usage.ru_maxrss / 1024
+    return wall, usage.ru_maxrss / 1024, usage.ru_utime + usage.ru_stime
 
 
 def answers(directory: Path, stats_dir: Path | None) -> dict:
@@ -162,6 +165,8 @@ def answers(directory: Path, stats_dir: Path | None) -> dict:
     retrieve = ["retrieve", COMMAND, "--json", "--k", "5", "--cases", str(directory)]
     shutil.rmtree(directory / CACHE_DIR, ignore_errors=True)
     out: dict = {"no_index": _child(retrieve), "first": _child(retrieve)}
+    out["first_again"] = _child(retrieve)
+    out["tiny"] = _child(["retrieve", COMMAND, "--json", "--k", "5", "--cases", str(shipped_cases_dir())])
     from engine import cycle
     from engine.understand.query import Context
     from idro_tui.cmd_retrieve import world_beliefs
@@ -183,26 +188,46 @@ def answers(directory: Path, stats_dir: Path | None) -> dict:
         shutil.rmtree(stats_dir / CACHE_DIR, ignore_errors=True)
         out["stats_no_index"] = _child(stats)
         out["stats"] = _child(stats)
+        # One case file edited behind the index: its task category's statistics are computed again.
+        edited = min(stats_dir.glob("find-*.xml"))
+        original = edited.read_bytes()
+        try:
+            edited.write_bytes(original.replace(b"</CASE>", b"<!-- edited -->\n</CASE>", 1))
+            out["stats_one_edit"] = _child(stats)
+        finally:
+            edited.write_bytes(original)  # the library as generated (its category is computed again)
     return out
 
 
 def answer_rows(a: dict) -> list[tuple[str, str, str]]:
     met = lambda v, t: "met" if v <= t else "missed"  # noqa: E731
+
+    def proc(key: str) -> str:
+        wall, rss, *cpu = a[key]
+        return f"{wall:.2f} s ({cpu[0]:.2f} s CPU), {rss:.0f} MiB" if cpu else f"{wall:.2f} s, {rss:.0f} MiB"
+
+    def target(key: str, limit: str) -> str:
+        wall, _, *cpu = a[key]
+        said = f"≤ {TARGETS[limit]:g} s: {met(wall, TARGETS[limit])}"
+        return said + (f" (CPU: {met(cpu[0], TARGETS[limit])})" if cpu and wall > TARGETS[limit] else "")
+
     rows = [
-        ("`idro retrieve`, fresh process, no index yet (parse + validate every file)",
-         f"{a['no_index'][0]:.2f} s, {a['no_index'][1]:.0f} MiB", ""),
-        ("`idro retrieve`, fresh process, index on disk: the first answer",
-         f"{a['first'][0]:.2f} s, {a['first'][1]:.0f} MiB",
-         f"≤ {TARGETS['first_cold_s']:g} s: {met(a['first'][0], TARGETS['first_cold_s'])}; "
-         f"≤ {TARGETS['rss_mib']:g} MiB: {met(a['first'][1], TARGETS['rss_mib'])}"),
-        ("a later answer in the same process", f"{a['second_s'] * 1000:.0f} ms",
-         f"≤ {TARGETS['second_s'] * 1000:g} ms: {met(a['second_s'], TARGETS['second_s'])}"),
+        ("`idro retrieve`, fresh process, no index yet (parse + validate every file)", proc("no_index"), ""),
+        ("`idro retrieve`, fresh process, index on disk: the first answer", proc("first"),
+         f"{target('first', 'first_cold_s')}; ≤ {TARGETS['rss_mib']:g} MiB: "
+         f"{met(a['first'][1], TARGETS['rss_mib'])}"),
     ]
+    if "first_again" in a:
+        rows += [("the same, once more", proc("first_again"), target("first_again", "first_cold_s")),
+                 ("the same on the 44 shipped cases (what any command costs)", proc("tiny"), "")]
+    rows.append(("a later answer in the same process", f"{a['second_s'] * 1000:.0f} ms",
+                 f"≤ {TARGETS['second_s'] * 1000:g} ms: {met(a['second_s'], TARGETS['second_s'])}"))
     if "stats" in a:
-        rows += [("`idro cases stats` (20k), no index yet", f"{a['stats_no_index'][0]:.2f} s", ""),
-                 ("`idro cases stats` (20k), index on disk",
-                  f"{a['stats'][0]:.2f} s, {a['stats'][1]:.0f} MiB",
-                  f"≤ {TARGETS['stats_s']:g} s: {met(a['stats'][0], TARGETS['stats_s'])}")]
+        rows += [("`idro cases stats` (20k), no index yet", proc("stats_no_index"), ""),
+                 ("`idro cases stats` (20k), index on disk", proc("stats"), target("stats", "stats_s"))]
+    if "stats_one_edit" in a:
+        rows += [("`idro cases stats` (20k) after one case file was edited (its category again)",
+                  proc("stats_one_edit"), target("stats_one_edit", "stats_s"))]
     return rows
 
 
@@ -220,7 +245,8 @@ def rows(r: dict) -> list[tuple[str, str]]:
     return [
         ("taxonomy + schema compile (once per process)", _fmt(s["setup"])),
         (f"cold load, no cache: parse + validate {n} files, write the cache", _fmt(s["cold"])),
-        (f"warm load from the cache ({r['cache_mib']:.1f} MiB): scan + stat + unpickle, median of 3",
+        (f"warm load from the index ({r['cache_mib']:.1f} MiB): scan + stat + read the summaries, "
+         "median of 3",
          _fmt(s["warm"])),
         ("warm load, worst of 3", _fmt(s["warm_worst"])),
         ("Retriever() (lexicon + feature model)", _fmt(s["model"])),
@@ -229,7 +255,7 @@ def rows(r: dict) -> list[tuple[str, str]]:
         ("one retrieve, top-5", _fmt(s["retrieve"], "ms")),
         ("add one case (lock, validate, write, fsync; no other writer since)", _fmt(s["add"], "ms")),
         ("retrieve after the add: the new case is nearest", _fmt(s["seen"], "ms")),
-        ("next session's load (one new file parsed; the cache is rewritten after 200)", _fmt(s["after_add"])),
+        ("next session's load (one new file parsed; the index is rewritten after 200)", _fmt(s["after_add"])),
         ("add after another process added (re-scan of every file first)", _fmt(s["add_after_other"], "ms")),
     ]
 
@@ -238,6 +264,26 @@ def table(r: dict) -> str:
     lines = ["| measure | wall | CPU |", "|---|---|---|"]
     lines += [f"| {name} | {value} |" for name, value in rows(r)]
     return "\n".join(lines)
+
+
+def write_answers_docs(a: dict, n: int, stats_n: int, command: str) -> None:
+    """The answers' table, as a sub-section at the end of the scale section."""
+    lines = [ANSWERS_SECTION, "",
+             f"`{command}` ({n:,} case files for `idro retrieve`, {stats_n:,} for `idro cases stats`; "
+             "each figure one fresh process, its wall time, CPU time and peak RSS; a 2-core machine "
+             "shared with other sessions, so the wall time is the CPU time plus the wait for a core).", "",
+             "| measure | figure | target |", "|---|---|---|"]
+    lines += [f"| {name} | {value} | {target} |" for name, value, target in answer_rows(a)]
+    text = "\n".join(lines) + "\n"
+    doc = DOCS.read_text(encoding="utf-8")
+    start = doc.find(SECTION)
+    assert start >= 0, "write the scale section first (bench/scale.py --write-docs)"
+    end = doc.find("\n## ", start + len(SECTION))
+    end = len(doc) if end < 0 else end + 1
+    body = doc[start:end]
+    at = body.find(ANSWERS_SECTION)
+    body = (body[:at] if at >= 0 else body.rstrip("\n") + "\n\n") + text + "\n"
+    DOCS.write_text(doc[:start] + body + doc[end:], encoding="utf-8")
 
 
 def write_docs(r: dict, command: str) -> None:
@@ -253,18 +299,16 @@ def write_docs(r: dict, command: str) -> None:
         f"Target: a session starts with {r['n']:,} cases in ≤ 2 s: "
         f"{'met' if start[0] <= 2.0 else 'missed'} on this machine ({start[0]:.2f} s wall). The work "
         f"itself is {start[1]:.2f} s of CPU: {load[1]:.2f} s loading the case base and "
-        f"{s['model'][1] + s['attach'][1]:.2f} s building the Retriever (the sum of the steps above): "
-        "neither dominates, and the sum is just over the budget even as CPU time.\n\n"
-        "Where a warm load goes: one stat per file (~5 µs each here, ~0.5 s), unpickling the "
-        "cache (~0.5 s; equal sub-tasks and features are stored once), the rest building the id "
-        "index; cyclic GC is paused meanwhile (its passes over 100k fresh cases doubled the time), "
-        "so the first collection afterwards walks them once (likely most of the add's CPU: "
-        "alone, an add takes ~60 ms CPU). The cache "
-        "(`<casebase>/.index/cases.pickle`, engine/casebase/cache.py) is keyed per file by mtime_ns, size "
-        "and inode and used from 500 files on; a few new files are parsed again rather than the "
-        "cache rewritten (~0.5 s) until 200 (or 1%) are new. An add re-scans the directory only when "
-        "the write count in `<casebase>/.lock` says another process wrote since; the cold figure "
-        "is from the first run (`--skip-cold` keeps it).\n"
+        f"{s['model'][1] + s['attach'][1]:.2f} s building the Retriever (the sum of the steps above).\n\n"
+        "Where a warm load goes: one stat per file (~5 µs each), reading the summaries' columns "
+        "from the index (`<casebase>/.index/cases.sqlite`, engine/casebase/cache.py: each file's "
+        "stamp, problems and CaseSummary as columns of one JSON value, and each whole case as a "
+        "row read only when a case is asked for), the rest building the id index; no case is "
+        "built, and the Retriever is filled from the summaries (Retriever.add_many). The index is "
+        "keyed per file by mtime_ns, size, inode and ctime_ns and used from 500 files on; a few new "
+        "files are parsed again rather than the index rewritten until 200 (or 1%) are new. An add "
+        "re-scans the directory only when the write count in `<casebase>/.lock` says another "
+        "process wrote since; the cold figure is from the first run (`--skip-cold` keeps it).\n"
     )
     doc = DOCS.read_text(encoding="utf-8") if DOCS.exists() else "# Benchmarks\n"
     start_at = doc.find(SECTION)
@@ -290,16 +334,24 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--stats-n", type=int, default=20_000)
     args = parser.parse_args(argv)
     if args.answers:
-        directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
-        make_library(directory, args.n)
-        stats_dir = Path(tempfile.gettempdir()) / f"idro-scale-{args.stats_n}"
-        make_library(stats_dir, args.stats_n)
-        a = answers(directory, stats_dir)
-        print(f"{args.n:,} cases in {directory}; stats on {args.stats_n:,}")
+        if args.from_json:
+            a = json.loads(args.json.read_text(encoding="utf-8"))
+            args.json = None
+        else:
+            directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
+            make_library(directory, args.n)
+            stats_dir = Path(tempfile.gettempdir()) / f"idro-scale-{args.stats_n}"
+            make_library(stats_dir, args.stats_n)
+            a = answers(directory, stats_dir)
+        print(f"{args.n:,} cases; stats on {args.stats_n:,}")
         for name, value, target in answer_rows(a):
-            print(f"{name:<78} {value:<18} {target}")
+            print(f"{name:<82} {value:<32} {target}")
         if args.json:
             args.json.write_text(json.dumps(a, indent=1), encoding="utf-8")
+        if args.write_docs:
+            write_answers_docs(a, args.n, args.stats_n,
+                               f".venv/bin/python bench/scale.py --answers --n {args.n} --write-docs")
+            print(f"wrote {DOCS} ({ANSWERS_SECTION})")
         return 0
     if args.from_json:
         r = json.loads(args.json.read_text(encoding="utf-8"))

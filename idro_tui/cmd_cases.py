@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from engine.casebase.store import SEEDING, CaseBase, needs_seeding, open_user_casebase
-from engine.casebase.summary import CaseSummary
+from engine.casebase.summary import CaseSummary, ref_view
 from engine.errors import IdroError
 from engine.files import kind_of
 from engine.paths import default_user_cases_dir
@@ -230,7 +230,7 @@ def _expand(paths: list[str]) -> tuple[list[Path], list[Problem]]:
 def cmd_validate(args: argparse.Namespace) -> int:
     taxonomy = Taxonomy.load()
     directory = _directory(args)
-    known: dict[str, Case] = {}
+    known: dict[str, Any] = {}
     if args.paths:
         files, special = _expand(args.paths)
         # CASEREFs may point into a case base: --cases DIR's, or the user's if it exists already.
@@ -238,7 +238,9 @@ def cmd_validate(args: argparse.Namespace) -> int:
         if base.is_dir():
             cb = CaseBase(base, taxonomy)
             mine = {p.resolve() for p in files}
-            known = {cid: c for cid, c in cb.cases.items() if cb.path_of(cid).resolve() not in mine}
+            # What a CASEREF check reads of them (ids and CASEREFs): their summaries suffice.
+            known = {cid: ref_view(s) for cid, s in cb.summaries.items()
+                     if cb.path_of(cid).resolve() not in mine}
     else:
         if directory is None:
             directory = open_user_casebase(taxonomy=taxonomy).directory

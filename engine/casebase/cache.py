@@ -37,7 +37,15 @@ from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from engine.casebase.summary import CaseSummary, Decoder, dumps, from_columns, to_columns, to_plain
+from engine.casebase.summary import (
+    CaseSummary,
+    Decoder,
+    dumps_case,
+    from_columns,
+    loads_case,
+    to_columns,
+    to_plain,
+)
 from engine.files import fsync_dir, open_directory
 from engine.rtdl import io as rtdl
 from engine.rtdl import model, validate
@@ -96,11 +104,11 @@ def cache_path(directory: Path) -> Path:
 
 # ---- the body of a case: the whole case, for a session that walks every case ----------------
 def encode_case(case: Case) -> bytes:
-    return zlib.compress(dumps(case).encode("utf-8"), 6)
+    return zlib.compress(dumps_case(case).encode("utf-8"), 6)
 
 
 def decode_case(body: bytes, decoder: Decoder) -> Case:
-    return decoder.build(Case, json.loads(zlib.decompress(body, bufsize=1 << 16)))
+    return loads_case(zlib.decompress(body, bufsize=1 << 16), decoder)
 
 
 def _stamp_text(stamp: Stamp) -> str:

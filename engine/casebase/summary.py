@@ -14,11 +14,12 @@ import dataclasses
 import json
 import types
 import typing
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
 from typing import Any, NamedTuple
 
-from engine.rtdl.model import Case, ContextFeature, Provenance, SubTask
+from engine.rtdl.model import AtomicAction, Case, ContextFeature, Provenance, Recovery, SubTask
 
 
 class CaseSummary(NamedTuple):
@@ -78,37 +79,117 @@ def dumps(value: Any) -> str:
     return json.dumps(to_plain(value), ensure_ascii=False, separators=(",", ":"))
 
 
+def dumps_case(case: Case) -> str:
+    """A whole case, each sub-task as a JSON text of its own: a reader builds each distinct
+    sub-task once (50k cases of a house share a few hundred)."""
+    plain = to_plain(case)
+    at = [f.name for f in dataclasses.fields(Case)].index("subtasks")
+    plain[at] = [dumps(st) for st in case.subtasks]
+    return json.dumps(plain, ensure_ascii=False, separators=(",", ":"))
+
+
+def loads_case(text: str | bytes, decoder: Decoder) -> Case:
+    return decoder.case(json.loads(text))
+
+
 class Decoder:
-    """Builds values of one dataclass from their plain form; equal sub-values are built once
-    and shared (a 50k-case base holds a few hundred distinct context features)."""
+    """Builds values of one dataclass from their plain form, by a builder compiled once per
+    type (a walk that asked each value's type took 1 ms a case); equal strings, context
+    features, actions and sub-tasks are built once and shared (memory, as the parser's cases
+    share nothing: a 50k-case base holds a few hundred distinct ones)."""
+
+    SHARED = frozenset({ContextFeature, SubTask, Recovery, AtomicAction})
 
     def __init__(self) -> None:
         self._shared: dict[Any, Any] = {}
+        self._builders: dict[Any, Callable[[Any], Any]] = {}
+        self._subtask_texts: dict[str, SubTask] = {}
 
-    def build(self, cls: type, plain: Any) -> Any:
-        return self._value(cls, plain)
+    def build(self, cls: Any, plain: Any) -> Any:
+        return self._builder(cls)(plain)
 
-    def _value(self, tp: Any, plain: Any) -> Any:
-        if plain is None:
-            return None
+    def case(self, plain: Any) -> Case:
+        """A case from dumps_case's form."""
+        return self._builder(_CaseText)(plain)
+
+    def _subtasks(self, texts: Any) -> tuple[SubTask, ...]:
+        if type(texts) is not list:
+            raise ValueError("sub-tasks are stored as a list")
+        memo, build = self._subtask_texts, self._builder(SubTask)
+        out = []
+        for text in texts:
+            st = memo.get(text)
+            if st is None:
+                if type(text) is not str:
+                    raise ValueError("a sub-task is stored as a JSON text")
+                st = memo[text] = build(json.loads(text))
+            out.append(st)
+        return tuple(out)
+
+    def _builder(self, tp: Any) -> Callable[[Any], Any]:
+        built = self._builders.get(tp)
+        if built is None:
+            built = self._builders[tp] = self._compile(tp)
+        return built
+
+    def _compile(self, tp: Any) -> Callable[[Any], Any]:
+        shared = self._shared
         origin = typing.get_origin(tp)
         if origin in (typing.Union, types.UnionType):
-            inner = [a for a in typing.get_args(tp) if a is not type(None)]
-            return self._value(inner[0], plain)
+            (inner,) = [a for a in typing.get_args(tp) if a is not type(None)]
+            some = self._builder(inner)
+            return lambda p: None if p is None else some(p)
         if origin is tuple:
-            (item, _) = typing.get_args(tp)
-            if not isinstance(plain, list):
-                raise ValueError("a tuple is stored as a list")
-            return tuple(self._value(item, v) for v in plain)
+            item = self._builder(typing.get_args(tp)[0])
+
+            def many(p: Any) -> tuple[Any, ...]:
+                if type(p) is not list:
+                    raise ValueError("a tuple is stored as a list")
+                return tuple(map(item, p))
+            return many
+        if tp is _CaseText:
+            tp = Case
+            names = [f.name for f in dataclasses.fields(Case)]
+            parts = [self._subtasks if name == "subtasks" else self._builder(t)
+                     for name, t in zip(names, _hints(Case), strict=True)]
+        elif dataclasses.is_dataclass(tp):
+            parts = [self._builder(t) for t in _hints(tp)]
         if dataclasses.is_dataclass(tp):
-            hints = _hints(tp)
-            if not isinstance(plain, list) or len(plain) != len(hints):
-                raise ValueError(f"{tp.__name__} has {len(hints)} fields")
-            built = tp(*(self._value(t, v) for t, v in zip(hints, plain, strict=True)))
-            return self._shared.setdefault(built, built) if tp is not Case else built
-        if tp in (str, int, float) and type(plain) is tp or (tp is float and type(plain) is int):
-            return plain if tp is not str else self._shared.setdefault(plain, plain)
-        raise ValueError(f"{plain!r} is not a {getattr(tp, '__name__', tp)}")
+            n = len(parts)
+            share = tp in self.SHARED
+
+            flat: dict[tuple[Any, ...], Any] = {}  # a shared value of texts alone, by them
+            texts_only = share and all(t is str for t in _hints(tp))
+
+            def one(p: Any) -> Any:
+                if type(p) is not list or len(p) != n:
+                    raise ValueError(f"{tp.__name__} has {n} fields")
+                if texts_only and all(type(v) is str for v in p):
+                    key = tuple(p)
+                    value = flat.get(key)
+                    if value is None:
+                        value = flat[key] = shared.setdefault(made := tp(*map(str, p)), made)
+                    return value
+                value = tp(*[b(v) for b, v in zip(parts, p)])  # noqa: B905 - lengths checked
+                return shared.setdefault(value, value) if share else value
+            return one
+        if tp is str:
+            def text(p: Any) -> str:
+                if type(p) is not str:
+                    raise ValueError(f"{p!r} is not a text")
+                return shared.setdefault(p, p)
+            return text
+        if tp is int or tp is float:
+            def number(p: Any) -> Any:
+                if type(p) is not int and not (tp is float and type(p) is float):
+                    raise ValueError(f"{p!r} is not a number")
+                return p
+            return number
+        raise TypeError(f"{tp!r} is not a case value type")
+
+
+class _CaseText:
+    """The builder key of a case in dumps_case's form."""
 
 
 @cache
