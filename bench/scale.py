@@ -266,14 +266,37 @@ def table(r: dict) -> str:
     return "\n".join(lines)
 
 
-def write_answers_docs(a: dict, n: int, stats_n: int, command: str) -> None:
-    """The answers' table, as a sub-section at the end of the scale section."""
+ANSWERS_NOTE = (
+    "Where a first answer's time goes: the 44-case row is what any `idro retrieve` costs before "
+    "the case base (Python, numpy, the CLI's parser and taxonomy through pure-Python YAML, as this "
+    "PyYAML has no libyaml, and `sim.world`, whose package imports MuJoCo and OpenGL for the world "
+    "file alone: about 0.4 s CPU and 85 MiB). A 50k-case base adds one stat per file (about 0.3 s "
+    "CPU), the summaries' columns from `.index/cases.sqlite` (about 0.25 s) and the Retriever filled "
+    "from them (`Retriever.add_many`, about 0.3 s); no case file is parsed and no case is built. "
+    "`idro cases stats` keeps each task category's rows in the index under a digest of its cases' "
+    "files (name and stamp), the feature model, the near-copy distance and the code that computes "
+    "them: from the index no retrieval runs; a category with a changed file is computed again, one "
+    "retrieval per case (20k cases: the edited file's category, about 1.8k cases). The cold rows "
+    "parse, validate and summarise every file and store each case in the index.")
+
+
+def write_answers_docs(a: dict, n: int, stats_n: int, command: str, before: dict | None = None,
+                       before_label: str = "before", before_note: str = "") -> None:
+    """The answers' table, as a sub-section at the end of the scale section; with `before` (an
+    earlier run's --json) a column of its figures."""
     lines = [ANSWERS_SECTION, "",
              f"`{command}` ({n:,} case files for `idro retrieve`, {stats_n:,} for `idro cases stats`; "
              "each figure one fresh process, its wall time, CPU time and peak RSS; a 2-core machine "
-             "shared with other sessions, so the wall time is the CPU time plus the wait for a core).", "",
-             "| measure | figure | target |", "|---|---|---|"]
-    lines += [f"| {name} | {value} | {target} |" for name, value, target in answer_rows(a)]
+             "shared with other sessions, so the wall time is the CPU time plus the wait for a core).", ""]
+    if before is None:
+        lines += ["| measure | figure | target |", "|---|---|---|"]
+        lines += [f"| {name} | {value} | {target} |" for name, value, target in answer_rows(a)]
+    else:
+        earlier = {name: value for name, value, _ in answer_rows(before)}
+        lines += [f"| measure | {before_label} | now | target |", "|---|---|---|---|"]
+        lines += [f"| {name} | {earlier.get(name, '')} | {value} | {target} |"
+                  for name, value, target in answer_rows(a)]
+    lines += ["", *([before_note, ""] if before_note else []), ANSWERS_NOTE]
     text = "\n".join(lines) + "\n"
     doc = DOCS.read_text(encoding="utf-8")
     start = doc.find(SECTION)
@@ -332,25 +355,31 @@ def main(argv: list[str]) -> int:
                         help="issue 27's figures only: the first and a later answer, memory, and "
                              "`cases stats` on a --stats-n library")
     parser.add_argument("--stats-n", type=int, default=20_000)
+    parser.add_argument("--before", type=Path, help="--answers: an earlier run's --json, shown beside")
+    parser.add_argument("--before-label", default="before", help="the heading of --before's column")
+    parser.add_argument("--before-note", default="", help="a paragraph on --before, under the table")
     args = parser.parse_args(argv)
     if args.answers:
         if args.from_json:
             a = json.loads(args.json.read_text(encoding="utf-8"))
             args.json = None
+            args.n, args.stats_n = a.get("n", args.n), a.get("stats_n", args.stats_n)
         else:
             directory = args.dir or Path(tempfile.gettempdir()) / f"idro-scale-{args.n}"
             make_library(directory, args.n)
             stats_dir = Path(tempfile.gettempdir()) / f"idro-scale-{args.stats_n}"
             make_library(stats_dir, args.stats_n)
-            a = answers(directory, stats_dir)
+            a = answers(directory, stats_dir) | {"n": args.n, "stats_n": args.stats_n}
         print(f"{args.n:,} cases; stats on {args.stats_n:,}")
         for name, value, target in answer_rows(a):
             print(f"{name:<82} {value:<32} {target}")
         if args.json:
             args.json.write_text(json.dumps(a, indent=1), encoding="utf-8")
         if args.write_docs:
+            before = json.loads(args.before.read_text(encoding="utf-8")) if args.before else None
             write_answers_docs(a, args.n, args.stats_n,
-                               f".venv/bin/python bench/scale.py --answers --n {args.n} --write-docs")
+                               f".venv/bin/python bench/scale.py --answers --n {args.n} --write-docs",
+                               before, args.before_label, args.before_note)
             print(f"wrote {DOCS} ({ANSWERS_SECTION})")
         return 0
     if args.from_json:
