@@ -346,3 +346,27 @@ def test_the_statistics_setting_is_the_same_in_every_process() -> None:
                            env={**os.environ, "PYTHONPATH": str(REPO), "PYTHONHASHSEED": seed}).stdout
             for seed in ("1", "2", "3")}
     assert len(outs) == 1
+
+
+def test_without_proc_the_index_is_read_into_memory(case_dir: Path, monkeypatch: pytest.MonkeyPatch,
+                                                   parses: list[str]) -> None:
+    import engine.casebase.cache as cache
+
+    CaseBase(case_dir, cache=True)
+    monkeypatch.setattr(cache, "_FDS", str(case_dir / "no-proc-here"))
+    parses.clear()
+    cb = CaseBase(case_dir, cache=True)
+    assert parses == [] and len(cb) == N_SHIPPED
+    assert cb.cases[BASE] == CaseBase(case_dir, cache=False).cases[BASE]
+
+
+def test_a_writer_killed_mid_index_leaves_a_temp_that_is_ignored_then_removed(case_dir: Path) -> None:
+    CaseBase(case_dir, cache=True)
+    stale = case_dir / CACHE_DIR / ".cases.sqlite.4242.deadbeef.tmp"
+    stale.write_bytes(cache_path(case_dir).read_bytes()[:1000])  # as a kill -9 mid-write leaves it
+    cb = CaseBase(case_dir, cache=True)
+    assert len(cb) == N_SHIPPED and cb.problems == [] and stale.exists()
+    (case_dir / "find-cup.xml").unlink()  # a removed file: the index is rewritten, under the lock
+    CaseBase(case_dir, cache=True)
+    assert not stale.exists()
+    assert sorted(p.name for p in (case_dir / CACHE_DIR).iterdir()) == ["cases.sqlite"]

@@ -115,6 +115,9 @@ def _stamp_text(stamp: Stamp) -> str:
     return ",".join(map(str, stamp))
 
 
+_FDS = "/proc/self/fd"
+
+
 class Index:
     """An index read into memory: the rows it holds are read by key, each checked against
     the stamp its caller expects (a row of another version of the file is not served)."""
@@ -131,8 +134,14 @@ class Index:
         if fd is None:
             return None
         try:  # SQLite opens the file the descriptor holds, not whatever the name leads to
-            db = sqlite3.connect(f"file:/proc/self/fd/{fd}?mode=ro&immutable=1", uri=True,
-                                 check_same_thread=False)
+            if os.path.isdir(_FDS):
+                db = sqlite3.connect(f"file:{_FDS}/{fd}?mode=ro&immutable=1", uri=True,
+                                     check_same_thread=False)
+            else:  # no /proc: the whole file read into memory instead
+                with os.fdopen(os.dup(fd), "rb") as f:
+                    data = f.read()
+                db = sqlite3.connect(":memory:", check_same_thread=False)
+                db.deserialize(data)
         finally:
             os.close(fd)
         db.execute("PRAGMA trusted_schema = OFF")
