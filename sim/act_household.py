@@ -10,7 +10,7 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim import arm
 from sim.core import ActionFailed, Sim
-from sim.reach import extent_along, held_object, reach, solve_at, stow
+from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
 from sim.targets import door_side, handle_point, located_object, resolve
 from sim.world import Furniture
@@ -117,12 +117,39 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 @handler("PullWithArm")
 def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    """The base backs up `distance` with the held object."""
-    distance = number(req.value, 0.3)
+    """The base backs up `distance` with the held object, or as far as it still stands wholly
+    on the top it was taken from (a bottle near a nightstand's edge); Release then sets it down
+    that much nearer than it stood. Fails, before moving, when that is less than MIN_PUSH."""
+    asked = number(req.value, 0.3)
     obj = held_object(sim)
+    room, top = _pull_room(sim, obj)
+    distance = min(asked, room)
+    if distance < MIN_PUSH:
+        raise ActionFailed(f"{obj} stands at the {top}'s near edge: pulling it closer would take it "
+                           f"off (it can come {max(room, 0.0):.2f} m)", edge=round(room, 3))
     start = sim.obj_pos(obj)
     _drive_rest(sim, obj, start, distance, -1.0)
-    return _moved(sim, obj, start, distance)
+    out = _moved(sim, obj, start, distance)
+    taken = sim.arm.taken_from
+    if taken is not None:
+        now = sim.obj_pos(obj)
+        sim.arm.set_down = (taken[0] + float(now[0] - start[0]), taken[1] + float(now[1] - start[1]))
+    return {**out, "to_edge": True} if distance < asked else out
+
+
+def _pull_room(sim: Sim, obj: str) -> tuple[float, str]:
+    """How far the held object can come toward the base and still stand wholly on the top it
+    was taken from (FOOTPRINT_MARGIN and a centimetre inside its near edge), and that top's id;
+    (inf, "") when it came from the floor."""
+    at = sim.arm.taken_from
+    if at is None:
+        return math.inf, ""
+    top = _support(sim, obj, at[2] - sim.objects[obj].half_height, at=at[:2])
+    if top is None:
+        return math.inf, ""
+    toward = sim.base_pose()[2] + math.pi
+    half = extent_along(sim, obj, toward)
+    return _to_edge(top.rect, at[0], at[1], toward) - half - FOOTPRINT_MARGIN - 0.01, top.id
 
 
 def _drive_rest(sim: Sim, obj: str, start: np.ndarray, distance: float, sign: float) -> None:
@@ -161,9 +188,11 @@ def _moved(sim: Sim, obj: str, start: np.ndarray, distance: float) -> dict[str, 
     return {"object": obj, "moved": round(moved, 3)}
 
 
-def _support(sim: Sim, obj: str, bottom: float) -> Furniture | None:
-    """The furniture top `obj` stands on (None: the floor)."""
-    x, y = sim.obj_pos(obj)[:2]
+def _support(sim: Sim, obj: str, bottom: float,
+             at: tuple[float, float] | None = None) -> Furniture | None:
+    """The furniture top `obj` stands on, its bottom at `bottom` (where it is, or `at`; None:
+    the floor)."""
+    x, y = at if at is not None else sim.obj_pos(obj)[:2]
     return next((f for f in sim.world.furniture
                  if f.rect[0] <= x <= f.rect[2] and f.rect[1] <= y <= f.rect[3]
                  and abs(f.height - bottom) < 0.03), None)

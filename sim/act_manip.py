@@ -11,12 +11,23 @@ from sim import arm
 from sim.act_household import approach_push, drive_straight, plan_push
 from sim.core import ActionFailed, Sim, quat_to_mat
 from sim.perception import surface_below
-from sim.reach import MAX_OPEN, TOP_REACH, extent_along, half_width, held_object, reach, solve_at, stow
+from sim.reach import (
+    FOOTPRINT_MARGIN,
+    MAX_OPEN,
+    TOP_REACH,
+    extent_along,
+    half_width,
+    held_object,
+    reach,
+    solve_at,
+    stow,
+)
 from sim.registry import handler
 from sim.state import ArmPlan
 from sim.targets import handle_point, in_base_frame, located_object, resolve, top_spot
 
 HAND_TOLERANCE = 0.1
+MIN_CLEARANCE = 0.01  # m each side of what the open gripper straddles, at the least
 MOVED = 0.1  # m between the planned grasp point and the object: it is no longer there
 
 
@@ -298,9 +309,11 @@ def preshape_gripper(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise ActionFailed(f"{obj} is not where the arm was planned to grasp it", "missed",
                            moved=round(moved, 2))
     half = half_width(sim, obj)
-    opening = half + 0.02
-    if opening > MAX_OPEN:
+    # 2 cm round it, as fits_the_gripper allows for; where the wrist's roll is a little off the
+    # narrow side (a box exactly as wide as that allows), at least MIN_CLEARANCE
+    if half + MIN_CLEARANCE > MAX_OPEN:
         raise ActionFailed(f"{obj} is too wide for the gripper ({2 * half:.2f} m)")
+    opening = min(half + 0.02, MAX_OPEN)
     sim.set_fingers(opening, 0.4)
     reach(sim, plan.yaw, plan.goal, speed=0.5)
     sim.settle(0.2)
@@ -357,6 +370,8 @@ def grasp(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             sim.model.geom_priority[g] = priority
     sim.arm.holding = obj
     sim.arm.grip = plan.grip if plan is not None else "side"
+    p = sim.obj_pos(obj)
+    sim.arm.taken_from, sim.arm.set_down = (float(p[0]), float(p[1]), float(z0)), None
     sim.belief.room[obj] = "held"
     sim.arm.plan = None
     return {"object": obj, "grip": round(gap, 3), "lifted": round(float(rose), 3)}
@@ -369,6 +384,7 @@ def _release_hold(sim: Sim) -> str:
     sim.arm.holding = None
     sim.arm.grip = "side"
     sim.arm.last_released = obj
+    sim.arm.taken_from = sim.arm.set_down = None
     return obj
 
 
@@ -468,7 +484,8 @@ def release(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         surface = plan.point[2] - hang - sim.objects[obj].half_height - 0.03
     else:
         # pulled closer: set down as near as it stands wholly on the surface, not back out where it was
-        px, py, surface = put_down_spot(sim, obj, nearest=req.subtask == "Pull_object")
+        px, py, surface = put_down_spot(sim, obj, nearest=req.subtask == "Pull_object",
+                                        first=sim.arm.set_down)
         if hang > 0:
             _step_closer(sim, px, py)
         yaw_, q = _carrying_pose(sim, obj, (px, py, surface + sim.objects[obj].half_height + 0.015))
@@ -531,27 +548,30 @@ def _back_off(sim: Sim, back: float, rise: float, speed: float, up: bool = False
 
 
 PUT_DOWN_AHEAD = (0.58, 0.64, 0.70, 0.76, 0.52, 0.46)  # m ahead of the base, in order of trial
-FOOTPRINT_MARGIN = 0.03  # m around the object's footprint that must be on the same surface
 
 
-def put_down_spot(sim: Sim, obj: str, *, nearest: bool = False) -> tuple[float, float, float]:
+def put_down_spot(sim: Sim, obj: str, *, nearest: bool = False,
+                  first: tuple[float, float] | None = None) -> tuple[float, float, float]:
     """(x, y, surface height) ahead of the robot where `obj` stands wholly on one surface; with
-    `nearest`, the nearest such spot first."""
+    `nearest`, the nearest such spot first; `first` (where a pull brought it), before them."""
     x, y, yaw = sim.base_pose()
     c, s = math.cos(yaw), math.sin(yaw)
     half = sim.objects[obj].size[0] if sim.objects[obj].shape != "box" else max(
         sim.objects[obj].size[:2])
     r = half + FOOTPRINT_MARGIN
     ignore = sim.obj_ids[obj]
-    first = None
-    for ahead in sorted(PUT_DOWN_AHEAD) if nearest else PUT_DOWN_AHEAD:
+    order = sorted(PUT_DOWN_AHEAD) if nearest else list(PUT_DOWN_AHEAD)
+    if first is not None:
+        order.insert(0, math.hypot(first[0] - x, first[1] - y))
+    fallback = None
+    for ahead in order:
         px, py = x + ahead * c, y + ahead * s
         under = [surface_below(sim, px + du * c - dv * s, py + du * s + dv * c, ignore)
                  for du, dv in ((0, 0), (r, 0), (-r, 0), (0, r), (0, -r))]
-        first = first or (px, py, under[0])
+        fallback = fallback or (px, py, under[0])
         if max(under) - min(under) < 0.01:
             return px, py, under[0]
-    return first  # type: ignore[return-value]
+    return fallback  # type: ignore[return-value]
 
 
 def stability(sim: Sim, obj: str) -> dict[str, Any]:

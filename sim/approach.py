@@ -12,44 +12,78 @@ import numpy as np
 from sim.core import ActionFailed, Sim
 from sim.house import PERSON_HAND
 from sim.make_way import make_way, spared
-from sim.planning import Grid, astar, line_free, reachable
+from sim.planning import CELL, INFLATE, TIGHT_CELL, TIGHT_INFLATE, Grid, astar, line_free, reachable
 from sim.reach import box_graspable_from
 from sim.targets import Target, stand_spots, top_spot
 
 
 def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
-    """A path from the robot to an approach point for the target, and the final heading. With
-    no way past the people standing about, those in the way are asked to step aside
-    (sim/make_way.py; who did is kept in sim.people.made_way for the planner's percepts)."""
+    """A path from the robot to an approach point for the target, and the final heading. Tried
+    on the comfortable grid, then on the tight one (TIGHT_INFLATE: past furniture the base fits
+    by, never nearer people); with no way past the people standing about, those in the way are
+    asked to step aside (sim/make_way.py; who did is kept in sim.people.made_way for the
+    planner's percepts); a person whose hand no spot reaches turns toward the robot."""
     skip = (target.id,) if target.kind == "object" else ()
-    grid = sim.grid(skip)
     x, y, _ = sim.base_pose()
-    start = (x, y)
-    prefix: list[tuple[float, float]] = []
-    if not grid.free(x, y):
-        free = grid.nearest_free(x, y, 0.5)
-        if free is None:
-            raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
-        prefix, start = [(x, y)], free
-    best, rings = _search(sim, target, grid, start)
-    if best is None:
-        moved = make_way(sim, lambda g: _search(sim, target, g, start)[0], skip,
-                         spared(sim, target.kind, target.id))
+    tiers = [_Tier(sim, skip, (x, y), inflate, cell, reach)
+             for inflate, cell, reach in ((INFLATE, CELL, 0.5), (TIGHT_INFLATE, TIGHT_CELL, 0.1))]
+    best = None
+    for phase in ("fit", "rest"):  # a box: spots the gripper takes it from, on either grid, first
+        for tier in tiers:
+            if tier.start is not None:
+                best, _ = _search(sim, target, tier.grid, tier.start, phase=phase,
+                                  close_in=tier is tiers[0] and phase == "rest")
+                if best is not None:
+                    return _ending(tier, best, target)
+    for tier in tiers:
+        if tier.start is None:
+            continue
+        moved = make_way(sim, lambda g, t=tier: _search(sim, target, g, t.start, close_in=t is tiers[0])[0],
+                         skip, spared(sim, target.kind, target.id), tier.grid_of)
         if moved:
             sim.people.made_way = [*sim.people.made_way, *moved]
-            grid = sim.grid(skip)
-            best, rings = _search(sim, target, grid, start)
-    if best is None and target.kind == "person":  # their hand faces a wall or a bed
-        best, target = _turn_to_robot(sim, target, grid, start)
-    if best is None:
-        raise ActionFailed(*_no_path_reason(sim, target, grid, start, rings), "no-path")
-    end = best[-1]
+            tier.grid = tier.grid_of(skip)
+            best, _ = _search(sim, target, tier.grid, tier.start, close_in=tier is tiers[0])
+            if best is not None:
+                return _ending(tier, best, target)
+    for tier in tiers if target.kind == "person" else ():  # their hand faces a wall or a bed
+        if tier.start is not None:
+            best, turned = _turn_to_robot(sim, target, tier.grid, tier.start)
+            if best is not None:
+                return _ending(tier, best, turned)
+    first = tiers[0]
+    if first.start is None:
+        raise ActionFailed(f"no path to {target.id}: the robot is boxed in", "no-path")
+    rings = _rings(sim, target, first.grid, first.start)
+    raise ActionFailed(*_no_path_reason(sim, target, first.grid, first.start, rings), "no-path")
+
+
+
+
+class _Tier:
+    """One grid the planner tries: its inflation and cell, and where the robot starts on it (the
+    nearest free cell within `reach` when it stands inside the margin; None: none there)."""
+
+    def __init__(self, sim: Sim, skip: tuple[str, ...], here: tuple[float, float], inflate: float,
+                 cell: float, reach: float) -> None:
+        self.grid_of = lambda s: sim.grid(s, inflate=inflate, cell=cell)
+        self.grid = self.grid_of(skip)
+        self.here = here
+        self.start = here if self.grid.free(*here) else self.grid.nearest_free(*here, reach)
+
+
+def _ending(tier: _Tier, best: list[tuple[float, float]], target: Target) -> tuple[list, float]:
+    """The path from where the robot stands, and the heading at its end: toward the target, or
+    (a room) the way it drove in."""
+    path = best if tier.start == tier.here else [tier.here, *best]
+    end = path[-1]
     tx, ty = target.point[0], target.point[1]
     if target.rect is not None:
         tx, ty = top_spot(target.rect, *end)
+    start = best[0]
     yaw = math.atan2(ty - end[1], tx - end[0]) if target.standoff > 0 else math.atan2(
         end[1] - start[1], end[0] - start[0])
-    return prefix + best, yaw
+    return path, yaw
 
 
 Rings = list[list[tuple[float, float]]]
@@ -77,22 +111,33 @@ def _turn_to_robot(sim: Sim, target: Target, grid: Grid,
     return None, target
 
 
-def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> tuple[list | None, Rings]:
-    """The path on `grid` to the first ring of spots with a reachable one (or, for an object
-    deep on a table, a straight move in), and the rings."""
-    rings = _rings(sim, target, grid, start)
+def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
+            close_in: bool = True, phase: str = "all") -> tuple[list | None, Rings]:
+    """The path on `grid` to the first ring of spots (of `phase`, _rings) with a reachable one
+    (or, for an object deep on a table, a straight move in, unless not `close_in`), and the
+    rings. Only spots connected to the start are searched for: A* finds one, and a ring with
+    none costs no search."""
+    rings = _rings(sim, target, grid, start, phase)
+    reach = reachable(grid, start)
     best = None
     for goals in rings:
+        goals = [g for g in goals if reach[grid.cell_of(*g)]]
         best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
         if best is not None:
             break
-    if best is None and target.kind == "object":
-        best = _close_in(sim, target, grid, start)
+    if best is None and close_in and target.kind == "object":
+        best = _close_in(sim, target, grid, start, reach)
     return best, rings
 
 
-def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> Rings:
-    """Where to stand for the target, as rings of free spots tried in order."""
+def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
+           phase: str = "all") -> Rings:
+    """Where to stand for the target, as rings of free spots tried in order. For a box, the
+    spots the gripper can take it from (phase "fit"), then the others, which may still serve a
+    push ("rest"); "all": both. Any other target has only the first."""
+    box = target.kind == "object" and sim.objects[target.id].shape == "box"
+    if phase == "rest" and not box:
+        return []
     tx, ty = target.point[0], target.point[1]
     if target.spots:  # a door: the first ring with a reachable free spot
         return [[g for g in ring if grid.free(*g)] for ring in target.spots]
@@ -116,8 +161,9 @@ def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> 
                      if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
                     key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
              for r in standoffs(target)]  # the nearest ring with a reachable free spot on any side
-    if target.kind == "object" and sim.objects[target.id].shape == "box":
-        rings = [_fitting(sim, target.id, (tx, ty), r) for r in rings] + rings
+    if box:
+        fit = [_fitting(sim, target.id, (tx, ty), r) for r in rings]
+        return fit if phase == "fit" else rings if phase == "rest" else fit + rings
     return rings
 
 
@@ -128,7 +174,8 @@ CLOSE_IN_RUN = 0.35  # m: the longest such move
 CLOSE_REACH = 0.84
 
 
-def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) -> list | None:
+def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
+              reach: np.ndarray) -> list | None:
     """An object deep on a table (its grasp ring lies inside the planner's margin round the
     table, on every side): a path to a free spot on the planner's grid, then a short straight
     move in toward the object, on the grid of the base's own size, to a spot within reach.
@@ -147,7 +194,7 @@ def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float]) 
         out = next(((tx + (r0 + d) * ux, ty + (r0 + d) * uy)
                     for d in np.arange(0.05, CLOSE_IN_RUN + 1e-9, 0.05)
                     if grid.free(tx + (r0 + d) * ux, ty + (r0 + d) * uy)), None)
-        if out is not None and line_free(tight, out, near):
+        if out is not None and reach[grid.cell_of(*out)] and line_free(tight, out, near):
             pairs[out] = near
     if not pairs:
         return None

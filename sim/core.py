@@ -221,13 +221,17 @@ class Sim:
             self.tick()
 
     # ---- grid ------------------------------------------------------------------------------
-    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE) -> Grid:
+    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE, cell: float = CELL) -> Grid:
+        """The planner's grid without the robot, what it holds and `skip`'s bodies; people keep
+        the comfortable margin on a tighter grid (the robot squeezes past furniture, not them)."""
         skip_ids = set(self.robot_bodies)
         if self.arm.holding:
             skip_ids.add(self.obj_ids[self.arm.holding])
         for name in skip:
             skip_ids.add(self.model.body(name).id)
-        return build_grid(self.model, self.data, self.bounds, skip_ids, inflate)
+        m = self.model
+        people = {b for b in range(m.nbody) if m.body(b).name.startswith(("person_", "hand_"))}
+        return build_grid(m, self.data, self.bounds, skip_ids, inflate, cell, people)
 
     # ---- base motion -----------------------------------------------------------------------
     def turn_to(self, yaw: float) -> None:

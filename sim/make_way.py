@@ -20,6 +20,9 @@ Point = tuple[float, float]
 ON_PATH = 0.75  # m from the path within which a person's body stands in the robot's way
 CLEAR_OF_PATH = 0.95  # m from the path the spot they step to keeps
 STEP_RANGE = 2.5  # m: the farthest they walk to make way
+# m from furniture and walls a spot they step to keeps: their body's radius (0.17, sim/house.py)
+# and a margin; a person stands where the robot's base would not fit (beside an open door)
+PERSON_CLEARANCE = 0.25
 
 
 def _distance_to_path(points: np.ndarray, path: Sequence[Point]) -> np.ndarray:
@@ -49,7 +52,7 @@ def in_the_way(sim: Sim, path: Sequence[Point], spare: Sequence[str]) -> list[st
 
 def step_aside(sim: Sim, pid: str, path: Sequence[Point], clear: Grid) -> bool:
     """Walk `pid` to the nearest free spot of their room at least CLEAR_OF_PATH from the path
-    (on `clear`, the grid without the people); False, nobody moved, when there is none."""
+    (on `clear`, the grid of where a person may stand); False, nobody moved, when there is none."""
     px, py = sim.person_xy(pid)
     room = sim.world.room_at(px, py)
     ci, cj = clear.cell_of(px, py)
@@ -72,17 +75,19 @@ def step_aside(sim: Sim, pid: str, path: Sequence[Point], clear: Grid) -> bool:
 
 
 def make_way(sim: Sim, plan: Callable[[Grid], list[Point] | None], skip: tuple[str, ...],
-             spare: Sequence[str]) -> list[str]:
-    """When `plan` (a path on a grid) finds one only without the people: ask those on it to
-    step aside. Returns who did (the caller plans again on the new grid); [] otherwise."""
+             spare: Sequence[str], grid_of: Callable[[tuple[str, ...]], Grid] | None = None) -> list[str]:
+    """When `plan` (a path on a grid, made by `grid_of`, default the comfortable sim.grid) finds
+    one only without the people: ask those on it to step aside. Returns who did (the caller
+    plans again on the new grid); [] otherwise."""
     people = [p.id for p in sim.world.people if p.id not in spare]
     if not people:
         return []
-    clear = sim.grid((*skip, *(f"person_{p}" for p in people)))
-    path = plan(clear)
+    bodies = tuple(f"person_{p}" for p in people)
+    path = plan((grid_of or sim.grid)((*skip, *bodies)))
     if path is None:
         return []
-    return [pid for pid in in_the_way(sim, path, spare) if step_aside(sim, pid, path, clear)]
+    stand = sim.grid(bodies, inflate=PERSON_CLEARANCE)
+    return [pid for pid in in_the_way(sim, path, spare) if step_aside(sim, pid, path, stand)]
 
 
 def spared(sim: Sim, target_kind: str, target_id: str) -> list[str]:

@@ -10,6 +10,13 @@ import numpy as np
 
 CELL = 0.05
 INFLATE = 0.32  # base radius 0.25 plus a margin
+# The tight grid: a free cell's centre lies TIGHT_INFLATE + half a cell (0.2825 m) from
+# everything, past the base's farthest point (its front bumper's corner, 0.277 m from its
+# centre), so the base turns on the spot at any waypoint; a straight run between them keeps
+# 0.27 m, past its 0.25 m body. The fine cells keep their rounding from closing a gap the 0.5 m
+# base fits through (0.6 m between a bed and a dresser).
+TIGHT_INFLATE = 0.27
+TIGHT_CELL = 0.025
 _D = math.sqrt(2.0)
 _BOX, _SPHERE = int(mujoco.mjtGeom.mjGEOM_BOX), int(mujoco.mjtGeom.mjGEOM_SPHERE)
 _CYLINDER, _CAPSULE = int(mujoco.mjtGeom.mjGEOM_CYLINDER), int(mujoco.mjtGeom.mjGEOM_CAPSULE)
@@ -79,10 +86,13 @@ def geom_aabb(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> tuple[float
 
 
 def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, float, float, float],
-               skip_bodies: Iterable[int], inflate: float = INFLATE) -> Grid:
-    """Mark every colliding geom that reaches the base's height band (below 1.8 m, above 1 cm)."""
-    grid = Grid(bounds)
+               skip_bodies: Iterable[int], inflate: float = INFLATE, cell: float = CELL,
+               wide_bodies: Iterable[int] = ()) -> Grid:
+    """Mark every colliding geom that reaches the base's height band (below 1.8 m, above 1 cm);
+    `wide_bodies` (people) keep at least the comfortable INFLATE margin however tight `inflate`."""
+    grid = Grid(bounds, cell)
     skip = set(skip_bodies)
+    wide = set(wide_bodies)
     for g in range(model.ngeom):
         if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE or model.geom_contype[g] == 0:
             continue
@@ -91,7 +101,7 @@ def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, 
         x0, y0, z0, x1, y1, z1 = geom_aabb(model, data, g)
         if z1 < 0.01 or z0 > 1.8:
             continue
-        grid.mark_box(x0, y0, x1, y1, inflate)
+        grid.mark_box(x0, y0, x1, y1, max(inflate, INFLATE) if model.geom_bodyid[g] in wide else inflate)
     return grid
 
 

@@ -14,6 +14,7 @@ RETRACT_FORWARD = 0.30
 # Farthest base-to-object distance for a grasp from above (the gripper pointing down reaches
 # 0.12 m less far than level: arm.solve), kept short for the navigation's error.
 TOP_REACH = 0.70
+FOOTPRINT_MARGIN = 0.03  # m around a set-down object's footprint that must be on the same surface
 
 
 def solve_at(sim: Sim, point, back: float = 0.0, pitch: float = 0.0) -> tuple[float, dict]:

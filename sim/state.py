@@ -63,6 +63,8 @@ class Arm:
     grip: str = "side"  # how the held object was taken (ArmPlan.grip): a top grasp carries it hanging
     plan: ArmPlan | None = None
     last_released: str | None = None
+    taken_from: tuple[float, float, float] | None = None  # where the held object stood when taken
+    set_down: Point2 | None = None  # where a pull has brought it: Release puts it down there
 
 
 @dataclass(slots=True)

@@ -8,6 +8,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
+from sim.planning import TIGHT_CELL, TIGHT_INFLATE
 from sim.world import Furniture
 
 GRASP_STANDOFF = 0.58  # base centre to the object's centre when grasping
@@ -125,11 +126,20 @@ def stand_in_for(sim: Sim, name: str) -> Furniture | None:
     hx, hy = sim.objects[held].position[:2] if held else (math.inf, math.inf)
     tops = named or [f for f in sim.world.furniture if lo <= f.height <= hi and not (
         f.rect[0] <= hx <= f.rect[2] and f.rect[1] <= hy <= f.rect[3])]
+    tops = servable(sim, tops)
     if not tops:
         return None
     x, y, _ = sim.base_pose()
     return min(tops, key=lambda f: (math.hypot(x - min(max(x, f.rect[0]), f.rect[2]),
                                                y - min(max(y, f.rect[1]), f.rect[3])), f.id))
+
+
+def servable(sim: Sim, tops: list[Furniture]) -> list[Furniture]:
+    """The tops with a free spot to stand at to put something down (on the tight grid): a
+    toilet between a shower and a washbasin has none. All of them when none has."""
+    grid = sim.grid(inflate=TIGHT_INFLATE, cell=TIGHT_CELL)
+    served = [f for f in tops if any(grid.free(*g) for g in stand_spots(f.rect, PLACE_STANDOFF))]
+    return served or tops
 
 
 def furniture_target(furniture: Furniture) -> Target:
@@ -153,7 +163,7 @@ def put_down_surface(sim: Sim, room: str) -> Furniture | None:
         if home is not None:
             return home
     x, y, _ = sim.base_pose()
-    return min(tops, key=lambda f: (math.hypot(x - min(max(x, f.rect[0]), f.rect[2]),
+    return min(servable(sim, tops), key=lambda f: (math.hypot(x - min(max(x, f.rect[0]), f.rect[2]),
                                                y - min(max(y, f.rect[1]), f.rect[3])), f.id))
 
 
