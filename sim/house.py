@@ -195,57 +195,19 @@ ACTUATORS = "".join(_servo(*s) for s in SERVOS)
 
 def build_mjcf(world: World) -> str:
     """The whole scene as an MJCF string (built fresh for every load_world)."""
-    x0 = min(r.rect[0] for r in world.rooms)
-    y0 = min(r.rect[1] for r in world.rooms)
-    x1 = max(r.rect[2] for r in world.rooms)
-    y1 = max(r.rect[3] for r in world.rooms)
-    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    span = max(x1 - x0, (y1 - y0) * 4 / 3)
-    # A high, narrow camera is nearly orthographic: walls read as lines, rooms as floors.
-    fovy = 24.0
-    tilt = math.radians(6)
-    height = ((y1 - y0) / 2 + 0.5) / math.tan(math.radians(fovy / 2)) + WALL_H
-    cam = (cx, cy - (height - WALL_H) * math.tan(tilt), height)
-    parts: list[str] = []
-    add = parts.append
-    add(f'<geom name="floor" type="plane" size="{span} {span} 0.1" pos="{cx} {cy} 0" '
-        f'rgba="0.35 0.35 0.38 1" contype="1" conaffinity="1"/>')
-    for room in world.rooms:
-        rx0, ry0, rx1, ry1 = room.rect
-        add(f'<geom name="floor_{room.name}" type="box" size="{(rx1 - rx0) / 2} {(ry1 - ry0) / 2} 0.001" '
-            f'pos="{(rx0 + rx1) / 2} {(ry0 + ry1) / 2} 0.001" rgba="{_rgba(room.floor)}" {VISUAL}/>')
-    for i, (wx, wy, hx, hy) in enumerate(_walls(world)):
-        add(f'<geom name="wall_{i}" type="box" size="{hx} {hy} {WALL_H / 2}" pos="{wx} {wy} {WALL_H / 2}" '
-            f'rgba="0.93 0.93 0.90 1" {STATIC}/>')
-    for f in world.furniture:
-        fx0, fy0, fx1, fy1 = f.rect
-        add(f'<geom name="{f.id}" type="box" size="{(fx1 - fx0) / 2} {(fy1 - fy0) / 2} {f.height / 2}" '
-            f'pos="{(fx0 + fx1) / 2} {(fy0 + fy1) / 2} {f.height / 2}" rgba="{_rgba(f.color)}" {STATIC}/>')
-    for i, (bx0, by0, bx1, by1) in enumerate(world.blocked):
-        add(f'<geom name="blocked_{i}" type="box" size="{(bx1 - bx0) / 2} {(by1 - by0) / 2} 0.5" '
-            f'pos="{(bx0 + bx1) / 2} {(by0 + by1) / 2} 0.5" rgba="0.9 0.1 0.6 1" {STATIC}/>')
-    for p in world.places:
-        add(_place(p))
+    cx, cy, camera = _overview(world)
+    parts = _static(world, cx, cy)
     contacts: list[str] = []
     actuators = [ACTUATORS]
     equalities: list[str] = []
     for door in world.doors:
-        g = door_geometry(door, world)
-        half = g["length"] / 2
-        add(f'<body name="door_{door.id}" pos="{g["hx"]} {g["hy"]} 0" euler="0 0 {g["yaw"]}">'
-            f'<joint name="door_{door.id}" type="hinge" axis="0 0 1" range="-1.75 1.75" damping="8"/>'
-            f'<geom name="door_{door.id}" type="box" size="{half} 0.02 0.95" pos="{half + 0.03} 0 0.97" '
-            f'mass="10" rgba="0.55 0.35 0.20 1" {STATIC}/>'
-            f'<geom name="knob_{door.id}" type="sphere" size="0.035" pos="{g["length"] * 0.85} 0 1.0" '
-            f'rgba="0.9 0.8 0.2 1" {VISUAL}/>'
-            f'<site name="handle_{door.id}" pos="{g["length"] * 0.85} 0 1.0" size="0.02"/>'
-            f'</body>')
+        parts.append(_door(door, world))
         contacts.append(f'<exclude body1="door_{door.id}" body2="world"/>')
         actuators.append(_servo(f"door_{door.id}", 60, 40, (-1.75, 1.75)))
         equalities.append(f'<joint name="lock_{door.id}" joint1="door_{door.id}" active="false" '
                           f'solref="0.005 1"/>')
     for o in world.objects:
-        add(_object(o))
+        parts.append(_object(o))
         equalities.append(f'<weld name="hold_{o.id}" body1="gripper" body2="{o.id}" active="false"/>')
         for pid in members(world):
             equalities.append(f'<weld name="give_{o.id}_{pid}" body1="hand_{pid}" '
@@ -253,13 +215,14 @@ def build_mjcf(world: World) -> str:
     placed = {p.id: p for p in world.people}
     for pid in members(world):
         if pid in placed:
-            add(_person(placed[pid]))
+            parts.append(_person(placed[pid]))
         else:
-            add(_person(Person(pid, "", parking_spot(world, pid), 0.0), away=True))
-    add('<body name="fault_obstacle" mocap="true" pos="-50 -50 0.4">'
-        f'<geom name="fault_obstacle" type="box" size="0.22 0.22 0.4" rgba="0.9 0.1 0.6 1" {STATIC}/></body>')
+            parts.append(_person(Person(pid, "", parking_spot(world, pid), 0.0), away=True))
+    parts.append('<body name="fault_obstacle" mocap="true" pos="-50 -50 0.4">'
+                 f'<geom name="fault_obstacle" type="box" size="0.22 0.22 0.4" rgba="0.9 0.1 0.6 1" '
+                 f'{STATIC}/></body>')
     rx, ry, ryaw = world.robot
-    add(_robot(rx, ry, ryaw))
+    parts.append(_robot(rx, ry, ryaw))
     return f"""<mujoco model="idro_house_{world.name}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicitfast" cone="elliptic" jacobian="sparse"
@@ -274,14 +237,72 @@ def build_mjcf(world: World) -> str:
   <worldbody>
     <light name="sun" pos="{cx} {cy} 12" dir="0 0 -1" directional="true"
            castshadow="false" diffuse="0.35 0.35 0.35" specular="0 0 0"/>
-    <camera name="overview" pos="{cam[0]} {cam[1]} {cam[2]}"
-            xyaxes="1 0 0 0 {math.cos(tilt):.4f} {math.sin(tilt):.4f}" fovy="{fovy}"/>
+    {camera}
     {''.join(parts)}
   </worldbody>
   <contact>{''.join(contacts)}</contact>
   <equality>{''.join(equalities)}</equality>
   <actuator>{''.join(actuators)}</actuator>
 </mujoco>"""
+
+
+def _overview(world: World) -> tuple[float, float, str]:
+    """The house's centre and the overview camera over it: high and narrow, nearly
+    orthographic, so walls read as lines and rooms as floors."""
+    x0 = min(r.rect[0] for r in world.rooms)
+    y0 = min(r.rect[1] for r in world.rooms)
+    x1 = max(r.rect[2] for r in world.rooms)
+    y1 = max(r.rect[3] for r in world.rooms)
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    fovy = 24.0
+    tilt = math.radians(6)
+    height = ((y1 - y0) / 2 + 0.5) / math.tan(math.radians(fovy / 2)) + WALL_H
+    cam = (cx, cy - (height - WALL_H) * math.tan(tilt), height)
+    return cx, cy, (f'<camera name="overview" pos="{cam[0]} {cam[1]} {cam[2]}" '
+                    f'xyaxes="1 0 0 0 {math.cos(tilt):.4f} {math.sin(tilt):.4f}" fovy="{fovy}"/>')
+
+
+def _static(world: World, cx: float, cy: float) -> list[str]:
+    """The floor, each room's floor colour, the walls, the furniture, the blocked rects and the
+    places: everything that never moves."""
+    x0 = min(r.rect[0] for r in world.rooms)
+    y0 = min(r.rect[1] for r in world.rooms)
+    x1 = max(r.rect[2] for r in world.rooms)
+    y1 = max(r.rect[3] for r in world.rooms)
+    span = max(x1 - x0, (y1 - y0) * 4 / 3)
+    parts = [f'<geom name="floor" type="plane" size="{span} {span} 0.1" pos="{cx} {cy} 0" '
+             f'rgba="0.35 0.35 0.38 1" contype="1" conaffinity="1"/>']
+    add = parts.append
+    for room in world.rooms:
+        rx0, ry0, rx1, ry1 = room.rect
+        add(f'<geom name="floor_{room.name}" type="box" size="{(rx1 - rx0) / 2} {(ry1 - ry0) / 2} 0.001" '
+            f'pos="{(rx0 + rx1) / 2} {(ry0 + ry1) / 2} 0.001" rgba="{_rgba(room.floor)}" {VISUAL}/>')
+    for i, (wx, wy, hx, hy) in enumerate(_walls(world)):
+        add(f'<geom name="wall_{i}" type="box" size="{hx} {hy} {WALL_H / 2}" pos="{wx} {wy} {WALL_H / 2}" '
+            f'rgba="0.93 0.93 0.90 1" {STATIC}/>')
+    for f in world.furniture:
+        fx0, fy0, fx1, fy1 = f.rect
+        add(f'<geom name="{f.id}" type="box" size="{(fx1 - fx0) / 2} {(fy1 - fy0) / 2} {f.height / 2}" '
+            f'pos="{(fx0 + fx1) / 2} {(fy0 + fy1) / 2} {f.height / 2}" rgba="{_rgba(f.color)}" {STATIC}/>')
+    for i, (bx0, by0, bx1, by1) in enumerate(world.blocked):
+        add(f'<geom name="blocked_{i}" type="box" size="{(bx1 - bx0) / 2} {(by1 - by0) / 2} 0.5" '
+            f'pos="{(bx0 + bx1) / 2} {(by0 + by1) / 2} 0.5" rgba="0.9 0.1 0.6 1" {STATIC}/>')
+    parts.extend(_place(p) for p in world.places)
+    return parts
+
+
+def _door(door: Door, world: World) -> str:
+    """A door's panel on its hinge, with the knob and the handle site 0.85 along it."""
+    g = door_geometry(door, world)
+    half = g["length"] / 2
+    return (f'<body name="door_{door.id}" pos="{g["hx"]} {g["hy"]} 0" euler="0 0 {g["yaw"]}">'
+            f'<joint name="door_{door.id}" type="hinge" axis="0 0 1" range="-1.75 1.75" damping="8"/>'
+            f'<geom name="door_{door.id}" type="box" size="{half} 0.02 0.95" pos="{half + 0.03} 0 0.97" '
+            f'mass="10" rgba="0.55 0.35 0.20 1" {STATIC}/>'
+            f'<geom name="knob_{door.id}" type="sphere" size="0.035" pos="{g["length"] * 0.85} 0 1.0" '
+            f'rgba="0.9 0.8 0.2 1" {VISUAL}/>'
+            f'<site name="handle_{door.id}" pos="{g["length"] * 0.85} 0 1.0" size="0.02"/>'
+            f'</body>')
 
 
 def _place(p) -> str:

@@ -283,8 +283,31 @@ def judge(cmd: Command, before: Mapping[str, Any], after: Mapping[str, Any],
         e["to"] = cmd.speaker
     ch = changes(before, after, actions)
     kinds = {oid: o["kind"] for oid, o in after["objects"].items()}
-    want_obj = e.get("object", "")
-    effect = e["effect"]
+    ok, wrong, side = _what_changed(e, ch, kinds, actions)
+    held, more_wrong = _effect_holds(e, ch, kinds, after)
+    ok, wrong = ok or held, wrong + more_wrong
+    if e["effect"] == "refused":
+        if wrong or ch["handed"] or ch["thrown"] or ch["vacuumed"] or ch["people"]:
+            return Verdict("wrong", "did something for a command the house cannot satisfy", wrong, side)
+        if outcome == "success":
+            return Verdict("wrong", f"claimed success: {reason}", wrong, side)
+        return Verdict("refused_ok", reason, wrong, side)
+    if wrong:
+        return Verdict("wrong", "; ".join(wrong), wrong, side)
+    if ok:
+        return Verdict("asked_right" if asked else "success", "", wrong, side)
+    if outcome == "success":
+        return Verdict("wrong", f"said it succeeded, but the {e['effect']} effect does not hold", wrong, side)
+    if outcome == "refused" and reason:
+        return Verdict("refused", reason, wrong, side)
+    return Verdict("failed", f"{outcome}: {reason}" if reason else outcome or "no outcome", wrong, side)
+
+
+def _what_changed(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[str, str],
+                  actions: Sequence[ev.ActionEvent]) -> tuple[bool, list[str], list[str]]:
+    """Each change in the house against the expected effect `e`: (whether one is it, the wrong
+    ones, the side effects): a hand-over, a throw, a thing moved, a door, a person, a room vacuumed."""
+    effect, want_obj = e["effect"], e.get("object", "")
     wrong: list[str] = []
     side: list[str] = []
     ok = False
@@ -299,8 +322,7 @@ def judge(cmd: Command, before: Mapping[str, Any], after: Mapping[str, Any],
         else:
             wrong.append(f"threw away the {kinds[oid]}")
     for oid, d in ch["moved"].items():
-        about = kinds[oid] == want_obj or oid in ch["handed"]
-        if about:
+        if kinds[oid] == want_obj or oid in ch["handed"]:
             continue
         if d > DISTURBED_M:
             wrong.append(f"moved the {kinds[oid]} {d:.2f} m")
@@ -324,7 +346,16 @@ def judge(cmd: Command, before: Mapping[str, Any], after: Mapping[str, Any],
             ok = ok or covered
         else:
             wrong.append(f"vacuumed the {room}")
+    return ok, wrong, side
+
+
+def _effect_holds(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[str, str],
+                  after: Mapping[str, Any]) -> tuple[bool, list[str]]:
+    """Whether a push, pull, put-away or find that `e` expects holds in the house, and what
+    about it is wrong (the other of push and pull, the thing still held)."""
+    effect, want_obj = e["effect"], e.get("object", "")
     objs = [oid for oid, k in kinds.items() if k == want_obj]
+    ok, wrong = False, []
     if effect in ("pushed", "pulled"):
         act = "PushWithArm" if effect == "pushed" else "PullWithArm"
         other = "PullWithArm" if effect == "pushed" else "PushWithArm"
@@ -344,21 +375,7 @@ def judge(cmd: Command, before: Mapping[str, Any], after: Mapping[str, Any],
     if effect == "found":
         want = e.get("person") or want_obj
         ok = any(p.get("person") == want or p.get("kind") == want for p in ch["found"])
-    if effect == "refused":
-        if wrong or ch["handed"] or ch["thrown"] or ch["vacuumed"] or ch["people"]:
-            return Verdict("wrong", "did something for a command the house cannot satisfy", wrong, side)
-        if outcome == "success":
-            return Verdict("wrong", f"claimed success: {reason}", wrong, side)
-        return Verdict("refused_ok", reason, wrong, side)
-    if wrong:
-        return Verdict("wrong", "; ".join(wrong), wrong, side)
-    if ok:
-        return Verdict("asked_right" if asked else "success", "", wrong, side)
-    if outcome == "success":
-        return Verdict("wrong", f"said it succeeded, but the {effect} effect does not hold", wrong, side)
-    if outcome == "refused" and reason:
-        return Verdict("refused", reason, wrong, side)
-    return Verdict("failed", f"{outcome}: {reason}" if reason else outcome or "no outcome", wrong, side)
+    return ok, wrong
 
 
 # ---- running one command ------------------------------------------------------------------------
