@@ -14,10 +14,12 @@ from sim.perception import surface_below
 from sim.reach import (
     FOOTPRINT_MARGIN,
     MAX_OPEN,
+    TIP_CLEARANCE,
     TOP_REACH,
     extent_along,
     half_width,
     held_object,
+    level_grasp_fits,
     reach,
     solve_at,
     stow,
@@ -95,11 +97,8 @@ def invoke_arm_motion_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 # ---- a top grasp: pointing down, the wrist rolled to close across the object's narrow side ----
 TOP_DEPTH = 0.05  # m below the object's top the grasp point goes (the pads reach 0.05 lower)
 PAD_REACH = 0.05  # m the pads reach past the grasp point along the gripper (pads 0.07-0.17, grasp 0.12)
-PAD_HALF = 0.022  # m: a pad's half height across the gripper (sim/house.py pad size)
-TIP_CLEARANCE = 0.006  # m the pads' tips keep above the surface a flat object lies on
 MIN_OVERLAP = 0.008  # m of a top-grasped object's height the pads must cover
 TOP_CLEARANCE = 0.10  # m above the grasp point the pre-pose hovers
-SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
 
 
 SIDE_MAX_DEPTH = 0.05  # m: a box reaching further along a level gripper sticks out past the base
@@ -115,8 +114,7 @@ def _side_grasp(sim: Sim, obj: str, point) -> str:
         return "level"
     x, y, _ = sim.base_pose()
     yaw = math.atan2(point[1] - y, point[0] - x)
-    if (extent_along(sim, obj, yaw + math.pi / 2) + 0.02 > MAX_OPEN or float(point[2]) < SIDE_MIN_HEIGHT
-            or sim.objects[obj].half_height < PAD_HALF + TIP_CLEARANCE):  # flat: level pads hit the top
+    if not level_grasp_fits(sim, obj, float(point[2]), yaw):
         return "no"
     return "rather not" if extent_along(sim, obj, yaw) > SIDE_MAX_DEPTH else "level"
 

@@ -226,7 +226,7 @@ def build_mjcf(world: World) -> str:
     return f"""<mujoco model="idro_house_{world.name}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicitfast" cone="elliptic" jacobian="sparse"
-          iterations="20" ls_iterations="8"/>
+          iterations="20" ls_iterations="8"><flag sleep="enable"/></option>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <quality shadowsize="0" offsamples="0"/>

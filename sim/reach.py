@@ -14,6 +14,9 @@ RETRACT_FORWARD = 0.30
 # Farthest base-to-object distance for a grasp from above (the gripper pointing down reaches
 # 0.12 m less far than level: arm.solve), kept short for the navigation's error.
 TOP_REACH = 0.70
+PAD_HALF = 0.022  # m: a pad's half height across the gripper (sim/house.py pad size)
+TIP_CLEARANCE = 0.006  # m the pads' tips keep above the surface a flat object lies on
+SIDE_MIN_HEIGHT = 0.25  # m: an object's centre lower than this (on the floor) is taken from above
 FOOTPRINT_MARGIN = 0.03  # m around a set-down object's footprint that must be on the same surface
 
 
@@ -79,10 +82,18 @@ def extent_along(sim: Sim, obj: str, yaw: float) -> float:
     return float(np.abs(rot.T @ heading) @ np.array(o.size))
 
 
+def level_grasp_fits(sim: Sim, obj: str, height: float, heading: float) -> bool:
+    """Whether a level gripper, coming in along `heading`, can take the box `obj` (its centre
+    `height` m up): its side across the gripper narrow enough, not on the floor, and not so
+    flat that the level pads would hit what it lies on."""
+    return (extent_along(sim, obj, heading + math.pi / 2) + 0.02 <= MAX_OPEN and height >= SIDE_MIN_HEIGHT
+            and sim.objects[obj].half_height >= PAD_HALF + TIP_CLEARANCE)
+
+
 def box_graspable_from(sim: Sim, obj: str, at, spot) -> bool:
     """Whether the arm can take the box `obj` (its centre at `at`) with the base at `spot`:
-    level, its side across the gripper narrow enough; or from above, within TOP_REACH
-    (sim/act_manip.py picks which)."""
+    level (level_grasp_fits); or from above, within TOP_REACH (sim/act_manip.py picks which)."""
     heading = math.atan2(at[1] - spot[1], at[0] - spot[0])
-    return (extent_along(sim, obj, heading + math.pi / 2) + 0.02 <= MAX_OPEN
+    height = float(sim.belief.seen_at[obj][2])
+    return (level_grasp_fits(sim, obj, height, heading)
             or math.hypot(at[0] - spot[0], at[1] - spot[1]) <= TOP_REACH)
