@@ -80,3 +80,18 @@ def test_a_box_as_wide_as_the_gripper_allows_is_taken_whatever_the_wrist_roll(ro
     steps += [req(a, obj="teddy_bear", subtask="Grasp_object") for a in
               ("InvokeArmMotionPlanner", "MoveArm", "PreshapeGripper", "GraspBox")]
     assert run(robot, steps)["object"] == "teddy"
+
+
+def test_a_flat_thing_fits_the_gripper_only_from_where_a_top_grasp_reaches(robot):
+    # the remote lies flat (2.5 cm high): level pads would hit the table, so a spot fits only
+    # within the top grasp's reach, whichever way the remote turns (the planner and the arm agree)
+    from sim.reach import TOP_REACH, box_graspable_from
+
+    remote = {"id": "remote", "kind": "remote", "state": "box", "shape": "box", "on": "table",
+              "position": [4.3, 2.0], "size": [0.02, 0.07, 0.0125]}
+    robot.load_world(house([TABLE], [remote]))
+    at = (4.3, 2.0)
+    far = (at[0], at[1] + TOP_REACH + 0.05)  # narrow side across the gripper, beyond the top reach
+    near = (at[0], at[1] + TOP_REACH - 0.05)
+    assert not robot.inspect(lambda sim: box_graspable_from(sim, "remote", at, far))
+    assert robot.inspect(lambda sim: box_graspable_from(sim, "remote", at, near))
