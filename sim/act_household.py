@@ -27,6 +27,7 @@ LOW_FORWARD = 0.46
 HIGH_FORWARD = 0.30  # above it, only the retract pose's distance
 EDGE_MARGIN = 0.03  # m a push stops short of its support's edge
 MIN_PUSH = 0.05  # m: a push that cannot go this far (nor half as far as asked) is not done
+HAND_CLEAR = 0.08  # m above the push height the hand comes down from and goes back up to
 
 
 @dataclass(frozen=True)
@@ -48,9 +49,10 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     """The push of `obj` by `distance` m straight away from the robot, or ActionFailed with
     the physical reason it cannot be done (before anything moves).
 
-    The fingers push low (half the object's depth above its support, at least PAD_CLEAR): an
-    object pushed high tips over instead of sliding. A low push needs the hand clear of the
-    base, so the base backs off first when it stands too close.
+    The fingers push low (half the object's depth above its support, up to its centre, at
+    least PAD_CLEAR): an object pushed high tips over instead of sliding; a flat one (keys, a
+    remote) is pushed by the pads' lower edge, which never goes into what it lies on. A low push
+    needs the hand clear of the base, so the base backs off first when it stands too close.
     """
     o = sim.objects[obj]
     pos = sim.obj_pos(obj)
@@ -58,7 +60,7 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     yaw = math.atan2(pos[1] - y, pos[0] - x)
     depth = extent_along(sim, obj, yaw)
     bottom = float(pos[2]) - o.half_height
-    height = bottom + min(max(PAD_CLEAR, depth / 2), o.half_height)
+    height = bottom + max(PAD_CLEAR, min(depth / 2, o.half_height))
     contact = math.hypot(pos[0] - x, pos[1] - y) - depth - FINGERTIP
     least = LOW_FORWARD if height < LOW_HAND else HIGH_FORWARD
     back = max(0.0, least - (contact - PUSH_GAP))
@@ -92,7 +94,24 @@ def approach_push(sim: Sim, push: Push) -> None:
             raise ActionFailed(f"no room behind the robot to back off {push.back:.2f} m for the "
                                f"push") from None
     sim.set_fingers(0.0, 0.2)
-    reach(sim, push.yaw, push.q_pre, speed=0.6)
+    above = arm.solve(push.pre, push.height + HAND_CLEAR)
+    if above is None:
+        reach(sim, push.yaw, push.q_pre, speed=0.6)
+        return
+    reach(sim, push.yaw, above, speed=0.6)  # then straight down: never swept in at the top's height
+    sim.move_arm(push.q_pre, speed=0.4)
+
+
+def lift_clear(sim: Sim) -> None:
+    """Raise the hand HAND_CLEAR straight up from where it pushed, before folding the arm (a
+    fold from low over a table drags the hand across its top)."""
+    fwd, h = arm.forward_kinematics(sim.arm_q())
+    q = arm.solve(fwd, h + HAND_CLEAR)
+    if q is not None:
+        try:
+            sim.move_arm(q, speed=0.4)
+        except ActionFailed:
+            pass  # the fold below still tries
 
 
 @handler("PushWithArm")
@@ -110,6 +129,7 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     _extend_arm(sim, push.pre, push.contact + push.distance, push.height)
     sim.settle(0.2)
     _drive_rest(sim, obj, start, push.distance, +1.0)
+    lift_clear(sim)
     stow(sim)
     out = _moved(sim, obj, start, push.distance)
     return {**out, "to_edge": True} if push.distance < distance else out

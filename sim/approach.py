@@ -157,7 +157,7 @@ def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
         goal = (tx, ty) if ok else grid.nearest_free(tx, ty, 1.5, within)
         return [[goal] if goal else []]
     rings = [sorted((g for g in ((tx + r * math.cos(a), ty + r * math.sin(a))
-                                 for a in np.linspace(0, 2 * math.pi, 32, endpoint=False))
+                                 for a in np.linspace(0, 2 * math.pi, RING_SPOTS, endpoint=False))
                      if grid.free(*g) and not wall_between(sim, g, (tx, ty))),
                     key=lambda g: math.hypot(g[0] - start[0], g[1] - start[1]))
              for r in standoffs(target)]  # the nearest ring with a reachable free spot on any side
@@ -269,7 +269,8 @@ def _fitting(sim: Sim, obj: str, at: tuple[float, float],
     return [g for g in spots if box_graspable_from(sim, obj, at, g)]
 
 
-STANDOFF_STEP = 0.06
+STANDOFF_STEP = 0.03  # m between rings, and RING_SPOTS spots on each (5.6 deg apart): a narrow
+RING_SPOTS = 64  # free patch by a washbasin between a shower and a wall is not stepped over
 
 
 def standoffs(target: Target) -> list[float]:

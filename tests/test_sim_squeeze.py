@@ -15,11 +15,13 @@ def req(action: str, value: str = "", subtask: str = "", target: str = "", obj: 
     return ActionRequest(action, value, subtask, target, obj, "", user)
 
 
-# One room, 6 x 4 m, cut in two by cabinets from the south and north walls that leave a
-# 0.6 m gap (y 1.7 to 2.3): the robot starts west of it, the table with the things is east.
+# One room, 6 x 4 m, cut in two by a bed from the south wall and a cabinet from the north one
+# that leave a 0.6 m gap (y 1.7 to 2.3), as between a bed and a dresser: the robot starts west
+# of it, the table with the things is east. (The stowed gripper reaches 0.30 m ahead at 0.7 m:
+# the cabinet, taller, is kept farther off than the bed; sim/planning.py TIGHT_TALL.)
 ROOM = {"room": {"rect": [0.0, 0.0, 6.0, 4.0]}}
-CABINETS = [{"id": "cabinet_south", "room": "room", "rect": [2.0, 0.0, 2.5, 1.7], "height": 1.0},
-            {"id": "cabinet_north", "room": "room", "rect": [2.0, 2.3, 2.5, 4.0], "height": 1.0}]
+CABINETS = [{"id": "bed", "room": "room", "rect": [2.0, 0.0, 2.5, 1.7], "height": 0.5},
+            {"id": "cabinet", "room": "room", "rect": [2.0, 2.3, 2.5, 4.0], "height": 1.0}]
 TABLE = {"id": "table", "room": "room", "rect": [4.0, 1.6, 4.6, 2.4], "height": 0.75}
 NIGHTSTAND = {"id": "nightstand", "room": "room", "rect": [4.0, 1.7, 4.45, 2.15], "height": 0.55}
 
@@ -95,3 +97,20 @@ def test_a_flat_thing_fits_the_gripper_only_from_where_a_top_grasp_reaches(robot
     near = (at[0], at[1] + TOP_REACH - 0.05)
     assert not robot.inspect(lambda sim: box_graspable_from(sim, "remote", at, far))
     assert robot.inspect(lambda sim: box_graspable_from(sim, "remote", at, near))
+
+
+def test_a_flat_thing_is_pushed_with_the_pads_clear_of_its_table(robot):
+    # keys 2 cm high: pads held at the keys' centre (1 cm up) went 1.2 cm into the table and
+    # stopped the push ("moved only 0.00 m"); the pads' lower edge now stays above the top
+    keys = {"id": "keys", "kind": "keys", "state": "bunch", "shape": "box", "on": "table",
+            "position": [4.3, 2.0], "size": [0.03, 0.04, 0.01], "mass": 0.1}
+    robot.load_world({**house([TABLE], [keys]), "robot": {"position": [3.3, 2.0], "yaw": 0}})
+    start = robot.inspect(lambda sim: sim.obj_pos("keys").copy())
+    plan = run(robot, [req("InvokePathPlanner", target="keys", obj="keys", subtask="Move_to_location"),
+                       req("Navigation", target="keys", obj="keys", subtask="Move_to_location"),
+                       req("InvokeArmMotionPlanner", obj="keys", subtask="Push_object")])
+    assert plan["height"] - 0.022 > TABLE["height"]  # a pad's half height: its lower edge above
+    run(robot, [req("MoveArm", obj="keys", subtask="Push_object"),
+                req("PushWithArm", "0.1", "Push_object", obj="keys")])
+    end = robot.inspect(lambda sim: sim.obj_pos("keys").copy())
+    assert math.dist(end[:2], start[:2]) > 0.05 and abs(end[2] - start[2]) < 0.01
