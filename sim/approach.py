@@ -12,7 +12,7 @@ import numpy as np
 from sim.core import ActionFailed, Sim
 from sim.house import PERSON_HAND
 from sim.make_way import make_way, spared
-from sim.planning import CELL, INFLATE, TIGHT_CELL, TIGHT_INFLATE, Grid, astar, line_free, reachable
+from sim.planning import CELL, HAND_LOW, INFLATE, TIGHT_CELL, TIGHT_INFLATE, Grid, astar, line_free, reachable
 from sim.reach import box_graspable_from
 from sim.targets import Target, stand_spots, top_spot
 
@@ -32,18 +32,19 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
         for tier in tiers:
             if tier.start is not None:
                 best, _ = _search(sim, target, tier.grid, tier.start, phase=phase,
-                                  close_in=tier is tiers[0] and phase == "rest")
+                                  close_in=tier is tiers[0] and phase == "rest", tall=tier.tall)
                 if best is not None:
                     return _ending(tier, best, target)
     for tier in tiers:
         if tier.start is None:
             continue
-        moved = make_way(sim, lambda g, t=tier: _search(sim, target, g, t.start, close_in=t is tiers[0])[0],
+        moved = make_way(sim, lambda g, t=tier: _search(sim, target, g, t.start, close_in=t is tiers[0],
+                                                        tall=t.tall)[0],
                          skip, spared(sim, target.kind, target.id), tier.grid_of)
         if moved:
             sim.people.made_way = [*sim.people.made_way, *moved]
             tier.grid = tier.grid_of(skip)
-            best, _ = _search(sim, target, tier.grid, tier.start, close_in=tier is tiers[0])
+            best, _ = _search(sim, target, tier.grid, tier.start, close_in=tier is tiers[0], tall=tier.tall)
             if best is not None:
                 return _ending(tier, best, target)
     for tier in tiers if target.kind == "person" else ():  # their hand faces a wall or a bed
@@ -70,6 +71,8 @@ class _Tier:
         self.grid = self.grid_of(skip)
         self.here = here
         self.start = here if self.grid.free(*here) else self.grid.nearest_free(*here, reach)
+        # on the tight grid, what the stowed pads would meet where the robot faces (raw, no margin)
+        self.tall = sim.grid(skip, inflate=0.0, cell=cell, above=HAND_LOW) if inflate < INFLATE else None
 
 
 def _ending(tier: _Tier, best: list[tuple[float, float]], target: Target) -> tuple[list, float]:
@@ -112,7 +115,7 @@ def _turn_to_robot(sim: Sim, target: Target, grid: Grid,
 
 
 def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
-            close_in: bool = True, phase: str = "all") -> tuple[list | None, Rings]:
+            close_in: bool = True, phase: str = "all", tall: Grid | None = None) -> tuple[list | None, Rings]:
     """The path on `grid` to the first ring of spots (of `phase`, _rings) with a reachable one
     (or, for an object deep on a table, a straight move in, unless not `close_in`), and the
     rings. Only spots connected to the start are searched for: A* finds one, and a ring with
@@ -121,13 +124,29 @@ def _search(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
     reach = reachable(grid, start)
     best = None
     for goals in rings:
-        goals = [g for g in goals if reach[grid.cell_of(*g)]]
+        goals = [g for g in goals if reach[grid.cell_of(*g)]
+                 and (tall is None or target.standoff <= 0 or _pads_clear(tall, g, target))]
         best = astar(grid, start, goals[:32 if target.spots else 12]) if goals else None
         if best is not None:
             break
     if best is None and close_in and target.kind == "object":
         best = _close_in(sim, target, grid, start, reach)
     return best, rings
+
+
+PADS_AHEAD = (0.12, 0.2, 0.26, 0.32)  # m ahead of the base centre the stowed pads' tips reach
+# (0.30 m) and a margin, checked along the way the robot faces at a spot
+
+
+def _pads_clear(tall: Grid, spot: tuple[float, float], target: Target) -> bool:
+    """Whether the stowed pads, the robot at `spot` facing where it acts on the target, stay
+    clear of everything above HAND_LOW (a table's side 0.28 m ahead is not)."""
+    tx, ty = target.point[0], target.point[1]
+    if target.rect is not None:
+        tx, ty = top_spot(target.rect, *spot)
+    yaw = math.atan2(ty - spot[1], tx - spot[0])
+    c, s = math.cos(yaw), math.sin(yaw)
+    return all(tall.free(spot[0] + d * c, spot[1] + d * s) for d in PADS_AHEAD)
 
 
 def _rings(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],

@@ -221,7 +221,8 @@ class Sim:
             self.tick()
 
     # ---- grid ------------------------------------------------------------------------------
-    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE, cell: float = CELL) -> Grid:
+    def grid(self, skip: tuple[str, ...] = (), inflate: float = INFLATE, cell: float = CELL,
+             above: float = 0.01) -> Grid:
         """The planner's grid without the robot, what it holds and `skip`'s bodies; people keep
         the comfortable margin on a tighter grid (the robot squeezes past furniture, not them)."""
         skip_ids = set(self.robot_bodies)
@@ -231,7 +232,7 @@ class Sim:
             skip_ids.add(self.model.body(name).id)
         m = self.model
         people = {b for b in range(m.nbody) if m.body(b).name.startswith(("person_", "hand_"))}
-        return build_grid(m, self.data, self.bounds, skip_ids, inflate, cell, people)
+        return build_grid(m, self.data, self.bounds, skip_ids, inflate, cell, people, above)
 
     # ---- base motion -----------------------------------------------------------------------
     def turn_to(self, yaw: float) -> None:

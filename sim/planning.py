@@ -12,12 +12,12 @@ CELL = 0.05
 INFLATE = 0.32  # base radius 0.25 plus a margin
 # The tight grid: a free cell's centre lies TIGHT_INFLATE + half a cell (0.2825 m) from
 # everything, past the base's body (0.25 m) and its front bumper's corner (0.277 m), so the base
-# turns on the spot at any waypoint; a straight run between them keeps 0.27 m. The stowed
-# gripper's pads reach 0.30 m ahead at 0.68-0.72 m (sim/arm.py STOW): what rises above
-# HAND_LOW is kept TIGHT_TALL + half a cell (0.3025 m) off. The fine cells keep their rounding
-# from closing a gap the base fits through (0.6 m between a bed and a dresser).
+# turns on the spot at any waypoint; a straight run between them keeps 0.27 m. The fine cells
+# keep their rounding from closing a gap the base fits through (0.6 m between a bed and a
+# dresser). The stowed gripper's pads reach farther, 0.30 m ahead at 0.68-0.72 m (sim/arm.py
+# STOW): a spot on this grid is stood at only when what rises above HAND_LOW leaves them clear
+# where the robot faces (sim/approach.py _pads_clear).
 TIGHT_INFLATE = 0.27
-TIGHT_TALL = 0.29
 HAND_LOW = 0.66
 TIGHT_CELL = 0.025
 _D = math.sqrt(2.0)
@@ -90,10 +90,10 @@ def geom_aabb(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> tuple[float
 
 def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, float, float, float],
                skip_bodies: Iterable[int], inflate: float = INFLATE, cell: float = CELL,
-               wide_bodies: Iterable[int] = ()) -> Grid:
-    """Mark every colliding geom that reaches the base's height band (below 1.8 m, above 1 cm);
-    `wide_bodies` (people) keep at least the comfortable INFLATE margin however tight `inflate`,
-    and what rises above HAND_LOW at least TIGHT_TALL (the stowed gripper's reach)."""
+               wide_bodies: Iterable[int] = (), above: float = 0.01) -> Grid:
+    """Mark every colliding geom that reaches the base's height band (below 1.8 m, above
+    `above`: 1 cm, or HAND_LOW for what the stowed pads meet); `wide_bodies` (people) keep at
+    least the comfortable INFLATE margin however tight `inflate`."""
     grid = Grid(bounds, cell)
     skip = set(skip_bodies)
     wide = set(wide_bodies)
@@ -103,10 +103,9 @@ def build_grid(model: mujoco.MjModel, data: mujoco.MjData, bounds: tuple[float, 
         if model.geom_bodyid[g] in skip or model.geom_contype[g] == 2:
             continue
         x0, y0, z0, x1, y1, z1 = geom_aabb(model, data, g)
-        if z1 < 0.01 or z0 > 1.8:
+        if z1 < above or z0 > 1.8:
             continue
-        margin = max(inflate, TIGHT_TALL) if z1 > HAND_LOW else inflate
-        grid.mark_box(x0, y0, x1, y1, max(margin, INFLATE) if model.geom_bodyid[g] in wide else margin)
+        grid.mark_box(x0, y0, x1, y1, max(inflate, INFLATE) if model.geom_bodyid[g] in wide else inflate)
     return grid
 
 

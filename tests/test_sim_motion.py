@@ -132,14 +132,22 @@ def test_snapshot_png_is_written_and_not_blank(robot, tmp_path):
 
 
 def test_cancel_interrupts_a_running_navigation(robot):
-    import threading
-
     robot.load_world("default")
     robot.execute(req("InvokePathPlanner", target="bedroom"))
-    timer = threading.Timer(0.15, robot.cancel)
-    timer.start()
+
+    def cancel_a_second_in(sim) -> None:  # simulated time: a wall-clock timer lost the race
+        serve, t0 = sim.on_tick, sim.data.time  # once things at rest slept (4.8 m in < 0.15 s)
+
+        def tick() -> None:
+            if serve is not None:
+                serve()
+            if sim.data.time > t0 + 1.0:
+                robot.cancel()
+
+        sim.on_tick = tick
+
+    robot.inspect(cancel_a_second_in)
     out = robot.execute(req("Navigation"))
-    timer.cancel()
     assert not out.ok and out.reason == "cancelled"
 
 

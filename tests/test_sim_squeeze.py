@@ -17,8 +17,7 @@ def req(action: str, value: str = "", subtask: str = "", target: str = "", obj: 
 
 # One room, 6 x 4 m, cut in two by a bed from the south wall and a cabinet from the north one
 # that leave a 0.6 m gap (y 1.7 to 2.3), as between a bed and a dresser: the robot starts west
-# of it, the table with the things is east. (The stowed gripper reaches 0.30 m ahead at 0.7 m:
-# the cabinet, taller, is kept farther off than the bed; sim/planning.py TIGHT_TALL.)
+# of it, the table with the things is east.
 ROOM = {"room": {"rect": [0.0, 0.0, 6.0, 4.0]}}
 CABINETS = [{"id": "bed", "room": "room", "rect": [2.0, 0.0, 2.5, 1.7], "height": 0.5},
             {"id": "cabinet", "room": "room", "rect": [2.0, 2.3, 2.5, 4.0], "height": 1.0}]
