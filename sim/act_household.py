@@ -10,7 +10,7 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim import arm
 from sim.core import ActionFailed, Sim
-from sim.reach import extent_along, held_object, reach, solve_at, stow
+from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
 from sim.targets import door_side, handle_point, located_object, resolve
 from sim.world import Furniture
@@ -27,6 +27,7 @@ LOW_FORWARD = 0.46
 HIGH_FORWARD = 0.30  # above it, only the retract pose's distance
 EDGE_MARGIN = 0.03  # m a push stops short of its support's edge
 MIN_PUSH = 0.05  # m: a push that cannot go this far (nor half as far as asked) is not done
+HAND_CLEAR = 0.08  # m above the push height the hand comes down from and goes back up to
 
 
 @dataclass(frozen=True)
@@ -48,9 +49,10 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     """The push of `obj` by `distance` m straight away from the robot, or ActionFailed with
     the physical reason it cannot be done (before anything moves).
 
-    The fingers push low (half the object's depth above its support, at least PAD_CLEAR): an
-    object pushed high tips over instead of sliding. A low push needs the hand clear of the
-    base, so the base backs off first when it stands too close.
+    The fingers push low (half the object's depth above its support, up to its centre, at
+    least PAD_CLEAR): an object pushed high tips over instead of sliding; a flat one (keys, a
+    remote) is pushed by the pads' lower edge, which never goes into what it lies on. A low push
+    needs the hand clear of the base, so the base backs off first when it stands too close.
     """
     o = sim.objects[obj]
     pos = sim.obj_pos(obj)
@@ -58,7 +60,7 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     yaw = math.atan2(pos[1] - y, pos[0] - x)
     depth = extent_along(sim, obj, yaw)
     bottom = float(pos[2]) - o.half_height
-    height = bottom + min(max(PAD_CLEAR, depth / 2), o.half_height)
+    height = bottom + max(PAD_CLEAR, min(depth / 2, o.half_height))
     contact = math.hypot(pos[0] - x, pos[1] - y) - depth - FINGERTIP
     least = LOW_FORWARD if height < LOW_HAND else HIGH_FORWARD
     back = max(0.0, least - (contact - PUSH_GAP))
@@ -92,7 +94,24 @@ def approach_push(sim: Sim, push: Push) -> None:
             raise ActionFailed(f"no room behind the robot to back off {push.back:.2f} m for the "
                                f"push") from None
     sim.set_fingers(0.0, 0.2)
-    reach(sim, push.yaw, push.q_pre, speed=0.6)
+    above = arm.solve(push.pre, push.height + HAND_CLEAR)
+    if above is None:
+        reach(sim, push.yaw, push.q_pre, speed=0.6)
+        return
+    reach(sim, push.yaw, above, speed=0.6)  # then straight down: never swept in at the top's height
+    sim.move_arm(push.q_pre, speed=0.4)
+
+
+def lift_clear(sim: Sim) -> None:
+    """Raise the hand HAND_CLEAR straight up from where it pushed, before folding the arm (a
+    fold from low over a table drags the hand across its top)."""
+    fwd, h = arm.forward_kinematics(sim.arm_q())
+    q = arm.solve(fwd, h + HAND_CLEAR)
+    if q is not None:
+        try:
+            sim.move_arm(q, speed=0.4)
+        except ActionFailed:
+            pass  # the fold below still tries
 
 
 @handler("PushWithArm")
@@ -110,6 +129,7 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     _extend_arm(sim, push.pre, push.contact + push.distance, push.height)
     sim.settle(0.2)
     _drive_rest(sim, obj, start, push.distance, +1.0)
+    lift_clear(sim)
     stow(sim)
     out = _moved(sim, obj, start, push.distance)
     return {**out, "to_edge": True} if push.distance < distance else out
@@ -117,12 +137,39 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
 
 @handler("PullWithArm")
 def pull_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
-    """The base backs up `distance` with the held object."""
-    distance = number(req.value, 0.3)
+    """The base backs up `distance` with the held object, or as far as it still stands wholly
+    on the top it was taken from (a bottle near a nightstand's edge); Release then sets it down
+    that much nearer than it stood. Fails, before moving, when that is less than MIN_PUSH."""
+    asked = number(req.value, 0.3)
     obj = held_object(sim)
+    room, top = _pull_room(sim, obj)
+    distance = min(asked, room)
+    if distance < MIN_PUSH:
+        raise ActionFailed(f"{obj} stands at the {top}'s near edge: pulling it closer would take it "
+                           f"off (it can come {max(room, 0.0):.2f} m)", edge=round(room, 3))
     start = sim.obj_pos(obj)
     _drive_rest(sim, obj, start, distance, -1.0)
-    return _moved(sim, obj, start, distance)
+    out = _moved(sim, obj, start, distance)
+    taken = sim.arm.taken_from
+    if taken is not None:
+        now = sim.obj_pos(obj)
+        sim.arm.set_down = (taken[0] + float(now[0] - start[0]), taken[1] + float(now[1] - start[1]))
+    return {**out, "to_edge": True} if distance < asked else out
+
+
+def _pull_room(sim: Sim, obj: str) -> tuple[float, str]:
+    """How far the held object can come toward the base and still stand wholly on the top it
+    was taken from (FOOTPRINT_MARGIN and a centimetre inside its near edge), and that top's id;
+    (inf, "") when it came from the floor."""
+    at = sim.arm.taken_from
+    if at is None:
+        return math.inf, ""
+    top = _support(sim, obj, at[2] - sim.objects[obj].half_height, at=at[:2])
+    if top is None:
+        return math.inf, ""
+    toward = sim.base_pose()[2] + math.pi
+    half = extent_along(sim, obj, toward)
+    return _to_edge(top.rect, at[0], at[1], toward) - half - FOOTPRINT_MARGIN - 0.01, top.id
 
 
 def _drive_rest(sim: Sim, obj: str, start: np.ndarray, distance: float, sign: float) -> None:
@@ -161,9 +208,11 @@ def _moved(sim: Sim, obj: str, start: np.ndarray, distance: float) -> dict[str, 
     return {"object": obj, "moved": round(moved, 3)}
 
 
-def _support(sim: Sim, obj: str, bottom: float) -> Furniture | None:
-    """The furniture top `obj` stands on (None: the floor)."""
-    x, y = sim.obj_pos(obj)[:2]
+def _support(sim: Sim, obj: str, bottom: float,
+             at: tuple[float, float] | None = None) -> Furniture | None:
+    """The furniture top `obj` stands on, its bottom at `bottom` (where it is, or `at`; None:
+    the floor)."""
+    x, y = at if at is not None else sim.obj_pos(obj)[:2]
     return next((f for f in sim.world.furniture
                  if f.rect[0] <= x <= f.rect[2] and f.rect[1] <= y <= f.rect[3]
                  and abs(f.height - bottom) < 0.03), None)
