@@ -129,3 +129,16 @@ def test_a_put_away_looks_for_the_thing_where_the_world_model_has_it():
     query = Query("put the remote away", "PuttingAway", obj="remote", state="box",
                   context=Context(user="father", location="bedroom"))
     assert query_roles(query, case, world)["place"] == "living_room"
+
+
+@pytest.mark.parametrize("old", ["bedroom", "kitchen"])
+@pytest.mark.parametrize(("room", "door"), [("living_room", "pantry"), ("kitchen", "back_door"),
+                                            ("bedroom", "wardrobe")])
+def test_a_door_the_house_names_by_its_own_id_is_the_door_acted_on(old: str, room: str, door: str) -> None:
+    """ "close the pantry door" (the pantry door between the kitchen and the living room): the
+    Target room rebinding must not make the living room's door of the case's door."""
+    case = door_case(old)
+    query = _query(case, obj="door", target=room, destination=f"door:{door}")
+    bound, bindings = bind(case, query, WORLD, HOUSEHOLD)
+    assert [st.target for st in bound.subtasks] == [f"door:{door}"] * 2
+    assert bindings[-1].role == "door"

@@ -31,7 +31,7 @@ _PERSON_SUBTASKS = ("Find_object", "Move_to_location", "Handover_object", "Get_c
 
 @dataclass(frozen=True)
 class Binding:
-    role: str  # object | state | place | destination | person
+    role: str  # object | state | place | destination | person | door
     old: str
     new: str
     why: str
@@ -114,11 +114,19 @@ def bind(case: Case, query: Query, world: WorldFacts, household: Iterable[str]) 
     bound = case
     for b in bindings:
         bound = rebind_case(bound, b)
+    door = query.destination if query.destination.startswith("door:") else ""
+    doors = {st.target for st in bound.subtasks if st.target.startswith("door:")}
+    if door and len(doors) == 1 and door not in doors:
+        # "close the pantry door": a door the house names by its own id, not by a room the
+        # Target rebinding made of the case's door
+        b = Binding("door", doors.pop(), door, _why("door", "", door, case))
+        bindings.append(b)
+        bound = rebind_case(bound, b)
     return bound, bindings
 
 
 def rebind_case(case: Case, b: Binding) -> Case:
-    names = token_map(b.old, b.new) if b.role != "state" else {}
+    names = {"state": {}, "door": {b.old: b.new}}.get(b.role, token_map(b.old, b.new))
     subtasks = tuple(
         replace(st, target=names.get(st.target, st.target), obj=names.get(st.obj, st.obj),
                 actions=tuple(replace(a, value=rebind_value(a.value, names)) for a in st.actions))
