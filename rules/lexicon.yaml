@@ -220,9 +220,14 @@ word_classes:
   # a clause after the request opening with a subject and "is" states how things are, whatever
   # its words ("open the bedroom door, it's rather close in here")
   statement_openers: [its, thats, theres, hes, shes, im, ive]
+  copulas: [is, are, was, were, am, isnt, arent, wasnt, werent]
   subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
   subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
                   until, till, otherwise, or else]
+  # "with the noisy machine": what the task is done with, never the thing or room it is done to
+  instrumental: [with, using]
+  # a two-word verb said around one of these is that verb ("suck it up", "clear them away")
+  object_pronouns: [it, them, this, that, these, those, everything]
   # a modal next to a personal pronoun is the verb, not the container ("can u vacuum", "i can")
   modals: [can, could, will, would, shall, should, may, might, must]
   personal_pronouns: [i, u, you, ya, we, he, she, they, someone, somebody, anyone, anybody]
@@ -325,7 +330,7 @@ rooms:
   # the household sleeps in the one bedroom: "my room" is it
   bedroom: [bed room, master bedroom, my room, our room, my bedroom]
   kitchen: [kitchenette]
-  living_room: [living room, lounge, sitting room, family room, front room]
+  living_room: [living room, lounge, sitting room, family room, front room, parlour, parlor, den]
   dining_room: [dining room]
   bathroom: [bath room, toilet, restroom, washroom]
   hallway: [hall, corridor, entrance, entryway]

@@ -170,3 +170,27 @@ def test_a_thing_got_closer_with_no_recipient_is_pulled(verb, thing, way, househ
 def test_asking_to_have_a_thing_with_any_modal_is_a_delivery(modal, who, household):
     q = _read(f"{modal} {who} have the bottle of water?", household, "guest")
     assert (q.task_category, q.obj) == ("Carrying", "water")
+
+
+@pytest.mark.parametrize(("said", "task"), [("suck {p} up", "Vacuuming"), ("clear {p} away", "PuttingAway"),
+                                            ("tidy {p} away", "PuttingAway"), ("throw {p} away", "Throwing")])
+@pytest.mark.parametrize("pronoun", ["it", "them", "that"])
+def test_a_two_word_verb_said_around_a_pronoun_is_that_verb(said, task, pronoun, household):
+    q = _read("there's a mess in the kitchen, can you " + said.format(p=pronoun), household)
+    assert q.task_category == task
+
+
+@pytest.mark.parametrize("tool", ["the noisy machine", "the hoover", "your vacuum thing"])
+@pytest.mark.parametrize("room", ["the kitchen", "in here"])
+def test_what_a_task_is_done_with_is_not_what_it_is_done_to(tool, room, household):
+    q = _read(f"clean the floor {room} with {tool}", household, "son")
+    # "in here": no room named, so the speaker's (the session fills it: default_target location)
+    assert (q.task_category, q.target) == ("Vacuuming", "kitchen" if "kitchen" in room else "")
+
+
+@pytest.mark.parametrize("statement", ["The children are asleep.", "The kids were up late.",
+                                       "Grandma is napping.", "The baby isn't well."])
+@pytest.mark.parametrize("door", ["bedroom", "kitchen"])
+def test_a_sentence_saying_how_things_are_fills_no_role(statement, door, household):
+    q = _read(f"Would you mind closing the {door} door? {statement}", household)
+    assert (q.task_category, q.target, q.person) == ("ClosingDoor", door, "")

@@ -225,9 +225,24 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
                 i += n
                 break
         else:
+            split = _split_phrasal(tokens, i, lex)
+            if split is not None:  # "suck it up", "clear them away": the verb, then the pronoun
+                out.append(_Mention(i, f"{tokens[i]} {tokens[i + 2]}", split))
+                out.append(_Mention(i + 1, tokens[i + 1], tuple(lex.phrases.get((tokens[i + 1],), ()))))
+                i += 3
+                continue
             out.append(_Mention(i, tokens[i], ()))
             i += 1
     return out
+
+
+def _split_phrasal(tokens: list[str], i: int, lex: Lexicon) -> tuple[tuple[str, str], ...] | None:
+    """The senses of a two-word verb said around a pronoun ("suck it up" is "suck up")."""
+    if i + 2 >= len(tokens) or tokens[i + 1] not in lex.words_of("object_pronouns"):
+        return None
+    senses = lex.phrases.get((tokens[i], tokens[i + 2]), ())
+    verbs = tuple(x for x in senses if x[0] in ("tasks", "ambiguous"))
+    return verbs or None
 
 
 
@@ -253,7 +268,8 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     a snack", "vacuum this room before I turn in", "walk me to the kitchen, my eyes aren't what
     they were". A clause after the one that names the task, naming no task itself and opening
     with a subject or a subordinator (`word_classes` reason_openers, subordinators), is why the
-    thing is asked, not what is asked: its words fill no role."""
+    thing is asked, not what is asked: its words fill no role. So is one naming no task that
+    says how things are ("the children are asleep": a copula, `word_classes` copulas)."""
     openers, subordinators = lex.words_of("reason_openers"), lex.words_of("subordinators")
     if not (openers or subordinators):
         return text
@@ -275,7 +291,9 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     kept, dropped = clauses[:asked + 1], []
     for c in clauses[asked + 1:]:
         first = normalise(c).split()[:1]
-        statement = bool(first) and first[0] in lex.words_of("statement_openers")
+        words = normalise(c).split()
+        statement = bool(first) and (first[0] in lex.words_of("statement_openers") or (
+            not _names_task(c, lex) and any(w in lex.words_of("copulas") for w in words)))
         if statement or (first and (first[0] in openers or first[0] in subordinators)
                          and not _names_task(c, lex)):  # "it's rather close in here": a statement
             dropped.append(c)
@@ -581,6 +599,8 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
         if m.sense("tasks") or m.sense("ambiguous"):
             seen_verb = True
             continue
+        if m.text in lex.words_of("instrumental"):
+            break  # "clean it with the noisy machine": what it is done with, not to
         if seen_verb and not m.senses and m.text.isalpha() and m.text not in lex.words_of("auxiliaries"):
             words.append(m.text)
         elif words:
