@@ -44,6 +44,7 @@ MAX_CLARIFICATIONS = 3
 MAX_UNCLEAR_ANSWERS = 2
 MAX_READINGS = 2  # readings offered for a command whose task is unclear, before refusing
 WORD_KEY = "word:"  # a learned verb, as a user preference: word:ditch -> Throwing
+THING_KEY = "thing:"  # a learned name of a thing: thing:fizzy drink -> coke
 
 
 @dataclass(frozen=True)
@@ -350,16 +351,17 @@ class Session:
 
     def _learn_verbs(self) -> None:
         base = Lexicon.load()
-        self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base)).with_words(self._words())
+        self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base)).with_words(
+            self._words(WORD_KEY), self._words(THING_KEY))
 
-    def _words(self) -> dict[str, str]:
-        """The household's own verbs, each confirmed by someone (a `word:VERB` preference): what
-        one member taught, the household knows."""
+    def _words(self, kind: str) -> dict[str, str]:
+        """The household's own verbs (`word:VERB` preferences) or names of things
+        (`thing:WORDS`), each confirmed by someone: what one member taught, the household knows."""
         out: dict[str, str] = {}
         for uid in self.users.ids():
             for key, value in self.users.get(uid).preferences.items():
-                if key.startswith(WORD_KEY):
-                    out.setdefault(key[len(WORD_KEY):], value)
+                if key.startswith(kind):
+                    out.setdefault(key[len(kind):], value)
         return out
 
     def _ask_reading(self, text: str, proposal: cycle.Proposal, context: Context,
@@ -418,6 +420,8 @@ class Session:
         source = (f"{adaptation.model} model, rule {adaptation.rule}, {now_iso()}"
                   + (f", after {said[:60]!r}" if said else ""))
         self.users.set_preference(a.get("user", self.context.user), a["key"], a["value"], source)
+        if a["key"].startswith(THING_KEY):
+            self._learn_verbs()  # the household's name for the thing is read from the next command
 
     def yes(self, text: str) -> bool | None:
         reading = interpret(text, Ask("interaction", "", "yes-no", text, "yes-no"))

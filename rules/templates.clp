@@ -9,7 +9,8 @@
 (deftemplate query
   (slot text (default "")) (slot category (default ""))
   (slot obj (default "")) (slot state (default "")) (slot container (default ""))
-  (slot target (default "")) (slot destination (default "")) (slot person (default "")))
+  (slot target (default "")) (slot destination (default "")) (slot person (default ""))
+  (slot unnamed (default "")))   ; unknown words where the thing goes ("fizzy drink"), none named
 
 (deftemplate context
   (slot user (default "")) (slot location (default "")) (slot time (default ""))

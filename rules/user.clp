@@ -123,6 +123,23 @@
     (why "you accepted the substitution and the task succeeded")
     (args "user" ?u "key" ?key "value" ?s) (key ?k ?p))))
 
+;;; The household's names for things: a command named a thing in words the robot did not know
+;;; ("dispose of that fizzy drink can"), the user said which when asked, and the task went well:
+;;; those words are that thing from now on, for the whole household (Session reads `thing:`
+;;; preferences into the lexicon); `idro users forget USER "thing:WORDS"` undoes it.
+(defrule learn-the-households-name-for-a-thing
+  (outcome (success TRUE))
+  (decision (rule "set-object-from-named-object") (args "obj" ?v&~"" $?))
+  (query (unnamed ?w&~""))
+  (context (user ?u))
+  (not (preference (user ?u) (key ?k&:(eq ?k (str-cat "thing:" ?w)))))
+  (not (decision (rule "learn-the-households-name-for-a-thing")))
+  =>
+  (assert (decision (model "user") (rule "learn-the-households-name-for-a-thing") (kind "set-preference")
+    (change (str-cat "remember: '" ?w "' is the " (spaced ?v)))
+    (why (str-cat "you said the " (spaced ?v) " when asked what '" ?w "' was, and it went well"))
+    (args "user" ?u "key" (str-cat "thing:" ?w) "value" ?v) (key ?w))))
+
 ;;; A standing consent: the user said yes to vacuuming this room late, and it went well. Asking
 ;;; again each night would be a question the answer to which the robot already knows; the decision
 ;;; still shows in the trace, and `idro users forget USER consent:late-vacuuming:ROOM` undoes it.

@@ -23,6 +23,7 @@ preferences:
   accept-state: "you accept a {value} when you ask for a {2} of {1}"
   consent: "you agree to {1} in the {2}"
   word: "by '{1}' you mean: {value}"
+  thing: "by '{1}' you mean the {value}"
 
 # What the user can do after a run that did not succeed: the first entry whose `when` (a regular
 # expression, case-insensitive) is found in the reason; `outcome` limits an entry to one outcome.

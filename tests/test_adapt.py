@@ -575,3 +575,34 @@ def test_the_models_say_which_sub_tasks_their_rules_watch():
     anyone = '(defrule r (current (subtask ?s) (target "kitchen")) => (assert (x)))'
     assert watched_subtasks([named, anyone]) is None
     assert watched_subtasks([named, ";; " + anyone]) == {"Pour_object"}
+
+
+@pytest.mark.parametrize(("said", "words", "answer", "kind"), [
+    ("dispose of that fizzy drink can", "fizzy drink", "the coke", "coke"),
+    ("bring me that thingamajig", "thingamajig", "the book, please", "book"),
+    ("put that paperback away", "paperback", "the book", "book")])
+def test_the_households_name_for_a_thing_is_learned_once_it_said_which(
+        users: UserStore, said: str, words: str, answer: str, kind: str) -> None:
+    from engine.understand.command import understand
+    from engine.understand.lexicon import Lexicon
+
+    world = default_world(ObjectFact("coke_can", "coke", "can", "cylinder", "kitchen", 0.35),
+                          ObjectFact("book1", "book", "box", "box", "living_room", 0.4))
+    q = Query(said, "Carrying", context=Context(user="son"), unnamed=words)
+    models = CognitiveModels(users=users)
+    ask = only(models.start(q, fig2_case(), world), "ask-which-object-for-deictic-command")
+    only(models.answered(ask, answer), "set-object-from-named-object")
+    learned = only(models.finished(True), "learn-the-households-name-for-a-thing")
+    assert dict(learned.args) == {"user": "son", "key": f"thing:{words}", "value": kind}
+    # read into the lexicon, the same words name the thing: no question the next time
+    lex = Lexicon.load().with_words({}, {words: kind})
+    again = understand(said.replace("that", "the"), Context(user="son", location="bedroom"), lex)
+    assert again.obj == kind and again.unnamed == ""
+
+
+def test_a_name_is_not_learned_from_a_task_that_failed(users: UserStore) -> None:
+    q = Query("bring me that thingamajig", "Carrying", context=Context(user="son"), unnamed="thingamajig")
+    models = CognitiveModels(users=users)
+    ask = only(models.start(q, fig2_case(), default_world()), "ask-which-object-for-deictic-command")
+    models.answered(ask, "the coke")
+    assert models.finished(False) == []

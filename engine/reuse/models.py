@@ -206,7 +206,8 @@ class CognitiveModels:
         c = query.context
         put("query", text=query.text, category=query.task_category, obj=query.obj,
                                state=query.state, container=query.container, target=query.target,
-                               destination=query.destination, person=query.person)
+                               destination=query.destination, person=query.person,
+                               unnamed=query.unnamed)
         put("context", user=c.user, location=c.location, time=c.time,
                                  minutes=minutes_of(c.time), noise=c.noise)
         put("case", id=case.id, category=case.task_category, obj=case.obj,

@@ -33,7 +33,7 @@ from engine.robot import WorldFacts
 from engine.rtdl.model import Case
 from engine.understand.house import house_lexicon, source_room
 from engine.understand.kinship import Household
-from engine.understand.lexicon import Lexicon, TaskSpec, lemma, normalise, singulars
+from engine.understand.lexicon import Lexicon, TaskSpec, is_english, lemma, normalise, singulars
 from engine.understand.query import Context, Query
 
 
@@ -88,6 +88,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         raise IdroError(message)
 
     verb = _verb_of(mentions, task)
+    unnamed = ""
     items = _items(mentions, verb) if task.needs in ("object", "object_or_person") else None
     if items is None:
         obj, state = _object_and_state(mentions, verb)
@@ -116,6 +117,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
+    if not obj and task.needs in ("object", "object_or_person") and not (person or pronoun):
+        unnamed = _unnamed(mentions, verb, lex)
     target, destination = _places(mentions, task)
     if world is not None and task.target == "source" and not task.destination_template:
         target = source_room(target, obj, world, notes)  # "the book on the nightstand": the bedroom
@@ -134,7 +137,27 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         context=context,
         notes=tuple(notes),
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
+        unnamed=unnamed if not obj else "",
     )
+
+
+def _unnamed(mentions: list[_Mention], verb: _Mention | None, lex: Lexicon) -> str:
+    """The English words the lexicon does not know right after the verb's deictic ("that
+    fizzy drink can": "fizzy drink"), at most three: the name the household has for a thing."""
+    start = mentions.index(verb) + 1 if verb is not None else 0
+    words: list[str] = []
+    for m in mentions[start:]:
+        if m.sense("deictic") or m.text in _DETERMINERS:
+            if words:
+                break
+            continue
+        if m.senses or not m.text.isalpha() or m.text in lex.words_of("auxiliaries") \
+                or m.text in lex.particles:
+            if words:
+                break
+            continue
+        words.append(m.text)
+    return " ".join(words[:3]) if words and all(is_english(w) for w in words) else ""
 
 
 def _sanitise(text: str, cap: int, notes: list[str]) -> str:

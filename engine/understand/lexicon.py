@@ -252,17 +252,24 @@ class Lexicon:
         return [t for particle, tasks in sorted(self.particles.items(), key=lambda kv: -len(kv[0]))
                 if f" {particle} " in said for t in tasks]
 
-    def with_words(self, verbs: Mapping[str, str]) -> Lexicon:
+    def with_words(self, verbs: Mapping[str, str], things: Mapping[str, str] | None = None) -> Lexicon:
         """This lexicon plus the household's own verbs (verb -> a known task), learned when the
-        user confirmed what an unknown verb meant ("ditch the cup": throw it away)."""
+        user confirmed what an unknown verb meant ("ditch the cup": throw it away), and its own
+        names of things (words -> an object kind: "fizzy drink" is the coke)."""
         fresh = {v: t for v, t in verbs.items() if t in self.tasks and (v,) not in self.verb_phrases}
-        if not fresh:
+        named = {w: k for w, k in (things or {}).items()  # a kind of the house's own too ("remote")
+                 if _KIND.match(k) and normalise(w) and tuple(normalise(w).split()) not in self.phrases}
+        if not (fresh or named):
             return self
         data = dict(self.data)
         tasks = {name: dict(spec) for name, spec in (data.get("tasks") or {}).items()}
         for verb, task in sorted(fresh.items()):
             tasks[task]["verbs"] = [*tasks[task].get("verbs", ()), verb]
         data["tasks"] = tasks
+        objects = {k: list(v or ()) for k, v in (data.get("objects") or {}).items()}
+        for words, kind in sorted(named.items()):
+            objects[kind] = [*objects.get(kind, []), words]
+        data["objects"] = objects
         return Lexicon(data, where=self.where)
 
     def tasks_with(self, trait: str) -> tuple[str, ...]:
@@ -369,6 +376,7 @@ def _english() -> Any:
 
 # A noun is written joined, hyphenated or spaced ("wastepaper basket", "waste-paper basket",
 # "waste paper basket"; "book shelf", "bookshelf"): each form of these sections' phrases is read.
+_KIND = re.compile(r"^[a-z][a-z0-9_]*$")
 COMPOUND_SECTIONS = frozenset({"objects", "states", "rooms", "places"})
 
 

@@ -43,6 +43,9 @@ class Query:
     context: Context = field(default_factory=Context)
     notes: tuple[str, ...] = ()  # how the text was read, e.g. "'brnig' read as 'bring'"
     rooms: tuple[str, ...] = ()  # every room named, in order ("the door between the kitchen and ...")
+    # the words the lexicon did not know where the thing goes, when no thing was named ("dispose
+    # of that fizzy drink can": "fizzy drink"): learned as its name once the user says which
+    unnamed: str = ""
 
     def features(self) -> dict[str, str]:
         """The query's values for the feature model (cases/features.yaml)."""
