@@ -93,59 +93,64 @@ class Plan:
 
     def apply(self, adaptation: Adaptation, taxonomy: Taxonomy | None = None) -> None:
         """Apply one typed change (kinds documented in engine/decisions.py); an inserted
-        sub-task takes its usual actions from the taxonomy."""
-        a = dict(adaptation.args)
-        kind = adaptation.kind
-        if kind == "set-value":
-            self.subtask(a["subtask"]).action(a["action"]).value = a.get("value", "")
-        elif kind == "replace-action":
-            self.subtask(a["subtask"]).action(a["action"]).name = a["name"]
-        elif kind == "set-object":
-            old_obj, old_state = self.obj, self.state
-            self.obj = a.get("obj") or self.obj
-            self.state = a.get("state", self.state)
-            if "container" in a:
-                self.container = a["container"]
-            elif self.container == old_state:
-                self.container = self.state  # the container was the state ("glass")
-            self._rebind(token_map(old_obj, self.obj) if old_obj != self.obj else {})
-        elif kind == "insert-subtask":
-            name = a["name"]
-            new = PlanSubtask(
-                id=max(st.id for st in self.subtasks) + 1,
-                name=name,
-                target=a.get("target", ""),
-                obj=a.get("obj", ""),
-                actions=[
-                    PlanAction(i + 1, n, a.get("target", "") if taxonomy.actions[n].takes_target else "")
-                    for i, n in enumerate(taxonomy.subtasks[name].usual)
-                ] if taxonomy is not None and name in taxonomy.subtasks else [],
-            )
-            if "actions" in a:
-                new.actions = _parse_actions(a["actions"])
-            new.courtesy = a.get("courtesy", "") == "TRUE"
-            if a.get("at") == "end":  # after every sub-task of the plan
-                self.subtasks.append(new)
-            else:
-                self.subtasks.insert(self.index(int(a["before"])), new)
-        elif kind == "remove-subtask":
-            self.subtasks.pop(self.index(int(a["subtask"])))
-        elif kind == "substitute":
-            self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
-        elif kind == "retarget":
-            self._rebind(token_map(a["from"], a["to"]))
-        elif kind == "rebind":
-            pass  # bound into the case before the plan was made (engine/reuse/roles.py)
-        elif kind == "set-preference":
-            pass  # the session persists it through the user store
-        elif kind == "note":
-            pass  # shown in the trace; the plan stays as it is
-        elif kind == "set-target":
-            self.subtask(a["subtask"]).target = a["target"]
-        elif kind == "resume":
-            pass  # the task manager moves the run there (engine/execute/manager.py)
+        sub-task takes its usual actions from the taxonomy. Kinds that change no plan step are
+        applied elsewhere (set-preference: the session; resume: the task manager) or not at all
+        (rebind: already bound into the case; note: shown in the trace)."""
+        how = _APPLY.get(adaptation.kind)
+        if how is None:
+            raise IdroError(f"rule {adaptation.rule} produced an unknown adaptation kind {adaptation.kind!r}")
+        how(self, dict(adaptation.args), taxonomy)
+
+    def _set_value(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self.subtask(a["subtask"]).action(a["action"]).value = a.get("value", "")
+
+    def _replace_action(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self.subtask(a["subtask"]).action(a["action"]).name = a["name"]
+
+    def _set_object(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        old_obj, old_state = self.obj, self.state
+        self.obj = a.get("obj") or self.obj
+        self.state = a.get("state", self.state)
+        if "container" in a:
+            self.container = a["container"]
+        elif self.container == old_state:
+            self.container = self.state  # the container was the state ("glass")
+        self._rebind(token_map(old_obj, self.obj) if old_obj != self.obj else {})
+
+    def _insert_subtask(self, a: dict[str, str], taxonomy: Taxonomy | None) -> None:
+        name = a["name"]
+        new = PlanSubtask(
+            id=max(st.id for st in self.subtasks) + 1,
+            name=name,
+            target=a.get("target", ""),
+            obj=a.get("obj", ""),
+            actions=[
+                PlanAction(i + 1, n, a.get("target", "") if taxonomy.actions[n].takes_target else "")
+                for i, n in enumerate(taxonomy.subtasks[name].usual)
+            ] if taxonomy is not None and name in taxonomy.subtasks else [],
+        )
+        if "actions" in a:
+            new.actions = _parse_actions(a["actions"])
+        new.courtesy = a.get("courtesy", "") == "TRUE"
+        if a.get("at") == "end":  # after every sub-task of the plan
+            self.subtasks.append(new)
         else:
-            raise IdroError(f"rule {adaptation.rule} produced an unknown adaptation kind {kind!r}")
+            self.subtasks.insert(self.index(int(a["before"])), new)
+
+    def _remove_subtask(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self.subtasks.pop(self.index(int(a["subtask"])))
+
+    def _substitute(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self.subtask(a["subtask"]).actions = _parse_actions(a["actions"])
+
+    def _retarget(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self._rebind(token_map(a["from"], a["to"]))
+
+    def _set_target(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        self.subtask(a["subtask"]).target = a["target"]
+
+    def _unchanged(self, a: dict[str, str], _: Taxonomy | None) -> None:
+        pass
 
     def _rebind(self, names: dict[str, str]) -> None:
         """One value rebound everywhere it occurs (engine/reuse/roles.py)."""
@@ -198,3 +203,14 @@ def _flatten(case: Case, cases: Mapping[str, Case], seen: set[str]) -> list[tupl
         else:
             out.append((case.id, st))
     return out
+
+
+# adaptation kind -> how it changes the plan (engine/decisions.py lists the kinds and their args)
+_APPLY = {
+    "set-value": Plan._set_value, "replace-action": Plan._replace_action,
+    "set-object": Plan._set_object, "insert-subtask": Plan._insert_subtask,
+    "remove-subtask": Plan._remove_subtask, "substitute": Plan._substitute,
+    "retarget": Plan._retarget, "set-target": Plan._set_target,
+    "rebind": Plan._unchanged, "set-preference": Plan._unchanged, "note": Plan._unchanged,
+    "resume": Plan._unchanged,
+}
