@@ -35,8 +35,9 @@ def read(text: str, world: WorldFacts, user: str = "son"):
     ("bring me the book on the nightstand", "Carrying", "book", "bedroom", ""),
     ("bring me the remote from the coffee table", "Carrying", "remote", "living_room", ""),
     ("find the book on the nightstand", "Searching", "book", "bedroom", ""),
-    ("put the book on the nightstand", "PuttingAway", "book", "nightstand", "nightstand"),
-    ("put the cup on the kitchen table", "PuttingAway", "cup", "kitchen_table", "kitchen_table"),
+    # where it goes: the place is the destination, the room it stands in the Target
+    ("put the book on the nightstand", "PuttingAway", "book", "bedroom", "nightstand"),
+    ("put the cup on the kitchen table", "PuttingAway", "cup", "kitchen", "kitchen_table"),
     ("vacuum the hallway", "Vacuuming", "", "hallway", ""),
     ("close the bathroom door", "ClosingDoor", "door", "bathroom", "door:bathroom"),
 ])
@@ -49,7 +50,7 @@ def test_every_name_the_house_declares_is_understood(flat, text, task, obj, targ
     ("close the loo door", "bathroom", "door:bathroom"),
     ("vacuum the loo", "bathroom", ""),
     ("bring me the book from the bedside table", "bedroom", ""),
-    ("put the book on the telly stand", "tv_stand", "tv_stand"),
+    ("put the book on the telly stand", "living_room", "tv_stand"),
 ])
 def test_the_world_files_own_synonyms_are_understood(flat, text, target, destination):
     q = read(text, flat)

@@ -194,3 +194,16 @@ def test_what_a_task_is_done_with_is_not_what_it_is_done_to(tool, room, househol
 def test_a_sentence_saying_how_things_are_fills_no_role(statement, door, household):
     q = _read(f"Would you mind closing the {door} door? {statement}", household)
     assert (q.task_category, q.target, q.person) == ("ClosingDoor", door, "")
+
+
+@pytest.mark.parametrize(("said", "place", "room"), [
+    ("put the book away on the shelf", "shelf", "living_room"),
+    ("stow the water bottle on the bookshelf", "shelf", "living_room"),
+    ("I'm heading to bed, walk me there", "bed", "bedroom")])
+@pytest.mark.parametrize("speaker", ["father", "mother", "son"])
+def test_a_place_said_as_where_it_goes_makes_its_room_the_target(said, place, room, speaker, household):
+    from idro_tui.cmd_retrieve import world_beliefs
+
+    ctx = Context(user=speaker, location=SPEAKERS[speaker])
+    q = understand(said, ctx, household=household, world=world_beliefs("default", ctx))
+    assert (q.target, q.destination) == (room, place)

@@ -6,6 +6,7 @@ the old one stood and the old one nowhere.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -142,3 +143,19 @@ def test_a_door_the_house_names_by_its_own_id_is_the_door_acted_on(old: str, roo
     bound, bindings = bind(case, query, WORLD, HOUSEHOLD)
     assert [st.target for st in bound.subtasks] == [f"door:{door}"] * 2
     assert bindings[-1].role == "door"
+
+
+@pytest.mark.parametrize("room", ["kitchen", "bedroom", "living_room"])
+@pytest.mark.parametrize("place", ["shelf", "table"])
+def test_a_kept_case_whose_target_is_the_place_it_puts_on_keeps_that_place(room: str, place: str) -> None:
+    """A put-away kept with its Target at the shelf it puts on (as cases kept before the Target
+    was the shelf's room read): a command in another room rebinds no room onto the shelf (it put
+    the water bottle back in the kitchen and said it was done)."""
+    case = SHIPPED["put-book-on-shelf"]
+    kept = Case(case.id + "-kept", case.task_category, case.obj, case.object_state, case.container,
+                tuple(replace(f, value=place) if f.name == "Target" else f for f in case.context),
+                tuple(replace(st, target=place if st.target == "shelf" else st.target)
+                      for st in case.subtasks))
+    assert case_roles(kept, HOUSEHOLD)["place"] == ""
+    bound, _ = bind(kept, _query(kept, obj="book", target=room, location=room), WORLD, HOUSEHOLD)
+    assert [st.target for st in bound.subtasks if st.name == "Place_object"] == [place]

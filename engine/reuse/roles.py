@@ -50,7 +50,10 @@ def case_roles(case: Case, people: Iterable[str]) -> dict[str, str]:
                    if st.name in _PERSON_SUBTASKS and st.target in people), "")
     if not person and any(st.target == SPEAKER for st in case.subtasks):
         person = SPEAKER
-    return {"object": case.obj, "state": case.object_state, "place": case.feature("Target") or "",
+    place = case.feature("Target") or ""
+    if place and place == destination:  # a case kept with its Target at the shelf it puts on:
+        place = ""  # the shelf is its destination, no room to rebind
+    return {"object": case.obj, "state": case.object_state, "place": place,
             "destination": destination, "person": person}
 
 

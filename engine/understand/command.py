@@ -31,7 +31,7 @@ from typing import Any
 from engine.errors import IdroError
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
-from engine.understand.house import house_lexicon, source_room
+from engine.understand.house import destination_room, house_lexicon, source_room
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, TaskSpec, is_english, lemma, normalise, singulars
 from engine.understand.query import Context, Query
@@ -122,6 +122,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     target, destination = _places(mentions, task)
     if world is not None and task.target == "source" and not task.destination_template:
         target = source_room(target, obj, world, notes)  # "the book on the nightstand": the bedroom
+    elif world is not None and task.target == "destination" and target and target == destination:
+        target = destination_room(target, world, notes)  # "on the shelf": Target the living room
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(

@@ -109,6 +109,16 @@ def _known(lexicon: Lexicon, phrase: str, name: str) -> bool:
     return any(canon == name for _, canon in lexicon.phrases.get(tuple(normalise(phrase).split()), ()))
 
 
+def destination_room(place: str, world: WorldFacts, notes: list[str]) -> str:
+    """A piece of furniture or a place said as where the thing goes (or the person is led):
+    the Target is the room it stands in; the place stays the destination."""
+    room = "" if place in world.rooms else (world.furniture.get(place) or world.places.get(place) or "")
+    if not room:
+        return place
+    notes.append(f"the {spoken(place)} is in the {spoken(room)}")
+    return room
+
+
 def source_room(target: str, obj: str, world: WorldFacts, notes: list[str]) -> str:
     """A piece of furniture or a place said as where the thing `obj` is: the room it stands in
     (not the place acted on itself: "water the plant")."""
