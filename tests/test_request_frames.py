@@ -207,3 +207,15 @@ def test_a_place_said_as_where_it_goes_makes_its_room_the_target(said, place, ro
     ctx = Context(user=speaker, location=SPEAKERS[speaker])
     q = understand(said, ctx, household=household, world=world_beliefs("default", ctx))
     assert (q.target, q.destination) == (room, place)
+
+
+@pytest.mark.parametrize("taught", ["stick", "pop", "plonk"])
+@pytest.mark.parametrize(("where", "task"), [("in the bin", "Throwing"), ("on the shelf", "PuttingAway"),
+                                             ("into the rubbish", "Throwing")])
+def test_a_verb_the_household_taught_as_put_away_goes_where_it_is_said(taught, where, task, household):
+    from engine.understand.lexicon import Lexicon
+
+    lex = Lexicon.load().with_words({taught: "PuttingAway"})
+    q = understand(f"{taught} the mug {where}", Context(user="father", location="bedroom"), lex,
+                   household=household)
+    assert q.task_category == task

@@ -354,8 +354,8 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         # "bring my wife to the bedroom", "help grandma find her way to the kitchen": no thing,
         # a person, and a room they go to
         task = lex.tasks.get(task.without_object, task)
-    if task is not None and task.has("delivers"):
-        task = _placed(mentions, lex, task)
+    if task is not None and (task.has("delivers") or task.named_by_place):
+        task = _placed(mentions, lex, task)  # "stick it in the bin", said with a verb taught as put-away
     if task is not None and task.has("delivers") and not _recipient(mentions):
         # "bring the chair a bit closer": toward the speaker along the floor, nobody handed it
         way = lex.particle_tasks(" ".join(m.text for m in mentions))
@@ -400,7 +400,8 @@ def _recipient(mentions: list[_Mention]) -> bool:
 
 def _placed(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
     """ "get that mug into the bin", "the book back on the shelf": a thing said to go to the
-    place another task is named by is that task, when nobody is named to receive it."""
+    place another task is named by is that task, when nobody is named to receive it (a task
+    named by a place too: a verb the household taught as putting away, said with the bin)."""
     if _recipient(mentions):
         return task
     by_place = {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
