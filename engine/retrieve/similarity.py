@@ -282,9 +282,42 @@ class Retriever:
         if n == 0 or k <= 0:
             self.notes = tuple(notes)
             return []
+        q_values: dict[str, str] = {}
+        rows, const_w, varying_w = self._coded_rows(query, q_values, notes)
+        score = np.empty(n, np.float32) if self._groups else np.zeros(n, np.float32)
+        weight = np.full(n, const_w, np.float32) if varying_w else None
+        scratch = np.empty(n, np.float32)
+        for g, members in enumerate(self._groups):
+            table = _joint_table([rows[i][0] for i in members])
+            if g == 0:
+                np.take(table, self._joint[g][:n], out=score, mode="clip")
+            else:
+                np.take(table, self._joint[g][:n], out=scratch, mode="clip")
+                score += scratch
+            if weight is not None and any(rows[i][1] is not None for i in members):
+                wt = _joint_table([rows[i][1] if rows[i][1] is not None else np.zeros_like(rows[i][0])
+                                   for i in members])
+                np.take(wt, self._joint[g][:n], out=scratch, mode="clip")
+                weight += scratch
+        weight = self._add_numbers(query, n, score, weight, const_w, q_values, notes)
+        if weight is not None:
+            np.divide(score, np.maximum(weight, np.float32(1e-30)), out=score)
+        excluded = self._excluded(same, q_values)
+        if excluded is not None:
+            score[excluded] = np.inf
+        best = _top_k(score, k, self._ids)
+        if excluded is not None:
+            best = [row for row in best if not excluded[row]]
+        self.notes = tuple(notes)
+        self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
+        return [self._explain(row, q_values) for row in best]
+
+    def _coded_rows(self, query: Mapping[str, str], q_values: dict[str, str], notes: list[str]
+                    ) -> tuple[dict[int, tuple[np.ndarray, np.ndarray | None]], float, bool]:
+        """Each coded feature's table of weighted squared local distances by code (and, for a
+        feature a case may lack, the weight it adds when present); the weight every case has."""
         const_w = 0.0
         varying_w = False
-        q_values: dict[str, str] = {}
         rows: dict[int, tuple[np.ndarray, np.ndarray | None]] = {}  # coded idx -> (w d^2, w present)
         for i, col in enumerate(self._coded):
             spec = col.spec
@@ -314,21 +347,12 @@ class Retriever:
             else:
                 const_w += spec.weight
                 rows[i] = (contrib, None)
-        score = np.empty(n, np.float32) if self._groups else np.zeros(n, np.float32)
-        weight = np.full(n, const_w, np.float32) if varying_w else None
-        scratch = np.empty(n, np.float32)
-        for g, members in enumerate(self._groups):
-            table = _joint_table([rows[i][0] for i in members])
-            if g == 0:
-                np.take(table, self._joint[g][:n], out=score, mode="clip")
-            else:
-                np.take(table, self._joint[g][:n], out=scratch, mode="clip")
-                score += scratch
-            if weight is not None and any(rows[i][1] is not None for i in members):
-                wt = _joint_table([rows[i][1] if rows[i][1] is not None else np.zeros_like(rows[i][0])
-                                   for i in members])
-                np.take(wt, self._joint[g][:n], out=scratch, mode="clip")
-                weight += scratch
+        return rows, const_w, varying_w
+
+    def _add_numbers(self, query: Mapping[str, str], n: int, score: np.ndarray, weight: np.ndarray | None,
+                     const_w: float, q_values: dict[str, str], notes: list[str]) -> np.ndarray | None:
+        """The numeric features' weighted squared distances added into `score`; the weights
+        per case when a feature some cases lack makes them vary (else None)."""
         for num in self._numbers:
             spec = num.spec
             raw = query.get(spec.name, "") or ""
@@ -358,17 +382,7 @@ class Retriever:
                 if weight is None:
                     weight = np.full(n, const_w, np.float32)
                 weight += np.where(missing, 0.0, spec.weight).astype(np.float32)
-        if weight is not None:
-            np.divide(score, np.maximum(weight, np.float32(1e-30)), out=score)
-        excluded = self._excluded(same, q_values)
-        if excluded is not None:
-            score[excluded] = np.inf
-        best = _top_k(score, k, self._ids)
-        if excluded is not None:
-            best = [row for row in best if not excluded[row]]
-        self.notes = tuple(notes)
-        self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
-        return [self._explain(row, q_values) for row in best]
+        return weight
 
     def _excluded(self, same: Iterable[str], q_values: Mapping[str, str]) -> np.ndarray | None:
         """Rows whose value of a `same` feature differs from the query's, or None for no filter."""
