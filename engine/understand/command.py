@@ -103,17 +103,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     pronoun = "" if person else _pronoun(mentions, verb, task)
     if pronoun:
         notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
-    if not obj and task.needs == "object_or_person" and (person or pronoun):
-        pass  # "find dad", "find her": the person is what is searched for
-    elif not obj and task.needs in ("object", "object_or_person"):
-        deictic = next((m.text for m in mentions if m.sense("deictic")), None)
-        if deictic is None:
-            obj = _unknown_object(tokens, mentions, notes, lex)
-        if not obj and deictic is not None:
-            notes.append(f"no object named ({deictic!r}): ask which one")
-        elif not obj:
-            raise IdroError(f"{shown!r} names nothing to {task.verbs[0] if task.verbs else 'handle'}: "
-                            f"say which object, e.g. '{task.verbs[0] if task.verbs else 'bring'} me a coke'")
+    if not obj and not (task.needs == "object_or_person" and (person or pronoun)):
+        obj = _said_thing(tokens, mentions, task, shown, notes, lex)  # "find dad": the person
 
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
@@ -141,6 +132,24 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _said_thing(tokens: list[str], mentions: list[_Mention], task: TaskSpec, shown: str,
+                notes: list[str], lex: Lexicon) -> str:
+    """No known thing named, for a task that needs one: the words said for it (as said), or ""
+    with a note when only "that"/"it" says it (the models ask which); else IdroError."""
+    if task.needs not in ("object", "object_or_person"):
+        return ""
+    deictic = next((m.text for m in mentions if m.sense("deictic")), None)
+    if deictic is not None:
+        notes.append(f"no object named ({deictic!r}): ask which one")
+        return ""
+    obj = _unknown_object(tokens, mentions, notes, lex)
+    if not obj:
+        verb = task.verbs[0] if task.verbs else "bring"
+        raise IdroError(f"{shown!r} names nothing to {task.verbs[0] if task.verbs else 'handle'}: "
+                        f"say which object, e.g. '{verb} me a coke'")
+    return obj
 
 
 def _unnamed(mentions: list[_Mention], verb: _Mention | None, lex: Lexicon) -> str:
