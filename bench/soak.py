@@ -96,12 +96,98 @@ class Ticks:
         return [b - a for a, b in zip(t, t[1:], strict=False)]
 
 
+class Blame:
+    """Why the loop was late (`--why`): a sampler thread that, while the UI timer has not
+    ticked for LATE seconds, records what the UI thread is running; and, when the sampler
+    itself wakes late (a thread held the GIL in C code), what every other thread was running.
+    Each late episode is reported with its length and its most frequent stacks."""
+
+    LATE = 0.04
+
+    def __init__(self, ticks: Ticks) -> None:
+        import threading
+
+        self.ticks = ticks
+        self.main = threading.main_thread().ident
+        self.episodes: list[tuple[float, Counter, Counter, tuple[float, float]]] = []
+        # (length, UI stacks, GIL holders, (the UI thread's CPU, its wait for a CPU) in it)
+        self.stat = Path(f"/proc/self/task/{threading.main_thread().native_id}/schedstat")
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, name="blame", daemon=True)
+
+    @staticmethod
+    def _stack(frame, depth: int = 6) -> str:
+        out = []
+        while frame is not None and len(out) < depth:
+            code = frame.f_code
+            name = Path(code.co_filename)
+            out.append(f"{name.parent.name}/{name.name}:{frame.f_lineno} {code.co_name}")
+            frame = frame.f_back
+        return " < ".join(out)
+
+    def _run(self) -> None:
+        import threading
+
+        names = {}
+        ui: Counter = Counter()
+        gil: Counter = Counter()
+        late_from = None
+        sched = (0, 0)
+        last = time.perf_counter()
+        while not self.stop.is_set():
+            time.sleep(0.002)
+            now = time.perf_counter()
+            woke_late = now - last > self.LATE
+            last = now
+            if not self.ticks.times:
+                continue
+            frames = sys._current_frames()
+            if now - self.ticks.times[-1] > self.LATE:
+                if late_from is None:
+                    late_from, sched = self.ticks.times[-1], self._sched()
+                if self.main in frames:
+                    ui[self._stack(frames[self.main])] += 1
+                if woke_late:
+                    names = {t.ident: t.name for t in threading.enumerate()}
+                    for ident, frame in frames.items():
+                        if ident not in (self.main, threading.get_ident()):
+                            gil[f"[{names.get(ident, ident)}] {self._stack(frame, 4)}"] += 1
+            elif late_from is not None:
+                ran, waited = (b - a for a, b in zip(sched, self._sched(), strict=True))
+                self.episodes.append((self.ticks.times[-1] - late_from, ui, gil, (ran, waited)))
+                ui, gil, late_from = Counter(), Counter(), None
+
+    def _sched(self) -> tuple[int, int]:
+        """The UI thread's time on a CPU and waiting for one, in ns (Linux schedstat)."""
+        try:
+            ran, waited, _ = self.stat.read_text().split()
+            return int(ran), int(waited)
+        except (OSError, ValueError):
+            return 0, 0
+
+    def report(self, worst: int = 8) -> None:
+        for length, ui, gil, (ran, waited) in sorted(self.episodes, key=lambda e: -e[0])[:worst]:
+            print(f"--- late {1000 * length:.0f} ms: the UI thread ran {ran / 1e6:.0f} ms, waited "
+                  f"{waited / 1e6:.0f} ms for a CPU (the rest: blocked, on the GIL or a call)",
+                  file=sys.stderr)
+            for stack, n in ui.most_common(3):
+                print(f"  UI x{n}: {stack}", file=sys.stderr)
+            for stack, n in gil.most_common(3):
+                print(f"  GIL? x{n}: {stack}", file=sys.stderr)
+
+
+# How often the driver looks at the app. Not pilot.pause(): that posts a callback to every
+# widget on the screen and forces a layout and repaint each time, which at 100 polls a second
+# loaded the UI loop more than the app did (a real terminal does neither).
+POLL = 0.02
+
+
 async def until(pilot, predicate, timeout: float) -> bool:
     end = time.perf_counter() + timeout
     while time.perf_counter() < end:
         if predicate():
             return True
-        await pilot.pause(0.01)
+        await asyncio.sleep(POLL)
     return False
 
 
@@ -137,7 +223,7 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
             main.action_stop()
         elif main.mode not in BUSY:
             break
-        await pilot.pause(0.01)
+        await asyncio.sleep(POLL)
     else:
         run.outcome, run.reason = "stuck", f"no end after {STUCK_SECONDS:.0f} s"
         main.action_stop()
@@ -152,7 +238,8 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
         run.outcome, run.reason = (done.outcome, done.reason) if done else ("none", "")
 
 
-async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], dict[str, float]]:
+async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
+                   profile: str = "") -> tuple[list[Run], dict[str, float]]:
     from engine import events
     from idro_tui.app import IdroApp
 
@@ -177,6 +264,14 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
             raise SystemExit(f"the engine did not start: {main.failed}")
         main.session.subscribe(seen)
         app.set_interval(1 / 60, ticks)
+        blame = Blame(ticks) if why else None
+        if blame:
+            blame.thread.start()
+        if profile:  # the UI thread's own work (cProfile sees the thread that enables it)
+            import cProfile
+
+            profiler = cProfile.Profile()
+            profiler.enable()
         for n, user, location, text in plan(commands):
             if (n - 1) % len(CYCLE) == 0:
                 cycle = (n - 1) // len(CYCLE)
@@ -187,13 +282,20 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
             await one_command(pilot, run, location, ticks, first_action, engine)
             runs.append(run)
             print(f"{n:4d} {user:12s} {text:28s} {run.outcome:8s} {run.seconds:6.2f} s "
-                  f"(engine {run.engine or 0:6.2f} s, start {run.start or 0:5.2f} s)", file=sys.stderr)
+                  f"(engine {run.engine or 0:6.2f} s, start {run.start or 0:5.2f} s, "
+                  f"gap {1000 * run.worst_gap:4.0f} ms)", file=sys.stderr)
+        if profile:
+            profiler.disable()
+            profiler.dump_stats(profile)
         await pilot.resize_terminal(*SIZES[1])
         await pilot.pause(1.0)
         idle_from = time.perf_counter()
         idle_stats = await measure_idle(pilot, idle)
         idle_stats["idle_worst_gap_ms"] = 1000 * max(ticks.gaps(idle_from), default=0.0)
         idle_stats["load_average_1min"] = os.getloadavg()[0]  # the box's other work: it lags the loop too
+    if blame:
+        blame.stop.set()
+        blame.report()
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
@@ -203,7 +305,7 @@ async def soak_app(commands: int, idle: float, cases: Path) -> tuple[list[Run], 
 async def measure_idle(pilot, seconds: float) -> dict[str, float]:
     """The CPU the app spends doing nothing for `seconds`: the process's and the UI thread's."""
     wall, proc, thread = time.perf_counter(), time.process_time(), time.thread_time()
-    await pilot.pause(seconds)
+    await asyncio.sleep(seconds)
     wall = time.perf_counter() - wall
     return {"idle_cpu_process_pct": 100 * (time.process_time() - proc) / wall,
             "idle_cpu_ui_thread_pct": 100 * (time.thread_time() - thread) / wall}
@@ -277,13 +379,18 @@ def main() -> int:
     ap.add_argument("--commands", type=int, default=200)
     ap.add_argument("--idle", type=float, default=10.0, help="seconds of idle to measure the CPU over")
     ap.add_argument("--no-headless", action="store_true", help="skip the run without the app")
+    ap.add_argument("--why", action="store_true",
+                    help="sample the stacks while the UI loop is late, and print the worst episodes")
+    ap.add_argument("--profile", metavar="OUT", default="",
+                    help="cProfile the UI thread over the commands into OUT (pstats)")
     ap.add_argument("--json", metavar="OUT", help="also write the summary and every command there")
     args = ap.parse_args()
     tmp = Path(tempfile.mkdtemp(prefix="idro-soak-"))
     os.environ["XDG_DATA_HOME"] = str(tmp / "xdg")  # learned preferences: not the user's
     try:
         shutil.copytree(REPO / "cases", tmp / "app-cases")
-        runs, stats = asyncio.run(soak_app(args.commands, args.idle, tmp / "app-cases"))
+        runs, stats = asyncio.run(soak_app(args.commands, args.idle, tmp / "app-cases",
+                                                    args.why, args.profile))
         headless: list[Run] = []
         if not args.no_headless:
             shutil.copytree(REPO / "cases", tmp / "headless-cases")

@@ -9,6 +9,7 @@ as posted messages; no worker touches a widget. What typing does now is one reac
 from __future__ import annotations
 
 import gc
+import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
@@ -45,6 +46,7 @@ from idro_tui.messages import (
     RunFinished,
     SessionFailed,
     SessionReady,
+    SpeakerMoved,
     UserPlaced,
     WorldChanged,
 )
@@ -134,6 +136,10 @@ class MainScreen(Screen[None]):
         self._command_in_teach: str | None = None  # in STOP_TEACHING: the step that read as a command
         self._after_run: str | None = None  # the command to do once the current run ends
         self._busy_since = 0.0
+        self._session_calls = threading.Lock()  # one call into the session at a time
+        self._moving: tuple[str, str] | None = None  # (user, room): a move the user asked for
+        self._facts_lock = threading.Lock()
+        self._facts_busy = self._facts_again = False
         self.failed = ""  # why the engine did not start
 
     @property
@@ -295,6 +301,8 @@ class MainScreen(Screen[None]):
                 session = self._default_session()
             facts = session.robot.world_facts()
             location = facts.people.get(self.context.user, self.context.location)
+            if location != session.context.location:
+                session.set_context(location=location)  # where the world has them: nobody moves
             session.subscribe(self._forward)
             session.casebase.subscribe(self._case_stored)
             from engine.retain.teach import StepMapper  # rapidfuzz and the rules: off the UI thread
@@ -337,7 +345,7 @@ class MainScreen(Screen[None]):
         if msg.facts.rooms:
             bar.set_rooms(msg.facts.rooms, msg.location)
         if msg.location != self.context.location:
-            self._set_context("location", msg.location)
+            self.context = replace(self.context, location=msg.location)
         self._world(WorldChanged(msg.facts))
         self.refresh_cases()
         self.mode = InputMode.COMMAND
@@ -458,8 +466,9 @@ class MainScreen(Screen[None]):
     @work(thread=True, exclusive=True, exit_on_error=False, group="run")
     def _run(self, session: AppSession, text: str, at: str) -> None:
         try:
-            session.set_context(time=at)
-            done = session.command(text)
+            with self._session_calls:  # after a speaker's move the user asked for
+                session.set_context(time=at)
+                done = session.command(text)
         except IdroError as exc:
             self.post_message(RunFinished(None, str(exc)))
             return
@@ -473,6 +482,9 @@ class MainScreen(Screen[None]):
             self.post_message(RunFinished(None, error))
         elif event.worker.group == "prefs":
             self.chat.add("error", f"I could not forget it: {error}")
+        elif event.worker.group == "context":
+            self._moving = None
+            self.chat.add("error", f"I could not move {self.context.user} there: {error}")
         elif event.worker.group == "user":
             self.chat.add("error", f"I cannot tell where {self.context.user} is: {error}")
 
@@ -499,10 +511,29 @@ class MainScreen(Screen[None]):
         kind = "robot" if done.outcome == "success" else "error"
         self.chat.add(kind, wording.done(done))
 
-    @work(thread=True, exclusive=True, exit_on_error=False, group="facts")
     def _refresh_world(self, session: AppSession) -> None:
-        session.world_now()  # the world model asks the body
-        self.post_message(WorldChanged(session.world.facts, session.world.belongings()))
+        """The World pane from the world model now: one worker asks the body; asked again
+        meanwhile, it asks once more when done (not a cancelled worker per request)."""
+        with self._facts_lock:
+            if self._facts_busy:
+                self._facts_again = True
+                return
+            self._facts_busy = True
+        self._fetch_world(session)
+
+    @work(thread=True, exit_on_error=False, group="facts")
+    def _fetch_world(self, session: AppSession) -> None:
+        try:
+            while True:
+                session.world_now()  # the world model asks the body
+                self.post_message(WorldChanged(session.world.facts, session.world.belongings()))
+                with self._facts_lock:
+                    if not self._facts_again:
+                        return
+                    self._facts_again = False
+        finally:
+            with self._facts_lock:
+                self._facts_busy = self._facts_again = False
 
     @on(WorldChanged)
     def _world(self, msg: WorldChanged) -> None:
@@ -543,7 +574,8 @@ class MainScreen(Screen[None]):
         self.trace.handle(ev)
         if isinstance(ev, events.ContextChanged) and not replay:
             self.follow_speaker(ev.location, ev.user)
-            self.chat.add("note", ev.why)
+            if (ev.user, ev.location) != self._moving:  # a move the user asked for: said once
+                self.chat.add("note", ev.why)
         if isinstance(ev, events.Said):
             if ev.text in self._echoed:
                 self._echoed.remove(ev.text)
@@ -604,10 +636,11 @@ class MainScreen(Screen[None]):
         if msg.field == "user":
             if msg.value != self.context.user:  # a Select posts its first value on mount too
                 self.switch_user(msg.value)
-        elif msg.field == "location" and msg.value == self.context.location:
-            return  # a Select's first value on mount, or the bar following the speaker
-        elif self._set_context(msg.field, msg.value) and msg.field == "location":
-            self.chat.add("note", wording.moved(self._names().get(self.context.user, "you"), msg.value))
+        elif msg.field == "location":
+            if msg.value != self.context.location:  # not a Select's first value, nor the bar
+                self.move_speaker(msg.value)        # following the speaker
+        else:
+            self._set_context(msg.field, msg.value)
 
     @on(ContextBar.Rejected)
     def _context_rejected(self, msg: ContextBar.Rejected) -> None:
@@ -619,7 +652,8 @@ class MainScreen(Screen[None]):
         self._to_chat()
 
     def _set_context(self, field: str, value: str) -> bool:
-        """Change one context field in the app and the session; False when the session refused."""
+        """Change the user, time or noise in the app and the session (no sim call: at once);
+        False when the session refused. A location moves the speaker: `move_speaker`."""
         if self.session is not None and field != "time":
             try:
                 self.session.set_context(**{field: value})
@@ -628,6 +662,37 @@ class MainScreen(Screen[None]):
                 return False
         self.context = replace(self.context, **{field: value})
         return True
+
+    def move_speaker(self, room: str) -> None:
+        """The user said the speaker is in `room`: the session places them there, in a worker
+        (the sim does it; on the UI thread it stalled the loop), and the chat says so. A command
+        sent meanwhile waits for it (`_session_calls`)."""
+        self.context = replace(self.context, location=room)
+        if self.session is not None:
+            self._moving = (self.context.user, room)
+            self._place_speaker(self.session, self.context.user, room)
+
+    @work(thread=True, exit_on_error=False, group="context")
+    def _place_speaker(self, session: AppSession, user: str, room: str) -> None:
+        with self._session_calls:
+            try:
+                session.set_context(location=room)
+            except IdroError as exc:
+                self.post_message(SpeakerMoved(user, room, str(exc)))
+                return
+        self.post_message(SpeakerMoved(user, room))
+
+    @on(SpeakerMoved)
+    def _speaker_moved(self, msg: SpeakerMoved) -> None:
+        self._moving = None
+        if msg.error:
+            self.chat.add("error", msg.error)
+            if self.session is not None and msg.room == self.context.location:
+                self.follow_speaker(self.session.context.location)  # where the session has them
+            return
+        self.chat.add("note", wording.moved(self._names().get(msg.user, "you"), msg.room))
+        if self.session is not None and not self.running:
+            self._refresh_world(self.session)
 
     # ---- the household: who is speaking, and from where ----------------------------------
     def switch_user(self, user: str) -> None:
@@ -645,13 +710,19 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="user")
     def _place_user(self, session: AppSession, user: str) -> None:
-        self.post_message(UserPlaced(user, session.robot.world_facts().people.get(user, "")))
+        """Where the world has the new speaker: the context's location (sim calls: a worker)."""
+        room = session.robot.world_facts().people.get(user, "")
+        if room and room != session.context.location:
+            with self._session_calls:
+                session.set_context(location=room)  # they are there: nobody moves
+        self.post_message(UserPlaced(user, room))
 
     @on(UserPlaced)
     def _user_placed(self, msg: UserPlaced) -> None:
         if msg.user != self.context.user:
             return  # switched again meanwhile: the later switch speaks
-        if msg.room and msg.room != self.context.location and self._set_context("location", msg.room):
+        if msg.room and msg.room != self.context.location:
+            self.context = replace(self.context, location=msg.room)
             self.bar.set_location(msg.room)
         self._say_speaker(msg.user, placed=bool(msg.room) and msg.room == self.context.location)
         if self.session is not None:
@@ -808,7 +879,8 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
     def _reset_world(self, session: AppSession) -> None:
-        session.reset_world(self.world)
+        with self._session_calls:
+            session.reset_world(self.world)
         self._forward(session.snapshot("the world reset"))  # the pane shows the house as it is now
         self.post_message(RunFinished(events.Done("success", "world reset")))
 

@@ -83,6 +83,16 @@ class UserPlaced(Message):
         super().__init__()
 
 
+class SpeakerMoved(Message):
+    """The session placed `user` in `room`, as the user said (`error`: why it could not)."""
+
+    def __init__(self, user: str, room: str, error: str = "") -> None:
+        self.user = user
+        self.room = room
+        self.error = error
+        super().__init__()
+
+
 class Forgotten(Message):
     """The user store forgot `keys` of `user` (`error`: why it could not)."""
 

@@ -63,7 +63,7 @@ async def test_typed_command_shows_the_robots_question(make_app) -> None:
         assert app.main.chat.texts("user") == ["Bring me a coke"]
         questions = app.main.chat.texts("question")
         assert len(questions) == 1 and "can of coke" in questions[0]
-        assert app.main.chat.has_class("-waiting")
+        assert app.main.chat.input.has_class("-waiting")
         assert "can / glass" in app.main.chat.input.placeholder
         app.main.interaction.abort()
         await finished(pilot)
@@ -86,7 +86,7 @@ async def test_answering_continues_the_run_to_success_and_retains_the_new_case(m
         assert app.main.chat.texts("answer") == ["A can of coke is also O.K."]
         assert app.main.chat.texts("user") == ["Bring me a coke"]  # the answer started no command
         assert "Done." in app.main.chat.texts("robot")
-        assert not app.main.chat.has_class("-waiting")
+        assert not app.main.chat.input.has_class("-waiting")
         # the can accepted for the glass is a new case of the speaker's (the paper's step 20)
         assert app.main.cases.marks == {"bring-glass-of-coke": "in-use",
                                         "bring-can-of-coke-to-father": "retained"}

@@ -1,17 +1,18 @@
 """The chat pane: the user's commands and answers, the robot's replies and questions."""
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
 from rich.text import Text
 from textual import events, on
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Vertical, VerticalScroll
+from textual.color import Color
+from textual.containers import Vertical
 from textual.message import Message
-from textual.widgets import Input, Static
+from textual.widgets import Input
 
+from idro_tui.widgets.lines import LineLog
 from idro_tui.wording import for_people
 
 
@@ -69,10 +70,51 @@ class Line:
 
 
 _PREFIX = {"user": "you", "answer": "you", "robot": "IDRO", "question": "IDRO asks", "error": "IDRO"}
-# The log keeps this many lines on screen: a long session's hundreds of commands do not make
-# each new line's layout slower (the older lines stay in `lines`, up to KEEP).
+# The log keeps this many lines on screen (re-wrapped when its width changes); `lines` keeps KEEP.
 SHOWN = 300
 KEEP = 5000
+
+
+class ChatLog(LineLog):
+    """The messages as one log widget, each wrapped to the width once when it is written.
+
+    One Static per message made every layout measure hundreds of widgets and every style
+    change re-style them: with a long session's chat a layout cost 50-180 ms of the UI loop."""
+
+    def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
+        super().__init__(keep=SHOWN, id=id)
+        self._styles: dict[str, tuple[str, str]] = {}
+
+    def _looks(self) -> dict[str, tuple[str, str]]:
+        """(the text's style, the prefix's style) per kind, in the theme's colours."""
+        if not self._styles:
+            v = self.app.get_css_variables()
+            base = Color.parse(v.get("surface", "#1e1e1e"))
+            warn = Color.parse(v.get("warning", "#fea62b"))
+            ask = f"on {base.blend(warn, 0.12).hex}"
+            self._styles = {
+                "user": (v.get("text-accent", "yellow"), "bold"),
+                "answer": (v.get("text-accent", "yellow"), "bold"),
+                "robot": (v.get("text-success", "green"), "bold"),
+                "question": (ask, f"bold {warn.hex} {ask}"),
+                "note": ("dim italic", ""),
+                "error": (f"bold {v.get('text-error', 'red')}", "bold"),
+            }
+        return self._styles
+
+    def message(self, line: Line) -> Text:
+        text_style, prefix_style = self._looks().get(line.kind, ("", "bold"))
+        body = Text(style=text_style)
+        if line.kind == "question":
+            body.append("▌", style=prefix_style)
+        who = _PREFIX.get(line.kind, "")
+        if who:
+            body.append(f"{who}: ", style=prefix_style or "bold")
+        body.append(line.text)
+        return body
+
+    def add(self, line: Line) -> None:
+        self.write(self.message(line))
 
 
 class ChatPane(Vertical):
@@ -86,11 +128,10 @@ class ChatPane(Vertical):
     def __init__(self, *, id: str | None = None) -> None:  # noqa: A002 - Textual's name
         super().__init__(id=id)
         self.lines: list[Line] = []
-        self._shown: deque[Static] = deque()
         self.border_title = "Chat"
 
     def compose(self) -> ComposeResult:
-        yield VerticalScroll(id="chat-log")
+        yield ChatLog(id="chat-log")
         # select_on_focus off: text typed elsewhere is moved here, and must not be overtyped
         yield HistoryInput(placeholder="Tell IDRO what to do", id="chat-input", select_on_focus=False)
 
@@ -98,36 +139,25 @@ class ChatPane(Vertical):
     def input(self) -> HistoryInput:
         return self.query_one("#chat-input", HistoryInput)
 
-    def on_resize(self) -> None:
-        """Shown again (a tab in the compact layout) or resized: the latest line in view."""
-        log = self.query_one("#chat-log", VerticalScroll)
-        log.call_after_refresh(log.scroll_end, animate=False)
+    @property
+    def log_view(self) -> ChatLog:
+        return self.query_one("#chat-log", ChatLog)
 
     def add(self, kind: str, text: str) -> None:
-        text = for_people(text)
-        self.lines.append(Line(kind, text))
+        line = Line(kind, for_people(text))
+        self.lines.append(line)
         if len(self.lines) > KEEP:
             del self.lines[: len(self.lines) - KEEP]
-        who = _PREFIX.get(kind, "")
-        body = Text()
-        if who:
-            body.append(f"{who}: ", style="bold #ffb74d" if kind == "question" else "bold")
-        body.append(text)
-        log = self.query_one("#chat-log", VerticalScroll)
-        line = Static(body, classes=f"msg msg-{kind}")
-        self._shown.append(line)
-        log.mount(line)
-        if len(self._shown) > SHOWN:
-            self._shown.popleft().remove()
-        log.call_after_refresh(log.scroll_end, animate=False)  # once the new line is laid out
+        self.log_view.add(line)
 
     def texts(self, kind: str | None = None) -> list[str]:
         return [ln.text for ln in self.lines if kind is None or ln.kind == kind]
 
     def set_mode(self, placeholder: str, waiting: bool) -> None:
         """Show what typing does now (a command, an answer, a step of a demonstration)."""
-        self.input.placeholder = placeholder
-        self.set_class(waiting, "-waiting")
+        if self.input.placeholder != placeholder:
+            self.input.placeholder = placeholder
+        self.input.set_class(waiting, "-waiting")  # the input alone: restyling the pane costs more
 
     @on(Input.Submitted, "#chat-input")
     def _submitted(self, event: Input.Submitted) -> None:

@@ -149,7 +149,7 @@ class ContextBar(Horizontal):
 
     def set_status(self, text: str, kind: str = "") -> None:
         status = self.query_one("#ctx-status", Label)
-        status.update(text)
+        status.update(text, layout=False)  # one line of a fixed width (app.tcss): no layout
         for k in ("ready", "busy", "waiting", "error"):
             status.set_class(k == kind, f"-{k}")
 

@@ -172,7 +172,7 @@ class SnapshotPane(Vertical):
         self.count += 1
         self.label = label
         h, w = frame.shape[:2]
-        self.query_one("#snapshot-label", Label).update(f"{label}  ({w}×{h})")
+        self.query_one("#snapshot-label", Label).update(f"{label}  ({w}×{h})", layout=False)
 
     def on_resize(self) -> None:
         view = self.query_one("#snapshot-image")

@@ -5,9 +5,10 @@ from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
-from textual.widgets import DataTable, Label, ProgressBar, Static
+from textual.widgets import Label, ProgressBar, Static
 
 from engine import events
+from idro_tui.widgets.trace_rows import TraceRows
 from idro_tui.wording import for_people
 
 STATUS = {
@@ -23,12 +24,15 @@ STATUS = {
 
 COLUMNS = ("status", "step", "action", "value", "try", "time", "note")
 WIDTHS = {"status": 9, "step": 4, "action": 22, "value": 12, "try": 3, "time": 5}
-# The note takes the rest of the table's width, and a longer one wraps onto more lines of its row.
+# The note takes the rest of the table's width, and a longer one wraps onto more lines of its
+# row; in a narrow pane the value, then the action, give way to it (nothing scrolls sideways).
 MIN_NOTE = 16
+DETAIL_LINES = 3  # the row under the cursor, in full below the table
+SHRINK_FIRST = (COLUMNS.index("value"), COLUMNS.index("action"))
 
 
 class TracePane(Vertical):
-    """Sub-task progress above a DataTable of the run; fed events from the UI thread. The row
+    """Sub-task progress above a table of the run (TraceRows); fed events from the UI thread. The row
     under the cursor (the latest, while a run goes) is shown whole below the table: a note
     the column cuts (an adaptation's model·rule, a failure's reason) and why."""
 
@@ -47,33 +51,21 @@ class TracePane(Vertical):
         with Horizontal(id="trace-progress"):
             yield Label("idle", id="trace-subtask")
             yield ProgressBar(total=None, show_eta=False, id="trace-bar")
-        table: DataTable[Text | str] = DataTable(id="trace-table", cursor_type="row", zebra_stripes=True)
-        yield table
+        yield TraceRows(COLUMNS, [WIDTHS[c] for c in COLUMNS[:-1]], SHRINK_FIRST, MIN_NOTE,
+                        id="trace-table")
         yield Static("", id="trace-detail")
 
     def on_mount(self) -> None:
         self.query_one("#trace-bar", ProgressBar).display = False
         self.query_one("#trace-detail").display = False
-        self._fit_columns()
-
-    def on_resize(self) -> None:
-        if not self.table.row_count:  # with rows, the next run's clear() fits them
-            self._fit_columns()
-
-    def _fit_columns(self) -> None:
-        table = self.table
-        padding = 2 * table.cell_padding * len(COLUMNS)
-        rest = table.size.width - sum(WIDTHS.values()) - padding - 1  # the scrollbar's column
-        table.clear(columns=True)
-        for col in COLUMNS:
-            table.add_column(col, key=col, width=WIDTHS.get(col, max(MIN_NOTE, rest)))
+        self._detail_height = 0
 
     @property
-    def table(self) -> DataTable[Text | str]:
-        return self.query_one("#trace-table", DataTable)
+    def table(self) -> TraceRows:
+        return self.query_one("#trace-table", TraceRows)
 
     def clear(self) -> None:
-        self._fit_columns()
+        self.table.clear()
         self.statuses.clear()
         self.details.clear()
         detail = self.query_one("#trace-detail", Static)
@@ -83,7 +75,7 @@ class TracePane(Vertical):
         self._subtask_names.clear()
         self._done_subtasks.clear()
         self._total = 0
-        self.query_one("#trace-subtask", Label).update("idle")
+        self.query_one("#trace-subtask", Label).update("idle", layout=False)
         bar = self.query_one("#trace-bar", ProgressBar)
         bar.update(total=None, progress=0)
         bar.display = False  # an indeterminate bar animates: hidden until a run has sub-tasks
@@ -98,8 +90,7 @@ class TracePane(Vertical):
         self._n += 1
         key = f"r{self._n}"
         note = for_people(note)
-        self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key,
-                           height=None)
+        self.table.add_row(STATUS[status], step, action, value, attempt, elapsed, note, key=key)
         self.statuses[key] = status
         self.details[key] = self._detail_text(status, step, action, value, note, why)
         self.table.move_cursor(row=self.table.row_count - 1, animate=False)
@@ -121,19 +112,28 @@ class TracePane(Vertical):
         return out
 
     def _show_detail(self, key: str) -> None:
+        """The row in full below the table, up to DETAIL_LINES lines; the screen is laid out
+        again only when that height changes (most rows say it in one line)."""
         detail = self.details.get(key)
-        if detail is not None:
-            box = self.query_one("#trace-detail", Static)
-            box.update(detail)
+        if detail is None:
+            return
+        box = self.query_one("#trace-detail", Static)
+        width = max(1, self.size.width - 2)  # its padding (app.tcss)
+        lines = min(DETAIL_LINES, len(detail.wrap(self.app.console, width)) or 1)
+        if lines != self._detail_height or not box.display:
+            self._detail_height = lines
+            box.styles.height = lines + 1  # and its top border
             box.display = True
+            box.update(detail)
+        else:
+            box.update(detail, layout=False)
 
     def detail(self) -> str:
         return str(self.query_one("#trace-detail", Static).render())
 
-    @on(DataTable.RowHighlighted, "#trace-table")
-    def _highlighted(self, event: DataTable.RowHighlighted) -> None:
-        if event.row_key.value is not None:
-            self._show_detail(event.row_key.value)
+    @on(TraceRows.RowHighlighted)
+    def _highlighted(self, event: TraceRows.RowHighlighted) -> None:
+        self._show_detail(event.key)
 
     def _set(self, key: str, status: str, elapsed: str = "", note: str = "") -> None:
         table = self.table
@@ -157,7 +157,7 @@ class TracePane(Vertical):
             bar.display = True
         if current is not None:
             name = self._subtask_names.get(current, "")
-            label.update(f"{current}/{self._total or '?'} {name}")
+            label.update(f"{current}/{self._total or '?'} {name}", layout=False)
 
     def handle(self, ev: events.Event) -> None:
         if isinstance(ev, events.SubtaskEvent):
@@ -180,7 +180,7 @@ class TracePane(Vertical):
                       ev.reason + (f" [{diff}]" if diff else ""))
         elif isinstance(ev, events.Done):
             label = self.query_one("#trace-subtask", Label)
-            label.update(f"{ev.outcome}" + (f": {ev.reason}" if ev.reason else ""))
+            label.update(f"{ev.outcome}" + (f": {ev.reason}" if ev.reason else ""), layout=False)
             if ev.outcome == "success" and self._total:
                 self.query_one("#trace-bar", ProgressBar).update(progress=self._total)
 

@@ -1,0 +1,100 @@
+"""Scrolling views of ready-made lines whose own size the stylesheet fixes (the chat, the trace).
+
+Textual lays the whole screen out again when a widget's virtual size changes (the reactive is
+declared with layout=True): a chat line or a trace row each cost a layout of every pane, 30-120
+ms of the UI loop in a long session. A view whose box does not depend on its content needs no
+layout for that, only its scrollbar moved; one is done when the scrollbar appears or goes.
+"""
+from __future__ import annotations
+
+from rich.console import RenderableType
+from textual import events
+from textual.geometry import Size
+from textual.scroll_view import ScrollView
+from textual.strip import Strip
+
+
+class FixedScrollView(ScrollView):
+    """A ScrollView sized by CSS (not by its content)."""
+
+    def grow(self, size: Size) -> None:
+        """The content is now `size`: scroll range and scrollbar, a layout only when needed."""
+        if size == self.virtual_size:
+            return
+        height = self.scrollable_content_region.height
+        bar_before = self.virtual_size.height > height
+        bar_after = size.height > height
+        if bar_before != bar_after or size.width != self.virtual_size.width or not height:
+            self.virtual_size = size  # the scrollbar comes or goes: a layout places it
+            return
+        self.set_reactive(ScrollView.virtual_size, size)
+        self._scroll_update(size)
+        self.refresh()
+
+
+class LineLog(FixedScrollView, can_focus=True):
+    """Renderables written one after another, each wrapped to the width when written and again
+    when the width changes; the view follows the end unless the user scrolled up."""
+
+    DEFAULT_CSS = "LineLog { height: 1fr; overflow-x: hidden; }"
+
+    def __init__(self, *, keep: int = 300, id: str | None = None) -> None:  # noqa: A002
+        super().__init__(id=id)
+        self.keep = keep
+        self._items: list[RenderableType] = []
+        self._spans: list[int] = []  # how many lines each item has
+        self.lines: list[Strip] = []
+        self._width = 0
+
+    def write(self, item: RenderableType) -> None:
+        follow = self.scroll_y >= self.max_scroll_y
+        self._items.append(item)
+        if len(self._items) > self.keep:
+            drop = len(self._items) - self.keep
+            del self._items[:drop]
+            del self.lines[: sum(self._spans[:drop])]
+            del self._spans[:drop]
+        if self._width:
+            strips = self._render(item)
+            self._spans.append(len(strips))
+            self.lines.extend(strips)
+            self.grow(Size(self._width, len(self.lines)))
+            self.refresh()
+            if follow:
+                self.scroll_end(animate=False, immediate=False, x_axis=False)
+        else:
+            self._spans.append(0)
+
+    def clear(self) -> None:
+        self._items.clear()
+        self._spans.clear()
+        self.lines.clear()
+        self.grow(Size(self._width, 0))
+        self.refresh()
+
+    def _render(self, item: RenderableType) -> list[Strip]:
+        console = self.app.console
+        options = console.options.update_width(self._width)
+        return [Strip(line).adjust_cell_length(self._width)
+                for line in console.render_lines(item, options, pad=False)] or [Strip.blank(self._width)]
+
+    def on_resize(self, event: events.Resize) -> None:
+        width = self.scrollable_content_region.width
+        if width and width != self._width:
+            self._width = width
+            self.lines, self._spans = [], []
+            for item in self._items:
+                strips = self._render(item)
+                self._spans.append(len(strips))
+                self.lines.extend(strips)
+            self.virtual_size = Size(width, len(self.lines))
+            self.scroll_end(animate=False, immediate=False, x_axis=False)
+            self.refresh()
+
+    def render_line(self, y: int) -> Strip:
+        line = y + self.scroll_offset.y
+        width = self.size.width
+        style = self.rich_style
+        if 0 <= line < len(self.lines):
+            return self.lines[line].apply_style(style).extend_cell_length(width, style).crop(0, width)
+        return Strip.blank(width, style)
