@@ -227,7 +227,15 @@ class MainScreen(Screen[None]):
     def on_key(self, event: keys.Key) -> None:
         """Text typed while no text field has the focus goes to the chat (after a click in the
         case tree, a drop-down's choice, the world pane): a command, not lost. A focused
-        drop-down keeps Space, which opens it."""
+        drop-down keeps Space, which opens it. Enter with no widget focused (keys typed while
+        the app starts, before the chat has the focus) sends what the chat holds: kept as the
+        command, not glued to what is typed later ("Bring me a cokeyes")."""
+        if event.key == "enter" and self.focused is None and self.chat.input.value.strip():
+            event.stop()
+            event.prevent_default()
+            self._to_chat()
+            self.chat.input.post_message(Input.Submitted(self.chat.input, self.chat.input.value))
+            return
         if not event.is_printable or not event.character:
             return
         focused = self.focused

@@ -84,3 +84,40 @@ async def test_keys_typed_outside_a_text_field_arrive_in_the_chat_whole(case_dir
         await pilot.pause(0.3)
         assert flips == ["tab-world", "tab-retrieval"]  # the stale activation flipped them for ever
         assert main.pane == "retrieval" and tabs.active == "tab-retrieval"
+
+
+async def test_a_command_typed_while_the_app_starts_is_kept_whole_never_glued(case_dir: Path) -> None:
+    """Typed before the engine is ready, a line is queued as the command: Enter with no widget
+    focused sends it, and so does the newline a terminal's line buffer ends it with (ctrl+j);
+    the next words typed start a new line (issue 28: "Bring me a cokeyes")."""
+    import threading
+
+    gate = threading.Event()
+
+    def slow_start(interaction, context):  # noqa: ANN001, ANN202 - the factory's signature
+        gate.wait(60)
+        return app.main._default_session()
+
+    app = IdroApp(cases_dir=case_dir, clock=lambda: "12:00", session_factory=slow_start)
+    async with app.run_test(size=(160, 48)) as pilot:
+        await pilot.pause()
+        main = app.main
+        assert main.mode is InputMode.STARTING
+        for key, char in zip(keys("Bring me a coke"), "Bring me a coke", strict=True):
+            app.post_message(events.Key(key, char))
+        app.post_message(events.Key("ctrl+j", "\n"))
+        await pilot.pause(0.1)
+        assert main.chat.input.value == "" and main._queued == ["Bring me a coke"]
+        main.set_focus(None)  # keys before the chat has the focus: Enter sends them too
+        await pilot.pause()
+        for key, char in zip(keys("find the book"), "find the book", strict=True):
+            app.post_message(events.Key(key, char))
+        app.post_message(events.Key("enter", "\r"))
+        await pilot.pause(0.1)
+        assert main._queued == ["Bring me a coke", "find the book"] and main.chat.input.value == ""
+        assert main.chat.texts("user") == ["Bring me a coke", "find the book"]
+        main.interaction.abort()
+        main._queued.clear()  # not run: the robot would fetch the coke for a minute
+        gate.set()
+        await until(pilot, lambda: main.session is not None)
+        assert await typed_in_chat(pilot, "yes") == "yes"  # nothing left in the field to glue to

@@ -22,6 +22,10 @@ class HistoryInput(Input):
     BINDINGS = [
         Binding("up", "history(-1)", "Previous", show=False),
         Binding("down", "history(1)", "Next", show=False),
+        # A line typed before the app took the terminal ends in a newline (the tty turned the
+        # Enter into one), which reads as ctrl+j: it sends the line too, as Enter does, rather
+        # than leave it in the field for the next words to be glued on ("Bring me a cokeyes").
+        Binding("ctrl+j", "submit", "Send", show=False),
     ]
 
     def __init__(self, *args, **kwargs) -> None:  # noqa: ANN002, ANN003 - Input's signature
