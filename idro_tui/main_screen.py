@@ -139,6 +139,7 @@ class MainScreen(Screen[None]):
         self._session_calls = threading.Lock()  # one call into the session at a time
         self._moving: tuple[str, str] | None = None  # (user, room): a move the user asked for
         self._facts_lock = threading.Lock()
+        self._refused_write: object = None  # the users store's last refused write, once said
         self._facts_busy = self._facts_again = False
         self.failed = ""  # why the engine did not start
 
@@ -506,11 +507,20 @@ class MainScreen(Screen[None]):
         self._command_in_teach = None
         self.mode = InputMode.COMMAND
         if self.session is not None:
+            self._say_refused_write(self.session)
             self._refresh_world(self.session)
             if self._after_run:
                 text, self._after_run = self._after_run, None
                 self._echo("user", text)
                 self._start(self.session, text)
+
+    def _say_refused_write(self, session: AppSession) -> None:
+        """A preference the run learned that the disk refused to save (read-only, full): one
+        line naming the file, once, as `idro run` says it; the session still uses it."""
+        error = getattr(session.users, "write_error", None)
+        if error is not None and error is not self._refused_write:
+            self._refused_write = error
+            self.chat.add("error", f"Not saved, only remembered until you quit: {error}")
 
     def _show_done(self, done: events.Done) -> None:
         if done is self.last_done:

@@ -12,6 +12,7 @@ from textual.widgets import DataTable  # noqa: E402
 
 from engine.reuse.users import UserStore  # noqa: E402
 from idro_tui.app import IdroApp  # noqa: E402
+from idro_tui.messages import RunFinished  # noqa: E402
 from idro_tui.widgets.preferences import PreferencesScreen  # noqa: E402
 from tests.appsteps import started, until  # noqa: E402
 
@@ -69,3 +70,44 @@ async def test_forget_all_empties_the_speakers_learned_preferences(case_dir: Pat
         assert users.learned("father") == [] and [k for k, _, _ in users.learned("son")] == [KEY]
         note = str(app.screen.query_one("#prefs-note").render())
         assert "I forgot 2 things I had learned about father" in note
+
+
+async def test_a_forget_or_a_preference_the_disk_refuses_is_said_in_one_line_naming_the_file(
+        tmp_path: Path) -> None:
+    """Issue 27: a refused write is not shown as saved. On a read-only disk, F5's Forget says in
+    one line that it could not forget, naming preferences.yaml, and the preference stays; a
+    preference learned in a run is remembered for the session and the chat says it was not saved."""
+    import shutil
+
+    from tests.test_hardening_support import remount, tmpfs
+
+    with tmpfs(tmp_path / "ro", "8m") as mnt:
+        cases = mnt / "cases"
+        shutil.copytree(Path(__file__).resolve().parent.parent / "cases", cases)
+        file = cases / "preferences.yaml"
+        file.write_text(f"preferences:\n  father:\n    {KEY}: can\n", encoding="utf-8")
+        app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+        async with app.run_test(size=SIZE) as pilot:
+            await started(pilot)
+            remount(mnt, "ro")
+            await pilot.press("f5")
+            await until(pilot, lambda: isinstance(app.screen, PreferencesScreen))
+            await pilot.pause()
+            await pilot.press("d")
+            await until(pilot, lambda: app.main.chat.texts("error"))
+            said = app.main.chat.texts("error")[-1]
+            assert str(file) in said and "Read-only" in said and f"cannot forget {KEY}" in said, said
+            assert "\n" not in said and not any("I forgot" in t for t in app.main.chat.texts("note"))
+            assert app.screen.learned_keys() == [KEY]  # still learned, and shown so
+            assert app.main.session.users.learned("father")[0][0] == KEY
+            await pilot.press("escape")
+            await until(pilot, lambda: not isinstance(app.screen, PreferencesScreen))
+
+            users = app.main.session.users
+            users.set_preference("father", "accept-state:juice:glass", "bottle", SOURCE)  # as a run does
+            app.main.post_message(RunFinished(None))  # and the run ends
+            await until(pilot, lambda: len(app.main.chat.texts("error")) == 2)
+            said = app.main.chat.texts("error")[-1]
+            assert said.startswith("Not saved, only remembered until you quit: ") and str(file) in said
+            assert users.get("father").preferences["accept-state:juice:glass"] == "bottle"
+        remount(mnt, "rw")
