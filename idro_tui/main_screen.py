@@ -80,6 +80,10 @@ MIN_BUSY_SECONDS = 0.6
 # The compact layout's footer has 80 columns: these keys work there but are not listed.
 _WIDE_FOOTER_ONLY = frozenset({"show_world", "switch_camera", "snapshot", "replay", "focus_filter",
                                "show_preferences"})
+# Below this width the wide layout's footer has no room for these two either (120 columns cut
+# "^p palette"); they keep working, and F1 lists them.
+ROOMY_FOOTER = 150
+_ROOMY_FOOTER_ONLY = frozenset({"snapshot", "replay"})
 
 
 class MainScreen(Screen[None]):
@@ -129,6 +133,7 @@ class MainScreen(Screen[None]):
         self.first_frame_at: float | None = None
         self.ready_at: float | None = None
         self.compact = False
+        self.roomy = True  # wide enough for every key in the footer
         self.pane = "chat"  # the pane the compact layout shows
         self.camera = "overview"  # the snapshot pane's view: overview | robot (F4)
         self.world_facts: WorldFacts | None = None
@@ -179,8 +184,9 @@ class MainScreen(Screen[None]):
         compact = size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
         self.set_class(compact, "-compact")
         self.query_one(Footer).compact = compact
-        if compact != self.compact:
-            self.compact = compact
+        roomy = size.width >= ROOMY_FOOTER
+        if compact != self.compact or roomy != self.roomy:
+            self.compact, self.roomy = compact, roomy
             self.refresh_bindings()
         self.show_pane(self.pane)
 
@@ -218,7 +224,8 @@ class MainScreen(Screen[None]):
         if action == "next_pane":
             return self.compact  # False hides it from the footer of the wide layout
         if action in _WIDE_FOOTER_ONLY:
-            return not self.compact  # the key still works: its unlisted twin below
+            return not self.compact and (self.roomy or action not in _ROOMY_FOOTER_ONLY)
+            # the key still works: its unlisted twin below
         return True
 
     def action_key(self, action: str) -> None:
@@ -291,9 +298,10 @@ class MainScreen(Screen[None]):
         look = LOOKS[mode]
         pending = self.interaction.pending
         opts = pending.question.options if isinstance(pending, Asked) else ()
-        self.chat.set_mode(look.placeholder.format(options=f": {' / '.join(opts)}" if opts else "",
-                                                   step=len(self.interaction.steps) + 1),
-                           look.waiting)
+        fill = {"options": f": {' / '.join(opts)}" if opts else "",
+                "step": len(self.interaction.steps) + 1}
+        self.chat.set_mode(look.placeholder.format(**fill), look.waiting,
+                           (look.short or look.placeholder).format(**fill))
         left = MIN_BUSY_SECONDS - (time.perf_counter() - self._busy_since)
         if mode not in BUSY and self._busy_since and left > 0:
             self.set_timer(left, self._show_mode)  # a short run's busy sign stays a moment
@@ -794,7 +802,7 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="snap")
     def _snapshot(self, session: AppSession) -> None:
-        self._forward(session.snapshot())
+        session.snapshot()  # the session emits it: `_forward` posts it to the pane
 
     def action_switch_camera(self) -> None:
         """F4: the snapshot pane between the overview and the robot's head camera; the run's
@@ -899,7 +907,7 @@ class MainScreen(Screen[None]):
     def _reset_world(self, session: AppSession) -> None:
         with self._session_calls:
             session.reset_world(self.world)
-        self._forward(session.snapshot("the world reset"))  # the pane shows the house as it is now
+        session.snapshot("the world reset")  # emitted: the pane shows the house as it is now
         self.post_message(RunFinished(events.Done("success", "world reset")))
 
     def action_focus_filter(self) -> None:

@@ -17,6 +17,7 @@ from textual.widgets import Input, Select  # noqa: E402
 
 from idro_tui.app import IdroApp  # noqa: E402
 from idro_tui.interaction_ui import Asked, DemonstrationWanted  # noqa: E402
+from idro_tui.widgets.snapshot import SnapshotPane  # noqa: E402
 from idro_tui.widgets.world import WorldPane  # noqa: E402
 from tests.appsteps import started, until  # noqa: E402
 
@@ -53,6 +54,7 @@ class Household:
         await main.chat.input.action_submit()
         await until(self.pilot, lambda: main.running or main.last_done is not before, 30)
         while main.running:
+            self.busy_shown = True
             pending = main.interaction.pending
             if isinstance(pending, Asked):
                 main.chat.input.value = answer
@@ -60,6 +62,7 @@ class Household:
             elif isinstance(pending, DemonstrationWanted):
                 main.action_stop()
             await self.pilot.pause(0.05)
+        self.status_at_end = str(self.app.query_one("#ctx-status").render())
         await until(self.pilot, lambda: not any(w.is_running for w in self.app.workers), 30)
         await self.pilot.pause()
         self.world_is_true()
@@ -126,6 +129,8 @@ async def test_a_long_household_session_keeps_the_world_true_and_the_keys_in_the
         said = await h.command("bring me a coke")
         assert main.last_done.outcome != "success"
         assert "I gave you the only can of coke at 12:00; it is yours" in said, said
+        assert "running" in h.status_at_end  # a refusal takes 50 ms: the busy sign stays a moment
+        await until(pilot, lambda: "ready" in str(app.query_one("#ctx-status").render()))
 
         # -- the father, picked with the keys in the drop-down: his keys reach the chat -------
         await h.speak_as("father")
@@ -173,3 +178,12 @@ async def test_a_long_household_session_keeps_the_world_true_and_the_keys_in_the
         assert main.last_done.outcome == "success", said
         lines = h.world_lines()
         assert any("bottle of water: the daughter's" in ln for ln in lines), "\n".join(lines)
+
+        # -- Ctrl+W: the house as the world file has it, in the World pane and the snapshot ----
+        shown = app.query_one(SnapshotPane).count
+        await pilot.press("ctrl+w")
+        await until(pilot, lambda: not main.running)
+        await until(pilot, lambda: not [ln for ln in h.world_lines() if ln.startswith("given")])
+        await until(pilot, lambda: app.query_one(SnapshotPane).count > shown)
+        assert app.query_one(SnapshotPane).label == "the world reset"
+        assert h.person_in("daughter") == "" or main.context.location == h.person_in("daughter")

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 
+from rich.style import Style
 from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
@@ -83,6 +84,24 @@ def case_details(case: Case) -> Text:
     return out
 
 
+class CaseTree(Tree[str]):
+    """The case tree, each label cut to the tree's width with an ellipsis (not scrolled
+    sideways): the case's id first, its task and context as far as they fit."""
+
+    def render_label(self, node: TreeNode[str], base_style: Style, style: Style) -> Text:
+        text = super().render_label(node, base_style, style)
+        level, up = 0, node.parent
+        while up is not None and up is not self.root:
+            level, up = level + 1, up.parent
+        room = self.scrollable_content_region.width - level * self.guide_depth
+        if room > 0 and text.cell_len > room:
+            text.truncate(room, overflow="ellipsis")
+        return text
+
+    def on_resize(self) -> None:
+        self._invalidate()  # the labels' cut follows the width
+
+
 class CaseBrowser(Vertical):
     """Filter Input, the case tree, the case base's problems and the chosen case's details."""
 
@@ -101,7 +120,7 @@ class CaseBrowser(Vertical):
 
     def compose(self) -> ComposeResult:
         yield Input(placeholder="filter cases (id, task, object, context)", id="case-filter", compact=True)
-        tree: Tree[str] = Tree("cases", id="case-tree")
+        tree = CaseTree("cases", id="case-tree")
         tree.show_root = False
         yield tree
         yield Static("", id="case-empty")

@@ -133,6 +133,7 @@ class ChatPane(Vertical):
         super().__init__(id=id)
         self.lines: list[Line] = []
         self.border_title = "Chat"
+        self._hints = ("Tell IDRO what to do", "Tell IDRO what to do")
 
     def compose(self) -> ComposeResult:
         yield ChatLog(id="chat-log")
@@ -157,11 +158,22 @@ class ChatPane(Vertical):
     def texts(self, kind: str | None = None) -> list[str]:
         return [ln.text for ln in self.lines if kind is None or ln.kind == kind]
 
-    def set_mode(self, placeholder: str, waiting: bool) -> None:
-        """Show what typing does now (a command, an answer, a step of a demonstration)."""
+    def set_mode(self, placeholder: str, waiting: bool, short: str = "") -> None:
+        """Show what typing does now (a command, an answer, a step of a demonstration); `short`
+        where the whole placeholder does not fit the input."""
+        self._hints = (placeholder, short or placeholder)
+        self._fit_hint()
+        self.input.set_class(waiting, "-waiting")  # the input alone: restyling the pane costs more
+
+    def _fit_hint(self) -> None:
+        whole, short = self._hints
+        room = self.input.content_size.width - 1  # the cursor's cell
+        placeholder = whole if room <= 0 or len(whole) <= room else short
         if self.input.placeholder != placeholder:
             self.input.placeholder = placeholder
-        self.input.set_class(waiting, "-waiting")  # the input alone: restyling the pane costs more
+
+    def on_resize(self) -> None:
+        self.call_after_refresh(self._fit_hint)
 
     @on(Input.Submitted, "#chat-input")
     def _submitted(self, event: Input.Submitted) -> None:
