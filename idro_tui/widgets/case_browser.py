@@ -117,6 +117,7 @@ class CaseBrowser(Vertical):
         self.marks: dict[str, str] = {}
         self.problems: list[str] = []
         self._case_nodes: dict[str, TreeNode[str]] = {}
+        self._labelled: dict[str, str | None] = {}  # the mark each node's label shows
 
     def compose(self) -> ComposeResult:
         yield Input(placeholder="filter cases (id, task, object, context)", id="case-filter", compact=True)
@@ -216,7 +217,8 @@ class CaseBrowser(Vertical):
 
     def _add_node(self, case: Case, after: TreeNode[str] | None = None,
                   before: TreeNode[str] | None = None) -> TreeNode[str]:
-        node = self.tree.root.add(case_label(case, self.marks.get(case.id)), data=case.id,
+        self._labelled[case.id] = self.marks.get(case.id)
+        node = self.tree.root.add(case_label(case, self._labelled[case.id]), data=case.id,
                                   after=after, before=before)
         for sub in case.subtasks:
             sn = node.add(subtask_label(sub), data=case.id)
@@ -225,8 +227,12 @@ class CaseBrowser(Vertical):
         return node
 
     def _relabel(self) -> None:
+        """Relabel the cases whose mark changed (every label set re-renders the whole tree)."""
         for cid, node in self._case_nodes.items():
-            node.set_label(case_label(self.cases[cid], self.marks.get(cid)))
+            mark = self.marks.get(cid)
+            if self._labelled.get(cid, "") != mark:
+                self._labelled[cid] = mark
+                node.set_label(case_label(self.cases[cid], mark))
 
     def reveal(self, case_id: str) -> None:
         """Scroll a (new) case into view without selecting it."""

@@ -69,8 +69,8 @@ class TracePane(Vertical):
         self.statuses.clear()
         self.details.clear()
         detail = self.query_one("#trace-detail", Static)
-        detail.update("")
-        detail.display = False
+        if detail.display:  # shown from the first run on, blank between: no layout per run
+            detail.update("", layout=False)
         self._open_rows.clear()
         self._subtask_names.clear()
         self._done_subtasks.clear()

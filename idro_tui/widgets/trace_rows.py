@@ -47,7 +47,7 @@ class TraceRows(FixedScrollView, can_focus=True):
     """A header line and rows of cells; the row under the cursor is highlighted."""
 
     DEFAULT_CSS = """
-    TraceRows { height: 1fr; }
+    TraceRows { height: 1fr; overflow-x: hidden; scrollbar-gutter: stable; }
     TraceRows > .trace-rows--header { text-style: bold; background: $panel; }
     TraceRows > .trace-rows--cursor { background: $block-cursor-background; color: $block-cursor-foreground; }
     TraceRows:blur > .trace-rows--cursor { background: $block-cursor-blurred-background; }
