@@ -141,9 +141,12 @@ class TraceRows(FixedScrollView, can_focus=True):
         if 0 <= new < len(self._keys):
             key = self._keys[new]
             start = self._starts[new] + 1  # below the header's line
-            self.scroll_to_region(Region(0, start, 1, len(self._lines(key))), animate=False,
-                                  spacing=Spacing(1, 0, 0, 0), immediate=False, force=True,
-                                  x_axis=False)
+            if new == len(self._keys) - 1:  # following the run: the end, whatever its size now
+                self.call_after_refresh(self.scroll_end, animate=False, immediate=True, x_axis=False)
+            else:
+                self.scroll_to_region(Region(0, start, 1, len(self._lines(key))), animate=False,
+                                      spacing=Spacing(1, 0, 0, 0), immediate=False, force=True,
+                                      x_axis=False)
             self.post_message(self.RowHighlighted(key))
 
     def _on_click(self, event: events.Click) -> None:
