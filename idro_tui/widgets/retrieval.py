@@ -27,6 +27,7 @@ class RetrievalPane(Vertical):
         super().__init__(id=id)
         self.border_title = "Retrieval (Fig. 4)"
         self.case_id: str | None = None
+        self._shown: Retrieved | None = None
 
     def compose(self) -> ComposeResult:
         yield Label("no case retrieved yet", id="retrieval-summary")
@@ -39,12 +40,22 @@ class RetrievalPane(Vertical):
             table.add_column(col, key=col)
 
     def _columns(self, rows: list[tuple[str, ...]]) -> None:
-        """Size each column to its content (capped), so the table fits a narrow pane."""
+        """Size each column to its content (capped), then narrow the widest words' columns
+        until the table fits the pane: nothing scrolls sideways or is cut at the edge."""
         table = self.query_one("#retrieval-table", DataTable)
         table.clear(columns=True)
-        for i, col in enumerate(COLUMNS):
-            width = max([len(col), *(len(r[i]) for r in rows)])
-            table.add_column(col, key=col, width=min(width, 12))
+        widths = [min(max([len(col), *(len(r[i]) for r in rows)]), 12) for i, col in enumerate(COLUMNS)]
+        room = table.size.width - 1 - 2 * table.cell_padding * len(COLUMNS)  # the scrollbar
+        words = [COLUMNS.index(c) for c in ("feature", "query", "case")]
+        while table.size.width and sum(widths) > room and max(widths[i] for i in words) > 5:
+            widest = max(words, key=lambda i: widths[i])
+            widths[widest] -= 1
+        for col, width in zip(COLUMNS, widths, strict=True):
+            table.add_column(col, key=col, width=width)
+
+    def on_resize(self) -> None:
+        if self._shown is not None:
+            self.show(self._shown)  # the columns fit the new width
 
     def rows(self) -> list[tuple[str, ...]]:
         table = self.query_one("#retrieval-table", DataTable)
@@ -52,9 +63,10 @@ class RetrievalPane(Vertical):
 
     def show(self, ev: Retrieved) -> None:
         self.case_id = ev.case_id
+        self._shown = ev
         self.query_one("#retrieval-summary", Label).update(
             Text.assemble(("case ", "dim"), (ev.case_id, "bold"), ("  distance ", "dim"),
-                          (f"{ev.distance:.3f}", "bold cyan")))
+                          (f"{ev.distance:.3f}", "bold cyan")), layout=False)  # one line (app.tcss)
         plain = []
         for name, f in ev.features.items():
             f = f if isinstance(f, dict) else {}
@@ -72,4 +84,4 @@ class RetrievalPane(Vertical):
             p = ev.passed_over
             shown = f"{p.get('case_id')} {float(p.get('distance', 0)):.3f}"
             lines.append(f"passed over: {shown} ({p.get('why', '')})")
-        self.query_one("#retrieval-alternatives", Label).update("\n".join(lines))
+        self.query_one("#retrieval-alternatives", Label).update("\n".join(lines), layout=False)

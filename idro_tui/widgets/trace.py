@@ -56,7 +56,7 @@ class TracePane(Vertical):
         yield Static("", id="trace-detail")
 
     def on_mount(self) -> None:
-        self.query_one("#trace-bar", ProgressBar).display = False
+        self.query_one("#trace-bar", ProgressBar).visible = False
         self.query_one("#trace-detail").display = False
         self._detail_height = 0
 
@@ -77,8 +77,9 @@ class TracePane(Vertical):
         self._total = 0
         self.query_one("#trace-subtask", Label).update("idle", layout=False)
         bar = self.query_one("#trace-bar", ProgressBar)
-        bar.update(total=None, progress=0)
-        bar.display = False  # an indeterminate bar animates: hidden until a run has sub-tasks
+        # not indeterminate (that bar animates), and hidden, not removed: no layout per run
+        bar.update(total=1, progress=0)
+        bar.visible = False
 
     def rows(self) -> list[tuple[str, ...]]:
         """The rows as plain strings (what a reader sees)."""
@@ -154,7 +155,7 @@ class TracePane(Vertical):
         bar = self.query_one("#trace-bar", ProgressBar)
         if self._total:
             bar.update(total=self._total, progress=len(self._done_subtasks))
-            bar.display = True
+            bar.visible = True
         if current is not None:
             name = self._subtask_names.get(current, "")
             label.update(f"{current}/{self._total or '?'} {name}", layout=False)
