@@ -31,7 +31,7 @@ class RetrievalPane(Vertical):
 
     def compose(self) -> ComposeResult:
         yield Label("no case retrieved yet", id="retrieval-summary")
-        yield DataTable(id="retrieval-table", cursor_type="none", zebra_stripes=True)
+        yield DataTable(id="retrieval-table", cursor_type="none", zebra_stripes=True, cell_padding=0)
         yield Label("", id="retrieval-alternatives")
 
     def on_mount(self) -> None:
@@ -44,12 +44,15 @@ class RetrievalPane(Vertical):
         until the table fits the pane: nothing scrolls sideways or is cut at the edge."""
         table = self.query_one("#retrieval-table", DataTable)
         table.clear(columns=True)
-        widths = [min(max([len(col), *(len(r[i]) for r in rows)]), 12) for i, col in enumerate(COLUMNS)]
-        room = table.size.width - 1 - 2 * table.cell_padding * len(COLUMNS)  # the scrollbar
-        words = [COLUMNS.index(c) for c in ("feature", "query", "case")]
-        while table.size.width and sum(widths) > room and max(widths[i] for i in words) > 5:
-            widest = max(words, key=lambda i: widths[i])
-            widths[widest] -= 1
+        # each column its content and one space after it (no cell padding: 8 columns of a 40
+        # column pane went to padding)
+        widths = [min(max([len(col), *(len(r[i]) for r in rows)]), 12) + 1
+                  for i, col in enumerate(COLUMNS)]
+        room = table.size.width - 1  # the scrollbar
+        for name, least in (("query", 8), ("case", 8), ("feature", 7)):  # values give way first
+            i = COLUMNS.index(name)
+            while table.size.width and sum(widths) > room and widths[i] > least:
+                widths[i] -= 1
         for col, width in zip(COLUMNS, widths, strict=True):
             table.add_column(col, key=col, width=width)
 
@@ -65,7 +68,7 @@ class RetrievalPane(Vertical):
         self.case_id = ev.case_id
         self._shown = ev
         self.query_one("#retrieval-summary", Label).update(
-            Text.assemble(("case ", "dim"), (ev.case_id, "bold"), ("  distance ", "dim"),
+            Text.assemble((ev.case_id, "bold"), ("  distance ", "dim"),
                           (f"{ev.distance:.3f}", "bold cyan")), layout=False)  # one line (app.tcss)
         plain = []
         for name, f in ev.features.items():
