@@ -114,6 +114,20 @@ class Blame:
         self.stat = Path(f"/proc/self/task/{threading.main_thread().native_id}/schedstat")
         self.stop = threading.Event()
         self.thread = threading.Thread(target=self._run, name="blame", daemon=True)
+        self.collections: list[tuple[int, float, str]] = []  # (generation, seconds, thread): > 20 ms
+        self._gc_from = 0.0
+        import gc
+
+        gc.callbacks.append(self._gc)
+
+    def _gc(self, phase: str, info: dict) -> None:
+        """A garbage collection stops every thread: the long ones are listed apart."""
+        import threading
+
+        if phase == "start":
+            self._gc_from = time.perf_counter()
+        elif (took := time.perf_counter() - self._gc_from) > 0.02:
+            self.collections.append((info["generation"], took, threading.current_thread().name))
 
     @staticmethod
     def _stack(frame, depth: int = 6) -> str:
@@ -166,6 +180,8 @@ class Blame:
             return 0, 0
 
     def report(self, worst: int = 8) -> None:
+        for gen, took, thread in sorted(self.collections, key=lambda c: -c[1])[:worst]:
+            print(f"--- gc of generation {gen} took {1000 * took:.0f} ms (in {thread})", file=sys.stderr)
         for length, ui, gil, (ran, waited) in sorted(self.episodes, key=lambda e: -e[0])[:worst]:
             print(f"--- late {1000 * length:.0f} ms: the UI thread ran {ran / 1e6:.0f} ms, waited "
                   f"{waited / 1e6:.0f} ms for a CPU (the rest: blocked, on the GIL or a call)",

@@ -77,6 +77,9 @@ COMPACT_BELOW = Size(110, 32)
 FRAME_SIZE = {"graphics": (640, 480)}
 # A run shorter than this still shows its busy sign this long (a refusal takes 50 ms).
 MIN_BUSY_SECONDS = 0.6
+# The collector's full pass after this many of its middle ones (Python's default: 10); the app
+# collects between commands itself.
+FULL_GC_EVERY = 100
 # The compact layout's footer has 80 columns: these keys work there but are not listed.
 _WIDE_FOOTER_ONLY = frozenset({"show_world", "switch_camera", "snapshot", "replay", "focus_filter",
                                "show_preferences"})
@@ -375,6 +378,11 @@ class MainScreen(Screen[None]):
         # reach, so full collections during a run do not stall the UI loop.
         gc.collect()
         gc.freeze()
+        # A run leaves thousands of objects in reference cycles; the collector's full passes
+        # (30-70 ms, every thread stopped) came at random moments of a run. They are made rare
+        # and the garbage collected once per command, between commands (`_collect_garbage`).
+        first, second, _ = gc.get_threshold()
+        gc.set_threshold(first, second, FULL_GC_EVERY)
 
     @on(SessionFailed)
     def _failed(self, msg: SessionFailed) -> None:
@@ -514,6 +522,7 @@ class MainScreen(Screen[None]):
         self.interaction.abort()
         self._command_in_teach = None
         self.mode = InputMode.COMMAND
+        self.set_timer(0.3, self._collect_garbage)
         if self.session is not None:
             self._say_refused_write(self.session)
             self._refresh_world(self.session)
@@ -521,6 +530,11 @@ class MainScreen(Screen[None]):
                 text, self._after_run = self._after_run, None
                 self._echo("user", text)
                 self._start(self.session, text)
+
+    def _collect_garbage(self) -> None:
+        """The cycles a command left, collected while no run goes (~40 ms of the UI loop)."""
+        if not self.running:
+            gc.collect()
 
     def _say_refused_write(self, session: AppSession) -> None:
         """A preference the run learned that the disk refused to save (read-only, full): one
