@@ -9,6 +9,7 @@ as posted messages; no worker touches a widget. What typing does now is one reac
 from __future__ import annotations
 
 import gc
+import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
@@ -45,6 +46,7 @@ from idro_tui.messages import (
     RunFinished,
     SessionFailed,
     SessionReady,
+    SpeakerMoved,
     UserPlaced,
     WorldChanged,
 )
@@ -75,9 +77,16 @@ COMPACT_BELOW = Size(110, 32)
 FRAME_SIZE = {"graphics": (640, 480)}
 # A run shorter than this still shows its busy sign this long (a refusal takes 50 ms).
 MIN_BUSY_SECONDS = 0.6
+# The collector's full pass after this many of its middle ones (Python's default: 10); the app
+# collects between commands itself.
+FULL_GC_EVERY = 100
 # The compact layout's footer has 80 columns: these keys work there but are not listed.
 _WIDE_FOOTER_ONLY = frozenset({"show_world", "switch_camera", "snapshot", "replay", "focus_filter",
                                "show_preferences"})
+# Below this width the wide layout's footer has no room for these two either (120 columns cut
+# "^p palette"); they keep working, and F1 lists them.
+ROOMY_FOOTER = 150
+_ROOMY_FOOTER_ONLY = frozenset({"snapshot", "replay"})
 
 
 class MainScreen(Screen[None]):
@@ -127,6 +136,7 @@ class MainScreen(Screen[None]):
         self.first_frame_at: float | None = None
         self.ready_at: float | None = None
         self.compact = False
+        self.roomy = True  # wide enough for every key in the footer
         self.pane = "chat"  # the pane the compact layout shows
         self.camera = "overview"  # the snapshot pane's view: overview | robot (F4)
         self.world_facts: WorldFacts | None = None
@@ -134,6 +144,11 @@ class MainScreen(Screen[None]):
         self._command_in_teach: str | None = None  # in STOP_TEACHING: the step that read as a command
         self._after_run: str | None = None  # the command to do once the current run ends
         self._busy_since = 0.0
+        self._session_calls = threading.Lock()  # one call into the session at a time
+        self._moving: tuple[str, str] | None = None  # (user, room): a move the user asked for
+        self._facts_lock = threading.Lock()
+        self._refused_write: object = None  # the users store's last refused write, once said
+        self._facts_busy = self._facts_again = False
         self.failed = ""  # why the engine did not start
 
     @property
@@ -172,8 +187,9 @@ class MainScreen(Screen[None]):
         compact = size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
         self.set_class(compact, "-compact")
         self.query_one(Footer).compact = compact
-        if compact != self.compact:
-            self.compact = compact
+        roomy = size.width >= ROOMY_FOOTER
+        if compact != self.compact or roomy != self.roomy:
+            self.compact, self.roomy = compact, roomy
             self.refresh_bindings()
         self.show_pane(self.pane)
 
@@ -211,7 +227,8 @@ class MainScreen(Screen[None]):
         if action == "next_pane":
             return self.compact  # False hides it from the footer of the wide layout
         if action in _WIDE_FOOTER_ONLY:
-            return not self.compact  # the key still works: its unlisted twin below
+            return not self.compact and (self.roomy or action not in _ROOMY_FOOTER_ONLY)
+            # the key still works: its unlisted twin below
         return True
 
     def action_key(self, action: str) -> None:
@@ -221,7 +238,15 @@ class MainScreen(Screen[None]):
     def on_key(self, event: keys.Key) -> None:
         """Text typed while no text field has the focus goes to the chat (after a click in the
         case tree, a drop-down's choice, the world pane): a command, not lost. A focused
-        drop-down keeps Space, which opens it."""
+        drop-down keeps Space, which opens it. Enter with no widget focused (keys typed while
+        the app starts, before the chat has the focus) sends what the chat holds: kept as the
+        command, not glued to what is typed later ("Bring me a cokeyes")."""
+        if event.key == "enter" and self.focused is None and self.chat.input.value.strip():
+            event.stop()
+            event.prevent_default()
+            self._to_chat()
+            self.chat.input.post_message(Input.Submitted(self.chat.input, self.chat.input.value))
+            return
         if not event.is_printable or not event.character:
             return
         focused = self.focused
@@ -276,9 +301,10 @@ class MainScreen(Screen[None]):
         look = LOOKS[mode]
         pending = self.interaction.pending
         opts = pending.question.options if isinstance(pending, Asked) else ()
-        self.chat.set_mode(look.placeholder.format(options=f": {' / '.join(opts)}" if opts else "",
-                                                   step=len(self.interaction.steps) + 1),
-                           look.waiting)
+        fill = {"options": f": {' / '.join(opts)}" if opts else "",
+                "step": len(self.interaction.steps) + 1}
+        self.chat.set_mode(look.placeholder.format(**fill), look.waiting,
+                           (look.short or look.placeholder).format(**fill))
         left = MIN_BUSY_SECONDS - (time.perf_counter() - self._busy_since)
         if mode not in BUSY and self._busy_since and left > 0:
             self.set_timer(left, self._show_mode)  # a short run's busy sign stays a moment
@@ -295,6 +321,8 @@ class MainScreen(Screen[None]):
                 session = self._default_session()
             facts = session.robot.world_facts()
             location = facts.people.get(self.context.user, self.context.location)
+            if location != session.context.location:
+                session.set_context(location=location)  # where the world has them: nobody moves
             session.subscribe(self._forward)
             session.casebase.subscribe(self._case_stored)
             from engine.retain.teach import StepMapper  # rapidfuzz and the rules: off the UI thread
@@ -337,7 +365,7 @@ class MainScreen(Screen[None]):
         if msg.facts.rooms:
             bar.set_rooms(msg.facts.rooms, msg.location)
         if msg.location != self.context.location:
-            self._set_context("location", msg.location)
+            self.context = replace(self.context, location=msg.location)
         self._world(WorldChanged(msg.facts))
         self.refresh_cases()
         self.mode = InputMode.COMMAND
@@ -350,6 +378,11 @@ class MainScreen(Screen[None]):
         # reach, so full collections during a run do not stall the UI loop.
         gc.collect()
         gc.freeze()
+        # A run leaves thousands of objects in reference cycles; the collector's full passes
+        # (30-70 ms, every thread stopped) came at random moments of a run. They are made rare
+        # and the garbage collected once per command, between commands (`_collect_garbage`).
+        first, second, _ = gc.get_threshold()
+        gc.set_threshold(first, second, FULL_GC_EVERY)
 
     @on(SessionFailed)
     def _failed(self, msg: SessionFailed) -> None:
@@ -458,8 +491,9 @@ class MainScreen(Screen[None]):
     @work(thread=True, exclusive=True, exit_on_error=False, group="run")
     def _run(self, session: AppSession, text: str, at: str) -> None:
         try:
-            session.set_context(time=at)
-            done = session.command(text)
+            with self._session_calls:  # after a speaker's move the user asked for
+                session.set_context(time=at)
+                done = session.command(text)
         except IdroError as exc:
             self.post_message(RunFinished(None, str(exc)))
             return
@@ -473,6 +507,9 @@ class MainScreen(Screen[None]):
             self.post_message(RunFinished(None, error))
         elif event.worker.group == "prefs":
             self.chat.add("error", f"I could not forget it: {error}")
+        elif event.worker.group == "context":
+            self._moving = None
+            self.chat.add("error", f"I could not move {self.context.user} there: {error}")
         elif event.worker.group == "user":
             self.chat.add("error", f"I cannot tell where {self.context.user} is: {error}")
 
@@ -485,12 +522,27 @@ class MainScreen(Screen[None]):
         self.interaction.abort()
         self._command_in_teach = None
         self.mode = InputMode.COMMAND
+        self.set_timer(0.3, self._collect_garbage)
         if self.session is not None:
+            self._say_refused_write(self.session)
             self._refresh_world(self.session)
             if self._after_run:
                 text, self._after_run = self._after_run, None
                 self._echo("user", text)
                 self._start(self.session, text)
+
+    def _collect_garbage(self) -> None:
+        """The cycles a command left, collected while no run goes (~40 ms of the UI loop)."""
+        if not self.running:
+            gc.collect()
+
+    def _say_refused_write(self, session: AppSession) -> None:
+        """A preference the run learned that the disk refused to save (read-only, full): one
+        line naming the file, once, as `idro run` says it; the session still uses it."""
+        error = getattr(session.users, "write_error", None)
+        if error is not None and error is not self._refused_write:
+            self._refused_write = error
+            self.chat.add("error", f"Not saved, only remembered until you quit: {error}")
 
     def _show_done(self, done: events.Done) -> None:
         if done is self.last_done:
@@ -499,10 +551,29 @@ class MainScreen(Screen[None]):
         kind = "robot" if done.outcome == "success" else "error"
         self.chat.add(kind, wording.done(done))
 
-    @work(thread=True, exclusive=True, exit_on_error=False, group="facts")
     def _refresh_world(self, session: AppSession) -> None:
-        session.world_now()  # the world model asks the body
-        self.post_message(WorldChanged(session.world.facts, session.world.belongings()))
+        """The World pane from the world model now: one worker asks the body; asked again
+        meanwhile, it asks once more when done (not a cancelled worker per request)."""
+        with self._facts_lock:
+            if self._facts_busy:
+                self._facts_again = True
+                return
+            self._facts_busy = True
+        self._fetch_world(session)
+
+    @work(thread=True, exit_on_error=False, group="facts")
+    def _fetch_world(self, session: AppSession) -> None:
+        try:
+            while True:
+                session.world_now()  # the world model asks the body
+                self.post_message(WorldChanged(session.world.facts, session.world.belongings()))
+                with self._facts_lock:
+                    if not self._facts_again:
+                        return
+                    self._facts_again = False
+        finally:
+            with self._facts_lock:
+                self._facts_busy = self._facts_again = False
 
     @on(WorldChanged)
     def _world(self, msg: WorldChanged) -> None:
@@ -543,7 +614,8 @@ class MainScreen(Screen[None]):
         self.trace.handle(ev)
         if isinstance(ev, events.ContextChanged) and not replay:
             self.follow_speaker(ev.location, ev.user)
-            self.chat.add("note", ev.why)
+            if (ev.user, ev.location) != self._moving:  # a move the user asked for: said once
+                self.chat.add("note", ev.why)
         if isinstance(ev, events.Said):
             if ev.text in self._echoed:
                 self._echoed.remove(ev.text)
@@ -604,10 +676,11 @@ class MainScreen(Screen[None]):
         if msg.field == "user":
             if msg.value != self.context.user:  # a Select posts its first value on mount too
                 self.switch_user(msg.value)
-        elif msg.field == "location" and msg.value == self.context.location:
-            return  # a Select's first value on mount, or the bar following the speaker
-        elif self._set_context(msg.field, msg.value) and msg.field == "location":
-            self.chat.add("note", wording.moved(self._names().get(self.context.user, "you"), msg.value))
+        elif msg.field == "location":
+            if msg.value != self.context.location:  # not a Select's first value, nor the bar
+                self.move_speaker(msg.value)        # following the speaker
+        else:
+            self._set_context(msg.field, msg.value)
 
     @on(ContextBar.Rejected)
     def _context_rejected(self, msg: ContextBar.Rejected) -> None:
@@ -619,7 +692,8 @@ class MainScreen(Screen[None]):
         self._to_chat()
 
     def _set_context(self, field: str, value: str) -> bool:
-        """Change one context field in the app and the session; False when the session refused."""
+        """Change the user, time or noise in the app and the session (no sim call: at once);
+        False when the session refused. A location moves the speaker: `move_speaker`."""
         if self.session is not None and field != "time":
             try:
                 self.session.set_context(**{field: value})
@@ -628,6 +702,37 @@ class MainScreen(Screen[None]):
                 return False
         self.context = replace(self.context, **{field: value})
         return True
+
+    def move_speaker(self, room: str) -> None:
+        """The user said the speaker is in `room`: the session places them there, in a worker
+        (the sim does it; on the UI thread it stalled the loop), and the chat says so. A command
+        sent meanwhile waits for it (`_session_calls`)."""
+        self.context = replace(self.context, location=room)
+        if self.session is not None:
+            self._moving = (self.context.user, room)
+            self._place_speaker(self.session, self.context.user, room)
+
+    @work(thread=True, exit_on_error=False, group="context")
+    def _place_speaker(self, session: AppSession, user: str, room: str) -> None:
+        with self._session_calls:
+            try:
+                session.set_context(location=room)
+            except IdroError as exc:
+                self.post_message(SpeakerMoved(user, room, str(exc)))
+                return
+        self.post_message(SpeakerMoved(user, room))
+
+    @on(SpeakerMoved)
+    def _speaker_moved(self, msg: SpeakerMoved) -> None:
+        self._moving = None
+        if msg.error:
+            self.chat.add("error", msg.error)
+            if self.session is not None and msg.room == self.context.location:
+                self.follow_speaker(self.session.context.location)  # where the session has them
+            return
+        self.chat.add("note", wording.moved(self._names().get(msg.user, "you"), msg.room))
+        if self.session is not None and not self.running:
+            self._refresh_world(self.session)
 
     # ---- the household: who is speaking, and from where ----------------------------------
     def switch_user(self, user: str) -> None:
@@ -645,13 +750,19 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="user")
     def _place_user(self, session: AppSession, user: str) -> None:
-        self.post_message(UserPlaced(user, session.robot.world_facts().people.get(user, "")))
+        """Where the world has the new speaker: the context's location (sim calls: a worker)."""
+        room = session.robot.world_facts().people.get(user, "")
+        if room and room != session.context.location:
+            with self._session_calls:
+                session.set_context(location=room)  # they are there: nobody moves
+        self.post_message(UserPlaced(user, room))
 
     @on(UserPlaced)
     def _user_placed(self, msg: UserPlaced) -> None:
         if msg.user != self.context.user:
             return  # switched again meanwhile: the later switch speaks
-        if msg.room and msg.room != self.context.location and self._set_context("location", msg.room):
+        if msg.room and msg.room != self.context.location:
+            self.context = replace(self.context, location=msg.room)
             self.bar.set_location(msg.room)
         self._say_speaker(msg.user, placed=bool(msg.room) and msg.room == self.context.location)
         if self.session is not None:
@@ -705,7 +816,7 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="snap")
     def _snapshot(self, session: AppSession) -> None:
-        self._forward(session.snapshot())
+        session.snapshot()  # the session emits it: `_forward` posts it to the pane
 
     def action_switch_camera(self) -> None:
         """F4: the snapshot pane between the overview and the robot's head camera; the run's
@@ -808,8 +919,9 @@ class MainScreen(Screen[None]):
 
     @work(thread=True, exclusive=True, exit_on_error=False, group="world")
     def _reset_world(self, session: AppSession) -> None:
-        session.reset_world(self.world)
-        self._forward(session.snapshot("the world reset"))  # the pane shows the house as it is now
+        with self._session_calls:
+            session.reset_world(self.world)
+        session.snapshot("the world reset")  # emitted: the pane shows the house as it is now
         self.post_message(RunFinished(events.Done("success", "world reset")))
 
     def action_focus_filter(self) -> None:

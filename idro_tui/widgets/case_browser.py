@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 
+from rich.style import Style
 from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
@@ -83,6 +84,24 @@ def case_details(case: Case) -> Text:
     return out
 
 
+class CaseTree(Tree[str]):
+    """The case tree, each label cut to the tree's width with an ellipsis (not scrolled
+    sideways): the case's id first, its task and context as far as they fit."""
+
+    def render_label(self, node: TreeNode[str], base_style: Style, style: Style) -> Text:
+        text = super().render_label(node, base_style, style)
+        level, up = 0, node.parent
+        while up is not None and up is not self.root:
+            level, up = level + 1, up.parent
+        room = self.scrollable_content_region.width - level * self.guide_depth
+        if room > 0 and text.cell_len > room:
+            text.truncate(room, overflow="ellipsis")
+        return text
+
+    def on_resize(self) -> None:
+        self._invalidate()  # the labels' cut follows the width
+
+
 class CaseBrowser(Vertical):
     """Filter Input, the case tree, the case base's problems and the chosen case's details."""
 
@@ -98,10 +117,11 @@ class CaseBrowser(Vertical):
         self.marks: dict[str, str] = {}
         self.problems: list[str] = []
         self._case_nodes: dict[str, TreeNode[str]] = {}
+        self._labelled: dict[str, str | None] = {}  # the mark each node's label shows
 
     def compose(self) -> ComposeResult:
         yield Input(placeholder="filter cases (id, task, object, context)", id="case-filter", compact=True)
-        tree: Tree[str] = Tree("cases", id="case-tree")
+        tree = CaseTree("cases", id="case-tree")
         tree.show_root = False
         yield tree
         yield Static("", id="case-empty")
@@ -197,7 +217,8 @@ class CaseBrowser(Vertical):
 
     def _add_node(self, case: Case, after: TreeNode[str] | None = None,
                   before: TreeNode[str] | None = None) -> TreeNode[str]:
-        node = self.tree.root.add(case_label(case, self.marks.get(case.id)), data=case.id,
+        self._labelled[case.id] = self.marks.get(case.id)
+        node = self.tree.root.add(case_label(case, self._labelled[case.id]), data=case.id,
                                   after=after, before=before)
         for sub in case.subtasks:
             sn = node.add(subtask_label(sub), data=case.id)
@@ -206,8 +227,12 @@ class CaseBrowser(Vertical):
         return node
 
     def _relabel(self) -> None:
+        """Relabel the cases whose mark changed (every label set re-renders the whole tree)."""
         for cid, node in self._case_nodes.items():
-            node.set_label(case_label(self.cases[cid], self.marks.get(cid)))
+            mark = self.marks.get(cid)
+            if self._labelled.get(cid, "") != mark:
+                self._labelled[cid] = mark
+                node.set_label(case_label(self.cases[cid], mark))
 
     def reveal(self, case_id: str) -> None:
         """Scroll a (new) case into view without selecting it."""

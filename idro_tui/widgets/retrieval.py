@@ -27,10 +27,11 @@ class RetrievalPane(Vertical):
         super().__init__(id=id)
         self.border_title = "Retrieval (Fig. 4)"
         self.case_id: str | None = None
+        self._shown: Retrieved | None = None
 
     def compose(self) -> ComposeResult:
         yield Label("no case retrieved yet", id="retrieval-summary")
-        yield DataTable(id="retrieval-table", cursor_type="none", zebra_stripes=True)
+        yield DataTable(id="retrieval-table", cursor_type="none", zebra_stripes=True, cell_padding=0)
         yield Label("", id="retrieval-alternatives")
 
     def on_mount(self) -> None:
@@ -39,12 +40,25 @@ class RetrievalPane(Vertical):
             table.add_column(col, key=col)
 
     def _columns(self, rows: list[tuple[str, ...]]) -> None:
-        """Size each column to its content (capped), so the table fits a narrow pane."""
+        """Size each column to its content (capped), then narrow the widest words' columns
+        until the table fits the pane: nothing scrolls sideways or is cut at the edge."""
         table = self.query_one("#retrieval-table", DataTable)
         table.clear(columns=True)
-        for i, col in enumerate(COLUMNS):
-            width = max([len(col), *(len(r[i]) for r in rows)])
-            table.add_column(col, key=col, width=min(width, 12))
+        # each column its content and one space after it (no cell padding: 8 columns of a 40
+        # column pane went to padding)
+        widths = [min(max([len(col), *(len(r[i]) for r in rows)]), 12) + 1
+                  for i, col in enumerate(COLUMNS)]
+        room = table.size.width - 1  # the scrollbar
+        for name, least in (("query", 8), ("case", 8), ("feature", 7)):  # values give way first
+            i = COLUMNS.index(name)
+            while table.size.width and sum(widths) > room and widths[i] > least:
+                widths[i] -= 1
+        for col, width in zip(COLUMNS, widths, strict=True):
+            table.add_column(col, key=col, width=width)
+
+    def on_resize(self) -> None:
+        if self._shown is not None:
+            self.show(self._shown)  # the columns fit the new width
 
     def rows(self) -> list[tuple[str, ...]]:
         table = self.query_one("#retrieval-table", DataTable)
@@ -52,9 +66,10 @@ class RetrievalPane(Vertical):
 
     def show(self, ev: Retrieved) -> None:
         self.case_id = ev.case_id
+        self._shown = ev
         self.query_one("#retrieval-summary", Label).update(
-            Text.assemble(("case ", "dim"), (ev.case_id, "bold"), ("  distance ", "dim"),
-                          (f"{ev.distance:.3f}", "bold cyan")))
+            Text.assemble((ev.case_id, "bold"), ("  distance ", "dim"),
+                          (f"{ev.distance:.3f}", "bold cyan")), layout=False)  # one line (app.tcss)
         plain = []
         for name, f in ev.features.items():
             f = f if isinstance(f, dict) else {}
@@ -72,4 +87,4 @@ class RetrievalPane(Vertical):
             p = ev.passed_over
             shown = f"{p.get('case_id')} {float(p.get('distance', 0)):.3f}"
             lines.append(f"passed over: {shown} ({p.get('why', '')})")
-        self.query_one("#retrieval-alternatives", Label).update("\n".join(lines))
+        self.query_one("#retrieval-alternatives", Label).update("\n".join(lines), layout=False)
