@@ -106,12 +106,20 @@ def scenario_of(cmd: Command, house: Mapping[str, Any] | None = None) -> dict[st
                 people[pid] = {"room": r, "position": [x, y], "yaw": yaw}
                 return
 
+    # the run starts where the expected effect does not hold yet: a person to be led to a room
+    # waits elsewhere, a door to be opened is closed (unless the corpus says which doors are)
+    expect = dict(cmd.expect)
+    led = expect.get("person") if expect.get("effect") == "guided" else None
     for pid, room in house["usual_rooms"].items():
         if pid != cmd.speaker:
+            if pid == led and room == expect.get("room"):
+                room = next(r for r in spots if r != room)
             put(pid, room)
     world: dict[str, Any] = {"base": house.get("world", "default"), "people": people}
-    if cmd.closed_doors:
-        world["doors"] = [{"id": d, "open": False} for d in cmd.closed_doors]
+    closed = cmd.closed_doors or ((expect["door"],) if expect.get("effect") == "door_open"
+                                  and expect.get("door") else ())
+    if closed:
+        world["doors"] = [{"id": d, "open": False} for d in closed]
     return {"name": f"heldout-{cmd.id}", "user": cmd.speaker,
             "context": {"location": cmd.room, "time": cmd.time, "noise": "calm"},
             "world": world, "turns": [{"say": cmd.text}]}
