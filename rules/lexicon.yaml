@@ -246,6 +246,7 @@ ambiguous_verbs:
     when:
       - {has: places, value: wastebasket, task: Throwing}
       - {has: persons, without: objects, task: Guiding}
+      - {has: kinship, without: objects, task: Guiding}  # "take me to my brother"
       # "take me to the kitchen": a room and nothing to carry
       - {has: rooms, without: objects, task: Guiding}
       # "take the cup to dad" is carrying; "take the cup to the kitchen" is putting it there

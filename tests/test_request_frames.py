@@ -219,3 +219,16 @@ def test_a_verb_the_household_taught_as_put_away_goes_where_it_is_said(taught, w
     q = understand(f"{taught} the mug {where}", Context(user="father", location="bedroom"), lex,
                    household=household)
     assert q.task_category == task
+
+
+@pytest.mark.parametrize("verb", ["take", "walk", "bring"])
+@pytest.mark.parametrize(("to", "who"), [("dad", "father"), ("my brother", "son")])
+def test_take_me_to_someone_leads_the_speaker_to_where_they_are(verb, to, who, household):
+    from idro_tui.cmd_retrieve import world_beliefs
+
+    ctx = Context(user="daughter", location="living_room")
+    world = world_beliefs("default", ctx)
+    for said in (f"{verb} me to {to}", f"I'm scared, {verb} me to {to} in the bedroom"):
+        q = understand(said, ctx, household=household, world=world)
+        assert (q.task_category, q.person, q.target) == ("Guiding", "", world.people[who]), said
+    assert understand(f"{verb} {to} to the kitchen", ctx, household=household, world=world).person == who

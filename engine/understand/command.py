@@ -100,7 +100,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     person = _person(mentions, lex, context.user, household, notes)
     if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
-    pronoun = "" if person else _pronoun(mentions, verb, task)
+    person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
+    pronoun = "" if person or went_to else _pronoun(mentions, verb, task)
     if pronoun:
         notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
     if not obj and not (task.needs == "object_or_person" and (person or pronoun)):
@@ -115,6 +116,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         target = source_room(target, obj, world, notes)  # "the book on the nightstand": the bedroom
     elif world is not None and task.target == "destination" and target and target == destination:
         target = destination_room(target, world, notes)  # "on the shelf": Target the living room
+    if went_to and not target and world is not None:
+        target = destination = world.people.get(went_to, "")  # where that person is
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     return Query(
@@ -132,6 +135,26 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _led_to(person: str, mentions: list[_Mention], task: TaskSpec, verb: _Mention | None,
+            notes: list[str]) -> tuple[str, str]:
+    """ "take me to mummy (in the bedroom)": for a task that leads someone, "me" right after the
+    verb is the one led and a person after "to" is where to go, not the one led. Returns
+    (the person led: "" for the speaker, the person gone to)."""
+    if not person or not task.has("leads") or verb is None:
+        return person, ""
+    i = mentions.index(verb)
+    after = mentions[i + 1] if i + 1 < len(mentions) else None
+    led_is_me = after is not None and ({"me", "us"} & set(after.text.split()) or
+                                       {"me", "us"} & set(verb.text.split()))
+    named = next((j for j, m in enumerate(mentions) if _is_person(m) and j > i), None)
+    to_them = named is not None and (verb.text.split()[-1] in ("to", "towards") or any(
+        p.sense("prep:destination") is not None for p in mentions[max(i, named - 2):named]))
+    if not (led_is_me and to_them):
+        return person, ""
+    notes.append(f"the speaker is led to the {person}")
+    return "", person
 
 
 def _said_thing(tokens: list[str], mentions: list[_Mention], task: TaskSpec, shown: str,
