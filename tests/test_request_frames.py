@@ -232,3 +232,19 @@ def test_take_me_to_someone_leads_the_speaker_to_where_they_are(verb, to, who, h
         q = understand(said, ctx, household=household, world=world)
         assert (q.task_category, q.person, q.target) == ("Guiding", "", world.people[who]), said
     assert understand(f"{verb} {to} to the kitchen", ctx, household=household, world=world).person == who
+
+
+@pytest.mark.parametrize(("verb", "says", "task"), [("need", "needs", "Carrying"),
+                                                   ("schlep", "schleps", "Carrying")])
+@pytest.mark.parametrize("request_", ["Vacuum it, please.", "Could you close the kitchen door?"])
+def test_a_verb_a_member_confirmed_names_its_task_only_leading_the_command(verb, says, task, request_,
+                                                                          household):
+    """ "need the water bottle" confirmed as bringing it: "the carpet needs doing. Vacuum it"
+    is no request to bring anything (fresh corpus C, learning on)."""
+    from engine.understand.lexicon import Lexicon
+
+    lex = Lexicon.load().with_words({verb: task})
+    ctx = Context(user="mother", location="living_room")
+    assert understand(f"{verb} the mug", ctx, lex, household=household).task_category == task
+    said = understand(f"The carpet {says} doing. {request_}", ctx, lex, household=household)
+    assert said.task_category == ("Vacuuming" if "Vacuum" in request_ else "ClosingDoor")

@@ -576,8 +576,11 @@ def _verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     content = [m for m in mentions if m.sense("frames") or not (m.sense("polite") or m.sense("fillers"))]
     for m in mentions:
         name = m.sense("tasks")
-        if name is not None and lex.tasks[name].learned and (not content or m is not content[0]):
-            continue  # a taught verb ("water") names its task only as the command's first word
+        household = m.text in lex.household_verbs or lemma(m.text) in lex.household_verbs
+        first = bool(content) and m is content[0]
+        if name is not None and (lex.tasks[name].learned or household) and not first:
+            continue  # a taught verb ("water"), or one a member confirmed ("need the cup"), names
+            # its task only as the command's first word ("the carpet needs doing. Vacuum it")
         if name is not None:
             return lex.tasks[name]
         verb = m.sense("ambiguous")

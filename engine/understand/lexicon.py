@@ -102,6 +102,9 @@ class Lexicon:
 
     def __init__(self, data: dict[str, Any], where: str = "lexicon") -> None:
         self.where = where
+        # verbs a member confirmed for a task (Session: `word:` preferences): like a taught
+        # task's, they name it only as the command's first word ("need the water bottle")
+        self.household_verbs = frozenset(normalise(str(v)) for v in data.get("household_verbs", ()) or ())
         self.data = data
         # a command's text is read once under this lexicon: the lexical passes over a text
         # (engine/understand/command.py `read_once`) are kept here, as a Lexicon never changes
@@ -266,6 +269,7 @@ class Lexicon:
         for verb, task in sorted(fresh.items()):
             tasks[task]["verbs"] = [*tasks[task].get("verbs", ()), verb]
         data["tasks"] = tasks
+        data["household_verbs"] = sorted({*self.household_verbs, *fresh})
         objects = {k: list(v or ()) for k, v in (data.get("objects") or {}).items()}
         for words, kind in sorted(named.items()):
             objects[kind] = [*objects.get(kind, []), words]
