@@ -211,8 +211,10 @@ async def test_escape_stops_the_run_and_the_robot_ends_safe(make_app) -> None:
         await say(pilot, "Bring me a coke")
         await asked(pilot)
         await say(pilot, "a can is fine")
-        await until(pilot, lambda: any(r[2] == "GraspCylinder" and r[0].startswith("✓")
-                                       for r in app.main.trace.rows()))
+        # the grasp under way (with the sim's sleeping islands the rest of the run takes less
+        # wall time than a poll once the grasp is done): Escape stops it with the can in hand
+        # or about to be, and the robot must end holding nothing, its arm stowed
+        await until(pilot, lambda: any(r[2] == "GraspCylinder" for r in app.main.trace.rows()))
         assert app.main.running
         await pilot.press("escape")
         await finished(pilot)
