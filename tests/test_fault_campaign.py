@@ -74,7 +74,7 @@ def test_a_cancelled_run_leaves_the_robot_at_rest(tmp_path):
 
         def stop_mid_drive(e: ev.Event) -> None:  # the first drive runs straight east, no turn
             if isinstance(e, ev.ActionEvent) and e.action == "Navigation" and e.status == "started":
-                threading.Timer(0.3, session.cancel).start()
+                threading.Timer(0.05, session.cancel).start()  # a fast sim ends a drive in ~0.3 s
 
         session.subscribe(stop_mid_drive)
         done = session.command(interaction.next_command() or "")
