@@ -51,3 +51,21 @@ def robot():
 
     with SimRobot() as r:
         yield r
+
+
+@pytest.fixture
+def parses(monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """The names of the case files the case base parses from now on (engine.casebase.store
+    check_file, wrapped: the real parse still runs)."""
+    import engine.casebase.store as store
+
+    seen: list[str] = []
+    real = store.check_file
+
+    def counting(path: Path, *args: object, **kwargs: object):  # type: ignore[no-untyped-def]
+        seen.append(Path(path).name)
+        return real(path, *args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(store, "check_file", counting)
+    return seen
+

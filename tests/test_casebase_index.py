@@ -33,20 +33,6 @@ N_SHIPPED = len(list((REPO / "cases").glob("*.xml")))
 
 
 @pytest.fixture
-def parses(monkeypatch: pytest.MonkeyPatch) -> list[str]:
-    """The names of the case files parsed from now on (by the case base)."""
-    seen: list[str] = []
-    real = store.check_file
-
-    def counting(path: Path, *args: object, **kwargs: object):  # type: ignore[no-untyped-def]
-        seen.append(Path(path).name)
-        return real(path, *args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(store, "check_file", counting)
-    return seen
-
-
-@pytest.fixture
 def indexed(monkeypatch: pytest.MonkeyPatch) -> None:
     """Every case base is indexed, as one of CACHE_MIN_FILES files is (the CLI's included)."""
     monkeypatch.setattr(store, "CACHE_MIN_FILES", 1)

@@ -192,19 +192,11 @@ def _rewrite_in_place_keeping_the_stamp(path: Path, old: bytes, new: bytes) -> N
 
 
 def test_cached_load_serves_unchanged_files_and_reparses_changed_ones(
-    case_dir: Path, monkeypatch: pytest.MonkeyPatch
+    case_dir: Path, parses: list[str]
 ) -> None:
-    import engine.casebase.store as store
-
     CaseBase(case_dir, cache=True)
-    parsed: list[str] = []
-    real = store.check_file
-
-    def counting(path: Path, *args: object, **kwargs: object):  # type: ignore[no-untyped-def]
-        parsed.append(Path(path).name)
-        return real(path, *args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(store, "check_file", counting)
+    parses.clear()
+    parsed = parses
     assert CaseBase(case_dir, cache=True).cases[BASE].description == "Bring me a glass of coke"
     assert parsed == []  # every file came from the cache
     # An in-place edit of the same size with the mtime put back still shows: the ctime moved.
