@@ -205,18 +205,30 @@ async def test_teach_flow_collects_steps_until_done_and_marks_the_taught_case(ma
 
 
 async def test_escape_stops_the_run_and_the_robot_ends_safe(make_app) -> None:
+    import threading
+
+    from engine import events as ev
+
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await started(pilot)
+        # the run waits, can in hand, until Escape is pressed: the sim's sleeping islands end
+        # the rest of it faster than the pilot polls, so a timed press raced the run's end
+        grasped, pressed = threading.Event(), threading.Event()
+
+        def hold(e: ev.Event) -> None:  # on the session's thread, between two actions
+            if isinstance(e, ev.ActionEvent) and e.action == "GraspCylinder" and e.status == "completed":
+                grasped.set()
+                pressed.wait(10)
+
+        app.main.session.subscribe(hold)
         await say(pilot, "Bring me a coke")
         await asked(pilot)
         await say(pilot, "a can is fine")
-        # the grasp under way (with the sim's sleeping islands the rest of the run takes less
-        # wall time than a poll once the grasp is done): Escape stops it with the can in hand
-        # or about to be, and the robot must end holding nothing, its arm stowed
-        await until(pilot, lambda: any(r[2] == "GraspCylinder" for r in app.main.trace.rows()))
+        await until(pilot, grasped.is_set)
         assert app.main.running
         await pilot.press("escape")
+        pressed.set()
         await finished(pilot)
         done = [t for t in app.main.chat.texts("error") if t.startswith("Stopped:")]
         assert done and app.main.last_done.outcome == "aborted"
