@@ -3,9 +3,11 @@
 Runs one scenario (default: the paper's Fig. 7, "Bring me a coke") through a real Session on
 the MuJoCo sim and counts, by wrapping the functions in place for the run:
 
-    text reads        split_commands, conjunction, negation, understand (views of one
-                      reading), and the lexical passes really computed under them
-                      (_scan_mentions, _scan_clauses: each text once, then kept)
+    text reads        read_command (the session's one Reading of the text:
+                      engine/understand/reading.py), the views it and the cycle take
+                      (split_commands, conjunction, negation, understand) and the lexical passes
+                      really computed under them (_scan_mentions, _scan_clauses: each text once
+                      under the house's lexicon, then kept)
     retrievals        Retriever.retrieve
     questions         Question events, and how many came through Conversation.ask (the one road)
     models calls      the manager's and the session's calls into the cognitive models
@@ -33,7 +35,7 @@ from engine.retrieve import similarity  # noqa: E402
 from engine.reuse import models as models_mod  # noqa: E402
 from engine.understand import command  # noqa: E402
 
-READS = ("split_commands", "conjunction", "negation", "understand", "_scan_mentions", "_scan_clauses")
+READS = ("read_command", "split_commands", "conjunction", "negation", "understand", "_scan_mentions", "_scan_clauses")
 MODEL_CALLS = ("start", "before_subtask", "perceived", "answered", "exhausted", "finished")
 
 
@@ -53,12 +55,14 @@ def instrument(counts: Counter) -> None:
     module's functions by name, so those are wrapped where the session holds them too)."""
     import engine.session as session_mod
 
+    from engine.understand import reading as reading_mod
+
     for name in READS:
-        _counting(command, name, counts, f"read: {name}")
-        if hasattr(session_mod, name):
-            setattr(session_mod, name, getattr(command, name))
-    if hasattr(session_mod, "negated_task"):
-        session_mod.negated_task = command.negation
+        owner = reading_mod if name == "read_command" else command
+        _counting(owner, name, counts, f"read: {name}")
+        for user in (session_mod, reading_mod):
+            if hasattr(user, name):
+                setattr(user, name, getattr(owner, name))
     import engine.cycle as cycle_mod
     cycle_mod.understand = command.understand
     _counting(similarity.Retriever, "retrieve", counts, "retrieve")
@@ -93,8 +97,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("scenario", nargs="?", default=str(scenarios_dir() / "fig7_bring_coke.yaml"))
     args = ap.parse_args(argv)
     counts, events, wall = trace(Path(args.scenario))
-    reads = sum(counts[f"read: {n}"] for n in ("split_commands", "conjunction", "negation", "understand"))
-    rows = [("text reads (split, conjunction, negation, understand)", reads)]
+    rows = [("readings of the command's text (read_command)", counts["read: read_command"])]
     rows += [(f"  {n}", counts[f"read: {n}"]) for n in READS]
     rows.append(("retrievals", counts["retrieve"]))
     rows.append(("questions asked", events[ev.Question.event]))

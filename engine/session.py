@@ -20,7 +20,7 @@ from engine.decisions import Adaptation, Ask
 from engine.errors import IdroError
 from engine.execute.interaction import Conversation, Interaction
 from engine.execute.manager import TaskManager
-from engine.retain.teach import TEACH_PREFIX, teach_dialogue
+from engine.retain.teach import teach_dialogue
 from engine.retrieve.features import FeatureModel
 from engine.retrieve.similarity import Retriever
 from engine.reuse.models import CognitiveModels, Replay
@@ -29,11 +29,12 @@ from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
-from engine.understand.command import conjunction, split_commands, suggestions, task_phrase, taught_verbs
-from engine.understand.command import negation as negated_task
+from engine.understand.command import suggestions, task_phrase, taught_verbs
+from engine.understand.house import house_lexicon
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
+from engine.understand.reading import Step, read_command
 from engine.understand.readings import readings
 from engine.understand.referents import Clarification, pending, reading, referents, spaced
 from engine.world import WorldModel
@@ -180,31 +181,22 @@ class Session:
             self.last_events = []
             self._stop.clear()
             self.emit(ev.Said(text, self.context.user))
-            teach = text.strip().lower().startswith(TEACH_PREFIX)
-            parts = [text] if teach else split_commands(text, self.lexicon) or [text]
-            if len(parts) > 1:
-                self.emit(ev.Reply(f"I will do that in {len(parts)} steps: "
-                                   + "; then ".join(repr(p) for p in parts) + "."))
+            said = read_command(text, house_lexicon(self.lexicon, self.world_now()))
+            if said.several:
+                self.emit(ev.Reply(f"I will do that in {len(said.parts)} steps: "
+                                   + "; then ".join(repr(p) for p in said.parts) + "."))
             # "bring me a coke and a cup": one command per object, in the order said, the
             # robot saying so first ("Two things: I will bring the coke first, then the cup.")
-            steps: list[tuple[str, str]] = []
-            doors: list[tuple[str, str]] = []  # (door, the state the task acts on) asked for
-            for part in parts:
-                things = None if teach else conjunction(part, self.lexicon)
-                if things is None:
-                    steps.append((part, ""))
-                else:
-                    steps += [(p, things.note() if j == 0 else "") for j, p in enumerate(things.parts)]
-                    doors += [(d, things.door_state) for d in things.doors]
-            parts = [p for p, _ in steps]
+            steps, doors = said.steps, said.doors
+            parts = [s.text for s in steps]
             done = ev.Done("failed", "nothing to do")
-            for i, (part, note) in enumerate(steps):
+            for i, step in enumerate(steps):
                 if self._stop.is_set():
                     break
-                if note:
-                    self.emit(ev.Reply(note))
+                if step.note:
+                    self.emit(ev.Reply(step.note))
                 try:
-                    done = self._command(part)
+                    done = self._command(step, said.teach)
                 except IdroError as exc:
                     done = ev.Done("failed", str(exc))
                 if done.outcome != "success" and i + 1 < len(parts):
@@ -228,17 +220,17 @@ class Session:
                                "again: I had to go back through it for the next door (I can only "
                                "push a door, from the side it swings to)."))
 
-    def _command(self, text: str) -> ev.Done:
+    def _command(self, step: Step, teach: str | None = None) -> ev.Done:
+        text = step.text
         world = self.world_now()
         context = self._resolved_context(world)
         world = self._place_speaker(context, world)
         stripped = text.strip()
-        if stripped.lower().startswith(TEACH_PREFIX):
-            task = stripped[len(TEACH_PREFIX):].strip()
-            if not task:
+        if teach is not None:
+            if not teach:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
-            return self._teach(task, Query(task, "", context=context))
-        denied = negated_task(stripped, self.lexicon)
+            return self._teach(teach, Query(teach, "", context=context))
+        denied = step.negation
         if denied is not None:  # "do not vacuum the kitchen": as asked, nothing is done
             self.emit(ev.Reply(denied.reply()))
             return ev.Done("success", f"not done, as asked: {denied.note()}")
@@ -393,7 +385,7 @@ class Session:
                     self.users.set_preference(context.user, WORD_KEY + proposal.verb, option.task,
                                               f"confirmed: {text[:60]!r} means {option.command!r}")
                     self._learn_verbs()
-                return self._command(option.command)
+                return self._command(Step(option.command))
         if task_phrase(text, self.lexicon):  # none of those: a task it does not know, to learn
             self.emit(ev.Reply(f"Then I don't know this task yet: {text[:60]!r}."))
             return self._teach(text, Query(text, "", context=context))

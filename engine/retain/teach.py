@@ -25,6 +25,7 @@ from engine.rtdl.taxonomy import Taxonomy
 from engine.seams import CaseStore, TeachingSession
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
+from engine.understand.reading import TEACH_PREFIX  # noqa: F401  (re-exported: the app asks here)
 from engine.yamlfile import safe_load_file
 
 MAX_STEP_CHARS = 200  # a step is a short phrase; longer text is cut before matching
@@ -429,7 +430,6 @@ def render_tree(case: Case) -> list[str]:
 
 # ---- the teach dialogue: ask for the steps, map them, confirm, run, store ------------------
 
-TEACH_PREFIX = "teach:"
 # How close (rapidfuzz token-sort ratio, 0-100) a command must be to a taught task's text.
 TAUGHT_MATCH = 88
 # How many times a step that maps to nothing is asked again before teaching gives up.
