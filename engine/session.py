@@ -29,7 +29,7 @@ from engine.robot import Robot, WorldFacts
 from engine.rtdl.model import Case
 from engine.rtdl.taxonomy import Taxonomy
 from engine.understand.answers import interpret
-from engine.understand.command import suggestions, task_phrase, taught_verbs
+from engine.understand.command import normalise, suggestions, task_phrase, taught_verbs
 from engine.understand.house import house_lexicon
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, lemma
@@ -46,6 +46,10 @@ MAX_UNCLEAR_ANSWERS = 2
 MAX_READINGS = 2  # readings offered for a command whose task is unclear, before refusing
 WORD_KEY = "word:"  # a learned verb, as a user preference: word:ditch -> Throwing
 THING_KEY = "thing:"  # a learned name of a thing: thing:fizzy drink -> coke
+# What a phrasing does not mean, as a user preference: declined:water the plant -> "Carrying,
+# Searching, teach" (the readings the speaker said no to; "teach": they cancelled teaching it)
+DECLINED_KEY = "declined:"
+TEACH_DECLINED = "teach"
 
 
 @dataclass(frozen=True)
@@ -229,7 +233,7 @@ class Session:
         if teach is not None:
             if not teach:
                 return ev.Done("failed", "say what to teach, e.g. 'teach: water the plant'")
-            return self._teach(teach, Query(teach, "", context=context))
+            return self._teach(teach, Query(teach, "", context=context), asked=True)
         denied = step.negation
         if denied is not None:  # "do not vacuum the kitchen": as asked, nothing is done
             self.emit(ev.Reply(denied.reply()))
@@ -334,10 +338,17 @@ class Session:
                               str(path) if path else None))
         return ev.Done("success", "")
 
-    def _teach(self, task: str, query: Query) -> ev.Done:
+    def _teach(self, task: str, query: Query, *, asked: bool = False) -> ev.Done:
+        """Offer to learn `task` from a demonstration; `asked`: the user asked for it ("teach:
+        ..."), which also lifts an earlier refusal to be taught it."""
+        if not asked and TEACH_DECLINED in self._declined(task):
+            return ev.Done("refused", f"I cannot {task[:60]!r}, and you did not want to teach me "
+                                      f"earlier, so I did nothing; to teach me now, say 'teach: {task[:60]}'")
         world = self.world_now()
         done = teach_dialogue(task, query, self,
                               lambda case, q: self._run_case(case, q, 0.0, world, taught=True))
+        if done.outcome == "aborted" and "cancelled" in done.reason and not asked:
+            self._decline(task, TEACH_DECLINED, "cancelled teaching it")
         self._learn_verbs()  # the taught task is read and retrieved like any other from now on
         return done
 
@@ -346,14 +357,29 @@ class Session:
         self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base)).with_words(
             self._words(WORD_KEY), self._words(THING_KEY))
 
-    def _words(self, kind: str) -> dict[str, str]:
+    def _declined(self, text: str) -> set[str]:
+        """The readings of `text` someone in the household said no to (and "teach" when they
+        cancelled teaching it): they are not offered again."""
+        said = self._words(DECLINED_KEY, every=True).get(_phrasing(text), "")
+        return {t.strip() for t in said.split(",") if t.strip()}
+
+    def _decline(self, text: str, task: str, why: str) -> None:
+        if not self.learning.preferences:
+            return
+        key = DECLINED_KEY + _phrasing(text)
+        mine = self.users.get(self.context.user).preferences.get(key, "")
+        tasks = ", ".join(dict.fromkeys([*(t.strip() for t in mine.split(",") if t.strip()), task]))
+        self.users.set_preference(self.context.user, key, tasks, f"{why}, {now_iso()}")
+
+    def _words(self, kind: str, *, every: bool = False) -> dict[str, str]:
         """The household's own verbs (`word:VERB` preferences) or names of things
         (`thing:WORDS`), each confirmed by someone: what one member taught, the household knows."""
         out: dict[str, str] = {}
         for uid in self.users.ids():
             for key, value in self.users.get(uid).preferences.items():
                 if key.startswith(kind):
-                    out.setdefault(key[len(kind):], value)
+                    word = key[len(kind):]
+                    out[word] = f"{out[word]}, {value}" if every and word in out else out.get(word, value)
         return out
 
     def _ask_reading(self, text: str, proposal: cycle.Proposal, context: Context,
@@ -368,8 +394,11 @@ class Session:
             return None
         nearest = self.retriever.retrieve(partial.features(), k=12)
         ranked = [str(m.features["TaskCategory"].case) for m in nearest if "TaskCategory" in m.features]
-        options = readings(partial, world, self.lexicon, list(dict.fromkeys(ranked)), proposal.verb)
-        if not options:
+        # readings said no to before are not offered again, nor others for the same words
+        declined = self._declined(text)
+        options = [] if declined else readings(partial, world, self.lexicon,
+                                               list(dict.fromkeys(ranked)), proposal.verb)
+        if not options and not declined:
             return None
         for option in options[:MAX_READINGS]:
             question = ev.Question(f"reading:{option.task}", f"Shall I {option.offer}?", "interaction",
@@ -380,6 +409,8 @@ class Session:
             if got[1] is None:
                 return ev.Done("refused", f"I did not understand the answer to {question.text!r}; "
                                           "I did nothing")
+            if not got[1]:
+                self._decline(text, option.task, f"said no to {option.offer!r}")
             if got[1]:
                 if proposal.verb:
                     self.users.set_preference(context.user, WORD_KEY + proposal.verb, option.task,
@@ -390,8 +421,9 @@ class Session:
             self.emit(ev.Reply(f"Then I don't know this task yet: {text[:60]!r}."))
             return self._teach(text, Query(text, "", context=context))
         verb = f"'{proposal.verb}'" if proposal.verb else "that"
-        return ev.Done("refused", f"I did not know what {verb} asks me to do, so I did nothing; say it "
-                                  f"another way, or teach me: 'teach: {text[:60]}'")
+        before = " (you told me before it is none of what I offered)" if declined - {TEACH_DECLINED} else ""
+        return ev.Done("refused", f"I did not know what {verb} asks me to do{before}, so I did nothing; "
+                                  f"say it another way, or teach me: 'teach: {text[:60]}'")
 
     def sightings_now(self) -> dict[str, tuple[str, float]]:
         """Where vision last saw each kind, and how many seconds ago (sim time)."""
@@ -436,3 +468,8 @@ class Session:
         if self.robot.place_person(context.user, context.location):
             return self.world_now()
         return world
+
+
+def _phrasing(text: str) -> str:
+    """A command's words as a key for what it does not mean: lower case, no punctuation."""
+    return " ".join(normalise(text).split())[:80]

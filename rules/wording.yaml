@@ -24,6 +24,7 @@ preferences:
   consent: "you agree to {1} in the {2}"
   word: "by '{1}' you mean: {value}"
   thing: "by '{1}' you mean the {value}"
+  declined: "by '{1}' you do not mean: {value} (you said no)"
 
 # What the user can do after a run that did not succeed: the first entry whose `when` (a regular
 # expression, case-insensitive) is found in the reason; `outcome` limits an entry to one outcome.

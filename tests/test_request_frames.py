@@ -248,3 +248,60 @@ def test_a_verb_a_member_confirmed_names_its_task_only_leading_the_command(verb,
     assert understand(f"{verb} the mug", ctx, lex, household=household).task_category == task
     said = understand(f"The carpet {says} doing. {request_}", ctx, lex, household=household)
     assert said.task_category == ("Vacuuming" if "Vacuum" in request_ else "ClosingDoor")
+
+
+# ---- words said to the robot, whose-relatives, wishes and statements around the request -----
+
+ADDRESS = ["bro", "mate", "dude", "buddy", "sis", "lad"]
+REQUESTS = {"pass me the mug": ("Carrying", "cup"), "push the coke away": ("Pushing", "coke"),
+            "shelve the book": ("PuttingAway", "book"), "hoover the kitchen,": ("Vacuuming", ""),
+            "bin the water bottle": ("Throwing", "water")}
+
+
+@pytest.mark.parametrize(("request_", "address"), itertools.product(REQUESTS, ADDRESS))
+@pytest.mark.parametrize("speaker", ["son", "daughter", "guest"])
+def test_a_word_of_address_at_the_end_names_nobody(request_, address, speaker, household):
+    """'pass me the mug bro': said to the robot; never a brother to deliver to, or refuse for."""
+    q = _read(f"{request_} {address}", household, speaker)
+    assert (q.task_category, q.obj) == REQUESTS[request_]
+    assert q.person in ("", speaker)
+
+
+@pytest.mark.parametrize(("text", "who"), [("bring the coke to bro", "son"), ("find my sis", "daughter"),
+                                           ("take the cup to my brother", "son"),
+                                           ("bring the book to the lad", "son")])
+def test_a_relative_after_a_verb_or_a_preposition_is_still_that_person(text, who, household):
+    assert _read(text, household, "daughter" if who == "son" else "son").person == who
+
+
+@pytest.mark.parametrize(("whose", "speaker", "who"), [
+    ("the children's father", "guest", "father"), ("the kids' mum", "guest", "mother"),
+    ("the children's mother", "grandmother", "mother"), ("my son's sister", "father", "daughter"),
+    ("my husband's mum", "mother", "grandmother"), ("dad's mum", "son", "grandmother"),
+    ("the kids' grandma", "guest", "grandmother")])
+@pytest.mark.parametrize("request_", ["bring the coke to {}", "take the book to {}", "find {}"])
+def test_a_relative_of_someone_is_read_on_the_household_graph(whose, speaker, who, request_, household):
+    q = _read(request_.format(whose), household, speaker)
+    assert who in (q.person, q.obj)
+
+
+@pytest.mark.parametrize("wish", ["i want a snack", "i need the loo", "i'd like to read in bed",
+                                  "i would like some biscuits"])
+@pytest.mark.parametrize(("request_", "task", "room"), [("take me to the kitchen pls", "Guiding", "kitchen"),
+                                                        ("walk me to the bedroom please,", "Guiding", "bedroom"),
+                                                        ("open the bedroom door,", "OpeningDoor", "bedroom")])
+def test_a_wish_after_a_request_a_verb_named_is_why_not_what(wish, request_, task, room, household):
+    q = _read(f"{request_} {wish}", household, "daughter")
+    assert (q.task_category, q.target, q.obj) == (task, room, "" if task == "Guiding" else q.obj)
+
+
+@pytest.mark.parametrize(("statement", "thing"), [
+    ("That can of coke has gone flat.", "coke"), ("The mug has gone cold.", "cup"),
+    ("This book is finished with,", "book"), ("My water bottle has run dry.", "water")])
+@pytest.mark.parametrize(("request_", "task"), [("Throw it away, would you?", "Throwing"),
+                                                ("Put it away please.", "PuttingAway"),
+                                                ("could you push it aside?", "Pushing")])
+def test_a_statement_before_the_request_names_the_thing_not_the_task(statement, thing, request_, task,
+                                                                     household):
+    q = _read(f"{statement} {request_}", household, "grandmother")
+    assert (q.task_category, q.obj) == (task, thing)

@@ -321,45 +321,102 @@ _SENTENCE_BREAKS = re.compile(r"\s*(?:[,;.!?]+|\s-\s|\s\u2013\s)\s*")
 
 
 def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
-    """The request without the reasons said after it: "take my sister to the kitchen, she wants
-    a snack", "vacuum this room before I turn in", "walk me to the kitchen, my eyes aren't what
-    they were". A clause after the one that names the task, naming no task itself and opening
-    with a subject or a subordinator (`word_classes` reason_openers, subordinators), is why the
-    thing is asked, not what is asked: its words fill no role. So is one naming no task that
-    says how things are ("the children are asleep": a copula, `word_classes` copulas)."""
+    """The request without the reasons and remarks said around it: "take my sister to the
+    kitchen, she wants a snack", "vacuum this room before I turn in", "walk me to the kitchen,
+    my eyes aren't what they were", "take me to the kitchen pls i want a snack", "that can has
+    gone flat. throw it away". A clause after the one that names the task, naming no task
+    itself and opening with a subject or a subordinator (`word_classes` reason_openers,
+    subordinators), is why the thing is asked, not what is asked: its words fill no role. So is
+    one naming no task that says how things are ("the children are asleep": a copula), and one
+    that only wishes ("i want a snack") after a request a verb named. A statement before the
+    request (an opener, then an auxiliary or a copula: "that can of coke has gone flat. throw it
+    away") names the thing, the room or the person, never the task."""
     openers, subordinators = lex.words_of("reason_openers"), lex.words_of("subordinators")
     if not (openers or subordinators):
         return text
+    clauses = _reason_clauses(text, lex)
+    requests = [i for i, c in enumerate(clauses) if _names_task(c, lex)]
+    if not requests:
+        return text
+    asked = next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
+    # a statement before the request that names a task ("that can of coke has gone flat",
+    # "i can't see where my granddaughter has got to") keeps its words for the roles, not its verb
+    kept = [_without_verbs(c, lex) if i in requests else c for i, c in enumerate(clauses[:asked])]
+    kept.append(clauses[asked])
+    dropped: list[str] = []
+    verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
+    for c in clauses[asked + 1:]:
+        first = normalise(c).split()[:1]
+        words = normalise(c).split()
+        named = _senses_named(c, lex)
+        statement = bool(first) and (first[0] in lex.words_of("statement_openers") or (
+            not named and any(w in lex.words_of("copulas") for w in words)))
+        wish = bool(verb_named) and named == {"frames"}  # "..., i want a snack": why, not what
+        if statement or wish or (first and (first[0] in openers or first[0] in subordinators)
+                                 and not named):  # "it's rather close in here": a statement
+            dropped.append(c)
+        else:
+            kept.append(c)
+    if not dropped and kept == clauses[:len(kept)]:
+        return text
+    notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
+    notes.extend(f"{c!r}: says how things are; its task word is not the request"
+                 for c, k in zip(clauses[:asked], kept, strict=False) if c != k)
+    return ", ".join(kept)
+
+
+def _reason_clauses(text: str, lex: Lexicon) -> list[str]:
+    """`text` cut at punctuation, and where a subject opens a clause after a noun or after a
+    politeness word with no comma ("... to the kitchen she wants cookies", "... pls i want")."""
+    subordinators, openers = lex.words_of("subordinators"), lex.words_of("reason_openers")
     clauses: list[str] = []
     for chunk in _SENTENCE_BREAKS.split(text):
         words = chunk.split()
         start = 0
-        for i, w in enumerate(words[1:], 1):  # "... to the kitchen she wants cookies"
-            bare = normalise(w)
+        for i, w in enumerate(words[1:], 1):
+            bare, before = normalise(w), normalise(words[i - 1])
             if bare in subordinators or (bare in lex.words_of("subjects") and i + 1 < len(words)
-                                         and _ends_noun(words[i - 1], lex)):
+                                         and _ends_noun(words[i - 1], lex)) \
+                    or (bare in openers and i + 1 < len(words) and (before,) in lex.polite_phrases
+                        and i > 1):
                 clauses.append(" ".join(words[start:i]))
                 start = i
         clauses.append(" ".join(words[start:]))
-    clauses = [c for c in clauses if c.strip()]
-    asked = next((i for i, c in enumerate(clauses) if _names_task(c, lex)), None)
-    if asked is None:
-        return text
-    kept, dropped = clauses[:asked + 1], []
-    for c in clauses[asked + 1:]:
-        first = normalise(c).split()[:1]
-        words = normalise(c).split()
-        statement = bool(first) and (first[0] in lex.words_of("statement_openers") or (
-            not _names_task(c, lex) and any(w in lex.words_of("copulas") for w in words)))
-        if statement or (first and (first[0] in openers or first[0] in subordinators)
-                         and not _names_task(c, lex)):  # "it's rather close in here": a statement
-            dropped.append(c)
-        else:
-            kept.append(c)
-    if not dropped:
-        return text
-    notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
-    return ", ".join(kept)
+    return [c for c in clauses if c.strip()]
+
+
+def _statement(clause: str, lex: Lexicon) -> bool:
+    """A clause saying how things are: an opener ("that", "it's", "my", "the"), then an
+    auxiliary or a copula ("that can of coke has gone flat", "my cup is in the kitchen")."""
+    words = normalise(clause).split()
+    if not words or not (words[0] in lex.words_of("sentence_openers") or words[0] in _DETERMINERS
+                         or words[0] in lex.words_of("statement_openers")):
+        return False
+    verbs = lex.words_of("auxiliaries") | lex.words_of("copulas")
+    return words[0] in lex.words_of("statement_openers") or any(w in verbs for w in words[1:])
+
+
+_DETERMINERS = frozenset({"the", "my", "our", "your", "his", "her", "their"})
+
+
+def _without_verbs(clause: str, lex: Lexicon) -> str:
+    """`clause` less the words that name a task: a statement's thing, room and person stay."""
+    return " ".join(w for w in clause.split() if not _senses_named(w, lex))
+
+
+def _senses_named(part: str, lex: Lexicon) -> set[str]:
+    """The task senses a part names: "tasks", "ambiguous" (a verb of several tasks), "frames"
+    (a wish or a need: "i want"), or "tasks" for a verb a stem names."""
+    words = normalise(part).split()
+    words = [lemma(w) if (w,) not in lex.phrases and lemma(w) in lex.verb_words else w for w in words]
+    out: set[str] = set()
+    for i in range(len(words)):
+        for n in range(1, min(4, len(words) - i) + 1):
+            out |= {s for s, _ in lex.phrases.get(tuple(words[i:i + n]), ())
+                    if s in ("tasks", "ambiguous", "frames")}
+        if _verb_stem(words[i], lex) is not None:
+            out.add("tasks")
+    return out
 
 
 def _ends_noun(word: str, lex: Lexicon) -> bool:
@@ -784,16 +841,7 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
 
 
 def _names_task(part: str, lex: Lexicon) -> bool:
-    words = normalise(part).split()
-    words = [lemma(w) if (w,) not in lex.phrases and lemma(w) in lex.verb_words else w for w in words]
-    for i in range(len(words)):
-        for n in range(1, min(4, len(words) - i) + 1):
-            senses = lex.phrases.get(tuple(words[i:i + n]), ())
-            if any(s in ("tasks", "ambiguous", "frames") for s, _ in senses):
-                return True
-        if _verb_stem(words[i], lex) is not None:
-            return True
-    return False
+    return bool(_senses_named(part, lex))
 
 
 def _possessor(mentions: list[_Mention], i: int, lex: Lexicon) -> str:
@@ -816,8 +864,12 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
         if not (name or kin or desc) or m.sense("tasks"):
             continue
         mine = _possessor(mentions, i, lex)
-        if (kin or desc) and not (name or mine) and i == len(mentions) - 1 and mentions[i - 1].text == "and":
-            continue  # "hoover the kitchen, bro": said to the robot, not about anyone
+        if (kin or desc) and not (name or mine) and _addressed(mentions, i, lex):
+            notes.append(f"{m.text!r}: said to me, not about anyone")
+            continue  # "hoover the kitchen, bro", "pass me the mug bro": said to the robot
+        owned = _of_whom(mentions, i, lex, speaker, household, notes)
+        if owned:
+            return owned  # "the children's father": the father of the children
         if kin and (mine or not name) and household is not None and speaker:
             found = household.relative(speaker, lex.kin[kin])
             said = f"{mine} {m.text}".strip()
@@ -840,6 +892,44 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
             if found:
                 notes.append(f"{m.text!r} could be the {' or the '.join(found)}")
     return ""
+
+
+def _addressed(mentions: list[_Mention], i: int, lex: Lexicon) -> bool:
+    """mentions[i] is a word of address, not a role: the last word that means anything, after
+    a thing, a room, a particle or a comma ("pass me the mug bro", "push the coke away bro",
+    "hoover the kitchen, bro"), never after a verb or a preposition ("find bro", "to bro")."""
+    if any(x.senses and not (x.sense("polite") or x.sense("fillers")) for x in mentions[i + 1:]):
+        return False
+    before = next((x for x in reversed(mentions[:i]) if not x.sense("polite")), None)
+    if before is None:
+        return False
+    return before.text == "and" or not before.senses or any(
+        before.sense(s) for s in ("objects", "states", "rooms", "places"))
+
+
+def _of_whom(mentions: list[_Mention], i: int, lex: Lexicon, speaker: str,
+             household: Household | None, notes: list[str]) -> str:
+    """ "the children's father", "the kids' mum", "my wife's mother": the person the second word
+    names, of the people the first (a possessive: it ends in s) names; "" when that is not one
+    member of the household."""
+    if household is None or i + 1 >= len(mentions) or not mentions[i].text.endswith("s"):
+        return ""
+    first, second = mentions[i], mentions[i + 1]
+    kin = second.sense("kinship")
+    if kin is None or not (first.sense("kinship") or first.sense("persons")):
+        return ""
+    name, first_kin = first.sense("persons"), first.sense("kinship")
+    mine = _possessor(mentions, i, lex)
+    if first_kin and (mine or not name):
+        owners = household.relative(speaker, lex.kin[first_kin]) if mine else \
+            household.anyones(lex.kin[first_kin])
+    else:
+        owners = [name] if name else []
+    found = sorted({r for o in owners for r in household.relative(o, lex.kin[kin])})
+    if len(found) != 1:
+        return ""
+    notes.append(f"{first.text} {second.text!r} read as the {found[0]}")
+    return found[0]
 
 
 _NAME = re.compile(r"(?<![.!?]\s)(?<!^)\b([A-Z][a-z]+)\b")

@@ -105,6 +105,14 @@ class Household:
         found = self._of(kin.rel, speaker)
         return sorted(m for m in found if not kin.sex or self.members[m].sex in (kin.sex, ""))
 
+    def anyones(self, kin: Kin) -> list[str]:
+        """The members who are someone's `kin` here. "The children" of a household are its
+        youngest: who has a parent here and no child here (not the father, grandma's son)."""
+        found = {m for who in self.members for m in self.relative(who, kin)}
+        if kin.rel in ("child", "grandchild"):
+            found = {m for m in found if not self._children(m)} or found
+        return sorted(found)
+
     def described(self, speaker: str, d: Description, head: bool = False) -> list[str]:
         """The members (not the speaker, not a guest) a description fits, best first: one when
         the description settles it, several when it does not."""
