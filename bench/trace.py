@@ -35,7 +35,8 @@ from engine.retrieve import similarity  # noqa: E402
 from engine.reuse import models as models_mod  # noqa: E402
 from engine.understand import command  # noqa: E402
 
-READS = ("read_command", "split_commands", "conjunction", "negation", "understand", "_scan_mentions", "_scan_clauses")
+READS = ("read_command", "split_commands", "conjunction", "negation", "understand", "_scan_mentions",
+         "_scan_clauses")
 MODEL_CALLS = ("start", "before_subtask", "perceived", "answered", "exhausted", "finished")
 
 
@@ -54,7 +55,6 @@ def instrument(counts: Counter) -> None:
     through the module attribute they look up at call time (engine.session imports the
     module's functions by name, so those are wrapped where the session holds them too)."""
     import engine.session as session_mod
-
     from engine.understand import reading as reading_mod
 
     for name in READS:

@@ -287,9 +287,10 @@ def test_a_relative_of_someone_is_read_on_the_household_graph(whose, speaker, wh
 
 @pytest.mark.parametrize("wish", ["i want a snack", "i need the loo", "i'd like to read in bed",
                                   "i would like some biscuits"])
-@pytest.mark.parametrize(("request_", "task", "room"), [("take me to the kitchen pls", "Guiding", "kitchen"),
-                                                        ("walk me to the bedroom please,", "Guiding", "bedroom"),
-                                                        ("open the bedroom door,", "OpeningDoor", "bedroom")])
+@pytest.mark.parametrize(("request_", "task", "room"), [
+    ("take me to the kitchen pls", "Guiding", "kitchen"),
+    ("walk me to the bedroom please,", "Guiding", "bedroom"),
+    ("open the bedroom door,", "OpeningDoor", "bedroom")])
 def test_a_wish_after_a_request_a_verb_named_is_why_not_what(wish, request_, task, room, household):
     q = _read(f"{request_} {wish}", household, "daughter")
     assert (q.task_category, q.target, q.obj) == (task, room, "" if task == "Guiding" else q.obj)
