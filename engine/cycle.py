@@ -203,6 +203,14 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         known = ", ".join(sorted(kinds))
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
+    lexicon = Lexicon.load()
+    closed = lexicon.words_of("closed_furniture")
+    doors_task = query.task_category in lexicon.door_tasks()
+    for place in (query.destination, query.target if doors_task else ""):
+        if place and place not in world.rooms and set(place.split("_")) & closed:
+            return ("refuse-furniture-closed-to-me",
+                    f"I cannot open the {place.replace('_', ' ')}: I open only the house's doors, "
+                    "and I put things on furniture, never inside it")
     door_ids = {d.id for d in world.doors}
     for room in (query.target, query.destination.removeprefix("door:")):
         if room and room not in world.rooms and room not in world.furniture and room not in world.places \

@@ -224,6 +224,12 @@ word_classes:
   subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
   subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
                   until, till, otherwise, or else]
+  # furniture with doors of its own, which the robot cannot open (it opens the house's doors, and
+  # puts things on furniture, never inside it): "open the fridge", "put the coke in the fridge"
+  # are refused before it moves (engine/cycle.py _missing); a house's own furniture id ending
+  # in one of these ("kitchen_cupboard") is one too
+  closed_furniture: [fridge, refrigerator, freezer, cupboard, cabinet, closet, wardrobe, drawer,
+                     drawers, oven, microwave, dishwasher, washing_machine, safe]
   # "with the noisy machine": what the task is done with, never the thing or room it is done to
   instrumental: [with, using]
   # a two-word verb said around one of these is that verb ("suck it up", "clear them away")

@@ -306,3 +306,48 @@ def test_a_statement_before_the_request_names_the_thing_not_the_task(statement, 
                                                                      household):
     q = _read(f"{statement} {request_}", household, "grandmother")
     assert (q.task_category, q.obj) == (task, thing)
+
+
+# ---- furniture with doors of its own: not a door to open, not a place to put things in -------
+
+def _refusal(text: str, speaker: str = "mother"):
+    """The reason the cycle refuses `text` before the robot moves (None: it would start)."""
+    from engine import cycle
+    from engine.casebase.store import CaseBase
+    from engine.decisions import Refuse
+    from engine.paths import shipped_cases_dir
+    from engine.reuse.models import Replay
+    from engine.understand.lexicon import Lexicon
+    from idro_tui.cmd_retrieve import world_beliefs
+
+    ctx = Context(user=speaker, location=SPEAKERS[speaker], time="10:00")
+    world = world_beliefs("default", ctx)
+    query = cycle.read(text, ctx, world, {}, Lexicon.load())
+    cases = CaseBase(shipped_cases_dir()).cases
+    case = next(c for c in cases.values() if c.task_category == query.task_category)
+    reused = cycle.reuse(case, query, world, models=Replay(), cases=cases,
+                         household=list(SPEAKERS), bind_roles=True)
+    return next((d.reason for d in reused.start if isinstance(d, Refuse)), None)
+
+
+@pytest.mark.parametrize("verb", ["open", "close", "shut", "please open"])
+@pytest.mark.parametrize("thing", ["the fridge", "the refrigerator", "the cupboard", "the wardrobe"])
+def test_furniture_with_doors_of_its_own_is_not_a_door_to_open_or_close(verb, thing):
+    reason = _refusal(f"{verb} {thing}")
+    assert reason and "I open only the house's doors" in reason
+
+
+@pytest.mark.parametrize("verb", ["put", "place", "put back"])
+@pytest.mark.parametrize(("thing", "where"), itertools.product(["the coke", "the cup", "the water bottle"],
+                                                               ["in the fridge", "into the cupboard",
+                                                                "inside the fridge", "in the wardrobe"]))
+def test_nothing_is_put_inside_furniture(verb, thing, where):
+    reason = _refusal(f"{verb} {thing} {where}")
+    assert reason and "never inside it" in reason
+
+
+@pytest.mark.parametrize("text", ["open the kitchen door", "close the bedroom door",
+                                  "put the cup on the shelf",
+                                  "bring me the coke from the kitchen"])
+def test_doors_and_shelves_are_still_what_they_were(text):
+    assert _refusal(text) is None

@@ -112,6 +112,9 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if not obj and task.needs in ("object", "object_or_person") and not (person or pronoun):
         unnamed = _unnamed(mentions, verb, lex)
     target, destination = _places(mentions, task)
+    if task.destination_template and destination == "door" and set(target.split("_")) & \
+            lex.words_of("closed_furniture"):
+        destination = ""  # "open the fridge": not a door; refused before the robot moves
     if world is not None and task.target == "source" and not task.destination_template:
         target = source_room(target, obj, world, notes)  # "the book on the nightstand": the bedroom
     elif world is not None and task.target == "destination" and target and target == destination:
