@@ -351,3 +351,32 @@ def test_nothing_is_put_inside_furniture(verb, thing, where):
                                   "bring me the coke from the kitchen"])
 def test_doors_and_shelves_are_still_what_they_were(text):
     assert _refusal(text) is None
+
+
+# ---- a verb the robot does not know, said with where the thing goes ---------------------------
+
+UNKNOWN_VERBS = ["stash", "stick", "plonk", "pop", "chuck", "bung", "schlep", "scooch"]
+
+
+@pytest.mark.parametrize("verb", UNKNOWN_VERBS)
+@pytest.mark.parametrize(("frame", "task"), [
+    ("{} on the shelf", "PuttingAway"), ("{} back on the bookshelf", "PuttingAway"),
+    ("{} in the bin", "Throwing"), ("{} into the rubbish", "Throwing"),
+    ("{} closer", "Pulling"), ("{} a bit nearer", "Pulling"),
+    ("{} aside", "Pushing"), ("{} out of the way", "Pushing")])
+@pytest.mark.parametrize("thing", ["the mug", "the coke", "that book"])
+def test_an_unknown_verb_takes_its_task_from_where_the_thing_goes(verb, frame, task, thing, household):
+    from engine.understand.lexicon import Lexicon
+    if (verb,) in Lexicon.load().phrases:
+        pytest.skip(f"{verb!r} is a known word now")
+    q = _read(f"{verb} {frame.format(thing)}", household)
+    assert (q.task_category, q.obj) == (task, THINGS.get(thing, "book" if "book" in thing else ""))
+
+
+@pytest.mark.parametrize("text", ["yank the mug over here", "schlep the book over to me",
+                                  "schlep the can away",
+                                  "bung the mug to grandma on the shelf"])
+def test_an_unknown_verb_with_a_frame_of_two_tasks_is_asked(text, household):
+    from engine.understand.command import UnclearTask
+    with pytest.raises(UnclearTask):
+        _read(text, household)

@@ -79,6 +79,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
 
     task = _task(mentions, lex)
     if task is None:
+        task = _framed(mentions, lex, notes)  # "stick the coke on the shelf", "pul the mug closer"
+    if task is None:
         known = ", ".join(lex.tasks)
         message = (f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
                    f"open, guide, find, ...); known tasks: {known}")
@@ -502,6 +504,35 @@ def _placed(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
         if placed is not None and _role(m, mentions) in ("destination", "at"):
             return placed
     return task
+
+
+def _framed(mentions: list[_Mention], lex: Lexicon, notes: list[str]) -> TaskSpec | None:
+    """A verb the lexicon does not know, said with a thing and where the thing goes, is the task
+    the rest of the frame names, as a verb that does not say which way is: the place it goes to
+    ("stash the coke on the shelf": put away; "pop the cup in the bin": thrown) unless someone
+    receives it, or the one way the first particle says ("pul the mug closer": pulled; "scoot
+    the book aside": pushed). None when the frame names no task, or more than one ("yank the
+    mug over here": brought or pulled), and the robot asks."""
+    content = [m for m in mentions if not (m.sense("polite") or m.sense("fillers"))]
+    verb = content[0] if content else None
+    if verb is None or verb.senses or not verb.text.isalpha() \
+            or verb.text in lex.words_of("sentence_openers") or not any(m.sense("objects") for m in mentions):
+        return None
+    placed = _placed(mentions, lex, _NO_TASK)
+    said = f" {' '.join(m.text for m in mentions)} "
+    first = lex.particles.get(next((p for p in sorted(lex.particles, key=lambda p: -len(p))
+                                    if f" {p} " in said), ""), ())
+    if placed is not _NO_TASK:
+        found = placed
+    elif len(first) == 1 and lex.has_trait(first[0], "moves"):
+        found = lex.tasks[first[0]]
+    else:
+        return None
+    notes.append(f"{verb.text!r} read as {found.name}: the words say where the thing goes")
+    return found
+
+
+_NO_TASK = TaskSpec("", ())
 
 
 def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
