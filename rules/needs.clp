@@ -34,7 +34,13 @@
                      ", and I have no effector for that."))
     (key ?e) (priority 30))))
 
-;;; Only objects the plan lifts count: the case grasps them.
+;;; The push limit (rules/robot.yaml push_kg), -1 when the body states none.
+(deffunction push-limit ()
+  (bind ?f (find-fact ((?l limit)) (eq ?l:name "push-kg")))
+  (if (> (length$ ?f) 0) then (fact-slot-value (nth$ 1 ?f) value) else -1))
+
+;;; Only objects the plan lifts count: the case grasps them. A pull of what the robot can push
+;;; instead is adapted, not refused (push-from-the-far-side-what-the-gripper-cannot-hold).
 (defrule refuse-over-payload
   (declare (salience 30))
   (subtask (name "Grasp_object"))
@@ -43,13 +49,17 @@
   (thing (kind ?k) (mass ?m&:(> ?m ?max)))
   (not (thing (kind ?k) (mass ?m2&:(<= ?m2 ?max))))
   (not (decision (rule "refuse-over-payload")))
+  (not (decision (rule "push-from-the-far-side-what-the-gripper-cannot-hold")))
   (case (category ?c))
   =>
-  (bind ?how (if (eq ?c "Pulling") then (str-cat "pull the " ?k " (my gripper must hold it to pull)")
-              else (str-cat "lift the " ?k)))
+  (bind ?how (if (eq ?c "Pulling") then (str-cat "pull the " (spaced ?k) " (my gripper must hold it to pull)")
+              else (str-cat "lift the " (spaced ?k))))
+  (bind ?push (push-limit))
+  (bind ?nor (if (and (eq ?c "Pulling") (>= ?push 0) (> ?m ?push))
+              then (str-cat ", and I can push at most " ?push " kg") else ""))
   (assert (decision (model "needs") (rule "refuse-over-payload") (kind "refuse")
     (change (str-cat "I cannot " ?how ": it weighs " ?m " kg and I can hold at most "
-                     ?max " kg."))
+                     ?max " kg" ?nor "."))
     (key ?k) (priority 30))))
 
 ;;; The body says which things its gripper cannot open around (too wide): a plan that grasps
@@ -61,11 +71,80 @@
   (thing (kind ?k) (fits-gripper FALSE) (width ?w))
   (not (thing (kind ?k) (fits-gripper TRUE)))
   (not (decision (rule "refuse-too-wide-for-the-gripper")))
+  (not (decision (rule "push-from-the-far-side-what-the-gripper-cannot-hold")))
   =>
   (assert (decision (model "needs") (rule "refuse-too-wide-for-the-gripper") (kind "refuse")
     (change (str-cat "I cannot take the " (spaced ?k) ": it is " (integer (round (* 100 ?w)))
                      " cm across, wider than my gripper opens."))
     (key ?k) (priority 30))))
+
+;;; A pull needs the object in the gripper; what the gripper cannot hold (over the payload, or
+;;; too wide) but the robot can push comes to the person all the same: the robot stands on the
+;;; object's far side from them and pushes it toward them as far as the pull would have
+;;; brought it (the body stops short of the person). The person is the pull's recipient: the
+;;; speaker ("user"), or the household member the command names.
+(defrule push-from-the-far-side-what-the-gripper-cannot-hold
+  (declare (salience 35))   ; before the refusals of what the gripper cannot hold
+  (subtask (id ?g) (name "Grasp_object"))
+  (subtask (id ?p&:(> ?p ?g)) (name "Pull_object"))
+  (action (subtask ?p) (name "PullWithArm") (value ?d))
+  (subtask (id ?mv&:(< ?mv ?g)) (name "Move_to_location") (target ?k))
+  (plan-object (kind ?k&~""))
+  (limit (name "payload-kg") (value ?max))
+  (thing (kind ?k) (mass ?m) (width ?w) (fits-gripper ?fits))
+  (test (or (> ?m ?max) (eq ?fits FALSE)))
+  (not (thing (kind ?k) (mass ?m2&:(<= ?m2 ?max)) (fits-gripper TRUE)))
+  (capability (name "effector") (value "push"))
+  (limit (name "push-kg") (value ?push&:(<= ?m ?push)))
+  (recipient (id ?r))
+  (context (user ?u))
+  (not (decision (rule "push-from-the-far-side-what-the-gripper-cannot-hold")))
+  =>
+  (bind ?to (if (eq ?r ?u) then "user" else ?r))
+  (bind ?you (if (eq ?r ?u) then "you" else (str-cat "the " (spaced ?r))))
+  (bind ?it (str-cat "The " (spaced ?k)))
+  (bind ?why (if (> ?m ?max)
+              then (str-cat "it weighs " ?m " kg and my gripper holds at most " ?max " kg")
+              else (str-cat "it is " (integer (round (* 100 ?w))) " cm across, wider than my gripper opens")))
+  (bind ?rule "push-from-the-far-side-what-the-gripper-cannot-hold")
+  (assert (decision (model "needs") (rule ?rule) (kind "remove-subtask") (priority 35)
+    (change (str-cat ?it " is too " (if (> ?m ?max) then "heavy" else "wide") " for my gripper: I will push it toward "
+                     ?you " from its far side"))
+    (why (str-cat ?why "; I can push up to " ?push " kg"))
+    (args "subtask" (str-cat ?g)) (key ?g)))
+  (assert (decision (model "needs") (rule ?rule) (kind "set-target") (priority 35)
+    (change (str-cat "go to the far side of the " (spaced ?k) " from " ?you))
+    (why "standing there, a push sends it toward them")
+    (args "subtask" (str-cat ?mv) "target" (str-cat "far-side:" ?to)) (key ?mv)))
+  (assert (decision (model "needs") (rule ?rule) (kind "substitute") (priority 35)
+    (change (str-cat "push the " (spaced ?k) " " ?d " m toward " ?you " instead of pulling it"))
+    (why "the distance the pull would have brought it, stopping short of them")
+    (args "subtask" (str-cat ?p) "actions" (str-cat "PushWithArm=" ?d ";CheckStability=;StowArm="))
+    (key ?p)))
+  (assert (decision (model "needs") (rule ?rule) (kind "set-target") (priority 35)
+    (change (str-cat "the " (spaced ?k) " comes to " ?you))
+    (why "a push toward a person stops short of them")
+    (args "subtask" (str-cat ?p) "target" ?to) (key ?p "to"))))
+
+;;; The robot could not get to the object's far side from the person (the body found no free
+;;; spot there, or no way to one: its failure kind "no-path" on the way to "far-side:PERSON"):
+;;; it can neither hold the object nor push it toward them, so it says so and stops, instead of
+;;; asking to try again.
+(defrule refuse-pull-when-the-far-side-is-out-of-reach
+  (declare (salience 30))
+  (failure (n ?n) (subtask-name "Move_to_location") (kind "no-path")
+    (target ?t&:(eq (str-index "far-side:" ?t) 1)))
+  (decision (rule "push-from-the-far-side-what-the-gripper-cannot-hold"))
+  (plan-object (kind ?k))
+  (not (decision (rule "refuse-pull-when-the-far-side-is-out-of-reach")))
+  =>
+  (assert (repairing (n ?n)))
+  (bind ?to (sub-string 10 (str-length ?t) ?t))
+  (bind ?you (if (eq ?to "user") then "you" else (str-cat "the " (spaced ?to))))
+  (assert (decision (model "needs") (rule "refuse-pull-when-the-far-side-is-out-of-reach") (kind "refuse")
+    (change (str-cat "I cannot bring the " (spaced ?k) " to " ?you ": my gripper cannot hold it, and "
+                     "I cannot get to its far side to push it toward " ?you " from there."))
+    (key ?n) (priority 30))))
 
 ;;; Introspect capability (Fig. 7, step 12): a generic Grasp needs a multi-fingered hand;
 ;;; IDRO's two grippers perform a grasp typed by the object's shape.

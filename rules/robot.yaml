@@ -12,6 +12,9 @@ sensors:
   camera: {far_field_m: 6.0, near_field_m: 0.8}
 limits:
   payload_kg: 1.5
+  # what the arm slides along the floor by pushing it low (the sim measured a 0.4 m box pushed
+  # 0.3 m: 0.28 m at 3 kg, 0.23 m at 8 kg, 0.12 m at 15 kg, 0.02 m at 25 kg)
+  push_kg: 8
   reach_m: 0.8
   lift_min_m: 0.3
   lift_max_m: 1.2

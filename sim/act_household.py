@@ -9,10 +9,10 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
-from sim.core import ActionFailed, Sim
+from sim.core import ActionFailed, Sim, wrap
 from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
-from sim.targets import door_side, handle_point, located_object, resolve
+from sim.targets import door_side, handle_point, located_object, person_id, resolve
 from sim.world import Furniture
 
 # ---- push and pull ----------------------------------------------------------------------
@@ -118,11 +118,18 @@ def lift_clear(sim: Sim) -> None:
 def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     """Closed fingers low on the object's near face, then the arm extends `distance` along the
     robot's heading (the base stays put, so a table edge in front does not stop it); what the
-    arm cannot reach the base drives."""
+    arm cannot reach the base drives. When the sub-task's target is a person (a pull of what the
+    gripper cannot hold, rules/needs.clp), the robot stands on the object's far side from them
+    (target "far-side:PERSON", sim/targets.py) and the push goes toward them, stopping
+    PERSON_CLEARANCE short."""
     distance = number(req.value, 0.3)
     if sim.arm.holding:
         raise ActionFailed(f"holding {sim.arm.holding}: put it down before pushing")
     obj = located_object(sim, req)
+    pid = person_id(sim, req, req.target) if req.target else None
+    asked = distance
+    if pid is not None:
+        distance = min(distance, _room_toward(sim, obj, pid))
     push = plan_push(sim, obj, distance)
     approach_push(sim, push)
     start = sim.obj_pos(obj)
@@ -132,7 +139,39 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     lift_clear(sim)
     stow(sim)
     out = _moved(sim, obj, start, push.distance)
+    if pid is not None:
+        px, py = sim.person_xy(pid)
+        now, was = sim.obj_pos(obj), start
+        out["toward"] = pid
+        out["nearer"] = round(math.hypot(was[0] - px, was[1] - py) - math.hypot(now[0] - px, now[1] - py), 3)
+        if distance < asked:
+            out["stopped_short_of"] = pid
     return {**out, "to_edge": True} if push.distance < distance else out
+
+
+PERSON_CLEARANCE = 0.4  # m from a person's centre (their body's radius is 0.17) to the near face of
+# what is pushed toward them: it stops at their feet, never against them
+FAR_SIDE_SLANT = math.radians(20)  # the robot stands within this of the line beyond the object
+
+
+def _room_toward(sim: Sim, obj: str, pid: str) -> float:
+    """How far `obj` can be pushed toward person `pid` from where the robot stands: to
+    PERSON_CLEARANCE from them. ActionFailed, before anything moves, when the robot is not on
+    the object's far side from them or the object is already that near."""
+    x, y, _ = sim.base_pose()
+    pos = sim.obj_pos(obj)
+    px, py = sim.person_xy(pid)
+    heading = math.atan2(pos[1] - y, pos[0] - x)
+    toward = math.atan2(py - pos[1], px - pos[0])
+    kind = sim.objects[obj].kind.replace("_", " ")
+    if abs(wrap(heading - toward)) > FAR_SIDE_SLANT:
+        raise ActionFailed(f"not on the far side of the {kind} from {pid}: a push would not send it "
+                           f"toward them ({math.degrees(abs(wrap(heading - toward))):.0f} deg off)")
+    room = math.hypot(px - pos[0], py - pos[1]) - extent_along(sim, obj, toward) - PERSON_CLEARANCE
+    if room < MIN_PUSH:
+        raise ActionFailed(f"the {kind} is already as near {pid} as is safe ({max(room, 0.0):.2f} m "
+                           "more would bring it against them)", near=round(room, 3))
+    return room
 
 
 @handler("PullWithArm")

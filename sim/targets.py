@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -19,6 +19,13 @@ PERSON_STANDOFF = 0.6  # base centre to the person's hand
 PLACE_STANDOFF = 0.62  # base centre to the spot where a held object is put down
 PLACE_INSET = 0.12  # a put-down spot on furniture lies this far inside the top's edge
 PUT_DOWN_HEIGHTS = (0.3, 1.0)  # furniture tops the arm puts things down on, from beside them
+# Where the base stands to push an object toward a person ("far-side:PERSON"): on the line from
+# them through the object, this far beyond its centre (0.78 m: a low push needs no back-off
+# first, sim/act_household.py plan_push), nearer or farther when that spot is taken, and a few
+# degrees off the line at most (the push goes where the robot faces).
+FAR_SIDE_STANDOFFS = (0.78, 0.72, 0.85, 0.66, 0.92)
+FAR_SIDE_SLANTS = (0.0, 4.0, -4.0, 8.0, -8.0)  # deg
+FAR_SIDE = "far-side:"
 
 
 @dataclass(frozen=True)
@@ -73,6 +80,8 @@ def resolve(sim: Sim, req: ActionRequest, *, name: str | None = None,
     world = sim.world
     if not name:
         raise ActionFailed(f"{req.action}: no target given")
+    if name.startswith(FAR_SIDE):
+        return far_side_target(sim, req, name[len(FAR_SIDE):])
     pid = person_id(sim, req, name)
     if pid is not None:
         hand = sim.site_pos(f"hand_{pid}")
@@ -196,6 +205,30 @@ def object_target(sim: Sim, obj: str) -> Target:
     p = sim.belief.seen_at[obj]
     return Target("object", obj, (float(p[0]), float(p[1]), float(p[2])), GRASP_STANDOFF,
                   sim.belief.room.get(obj, ""), reach=GRASP_REACH)
+
+
+def far_side_target(sim: Sim, req: ActionRequest, person: str) -> Target:
+    """Where to stand to push the sub-task's object (`obj`) toward `person` ("user": the speaker):
+    rings of spots beyond the object on the line from them through it (FAR_SIDE_STANDOFFS,
+    FAR_SIDE_SLANTS), facing the object. ActionFailed, before anything moves, when the person is
+    not in the house or no spot there is free (a wall, furniture or someone right behind it)."""
+    obj = located_object(sim, replace(req, target=""))
+    pid = person_id(sim, req, person)
+    kind = sim.objects[obj].kind.replace("_", " ")
+    if pid is None:
+        raise ActionFailed(f"no {person} in the house to push the {kind} toward", "not-found")
+    px, py = sim.person_xy(pid)
+    ox, oy, oz = (float(v) for v in sim.belief.seen_at[obj])
+    away = math.atan2(oy - py, ox - px)
+    rings = tuple(tuple((ox + r * math.cos(away + math.radians(a)), oy + r * math.sin(away + math.radians(a)))
+                        for a in FAR_SIDE_SLANTS) for r in FAR_SIDE_STANDOFFS)
+    grid = sim.grid(inflate=TIGHT_INFLATE, cell=TIGHT_CELL)
+    if not any(grid.free(*g) for ring in rings for g in ring):
+        who = "you" if person == "user" else f"the {pid}"
+        raise ActionFailed(f"there is no free space on the far side of the {kind} from {who} to push it "
+                           f"from", "no-path", far_side="blocked")
+    return Target("place", obj, (ox, oy, oz), FAR_SIDE_STANDOFFS[0], sim.belief.room.get(obj, ""),
+                  spots=rings)
 
 
 def located_object(sim: Sim, req: ActionRequest) -> str:

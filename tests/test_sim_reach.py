@@ -68,12 +68,8 @@ def test_a_thing_put_away_with_no_place_named_stands_on_the_shelf(robot, case_di
     assert z > shelf.height and upright(robot, obj)
 
 
-def test_pulling_the_heavy_wide_chair_is_refused_with_its_weight(robot, case_dir):
-    robot.load_world("default")
-    start = robot.sim.obj_pos("chair")
-    done = command(robot, case_dir, "Pull the chair towards me", "father", "living_room")
-    assert done.outcome == "refused" and "3.0 kg" in done.reason
-    assert np.allclose(robot.sim.obj_pos("chair"), start, atol=1e-3)
+# A pull of the 3 kg chair, too heavy and too wide for the gripper, is a push from its far side
+# now, and what the robot can neither hold nor push is refused: tests/test_pull_heavy.py.
 
 
 def test_what_the_body_cannot_do_fails_before_anything_moves(robot):
