@@ -236,6 +236,7 @@ def truth(sim: Any) -> dict[str, Any]:
     return {"objects": objects,
             "doors": {d.id: round(abs(sim.q(f"door_{d.id}")), 3) for d in sim.world.doors},
             "people": {p.id: sim.person_room(p.id) for p in sim.world.people},
+            "standing": {p.id: [round(v, 3) for v in sim.person_xy(p.id)] for p in sim.world.people},
             "baskets": [[list(pl.position), list(pl.size)] for pl in sim.world.places
                         if pl.kind == "wastebasket"],
             "furniture": {f.id: [list(f.rect), f.height] for f in sim.world.furniture}}
@@ -291,12 +292,12 @@ def changes(before: Mapping[str, Any], after: Mapping[str, Any],
 def judge(cmd: Command, before: Mapping[str, Any], after: Mapping[str, Any],
           actions: Sequence[ev.ActionEvent], outcome: str, reason: str, asked: int) -> Verdict:
     e = dict(cmd.expect)
-    if e.get("to") == "me":
-        e["to"] = cmd.speaker
+    if e.get("to") == "me" or (e["effect"] == "pulled" and not e.get("to")):
+        e["to"] = cmd.speaker  # a pull brings the object to the speaker unless it names someone
     ch = changes(before, after, actions)
     kinds = {oid: o["kind"] for oid, o in after["objects"].items()}
     ok, wrong, side = _what_changed(e, ch, kinds, actions)
-    held, more_wrong = _effect_holds(e, ch, kinds, after)
+    held, more_wrong = _effect_holds(e, ch, kinds, before, after)
     ok, wrong = ok or held, wrong + more_wrong
     if e["effect"] == "refused":
         if wrong or ch["handed"] or ch["thrown"] or ch["vacuumed"] or ch["people"]:
@@ -362,9 +363,11 @@ def _what_changed(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[st
 
 
 def _effect_holds(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[str, str],
-                  after: Mapping[str, Any]) -> tuple[bool, list[str]]:
+                  before: Mapping[str, Any], after: Mapping[str, Any]) -> tuple[bool, list[str]]:
     """Whether a push, pull, put-away or find that `e` expects holds in the house, and what
-    about it is wrong (the other of push and pull, the thing still held)."""
+    about it is wrong (the other of push and pull, the thing still held). A pull holds when
+    the object moved by PullWithArm, or ended nearer the person it was to come to (what the
+    gripper cannot hold is pushed toward them from its far side, rules/needs.clp)."""
     effect, want_obj = e["effect"], e.get("object", "")
     objs = [oid for oid, k in kinds.items() if k == want_obj]
     ok, wrong = False, []
@@ -372,7 +375,9 @@ def _effect_holds(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[st
         act = "PushWithArm" if effect == "pushed" else "PullWithArm"
         other = "PullWithArm" if effect == "pushed" else "PushWithArm"
         moved = any(ch["moved"].get(o, 0) > 0.03 for o in objs)
-        if moved and ch["ran"][act]:
+        nearer = effect == "pulled" and any(_came_nearer(before, after, o, e.get("to", "")) > 0.03
+                                            for o in objs)
+        if moved and (ch["ran"][act] or nearer):
             ok = True
         elif moved and ch["ran"][other]:
             wrong.append(f"{'pulled' if effect == 'pushed' else 'pushed'} the {want_obj}")
@@ -388,6 +393,15 @@ def _effect_holds(e: Mapping[str, str], ch: Mapping[str, Any], kinds: Mapping[st
         want = e.get("person") or want_obj
         ok = any(p.get("person") == want or p.get("kind") == want for p in ch["found"])
     return ok, wrong
+
+
+def _came_nearer(before: Mapping[str, Any], after: Mapping[str, Any], obj: str, person: str) -> float:
+    """How much nearer `person` the object ended (m, on the floor plan); 0 when unknown."""
+    at_b, at_a = before.get("standing", {}).get(person), after.get("standing", {}).get(person)
+    if at_b is None or at_a is None:
+        return 0.0
+    return (math.dist(before["objects"][obj]["pos"][:2], at_b)
+            - math.dist(after["objects"][obj]["pos"][:2], at_a))
 
 
 # ---- running one command ------------------------------------------------------------------------
