@@ -62,6 +62,22 @@
                      ?max " kg" ?nor "."))
     (key ?k) (priority 30))))
 
+;;; What the arm cannot slide (over push-kg, rules/robot.yaml) is not pushed: any plan that
+;;; pushes it (a push, or a pull kept as a push from the far side) is refused before it moves.
+(defrule refuse-over-push-limit
+  (declare (salience 30))
+  (action (name "PushWithArm"))
+  (plan-object (kind ?k&~""))
+  (limit (name "push-kg") (value ?max))
+  (thing (kind ?k) (mass ?m&:(> ?m ?max)))
+  (not (thing (kind ?k) (mass ?m2&:(<= ?m2 ?max))))
+  (not (decision (rule "refuse-over-push-limit")))
+  =>
+  (assert (decision (model "needs") (rule "refuse-over-push-limit") (kind "refuse")
+    (change (str-cat "I cannot push the " (spaced ?k) ": it weighs " ?m " kg and I can push at most "
+                     ?max " kg."))
+    (key ?k) (priority 30))))
+
 ;;; The body says which things its gripper cannot open around (too wide): a plan that grasps
 ;;; one is refused before the robot drives there, as an object too heavy is.
 (defrule refuse-too-wide-for-the-gripper

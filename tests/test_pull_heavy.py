@@ -169,12 +169,13 @@ def test_the_push_stops_short_of_a_speaker_standing_close(robot, case_dir) -> No
 
 
 @pytest.mark.sim
-def test_a_chair_too_heavy_to_push_is_refused_before_the_robot_moves(robot, case_dir) -> None:
+@pytest.mark.parametrize("text", ["pull the chair over to me", "push the chair away"])
+def test_a_chair_too_heavy_to_push_is_refused_before_the_robot_moves(robot, case_dir, text) -> None:
     house = {"base": "default", "objects": [{"id": "chair", "mass": 20.0}]}
     robot.load_world(house)
     before, pose = positions(robot), robot.status().pose
-    done, _ = run(robot, case_dir, "pull the chair over to me", "father", "living_room", house)
-    assert done.outcome == "refused" and "push at most 8 kg" in done.reason
+    done, _ = run(robot, case_dir, text, "father", "living_room", house)
+    assert done.outcome == "refused" and "20.0 kg" in done.reason and "push at most 8 kg" in done.reason
     assert np.allclose(robot.sim.obj_pos("chair"), before["chair"], atol=1e-3)
     assert floor_dist(robot.status().pose, pose) < 0.01
 
@@ -208,3 +209,18 @@ def test_light_things_are_still_pulled_in_the_gripper(robot, case_dir, text, use
     assert "PullWithArm" in ran and "PushWithArm" not in ran
     assert not [e for e in events if isinstance(e, ev.Adapted) and e.rule == RULE]
     assert floor_dist(robot.sim.obj_pos(obj), start) >= 0.05
+
+
+def test_a_push_of_what_is_over_the_push_limit_is_refused(models) -> None:
+    # a pushing plan (here the pull once adapted, as retained) of a 20 kg crate
+    case = pull_case("crate")
+    adapted_case = Case(case.id, case.task_category, "crate", "box", "", case.context, (
+        case.subtasks[0], case.subtasks[1],
+        S(3, "Pull_object", "user", "crate", (A(1, "PushWithArm", "0.15"), A(2, "StowArm")))))
+    heavy = ObjectFact("crate", "crate", "box", "box", "living_room", 20.0)
+    refusal = next(d for d in models.start(query("crate"), adapted_case, world(heavy))
+                   if isinstance(d, Refuse))
+    assert refusal.rule == "refuse-over-push-limit"
+    assert refusal.reason == "I cannot push the crate: it weighs 20.0 kg and I can push at most 8 kg."
+    light = ObjectFact("crate", "crate", "box", "box", "living_room", 5.0)
+    assert not [d for d in models.start(query("crate"), adapted_case, world(light)) if isinstance(d, Refuse)]
