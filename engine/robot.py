@@ -13,7 +13,9 @@ class ActionRequest:
     action: str  # taxonomy name, e.g. "FindLocationFromVision"
     value: str = ""  # the adapted value, e.g. "far-field", "cylinder", "normally"
     subtask: str = ""  # sub-task type, e.g. "Find_object"
-    target: str = ""  # STARGET: a room, "user", an object or a place ("wastebasket")
+    # STARGET: a room, "user", a person, an object, a place ("wastebasket"), a door ("door:ID"),
+    # or "far-side:PERSON": the far side of `obj` from that person (where a push toward them starts)
+    target: str = ""
     obj: str = ""  # SHOBJECT: the object's kind ("coke") as the case names it
     state: str = ""  # the object's state/container the plan expects ("can", "glass")
     user: str = ""  # the current user's id (for "user" targets)

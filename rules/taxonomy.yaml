@@ -64,7 +64,7 @@ actions:
   StowArm:            {category: grasping, verification: internal, kind: effector, executed_by: robot,
                        params: {}, description: "Fold the arm for driving."}
   PushWithArm:        {category: grasping, verification: force-tactile, kind: effector, executed_by: robot,
-                       params: {value: "float"}, description: "Push the object VALUE metres away from the robot."}
+                       params: {value: "float"}, description: "Push the object VALUE metres away from the robot; when the sub-task's target is a person, toward them (the robot stands on the object's far side, target far-side:PERSON), stopping short of them."}
   PullWithArm:        {category: grasping, verification: force-tactile, kind: effector, executed_by: robot,
                        params: {value: "float"}, description: "Pull the object VALUE metres toward the robot."}
   SwingDoor:          {category: grasping, verification: force-tactile, kind: hybrid, executed_by: robot, takes_target: true,
