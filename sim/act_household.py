@@ -10,6 +10,7 @@ import numpy as np
 from engine.robot import ActionRequest
 from sim import arm
 from sim.core import ActionFailed, Sim, wrap
+from sim.planning import TIGHT_CELL
 from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
 from sim.targets import door_side, handle_point, located_object, person_id, resolve
@@ -127,9 +128,10 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         raise ActionFailed(f"holding {sim.arm.holding}: put it down before pushing")
     obj = located_object(sim, req)
     pid = person_id(sim, req, req.target) if req.target else None
-    asked = distance
+    asked, short_of = distance, ""
     if pid is not None:
-        distance = min(distance, _room_toward(sim, obj, pid))
+        room, short_of = _room_toward(sim, obj, pid)
+        distance = min(distance, room)
     push = plan_push(sim, obj, distance)
     approach_push(sim, push)
     start = sim.obj_pos(obj)
@@ -145,7 +147,7 @@ def push_with_arm(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         out["toward"] = pid
         out["nearer"] = round(math.hypot(was[0] - px, was[1] - py) - math.hypot(now[0] - px, now[1] - py), 3)
         if distance < asked:
-            out["stopped_short_of"] = pid
+            out["stopped_short_of"] = short_of
     return {**out, "to_edge": True} if push.distance < distance else out
 
 
@@ -154,10 +156,12 @@ PERSON_CLEARANCE = 0.4  # m from a person's centre (their body's radius is 0.17)
 FAR_SIDE_SLANT = math.radians(20)  # the robot stands within this of the line beyond the object
 
 
-def _room_toward(sim: Sim, obj: str, pid: str) -> float:
-    """How far `obj` can be pushed toward person `pid` from where the robot stands: to
-    PERSON_CLEARANCE from them. ActionFailed, before anything moves, when the robot is not on
-    the object's far side from them or the object is already that near."""
+def _room_toward(sim: Sim, obj: str, pid: str) -> tuple[float, str]:
+    """How far `obj` can be pushed toward person `pid` from where the robot stands, and what
+    stops it there: `pid` (PERSON_CLEARANCE from them) or "something in the way" (where it no
+    longer slides clear of everything else, _free_run). ActionFailed, before anything moves,
+    when the robot is not on the object's far side from them, the object is already that near,
+    or something is right in its way."""
     x, y, _ = sim.base_pose()
     pos = sim.obj_pos(obj)
     px, py = sim.person_xy(pid)
@@ -171,7 +175,34 @@ def _room_toward(sim: Sim, obj: str, pid: str) -> float:
     if room < MIN_PUSH:
         raise ActionFailed(f"the {kind} is already as near {pid} as is safe ({max(room, 0.0):.2f} m "
                            "more would bring it against them)", near=round(room, 3))
-    return room
+    run = _free_run(sim, obj, heading, room, spare=(f"person_{pid}", f"hand_{pid}"))
+    if run < MIN_PUSH:
+        raise ActionFailed(f"the {kind} cannot slide toward {pid}: something stands in its way "
+                           f"{run:.2f} m ahead", free=round(run, 3))
+    return run, (pid if run >= room else "something in the way")
+
+
+SLIDE_STEP = 0.02  # m between the positions of a floor slide checked
+SLIDE_MARGIN = 0.03  # m the leading face keeps from what it would meet
+
+
+def _free_run(sim: Sim, obj: str, yaw: float, distance: float, spare: tuple[str, ...] = ()) -> float:
+    """How far `obj` slides along `yaw` (up to `distance`) before its leading face meets a wall,
+    furniture or another thing (SLIDE_MARGIN short), or comes within the planner's margin of a
+    person other than those in `spare` (the one it is pushed toward keeps PERSON_CLEARANCE)."""
+    pos = sim.obj_pos(obj)
+    depth = extent_along(sim, obj, yaw)
+    half = extent_along(sim, obj, yaw + math.pi / 2)
+    grid = sim.grid((obj, *spare), inflate=SLIDE_MARGIN, cell=TIGHT_CELL)
+    c, s = math.cos(yaw), math.sin(yaw)
+    across = np.linspace(-half, half, max(3, int(2 * half / TIGHT_CELL) + 1))
+    run = 0.0
+    for k in range(1, int(distance / SLIDE_STEP) + 1):
+        ahead = depth + k * SLIDE_STEP
+        if not all(grid.free(pos[0] + ahead * c - t * s, pos[1] + ahead * s + t * c) for t in across):
+            return run
+        run = k * SLIDE_STEP
+    return distance
 
 
 @handler("PullWithArm")

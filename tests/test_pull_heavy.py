@@ -169,6 +169,24 @@ def test_the_push_stops_short_of_a_speaker_standing_close(robot, case_dir) -> No
 
 
 @pytest.mark.sim
+def test_the_push_stops_before_furniture_in_its_way(robot, case_dir) -> None:
+    # the coffee table (x 2.2-3.0) stands between the chair and the father: the chair slides
+    # toward him only until its face is about to meet the table's edge
+    house = {"base": "default", "objects": [{"id": "chair", "position": [3.4, 2.5]}],
+             "people": {"father": {"room": "living_room", "position": [1.5, 2.5], "yaw": 0}}}
+    robot.load_world(house)
+    before = positions(robot)
+    done, events = run(robot, case_dir, "pull the chair over to me", "father", "living_room", house)
+    assert done.outcome == "success", done.reason
+    push = next(e for e in events if isinstance(e, ev.ActionEvent) and e.action == "PushWithArm"
+                and e.status == "completed")
+    assert push.percepts["stopped_short_of"] == "something in the way"
+    chair = robot.sim.obj_pos("chair")
+    assert floor_dist(before["chair"], chair) >= 0.05 and chair[0] - 0.2 > 3.0 + 0.02
+    assert all(floor_dist(p, robot.sim.obj_pos(o)) < 0.01 for o, p in before.items() if o != "chair")
+
+
+@pytest.mark.sim
 @pytest.mark.parametrize("text", ["pull the chair over to me", "push the chair away"])
 def test_a_chair_too_heavy_to_push_is_refused_before_the_robot_moves(robot, case_dir, text) -> None:
     house = {"base": "default", "objects": [{"id": "chair", "mass": 20.0}]}
