@@ -155,6 +155,21 @@ def test_pull_the_chair_over_brings_it_nearer_the_speaker(robot, case_dir, house
 
 
 @pytest.mark.sim
+def test_the_chair_pulled_over_to_the_person_named_goes_to_them(robot, case_dir) -> None:
+    house = {"base": "default", "people": {"grandmother": {"room": "living_room",
+                                                           "position": [1.3, 1.6], "yaw": 90}}}
+    robot.load_world(house)
+    start = robot.sim.obj_pos("chair").copy()
+    done, events = run(robot, case_dir, "pull the chair over to grandma", "father", "living_room", house)
+    assert done.outcome == "success", done.reason
+    gran = robot.sim.person_xy("grandmother")
+    assert floor_dist(start, gran) - floor_dist(robot.sim.obj_pos("chair"), gran) >= 0.1
+    said = [e.change for e in events if isinstance(e, ev.Adapted) and e.rule == RULE]
+    assert said[0] == ("The chair is too heavy for my gripper: I will push it toward the grandmother "
+                       "from its far side")
+
+
+@pytest.mark.sim
 def test_the_push_stops_short_of_a_speaker_standing_close(robot, case_dir) -> None:
     house = {"base": "default", "people": {"father": {"room": "living_room", "position": [3.6, 2.3],
                                                       "yaw": 90}}}
