@@ -150,3 +150,20 @@ def test_a_far_field_search_of_a_room_is_a_leg_but_a_world_model_lookup_is_not()
     legs = plan_legs([look, lookup, near], world, obj="coke", state="can", speaker="son", speaker_room="")
     assert [(leg.subtask, leg.start, leg.goal, leg.doors) for leg in legs] == [
         (1, "living_room", "kitchen", ("kitchen_door",))]
+
+
+def test_the_far_side_of_an_object_is_a_leg_to_the_objects_room():
+    # a Pulling case retained as a push from the far side (rules/needs.clp): its Move_to_location
+    # target "far-side:user" gets the leg, so a closed door on the way is opened first
+    from engine.reuse.routes import plan_legs
+    from engine.robot import ObjectFact
+    from engine.rtdl.model import AtomicAction as A
+    from engine.rtdl.model import SubTask as S
+
+    world = WorldFacts(("bedroom", "kitchen", "living_room"),
+                       (ObjectFact("chair", "chair", "box", "box", "kitchen", 3.0),),
+                       (DoorFact("kitchen_door", ("kitchen", "living_room"), False),), {}, "living_room")
+    move = S(2, "Move_to_location", "far-side:user", "", (A(1, "InvokePathPlanner", "chair"),))
+    legs = plan_legs([move], world, obj="chair", state="box", speaker="son", speaker_room="living_room")
+    assert [(leg.start, leg.goal, leg.doors) for leg in legs] == [
+        ("living_room", "kitchen", ("kitchen_door",))]

@@ -147,7 +147,8 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
     """The route of every Move_to_location and far-field room search, computed once here and
     given to CLIPS as facts (the task model decides what a closed door on a leg means). A
     target resolves to a room: a room, "user" (the speaker), a person, the plan's object (in
-    its state when the world has it so), another object kind. Unresolvable or unreachable legs
+    its state when the world has it so), another object kind, an object's far side from a
+    person (its room). Unresolvable or unreachable legs
     are left out."""
     graph = room_graph(world)
     legs: list[Leg] = []
@@ -155,7 +156,10 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
     for st in subtasks:
         if st.name != "Move_to_location" and not _searches_room(st, world):
             continue
-        goal = _room_of(st.target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
+        # the far side of the object from a person ("far-side:user", where a push toward them
+        # starts, rules/needs.clp) is in the object's room
+        target = (st.obj or obj) if st.target.startswith("far-side:") else st.target
+        goal = _room_of(target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
         if st.target.startswith("door:"):  # a door is reached from the side nearer the robot
             door = next((d for d in world.doors if d.id == st.target[5:]), None)
             sides = [r for r in (door.rooms if door else ()) if r in graph.rooms and here in graph.rooms]
