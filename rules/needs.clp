@@ -142,6 +142,42 @@
     (why "a push toward a person stops short of them")
     (args "subtask" (str-cat ?p) "target" ?to) (key ?p "to"))))
 
+;;; The other way round: a pull kept as a push from the far side (a case retained after the rule
+;;; above, reused for another object) of what the gripper can hold is a pull in the gripper again:
+;;; a generic grasp before the pull (the grasp rules type it by the object's shape), the drive to
+;;; the object itself, and the pull's own actions.
+(defrule pull-in-the-gripper-what-it-can-hold
+  (declare (salience 35))
+  (subtask (id ?mv) (name "Move_to_location") (target ?far&:(eq (str-index "far-side:" ?far) 1)))
+  (subtask (id ?p&:(> ?p ?mv)) (name "Pull_object"))
+  (action (subtask ?p) (name "PushWithArm") (value ?d))
+  (not (subtask (name "Grasp_object")))
+  (plan-object (kind ?k&~""))
+  (limit (name "payload-kg") (value ?max))
+  (thing (kind ?k) (mass ?m&:(<= ?m ?max)) (fits-gripper TRUE))
+  (capability (name "effector") (value "grasp"))
+  (not (decision (rule "pull-in-the-gripper-what-it-can-hold")))
+  =>
+  (bind ?rule "pull-in-the-gripper-what-it-can-hold")
+  (assert (decision (model "needs") (rule ?rule) (kind "insert-subtask") (priority 35)
+    (change (str-cat "The " (spaced ?k) " fits my gripper: I will take hold of it and pull it"))
+    (why (str-cat "it weighs " ?m " kg, within my " ?max " kg; the case pushed a thing I could not hold"))
+    (args "before" (str-cat ?p) "name" "Grasp_object" "target" "" "obj" ?k
+          "actions" (str-cat "CalculateGraspType=;InvokeArmMotionPlanner=" ?k ";MoveArm=" ?k
+                             ";PreshapeGripper=;Grasp=" ?k ";StowArm="))
+    (key ?p "grasp")))
+  (assert (decision (model "needs") (rule ?rule) (kind "set-target") (priority 35)
+    (change (str-cat "go to the " (spaced ?k) " itself")) (why "a pull takes it from the near side")
+    (args "subtask" (str-cat ?mv) "target" ?k) (key ?mv)))
+  (assert (decision (model "needs") (rule ?rule) (kind "substitute") (priority 35)
+    (change (str-cat "pull the " (spaced ?k) " " ?d " m instead of pushing it"))
+    (why "held in the gripper, it comes as far as the push would have sent it")
+    (args "subtask" (str-cat ?p) "actions" (str-cat "PullWithArm=" ?d ";Release=;CheckStability=;StowArm="))
+    (key ?p)))
+  (assert (decision (model "needs") (rule ?rule) (kind "set-target") (priority 35)
+    (change "the pull brings it toward me") (why "a pull in the gripper needs no person to push toward")
+    (args "subtask" (str-cat ?p) "target" "") (key ?p "to"))))
+
 ;;; The robot could not get to the object's far side from the person (the body found no free
 ;;; spot there, or no way to one: its failure kind "no-path" on the way to "far-side:PERSON"):
 ;;; it can neither hold the object nor push it toward them, so it says so and stops, instead of
@@ -150,8 +186,7 @@
   (declare (salience 30))
   (failure (n ?n) (subtask-name "Move_to_location") (kind "no-path")
     (target ?t&:(eq (str-index "far-side:" ?t) 1)))
-  (decision (rule "push-from-the-far-side-what-the-gripper-cannot-hold"))
-  (plan-object (kind ?k))
+  (plan-object (kind ?k))   ; what the gripper holds is pulled, not pushed (the rule above)
   (not (decision (rule "refuse-pull-when-the-far-side-is-out-of-reach")))
   =>
   (assert (repairing (n ?n)))

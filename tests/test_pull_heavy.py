@@ -257,3 +257,47 @@ def test_a_push_of_what_is_over_the_push_limit_is_refused(models) -> None:
     assert refusal.reason == "I cannot push the crate: it weighs 20.0 kg and I can push at most 8 kg."
     light = ObjectFact("crate", "crate", "box", "box", "living_room", 5.0)
     assert not [d for d in models.start(query("crate"), adapted_case, world(light)) if isinstance(d, Refuse)]
+
+
+def pushed_pull_case(kind: str) -> Case:
+    """The Pulling case as retained after the far-side push: no grasp, a push toward the speaker."""
+    case = pull_case(kind)
+    move = S(2, "Move_to_location", "far-side:user", "", case.subtasks[1].actions)
+    pull = S(3, "Pull_object", "user", kind, (A(1, "PushWithArm", "0.2"), A(2, "CheckStability"),
+                                             A(3, "StowArm")))
+    return Case(case.id, case.task_category, kind, "box", "", case.context, (case.subtasks[0], move, pull))
+
+
+def test_a_retained_far_side_push_of_what_the_gripper_holds_is_a_pull_again(models) -> None:
+    cup = ObjectFact("cup", "cup", "cup", "cylinder", "living_room", 0.2)
+    mine = [d for d in models.start(query("cup"), pushed_pull_case("cup"), world(cup))
+            if d.rule == "pull-in-the-gripper-what-it-can-hold"]
+    assert mine[0].change == "The cup fits my gripper: I will take hold of it and pull it"
+    plan = Plan.from_case(pushed_pull_case("cup"))
+    for d in mine:
+        plan.apply(d, Taxonomy.load())
+    assert [(st.name, st.target) for st in plan.subtasks] == [
+        ("Find_object", "living_room"), ("Move_to_location", "cup"), ("Grasp_object", ""),
+        ("Pull_object", "")]
+    assert [a.name for a in plan.subtasks[3].actions] == ["PullWithArm", "Release", "CheckStability",
+                                                          "StowArm"]
+    chair = ObjectFact("chair", "chair", "box", "box", "living_room", 3.0, width=0.4, fits_gripper=False)
+    assert not [d for d in models.start(query("chair"), pushed_pull_case("chair"), world(chair))
+                if d.rule == "pull-in-the-gripper-what-it-can-hold"]
+
+
+@pytest.mark.sim
+def test_the_chair_case_learned_then_reused_for_the_cup_pulls_the_cup_in_the_gripper(robot, case_dir) -> None:
+    robot.load_world("default")
+    done, _ = run(robot, case_dir, "pull the chair over to me", "father", "living_room", "default")
+    assert done.outcome == "success", done.reason
+    for f in ("pull-cup-closer.xml", "pull-book-closer.xml", "pull-water-bottle-forward.xml"):
+        (case_dir / f).unlink()  # only the learned chair case is left to pull with
+    robot.load_world("default")
+    start = robot.sim.obj_pos("cup").copy()
+    done, events = run(robot, case_dir, "pull the cup towards me", "father", "kitchen", "default")
+    assert done.outcome == "success", done.reason
+    assert [e.case_id for e in events if isinstance(e, ev.Retrieved)] == ["pull-box-of-chair-closer"]
+    ran = [e.action for e in events if isinstance(e, ev.ActionEvent) and e.status == "completed"]
+    assert "PullWithArm" in ran and "PushWithArm" not in ran
+    assert floor_dist(robot.sim.obj_pos("cup"), start) >= 0.05
