@@ -38,6 +38,9 @@ _LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 T = TypeVar("T")
 _parsed: OrderedDict[tuple[str, str], tuple[bytes, Any]] = OrderedDict()
+# The same path as given and the same bytes as last time: the parse, without resolving the
+# path and hashing the bytes again (a data file is loaded on every command; 0.2 ms a time).
+_last_given: dict[tuple[str, str], tuple[bytes, Any]] = {}
 _parsed_lock = threading.Lock()
 
 
@@ -47,20 +50,34 @@ def parsed_once(path: Path | str, raw: bytes, parse: Callable[[bytes], T], *, ki
 
     The result is shared by every caller: return values nobody mutates (frozen objects), or
     hand out `plain_copy` of it. A parse that raises is not remembered."""
+    given = (kind, str(path))
+    last = _last_given.get(given)
+    if last is not None and last[0] == raw:
+        return last[1]
     key = (kind, str(Path(path).resolve()))
     digest = hashlib.blake2b(raw, digest_size=16).digest()
     with _parsed_lock:
         hit = _parsed.get(key)
         if hit is not None and hit[0] == digest:
             _parsed.move_to_end(key)
-            return hit[1]
+    if hit is not None and hit[0] == digest:
+        _remember_given(given, raw, hit[1])
+        return hit[1]
     value = parse(raw)  # outside the lock: a slow parse does not hold up other files
     with _parsed_lock:
         _parsed[key] = (digest, value)
         _parsed.move_to_end(key)
         while len(_parsed) > MAX_PARSED:
             _parsed.popitem(last=False)
+    _remember_given(given, raw, value)
     return value
+
+
+def _remember_given(given: tuple[str, str], raw: bytes, value: object) -> None:
+    with _parsed_lock:
+        if given not in _last_given and len(_last_given) >= MAX_PARSED:
+            _last_given.pop(next(iter(_last_given)))
+        _last_given[given] = (raw, value)
 
 
 def plain_copy(value: T) -> T:

@@ -114,6 +114,9 @@ def test_incremental_add_follows_the_case_base(case_dir):
     casebase = CaseBase(case_dir)
     retriever = Retriever().attach(casebase)
     before = len(retriever)
+    # the same query before the add: the scores it keeps for a repeated query must not hide
+    # the new case, nor a `same` filter's column
+    assert retriever.retrieve(FIG4_QUERY, k=1, same=("TaskCategory",))[0].distance > 0.0
     base = casebase.get("bring-glass-of-coke")
     twin = dataclasses.replace(base, id="bring-can-of-coke-at-midnight", object_state="can", context=tuple(
         dataclasses.replace(f, value="00:00") if f.name == "Time" else f for f in base.context))
@@ -121,10 +124,13 @@ def test_incremental_add_follows_the_case_base(case_dir):
     assert len(retriever) == before + 1
     best = retriever.retrieve(FIG4_QUERY, k=1)[0]
     assert (best.case_id, best.distance) == ("bring-can-of-coke-at-midnight", 0.0)
+    same = retriever.retrieve(FIG4_QUERY, k=1, same=("TaskCategory",))[0]
+    assert (same.case_id, same.distance) == ("bring-can-of-coke-at-midnight", 0.0)
 
 
 def test_re_adding_an_id_replaces_its_row():
     retriever = Retriever.from_cases([make_case("a", obj="water"), make_case("b", obj="book")])
+    assert retriever.retrieve(FIG4_QUERY, k=1)[0].features["Object"].case != "coke"
     retriever.add(make_case("a"))
     assert len(retriever) == 2
     assert retriever.retrieve(FIG4_QUERY, k=1)[0].features["Object"].case == "coke"

@@ -165,6 +165,10 @@ class Retriever:
         self._planned_bits: list[int] = []
         self._missing = [0] * len(self._coded)  # per coded feature: rows with no value
         self._cap = 0  # rows allocated in every column
+        # The last query's scores and each `same` feature's column: the cycle retrieves twice
+        # per command with one query (of its task, and of any); indexing a case forgets them.
+        self._scored: tuple[tuple, np.ndarray, dict[str, str], tuple[str, ...]] | None = None
+        self._columns: dict[int, np.ndarray] = {}
         self._plan()
 
     @classmethod
@@ -187,6 +191,7 @@ class Retriever:
         as `add` would one by one, with each distinct raw value canonicalised once and the
         columns filled by numpy: 50k cases in a fraction of the time."""
         cases = list(cases)
+        self._scored, self._columns = None, {}
         ids = [case.id for case in cases]
         if len(set(ids)) != len(ids) or any(cid in self._row for cid in ids):
             for case in cases:  # re-indexed ids: the one-by-one path keeps its bookkeeping
@@ -242,6 +247,7 @@ class Retriever:
 
     def add(self, case: Case) -> None:
         """Index (or re-index, same id) one case; its values are canonicalised once, here."""
+        self._scored, self._columns = None, {}
         values = self.model.case_values(case)
         codes = [c.encode(values[c.spec.name]) for c in self._coded]
         for c, b in zip(self._coded, self._planned_bits, strict=True):
@@ -273,15 +279,35 @@ class Retriever:
 
         `same` names features a candidate must share with the query when the query has a value
         (the cycle passes TaskCategory: a case of another task is never reused for this one)."""
-        notes: list[str] = []
-        known = {f.name for f in self.model.features}
-        for name in query:
-            if name not in known:
-                notes.append(f"{name!r} is not a feature of the model ({', '.join(sorted(known))}); ignored")
         n = self._n
         if n == 0 or k <= 0:
-            self.notes = tuple(notes)
+            known = {f.name for f in self.model.features}
+            self.notes = tuple(self._unknown_notes(query, known))
             return []
+        score, q_values, notes = self._scores(query)
+        excluded = self._excluded(same, q_values)
+        if excluded is not None:
+            score = score.copy()
+            score[excluded] = np.inf
+        best = _top_k(score, k, self._ids)
+        if excluded is not None:
+            best = [row for row in best if not excluded[row]]
+        self.notes = notes
+        self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
+        return [self._explain(row, q_values) for row in best]
+
+    def _unknown_notes(self, query: Mapping[str, str], known: set[str]) -> list[str]:
+        return [f"{name!r} is not a feature of the model ({', '.join(sorted(known))}); ignored"
+                for name in query if name not in known]
+
+    def _scores(self, query: Mapping[str, str]) -> tuple[np.ndarray, dict[str, str], tuple[str, ...]]:
+        """Every row's weighted distance to `query` (unnormalised squares over the weights),
+        the query's canonical values and the notes on it; the last query's are kept (read only)."""
+        key = tuple(query.items())
+        if self._scored is not None and self._scored[0] == key:
+            return self._scored[1:]
+        n = self._n
+        notes = self._unknown_notes(query, {f.name for f in self.model.features})
         q_values: dict[str, str] = {}
         rows, const_w, varying_w = self._coded_rows(query, q_values, notes)
         score = np.empty(n, np.float32) if self._groups else np.zeros(n, np.float32)
@@ -302,15 +328,9 @@ class Retriever:
         weight = self._add_numbers(query, n, score, weight, const_w, q_values, notes)
         if weight is not None:
             np.divide(score, np.maximum(weight, np.float32(1e-30)), out=score)
-        excluded = self._excluded(same, q_values)
-        if excluded is not None:
-            score[excluded] = np.inf
-        best = _top_k(score, k, self._ids)
-        if excluded is not None:
-            best = [row for row in best if not excluded[row]]
-        self.notes = tuple(notes)
-        self.query_values = {f.name: q_values.get(f.name, "") for f in self.model.features}
-        return [self._explain(row, q_values) for row in best]
+        score.flags.writeable = False  # shared with the next call on the same query
+        self._scored = (key, score, q_values, tuple(notes))
+        return score, q_values, tuple(notes)
 
     def _coded_rows(self, query: Mapping[str, str], q_values: dict[str, str], notes: list[str]
                     ) -> tuple[dict[int, tuple[np.ndarray, np.ndarray | None]], float, bool]:
@@ -398,11 +418,15 @@ class Retriever:
         return out
 
     def _column(self, idx: int) -> np.ndarray:
-        """One coded feature's codes for every row."""
+        """One coded feature's codes for every row (kept until a case is indexed)."""
+        hit = self._columns.get(idx)
+        if hit is not None:
+            return hit
         g = next(g for g, members in enumerate(self._groups) if idx in members)
         shift = self._shifts[g][self._groups[g].index(idx)]
         joint = self._joint[g][: self._n].astype(np.int64)
-        return (joint >> shift) & ((1 << self._planned_bits[idx]) - 1)
+        column = self._columns[idx] = (joint >> shift) & ((1 << self._planned_bits[idx]) - 1)
+        return column
 
     def explain(self, case_id: str, query: Mapping[str, str]) -> Match:
         """The match of one indexed case against `query` (raises KeyError for an unknown id)."""
@@ -444,6 +468,7 @@ class Retriever:
     def _plan(self) -> None:
         """(Re)pack the coded features into 16-bit joint columns; re-encode existing rows."""
         old = self._decode_all() if self._n else None
+        self._scored, self._columns = None, {}
         # Exact widths keep the per-query tables small; a value that outgrows its width
         # re-packs (O(n), vectorised; log2(vocabulary) times per feature at most).
         bits = [c.bits for c in self._coded]

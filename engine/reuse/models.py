@@ -50,25 +50,30 @@ class _Asserter:
         self._env = env._env
         self._builder = environment_builder(self._env, "fact")
         self._names: dict[str, bytes] = {}
+        self._val = ffi.new("CLIPSValue *")  # FBPutSlot copies the value: one cell serves all
 
     def __call__(self, template: str, **slots: Any) -> None:
-        env, builder, names = self._env, self._builder, self._names
-        if lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
+        env, builder, names, val = self._env, self._builder, self._names, self._val
+        put, string = lib.FBPutSlot, lib.CreateString
+        name = names.get(template) or names.setdefault(template, template.encode())
+        if lib.FBSetDeftemplate(builder, name) != lib.FBE_NO_ERROR:
             raise clips.CLIPSError(env)
         for slot, value in slots.items():
             name = names.get(slot) or names.setdefault(slot, slot.encode())
-            val = ffi.new("CLIPSValue *")
-            if isinstance(value, clips.Symbol):
+            kind = type(value)
+            if kind is str:
+                val.value = string(env, value.encode())
+            elif isinstance(value, clips.Symbol):
                 val.value = lib.CreateSymbol(env, value.encode())
             elif isinstance(value, str):
-                val.value = lib.CreateString(env, value.encode())
+                val.value = string(env, value.encode())
             elif isinstance(value, bool) or not isinstance(value, int | float):
                 raise TypeError(f"slot {slot}: {value!r} is not a string or a number")
             elif isinstance(value, int):
                 val.value = lib.CreateInteger(env, value)
             else:
                 val.value = lib.CreateFloat(env, value)
-            if lib.FBPutSlot(builder, name, val) != 0:
+            if put(builder, name, val) != 0:
                 lib.FBAbort(builder)
                 raise ValueError(f"cannot put {value!r} in slot {slot} of {template}")
         if lib.FBAssert(builder) == ffi.NULL and lib.FBError(env) != lib.FBE_NO_ERROR:
