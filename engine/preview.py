@@ -93,7 +93,9 @@ class Previewer:
         if not refused:
             for st in list(plan.subtasks):
                 if any(x is st for x in plan.subtasks) and self.models.watches(st.name):
-                    take(self.models.before_subtask(st.frozen()))
+                    done = next(i for i, x in enumerate(plan.subtasks) if x is st)
+                    take(self.models.before_subtask(st.frozen(), plan=[s.frozen() for s in plan.subtasks],
+                                                    done=done))
         route = [world.robot_room]
         for leg in plan_legs(plan.to_subtasks(), world, obj=plan.obj, state=plan.state,
                              speaker=context.user, speaker_room=query.context.location):

@@ -19,6 +19,12 @@ class ActionRequest:
     user: str = ""  # the current user's id (for "user" targets)
 
 
+# What sensing reports with an outcome, by name: whether it found something, the object, its
+# kind, state, shape and room, a person's distance, a door's rooms, the user's answer ... The
+# one type every seam that carries percepts names (the manager, the cognitive models).
+PerceptValue = str | int | float | bool | None | Sequence[str]
+Percepts = Mapping[str, PerceptValue]
+
 # What kind of failure an Outcome reports: the task model's repairs (rules/repair.clp) reason
 # about these, never about the free-text reason. A body that cannot tell leaves it "".
 FAILURE_KINDS = {
@@ -40,7 +46,7 @@ class Outcome:
 
     ok: bool
     reason: str = ""
-    percepts: Mapping[str, Any] = field(default_factory=dict)
+    percepts: Percepts = field(default_factory=dict)
     sim_time: float = 0.0  # simulated seconds the action took
     failure: str = ""  # a FAILURE_KINDS key, or "" when the body cannot say
 

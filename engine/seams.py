@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:  # types only: no phase is imported at run time from here
     from engine.decisions import Ask, Decision
     from engine.events import Event
     from engine.execute.interaction import Conversation
     from engine.retrieve.features import Match
-    from engine.robot import RobotStatus, WorldFacts
+    from engine.robot import Percepts, RobotStatus, WorldFacts
     from engine.rtdl.model import AtomicAction, Case, SubTask
     from engine.rtdl.taxonomy import Taxonomy
     from engine.understand.lexicon import Lexicon
@@ -26,27 +26,32 @@ if TYPE_CHECKING:  # types only: no phase is imported at run time from here
 
 class Models(Protocol):
     """The four cognitive models as the manager and the cycle consult them (CLIPS, or the
-    replay that decides nothing)."""
+    replay that decides nothing). Each hook after `start` takes the plan as it stands (`plan`,
+    its first `done` sub-tasks done), which the rules see as the current plan."""
 
     def start(self, query: Query, case: Case, world: WorldFacts, *,
               memory: Mapping[str, tuple[str, float]] | None = None) -> list[Decision]: ...
 
-    def before_subtask(self, subtask: SubTask) -> list[Decision]: ...
+    def before_subtask(self, subtask: SubTask, *, plan: Sequence[SubTask] | None = None,
+                       done: int = 0) -> list[Decision]: ...
 
     def watches(self, name: str) -> bool: ...
 
-    def reads(self, percepts: Mapping[str, Any]) -> bool: ...
+    def reads(self, percepts: Percepts) -> bool: ...
 
-    def perceived(self, subtask: SubTask, action: AtomicAction,
-                  percepts: Mapping[str, Any]) -> list[Decision]: ...
+    def perceived(self, subtask: SubTask, action: AtomicAction, percepts: Percepts, *,
+                  plan: Sequence[SubTask] | None = None, done: int = 0) -> list[Decision]: ...
 
-    def answered(self, ask: Ask, text: str) -> list[Decision]: ...
+    def answered(self, ask: Ask, text: str, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]: ...
 
     def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str, *, failure: str = "",
-                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] = (),
-                  status: RobotStatus | None = None, world: WorldFacts | None = None) -> list[Decision]: ...
+                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] | None = None,
+                  done: int = 0, status: RobotStatus | None = None,
+                  world: WorldFacts | None = None) -> list[Decision]: ...
 
-    def finished(self, success: bool) -> list[Decision]: ...
+    def finished(self, success: bool, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]: ...
 
 
 class Retrieval(Protocol):

@@ -88,12 +88,17 @@
   (slot n (type INTEGER) (default 0)) (slot kind (default "")) (slot target (default ""))
   (slot obj (default "")) (slot value (default "")) (slot repairs (type INTEGER) (default 0)))
 
-;;; When recovery ran out (failure n): the robot's state, the plan as it stands, and how far
-;;; each room is from the robot (door hops, engine/reuse/routes.py).
+;;; When recovery ran out (failure n): the robot's state, and how far each room is from the
+;;; robot (door hops, engine/reuse/routes.py).
 (deftemplate robot-now (slot n (type INTEGER)) (slot room (default ""))
   (slot holding (default "")) (slot holding-kind (default "")))
+;;; The plan as it stands, repairs and decisions applied: re-asserted at every hook after start
+;;; (before a sub-task, a percept, an answer, a failure, the outcome) whenever it changed, the
+;;; old facts retracted (forget-plan). pos counts from 0; done: the run is past that sub-task;
+;;; n: the failures so far (a failure's rules join it on n).
 (deftemplate plan-subtask (slot n (type INTEGER)) (slot id (type INTEGER)) (slot pos (type INTEGER))
-  (slot name (default "")) (slot target (default "")) (slot obj (default "")))
+  (slot name (default "")) (slot target (default "")) (slot obj (default ""))
+  (slot done (type SYMBOL) (allowed-symbols FALSE TRUE) (default FALSE)))
 (deftemplate room-distance (slot n (type INTEGER)) (slot room) (slot hops (type INTEGER)))
 ;;; Object kinds alike enough to offer one for the other (cases/features.yaml, Object).
 (deftemplate similar-kind (slot kind) (slot other) (slot distance (type FLOAT INTEGER)))
@@ -179,6 +184,10 @@
                        retry-offer subtask-says initial-fact))
   (progn$ (?f (get-fact-list))
     (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
+
+;;; The plan's facts go before the plan as it stands now is asserted (engine/reuse/models.py).
+(deffunction forget-plan ()
+  (do-for-all-facts ((?p plan-subtask)) TRUE (retract ?p)))
 
 ;;; The decisions asserted after fact index ?after, flat, for Python to read without holding
 ;;; Fact objects (clipspy's retained facts leak CLIPS memory once retracted): per decision

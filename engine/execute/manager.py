@@ -8,16 +8,15 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from typing import Any
 
 from engine import events as ev
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.execute.interaction import Conversation, Interaction
 from engine.reuse.plan import Plan, PlanAction, PlanSubtask
-from engine.robot import ActionRequest, Outcome, Robot, WorldFacts
-from engine.rtdl.model import AtomicAction
+from engine.robot import ActionRequest, Outcome, Percepts, Robot, WorldFacts
+from engine.rtdl.model import AtomicAction, SubTask
 from engine.rtdl.taxonomy import Taxonomy
 from engine.seams import Models
 from engine.understand.query import Query
@@ -82,8 +81,9 @@ class TaskManager:
         self.snapshot = snapshot
         self.interpret_yes = interpret_yes
         self.cancelled = threading.Event()
-        self._percepts: dict[str, Mapping[str, Any]] = {}
+        self._percepts: dict[str, Percepts] = {}
         self._resume: Adaptation | None = None  # a repair's `resume`, taken by the run loop
+        self._at = 0  # the plan's sub-tasks before this one are done: what the models are told
 
     # ---- decisions ---------------------------------------------------------------------
     def handle(self, decisions: Iterable[Decision], plan: Plan, result: RunResult) -> list[str]:
@@ -110,7 +110,8 @@ class TaskManager:
                 if text is None:
                     raise Stop("aborted", f"the robot asked {d.text!r} and got no answer")
                 answers.append(text)
-                answers.extend(self.handle(self.models.answered(d, text), plan, result))
+                answers.extend(self.handle(self.models.answered(d, text, plan=_now(plan), done=self._at),
+                                           plan, result))
             elif isinstance(d, Refuse):
                 self.emit(ev.Adapted(d.model, d.rule, f"refuse: {d.reason}", "refuse", d.reason))
                 raise Stop("refused", d.reason)
@@ -132,7 +133,7 @@ class TaskManager:
         answers = self.handle(self.models.exhausted(
             st.frozen(), _frozen(act), outcome.reason, failure=outcome.failure,
             obj=_handled(st, plan, query), repairs=result.repairs,
-            plan=[s.frozen() for s in plan.subtasks], status=self.robot.status(),
+            plan=_now(plan), done=si, status=self.robot.status(),
             world=self.world()), plan, result)
         if self._resume is not None:
             repair, self._resume = self._resume, None
@@ -168,6 +169,7 @@ class TaskManager:
     def run(self, plan: Plan, query: Query, start: list[Decision]) -> RunResult:
         result = RunResult("success", "", plan)
         self._speaker = query.context.user or "user"
+        self._at = 0
         moved = False  # `cancelled` is not cleared: a stop that came before the run still counts
         try:
             if self.cancelled.is_set():
@@ -182,9 +184,11 @@ class TaskManager:
                 if self.cancelled.is_set():
                     raise Stop("aborted", "stopped by the user")
                 st = plan.subtasks[si]
+                self._at = si
                 if entered != st.id:
                     if ai == 0 and self.models.watches(st.name):  # only a sub-task a rule watches
-                        self.handle(self.models.before_subtask(st.frozen()), plan, result)
+                        self.handle(self.models.before_subtask(st.frozen(), plan=_now(plan), done=si),
+                                    plan, result)
                         if not any(x is st for x in plan.subtasks):  # the models removed it
                             self.emit(ev.SubtaskEvent(st.id, st.name, "skipped", st.target, st.obj,
                                                       len(plan.subtasks)))
@@ -213,8 +217,8 @@ class TaskManager:
                     raise Stop("aborted", "stopped by the user")
                 if outcome.ok:
                     if outcome.percepts and self._sensed(act.name) and self.models.reads(outcome.percepts):
-                        self.handle(self.models.perceived(st.frozen(), _frozen(act), outcome.percepts),
-                                    plan, result)
+                        self.handle(self.models.perceived(st.frozen(), _frozen(act), outcome.percepts,
+                                                          plan=_now(plan), done=si), plan, result)
                     ai += 1
                     continue
                 if st.courtesy:  # closing a door opened to pass: say why not, the task stands
@@ -235,13 +239,15 @@ class TaskManager:
                 # from the robot's state now; else the interaction model may ask; else it fails.
                 si, ai, entered = self._exhausted(plan, query, result, st, ai, outcome, granted,
                                                   si, entered, attempt)
-            self.handle(self.models.finished(True), plan, result)
+            self._at = len(plan.subtasks)
+            self.handle(self.models.finished(True, plan=_now(plan), done=self._at), plan, result)
         except Stop as stop:
             result.outcome, result.reason = stop.outcome, stop.reason
             if moved or self.robot.status().holding:
                 self._make_safe()
             try:
-                self.handle(self.models.finished(False), plan, RunResult("", "", plan))
+                self.handle(self.models.finished(False, plan=_now(plan), done=self._at), plan,
+                            RunResult("", "", plan))
             except Stop:
                 pass
         return result
@@ -378,6 +384,11 @@ def _diff(before: Shape, after: Shape) -> tuple[tuple[str, ...], tuple[str, ...]
         if len(a0) != len(a1):
             rebound.append(f"{i} {name} {len(a0)} -> {len(a1)} actions")
     return removed, added, tuple(rebound)
+
+
+def _now(plan: Plan) -> list[SubTask]:
+    """The plan as it stands, as the cognitive models read it at a hook."""
+    return [st.frozen() for st in plan.subtasks]
 
 
 def _frozen(act: PlanAction) -> AtomicAction:

@@ -27,7 +27,7 @@ from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.errors import IdroError
 from engine.reuse.routes import RoomGraph, plan_legs, room_graph
 from engine.reuse.users import UserStore
-from engine.robot import RobotStatus, WorldFacts
+from engine.robot import Percepts, RobotStatus, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
 from engine.understand.answers import interpret, load_words
 from engine.understand.query import Query
@@ -169,6 +169,7 @@ class CognitiveModels:
         self._decisions_after = self._env.find_function("decisions-after")
         self._fact_rows = self._env.find_function("fact-rows")
         self._forget_run = self._env.find_function("forget-run")
+        self._forget_plan = self._env.find_function("forget-plan")
         self._env.reset()  # the models' tables (deffacts); then the robot's body, once
         symbols, limits, grasps = self._caps
         for name, value in symbols:
@@ -193,6 +194,7 @@ class CognitiveModels:
         self._query: Query | None = None
         self._case: Case | None = None
         self._world: WorldFacts | None = None
+        self._shown: tuple | None = None  # the plan as CLIPS holds it (plan-subtask facts)
         self.rules_fired = 0  # in this run; explains and pins what the rules did
 
     # ---- the run --------------------------------------------------------------------------
@@ -206,6 +208,7 @@ class CognitiveModels:
         self._failures.clear()
         self._exhausted = 0
         self._turn = 0
+        self._shown = None
         self._query, self._case, self._world = query, case, world
         self.rules_fired = 0
         c = query.context
@@ -256,9 +259,14 @@ class CognitiveModels:
             put("memory", kind=kind, room=room, age=float(age))
         return self._run()
 
-    def before_subtask(self, subtask: SubTask) -> list[Decision]:
-        """Grasp type and typed grasp before Grasp_object; hand-over manner before Handover."""
+    def before_subtask(self, subtask: SubTask, *, plan: Sequence[SubTask] | None = None,
+                       done: int = 0) -> list[Decision]:
+        """Grasp type and typed grasp before Grasp_object; hand-over manner before Handover.
+
+        Every hook takes the plan as it stands (`plan`, of which the first `done` sub-tasks
+        are done) and shows it to the rules as plan-subtask facts; None keeps the last shown."""
         self._require_run()
+        self._show_plan(plan, done)
         # The rules forget the previous sub-task (templates.clp): Python retracting facts it
         # holds leaves CLIPS garbage that is reported when the environment is destroyed.
         self._turn += 1
@@ -276,16 +284,17 @@ class CognitiveModels:
         return self._watched is None or name in self._watched
 
     @staticmethod
-    def reads(percepts: Mapping[str, Any]) -> bool:
+    def reads(percepts: Percepts) -> bool:
         """Whether `percepts` say something the rules' `percept` facts hold: whether a thing was
         found, and its kind, state or shape. Other percepts (a grip force, a door's angle)
         need no round trip to the models."""
         return any(k in percepts for k in PERCEPT_SLOTS)
 
-    def perceived(self, subtask: SubTask, action: AtomicAction,
-                  percepts: Mapping[str, Any]) -> list[Decision]:
+    def perceived(self, subtask: SubTask, action: AtomicAction, percepts: Percepts, *,
+                  plan: Sequence[SubTask] | None = None, done: int = 0) -> list[Decision]:
         """What sensing found, e.g. a can where the plan expects a glass (Fig. 7, step 5)."""
         self._require_run()
+        self._show_plan(plan, done)
         known = next((o for o in self._world.objects if o.id == percepts.get("object")), None)
 
         def field(name: str) -> str:
@@ -301,9 +310,11 @@ class CognitiveModels:
             shape=field("shape"), room=field("room"))
         return self._run()
 
-    def answered(self, ask: Ask, text: str) -> list[Decision]:
+    def answered(self, ask: Ask, text: str, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]:
         """The user's plain-words answer, understood (engine/understand/answers.py), then decided on."""
         self._require_run()
+        self._show_plan(plan, done)
         if ask.topic == "which-object":
             vocabulary = {o.kind for o in self._world.objects}
             vocabulary |= {self._case.obj, self._query.obj}
@@ -317,13 +328,15 @@ class CognitiveModels:
         return self._run()
 
     def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str, *, failure: str = "",
-                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] = (),
-                  status: RobotStatus | None = None, world: WorldFacts | None = None) -> list[Decision]:
+                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] | None = None,
+                  done: int = 0, status: RobotStatus | None = None,
+                  world: WorldFacts | None = None) -> list[Decision]:
         """A recovery route ran out: the task model may repair the plan from the robot's state
         now (rules/repair.clp), else the interaction model asks to try again or gives up.
 
         failure: the body's failure kind; obj: the object kind the plan handles; repairs: how
-        many this run has made; plan: the plan as it stands; status, world: the robot now."""
+        many this run has made; plan: the plan as it stands, numbered by this failure's n (done:
+        how many of its sub-tasks are done); status, world: the robot now."""
         self._require_run()
         self._failures[(subtask.id, action.name)] += 1
         self._exhausted += 1
@@ -337,8 +350,7 @@ class CognitiveModels:
             held = next((o.kind for o in (world.objects if world else ()) if o.id == status.holding), "")
             put("robot-now", n=n, room=status.room, holding=status.holding or "",
                 **{"holding-kind": held})
-        for pos, st in enumerate(plan):
-            put("plan-subtask", n=n, id=st.id, pos=pos, name=st.name, target=st.target, obj=st.obj)
+        self._show_plan(plan, done)
         if world is not None and status is not None and status.room in world.rooms:
             graph = room_graph(world)
             for room in world.rooms:
@@ -363,10 +375,12 @@ class CognitiveModels:
                         held=_TRUE if o.held else _FALSE)
         return self._run()
 
-    def finished(self, success: bool) -> list[Decision]:
+    def finished(self, success: bool, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]:
         """User-model learning: set-preference decisions, which the task manager hands to the
         session to persist (one place: the session's UserStore)."""
         self._require_run()
+        self._show_plan(plan, done)
         self._put("outcome", success=_TRUE if success else _FALSE)
         return self._run()
 
@@ -389,6 +403,22 @@ class CognitiveModels:
                 slots.append(f"({' '.join([str(name), *map(_clips_text, values)])})")
             out.append(f"({' '.join([str(relation), *slots])})")
         return out
+
+    def _show_plan(self, plan: Sequence[SubTask] | None, done: int) -> None:
+        """The plan as it stands, as plan-subtask facts numbered by the failures so far: the
+        old ones retracted and these asserted, when they differ from what CLIPS holds."""
+        if plan is None:
+            return
+        n = self._exhausted
+        shown = (n, done, tuple((st.id, st.name, st.target, st.obj) for st in plan))
+        if shown == self._shown:
+            return
+        if self._shown is not None:  # start's forget-run left none
+            self._forget_plan()
+        self._shown = shown
+        for pos, (sid, name, target, obj) in enumerate(shown[2]):
+            self._put("plan-subtask", n=n, id=sid, pos=pos, name=name, target=target, obj=obj,
+                      done=_TRUE if pos < done else _FALSE)
 
     # ---- reading decisions back -----------------------------------------------------------
 
@@ -483,27 +513,35 @@ class Replay:
 
     rules_fired = 0
 
-    def start(self, *args: Any, **kwargs: Any) -> list[Decision]:
+    def start(self, query: Query, case: Case, world: WorldFacts, *,
+              memory: Mapping[str, tuple[str, float]] | None = None) -> list[Decision]:
         return []
 
-    def before_subtask(self, *args: Any) -> list[Decision]:
+    def before_subtask(self, subtask: SubTask, *, plan: Sequence[SubTask] | None = None,
+                       done: int = 0) -> list[Decision]:
         return []
 
     def watches(self, name: str) -> bool:
         return False
 
-    def perceived(self, *args: Any) -> list[Decision]:
+    def perceived(self, subtask: SubTask, action: AtomicAction, percepts: Percepts, *,
+                  plan: Sequence[SubTask] | None = None, done: int = 0) -> list[Decision]:
         return []
 
     @staticmethod
-    def reads(percepts: Mapping[str, Any]) -> bool:
+    def reads(percepts: Percepts) -> bool:
         return False
 
-    def answered(self, *args: Any) -> list[Decision]:
+    def answered(self, ask: Ask, text: str, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]:
         return []
 
-    def exhausted(self, *args: Any, **kwargs: Any) -> list[Decision]:
+    def exhausted(self, subtask: SubTask, action: AtomicAction, reason: str, *, failure: str = "",
+                  obj: str = "", repairs: int = 0, plan: Sequence[SubTask] | None = None,
+                  done: int = 0, status: RobotStatus | None = None,
+                  world: WorldFacts | None = None) -> list[Decision]:
         return []
 
-    def finished(self, *args: Any) -> list[Decision]:
+    def finished(self, success: bool, *, plan: Sequence[SubTask] | None = None,
+                 done: int = 0) -> list[Decision]:
         return []
