@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
-from typing import Any
+from pathlib import Path
 
 from engine.casebase.store import StoredMeanwhile
 from engine.clock import now_iso
@@ -39,6 +39,7 @@ from engine.reuse.roles import SPEAKER, Binding, bind, where_it_is
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, Use
 from engine.seams import CaseStore, Models, Retrieval
+from engine.target import Target
 from engine.understand.command import UnclearTask, understand
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
@@ -152,7 +153,7 @@ def execute(manager: TaskManager, reused: Reuse, query: Query) -> RunResult:
 
 def keep(reused: Reuse, plan: Plan, query: Query, adaptations: Iterable[Adaptation], *,
          casebase: CaseStore, retriever: Retrieval, feature_model: FeatureModel, household: Iterable[str],
-         verbs: Mapping[str, str], asked: int = 0, repairs: int = 0) -> tuple[Case, Novelty, Any]:
+         verbs: Mapping[str, str], asked: int = 0, repairs: int = 0) -> tuple[Case, Novelty, Path | None]:
     """Retain: the plan as performed, when no case of its task holds the same roles and steps,
     is stored under an id its roles give it (engine/retain/ids.py); the same plan updates the
     case that holds it, its use recorded in the provenance (the paper's Task Case Update).
@@ -204,14 +205,15 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         return ("refuse-object-not-in-the-house",
                 f"I know of no {query.obj.replace('_', ' ')} in the house (I know of: {known})")
     door_ids = {d.id for d in world.doors}
-    for room in (query.target, query.destination.removeprefix("door:")):
+    destination = Target.parse(query.destination)
+    for room in (query.target, destination.name):
         if room and room not in world.rooms and room not in world.furniture and room not in world.places \
                 and room not in door_ids \
                 and (_is_room_word(room) or not _is_place_word(room)):
             return ("refuse-room-not-in-the-house",
                     f"this house has no {room.replace('_', ' ')} (its rooms: {', '.join(world.rooms)})")
-    if query.destination.startswith("door:"):
-        room = query.destination.removeprefix("door:")
+    if destination.is_door and destination.name:
+        room = destination.room
         if room in world.rooms and not any(room in d.rooms for d in world.doors):
             return ("refuse-door-not-in-the-house", f"the {room.replace('_', ' ')} has no door")
     wanted = {st.target for st in case.subtasks if st.target and st.target != SPEAKER}
@@ -228,7 +230,7 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
 
 def _is_place_word(value: str) -> bool:
     """A place or furniture the lexicon knows (the sofa, the table), or "door", "user"."""
-    return value in ("door", "user") or value in Lexicon.load().canonicals("places")
+    return Target.parse(value).kind in ("door", "user") or value in Lexicon.load().canonicals("places")
 
 
 def _is_room_word(value: str) -> bool:

@@ -8,7 +8,7 @@ Retriever, engine/session.py Session) satisfy them structurally.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
@@ -80,6 +80,16 @@ class CaseStore(Protocol):
     def add(self, case: Case, *, retained: bool = False) -> Path: ...
 
     def update(self, case: Case) -> Path: ...
+
+
+class FollowedCases(Protocol):
+    """A case base retrieval indexes and then follows (engine/casebase/store.py CaseBase): its
+    cases, and a call for each case added from then on. One with `summaries` is read from them."""
+
+    @property
+    def cases(self) -> Mapping[str, Case]: ...
+
+    def subscribe(self, callback: Callable[[Case], None]) -> None: ...
 
 
 class Household(Protocol):

@@ -65,8 +65,8 @@ class Session:
         context: Context | None = None,
         interaction: Interaction,
         snapshots_dir: Path | None = None,
-        world: str | Mapping[str, Any] = "default",
-        faults: Sequence[Mapping[str, Any]] = (),
+        world: str | Mapping[str, object] = "default",
+        faults: Sequence[Mapping[str, object]] = (),
         learning: Learning | None = None,
         repairs: bool = True,
     ) -> None:
@@ -147,8 +147,8 @@ class Session:
     def _moved(self, user: str, room: str) -> None:
         self.emit(ev.ContextChanged(user, room, f"the {user} is in the {spaced(room)} now"))
 
-    def reset_world(self, world: str | Mapping[str, Any] | None = None,
-                    faults: Sequence[Mapping[str, Any]] = ()) -> None:
+    def reset_world(self, world: str | Mapping[str, object] | None = None,
+                    faults: Sequence[Mapping[str, object]] = ()) -> None:
         self.robot.load_world(world or "default", faults)
         self.world.reset()
 

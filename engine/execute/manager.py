@@ -19,6 +19,7 @@ from engine.robot import ActionRequest, Outcome, Percepts, Robot, WorldFacts
 from engine.rtdl.model import AtomicAction, SubTask
 from engine.rtdl.taxonomy import Taxonomy
 from engine.seams import Models
+from engine.target import Target
 from engine.understand.query import Query
 
 # Verifications that make an outcome's percepts something the robot sensed, which the
@@ -160,7 +161,7 @@ class TaskManager:
                    + (" (recovery routes exhausted)" if route else ""))
 
     def _courtesy_failed(self, st: PlanSubtask, reason: str) -> None:
-        door = st.target.removeprefix("door:").replace("_", " ")
+        door = Target.parse(st.target).name.replace("_", " ")
         self.emit(ev.SubtaskEvent(st.id, st.name, "failed", st.target, st.obj, 0))
         self.emit(ev.Reply(f"I could not close the {door} door behind me ({reason}), so I left it "
                            "open; close it yourself or ask me again."))
@@ -332,7 +333,8 @@ def _replan_point(st: PlanSubtask, ai: int, taxonomy: Taxonomy) -> str:
 def _handled(st: PlanSubtask, plan: Plan, query: Query) -> str:
     """The object kind a sub-task works for: its own, else the plan's; "" for one about a person
     (a person not found is no object to search the rooms for)."""
-    person = st.target and st.target in ("user", query.person, query.context.user)
+    person = Target.parse(st.target).is_speaker or \
+        (st.target and st.target in (query.person, query.context.user))
     return st.obj or ("" if person else plan.obj)
 
 

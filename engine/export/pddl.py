@@ -14,6 +14,7 @@ from engine.errors import IdroError
 from engine.export.model import ExportPlan
 from engine.export.tree import wording
 from engine.robot import ObjectFact, WorldFacts
+from engine.target import Target
 from engine.world import WorldModel
 
 DOMAIN = Path(__file__).with_name("bring_domain.pddl")
@@ -90,7 +91,7 @@ def _person(plan: ExportPlan) -> str:
     """Whom the object goes to: the hand-over's target ("user": the plan's user)."""
     for part in plan.parts:
         if part.name == "Handover_object" and part.target:
-            return plan.user if part.target == "user" else part.target
+            return plan.user if Target.parse(part.target).is_speaker else part.target
     return plan.user
 
 

@@ -21,6 +21,7 @@ from engine.errors import IdroError
 from engine.paths import rules_dir
 from engine.reuse.roles import SPEAKER, case_roles
 from engine.rtdl.model import Case
+from engine.target import Target
 from engine.yamlfile import safe_load_file
 
 _SLOT = re.compile(r"\{(\w+)\}")
@@ -91,8 +92,8 @@ def role_values(case: Case, speaker: str, household: Iterable[str]) -> dict[str,
     if state in DOOR_STATES or obj in people or (state and set(_words(state)) <= set(_words(obj))):
         state = ""  # a door's open/closed is the task; a person has no state; watering can, can
     roles |= {"object": obj, "state": state,
-              "place": roles["place"].removeprefix("door:"),
-              "destination": roles["destination"].removeprefix("door:")}
+              "place": Target.parse(roles["place"]).name,
+              "destination": Target.parse(roles["destination"]).name}
     return roles
 
 
@@ -126,7 +127,7 @@ def slug(words: Iterable[str], stop: Iterable[tuple[str, ...]] = ()) -> str:
     return "-".join(out[:MAX_WORDS])
 
 
-def readable_id(case: Case, speaker: str, household: Iterable[str], lexicon_data: Mapping[str, Any],
+def readable_id(case: Case, speaker: str, household: Iterable[str], lexicon_data: Mapping[str, object],
                 verbs: Mapping[str, str] | None = None) -> str:
     """The id a case's roles give it (before any collision suffix)."""
     template = templates(lexicon_data).get(case.task_category)
@@ -137,7 +138,7 @@ def readable_id(case: Case, speaker: str, household: Iterable[str], lexicon_data
     return render(template, role_values(case, speaker, household)) or case.task_category.lower()
 
 
-def taught_id(task_text: str, lexicon_data: Mapping[str, Any]) -> str:
+def taught_id(task_text: str, lexicon_data: Mapping[str, object]) -> str:
     """A taught task's id from its words, without politeness or fillers: "please water the
     plant by the window" -> water-plant-window."""
     return slug([task_text], stop_words(lexicon_data)) or "taught-task"
@@ -174,7 +175,7 @@ def differences(new: Case, old: Case, speaker: str, household: Iterable[str]) ->
     if a["person"] != (speaker if b["person"] == SPEAKER else b["person"]):
         say("person", a["person"])
     for role in ("destination", "place", "state"):
-        if a[role] and a[role] != b[role].removeprefix("door:"):
+        if a[role] and a[role] != Target.parse(b[role]).name:
             say(role, a[role])
     if grasp_of(new) and grasp_of(old) and grasp_of(new) != grasp_of(old):
         say("grasp", grasp_of(new))

@@ -5,8 +5,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
 
+from engine.decisions import Adaptation
 from engine.retain.ids import grasp_of
 from engine.retrieve.features import FeatureModel
 from engine.reuse.roles import SPEAKER, case_roles, rebind_value, token_map
@@ -21,7 +21,11 @@ from engine.rtdl.model import (
     Use,
 )
 from engine.seams import CaseStore, Retrieval
+from engine.target import Target
 from engine.understand.query import Query
+
+# an adaptation as performed_case takes it: a record, a decision, or (model, rule, change)
+Adapted = AdaptationRecord | Adaptation | tuple[str, str, str]
 
 # The nearest cases of the task looked at when no case was reused (the first not the case itself).
 CANDIDATES = 2
@@ -56,7 +60,7 @@ def query_context(query: Query, target: str = "", base: Case | None = None) -> t
 
 
 def performed_case(base: Case, executed: Sequence[SubTask], query: Query,
-                   adaptations: Sequence[Any], new_id: str) -> Case:
+                   adaptations: Sequence[Adapted], new_id: str) -> Case:
     """The case as actually performed: executed sub-tasks renumbered 1..n, context from the query.
 
     `adaptations` are (model, rule, change) triples or objects with those attributes.
@@ -110,7 +114,7 @@ def plan_roles(case: Case, household: Iterable[str]) -> dict[str, str]:
     if roles["person"] == SPEAKER:
         roles["person"] = case.feature("Identity") or SPEAKER
     place = roles["place"]
-    acted = {st.target.removeprefix("door:") for st in case.subtasks}
+    acted = {Target.parse(st.target).name for st in case.subtasks}  # a door by its id
     if place not in acted or place == roles["destination"]:
         roles["place"] = ""
     return roles
@@ -232,7 +236,7 @@ def retain(casebase: CaseStore, retriever: Retrieval, performed: Case, novelty: 
     return path
 
 
-def _record(a: Any) -> AdaptationRecord:
+def _record(a: Adapted) -> AdaptationRecord:
     if isinstance(a, AdaptationRecord):
         return a
     if hasattr(a, "model") and hasattr(a, "rule") and hasattr(a, "change"):

@@ -23,6 +23,7 @@ from engine.retain.novelty import query_context
 from engine.rtdl.model import AtomicAction, Case, Provenance, Recovery, SubTask
 from engine.rtdl.taxonomy import Taxonomy
 from engine.seams import CaseStore, TeachingSession
+from engine.target import SPEAKER, Target
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context, Query
 from engine.yamlfile import safe_load_file
@@ -275,8 +276,8 @@ class StepMapper:
             target = obj
         elif rule.target == "room_of_obj":  # as the shipped cases: Find_object's STARGET is the room
             target = self.locations.get(obj, obj)
-        elif rule.target == "user":
-            target = "user"
+        elif rule.target == "user":  # rules/teach.yaml's word for the speaker
+            target = SPEAKER
         elif rule.target == "origin_or_tail":
             # "put the can back": where it was taken from -- the room it was found in, where
             # the robot puts a held object on the top it came from. Unknown, the object's own
@@ -312,7 +313,7 @@ class StepMapper:
         words = phrase.split()
         if words[-1] == "door":
             room = self._canonical(" ".join(words[:-1])) if len(words) > 1 else ""
-            return f"door:{room}" if room else "door"
+            return str(Target.door(room))  # "door" when no room is named: some door
         return self._canonical(phrase)
 
     def _canonical(self, phrase: str) -> str:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections.abc import Iterable, Mapping
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -33,6 +33,10 @@ from engine.retrieve.features import (
 )
 from engine.rtdl.model import Case
 from engine.understand.lexicon import Lexicon
+
+if TYPE_CHECKING:
+    from engine.casebase.summary import CaseSummary
+    from engine.seams import FollowedCases
 
 __all__ = ["Retriever", "Match", "FeatureExplanation", "global_distance"]
 
@@ -178,7 +182,7 @@ class Retriever:
         r.add_many(cases)
         return r
 
-    def attach(self, casebase: Any) -> Retriever:
+    def attach(self, casebase: FollowedCases) -> Retriever:
         """Index every case of `casebase` and follow it (`casebase.subscribe(self.add)`); its
         `summaries` when it has them (what retrieval reads, without building every case)."""
         summaries = getattr(casebase, "summaries", None)
@@ -186,7 +190,7 @@ class Retriever:
         casebase.subscribe(self.add)
         return self
 
-    def add_many(self, cases: Iterable[Any]) -> None:
+    def add_many(self, cases: Iterable[Case | CaseSummary]) -> None:
         """Index many cases (Case, or anything the feature model reads as one: a CaseSummary)
         as `add` would one by one, with each distinct raw value canonicalised once and the
         columns filled by numpy: 50k cases in a fraction of the time."""

@@ -29,6 +29,7 @@ from engine.reuse.routes import RoomGraph, plan_legs, room_graph
 from engine.reuse.users import UserStore
 from engine.robot import Percepts, RobotStatus, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
+from engine.target import Target
 from engine.understand.answers import interpret, load_words
 from engine.understand.query import Query
 
@@ -52,7 +53,7 @@ class _Asserter:
         self._names: dict[str, bytes] = {}
         self._val = ffi.new("CLIPSValue *")  # FBPutSlot copies the value: one cell serves all
 
-    def __call__(self, template: str, **slots: Any) -> None:
+    def __call__(self, template: str, **slots: str | float) -> None:
         env, builder, names, val = self._env, self._builder, self._names, self._val
         put, string = lib.FBPutSlot, lib.CreateString
         name = names.get(template) or names.setdefault(template, template.encode())
@@ -359,8 +360,9 @@ class CognitiveModels:
                 except IdroError:
                     continue  # no way there: not a room to search
                 put("room-distance", n=n, room=room, hops=hops)
-            if failure == "stuck" and subtask.target.startswith("door:"):
-                door = subtask.target[len("door:"):]
+            stuck = Target.parse(subtask.target)
+            if failure == "stuck" and stuck.is_door:
+                door = stuck.name
                 around = RoomGraph(replace(world, doors=tuple(d for d in world.doors if d.id != door)))
                 for room in world.rooms:
                     try:
@@ -438,14 +440,14 @@ class CognitiveModels:
         return [_decision(*r[2:]) for r in rows]
 
 
-def _clips_text(value: Any) -> str:
+def _clips_text(value: object) -> str:
     """A slot value as CLIPS writes it: strings quoted and escaped, symbols and numbers bare."""
     if isinstance(value, clips.Symbol) or not isinstance(value, str):
         return str(value)
     return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _rows(flat: Any) -> list[tuple]:
+def _rows(flat: Iterable[object]) -> list[tuple]:
     """decisions-after's flat multifield -> (index, priority, model, rule, kind, change, why,
     args, options) tuples."""
     flat, rows, i = list(flat), [], 0

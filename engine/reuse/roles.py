@@ -21,10 +21,10 @@ from dataclasses import dataclass, replace
 
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, ContextFeature
+from engine.target import SPEAKER, Target  # SPEAKER: the STARGET/VALUE "user"
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
 
-SPEAKER = "user"  # STARGET/VALUE for the person who gave the command
 _DESTINATION_SUBTASKS = ("Place_object", "Throw_object")
 _PERSON_SUBTASKS = ("Find_object", "Move_to_location", "Handover_object", "Get_command")
 
@@ -80,7 +80,7 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     # can in the kitchen" still throws it into the wastebasket)
     spec = lex.tasks.get(query.task_category)
     rooms_go = spec is not None and spec.target == "destination" and not spec.destination_template
-    destination = query.destination if query.destination and not query.destination.startswith("door") \
+    destination = query.destination if query.destination and not Target.parse(query.destination).is_door \
         and (rooms_go or query.destination not in world.rooms) else ""
     place = query.target if query.target in world.rooms else ""  # a room; a table is a destination
     if rooms_go:  # the Target says where it goes: the case acts first where the thing is
@@ -117,8 +117,8 @@ def bind(case: Case, query: Query, world: WorldFacts, household: Iterable[str]) 
     bound = case
     for b in bindings:
         bound = rebind_case(bound, b)
-    door = query.destination if query.destination.startswith("door:") else ""
-    doors = {st.target for st in bound.subtasks if st.target.startswith("door:")}
+    door = query.destination if _a_door(query.destination) else ""
+    doors = {st.target for st in bound.subtasks if _a_door(st.target)}
     if door and len(doors) == 1 and door not in doors:
         # "close the pantry door": a door the house names by its own id, not by a room the
         # Target rebinding made of the case's door
@@ -126,6 +126,12 @@ def bind(case: Case, query: Query, world: WorldFacts, household: Iterable[str]) 
         bindings.append(b)
         bound = rebind_case(bound, b)
     return bound, bindings
+
+
+def _a_door(wire: str) -> bool:
+    """A target naming one door ("door:kitchen"), not some door ("door")."""
+    target = Target.parse(wire)
+    return target.is_door and bool(target.name)
 
 
 def rebind_case(case: Case, b: Binding) -> Case:
@@ -152,7 +158,7 @@ def token_map(old: str, new: str) -> dict[str, str]:
     """A value and the door form of it: "kitchen" -> "bedroom", "door:kitchen" -> "door:bedroom"."""
     if not old:
         return {}
-    return {old: new, f"door:{old}": f"door:{new}"}
+    return {old: new, str(Target.door(old)): str(Target.door(new))}
 
 
 def rebind_value(value: str, names: Mapping[str, str], *, prose: bool = False) -> str:

@@ -11,10 +11,11 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
 
 from engine.errors import IdroError
 from engine.robot import DoorFact, WorldFacts
+from engine.rtdl.model import SubTask
+from engine.target import Target
 
 
 class RoomGraph:
@@ -142,7 +143,7 @@ class Leg:
     doors: tuple[str, ...]
 
 
-def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: str, speaker: str,
+def plan_legs(subtasks: Iterable[SubTask], world: WorldFacts, *, obj: str, state: str, speaker: str,
               speaker_room: str) -> list[Leg]:
     """The route of every Move_to_location and far-field room search, computed once here and
     given to CLIPS as facts (the task model decides what a closed door on a leg means). A
@@ -155,9 +156,10 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
     for st in subtasks:
         if st.name != "Move_to_location" and not _searches_room(st, world):
             continue
-        goal = _room_of(st.target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
-        if st.target.startswith("door:"):  # a door is reached from the side nearer the robot
-            door = next((d for d in world.doors if d.id == st.target[5:]), None)
+        target = Target.parse(st.target)
+        goal = _room_of(target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
+        if target.is_door:  # a door is reached from the side nearer the robot
+            door = next((d for d in world.doors if d.id == target.name), None)
             sides = [r for r in (door.rooms if door else ()) if r in graph.rooms and here in graph.rooms]
             if sides:
                 goal = min(sides, key=lambda r: (len(graph.route(here, r)), r))
@@ -173,7 +175,7 @@ def plan_legs(subtasks: Iterable[Any], world: WorldFacts, *, obj: str, state: st
     return legs
 
 
-def _searches_room(st: Any, world: WorldFacts) -> bool:
+def _searches_room(st: SubTask, world: WorldFacts) -> bool:
     """A Find_object that looks for its object in a named room with far-field vision: vision
     goes where the room can be seen into, so the search is a leg too (a closed door on the
     way is opened before it, not found shut after it)."""
@@ -182,14 +184,18 @@ def _searches_room(st: Any, world: WorldFacts) -> bool:
                     for a in st.actions))
 
 
-def _room_of(target: str, world: WorldFacts, *, obj: str, state: str, speaker: str, speaker_room: str) -> str:
-    if target in world.rooms:
-        return target
-    if target == "user":
+def _room_of(target: Target, world: WorldFacts, *, obj: str, state: str, speaker: str,
+             speaker_room: str) -> str:
+    name = target.name
+    if target.is_door:
+        return ""  # a door is no room: plan_legs reaches it from the side nearer the robot
+    if name in world.rooms:
+        return name
+    if target.is_speaker:
         return world.people.get(speaker, "") or speaker_room
-    if target in world.people:
-        return world.people[target]
-    things = [o for o in world.objects if o.kind == target and not o.held]
-    if target == obj and state:
+    if name in world.people:
+        return world.people[name]
+    things = [o for o in world.objects if o.kind == name and not o.held]
+    if name == obj and state:
         things = [o for o in things if o.state == state] or things
     return things[0].room if things else ""

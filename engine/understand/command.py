@@ -31,6 +31,7 @@ from typing import Any
 from engine.errors import IdroError
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case
+from engine.target import Target
 from engine.understand.house import destination_room, house_lexicon, source_room
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, TaskSpec, is_english, lemma, normalise, singulars
@@ -474,8 +475,9 @@ def _partial(clean: str, mentions: list[_Mention], lex: Lexicon, context: Contex
     if not (obj or rooms or person):
         return None
     return Query(clean, "", obj="" if obj == "door" else obj, state=state, container=state,
-                 target=rooms[0] if rooms else "", destination=f"door:{rooms[0]}" if door and rooms else
-                 ("door" if door else ""), person=person, context=context, notes=tuple(notes), rooms=rooms)
+                 target=rooms[0] if rooms else "",
+                 destination=str(Target.door(rooms[0] if rooms else "")) if door else "",
+                 person=person, context=context, notes=tuple(notes), rooms=rooms)
 
 
 def _unknown_verb(mentions: list[_Mention], lex: Lexicon) -> str:
@@ -626,7 +628,7 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
         canon = m.sense("rooms") or m.sense("places")
         if canon is None or m.sense("tasks") or m.sense("ambiguous"):
             continue
-        if canon.startswith("door:"):  # a door the house names by its own word ("the pantry door")
+        if (named := Target.parse(canon)).is_door and named.name:  # by its own word ("the pantry door")
             door = door or canon
             continue
         role = _role(m, mentions)

@@ -14,6 +14,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from engine.robot import WorldFacts
+from engine.target import Target
 from engine.understand.lexicon import Lexicon, normalise
 
 Entry = tuple[str, str, tuple[str, ...]]  # lexicon section, canonical name, phrases said for it
@@ -46,7 +47,7 @@ def house_words(world: WorldFacts) -> tuple[Entry, ...]:
         if door.id not in world.rooms:
             said = spoken(door.id)
             phrase = said if said.endswith(" door") else f"{said} door"
-            add("places", f"door:{door.id}", phrase)
+            add("places", str(Target.door(door.id)), phrase)
             add("objects", "door", phrase)  # and it is a door, what the door tasks act on
     for kind in dict.fromkeys(o.kind for o in world.objects):
         add("objects", kind, spoken(kind))

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from engine.robot import WorldFacts
+from engine.target import Target
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
 
@@ -47,9 +48,9 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
     ranked = [*hints(verb, partial.text, lexicon), *ranked]
     kinds = {o.kind for o in world.objects}
     obj = partial.obj if partial.obj in kinds else ""
-    door = partial.destination.startswith("door")
-    if door:
-        named = partial.destination.partition(":")[2]
+    wanted = Target.parse(partial.destination)
+    if wanted.is_door:
+        named = wanted.name
         state = next((d.open for d in world.doors if d.id == named), True)
         # the tasks for a door in its state first ("ferry the kitchen door": an open one is closed)
         doors = lexicon.door_tasks()
@@ -75,7 +76,7 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
         if spec.has("leads") and not partial.target:  # led where?
             continue
         slots = {"object": _spaced(obj or partial.person), "room": _spaced(partial.target),
-                 "door": _spaced(partial.destination.partition(":")[2] or partial.target)}
+                 "door": _spaced(wanted.room or partial.target)}
         offer = spec.asks.format(person="you" if person == speaker else f"the {_spaced(person)}", **slots)
         command = spec.asks.format(person="me" if person == speaker else _spaced(person), **slots)
         out.append(Reading(task, offer, command))
