@@ -433,6 +433,8 @@ class CognitiveModels:
         if fired >= _RUN_LIMIT:
             raise RuntimeError(f"the cognitive models fired {fired} rules: a loop in rules/*.clp")
         self.rules_fired += fired
+        if not fired:  # only a rule asserts a decision
+            return []
         rows = _rows(self._decisions_after(self._seen))
         if rows:
             self._seen = max(r[0] for r in rows)
