@@ -360,8 +360,8 @@ UNKNOWN_VERBS = ["stash", "stick", "plonk", "pop", "chuck", "bung", "schlep", "s
 
 @pytest.mark.parametrize("verb", UNKNOWN_VERBS)
 @pytest.mark.parametrize(("frame", "task"), [
-    ("{} on the shelf", "PuttingAway"), ("{} back on the bookshelf", "PuttingAway"),
-    ("{} in the bin", "Throwing"), ("{} into the rubbish", "Throwing"),
+    ("{} onto the shelf", "PuttingAway"), ("{} back on the bookshelf", "PuttingAway"),
+    ("{} into the bin", "Throwing"), ("{} into the rubbish", "Throwing"),
     ("{} closer", "Pulling"), ("{} a bit nearer", "Pulling"),
     ("{} aside", "Pushing"), ("{} out of the way", "Pushing")])
 @pytest.mark.parametrize("thing", ["the mug", "the coke", "that book"])
@@ -374,9 +374,17 @@ def test_an_unknown_verb_takes_its_task_from_where_the_thing_goes(verb, frame, t
 
 
 @pytest.mark.parametrize("text", ["yank the mug over here", "schlep the book over to me",
-                                  "schlep the can away",
+                                  "schlep the can away", "yank the cup on the shelf",
                                   "bung the mug to grandma on the shelf"])
 def test_an_unknown_verb_with_a_frame_of_two_tasks_is_asked(text, household):
+    """... or with a place that may say where the thing is ('the cup on the shelf')."""
     from engine.understand.command import UnclearTask
     with pytest.raises(UnclearTask):
         _read(text, household)
+
+
+@pytest.mark.parametrize("text", ["A drop of water would be most welcome, dear.",
+                                  "a spot of coke would be lovely", "A sip of water would be grand"])
+def test_a_word_after_an_article_is_a_noun_and_the_wish_is_a_request(text, household):
+    q = _read(text, household, "grandmother")
+    assert q.task_category == "Carrying" and q.obj in ("water", "coke")

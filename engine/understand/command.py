@@ -402,9 +402,6 @@ def _statement(clause: str, lex: Lexicon) -> bool:
     return words[0] in lex.words_of("statement_openers") or any(w in verbs for w in words[1:])
 
 
-_DETERMINERS = frozenset({"the", "my", "our", "your", "his", "her", "their"})
-
-
 def _without_verbs(clause: str, lex: Lexicon) -> str:
     """`clause` less the words that name a task: a statement's thing, room and person stay."""
     return " ".join(w for w in clause.split() if not _senses_named(w, lex))
@@ -516,10 +513,16 @@ def _framed(mentions: list[_Mention], lex: Lexicon, notes: list[str]) -> TaskSpe
     mug over here": brought or pulled), and the robot asks."""
     content = [m for m in mentions if not (m.sense("polite") or m.sense("fillers"))]
     verb = content[0] if content else None
-    if verb is None or verb.senses or not verb.text.isalpha() \
+    if verb is None or verb.senses or not verb.text.isalpha() or _after_determiner(mentions, verb) \
             or verb.text in lex.words_of("sentence_openers") or not any(m.sense("objects") for m in mentions):
         return None
-    placed = _placed(mentions, lex, _NO_TASK)
+    # "on the shelf" after a thing may say where it is ("yank the cup on the shelf"); "onto",
+    # "into", "back on" say where it goes
+    goes = [m for i, m in enumerate(mentions) if _role(m, mentions) == "destination" or (
+        _role(m, mentions) == "at" and any(p.text == "back" for p in mentions[max(0, i - 4):i]))]
+    by_place = {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
+    placed = next((by_place[m.sense("places")] for m in goes if m.sense("places") in by_place), _NO_TASK) \
+        if not _recipient(mentions) else _NO_TASK
     said = f" {' '.join(m.text for m in mentions)} "
     first = lex.particles.get(next((p for p in sorted(lex.particles, key=lambda p: -len(p))
                                     if f" {p} " in said), ""), ())
@@ -534,6 +537,12 @@ def _framed(mentions: list[_Mention], lex: Lexicon, notes: list[str]) -> TaskSpe
 
 
 _NO_TASK = TaskSpec("", ())
+
+
+def _after_determiner(mentions: list[_Mention], m: _Mention) -> bool:
+    """ "a drop of water": a word right after an article or a determiner is a noun, never the verb."""
+    i = mentions.index(m)
+    return i > 0 and mentions[i - 1].text in _DETERMINERS
 
 
 def _door_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
@@ -581,7 +590,7 @@ def _unknown_verb(mentions: list[_Mention], lex: Lexicon) -> str:
             if m.sense("polite") or m.sense("fillers"):
                 continue
             return ""
-        opener = m.text in lex.words_of("sentence_openers")
+        opener = m.text in lex.words_of("sentence_openers") or _after_determiner(mentions, m)
         if m.text.isalpha() and len(m.text) > 2 and not opener and is_english(m.text):
             return m.text
         return ""
@@ -650,7 +659,8 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if first.sense("objects") and det is not None and det.text in _DETERMINERS and second is not None \
             and (second.sense("objects") or second.sense("places") or not second.senses):
         return None  # "water the plant": a thing's word said as the verb of a task not known
-    if not first.senses and first.text.isalpha() and first.text not in lex.words_of("sentence_openers"):
+    if not first.senses and first.text.isalpha() and first.text not in lex.words_of("sentence_openers") \
+            and not _after_determiner(mentions, first):
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
     wished = lex.tasks_with("wish")
     return lex.tasks[wished[0]] if has_object and wished else None
@@ -669,6 +679,9 @@ def _verb_task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     content = [m for m in mentions if m.sense("frames") or not (m.sense("polite") or m.sense("fillers"))]
     for m in mentions:
         name = m.sense("tasks")
+        if name is not None and _after_determiner(mentions, m) \
+                and all(sec == "tasks" for sec, _ in m.senses) and any(x.sense("objects") for x in mentions):
+            continue  # "a spot of coke", "a drink of water": a noun after an article, not the verb
         household = m.text in lex.household_verbs or lemma(m.text) in lex.household_verbs
         first = bool(content) and m is content[0]
         if name is not None and (lex.tasks[name].learned or household) and not first:
