@@ -16,7 +16,7 @@ from engine import cycle
 from engine import events as ev
 from engine.casebase.store import open_user_casebase
 from engine.clock import now_hhmm, now_iso
-from engine.decisions import Adaptation, Ask
+from engine.decisions import Adaptation, Ask, Refuse
 from engine.errors import IdroError
 from engine.execute.interaction import Conversation, Interaction
 from engine.execute.manager import TaskManager
@@ -357,6 +357,18 @@ class Session:
         self.lexicon = base.with_learned(taught_verbs(self.casebase.cases, base)).with_words(
             self._words(WORD_KEY), self._words(THING_KEY))
 
+    def _refusal(self, text: str, context: Context, world: WorldFacts) -> str:
+        """Why the robot would refuse `text` before moving ("" when it would start): the cycle's
+        propose and reuse, as a run begins, nothing executed."""
+        proposal = cycle.propose(text, context, world, self.sightings_now(), lexicon=self.lexicon,
+                                 retriever=self.retriever, household=self.household)
+        if proposal.query is None or proposal.best is None:
+            return proposal.problem or "no case"
+        reused = cycle.reuse(self.casebase.get(proposal.best.case_id), proposal.query, world,
+                             models=self.models, cases=self.casebase.cases, household=self.users.ids(),
+                             sightings=self.sightings_now(), bind_roles=self.learning.adapt)
+        return next((d.reason for d in reused.start if isinstance(d, Refuse)), "")
+
     def _declined(self, text: str) -> set[str]:
         """The readings of `text` someone in the household said no to (and "teach" when they
         cancelled teaching it): they are not offered again."""
@@ -400,6 +412,9 @@ class Session:
                                                list(dict.fromkeys(ranked)), proposal.verb)
         if not options and not declined:
             return None
+        # a reading the robot would refuse ("bring you the chair": too heavy to lift) is offered
+        # only after the ones it can do ("pull the chair closer")
+        options.sort(key=lambda o: bool(self._refusal(o.command, context, world)))
         for option in options[:MAX_READINGS]:
             question = ev.Question(f"reading:{option.task}", f"Shall I {option.offer}?", "interaction",
                                    "ask-the-task-when-the-verb-is-unknown", ("yes", "no"))

@@ -63,3 +63,11 @@ def test_a_no_is_remembered_across_sessions_and_for_the_household(robot, tmp_pat
     _session(robot, tmp_path, [Say(text), *[Answer("no")] * 3])
     _, events = _session(robot, tmp_path, [Say(text)], user="son")
     assert _asked(events) == [[]]
+
+
+@pytest.mark.parametrize("text", ["yank the chair over to me", "schlep the chair to me"])
+def test_a_reading_the_robot_would_refuse_is_offered_after_one_it_can_do(robot, tmp_path, text):
+    """The chair is too heavy to lift: 'bring you the chair' is not the first offer, pulling is."""
+    _, events = _session(robot, tmp_path, [Say(text), Answer("no"), Answer("no"), Answer("no")], user="son")
+    first = _asked(events)[0]
+    assert first and "pull the chair" in first[0], first

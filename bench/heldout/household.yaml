@@ -48,5 +48,5 @@ words:
     guided: [guide, lead, take you, take him, take her, show, walk]
     pushed: [push, shove]
     pulled: [pull, drag]
-    put_away: [put away, put it away, tidy, shelf]
+    put_away: [put away, put it away, put the, put them, tidy, shelf]  # "Shall I put the chair away?"
     found: [find, look for, search, where]
