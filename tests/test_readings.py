@@ -39,13 +39,21 @@ def test_an_unknown_verb_with_a_thing_is_offered_as_the_things_tasks(verb, thing
     assert all(thing.split()[-1] in r.offer for r in offers)
 
 
-@pytest.mark.parametrize(("tail", "first"), [("closer", "Pulling"), ("towards me", "Pulling"),
-                                             ("along", "Pushing"), ("over to me", "Carrying"),
-                                             ("out of the way", "Pushing"), ("on the shelf", "PuttingAway")])
+@pytest.mark.parametrize(("tail", "first"), [("over here", "Pulling"), ("over to me", "Carrying"),
+                                             ("on the shelf", "PuttingAway"), ("away", "Pushing")])
 @pytest.mark.parametrize("verb", VERBS[:3])
 def test_the_words_after_the_verb_order_the_offers(verb, tail, first):
     unclear = _partial(f"{verb} the cup {tail}")
     assert readings(unclear.partial, WORLD, Lexicon.load(), verb=unclear.verb)[0].task == first
+
+
+@pytest.mark.parametrize(("tail", "task"), [("closer", "Pulling"), ("towards me", "Pulling"),
+                                            ("along", "Pushing"), ("out of the way", "Pushing")])
+@pytest.mark.parametrize("verb", VERBS[:3])
+def test_words_that_say_the_one_way_the_thing_goes_leave_nothing_to_ask(verb, tail, task):
+    """An unknown verb is read as one that does not say which way ('slide'): the way said decides."""
+    q = understand(f"{verb} the cup {tail}", Context(user="son", location="bedroom"))
+    assert q.task_category == task and any("the words say where the thing goes" in n for n in q.notes)
 
 
 @pytest.mark.parametrize("verb", VERBS[:3])
@@ -83,7 +91,7 @@ def _session(robot, tmp_path, turns, user="son", location="living_room"):
 
 def test_a_yes_runs_the_reading_and_the_verb_is_then_known(robot, tmp_path):
     session, events = _session(robot, tmp_path, [Answer("yes")])
-    done = session.command("could you yank the book towards me?")
+    done = session.command("could you yank the book over here?")
     asked = [e for e in events if isinstance(e, ev.Question)]
     assert done.outcome == "success", done.reason
     assert [q.rule for q in asked] == ["ask-the-task-when-the-verb-is-unknown"]
@@ -94,7 +102,7 @@ def test_a_yes_runs_the_reading_and_the_verb_is_then_known(robot, tmp_path):
     # the next time, and for anyone in the household (a fresh session on the same case base)
     again, later = _session(robot, tmp_path, [], user="mother")
     again.reset_world("default")
-    assert again.command("yank the book towards me").outcome == "success"
+    assert again.command("yank the book over here").outcome == "success"
     assert not [e for e in later if isinstance(e, ev.Question)]
 
 
