@@ -41,6 +41,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("worlds", nargs="+", help="world files (or shipped world names)")
     p.add_argument("--limit", type=int, default=0, help="at most N runs per house (0: all)")
+    p.add_argument("--only", action="append", default=[], metavar="TEXT",
+                   help="only the runs whose id contains TEXT (repeatable; e.g. ClosingDoor-study)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--timeout", type=float, default=90.0, help="wall seconds per run before a cancel")
     p.add_argument("--workers", type=int, default=None, metavar="N",
@@ -55,6 +57,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"bench/houses.py: {exc}", file=sys.stderr)
         return 2
     jobs = jobs_for(houses, args.seed, args.limit, args.timeout)
+    if args.only:
+        jobs = [j for j in jobs if any(t in j.cmd.id for t in args.only)]
     workers = local_workers() if args.workers is None else args.workers
     t0 = time.perf_counter()
     rows = campaign(jobs, workers=workers, scheduler=args.scheduler, out=args.out,

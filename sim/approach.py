@@ -38,12 +38,13 @@ def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]
     for tier in tiers:
         if tier.start is None:
             continue
-        moved = make_way(sim, lambda g, t=tier: _search(sim, target, g, t.start, close_in=t is tiers[0],
-                                                        tall=t.tall)[0],
-                         skip, spared(sim, target.kind, target.id), tier.grid_of)
+        moved = make_way(sim, lambda without, t=tier: _search(sim, target, t.grid_of(without), t.start,
+                                                              close_in=t is tiers[0],
+                                                              tall=t.tall_of(without))[0],
+                         skip, spared(sim, target.kind, target.id))
         if moved:
             sim.people.made_way = [*sim.people.made_way, *moved]
-            tier.grid = tier.grid_of(skip)
+            tier.grid, tier.tall = tier.grid_of(skip), tier.tall_of(skip)
             best, _ = _search(sim, target, tier.grid, tier.start, close_in=tier is tiers[0], tall=tier.tall)
             if best is not None:
                 return _ending(tier, best, target)
@@ -68,11 +69,14 @@ class _Tier:
     def __init__(self, sim: Sim, skip: tuple[str, ...], here: tuple[float, float], inflate: float,
                  cell: float, reach: float) -> None:
         self.grid_of = lambda s: sim.grid(s, inflate=inflate, cell=cell)
+        # on the tight grid, what the stowed pads would meet where the robot faces (raw, no
+        # margin), built without the same bodies as the grid it checks spots of
+        self.tall_of = ((lambda s: sim.grid(s, inflate=0.0, cell=cell, above=HAND_LOW))
+                        if inflate < INFLATE else (lambda s: None))
         self.grid = self.grid_of(skip)
         self.here = here
         self.start = here if self.grid.free(*here) else self.grid.nearest_free(*here, reach)
-        # on the tight grid, what the stowed pads would meet where the robot faces (raw, no margin)
-        self.tall = sim.grid(skip, inflate=0.0, cell=cell, above=HAND_LOW) if inflate < INFLATE else None
+        self.tall = self.tall_of(skip)
 
 
 def _ending(tier: _Tier, best: list[tuple[float, float]], target: Target) -> tuple[list, float]:

@@ -74,16 +74,16 @@ def step_aside(sim: Sim, pid: str, path: Sequence[Point], clear: Grid) -> bool:
     return False
 
 
-def make_way(sim: Sim, plan: Callable[[Grid], list[Point] | None], skip: tuple[str, ...],
-             spare: Sequence[str], grid_of: Callable[[tuple[str, ...]], Grid] | None = None) -> list[str]:
-    """When `plan` (a path on a grid, made by `grid_of`, default the comfortable sim.grid) finds
-    one only without the people: ask those on it to step aside. Returns who did (the caller
-    plans again on the new grid); [] otherwise."""
+def make_way(sim: Sim, plan: Callable[[tuple[str, ...]], list[Point] | None], skip: tuple[str, ...],
+             spare: Sequence[str]) -> list[str]:
+    """When `plan` (a path on the grids built without the bodies it is given) finds one only
+    without the people: ask those on it to step aside. Returns who did (the caller plans again
+    on the new grids); [] otherwise."""
     people = [p.id for p in sim.world.people if p.id not in spare]
     if not people:
         return []
     bodies = tuple(f"person_{p}" for p in people)
-    path = plan((grid_of or sim.grid)((*skip, *bodies)))
+    path = plan((*skip, *bodies))
     if path is None:
         return []
     stand = sim.grid(bodies, inflate=PERSON_CLEARANCE)

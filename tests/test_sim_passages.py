@@ -1,0 +1,83 @@
+"""Classes the held-out maisonette found (issue 24, set C), each in two small houses made here
+(one the other's mirror image, so no direction or name is special): a person at a desk asked to
+step aside, a door closed from inside the room it leads into, a room searched from as many
+vantage points as its surfaces need, and a door the house names by its own id."""
+from __future__ import annotations
+
+import copy
+import math
+
+import pytest
+
+from engine.robot import ActionRequest
+
+WIDTH = 6.0  # the test houses' east-west extent: the mirror is x -> WIDTH - x
+
+
+def req(action: str, value: str = "", subtask: str = "", target: str = "", obj: str = "",
+        user: str = "father") -> ActionRequest:
+    return ActionRequest(action, value, subtask, target, obj, "", user)
+
+
+def mirrored(world: dict) -> dict:
+    """The same house with west and east swapped (rects, points and yaws)."""
+    w = copy.deepcopy(world)
+
+    def rect(r: list[float]) -> list[float]:
+        return [WIDTH - r[2], r[1], WIDTH - r[0], r[3]]
+
+    def point(p: list[float]) -> list[float]:
+        return [WIDTH - p[0], *p[1:]]
+
+    for room in w["rooms"].values():
+        room["rect"] = rect(room["rect"])
+    for key in ("furniture", "places", "objects", "doors"):
+        for item in w.get(key, []):
+            if "rect" in item:
+                item["rect"] = rect(item["rect"])
+            for k in ("position", "at"):
+                if k in item:
+                    item[k] = point(item[k])
+    for p in [*w.get("people", {}).values(), w["robot"]]:
+        p["position"] = point(p["position"])
+        p["yaw"] = 180 - p.get("yaw", 0)
+    return w
+
+
+def both(world: dict) -> list[dict]:
+    return [world, mirrored(world)]
+
+
+# A study (west) off a hallway (east): a desk against the west wall with a stapler on it, a paper
+# bin beside the desk, a sofa bed and a bookshelf, and the father at the desk facing it, his hand
+# over the desk's edge: the only way to the stapler is where he stands.
+STUDY = {
+    "rooms": {"study": {"rect": [0.0, 0.0, 3.6, 2.7]}, "hallway": {"rect": [3.6, 0.0, 6.0, 2.7]}},
+    "doors": [{"id": "study", "between": ["hallway", "study"], "at": [3.6, 1.7], "width": 0.9}],
+    "furniture": [
+        {"id": "desk", "room": "study", "rect": [0.05, 0.7, 0.75, 2.1], "height": 0.75},
+        {"id": "sofa_bed", "room": "study", "rect": [0.8, 0.05, 2.6, 0.9], "height": 0.45},
+        {"id": "bookshelf", "room": "study", "rect": [0.5, 2.3, 2.2, 2.65], "height": 1.8}],
+    "places": [{"id": "paper_bin", "kind": "wastebasket", "room": "study", "position": [0.95, 2.1],
+                "size": [0.3, 0.3, 0.3]}],
+    "objects": [{"id": "stapler", "kind": "stapler", "state": "box", "shape": "box", "on": "desk",
+                 "position": [0.4, 1.9], "size": [0.07, 0.02, 0.025]}],
+    "people": {"father": {"room": "study", "position": [1.4, 1.45], "yaw": 180}},
+    "robot": {"position": [5.0, 1.3], "yaw": 180},
+}
+
+
+@pytest.mark.parametrize("world", both(STUDY), ids=["study", "study_mirrored"])
+def test_a_person_at_the_desk_steps_aside_and_the_stapler_is_reached_past_where_he_stood(robot, world):
+    # the spots by the desk are checked for what the stowed pads meet above the bed-high band:
+    # that check must see the house as the plan does, without him, and after he moved
+    robot.load_world(world)
+    planned = robot.execute(req("InvokePathPlanner", target="stapler", obj="stapler",
+                                subtask="Move_to_location"))
+    assert planned.ok, planned.reason
+    assert robot.inspect(lambda sim: sim.people.made_way) == ["father"]
+    moved = robot.execute(req("Navigation", target="stapler", obj="stapler", subtask="Move_to_location"))
+    assert moved.ok, moved.reason
+    x, y, _ = robot.inspect(lambda sim: sim.base_pose())
+    stapler = robot.inspect(lambda sim: sim.obj_pos("stapler")[:2].copy())
+    assert math.hypot(stapler[0] - x, stapler[1] - y) < 0.85  # within the arm's reach
