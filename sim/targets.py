@@ -218,10 +218,33 @@ def door_side(sim: Sim, door_id: str) -> float:
     return 1.0 if local[1] > 0 else -1.0
 
 
+HANDLE_ALONG = 0.85  # the handle's place along the panel, a share of its length (sim/house.py _door);
+HINGE_GAP = 0.03  # the panel starts this far from the hinge, so its free end is at length + gap
+EDGE_IN = 0.04  # m in from an open panel's free end where the hand pushes it from beyond that end
+EDGE_OFF = 0.08  # m off its face: the arm's plane runs alongside the panel, clear of it
+
+
+def free_end(sim: Sim, door: str) -> float:
+    """How far from the hinge the panel's free end lies."""
+    hinge = sim.data.body(f"door_{door}").xpos[:2]
+    return float(np.linalg.norm(sim.site_pos(f"handle_{door}")[:2] - hinge)) / HANDLE_ALONG + HINGE_GAP
+
+
 def handle_point(sim: Sim, door: str) -> tuple[float, float, float]:
-    """The handle's face on the robot's side of the panel."""
+    """Where the hand pushes the panel: the handle's face on the robot's side; from beyond an
+    open panel's free end (it stands open against a corner the robot cannot get into), the
+    face that swings away from the robot, just in from that end: reaching round the edge, as
+    a person would."""
+    body = sim.data.body(f"door_{door}")
+    rot = body.xmat.reshape(3, 3)
     handle = sim.site_pos(f"handle_{door}")
-    rot = sim.data.body(f"door_{door}").xmat.reshape(3, 3)
+    x, y, _ = sim.base_pose()
+    along = float(rot[:2, 0] @ (np.array([x, y]) - body.xpos[:2]))
+    angle = sim.q(f"door_{door}")
+    end = free_end(sim, door)
+    if abs(angle) > 0.5 and along > end:
+        p = body.xpos + rot[:, 0] * (end - EDGE_IN) + rot[:, 1] * math.copysign(EDGE_OFF, angle)
+        return (float(p[0]), float(p[1]), float(handle[2]))
     normal = rot[:, 1] * door_side(sim, door)
     p = handle + normal * 0.06
     return (float(p[0]), float(p[1]), float(p[2]))
@@ -253,7 +276,9 @@ def in_base_frame(sim: Sim, point: np.ndarray | tuple[float, ...]) -> tuple[floa
             float(point[2]))
 
 
-DOOR_RINGS = ((0.6, 30), (0.5, 30), (0.7, 30), (0.6, 70), (0.5, 70), (0.7, 70))  # m off, deg slant
+DOOR_RINGS = ((0.6, 30), (0.5, 30), (0.7, 30), (0.6, 70), (0.5, 70), (0.7, 70),  # m off, deg slant
+              (0.6, 110), (0.7, 110), (0.5, 110))  # the last: also beyond an open panel's free end
+# (slants past 70 deg), for a panel open against a corner, or a wall, the robot cannot get into
 SWEEP_CLEARANCE = 0.36  # m from the swinging panel to the base centre: its radius and a margin
 
 
@@ -279,11 +304,34 @@ def door_spots(sim: Sim, door_id: str) -> tuple[tuple[tuple[float, float], ...],
                 n = side * normal
                 d = (n[0] * math.cos(a) - n[1] * math.sin(a), n[0] * math.sin(a) + n[1] * math.cos(a))
                 spot = (float(handle[0] + d[0] * dist), float(handle[1] + d[1] * dist))
-                if _clear_of_swing(sim, door_id, spot):
+                if _clear_of_swing(sim, door_id, spot) and _round_the_end_clear(sim, door_id, spot):
                     ring.append(spot)
         rings.append(tuple(ring))
     first = door_approach(sim, door_id)
     return ((first,),) + tuple(rings) if _clear_of_swing(sim, door_id, first) else tuple(rings)
+
+
+ARM_CLEARANCE = 0.065  # m from the panel's mid-plane the arm's line keeps passing its free end:
+# half the panel (0.02), the forearm's and wrist's radius (0.03) and a margin
+
+
+def _round_the_end_clear(sim: Sim, door_id: str, spot: tuple[float, float]) -> bool:
+    """For a spot beyond an open panel's free end: whether the arm's line from there to where
+    it pushes (handle_point) passes that end on the pushed face's side, clear of the panel.
+    True for any other spot."""
+    angle = sim.q(f"door_{door_id}")
+    if abs(angle) <= 0.5:
+        return True
+    body = sim.data.body(f"door_{door_id}")
+    rot = body.xmat.reshape(3, 3)
+    rel = np.array(spot) - body.xpos[:2]
+    along = float(rot[:2, 0] @ rel)
+    side = math.copysign(1.0, angle) * float(rot[:2, 1] @ rel)  # + on the pushed face's side
+    end = free_end(sim, door_id)
+    if along <= end:
+        return True
+    at_end = EDGE_OFF + (side - EDGE_OFF) * EDGE_IN / (along - (end - EDGE_IN))
+    return at_end >= ARM_CLEARANCE
 
 
 def _clear_of_swing(sim: Sim, door_id: str, spot: tuple[float, float]) -> bool:

@@ -81,3 +81,29 @@ def test_a_person_at_the_desk_steps_aside_and_the_stapler_is_reached_past_where_
     x, y, _ = robot.inspect(lambda sim: sim.base_pose())
     stapler = robot.inspect(lambda sim: sim.obj_pos("stapler")[:2].copy())
     assert math.hypot(stapler[0] - x, stapler[1] - y) < 0.85  # within the arm's reach
+
+
+# A hall (south) and a 1.4 m passage off it (north), the passage door hinged 0.25 m from the
+# passage's west wall: open, its panel stands along that wall, with no room for the base behind it.
+CORRIDOR = {
+    "rooms": {"hall": {"rect": [0.0, 0.0, 6.0, 1.5]}, "passage": {"rect": [0.0, 1.5, 1.4, 6.0]}},
+    "doors": [{"id": "passage", "between": ["hall", "passage"], "at": [0.7, 1.5], "width": 0.9}],
+    "robot": {"position": [3.0, 0.75], "yaw": 180},
+}
+CORNERED = [(w, "study", "study") for w in both(STUDY)] + [(w, "passage", "passage") for w in both(CORRIDOR)]
+
+
+@pytest.mark.parametrize("world,door,room", CORNERED,
+                         ids=["study", "study_mirrored", "passage", "passage_mirrored"])
+def test_a_door_open_against_a_corner_it_cannot_get_into_is_shut_from_beyond_its_free_end(
+        robot, world, door, room):
+    # the door stands open into `room`, its panel over a corner the robot cannot get into (the
+    # sofa bed leaves 0.37 m by the panel's end; the passage's wall 0.25 m behind it): the face
+    # that swings away is reached round the panel's free end
+    robot.load_world(world)
+    assert abs(robot.inspect(lambda sim: sim.q(f"door_{door}"))) > 1.4
+    for action, value in (("InvokePathPlanner", ""), ("Navigation", ""), ("SwingDoor", "close")):
+        out = robot.execute(req(action, value, "Close_door", target=f"door:{door}"))
+        assert out.ok, (action, out.reason)
+    assert abs(robot.inspect(lambda sim: sim.q(f"door_{door}"))) < math.radians(10)
+    assert robot.inspect(lambda sim: sim.robot_room()) == room
