@@ -145,14 +145,16 @@
     (change "you decided not to vacuum at night"))))
 
 ;;; Common sense: a door already as the command wants it needs no trip ("open the kitchen
-;;; door" when it is open). The door is the one the command names (its id, else the only door of
-;;; that room).
+;;; door" when it is open). The door is the one the command names: a door named by its own id is
+;;; the destination ("door:serving_door", whatever room the Target is); else the Target's id, else
+;;; the only door of that room.
 (defrule refuse-door-already-as-asked
   (declare (salience 40))
-  (query (category ?c&"OpeningDoor"|"ClosingDoor") (target ?t&~""))
+  (query (category ?c&"OpeningDoor"|"ClosingDoor") (target ?t&~"") (destination ?dest))
   (door (id ?d) (room-a ?a) (room-b ?b) (open ?open))
-  (test (or (eq ?d ?t) (and (or (eq ?a ?t) (eq ?b ?t))
-                            (not (any-factp ((?o door)) (and (neq ?o:id ?d) (or (eq ?o:room-a ?t) (eq ?o:room-b ?t))))))))
+  (test (if (eq (str-index "door:" ?dest) 1) then (eq ?dest (str-cat "door:" ?d))
+          else (or (eq ?d ?t) (and (or (eq ?a ?t) (eq ?b ?t))
+                     (not (any-factp ((?o door)) (and (neq ?o:id ?d) (or (eq ?o:room-a ?t) (eq ?o:room-b ?t)))))))))
   (test (eq ?open (if (eq ?c "OpeningDoor") then TRUE else FALSE)))
   (not (decision (rule "refuse-door-already-as-asked")))
   =>

@@ -107,3 +107,33 @@ def test_a_door_open_against_a_corner_it_cannot_get_into_is_shut_from_beyond_its
         assert out.ok, (action, out.reason)
     assert abs(robot.inspect(lambda sim: sim.q(f"door_{door}"))) < math.radians(10)
     assert robot.inspect(lambda sim: sim.robot_room()) == room
+
+
+# A kitchen (west) and a living room (east) off a hallway (north): the living room's own door
+# (id living_room, open) and a serving door straight from the kitchen (id serving_door, shut).
+SERVING = {
+    "rooms": {"kitchen": {"rect": [0.0, 0.0, 3.0, 3.0]}, "living_room": {"rect": [3.0, 0.0, 6.0, 3.0]},
+              "hallway": {"rect": [0.0, 3.0, 6.0, 4.5]}},
+    "doors": [{"id": "kitchen", "between": ["hallway", "kitchen"], "at": [1.5, 3.0], "width": 0.9},
+              {"id": "living_room", "between": ["hallway", "living_room"], "at": [4.5, 3.0], "width": 0.9},
+              {"id": "serving_door", "between": ["kitchen", "living_room"], "at": [3.0, 1.0], "width": 0.9,
+               "open": False}],
+    "furniture": [{"id": "counter", "room": "kitchen", "rect": [0.05, 0.05, 0.65, 2.0], "height": 0.9}],
+    "people": {"mother": {"room": "kitchen", "position": [1.2, 2.2], "yaw": 0}},
+    "robot": {"position": [3.0, 3.75], "yaw": 0},
+}
+
+
+@pytest.mark.parametrize("world", both(SERVING), ids=["serving", "serving_mirrored"])
+def test_a_door_the_house_names_by_its_own_id_is_the_door_opened(world, tmp_path):
+    # "open the serving door door": the serving door, shut, not the living room's door, open
+    import yaml
+
+    from sweeps import houses
+
+    path = tmp_path / "serving.yaml"
+    path.write_text(yaml.safe_dump(world), encoding="utf-8")
+    house = houses.load_house(path)
+    cmd = next(c for c in houses.commands(house) if c.id == "OpeningDoor-serving_door-mother-1000")
+    rows = houses.campaign([houses.HouseJob(cmd, house, 1, 300.0)], workers=0)
+    assert rows[0].verdict == "success", rows[0].record.why
