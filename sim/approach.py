@@ -211,7 +211,7 @@ def _close_in(sim: Sim, target: Target, grid: Grid, start: tuple[float, float],
         near = next(((tx + r * ux, ty + r * uy)
                      for r in np.arange(target.standoff, CLOSE_REACH + 1e-9, 0.03)
                      if tight.free(tx + r * ux, ty + r * uy)), None)
-        if near is None:
+        if near is None or wall_between(sim, near, (tx, ty)):  # not through the next room's wall
             continue
         r0 = math.hypot(near[0] - tx, near[1] - ty)
         out = next(((tx + (r0 + d) * ux, ty + (r0 + d) * uy)

@@ -200,14 +200,15 @@ def search_room(sim: Sim, room: str, cands: list[str]) -> tuple[dict[str, Any] |
     spot shows one more. Returns the find (or None), whether any spot was reached, and which
     surfaces were seen and which not (percepts)."""
     surfs = survey.surfaces(sim, room)
-    seen: set[str] = set()
+    seen: survey.Seen = {}
     tried: set[tuple[float, float]] = set()
     looked = False
     doorways = vantage_points(sim, room)[:-1]
 
     def surveyed() -> dict[str, Any]:
-        return {"surfaces_seen": sorted(seen),
-                "surfaces_unseen": sorted(s.id for s in surfs if s.id not in seen)}
+        done = survey.surfaces_seen(surfs, seen)
+        return {"surfaces_seen": sorted(done),
+                "surfaces_unseen": sorted(s.id for s in surfs if s.id not in done)}
 
     for _ in range(MAX_VANTAGES):
         spot = survey.next_vantage(sim, room, surfs, seen, tried, FAR_RANGE, doorways)
@@ -224,12 +225,12 @@ def search_room(sim: Sim, room: str, cands: list[str]) -> tuple[dict[str, Any] |
             continue
         looked = True
         x, y, _ = sim.base_pose()
-        seen |= survey.seen_from(sim, survey.eye_at(sim, x, y), surfs, FAR_RANGE)
+        survey.look_from(sim, survey.eye_at(sim, x, y), surfs, FAR_RANGE, seen)
         found = _scan(sim, cands)
         if found is not None:
             return {**found, "looked_from": [round(x, 2), round(y, 2)], "vantage": room,
                     **surveyed()}, True, surveyed()
-        if len(seen) == len(surfs):
+        if len(survey.surfaces_seen(surfs, seen, survey.COVERED)) == len(surfs):
             break
     return None, looked, surveyed()
 

@@ -1,10 +1,12 @@
 """Which surfaces of a room the head camera has in view, and where to look from to see the rest.
 
 A room's surfaces are the tops of its furniture and its free floor, each sampled as points just
-above it (where a flat object's centre would be). A surface is in view from an eye point when
-most of its points are within range and within the camera's vertical view and the first thing
-a ray to each meets lies beyond it. The search (sim/perception.py search_room) drives to the
-reachable spot that brings the most surfaces not seen yet into view, until all have been.
+above it (where a flat object's centre would be). A point is in view from an eye point when it is
+within range and within the camera's vertical view and the first thing a ray to it meets lies
+beyond it; a surface has been seen when nearly all its points have been in view, from one spot
+or several (a person at the desk hides part of it from the door). The search
+(sim/perception.py search_room) drives to the reachable spot that brings the most of what is
+not seen yet into view, until every surface has been.
 """
 from __future__ import annotations
 
@@ -71,47 +73,75 @@ def eye_at(sim: Sim, x: float, y: float) -> np.ndarray:
     return np.array([x, y, float(sim.data.cam("head_cam").xpos[2])])
 
 
-def in_view(sim: Sim, eye: np.ndarray, surface: Surface, max_range: float) -> bool:
-    """Whether SEEN_SHARE of the surface's points are seen from `eye`, turning round as needed."""
+def points_in_view(sim: Sim, eye: np.ndarray, surface: Surface, max_range: float,
+                   among: np.ndarray | None = None) -> np.ndarray:
+    """Which of the surface's points are seen from `eye`, turning round as needed (only `among`'s
+    are cast for; the others count as not seen)."""
     vec = surface.points - eye
     dist = np.linalg.norm(vec, axis=1)
     horizontal = np.hypot(vec[:, 0], vec[:, 1])
     ok = (horizontal <= max_range) & (np.arctan2(-vec[:, 2], np.maximum(horizontal, 1e-6)) <= LOOK_DOWN)
-    if ok.sum() < SEEN_SHARE * len(dist):
-        return False
-    unit = (vec / np.maximum(dist, 1e-9)[:, None]).ravel()
-    n = len(dist)
+    if among is not None:
+        ok &= among
+    idx = np.flatnonzero(ok)
+    if not len(idx):
+        return ok
+    unit = (vec[idx] / dist[idx, None]).ravel()
+    n = len(idx)
     geomid = np.full(n, -1, dtype=np.int32)
     hit = np.zeros(n)
     mujoco.mj_multiRay(sim.model, sim.data, eye, unit, RAY_GROUPS, 1, -1, geomid, hit, None, n,
                        max_range + 2.0)
-    clear = (hit < 0) | (hit >= dist - 0.02)
-    return bool((ok & clear).sum() >= SEEN_SHARE * n)
+    ok[idx] = (hit < 0) | (hit >= dist[idx] - 0.02)
+    return ok
 
 
-def seen_from(sim: Sim, eye: np.ndarray, surfs: list[Surface], max_range: float) -> set[str]:
-    return {s.id for s in surfs if in_view(sim, eye, s, max_range)}
+Seen = dict[str, np.ndarray]  # per surface, which of its points have been in view so far
 
 
-def next_vantage(sim: Sim, room: str, surfs: list[Surface], seen: set[str], tried: set[tuple[float, float]],
+def look_from(sim: Sim, eye: np.ndarray, surfs: list[Surface], max_range: float, seen: Seen) -> None:
+    """Add what is in view from `eye` to `seen`."""
+    for s in surfs:
+        now = points_in_view(sim, eye, s, max_range)
+        seen[s.id] = seen[s.id] | now if s.id in seen else now
+
+
+def surfaces_seen(surfs: list[Surface], seen: Seen, share: float = SEEN_SHARE) -> set[str]:
+    """The surfaces `share` of whose points have been in view, from one spot or several;
+    with COVERED, those the search need not look at again (a person or a lamp hides part of a
+    desk from the door, which another spot then shows)."""
+    return {s.id for s in surfs if s.id in seen and seen[s.id].sum() >= share * len(s.points)}
+
+
+COVERED = 0.9  # share of a surface's points in view, over all spots, past which the search moves on
+MIN_NEW = 0.15  # a spot is worth driving to when it shows this share of a surface not seen before
+
+
+def next_vantage(sim: Sim, room: str, surfs: list[Surface], seen: Seen, tried: set[tuple[float, float]],
                  max_range: float, extra: list[tuple[float, float]] = ()) -> tuple[float, float] | None:
     """The reachable spot (in the room, or one of `extra`: where it can be looked into from a
-    doorway) that brings the most surfaces not in `seen` into view, the nearest of equals; None
-    when no spot adds any."""
+    doorway) that brings the most of the surfaces' parts not seen yet into view (each surface
+    counting as one, a spot counting only for one it shows MIN_NEW of), the nearest of equals;
+    None when no spot adds any."""
     grid = sim.grid()
     x, y, _ = sim.base_pose()
     start = (x, y) if grid.free(x, y) else (grid.nearest_free(x, y, 0.5) or (x, y))
     reach = reachable(grid, start)
     r = next(r for r in sim.world.rooms if r.name == room)
     spots = [*extra, *_lattice(r.rect, VANTAGE_STEP, 0.3)]
-    todo = [s for s in surfs if s.id not in seen]
+    done = surfaces_seen(surfs, seen, COVERED)
+    todo = [(s, ~seen[s.id] if s.id in seen else None) for s in surfs if s.id not in done]
     best, best_key = None, None
     for spot in spots:
         key_spot = (round(spot[0], 2), round(spot[1], 2))
         if key_spot in tried or not grid.free(*spot) or not reach[grid.cell_of(*spot)]:
             continue
         eye = eye_at(sim, *spot)
-        gain = sum(in_view(sim, eye, s, max_range) for s in todo)
+        gain = 0.0
+        for s, unseen in todo:
+            share = points_in_view(sim, eye, s, max_range, unseen).sum() / len(s.points)
+            if share >= (MIN_NEW if unseen is not None else SEEN_SHARE):
+                gain += share
         if not gain:
             continue
         key = (-gain, math.hypot(spot[0] - x, spot[1] - y))

@@ -137,3 +137,43 @@ def test_a_door_the_house_names_by_its_own_id_is_the_door_opened(world, tmp_path
     cmd = next(c for c in houses.commands(house) if c.id == "OpeningDoor-serving_door-mother-1000")
     rows = houses.campaign([houses.HouseJob(cmd, house, 1, 300.0)], workers=0)
     assert rows[0].verdict == "success", rows[0].record.why
+
+
+def with_laptop(world: dict) -> dict:
+    """The study with a laptop on the desk straight behind the father as seen from the door."""
+    w = copy.deepcopy(world)
+    w["objects"] = [{"id": "laptop", "kind": "laptop", "state": "box", "shape": "box", "on": "desk",
+                     "position": [0.4, 1.45], "size": [0.11, 0.16, 0.01], "mass": 1.5}]
+    return w
+
+
+@pytest.mark.parametrize("world", both(with_laptop(STUDY)), ids=["study", "study_mirrored"])
+def test_a_desk_partly_hidden_by_a_person_is_looked_at_again_from_where_the_rest_shows(robot, world):
+    # most of the desk is in view from the door, the part behind the father is not: the search
+    # goes on to a spot that shows that part, and finds the laptop there
+    robot.load_world(world)
+    found = robot.execute(req("FindLocationFromVision", "far-field", "Find_object", "study", obj="laptop"))
+    assert found.ok, found.reason
+    assert found.percepts["object"] == "laptop" and "desk" in found.percepts["surfaces_seen"]
+
+
+# A bathroom (north) over a kitchen (south), its door shut: a mug on the washbasin in the
+# bathroom's south-west corner, 0.35 m from the wall the kitchen shares.
+BATHROOM = {
+    "rooms": {"kitchen": {"rect": [0.0, 0.0, 4.0, 2.0]}, "bathroom": {"rect": [0.0, 2.0, 4.0, 4.0]}},
+    "doors": [{"id": "bathroom", "between": ["kitchen", "bathroom"], "at": [3.0, 2.0], "width": 0.9,
+               "open": False}],
+    "furniture": [{"id": "washbasin", "room": "bathroom", "rect": [0.05, 2.05, 0.55, 2.65], "height": 0.85}],
+    "objects": [{"id": "mug", "kind": "toothbrush_mug", "state": "cup", "shape": "cylinder",
+                 "on": "washbasin", "position": [0.3, 2.35], "size": [0.035, 0.05]}],
+    "robot": {"position": [1.5, 1.0], "yaw": 90},
+}
+
+
+@pytest.mark.parametrize("world", both(BATHROOM), ids=["bathroom", "bathroom_mirrored"])
+def test_a_thing_in_the_next_room_is_never_approached_through_the_wall(robot, world):
+    robot.load_world(world)
+    planned = robot.execute(req("InvokePathPlanner", target="mug", obj="toothbrush_mug",
+                                subtask="Move_to_location"))
+    end = robot.inspect(lambda sim: sim.route.waypoints[-1] if planned.ok else None)
+    assert not planned.ok or robot.inspect(lambda sim: sim.world.room_at(*end)) == "bathroom"
