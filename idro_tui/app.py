@@ -1,6 +1,6 @@
 """`idro`: the Textual app. The App holds the settings, the command palette and the screens;
 the working UI (the panes, the session they show, the input mode) is `MainScreen`
-(idro_tui/main_screen.py), as posting splits `Posting(App)` from its `MainScreen`.
+(idro_tui/main_screen/), as posting splits `Posting(App)` from its `MainScreen`.
 """
 from __future__ import annotations
 
