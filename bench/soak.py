@@ -87,9 +87,24 @@ class Ticks:
 
     def __init__(self) -> None:
         self.times: list[float] = []
+        self.sched: list[tuple[int, int]] | None = None  # (ran, waited) ns per tick (`--slow`)
+        self._stat: Path | None = None
+
+    def track_cpu(self) -> None:
+        """Also read, at each tick, the UI thread's time on a CPU and waiting for one (Linux)."""
+        import threading
+
+        self._stat = Path(f"/proc/self/task/{threading.main_thread().native_id}/schedstat")
+        self.sched = []
 
     def __call__(self) -> None:
         self.times.append(time.perf_counter())
+        if self.sched is not None:
+            try:
+                ran, waited, _ = self._stat.read_text().split()
+                self.sched.append((int(ran), int(waited)))
+            except (OSError, ValueError):
+                self.sched.append(self.sched[-1] if self.sched else (0, 0))
 
     def gaps(self, since: float = 0.0) -> list[float]:
         t = [x for x in self.times if x >= since]
@@ -180,6 +195,10 @@ class Blame:
             return 0, 0
 
     def report(self, worst: int = 8) -> None:
+        import gc
+
+        if self._gc in gc.callbacks:
+            gc.callbacks.remove(self._gc)
         for gen, took, thread in sorted(self.collections, key=lambda c: -c[1])[:worst]:
             print(f"--- gc of generation {gen} took {1000 * took:.0f} ms (in {thread})", file=sys.stderr)
         for length, ui, gil, (ran, waited) in sorted(self.episodes, key=lambda e: -e[0])[:worst]:
@@ -190,6 +209,110 @@ class Blame:
                 print(f"  UI x{n}: {stack}", file=sys.stderr)
             for stack, n in gil.most_common(3):
                 print(f"  GIL? x{n}: {stack}", file=sys.stderr)
+
+
+class Slow:
+    """What the UI thread spent a late tick on (`--slow`): each message handler, layout,
+    compositor pass and restyle that took over MIN seconds, and each garbage collection,
+    timed where it runs (cheap, unlike sampling), to be matched against the late ticks."""
+
+    MIN = 0.015
+
+    def __init__(self) -> None:
+        self.spans: list[tuple[float, float, str]] = []  # (start, end, what)
+        self.layout_asks: list[tuple[float, str]] = []  # (when, the widget that asked for a layout)
+        self._undo: list[tuple[type, str, object]] = []
+        self._gc_from = 0.0
+
+    def _timed(self, cls: type, name: str, label) -> None:  # noqa: ANN001 - label(self, *args)
+        import inspect
+
+        original = cls.__dict__[name]
+        spans, least = self.spans, self.MIN
+        if inspect.iscoroutinefunction(original):
+            async def wrapper(obj, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003
+                t0 = time.perf_counter()
+                try:
+                    return await original(obj, *args, **kwargs)
+                finally:
+                    if (t1 := time.perf_counter()) - t0 > least:
+                        spans.append((t0, t1, label(obj, *args)))
+        else:
+            def wrapper(obj, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003
+                t0 = time.perf_counter()
+                try:
+                    return original(obj, *args, **kwargs)
+                finally:
+                    if (t1 := time.perf_counter()) - t0 > least:
+                        spans.append((t0, t1, label(obj, *args)))
+        setattr(cls, name, wrapper)
+        self._undo.append((cls, name, original))
+
+    def start(self) -> None:
+        import gc
+        import threading
+
+        from textual.app import App
+        from textual.message_pump import MessagePump
+        from textual.screen import Screen
+
+        def message(obj, msg, *_):  # noqa: ANN001, ANN002
+            return f"{type(obj).__name__}#{getattr(obj, 'id', '')} {type(msg).__name__}"
+
+        self._timed(MessagePump, "_dispatch_message", message)
+        self._timed(Screen, "_refresh_layout", lambda obj, *a: "layout")
+        self._timed(Screen, "_compositor_refresh", lambda obj, *a: "compositor")
+        self._timed(App, "update_styles", lambda obj, node=None, *a: f"restyle {type(node).__name__}")
+        from textual.widget import Widget
+
+        original = Widget.refresh
+        asks = self.layout_asks
+
+        def refresh(obj, *regions, **kwargs):  # noqa: ANN001, ANN002, ANN003
+            if kwargs.get("layout") or kwargs.get("recompose"):
+                asks.append((time.perf_counter(), f"{type(obj).__name__}#{obj.id or ''}"))
+            return original(obj, *regions, **kwargs)
+
+        Widget.refresh = refresh
+        self._undo.append((Widget, "refresh", original))
+        main = threading.main_thread()
+
+        def collected(phase: str, info: dict) -> None:
+            if phase == "start":
+                self._gc_from = time.perf_counter()
+            elif (t1 := time.perf_counter()) - self._gc_from > self.MIN:
+                where = "UI" if threading.current_thread() is main else threading.current_thread().name
+                self.spans.append((self._gc_from, t1, f"gc{info['generation']} in {where}"))
+
+        self._collected = collected
+        gc.callbacks.append(collected)
+
+    def stop(self) -> None:
+        import gc
+
+        for cls, name, original in self._undo:
+            setattr(cls, name, original)
+        if self._collected in gc.callbacks:
+            gc.callbacks.remove(self._collected)
+
+    def report(self, ticks: Ticks, over: float = 0.08, worst: int = 10) -> None:
+        t, cpu = ticks.times, ticks.sched or []
+        late = sorted(((t[i] - t[i - 1], i) for i in range(1, len(t)) if t[i] - t[i - 1] > over),
+                      reverse=True)
+        print(f"--- {len(late)} ticks late over {1000 * over:.0f} ms; the worst {worst}:", file=sys.stderr)
+        for gap, i in late[:worst]:
+            a, b = t[i - 1], t[i]
+            inside = [(e - s, what) for s, e, what in self.spans if s < b and e > a]
+            inside.sort(reverse=True)
+            said = ", ".join(f"{what} {1000 * d:.0f}" for d, what in inside[:6]) or "nothing timed"
+            asked = Counter(who for when, who in self.layout_asks if a - 0.05 < when < b)
+            sched = ""
+            if len(cpu) > i:
+                ran, waited = (cpu[i][k] - cpu[i - 1][k] for k in (0, 1))
+                sched = f" [UI thread ran {ran / 1e6:.0f} ms, waited {waited / 1e6:.0f} ms for a CPU]"
+            print(f"  {1000 * gap:4.0f} ms{sched}: {said}", file=sys.stderr)
+            if asked:
+                print(f"      layout asked by {dict(asked.most_common(5))}", file=sys.stderr)
 
 
 # How often the driver looks at the app. Not pilot.pause(): that posts a callback to every
@@ -255,7 +378,7 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
 
 
 async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
-                   profile: str = "") -> tuple[list[Run], dict[str, float]]:
+                   profile: str = "", slow: bool = False) -> tuple[list[Run], dict[str, float]]:
     from engine import events
     from idro_tui.app import IdroApp
 
@@ -283,12 +406,19 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         blame = Blame(ticks) if why else None
         if blame:
             blame.thread.start()
+        tracer = Slow() if slow else None
+        if tracer:
+            tracer.start()
+            ticks.track_cpu()
         if profile:  # the UI thread's own work (cProfile sees the thread that enables it)
             import cProfile
 
             profiler = cProfile.Profile()
             profiler.enable()
+        rss: dict[str, float] = {"rss_mb_start": _rss_mb()}
         for n, user, location, text in plan(commands):
+            if n == 11:
+                rss["rss_mb_after_cmd10"] = _rss_mb()
             if (n - 1) % len(CYCLE) == 0:
                 cycle = (n - 1) // len(CYCLE)
                 await pilot.resize_terminal(*SIZES[(cycle // 2) % 2])
@@ -308,14 +438,27 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         idle_from = time.perf_counter()
         idle_stats = await measure_idle(pilot, idle)
         idle_stats["idle_worst_gap_ms"] = 1000 * max(ticks.gaps(idle_from), default=0.0)
+        idle_stats.update(rss, rss_mb_end=_rss_mb())
         idle_stats["load_average_1min"] = os.getloadavg()[0]  # the box's other work: it lags the loop too
     if blame:
         blame.stop.set()
+        blame.thread.join()
         blame.report()
+    if tracer:
+        tracer.stop()
+        tracer.report(ticks)
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
     return runs, idle_stats
+
+
+def _rss_mb() -> float:
+    """The process's resident memory now, in MB (Linux)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return 0.0
 
 
 async def measure_idle(pilot, seconds: float) -> dict[str, float]:
@@ -397,6 +540,9 @@ def main() -> int:
     ap.add_argument("--no-headless", action="store_true", help="skip the run without the app")
     ap.add_argument("--why", action="store_true",
                     help="sample the stacks while the UI loop is late, and print the worst episodes")
+    ap.add_argument("--slow", action="store_true",
+                    help="time the UI thread's handlers, layouts, repaints and collections, and "
+                         "say what filled each late tick")
     ap.add_argument("--profile", metavar="OUT", default="",
                     help="cProfile the UI thread over the commands into OUT (pstats)")
     ap.add_argument("--json", metavar="OUT", help="also write the summary and every command there")
@@ -406,7 +552,7 @@ def main() -> int:
     try:
         shutil.copytree(REPO / "cases", tmp / "app-cases")
         runs, stats = asyncio.run(soak_app(args.commands, args.idle, tmp / "app-cases",
-                                                    args.why, args.profile))
+                                                    args.why, args.profile, args.slow))
         headless: list[Run] = []
         if not args.no_headless:
             shutil.copytree(REPO / "cases", tmp / "headless-cases")

@@ -106,14 +106,14 @@ async def test_a_command_typed_while_the_app_starts_is_kept_whole_never_glued(ca
         for key, char in zip(keys("Bring me a coke"), "Bring me a coke", strict=True):
             app.post_message(events.Key(key, char))
         app.post_message(events.Key("ctrl+j", "\n"))
-        await pilot.pause(0.1)
+        await until(pilot, lambda: main._queued, 10)  # the keys handled (no timed wait: a busy box lost it)
         assert main.chat.input.value == "" and main._queued == ["Bring me a coke"]
         main.set_focus(None)  # keys before the chat has the focus: Enter sends them too
         await pilot.pause()
         for key, char in zip(keys("find the book"), "find the book", strict=True):
             app.post_message(events.Key(key, char))
         app.post_message(events.Key("enter", "\r"))
-        await pilot.pause(0.1)
+        await until(pilot, lambda: len(main._queued) > 1, 10)
         assert main._queued == ["Bring me a coke", "find the book"] and main.chat.input.value == ""
         assert main.chat.texts("user") == ["Bring me a coke", "find the book"]
         main.interaction.abort()

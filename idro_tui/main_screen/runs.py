@@ -82,9 +82,14 @@ class Runs(ScreenPart):
                 self._start(self.session, text)
 
     def _collect_garbage(self) -> None:
-        """The cycles a command left, collected while no run goes (~40 ms of the UI loop)."""
+        """The cycles a command left, collected while no run goes; what outlives the command
+        (the chat's lines, the trace, cases retained) is then frozen out of later passes. Without
+        it each full pass walked everything the session had made: 40-70 ms at command 40, 115-190
+        ms later, every thread stopped (bench/soak.py --slow). A cycle among frozen objects that
+        dies later is not reclaimed; the soak's RSS row shows what that costs."""
         if not self.running:
             gc.collect()
+            gc.freeze()
 
     def _say_refused_write(self, session: AppSession) -> None:
         """A preference the run learned that the disk refused to save (read-only, full): one

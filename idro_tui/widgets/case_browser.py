@@ -84,6 +84,13 @@ def case_details(case: Case) -> Text:
     return out
 
 
+
+def _shown(case: Case) -> tuple[str, ...]:
+    """The lines the tree shows for a case (its mark aside): equal, the node can stay."""
+    return (str(case_label(case, None)),
+            *(str(subtask_label(sub)) for sub in case.subtasks),
+            *(str(action_label(sub, act)) for sub in case.subtasks for act in sub.actions))
+
 class CaseTree(Tree[str]):
     """The case tree, each label cut to the tree's width with an ellipsis (not scrolled
     sideways): the case's id first, its task and context as far as they fit."""
@@ -150,11 +157,15 @@ class CaseBrowser(Vertical):
         """Add or replace one case; only its node is built (a full rebuild costs frames)."""
         if self.cases.get(case.id) is case:
             return
+        before_case = self.cases.get(case.id)
         self.cases[case.id] = case
+        needle = self.query_one("#case-filter", Input).value.strip()
+        if (before_case is not None and case.id in self._case_nodes and self._matches(case, needle)
+                and _shown(before_case) == _shown(case)):
+            return  # a use recorded (retain's update): the same lines, no tree layout per command
         old = self._case_nodes.pop(case.id, None)
         if old is not None:
             old.remove()
-        needle = self.query_one("#case-filter", Input).value.strip()
         if self._matches(case, needle):
             after = max((cid for cid in self._case_nodes if cid < case.id), default=None)
             before = None if after is not None else min(self._case_nodes, default=None)

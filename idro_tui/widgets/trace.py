@@ -79,7 +79,8 @@ class TracePane(Vertical):
         bar = self.query_one("#trace-bar", ProgressBar)
         # not indeterminate (that bar animates), and hidden, not removed: no layout per run
         bar.update(total=1, progress=0)
-        bar.visible = False
+        if bar.visible:
+            bar.visible = False
 
     def rows(self) -> list[tuple[str, ...]]:
         """The rows as plain strings (what a reader sees)."""
@@ -113,14 +114,16 @@ class TracePane(Vertical):
         return out
 
     def _show_detail(self, key: str) -> None:
-        """The row in full below the table, up to DETAIL_LINES lines; the screen is laid out
-        again only when that height changes (most rows say it in one line)."""
+        """The row in full below the table, up to DETAIL_LINES lines. The box grows to the
+        longest row shown and does not shrink back: each change of its height lays the whole
+        screen out again (a row of two lines after one of one, and back, did it per row)."""
         detail = self.details.get(key)
         if detail is None:
             return
         box = self.query_one("#trace-detail", Static)
         width = max(1, self.size.width - 2)  # its padding (app.tcss)
         lines = min(DETAIL_LINES, len(detail.wrap(self.app.console, width)) or 1)
+        lines = max(lines, self._detail_height)
         if lines != self._detail_height or not box.display:
             self._detail_height = lines
             box.styles.height = lines + 1  # and its top border
@@ -155,7 +158,8 @@ class TracePane(Vertical):
         bar = self.query_one("#trace-bar", ProgressBar)
         if self._total:
             bar.update(total=self._total, progress=len(self._done_subtasks))
-            bar.visible = True
+            if not bar.visible:  # setting it again asks for a layout of the screen too
+                bar.visible = True
         if current is not None:
             name = self._subtask_names.get(current, "")
             label.update(f"{current}/{self._total or '?'} {name}", layout=False)

@@ -58,6 +58,7 @@ class WorldPane(VerticalScroll):
         self.border_subtitle = "ctrl+w resets it"
         self.facts: WorldFacts | None = None
         self.rows: list[tuple[str, Text]] = []
+        self._height = -1  # the lines the rows took when last shown
 
     def compose(self) -> ComposeResult:
         yield Static("the house is being built…", id="world-text")
@@ -70,7 +71,14 @@ class WorldPane(VerticalScroll):
         table.add_column(ratio=1)
         for label, what in self.rows:
             table.add_row(label, what)
-        self.query_one("#world-text", Static).update(table)
+        text = self.query_one("#world-text", Static)
+        # A layout of the screen only when the pane's height changes (the pane is sized by its
+        # content): a World pane refreshed after every command laid every pane out again.
+        width = text.content_region.width
+        height = len(self.app.console.render_lines(
+            table, self.app.console.options.update_width(width), pad=False)) if width else -1
+        text.update(table, layout=height != self._height or height < 0)
+        self._height = height
 
     def text(self) -> str:
         """What the pane says, one line per row (for tests and readers)."""
