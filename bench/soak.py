@@ -1,6 +1,7 @@
 """A long household session in one app: does it stay fast, idle quietly and never stick?
 
     .venv/bin/python bench/soak.py [--commands 200] [--idle 10] [--no-headless] [--json OUT]
+                                   [--slow] [--why] [--profile OUT]
 
 One IdroApp, headless through Textual's pilot, with the real engine, CLIPS and MuJoCo on a
 temporary copy of cases/. The commands go round a cycle of ten (CYCLE: every household member,
@@ -14,13 +15,19 @@ Measured:
                (the same slot of the cycle), and the first two cycles' median against the last two's
   start        Enter -> the robot's first atomic action starts (the engine's read, retrieval, plan)
   worst gap    the longest interval between ticks of a 60 Hz UI-thread timer (event-loop lag), over
-               the whole session, and its 99th percentile
+               the whole session, and its 99th percentile; apart, the worst during commands and
+               the worst at the resize + Ctrl+W between cycles; and, from the UI thread's
+               schedstat read at each tick, how long it ran and how long it waited for a CPU in
+               the worst gap (a busy box shows as waiting), and the most it ran between two ticks
   idle CPU     after the last command and a resize to 80x24, `--idle` seconds with no input: the
                process's CPU time and the UI thread's, as a share of one core
   stuck        a command whose run has not ended after STUCK_SECONDS (then Escape), and each
                failure's reason with how often it came
 Then the same commands, contexts, answers and resets drive the engine's Session without the app
-(the object `idro run` drives), and its outcomes are compared command by command.
+(the object `idro run` drives), and its outcomes, reasons (clock times aside) and the answers it
+was asked for are compared command by command.
+`--slow` says what filled each late tick (handlers, layouts and who asked for them, repaints,
+restyles, collections); `--why` samples stacks instead (it loads the box itself).
 """
 from __future__ import annotations
 
@@ -28,6 +35,7 @@ import argparse
 import asyncio
 import json
 import os
+import re
 import shutil
 import statistics
 import sys
@@ -105,6 +113,21 @@ class Ticks:
                 self.sched.append((int(ran), int(waited)))
             except (OSError, ValueError):
                 self.sched.append(self.sched[-1] if self.sched else (0, 0))
+
+    def cpu_in_gaps(self, over: float = 0.1) -> dict[str, float]:
+        """The UI thread's own time on a CPU, and its wait for one, between two ticks: in the
+        worst gap, and the most it ran in any one gap (what a gap would be on an idle box)."""
+        t, cpu = self.times, self.sched or []
+        if len(cpu) != len(t) or len(t) < 2:
+            return {}
+        spans = [(t[i] - t[i - 1], cpu[i][0] - cpu[i - 1][0], cpu[i][1] - cpu[i - 1][1])
+                 for i in range(1, len(t))]
+        gap, ran, waited = max(spans)
+        late = [s for s in spans if s[0] > over]
+        return {"worst_gap_ui_ran_ms": ran / 1e6, "worst_gap_ui_waited_ms": waited / 1e6,
+                "most_ui_cpu_between_ticks_ms": max(s[1] for s in spans) / 1e6,
+                "gaps_over_100ms": len(late),
+                "gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1])}
 
     def gaps(self, since: float = 0.0) -> list[float]:
         t = [x for x in self.times if x >= since]
@@ -352,9 +375,11 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
     await main.chat.input.action_submit()
     await until(pilot, lambda: main.mode in BUSY or main.last_done is not before, 30)
     end = t0 + STUCK_SECONDS
+    answered = None  # the request answered last: its Submitted may not be handled at the next poll
     while time.perf_counter() < end:
         pending = main.interaction.pending
-        if isinstance(pending, Asked) and main.mode is InputMode.ANSWER:
+        if isinstance(pending, Asked) and main.mode is InputMode.ANSWER and pending is not answered:
+            answered = pending
             run.answers.append(answer_for(pending.question.options))
             main.chat.input.value = run.answers[-1]
             await main.chat.input.action_submit()
@@ -387,6 +412,7 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
     first_action: list[float] = []
     engine: dict[str, float] = {}
     runs: list[Run] = []
+    between: list[float] = []  # the worst gap of each resize + Ctrl+W between cycles
 
     def seen(ev: events.Event) -> None:  # on the engine's thread
         if isinstance(ev, events.ActionEvent) and ev.status == "started" and not first_action:
@@ -402,6 +428,7 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         if main.session is None:
             raise SystemExit(f"the engine did not start: {main.failed}")
         main.session.subscribe(seen)
+        ticks.track_cpu()
         app.set_interval(1 / 60, ticks)
         blame = Blame(ticks) if why else None
         if blame:
@@ -409,7 +436,6 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         tracer = Slow() if slow else None
         if tracer:
             tracer.start()
-            ticks.track_cpu()
         if profile:  # the UI thread's own work (cProfile sees the thread that enables it)
             import cProfile
 
@@ -421,9 +447,12 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
                 rss["rss_mb_after_cmd10"] = _rss_mb()
             if (n - 1) % len(CYCLE) == 0:
                 cycle = (n - 1) // len(CYCLE)
+                t_reset = time.perf_counter()
                 await pilot.resize_terminal(*SIZES[(cycle // 2) % 2])
                 await pilot.press("ctrl+w")
                 await until(pilot, lambda: not main.running, 60)
+                await asyncio.sleep(0.3)  # the reset's World pane and snapshot shown
+                between.append(max(ticks.gaps(t_reset), default=0.0))
             run = Run(n, user, text)
             await one_command(pilot, run, location, ticks, first_action, engine)
             runs.append(run)
@@ -449,6 +478,9 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         tracer.report(ticks)
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
+    idle_stats.update(ticks.cpu_in_gaps())
+    idle_stats["worst_gap_in_commands_ms"] = 1000 * max((r.worst_gap for r in runs), default=0.0)
+    idle_stats["worst_gap_at_resize_and_reset_ms"] = 1000 * max(between, default=0.0)
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
     return runs, idle_stats
 
@@ -473,8 +505,12 @@ async def measure_idle(pilot, seconds: float) -> dict[str, float]:
 class Answering:
     """The headless session's Interaction: the same answers as the app's (first option, else yes)."""
 
+    def __init__(self) -> None:
+        self.answers: list[str] = []  # this command's
+
     def ask(self, question) -> str:  # noqa: ANN001 - engine.events.Question
-        return answer_for(question.options)
+        self.answers.append(answer_for(question.options))
+        return self.answers[-1]
 
     def demonstrate(self, prompt: str) -> None:
         return None
@@ -487,16 +523,23 @@ def soak_headless(commands: int, cases: Path) -> list[Run]:
 
     runs: list[Run] = []
     with SimRobot(world=None) as robot:
+        answering = Answering()
         session = Session(robot, cases_dir=cases, context=Context(user="father", location="bedroom"),
-                          interaction=Answering(), snapshots_dir=None, world="default")
+                          interaction=answering, snapshots_dir=None, world="default")
         for n, user, location, text in plan(commands):
             if (n - 1) % len(CYCLE) == 0:
                 session.reset_world("default")
             session.set_context(user=user, location=location, time=time.strftime("%H:%M"))
             t0 = time.perf_counter()
+            answering.answers = []
             done = session.command(text)
-            runs.append(Run(n, user, text, done.outcome, done.reason, time.perf_counter() - t0))
+            runs.append(Run(n, user, text, done.outcome, done.reason, time.perf_counter() - t0,
+                            answers=answering.answers))
     return runs
+
+
+def _untimed(reason: str) -> str:
+    return re.sub(r"\b\d{1,2}:\d{2}\b", "hh:mm", reason)
 
 
 def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> dict[str, object]:
@@ -528,6 +571,12 @@ def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> di
         out["headless_outcomes"] = dict(Counter(r.outcome for r in headless))
         out["headless_differs"] = [(a.n, a.text, a.outcome, b.outcome) for a, b in
                                    zip(runs, headless, strict=False) if a.outcome != b.outcome]
+        # the same reasons (clock times aside: the two runs are minutes apart) and questions
+        out["headless_reason_differs"] = [(a.n, a.text, a.reason, b.reason) for a, b in
+                                          zip(runs, headless, strict=False)
+                                          if _untimed(a.reason) != _untimed(b.reason)]
+        out["headless_answers_differ"] = [(a.n, a.text, a.answers, b.answers) for a, b in
+                                          zip(runs, headless, strict=False) if a.answers != b.answers]
         out["headless_last2cycles_median_s"] = (statistics.median(
             [r.seconds for r in headless[(cycles - 2) * k: cycles * k]]) if cycles >= 4 else None)
     return out
