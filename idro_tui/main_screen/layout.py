@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from textual import events as keys
 from textual import on
+from textual.dom import DOMNode
 from textual.geometry import Size
 from textual.widgets import Footer, Input, Select, Tabs
 
@@ -29,6 +30,10 @@ ROOMY_FOOTER = 150
 _ROOMY_FOOTER_ONLY = frozenset({"snapshot", "replay"})
 
 
+# The nodes app.tcss's `.-compact ...` rules select (besides #context's children).
+_COMPACT_STYLED = ("#panes", "Header", "#context", *_BOXES, *(f"#{pane}" for pane in PANES))
+
+
 class PaneLayout(ScreenPart):
     """Which pane shows, and where the focus and the typed keys go."""
 
@@ -42,13 +47,24 @@ class PaneLayout(ScreenPart):
     def _layout(self, size: Size) -> None:
         """Wide: every pane at once. Narrow or low: the chat or one other pane, as tabs."""
         compact = size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
-        self.set_class(compact, "-compact")
+        if self.has_class("-compact") != compact:
+            # Restyle only what app.tcss's `.-compact` rules select: the screen's class restyled
+            # every node under it, 60-170 ms of the UI loop per switch (bench/soak.py --slow).
+            self.set_class(compact, "-compact", update=False)
+            self.app.stylesheet.update_nodes(self._compact_styled(), animate=False)
         self.query_one(Footer).compact = compact
         roomy = size.width >= ROOMY_FOOTER
         if compact != self.compact or roomy != self.roomy:
             self.compact, self.roomy = compact, roomy
             self.refresh_bindings()
         self.show_pane(self.pane)
+
+    def _compact_styled(self) -> list[DOMNode]:
+        nodes: list[DOMNode] = [self]
+        for selector in _COMPACT_STYLED:
+            nodes.extend(self.query(selector))
+        nodes.extend(self.query_one("#context").walk_children())  # its labels, Selects, time
+        return nodes
 
     def show_pane(self, pane: str) -> None:
         """The pane the compact layout shows (the wide layout shows them all)."""
