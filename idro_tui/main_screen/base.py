@@ -6,7 +6,8 @@ built off the UI thread), `conversation` (what typing into the chat does: a comm
 answer, a demonstration step), `runs` (a command's worker and its event stream in the panes),
 `household` (who speaks, from which room, what is learned about them), `world_view` (the World
 and Snapshot panes, the world reset). Each part is a `ScreenPart`, so its `@on` handlers are
-Textual's own; a part calls another only through the methods named in its docstring.
+Textual's own. A part calls another part's methods only as its class docstring names them;
+`base` imports no part, the parts import only `base`, and `screen` assembles them.
 """
 
 from __future__ import annotations

@@ -11,16 +11,14 @@ from engine.decisions import Ask
 from engine.understand.answers import interpret
 from idro_tui.interaction_ui import AppInteraction, Asked, DemonstrationWanted
 from idro_tui.main_screen.base import ScreenPart
-from idro_tui.messages import (
-    InteractionRequest,
-)
+from idro_tui.messages import InteractionRequest
 from idro_tui.modes import BUSY, InputMode
 from idro_tui.widgets.chat import ChatPane
 
 
 class Conversation(ScreenPart):
     """The chat's side of the one conversation (`AppInteraction` holds what the engine waits for);
-    a command goes to `runs` (`_start`)."""
+    calls `_start` (runs) for a command and `_to_chat` (layout)."""
 
     @on(ChatPane.Submitted)
     def _submitted(self, msg: ChatPane.Submitted) -> None:

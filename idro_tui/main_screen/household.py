@@ -13,18 +13,15 @@ from textual import on, work
 from engine.errors import IdroError
 from idro_tui import wording
 from idro_tui.main_screen.base import ScreenPart
-from idro_tui.messages import (
-    Forgotten,
-    SpeakerMoved,
-    UserPlaced,
-)
+from idro_tui.messages import Forgotten, SpeakerMoved, UserPlaced
 from idro_tui.session_api import AppSession
 from idro_tui.widgets.context_bar import ContextBar
 from idro_tui.widgets.preferences import PreferencesScreen
 
 
 class Household(ScreenPart):
-    """The speaker and their context; `_refresh_world` (world_view) after a move."""
+    """The speaker and their context; calls `_refresh_world` (world_view) and `_to_chat`
+    (layout)."""
 
     def _names(self) -> dict[str, str]:
         """Each household member's id -> the name the house calls them, the speaker as 'you'."""

@@ -14,10 +14,7 @@ from engine import events
 from engine.errors import IdroError
 from idro_tui import wording
 from idro_tui.main_screen.base import ScreenPart
-from idro_tui.messages import (
-    EngineEvent,
-    RunFinished,
-)
+from idro_tui.messages import EngineEvent, RunFinished
 from idro_tui.modes import InputMode
 from idro_tui.session_api import AppSession
 from idro_tui.widgets.retrieval import RetrievalPane
@@ -25,7 +22,8 @@ from idro_tui.widgets.snapshot import SnapshotPane
 
 
 class Runs(ScreenPart):
-    """Runs commands; after each, `_refresh_world` (world_view) and `_names` (household)."""
+    """Runs commands; calls `_echo` and `_show_question` (conversation), `_names` and
+    `follow_speaker` (household), `_refresh_world` (world_view)."""
 
     def _start(self, session: AppSession, text: str) -> None:
         bar = self.bar

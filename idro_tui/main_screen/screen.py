@@ -31,9 +31,7 @@ from idro_tui.main_screen.layout import PANES, PaneLayout
 from idro_tui.main_screen.runs import Runs
 from idro_tui.main_screen.startup import StartUp
 from idro_tui.main_screen.world_view import WorldView
-from idro_tui.messages import (
-    InteractionRequest,
-)
+from idro_tui.messages import InteractionRequest
 from idro_tui.palette import IdroCommands
 from idro_tui.session_api import AppSession
 from idro_tui.widgets.case_browser import CaseBrowser
@@ -48,6 +46,8 @@ SessionFactory = Callable[[AppInteraction, Context], AppSession]
 
 
 class MainScreen(PaneLayout, StartUp, Conversation, Runs, Household, WorldView):
+    """The working UI: the panes, the state its parts share, and the keys the footer lists."""
+
     COMMANDS = {IdroCommands}
     BINDINGS = [
         # priority: the chat's Input has ctrl+w (delete a word); the world key wins everywhere.

@@ -14,13 +14,7 @@ from engine import events
 from engine.rtdl.model import Case
 from idro_tui import wording
 from idro_tui.main_screen.base import ScreenPart
-from idro_tui.messages import (
-    CaseAdded,
-    EngineEvent,
-    SessionFailed,
-    SessionReady,
-    WorldChanged,
-)
+from idro_tui.messages import CaseAdded, EngineEvent, SessionFailed, SessionReady, WorldChanged
 from idro_tui.modes import InputMode
 from idro_tui.session_api import AppSession
 from idro_tui.widgets.snapshot import SnapshotPane, halfcell_strips, renderer
@@ -34,8 +28,8 @@ FULL_GC_EVERY = 100
 
 
 class StartUp(ScreenPart):
-    """Builds the session off the UI thread; then `_world`, `refresh_cases` and `_start` (queued
-    commands) of the other parts."""
+    """Builds the session off the UI thread; then calls `_world` (world_view) and `_start`
+    (runs, for commands typed meanwhile)."""
 
     def _first_frame(self) -> None:
         self.first_frame_at = time.perf_counter()

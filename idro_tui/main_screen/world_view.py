@@ -12,10 +12,7 @@ from engine import events
 from engine.errors import IdroError
 from engine.paths import is_world_path
 from idro_tui.main_screen.base import ScreenPart
-from idro_tui.messages import (
-    RunFinished,
-    WorldChanged,
-)
+from idro_tui.messages import RunFinished, WorldChanged
 from idro_tui.modes import InputMode
 from idro_tui.session_api import AppSession
 from idro_tui.widgets.snapshot import VIEWS, SnapshotPane
@@ -23,7 +20,7 @@ from idro_tui.widgets.world import WorldPane
 
 
 class WorldView(ScreenPart):
-    """The World and Snapshot panes and the world's resets."""
+    """The World and Snapshot panes and the world's resets; calls `show_pane` (layout)."""
 
     def _refresh_world(self, session: AppSession) -> None:
         """The World pane from the world model now: one worker asks the body; asked again
