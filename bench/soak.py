@@ -127,7 +127,9 @@ class Ticks:
         return {"worst_gap_ui_ran_ms": ran / 1e6, "worst_gap_ui_waited_ms": waited / 1e6,
                 "most_ui_cpu_between_ticks_ms": max(s[1] for s in spans) / 1e6,
                 "gaps_over_100ms": len(late),
-                "gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1])}
+                "gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1]),
+                # late on an idle box too: the UI thread itself ran that long between two ticks
+                "gaps_ui_ran_over_100ms": sum(1 for s in spans if s[1] > over * 1e9)}
 
     def gaps(self, since: float = 0.0) -> list[float]:
         t = [x for x in self.times if x >= since]
