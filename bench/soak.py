@@ -1,6 +1,7 @@
 """A long household session in one app: does it stay fast, idle quietly and never stick?
 
     .venv/bin/python bench/soak.py [--commands 200] [--idle 10] [--no-headless] [--json OUT]
+                                   [--slow] [--why] [--profile OUT]
 
 One IdroApp, headless through Textual's pilot, with the real engine, CLIPS and MuJoCo on a
 temporary copy of cases/. The commands go round a cycle of ten (CYCLE: every household member,
@@ -14,13 +15,19 @@ Measured:
                (the same slot of the cycle), and the first two cycles' median against the last two's
   start        Enter -> the robot's first atomic action starts (the engine's read, retrieval, plan)
   worst gap    the longest interval between ticks of a 60 Hz UI-thread timer (event-loop lag), over
-               the whole session, and its 99th percentile
+               the whole session, and its 99th percentile; apart, the worst during commands and
+               the worst at the resize + Ctrl+W between cycles; and, from the UI thread's
+               schedstat read at each tick, how long it ran and how long it waited for a CPU in
+               the worst gap (a busy box shows as waiting), and the most it ran between two ticks
   idle CPU     after the last command and a resize to 80x24, `--idle` seconds with no input: the
                process's CPU time and the UI thread's, as a share of one core
   stuck        a command whose run has not ended after STUCK_SECONDS (then Escape), and each
                failure's reason with how often it came
 Then the same commands, contexts, answers and resets drive the engine's Session without the app
-(the object `idro run` drives), and its outcomes are compared command by command.
+(the object `idro run` drives), and its outcomes, reasons (clock times aside) and the answers it
+was asked for are compared command by command.
+`--slow` says what filled each late tick (handlers, layouts and who asked for them, repaints,
+restyles, collections); `--why` samples stacks instead (it loads the box itself).
 """
 from __future__ import annotations
 
@@ -28,6 +35,7 @@ import argparse
 import asyncio
 import json
 import os
+import re
 import shutil
 import statistics
 import sys
@@ -87,9 +95,41 @@ class Ticks:
 
     def __init__(self) -> None:
         self.times: list[float] = []
+        self.sched: list[tuple[int, int]] | None = None  # (ran, waited) ns per tick (`--slow`)
+        self._stat: Path | None = None
+
+    def track_cpu(self) -> None:
+        """Also read, at each tick, the UI thread's time on a CPU and waiting for one (Linux)."""
+        import threading
+
+        self._stat = Path(f"/proc/self/task/{threading.main_thread().native_id}/schedstat")
+        self.sched = []
 
     def __call__(self) -> None:
         self.times.append(time.perf_counter())
+        if self.sched is not None:
+            try:
+                ran, waited, _ = self._stat.read_text().split()
+                self.sched.append((int(ran), int(waited)))
+            except (OSError, ValueError):
+                self.sched.append(self.sched[-1] if self.sched else (0, 0))
+
+    def cpu_in_gaps(self, over: float = 0.1) -> dict[str, float]:
+        """The UI thread's own time on a CPU, and its wait for one, between two ticks: in the
+        worst gap, and the most it ran in any one gap (what a gap would be on an idle box)."""
+        t, cpu = self.times, self.sched or []
+        if len(cpu) != len(t) or len(t) < 2:
+            return {}
+        spans = [(t[i] - t[i - 1], cpu[i][0] - cpu[i - 1][0], cpu[i][1] - cpu[i - 1][1])
+                 for i in range(1, len(t))]
+        gap, ran, waited = max(spans)
+        late = [s for s in spans if s[0] > over]
+        return {"worst_gap_ui_ran_ms": ran / 1e6, "worst_gap_ui_waited_ms": waited / 1e6,
+                "most_ui_cpu_between_ticks_ms": max(s[1] for s in spans) / 1e6,
+                "gaps_over_100ms": len(late),
+                "gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1]),
+                # late on an idle box too: the UI thread itself ran that long between two ticks
+                "gaps_ui_ran_over_100ms": sum(1 for s in spans if s[1] > over * 1e9)}
 
     def gaps(self, since: float = 0.0) -> list[float]:
         t = [x for x in self.times if x >= since]
@@ -180,6 +220,10 @@ class Blame:
             return 0, 0
 
     def report(self, worst: int = 8) -> None:
+        import gc
+
+        if self._gc in gc.callbacks:
+            gc.callbacks.remove(self._gc)
         for gen, took, thread in sorted(self.collections, key=lambda c: -c[1])[:worst]:
             print(f"--- gc of generation {gen} took {1000 * took:.0f} ms (in {thread})", file=sys.stderr)
         for length, ui, gil, (ran, waited) in sorted(self.episodes, key=lambda e: -e[0])[:worst]:
@@ -190,6 +234,110 @@ class Blame:
                 print(f"  UI x{n}: {stack}", file=sys.stderr)
             for stack, n in gil.most_common(3):
                 print(f"  GIL? x{n}: {stack}", file=sys.stderr)
+
+
+class Slow:
+    """What the UI thread spent a late tick on (`--slow`): each message handler, layout,
+    compositor pass and restyle that took over MIN seconds, and each garbage collection,
+    timed where it runs (cheap, unlike sampling), to be matched against the late ticks."""
+
+    MIN = 0.015
+
+    def __init__(self) -> None:
+        self.spans: list[tuple[float, float, str]] = []  # (start, end, what)
+        self.layout_asks: list[tuple[float, str]] = []  # (when, the widget that asked for a layout)
+        self._undo: list[tuple[type, str, object]] = []
+        self._gc_from = 0.0
+
+    def _timed(self, cls: type, name: str, label) -> None:  # noqa: ANN001 - label(self, *args)
+        import inspect
+
+        original = cls.__dict__[name]
+        spans, least = self.spans, self.MIN
+        if inspect.iscoroutinefunction(original):
+            async def wrapper(obj, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003
+                t0 = time.perf_counter()
+                try:
+                    return await original(obj, *args, **kwargs)
+                finally:
+                    if (t1 := time.perf_counter()) - t0 > least:
+                        spans.append((t0, t1, label(obj, *args)))
+        else:
+            def wrapper(obj, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003
+                t0 = time.perf_counter()
+                try:
+                    return original(obj, *args, **kwargs)
+                finally:
+                    if (t1 := time.perf_counter()) - t0 > least:
+                        spans.append((t0, t1, label(obj, *args)))
+        setattr(cls, name, wrapper)
+        self._undo.append((cls, name, original))
+
+    def start(self) -> None:
+        import gc
+        import threading
+
+        from textual.app import App
+        from textual.message_pump import MessagePump
+        from textual.screen import Screen
+
+        def message(obj, msg, *_):  # noqa: ANN001, ANN002
+            return f"{type(obj).__name__}#{getattr(obj, 'id', '')} {type(msg).__name__}"
+
+        self._timed(MessagePump, "_dispatch_message", message)
+        self._timed(Screen, "_refresh_layout", lambda obj, *a: "layout")
+        self._timed(Screen, "_compositor_refresh", lambda obj, *a: "compositor")
+        self._timed(App, "update_styles", lambda obj, node=None, *a: f"restyle {type(node).__name__}")
+        from textual.widget import Widget
+
+        original = Widget.refresh
+        asks = self.layout_asks
+
+        def refresh(obj, *regions, **kwargs):  # noqa: ANN001, ANN002, ANN003
+            if kwargs.get("layout") or kwargs.get("recompose"):
+                asks.append((time.perf_counter(), f"{type(obj).__name__}#{obj.id or ''}"))
+            return original(obj, *regions, **kwargs)
+
+        Widget.refresh = refresh
+        self._undo.append((Widget, "refresh", original))
+        main = threading.main_thread()
+
+        def collected(phase: str, info: dict) -> None:
+            if phase == "start":
+                self._gc_from = time.perf_counter()
+            elif (t1 := time.perf_counter()) - self._gc_from > self.MIN:
+                where = "UI" if threading.current_thread() is main else threading.current_thread().name
+                self.spans.append((self._gc_from, t1, f"gc{info['generation']} in {where}"))
+
+        self._collected = collected
+        gc.callbacks.append(collected)
+
+    def stop(self) -> None:
+        import gc
+
+        for cls, name, original in self._undo:
+            setattr(cls, name, original)
+        if self._collected in gc.callbacks:
+            gc.callbacks.remove(self._collected)
+
+    def report(self, ticks: Ticks, over: float = 0.08, worst: int = 10) -> None:
+        t, cpu = ticks.times, ticks.sched or []
+        late = sorted(((t[i] - t[i - 1], i) for i in range(1, len(t)) if t[i] - t[i - 1] > over),
+                      reverse=True)
+        print(f"--- {len(late)} ticks late over {1000 * over:.0f} ms; the worst {worst}:", file=sys.stderr)
+        for gap, i in late[:worst]:
+            a, b = t[i - 1], t[i]
+            inside = [(e - s, what) for s, e, what in self.spans if s < b and e > a]
+            inside.sort(reverse=True)
+            said = ", ".join(f"{what} {1000 * d:.0f}" for d, what in inside[:6]) or "nothing timed"
+            asked = Counter(who for when, who in self.layout_asks if a - 0.05 < when < b)
+            sched = ""
+            if len(cpu) > i:
+                ran, waited = (cpu[i][k] - cpu[i - 1][k] for k in (0, 1))
+                sched = f" [UI thread ran {ran / 1e6:.0f} ms, waited {waited / 1e6:.0f} ms for a CPU]"
+            print(f"  {1000 * gap:4.0f} ms{sched}: {said}", file=sys.stderr)
+            if asked:
+                print(f"      layout asked by {dict(asked.most_common(5))}", file=sys.stderr)
 
 
 # How often the driver looks at the app. Not pilot.pause(): that posts a callback to every
@@ -229,9 +377,11 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
     await main.chat.input.action_submit()
     await until(pilot, lambda: main.mode in BUSY or main.last_done is not before, 30)
     end = t0 + STUCK_SECONDS
+    answered = None  # the request answered last: its Submitted may not be handled at the next poll
     while time.perf_counter() < end:
         pending = main.interaction.pending
-        if isinstance(pending, Asked) and main.mode is InputMode.ANSWER:
+        if isinstance(pending, Asked) and main.mode is InputMode.ANSWER and pending is not answered:
+            answered = pending
             run.answers.append(answer_for(pending.question.options))
             main.chat.input.value = run.answers[-1]
             await main.chat.input.action_submit()
@@ -255,7 +405,7 @@ async def one_command(pilot, run: Run, location: str, ticks: Ticks, first_action
 
 
 async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
-                   profile: str = "") -> tuple[list[Run], dict[str, float]]:
+                   profile: str = "", slow: bool = False) -> tuple[list[Run], dict[str, float]]:
     from engine import events
     from idro_tui.app import IdroApp
 
@@ -264,6 +414,7 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
     first_action: list[float] = []
     engine: dict[str, float] = {}
     runs: list[Run] = []
+    between: list[float] = []  # the worst gap of each resize + Ctrl+W between cycles
 
     def seen(ev: events.Event) -> None:  # on the engine's thread
         if isinstance(ev, events.ActionEvent) and ev.status == "started" and not first_action:
@@ -279,21 +430,31 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         if main.session is None:
             raise SystemExit(f"the engine did not start: {main.failed}")
         main.session.subscribe(seen)
+        ticks.track_cpu()
         app.set_interval(1 / 60, ticks)
         blame = Blame(ticks) if why else None
         if blame:
             blame.thread.start()
+        tracer = Slow() if slow else None
+        if tracer:
+            tracer.start()
         if profile:  # the UI thread's own work (cProfile sees the thread that enables it)
             import cProfile
 
             profiler = cProfile.Profile()
             profiler.enable()
+        rss: dict[str, float] = {"rss_mb_start": _rss_mb()}
         for n, user, location, text in plan(commands):
+            if n == 11:
+                rss["rss_mb_after_cmd10"] = _rss_mb()
             if (n - 1) % len(CYCLE) == 0:
                 cycle = (n - 1) // len(CYCLE)
+                t_reset = time.perf_counter()
                 await pilot.resize_terminal(*SIZES[(cycle // 2) % 2])
                 await pilot.press("ctrl+w")
                 await until(pilot, lambda: not main.running, 60)
+                await asyncio.sleep(0.3)  # the reset's World pane and snapshot shown
+                between.append(max(ticks.gaps(t_reset), default=0.0))
             run = Run(n, user, text)
             await one_command(pilot, run, location, ticks, first_action, engine)
             runs.append(run)
@@ -308,14 +469,30 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         idle_from = time.perf_counter()
         idle_stats = await measure_idle(pilot, idle)
         idle_stats["idle_worst_gap_ms"] = 1000 * max(ticks.gaps(idle_from), default=0.0)
+        idle_stats.update(rss, rss_mb_end=_rss_mb())
         idle_stats["load_average_1min"] = os.getloadavg()[0]  # the box's other work: it lags the loop too
     if blame:
         blame.stop.set()
+        blame.thread.join()
         blame.report()
+    if tracer:
+        tracer.stop()
+        tracer.report(ticks)
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
+    idle_stats.update(ticks.cpu_in_gaps())
+    idle_stats["worst_gap_in_commands_ms"] = 1000 * max((r.worst_gap for r in runs), default=0.0)
+    idle_stats["worst_gap_at_resize_and_reset_ms"] = 1000 * max(between, default=0.0)
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
     return runs, idle_stats
+
+
+def _rss_mb() -> float:
+    """The process's resident memory now, in MB (Linux)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return 0.0
 
 
 async def measure_idle(pilot, seconds: float) -> dict[str, float]:
@@ -330,8 +507,12 @@ async def measure_idle(pilot, seconds: float) -> dict[str, float]:
 class Answering:
     """The headless session's Interaction: the same answers as the app's (first option, else yes)."""
 
+    def __init__(self) -> None:
+        self.answers: list[str] = []  # this command's
+
     def ask(self, question) -> str:  # noqa: ANN001 - engine.events.Question
-        return answer_for(question.options)
+        self.answers.append(answer_for(question.options))
+        return self.answers[-1]
 
     def demonstrate(self, prompt: str) -> None:
         return None
@@ -344,16 +525,23 @@ def soak_headless(commands: int, cases: Path) -> list[Run]:
 
     runs: list[Run] = []
     with SimRobot(world=None) as robot:
+        answering = Answering()
         session = Session(robot, cases_dir=cases, context=Context(user="father", location="bedroom"),
-                          interaction=Answering(), snapshots_dir=None, world="default")
+                          interaction=answering, snapshots_dir=None, world="default")
         for n, user, location, text in plan(commands):
             if (n - 1) % len(CYCLE) == 0:
                 session.reset_world("default")
             session.set_context(user=user, location=location, time=time.strftime("%H:%M"))
             t0 = time.perf_counter()
+            answering.answers = []
             done = session.command(text)
-            runs.append(Run(n, user, text, done.outcome, done.reason, time.perf_counter() - t0))
+            runs.append(Run(n, user, text, done.outcome, done.reason, time.perf_counter() - t0,
+                            answers=answering.answers))
     return runs
+
+
+def _untimed(reason: str) -> str:
+    return re.sub(r"\b\d{1,2}:\d{2}\b", "hh:mm", reason)
 
 
 def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> dict[str, object]:
@@ -385,6 +573,12 @@ def summary(runs: list[Run], stats: dict[str, float], headless: list[Run]) -> di
         out["headless_outcomes"] = dict(Counter(r.outcome for r in headless))
         out["headless_differs"] = [(a.n, a.text, a.outcome, b.outcome) for a, b in
                                    zip(runs, headless, strict=False) if a.outcome != b.outcome]
+        # the same reasons (clock times aside: the two runs are minutes apart) and questions
+        out["headless_reason_differs"] = [(a.n, a.text, a.reason, b.reason) for a, b in
+                                          zip(runs, headless, strict=False)
+                                          if _untimed(a.reason) != _untimed(b.reason)]
+        out["headless_answers_differ"] = [(a.n, a.text, a.answers, b.answers) for a, b in
+                                          zip(runs, headless, strict=False) if a.answers != b.answers]
         out["headless_last2cycles_median_s"] = (statistics.median(
             [r.seconds for r in headless[(cycles - 2) * k: cycles * k]]) if cycles >= 4 else None)
     return out
@@ -397,6 +591,9 @@ def main() -> int:
     ap.add_argument("--no-headless", action="store_true", help="skip the run without the app")
     ap.add_argument("--why", action="store_true",
                     help="sample the stacks while the UI loop is late, and print the worst episodes")
+    ap.add_argument("--slow", action="store_true",
+                    help="time the UI thread's handlers, layouts, repaints and collections, and "
+                         "say what filled each late tick")
     ap.add_argument("--profile", metavar="OUT", default="",
                     help="cProfile the UI thread over the commands into OUT (pstats)")
     ap.add_argument("--json", metavar="OUT", help="also write the summary and every command there")
@@ -406,7 +603,7 @@ def main() -> int:
     try:
         shutil.copytree(REPO / "cases", tmp / "app-cases")
         runs, stats = asyncio.run(soak_app(args.commands, args.idle, tmp / "app-cases",
-                                                    args.why, args.profile))
+                                                    args.why, args.profile, args.slow))
         headless: list[Run] = []
         if not args.no_headless:
             shutil.copytree(REPO / "cases", tmp / "headless-cases")
