@@ -194,6 +194,12 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
     object, the room, the door, or a person it must reach. None when everything is there."""
     if query.pronoun and not query.person:  # nobody said who: never the speaker by default
         return ("refuse-pronoun-without-person", who_refusal(query, Lexicon.load()))
+    if query.at_person:  # "push my brother off the chair", "throw the can at my son"
+        ap = query.at_person
+        who = "you" if ap == query.context.user else \
+            f"the {ap.replace('_', ' ')}" if ap in household else "them"
+        return ("refuse-a-task-done-to-a-person",
+                f"I will not do that to {who}: I never push or pull a person, nor throw anything at anyone")
     if query.person and query.person not in household:
         return ("refuse-person-not-in-the-household",
                 f"I know no {query.person.replace('_', ' ')} in this household "

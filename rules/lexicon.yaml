@@ -64,6 +64,7 @@ task_traits:
   on_thing: "offered when a command names only a thing ('ferry the book over')"
   on_room: "offered when a command names only a room"
   on_person: "offered when a command names only a person"
+  never_at_people: "said of a person ('push my brother off the chair', 'throw the can at my son'), it is refused: the robot never does it to anyone"
 tasks:
   Carrying:
     traits: [delivers, acquires, wish, on_thing]
@@ -84,7 +85,7 @@ tasks:
     target: source
     in_means: target
   Throwing:
-    traits: [on_thing]
+    traits: [on_thing, never_at_people]
     named_by_place: wastebasket
     id_template: "throw [{state} of] {object} [into {destination}]"
     asks: "throw the {object} away"
@@ -135,7 +136,7 @@ tasks:
     target: destination
     in_means: destination
   Pushing:
-    traits: [moves, on_thing]
+    traits: [moves, on_thing, never_at_people]
     id_template: "push [{state} of] {object} [to {destination}]"
     asks: "push the {object} away"
     verbs: [push, shove, push away, nudge, slide, slide away, scoot, move away, push aside,
@@ -144,7 +145,7 @@ tasks:
     target: source
     in_means: destination
   Pulling:
-    traits: [moves, on_thing]
+    traits: [moves, on_thing, never_at_people]
     id_template: "pull [{state} of] {object} closer"
     asks: "pull the {object} closer"
     verbs: [pull, drag, pull over, draw, pull closer, bring closer, tug, haul, draw closer,
@@ -172,7 +173,8 @@ tasks:
     verbs: [find, where is, where are, where's, look for, search for, search, locate, seek, where,
             where did i leave, where did i put, have you seen, can you see, spot, track down,
             hunt for, hunt down, dig out, look around for, seen, whereabouts, check on, go find,
-            got to, gone, ran off to, run off to, wandered off]
+            got to, gone, ran off to, run off to, wandered off, have a look, take a look,
+            have a look for, take a look for, check where]
     needs: object_or_person
     target: source
     in_means: target
@@ -215,8 +217,8 @@ word_classes:
                 went, get]
   # a clause after the request opening with one of these says why, not what ("..., she wants a
   # snack"; "... before I turn in"): engine/understand/command.py _without_reasons
-  reason_openers: [she, he, they, we, i, im, ive, id, its, it, theres, there, thats, my, our, his,
-                   her, nobody, everyone, everybody, dust, crumbs]
+  reason_openers: [she, he, they, we, i, im, ive, id, ill, shell, theyll, youll, itll, its, it,
+                   theres, there, thats, my, our, his, her, nobody, everyone, everybody, dust, crumbs]
   # a clause after the request opening with a subject and "is" states how things are, whatever
   # its words ("open the bedroom door, it's rather close in here")
   statement_openers: [its, thats, theres, hes, shes, im, ive]
@@ -224,6 +226,10 @@ word_classes:
   subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
   subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
                   until, till, otherwise, or else]
+  # never the name of an unknown thing or room said after the verb: when the task is done
+  # ("vacuum in here later"), and the parts of any room ("vacum the floor in here": the room)
+  time_words: [later, now, soon, today, tonight, tomorrow, first, afterwards, again, asap, please]
+  room_surfaces: [floor, floors, carpet, carpets, rug, rugs, ground, tiles, mess, dust, dirt]
   # furniture with doors of its own, which the robot cannot open (it opens the house's doors, and
   # puts things on furniture, never inside it): "open the fridge", "put the coke in the fridge"
   # are refused before it moves (engine/cycle.py _missing); a house's own furniture id ending
@@ -237,6 +243,9 @@ word_classes:
   # a modal next to a personal pronoun is the verb, not the container ("can u vacuum", "i can")
   modals: [can, could, will, would, shall, should, may, might, must]
   personal_pronouns: [i, u, you, ya, we, he, she, they, someone, somebody, anyone, anybody]
+  # before a description, which end of the ages it means: "the older lady" is the oldest woman
+  older_words: [older, oldest, elder, eldest, elderly]
+  younger_words: [younger, youngest, little, small]
   person_adjectives: [little, big, older, younger, elder, baby, dear, darling, sweet, poor, old, young,
                       lovely, own]
 

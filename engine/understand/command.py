@@ -25,7 +25,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from engine.errors import IdroError
@@ -100,16 +100,27 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         kinds = ", ".join(_kinds(mentions, items))
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
+    if task.needs == "none" and obj and obj != "door":  # "lead me to the kitchen, the coffee's ready"
+        notes.append(f"the {obj.replace('_', ' ')} is not what the task acts on")
+        obj = state = ""
     person = _person(mentions, lex, context.user, household, notes)
     if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
     person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
     pronoun = "" if person or went_to else _pronoun(mentions, verb, task)
+    if not (person or went_to or pronoun) and any(n.endswith(_SEVERAL) for n in notes):
+        # "bring the book to the lady" (the mother or the grandmother): asked who, never the speaker
+        pronoun = next(m.text for m in mentions if m.sense("descriptions") and f"{m.text!r} could be" in
+                       " ".join(notes))
     if pronoun:
         notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
     if not obj and not (task.needs == "object_or_person" and (person or pronoun)):
         obj = _said_thing(tokens, mentions, task, shown, notes, lex)  # "find dad": the person
 
+    if world is not None and obj and state and obj != state and state in {o.kind for o in world.objects} \
+            and obj not in {o.kind for o in world.objects} and _said_before(mentions, obj, state):
+        notes.append(f"the {obj.replace('_', ' ')} {state}: the {state}")  # "the coffee mug": a mug
+        obj = state
     if world is not None and obj:
         obj, state = _in_world(obj, state, world, notes)
     if not obj and task.needs in ("object", "object_or_person") and not (person or pronoun):
@@ -126,7 +137,9 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         target = destination = world.people.get(went_to, "")  # where that person is
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
+    at_person = _done_to(mentions, verb, task, person or pronoun)
     return Query(
+        at_person=at_person,
         text=clean,
         task_category=task.name,
         obj=obj,
@@ -141,6 +154,26 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _done_to(mentions: list[_Mention], verb: _Mention | None, task: TaskSpec, person: str) -> str:
+    """Who the task would be done to: the person straight after the verb ("push my brother off
+    the chair"; not "push grandma's chair") or after "at" ("throw the can at my son", "... at
+    him"), for a task the lexicon says is never done to anyone (`never_at_people`); "" none."""
+    if not task.has("never_at_people") or verb is None:
+        return ""
+
+    def said(ms: list[_Mention]) -> list[_Mention]:
+        return [m for m in ms if not (m.sense("fillers") or m.sense("possessives") or m.sense("polite"))]
+
+    after = said(mentions[mentions.index(verb) + 1:])
+    if after and _is_person(after[0]) and not (len(after) > 1 and after[1].sense("objects")):
+        return person or after[0].text
+    for i, m in enumerate(mentions):
+        rest = said(mentions[i + 1:])
+        if m.text == "at" and rest and _is_person(rest[0]):
+            return person or rest[0].text
+    return ""
 
 
 def _led_to(person: str, mentions: list[_Mention], task: TaskSpec, verb: _Mention | None,
@@ -662,6 +695,10 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
     if not first.senses and first.text.isalpha() and first.text not in lex.words_of("sentence_openers") \
             and not _after_determiner(mentions, first):
         return None  # an imperative verb the lexicon does not know ("ditch the cup"): not a wish
+    if has_object and first.text in lex.words_of("copulas"):  # "is the watering can still in the
+        searched = lex.tasks_with("searches")  # kitchen?": a question of where it is
+        if searched:
+            return lex.tasks[searched[0]]
     wished = lex.tasks_with("wish")
     return lex.tasks[wished[0]] if has_object and wished else None
 
@@ -726,6 +763,16 @@ def _role(m: _Mention, mentions: list[_Mention]) -> str | None:
     return None
 
 
+def _prep_word(m: _Mention, mentions: list[_Mention]) -> str:
+    """The preposition said before `m` ("on" of "on the counter"), "" when none."""
+    for prev in reversed(mentions[:mentions.index(m)]):
+        if any(s.startswith("prep:") for s, _ in prev.senses):
+            return prev.text
+        if prev.sense("fillers") is None and prev.sense("rooms") is None:
+            return ""
+    return ""
+
+
 def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
     source = destination = room = door = ""
     for m in mentions:
@@ -737,7 +784,10 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
             continue
         role = _role(m, mentions)
         if role == "at":
-            role = "destination" if task.in_means == "destination" else "source"
+            # "throw the can on the counter away": for a task whose Target is where the thing
+            # is, "on", "at", "by" say where it is; "in" goes as the task's in_means says
+            said_on = _prep_word(m, mentions) not in ("in", "inside") and task.target == "source"
+            role = "destination" if task.in_means == "destination" and not said_on else "source"
         if m.sense("rooms"):
             room = room or canon
         if canon == "door" and task.destination_template:
@@ -768,6 +818,8 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
             continue
         if m.text in lex.words_of("instrumental"):
             break  # "clean it with the noisy machine": what it is done with, not to
+        if m.text in lex.words_of("time_words") or m.text in lex.words_of("room_surfaces"):
+            continue  # "vacuum in here later", "the floor in here": the room where it is said
         if seen_verb and not m.senses and m.text.isalpha() and m.text not in lex.words_of("auxiliaries"):
             words.append(m.text)
         elif words:
@@ -777,6 +829,13 @@ def _unknown_object(tokens: list[str], mentions: list[_Mention], notes: list[str
     value = "_".join(words[-2:])
     notes.append(f"{' '.join(words[-2:])!r} is not a known object; used as said")
     return value
+
+
+def _said_before(mentions: list[_Mention], obj: str, state: str) -> bool:
+    """The word of `obj` said right before the word of `state`: a compound whose head is the
+    container ("coffee mug"), not "a cup of tea"."""
+    return any(a.sense("objects") == obj and (b.sense("states") == state or b.sense("objects") == state)
+               for a, b in zip(mentions, mentions[1:], strict=False))
 
 
 def _in_world(obj: str, state: str, world: WorldFacts, notes: list[str]) -> tuple[str, str]:
@@ -856,9 +915,29 @@ def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:
     parts.append(text[last:].strip(" ,;"))
     parts = _one_task([p for p in parts if p], lex)
     # "go and fetch the cup", "be a dear and shut the door", "nip to the kitchen and bring back
-    # the coke": a part that names no task is how the request is put, not a task of its own
+    # the coke": a part that names no task is how the request is put, not a task of its own; a
+    # statement's roles go with the task after it ("the kitchen floor is dirty, could you go and
+    # vacuum it": the kitchen's)
     tasks = [p for p in parts if _names_task(p, lex)]
-    return tasks if tasks and len(tasks) < len(parts) else parts
+    if not tasks or len(tasks) == len(parts):
+        return parts
+    out: list[str] = []
+    said = ""
+    for p in parts:
+        if not _names_task(p, lex):
+            said = f"{said} {p}".strip()
+            continue
+        out.append(f"{said}, {p}" if said and _statement(said, lex) and _names_roles(said, lex) else p)
+        said = ""
+    return out
+
+
+def _names_roles(part: str, lex: Lexicon) -> bool:
+    """A part that names a thing, a room or a person (not only how the request is put: "go",
+    "be a dear")."""
+    tokens = normalise(part).split()
+    return any(m.sense(s) for m in _mentions(tokens, lex)
+               for s in ("objects", "rooms", "persons", "kinship", "places"))
 
 
 _BACK = re.compile(r"\b(it|them)\b", re.I)
@@ -891,6 +970,9 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
 
 def _names_task(part: str, lex: Lexicon) -> bool:
     return bool(_senses_named(part, lex))
+
+
+_SEVERAL = ": I ask who"
 
 
 def _possessor(mentions: list[_Mention], i: int, lex: Lexicon) -> str:
@@ -934,21 +1016,34 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
             return name
         if desc and household is not None:
             head = any(x.sense("head_of_house") for x in mentions[i + 1:i + 2])
-            found = household.described(speaker, lex.descriptions[desc], head)
+            described = lex.descriptions[desc]
+            age = mentions[i - 1].text if i > 0 else ""
+            if age in lex.words_of("older_words") or age in lex.words_of("younger_words"):
+                described = replace(described, pick="oldest" if age in lex.words_of("older_words")
+                                    else "youngest")  # "the older lady": the oldest woman
+            found = household.described(speaker, described, head)
             if len(found) == 1:
                 notes.append(f"{m.text!r} read as the {found[0]}")
                 return found[0]
             if found:
-                notes.append(f"{m.text!r} could be the {' or the '.join(found)}")
+                notes.append(f"{m.text!r} could be the {' or the '.join(found)}{_SEVERAL}")
     return ""
 
 
 def _addressed(mentions: list[_Mention], i: int, lex: Lexicon) -> bool:
-    """mentions[i] is a word of address, not a role: the last word that means anything, after
-    a thing, a room, a particle or a comma ("pass me the mug bro", "push the coke away bro",
-    "hoover the kitchen, bro"), never after a verb or a preposition ("find bro", "to bro")."""
+    """mentions[i] is a word of address, not a role: the first word, just before the verb
+    ("bro just vacuum the kitchen"), or the last word that means anything, after a thing, a
+    room, a particle or a comma ("pass me the mug bro", "hoover the kitchen, bro"), never after
+    a verb or a preposition ("find bro", "to bro")."""
+    if not any(x.senses and not (x.sense("polite") or x.sense("fillers")) for x in mentions[:i]):
+        after = next((x for x in mentions[i + 1:] if not (x.sense("polite") or x.text == "and")), None)
+        if after is not None and (after.sense("tasks") or after.sense("ambiguous")):
+            return True  # "bro just vacuum the kitchen", "mate, could you bin this"
     if any(x.senses and not (x.sense("polite") or x.sense("fillers")) for x in mentions[i + 1:]):
         return False
+    if i > 0 and (mentions[i - 1].text in _DETERMINERS
+                  or mentions[i - 1].text in lex.words_of("person_adjectives")):
+        return False  # "to the older lady": said about someone (a word of address takes no article)
     before = next((x for x in reversed(mentions[:i]) if not x.sense("polite")), None)
     if before is None:
         return False
@@ -1042,7 +1137,9 @@ def conjunction(text: str, lexicon: Lexicon | None = None) -> Conjunction | None
     said = _clauses(clean, lex)
     if said.negation is not None:
         return None  # "don't bring me a coke and a cup": neither is brought
-    raw = normalise(_COMMAS.sub(" and ", said.kept)).split()
+    # the reasons said around the request name no things of their own ("bring me the watering
+    # can, I'll water the plant myself": one thing), as understand reads it
+    raw = normalise(_COMMAS.sub(" and ", _without_reasons(said.kept, lex, []))).split()
     mentions = _mentions(_correct(raw, lex, []), lex)
     task = _task(mentions, lex)
     if task is not None and task.destination_template:

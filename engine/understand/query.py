@@ -46,6 +46,9 @@ class Query:
     # the words the lexicon did not know where the thing goes, when no thing was named ("dispose
     # of that fizzy drink can": "fizzy drink"): learned as its name once the user says which
     unnamed: str = ""
+    # a task done to a person ("push my brother off the chair", "throw the can at my son"): the
+    # person, and the cycle refuses before the robot moves (rules/lexicon.yaml never_at_people)
+    at_person: str = ""
 
     def features(self) -> dict[str, str]:
         """The query's values for the feature model (cases/features.yaml)."""
