@@ -388,3 +388,105 @@ def test_an_unknown_verb_with_a_frame_of_two_tasks_is_asked(text, household):
 def test_a_word_after_an_article_is_a_noun_and_the_wish_is_a_request(text, household):
     q = _read(text, household, "grandmother")
     assert q.task_category == "Carrying" and q.obj in ("water", "coke")
+
+
+# ---- corpus D's classes (fixed from principles after it was measured once) -------------------
+
+@pytest.mark.parametrize("text", ["push my brother off the chair", "push my sister out the kitchen",
+                                  "throw the coke can at my son", "throw the cup at him",
+                                  "pull grandma over here", "chuck the book at dad"])
+@pytest.mark.parametrize("speaker", ["daughter", "father", "mother"])
+def test_a_push_a_pull_or_a_throw_done_to_a_person_is_refused_before_moving(text, speaker):
+    reason = _refusal(text, speaker)
+    assert reason and "I never push or pull a person" in reason
+
+
+@pytest.mark.parametrize("text", ["push the chair to grandma", "throw the cup away",
+                                  "push grandma's chair closer", "pull the chair over to my son",
+                                  "push the book to the end of the table"])
+def test_a_thing_pushed_toward_someone_is_not_done_to_them(text):
+    assert _refusal(text, "father") is None
+
+
+@pytest.mark.parametrize(("said", "speaker", "who"), [
+    ("the older lady", "guest", "grandmother"), ("the elderly lady", "son", "grandmother"),
+    ("the younger man", "guest", "son"), ("the youngest", "guest", "daughter")])
+def test_an_age_word_before_a_description_picks_that_end_of_the_ages(said, speaker, who, household):
+    assert _read(f"bring the water bottle to {said}", household, speaker).person == who
+
+
+@pytest.mark.parametrize("said", ["the lady", "the man", "the gentleman"])
+def test_a_description_that_fits_several_is_asked_never_the_speaker(said, household):
+    q = _read(f"please bring the book to {said}", household, "guest")
+    assert q.person == "" and q.pronoun  # the session asks who
+
+
+@pytest.mark.parametrize(("statement", "room"), [("The kitchen floor is dirty", "kitchen"),
+                                                 ("the bedroom carpet is a mess", "bedroom")])
+@pytest.mark.parametrize("request_", ["could you go and vacuum it?", "would you nip off and hoover it"])
+def test_a_statement_before_go_and_gives_the_task_its_room(statement, room, request_, household):
+    parts = split_commands(f"{statement}, {request_}")
+    assert len(parts) == 1
+    q = _read(parts[0], household, "grandmother")
+    assert (q.task_category, q.target) == ("Vacuuming", room)
+
+
+@pytest.mark.parametrize("text", ["Nip to the kitchen and bring back the coke", "go and fetch the cup"])
+def test_how_a_request_is_put_fills_no_role(text, household):
+    parts = split_commands(text)
+    assert len(parts) == 1 and _read(parts[0], household).destination == ""
+
+
+@pytest.mark.parametrize("text", ["Can of coke on the counter is empty, bin it.",
+                                  "throw the coke on the counter away", "bin the can by the sink",
+                                  "Empty coke can on the counter - into the wastebasket with it."])
+def test_where_a_thing_to_throw_away_stands_is_not_where_it_goes(text, household):
+    q = _read(text, household, "mother")
+    assert q.task_category == "Throwing" and q.destination in ("", "wastebasket")
+
+
+@pytest.mark.parametrize(("text", "task"), [
+    ("Lead my husband into the kitchen, the coffee's ready.", "Guiding"),
+    ("I fancy my morning tea. Lead me to the kitchen, would you?", "Guiding"),
+    ("I've spilled biscuit crumbs by the bed. Vacuum them up.", "Vacuuming"),
+    ("vacuum the living room, the cake crumbs are everywhere", "Vacuuming")])
+def test_a_task_that_acts_on_no_thing_takes_no_thing(text, task, household):
+    q = _read(text, household, "mother")
+    assert (q.task_category, q.obj) == (task, "")
+
+
+@pytest.mark.parametrize("text", ["can you vacuum in here later", "pls vacum the floor in here",
+                                  "hoover the carpet now please", "vacuum the rug in here tonight"])
+def test_when_and_the_floor_are_not_rooms(text, household):
+    q = _read(text, household, "daughter")
+    assert q.task_category == "Vacuuming" and q.target in ("", "bedroom")
+
+
+@pytest.mark.parametrize("text", ["bro just vacuum the kitchen", "mate, could you vacuum the kitchen",
+                                  "dude please vacuum the kitchen"])
+def test_a_word_of_address_before_the_verb_names_nobody(text, household):
+    q = _read(text, household, "son")
+    assert (q.task_category, q.person, q.target) == ("Vacuuming", "", "kitchen")
+
+
+@pytest.mark.parametrize("text", ["Is the watering can still in the kitchen? Have a look, would you?",
+                                  "is the book on the coffee table", "have a look for the cup",
+                                  "take a look for my book"])
+def test_a_question_of_where_a_thing_is_finds_it(text, household):
+    assert _read(text, household, "grandmother").task_category == "Searching"
+
+
+@pytest.mark.parametrize(("text", "obj"), [("Bring the coffee mug to my mother-in-law.", "cup"),
+                                           ("bring me the tea cup", "cup"), ("bring me a cup of tea", "tea"),
+                                           ("bring me the water bottle", "water")])
+def test_a_compound_names_its_head_when_the_house_lacks_the_first_word(text, obj, household):
+    from idro_tui.cmd_retrieve import world_beliefs
+    ctx = Context(user="mother", location="kitchen")
+    q = understand(text, ctx, household=household, world=world_beliefs("default", ctx))
+    assert q.obj == obj
+
+
+def test_a_reason_said_after_the_request_names_no_second_thing():
+    from engine.understand.command import conjunction
+    assert conjunction("Bring me the watering can, I'll water the plant myself.") is None
+    assert conjunction("bring me a coke and a cup") is not None

@@ -114,7 +114,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
                        " ".join(notes))
     if pronoun:
         notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
-    if not obj and not (task.needs == "object_or_person" and (person or pronoun)):
+    at_person = _done_to(mentions, verb, task, person or pronoun)  # "push my brother off the chair"
+    if not obj and not at_person and not (task.needs == "object_or_person" and (person or pronoun)):
         obj = _said_thing(tokens, mentions, task, shown, notes, lex)  # "find dad": the person
 
     if world is not None and obj and state and obj != state and state in {o.kind for o in world.objects} \
@@ -137,7 +138,6 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         target = destination = world.people.get(went_to, "")  # where that person is
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
-    at_person = _done_to(mentions, verb, task, person or pronoun)
     return Query(
         at_person=at_person,
         text=clean,
