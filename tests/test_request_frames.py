@@ -490,3 +490,21 @@ def test_a_reason_said_after_the_request_names_no_second_thing():
     from engine.understand.command import conjunction
     assert conjunction("Bring me the watering can, I'll water the plant myself.") is None
     assert conjunction("bring me a coke and a cup") is not None
+
+
+@pytest.mark.parametrize(("text", "who"), [("could you take the little girl to bed", "daughter"),
+                                           ("take grandma to bed please", "grandmother"),
+                                           ("bring my wife to the bed", "mother")])
+def test_a_person_taken_to_a_place_in_a_room_is_guided_there(text, who, household):
+    from idro_tui.cmd_retrieve import world_beliefs
+    ctx = Context(user="father" if "wife" in text else "guest", location="kitchen")
+    q = understand(text, ctx, household=household, world=world_beliefs("default", ctx))
+    assert (q.task_category, q.person, q.target) == ("Guiding", who, "bedroom")
+
+
+@pytest.mark.parametrize("statement", ["The book's on the table", "the book is on the coffee table",
+                                       "My book's by the sofa"])
+@pytest.mark.parametrize("request_", ["could you put it back on the shelf?", "put it away on the bookshelf"])
+def test_a_statement_of_where_a_thing_is_is_not_where_it_goes(statement, request_, household):
+    q = _read(f"{statement}, {request_}", household, "mother")
+    assert (q.task_category, q.obj, q.destination) == ("PuttingAway", "book", "shelf")

@@ -380,8 +380,11 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     asked = next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
     # a statement before the request that names a task ("that can of coke has gone flat",
     # "i can't see where my granddaughter has got to") keeps its words for the roles, not its verb
-    kept = [_without_verbs(c, lex) if i in requests else c for i, c in enumerate(clauses[:asked])]
-    kept.append(clauses[asked])
+    before = [_without_verbs(c, lex) if i in requests else c for i, c in enumerate(clauses[:asked])]
+    # a statement before the request says where things are, never where they go ("the book's
+    # on the table, could you put it back on the shelf": onto the shelf, from the table)
+    before = [_where_it_is(c, lex) if _statement(c, lex) else c for c in before]
+    kept = [*before, clauses[asked]]
     dropped: list[str] = []
     verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
     for c in clauses[asked + 1:]:
@@ -400,7 +403,7 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
         return text
     notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
     notes.extend(f"{c!r}: says how things are; its task word is not the request"
-                 for c, k in zip(clauses[:asked], kept, strict=False) if c != k)
+                 for c, k in zip(clauses[:asked], before, strict=True) if c != k)
     return ", ".join(kept)
 
 
@@ -427,12 +430,26 @@ def _reason_clauses(text: str, lex: Lexicon) -> list[str]:
 def _statement(clause: str, lex: Lexicon) -> bool:
     """A clause saying how things are: an opener ("that", "it's", "my", "the"), then an
     auxiliary or a copula ("that can of coke has gone flat", "my cup is in the kitchen")."""
+    if _IS_SAID.search(clause):  # "the book's on the table", "the coke's gone flat"
+        return True
     words = normalise(clause).split()
     if not words or not (words[0] in lex.words_of("sentence_openers") or words[0] in _DETERMINERS
                          or words[0] in lex.words_of("statement_openers")):
         return False
     verbs = lex.words_of("auxiliaries") | lex.words_of("copulas")
     return words[0] in lex.words_of("statement_openers") or any(w in verbs for w in words[1:])
+
+
+# "X's" standing for "X is": before where or how it is ("the book's on the table")
+_IS_SAID = re.compile(r"^\W*(?:the|my|our|that|this|your)?\s*\w+(?:\s\w+)?['’]s\s+(?:on|in|at|by|under|"
+                      r"over|next|near|still|not|empty|gone|ready|done|been|finished|broken|cold|"
+                      r"dirty|there|here|over)\b", re.I)
+
+
+def _where_it_is(clause: str, lex: Lexicon) -> str:
+    """`clause` less its "on", "in", "at", "by": the places it names are where things are."""
+    at = set(lex.phrase_table(["prep:at"]))
+    return " ".join(w for w in clause.split() if normalise(w) not in at)
 
 
 def _without_verbs(clause: str, lex: Lexicon) -> str:
@@ -474,10 +491,11 @@ def _task(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
         task = _direction(mentions, lex, task)
     if task is not None and task.without_object and not any(
             m.sense("objects") for m in mentions if not m.sense("tasks")) and \
-            any(m.sense("rooms") and _role(m, mentions) == "destination" for m in mentions) and any(
+            any((m.sense("rooms") or m.sense("places") not in (None, "door", "user"))
+                and _role(m, mentions) == "destination" for m in mentions) and any(
             _is_person(m) or {"me", "us"} & set(m.text.split()) for m in mentions):
-        # "bring my wife to the bedroom", "help grandma find her way to the kitchen": no thing,
-        # a person, and a room they go to
+        # "bring my wife to the bedroom", "help grandma find her way to the kitchen", "take the
+        # little girl to bed": no thing, a person, and a room (or a place in one) they go to
         task = lex.tasks.get(task.without_object, task)
     if task is not None and (task.has("delivers") or task.named_by_place):
         task = _placed(mentions, lex, task)  # "stick it in the bin", said with a verb taught as put-away
