@@ -228,6 +228,9 @@ word_classes:
                   until, till, otherwise, or else]
   # never the name of an unknown thing or room said after the verb: when the task is done
   # ("vacuum in here later"), and the parts of any room ("vacum the floor in here": the room)
+  # which way, never who: "take me back", "walk us through" (engine/understand/command.py _unknown_led)
+  ways: [back, through, along, out, over, up, down, round, around, inside, outside, across, home,
+         there, here, way]
   time_words: [later, now, soon, today, tonight, tomorrow, first, afterwards, again, asap, please]
   room_surfaces: [floor, floors, carpet, carpets, rug, rugs, ground, tiles, mess, dust, dirt]
   # furniture with doors of its own, which the robot cannot open (it opens the house's doors, and

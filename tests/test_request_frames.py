@@ -508,3 +508,23 @@ def test_a_person_taken_to_a_place_in_a_room_is_guided_there(text, who, househol
 def test_a_statement_of_where_a_thing_is_is_not_where_it_goes(statement, request_, household):
     q = _read(f"{statement}, {request_}", household, "mother")
     assert (q.task_category, q.obj, q.destination) == ("PuttingAway", "book", "shelf")
+
+
+@pytest.mark.parametrize("text", ["take teddy to the kitchen", "walk the dog to the bedroom",
+                                  "lead rover to the living room"])
+def test_someone_unknown_to_be_led_is_refused_never_the_speaker(text):
+    reason = _refusal(text, "daughter")
+    assert reason and "in this household" in reason
+
+
+@pytest.mark.parametrize("text", ["lead me back to the living room", "take me through to the kitchen",
+                                  "walk us along to the bedroom", "lead the way to the kitchen"])
+def test_which_way_is_not_who(text):
+    assert _refusal(text, "grandmother") is None
+
+
+@pytest.mark.parametrize(("text", "who"), [("can grandma have the water", "grandmother"),
+                                           ("can dad have the book", "father")])
+def test_can_opening_a_request_about_someone_is_the_modal(text, who, household):
+    q = _read(text, household, "mother")
+    assert (q.task_category, q.person, q.state in ("", "bottle", "cup", "box")) == ("Carrying", who, True)

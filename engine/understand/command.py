@@ -106,6 +106,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     person = _person(mentions, lex, context.user, household, notes)
     if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
+    if not person and task.has("leads") and verb is not None:
+        person = _unknown_led(mentions, verb, lex, notes)  # "take teddy to the kitchen": not the speaker
     person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
     pronoun = "" if person or went_to else _pronoun(mentions, verb, task)
     if not (person or went_to or pronoun) and any(n.endswith(_SEVERAL) for n in notes):
@@ -154,6 +156,21 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _unknown_led(mentions: list[_Mention], verb: _Mention, lex: Lexicon, notes: list[str]) -> str:
+    """The word right after a leading verb that the lexicon does not know ("take teddy to the
+    kitchen"): who is to be led, kept as said, so the robot refuses instead of leading the
+    speaker."""
+    rest = mentions[mentions.index(verb) + 1:]
+    after = [m for m in rest if not (m.sense("fillers") or m.sense("polite"))]
+    if not after or any(m.text in ("me", "us", "myself") for m in rest[:rest.index(after[0])]):
+        return ""  # "lead me back to the living room": the speaker
+    if not after[0].senses and after[0].text.isalpha() and after[0].text not in lex.words_of("ways") \
+            and after[0].text not in lex.words_of("auxiliaries") and after[0].text not in _DETERMINERS:
+        notes.append(f"{after[0].text!r} is not a person I know")
+        return after[0].text
+    return ""
 
 
 def _done_to(mentions: list[_Mention], verb: _Mention | None, task: TaskSpec, person: str) -> str:
@@ -346,13 +363,14 @@ def _split_phrasal(tokens: list[str], i: int, lex: Lexicon) -> tuple[tuple[str, 
 def _modal(tokens: list[str], i: int, lex: Lexicon) -> bool:
     """tokens[i] is a modal verb ("can", "could") by the subject it asks about: right before or
     after a personal pronoun ("can u vacuum", "so i can"), or opening the command before a
-    determiner ("can that book go in the bin")."""
+    determiner or a person ("can that book go in the bin", "can grandma have the water")."""
     if tokens[i] not in lex.words_of("modals"):
         return False
     pronouns = lex.words_of("personal_pronouns")
     after = tokens[i + 1] if i + 1 < len(tokens) else ""
-    if i == 0 and after in _DETERMINERS:  # "can the cup go on the shelf": asked, not a can
-        return True
+    if i == 0 and (after in _DETERMINERS or (after,) in lex.phrases and any(
+            sec in ("persons", "kinship", "descriptions") for sec, _ in lex.phrases[(after,)])):
+        return True  # "can the cup go on the shelf", "can grandma have the water": asked, not a can
     return after in pronouns or (i > 0 and tokens[i - 1] in pronouns)
 
 
