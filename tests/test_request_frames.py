@@ -528,3 +528,33 @@ def test_which_way_is_not_who(text):
 def test_can_opening_a_request_about_someone_is_the_modal(text, who, household):
     q = _read(text, household, "mother")
     assert (q.task_category, q.person, q.state in ("", "bottle", "cup", "box")) == ("Carrying", who, True)
+
+
+# ---- corpus E's classes (fixed after it was measured once) -------------------------------------
+
+@pytest.mark.parametrize(("before", "request_", "task"), [
+    ("the lady of the house said I could borrow the novel.", "Could you bring it to me in here?", "Carrying"),
+    ("My husband left the book out again,", "put it away would you.", "PuttingAway"),
+    ("I think the kids are sleeping -", "could you close the bedroom door?", "ClosingDoor"),
+    ("My daughter-in-law keeps the house so nice.", "Would you vacuum the living room?", "Vacuuming")])
+def test_a_person_named_before_the_request_is_not_who_it_is_for(before, request_, task, household):
+    q = _read(f"{before} {request_}", household, "guest" if "lady" in before else "grandmother")
+    assert (q.task_category, q.person) == (task, "")
+
+
+@pytest.mark.parametrize("request_", ["could you look for her?", "take her the book", "bring him the coke"])
+def test_a_person_named_before_is_who_her_or_him_stands_for(request_, household):
+    q = _read(f"My granddaughter has wandered off. {request_}", household, "grandmother")
+    assert q.person == "daughter"
+
+
+@pytest.mark.parametrize("subject", ["My late husband always used to", "Dad usually has to",
+                                     "Grandma likes to"])
+def test_who_is_said_before_a_leading_verb_is_not_who_is_led(subject, household):
+    q = _read(f"{subject} walk me to bed. Would you see me to the bedroom?", household, "grandmother")
+    assert (q.task_category, q.person, q.target in ("bed", "bedroom")) == ("Guiding", "", True)
+
+
+def test_a_word_of_a_closed_class_is_never_corrected_into_another():
+    from engine.understand.lexicon import Lexicon
+    assert Lexicon.load().correct_word("arent") is None  # not "parent"

@@ -106,6 +106,9 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     person = _person(mentions, lex, context.user, household, notes)
     if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
+    if person and task.has("leads") and verb is not None and _led_is_speaker(mentions, verb):
+        notes.append(f"the {person} is said before the verb: not who is led")
+        person = ""  # "my late husband used to walk me to bed": the speaker is led
     if not person and task.has("leads") and verb is not None:
         person = _unknown_led(mentions, verb, lex, notes)  # "take teddy to the kitchen": not the speaker
     person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
@@ -156,6 +159,14 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _led_is_speaker(mentions: list[_Mention], verb: _Mention) -> bool:
+    """ "me"/"us" straight after a leading verb, and nobody named after it ("walk me to bed",
+    not "take me to mummy")."""
+    rest = [m for m in mentions[mentions.index(verb) + 1:] if not m.sense("polite")]
+    me = verb.text.split()[-1] in ("me", "us") or (bool(rest) and rest[0].text in ("me", "us"))
+    return me and not any(_is_person(m) for m in rest)
 
 
 def _unknown_led(mentions: list[_Mention], verb: _Mention, lex: Lexicon, notes: list[str]) -> str:
@@ -402,6 +413,12 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     # a statement before the request says where things are, never where they go ("the book's
     # on the table, could you put it back on the shelf": onto the shelf, from the table)
     before = [_where_it_is(c, lex) if _statement(c, lex) else c for c in before]
+    stripped = list(before)
+    # a person named before the request is who it is for only as what its "her", "him" or
+    # "them" stands for ("my late husband used to walk me to bed. would you see me to the
+    # bedroom": nobody's husband; "my granddaughter has got lost, would you look for her")
+    if asked > 0 and not set(normalise(clauses[asked]).split()) & _PERSON_ANAPHORS:
+        before = [_without_people(c, lex) for c in before]
     kept = [*before, clauses[asked]]
     dropped: list[str] = []
     verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
@@ -421,7 +438,7 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
         return text
     notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
     notes.extend(f"{c!r}: says how things are; its task word is not the request"
-                 for c, k in zip(clauses[:asked], before, strict=True) if c != k)
+                 for c, k in zip(clauses[:asked], stripped, strict=True) if c != k)
     return ", ".join(kept)
 
 
@@ -462,6 +479,22 @@ def _statement(clause: str, lex: Lexicon) -> bool:
 _IS_SAID = re.compile(r"^\W*(?:the|my|our|that|this|your)?\s*\w+(?:\s\w+)?['’]s\s+(?:on|in|at|by|under|"
                       r"over|next|near|still|not|empty|gone|ready|done|been|finished|broken|cold|"
                       r"dirty|there|here|over)\b", re.I)
+
+
+_PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
+
+
+def _without_people(clause: str, lex: Lexicon) -> str:
+    """`clause` less the people it names (and the "my" before them)."""
+    tokens = normalise(clause).split()
+    mentions = _mentions(tokens, lex)
+    drop: set[int] = set()
+    for i, m in enumerate(mentions):
+        if _is_person(m) and not m.sense("pronouns"):
+            drop |= set(range(m.pos, m.pos + len(m.text.split())))
+            if i > 0 and mentions[i - 1].sense("possessives"):
+                drop.add(mentions[i - 1].pos)
+    return " ".join(t for j, t in enumerate(tokens) if j not in drop)
 
 
 def _where_it_is(clause: str, lex: Lexicon) -> str:
@@ -822,7 +855,8 @@ def _places(mentions: list[_Mention], task: TaskSpec) -> tuple[str, str]:
         if role == "at":
             # "throw the can on the counter away": for a task whose Target is where the thing
             # is, "on", "at", "by" say where it is; "in" goes as the task's in_means says
-            said_on = _prep_word(m, mentions) not in ("in", "inside") and task.target == "source"
+            said_on = task.target == "source" and (_prep_word(m, mentions) not in ("in", "inside")
+                                                   or m.sense("rooms") is not None)  # "... in the kitchen"
             role = "destination" if task.in_means == "destination" and not said_on else "source"
         if m.sense("rooms"):
             room = room or canon

@@ -347,12 +347,15 @@ class Lexicon:
                     out.setdefault(" ".join(toks), canon)
         return out
 
+    def _in_a_class(self, word: str) -> bool:
+        return any(word in words for words in self.word_classes.values())
+
     def correct_word(self, word: str) -> str | None:
         """The known word a misspelt `word` stands for (OSA similarity >= min_similarity), else None.
 
         An ordinary English word is never "corrected" ('dear' is not 'near', 'sleep' not 'sweep')."""
-        if len(word) < self.min_length or not word.isalpha() or is_english(word):
-            return None
+        if len(word) < self.min_length or not word.isalpha() or is_english(word) or self._in_a_class(word):
+            return None  # nor a word the lexicon's word classes name ("arent" is not "parent")
         hit = process.extractOne(word, self.known_words, scorer=OSA.normalized_similarity,
                                  score_cutoff=self.min_similarity)
         return hit[0] if hit else None
