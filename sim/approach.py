@@ -274,11 +274,19 @@ def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, fl
     """Why the planner found no way: an open doorway something fills (a closed door fills its
     own: that is not "blocked"), or something not in the house's map (not furniture, not a
     wall) with no way round it, or just no way."""
-    shut = [d.id for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5 and not grid.free(*d.at)]
-    if shut:
-        return (f"no path to {target.id}: the {' and the '.join(shut)} doorway is blocked and the "
-                "house has no other way",)
     skip = (target.id,) if target.kind == "object" else ()
+    tight = sim.grid(skip, inflate=TIGHT_INFLATE, cell=TIGHT_CELL)  # the grid the base squeezes by
+    at = {d.id: d.at for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5}  # the open doors
+    shut = [d for d, xy in at.items() if not grid.free(*xy) and not tight.free(*xy)]
+
+    def by(door: str) -> str:  # another door's open panel standing in front of this doorway
+        panel = next((e for e in at if e != door and sim.grid(
+            (*skip, f"door_{e}"), inflate=TIGHT_INFLATE, cell=TIGHT_CELL).free(*at[door])), None)
+        return f" by the {panel} door's open panel" if panel else ""
+
+    if shut:
+        which = " and the ".join(f"{d} doorway is blocked{by(d)}" for d in shut)
+        return (f"no path to {target.id}: the {which} and the house has no other way",)
     clear = sim.grid((*skip, "fault_obstacle"))  # the map without what is not furniture or wall
     if any(astar(clear, start, [g for g in goals if clear.free(*g)][:12]) for goals in rings if goals):
         return (f"no path to {target.id}: something in the way, and no way round it",)

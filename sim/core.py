@@ -10,6 +10,7 @@ import numpy as np
 
 from sim import arm, state
 from sim.faults import Faults
+from sim.house import bounds as house_bounds
 from sim.house import build_mjcf, door_geometry
 from sim.planning import CELL, INFLATE, Grid, build_grid
 from sim.world import World
@@ -80,11 +81,7 @@ class Sim:
         self.people = state.People()
         self.missing: set[str] = set()  # objects a missing_object fault took out of the house
         self.on_tick: Callable[[], None] | None = None
-        x0 = min(r.rect[0] for r in world.rooms)
-        y0 = min(r.rect[1] for r in world.rooms)
-        x1 = max(r.rect[2] for r in world.rooms)
-        y1 = max(r.rect[3] for r in world.rooms)
-        self.bounds = (x0 - 0.3, y0 - 0.3, x1 + 0.3, y1 + 0.3)
+        self.bounds = house_bounds(world)
         self._reset()
 
     def _is_robot_body(self, b: int) -> bool:

@@ -8,6 +8,8 @@ from sim.world import Door, Person, World
 
 WALL_T = 0.1
 WALL_H = 2.0
+PANEL_HALF_T = 0.02  # m: half a door panel's thickness
+PANEL_GAP = 0.03  # m from the hinge to the panel's near edge
 PERSON_HAND = (0.30, 0.0, 1.0)  # hand site in the person's frame (facing +x)
 # A household member who is away stands out of the house: not colliding, in a geom group that
 # neither renders nor meets vision rays, inside the span the fault obstacle's parking already
@@ -52,6 +54,25 @@ def door_geometry(door: Door, world: World) -> dict[str, float]:
         sign = -1.0 if second[0] > x else 1.0
     return {"hx": hinge[0], "hy": hinge[1], "yaw": yaw, "sign": sign,
             "length": door.width - 0.06}
+
+
+def bounds(world: World) -> tuple[float, float, float, float]:
+    """The planner's grid extent (x0, y0, x1, y1): the house and 0.3 m round it (the validator's
+    reach check uses the same, so its cells line up with the planner's)."""
+    return (min(r.rect[0] for r in world.rooms) - 0.3, min(r.rect[1] for r in world.rooms) - 0.3,
+            max(r.rect[2] for r in world.rooms) + 0.3, max(r.rect[3] for r in world.rooms) + 0.3)
+
+
+def panel_rect(door: Door, world: World, angle: float) -> tuple[float, float, float, float]:
+    """The floor-projected box (x0, y0, x1, y1) of the door's panel at hinge angle `angle`
+    (0 shut; door_geometry's sign times pi/2 open into its second room, square to the wall)."""
+    g = door_geometry(door, world)
+    a = g["yaw"] + angle
+    ux, uy = math.cos(a), math.sin(a)
+    near, far = PANEL_GAP, PANEL_GAP + g["length"]
+    xs = [g["hx"] + ux * t + s * PANEL_HALF_T * -uy for t in (near, far) for s in (-1, 1)]
+    ys = [g["hy"] + uy * t + s * PANEL_HALF_T * ux for t in (near, far) for s in (-1, 1)]
+    return (min(xs), min(ys), max(xs), max(ys))
 
 
 def _on_horizontal_wall(door: Door, world: World) -> bool:
@@ -297,7 +318,8 @@ def _door(door: Door, world: World) -> str:
     half = g["length"] / 2
     return (f'<body name="door_{door.id}" pos="{g["hx"]} {g["hy"]} 0" euler="0 0 {g["yaw"]}">'
             f'<joint name="door_{door.id}" type="hinge" axis="0 0 1" range="-1.75 1.75" damping="8"/>'
-            f'<geom name="door_{door.id}" type="box" size="{half} 0.02 0.95" pos="{half + 0.03} 0 0.97" '
+            f'<geom name="door_{door.id}" type="box" size="{half} {PANEL_HALF_T} 0.95" '
+            f'pos="{half + PANEL_GAP} 0 0.97" '
             f'mass="10" rgba="0.55 0.35 0.20 1" {STATIC}/>'
             f'<geom name="knob_{door.id}" type="sphere" size="0.035" pos="{g["length"] * 0.85} 0 1.0" '
             f'rgba="0.9 0.8 0.2 1" {VISUAL}/>'

@@ -8,6 +8,8 @@ from collections.abc import Iterable
 import mujoco
 import numpy as np
 
+from sim.house import PANEL_HALF_T
+
 CELL = 0.05
 INFLATE = 0.32  # base radius 0.25 plus a margin
 # The tight grid: a free cell's centre lies TIGHT_INFLATE + half a cell (0.2825 m) from
@@ -20,6 +22,11 @@ INFLATE = 0.32  # base radius 0.25 plus a margin
 TIGHT_INFLATE = 0.27
 HAND_LOW = 0.66
 TIGHT_CELL = 0.025
+# The narrowest doorway the base passes, and the one fact `idro worlds validate` and the
+# planner share about doorways: the tight grid's clearance each side, the open panel's half
+# thickness that stands into the doorway at its hinge end (sim/house.py), and a cell each side
+# the grid's rounding may close.
+DOORWAY_MIN = round(2 * TIGHT_INFLATE + PANEL_HALF_T + 2 * TIGHT_CELL, 2)
 _D = math.sqrt(2.0)
 _BOX, _SPHERE = int(mujoco.mjtGeom.mjGEOM_BOX), int(mujoco.mjtGeom.mjGEOM_SPHERE)
 _CYLINDER, _CAPSULE = int(mujoco.mjtGeom.mjGEOM_CYLINDER), int(mujoco.mjtGeom.mjGEOM_CAPSULE)

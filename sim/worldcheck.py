@@ -132,6 +132,14 @@ def _doors(world: World) -> Iterator[Problem]:
             yield Problem(("doors", d.id, "at"), f"a {d.width:g} m doorway at {_fmt(d.at)} runs past the "
                           f"end of the shared wall (from {lo:g} to {hi:g}); move it along the wall "
                           "or make it narrower")
+    from sim.planning import DOORWAY_MIN
+
+    for d in world.doors:
+        if d.width < DOORWAY_MIN - 1e-9:
+            yield Problem(("doors", d.id, "width"), f"the {d.id} doorway, {d.width:g} m wide, is too narrow "
+                          f"for the robot: its 0.5 m base needs a doorway of at least {DOORWAY_MIN:g} m "
+                          f"(its clearance each side and the open panel); widen it to {DOORWAY_MIN:g} m "
+                          "or more")
     for i, d in enumerate(world.doors):
         for e in world.doors[i + 1:]:
             if shared_wall(world, e) and math.dist(d.at, e.at) < (d.width + e.width) / 2 + 0.2 \
@@ -290,20 +298,29 @@ def _swings(world: World) -> Iterator[Problem]:
 
 
 def _reach(world: World) -> Iterator[Problem]:
-    """Each room has floor the robot's base reaches from its start, through the doorways."""
-    from sim.house import _walls
-    from sim.planning import INFLATE, Grid, reachable
+    """Each room has floor the robot's base reaches from its start, through the doorways: on the
+    planner's tight grid (sim/planning.py TIGHT_INFLATE, TIGHT_CELL: the clearance the base
+    needs, the last grid the planner tries), with each open door's panel where it stands (square
+    to its wall, in the room it swings into: sim/house.py panel_rect), as the planner sees them.
+    People keep the comfortable INFLATE margin there too, as on the planner's grids."""
+    from sim.house import _walls, bounds, door_geometry, panel_rect
+    from sim.planning import INFLATE, TIGHT_CELL, TIGHT_INFLATE, Grid, reachable
 
-    x0 = min(r.rect[0] for r in world.rooms) - 0.5
-    y0 = min(r.rect[1] for r in world.rooms) - 0.5
-    x1 = max(r.rect[2] for r in world.rooms) + 0.5
-    y1 = max(r.rect[3] for r in world.rooms) + 0.5
-    grid = Grid((x0, y0, x1, y1), cell=0.05)
-    for cx, cy, hx, hy in _walls(world):
-        grid.mark_box(cx - hx, cy - hy, cx + hx, cy + hy, INFLATE)  # the path planner's clearance
-    for rect in [*(f.rect for f in world.furniture), *(_place_rect(p) for p in world.places),
-                 *world.blocked, *(_box(*p.position, PERSON_RADIUS) for p in world.people)]:
-        grid.mark_box(*rect, INFLATE)
+    panels = {d.id: panel_rect(d, world, door_geometry(d, world)["sign"] * math.pi / 2)
+              for d in world.doors if d.open and shared_wall(world, d) is not None}
+
+    def grid_without(gone: str | None) -> Grid:
+        grid = Grid(bounds(world), cell=TIGHT_CELL)
+        for cx, cy, hx, hy in _walls(world):
+            grid.mark_box(cx - hx, cy - hy, cx + hx, cy + hy, TIGHT_INFLATE)
+        for rect in [*(f.rect for f in world.furniture), *(_place_rect(p) for p in world.places),
+                     *world.blocked, *(r for d, r in panels.items() if d != gone)]:
+            grid.mark_box(*rect, TIGHT_INFLATE)
+        for p in world.people:
+            grid.mark_box(*_box(*p.position, PERSON_RADIUS), INFLATE)
+        return grid
+
+    grid = grid_without(None)
     rx, ry, _ = world.robot
     start = grid.nearest_free(rx, ry, radius=0.6)  # the planner, too, starts from the free cell nearest
     if start is None:
@@ -311,16 +328,31 @@ def _reach(world: World) -> Iterator[Problem]:
                       "start it in the open, away from walls and furniture")
         return
     reach = reachable(grid, start)
-    for room in world.rooms:
+
+    def reached(reach, room) -> bool:
         i0, j0 = grid.cell_of(room.rect[0], room.rect[1])
         i1, j1 = grid.cell_of(room.rect[2], room.rect[3])
-        if not reach[max(i0, 0):i1 + 1, max(j0, 0):j1 + 1].any():
-            doors = [d.id for d in world.doors if room.name in d.rooms]
-            how = (f"widen its door{'s' if len(doors) > 1 else ''} ({', '.join(doors)}) to 0.8 m or "
-                   "more, or clear the floor in front" if doors else "add a door to a room the robot reaches")
-            yield Problem(("rooms", room.name), "the robot cannot reach this room from where it starts "
-                          f"(its base is 0.5 m across and keeps {INFLATE:g} m from walls and "
-                          f"furniture): {how}")
+        return bool(reach[max(i0, 0):i1 + 1, max(j0, 0):j1 + 1].any())
+
+    for room in world.rooms:
+        if reached(reach, room):
+            continue
+        culprit = next((d for d in world.doors if d.id in panels
+                        and reached(reachable(grid_without(d.id), start), room)), None)
+        if culprit is not None:
+            into, other = culprit.rooms[1], culprit.rooms[0]
+            yield Problem(("doors", culprit.id, "between"),
+                          f"open, the {culprit.id} door's panel stands in the {into}, square to its "
+                          f"wall, and closes off the way to the {room.name} (the robot's base needs "
+                          f"{2 * TIGHT_INFLATE:g} m of floor past it); let it swing into the {other} "
+                          f"instead (between: [{into}, {other}]) or move it along its wall")
+            continue
+        doors = [d.id for d in world.doors if room.name in d.rooms]
+        how = (f"widen its door{'s' if len(doors) > 1 else ''} ({', '.join(doors)}) or clear the floor "
+               "in front" if doors else "add a door to a room the robot reaches")
+        yield Problem(("rooms", room.name), "the robot cannot reach this room from where it starts "
+                      f"(its base is 0.5 m across and keeps {TIGHT_INFLATE:g} m from walls, furniture and "
+                      f"open door panels): {how}")
 
 
 # ---- lines --------------------------------------------------------------------------------
