@@ -328,6 +328,11 @@ def door_spots(sim: Sim, door_id: str) -> tuple[tuple[tuple[float, float], ...],
     # the face that moves away from the robot: an open door is shut from the side it leaves
     # (the panel pushes the arm otherwise); a shut one opens away from either side
     sides = (math.copysign(1.0, angle),) if abs(angle) > 0.5 else (1.0, -1.0)
+    rooms = next(d.rooms for d in sim.world.doors if d.id == door_id)
+
+    def ours(spot: tuple[float, float]) -> bool:  # in a room the door joins: never through a wall
+        return sim.world.room_at(*spot) in rooms
+
     rings: list[tuple[tuple[float, float], ...]] = []
     for dist, slant in DOOR_RINGS:
         ring = []
@@ -337,11 +342,13 @@ def door_spots(sim: Sim, door_id: str) -> tuple[tuple[tuple[float, float], ...],
                 n = side * normal
                 d = (n[0] * math.cos(a) - n[1] * math.sin(a), n[0] * math.sin(a) + n[1] * math.cos(a))
                 spot = (float(handle[0] + d[0] * dist), float(handle[1] + d[1] * dist))
-                if _clear_of_swing(sim, door_id, spot) and _round_the_end_clear(sim, door_id, spot):
+                if ours(spot) and _clear_of_swing(sim, door_id, spot) \
+                        and _round_the_end_clear(sim, door_id, spot):
                     ring.append(spot)
         rings.append(tuple(ring))
     first = door_approach(sim, door_id)
-    return ((first,),) + tuple(rings) if _clear_of_swing(sim, door_id, first) else tuple(rings)
+    clear = ours(first) and _clear_of_swing(sim, door_id, first)
+    return ((first,),) + tuple(rings) if clear else tuple(rings)
 
 
 ARM_CLEARANCE = 0.065  # m from the panel's mid-plane the arm's line keeps passing its free end:

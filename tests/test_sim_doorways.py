@@ -94,3 +94,18 @@ def test_an_open_panel_in_front_of_a_doorway_is_named_by_the_validator_and_the_p
     moved = drive_to(robot, world, "bedroom")
     assert moved.ok, moved.reason
     assert robot.inspect(lambda sim: sim.robot_room()) == "bedroom"
+
+
+def test_a_door_open_by_a_wall_is_shut_from_a_room_it_joins_not_through_the_wall(robot):
+    # the bedroom door stands open into the bedroom, 0.22 m from the parlour's wall: the spot
+    # 0.6 m in front of its handle's face lies in the parlour, beyond that wall; it is shut from
+    # beyond its free end, in the bedroom
+    import math
+
+    robot.load_world(cottage(["passage", "parlour"]))
+    for action, value in (("InvokePathPlanner", ""), ("Navigation", ""), ("SwingDoor", "close")):
+        out = robot.execute(ActionRequest(action, value, "Close_door", "door:bedroom", "", "", "father"))
+        assert out.ok, (action, out.reason)
+        if action == "Navigation":
+            assert robot.inspect(lambda sim: sim.robot_room()) == "bedroom"
+    assert abs(robot.inspect(lambda sim: sim.q("door_bedroom"))) < math.radians(10)
