@@ -277,7 +277,11 @@ def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, fl
     skip = (target.id,) if target.kind == "object" else ()
     tight = sim.grid(skip, inflate=TIGHT_INFLATE, cell=TIGHT_CELL)  # the grid the base squeezes by
     at = {d.id: d.at for d in sim.world.doors if abs(sim.q(f"door_{d.id}")) > 0.5}  # the open doors
-    shut = [d for d, xy in at.items() if not grid.free(*xy) and not tight.free(*xy)]
+    here = reachable(tight, start) if tight.free(*start) else None
+    near = tight.nearest_free(target.point[0], target.point[1], 0.6)  # a room's centre, say
+    goals = [g for ring in rings for g in ring if tight.free(*g)] + ([near] if near else [])
+    shut = [d for d, xy in at.items() if not grid.free(*xy) and not tight.free(*xy)
+            and _cuts_off(sim, d, tight, here, goals)]
 
     def by(door: str) -> str:  # another door's open panel standing in front of this doorway
         panel = next((e for e in at if e != door and sim.grid(
@@ -291,6 +295,28 @@ def _no_path_reason(sim: Sim, target: Target, grid: Grid, start: tuple[float, fl
     if any(astar(clear, start, [g for g in goals if clear.free(*g)][:12]) for goals in rings if goals):
         return (f"no path to {target.id}: something in the way, and no way round it",)
     return (f"no path to {target.id}",)
+
+
+def _cuts_off(sim: Sim, door: str, tight: Grid, here: np.ndarray | None,
+              goals: list[tuple[float, float]]) -> bool:
+    """Whether the blocked doorway stands between the robot and the target: the floor on one
+    side of it is the robot's, the floor on the other side reaches a spot by the target (no free
+    spot by the target at all: not the doorway's doing)."""
+    from sim.house import _on_horizontal_wall
+
+    if here is None or not goals:
+        return False
+    d = next(d for d in sim.world.doors if d.id == door)
+    nx, ny = (0.0, 1.0) if _on_horizontal_wall(d, sim.world) else (1.0, 0.0)
+    sides = [tight.nearest_free(d.at[0] + k * nx * 0.45, d.at[1] + k * ny * 0.45, radius=0.3)
+             for k in (-1, 1)]
+    mine = [p is not None and bool(here[tight.cell_of(*p)]) for p in sides]
+    for p, reached in zip(sides, mine, strict=True):
+        if p is not None and not reached and any(mine):
+            beyond = reachable(tight, p)
+            if any(beyond[tight.cell_of(*g)] for g in goals):
+                return True
+    return False
 
 
 def _fitting(sim: Sim, obj: str, at: tuple[float, float],
