@@ -558,3 +558,18 @@ def test_who_is_said_before_a_leading_verb_is_not_who_is_led(subject, household)
 def test_a_word_of_a_closed_class_is_never_corrected_into_another():
     from engine.understand.lexicon import Lexicon
     assert Lexicon.load().correct_word("arent") is None  # not "parent"
+
+
+@pytest.mark.parametrize("text", ["Would you be a dear and water the plant for me? It's looking so thirsty.",
+                                  "water the plant please, it's dying for a drink"])
+def test_a_wish_said_of_something_else_is_not_the_request(text, household):
+    from engine.understand.command import UnclearTask
+    with pytest.raises(UnclearTask):  # asked, never the water brought to the speaker
+        _read(text, household, "grandmother")
+
+
+@pytest.mark.parametrize(("text", "task"), [
+    ("would you mind sliding the water bottle over this way?", "Pulling"), ("nudge the cup my way", "Pulling"),
+    ("scoot the chair out of my way", "Pushing")])
+def test_this_way_is_toward_the_speaker_and_out_of_my_way_is_away(text, task, household):
+    assert _read(text, household, "guest").task_category == task

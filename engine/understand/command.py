@@ -403,8 +403,19 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     if not (openers or subordinators):
         return text
     clauses = _reason_clauses(text, lex)
-    requests = [i for i, c in enumerate(clauses) if _names_task(c, lex)]
+    # a statement about something else that only names a wish ("it's looking so thirsty", of
+    # the plant) is never the request; the speaker's own ("I'm thirsty") is
+    def about_it(c: str) -> bool:
+        first = normalise(c).split()[:1]
+        return bool(first) and first[0] in lex.words_of("statement_openers") \
+            and first[0] not in _SPEAKER_SAYS and _senses_named(c, lex) == {"frames"}
+
+    requests = [i for i, c in enumerate(clauses) if _names_task(c, lex) and not about_it(c)]
     if not requests:
+        wishes = [c for c in clauses if about_it(c)]
+        if wishes and len(wishes) < len(clauses):
+            notes.extend(f"{w!r} left out: how things are, not what is asked" for w in wishes)
+            return ", ".join(c for c in clauses if c not in wishes)
         return text
     asked = next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
     # a statement before the request that names a task ("that can of coke has gone flat",
@@ -481,6 +492,7 @@ _IS_SAID = re.compile(r"^\W*(?:the|my|our|that|this|your)?\s*\w+(?:\s\w+)?['’]
                       r"dirty|there|here|over)\b", re.I)
 
 
+_SPEAKER_SAYS = frozenset({"i", "im", "ive", "id", "ill"})  # "I'm thirsty": the speaker's own wish
 _PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
 
 
