@@ -569,7 +569,8 @@ def test_a_wish_said_of_something_else_is_not_the_request(text, household):
 
 
 @pytest.mark.parametrize(("text", "task"), [
-    ("would you mind sliding the water bottle over this way?", "Pulling"), ("nudge the cup my way", "Pulling"),
+    ("would you mind sliding the water bottle over this way?", "Pulling"),
+    ("nudge the cup my way", "Pulling"),
     ("scoot the chair out of my way", "Pushing")])
 def test_this_way_is_toward_the_speaker_and_out_of_my_way_is_away(text, task, household):
     assert _read(text, household, "guest").task_category == task
