@@ -24,7 +24,8 @@ polite: [please, pls, plz, could you, can you, would you, will you, kindly, i wa
          i'd like, id like, i need, i wish, for me, thanks, thank you, hey, robot, idro, now,
          quickly, go and, go, ok, okay, and, then, just, also, right away, dear, darling,
          would you mind, do you mind, could you please, i'd love, i would love, maybe, perhaps,
-         buddy, mate, sweetie, honey, if you can, when you can, for a moment, a bit]
+         buddy, mate, sweetie, honey, if you can, when you can, for a moment, a bit, apologies,
+         cheers, ta, ever so much]
 fillers: [me, us, myself, a, an, the, some, my, our, your, his, her, of, up, here, there, with, over,
           little, bit, real, quick, this way, that way, this room, in here]
 # A command naming no object but one of these ("bring me that") is understood with an empty
@@ -174,7 +175,8 @@ tasks:
             where did i leave, where did i put, have you seen, can you see, spot, track down,
             hunt for, hunt down, dig out, look around for, seen, whereabouts, check on, go find,
             got to, gone, ran off to, run off to, wandered off, have a look, take a look,
-            have a look for, take a look for, check where]
+            have a look for, take a look for, check where, tell me where, let me know where,
+            show me where]
     needs: object_or_person
     target: source
     in_means: target
@@ -234,7 +236,7 @@ word_classes:
   # ("vacuum in here later"), and the parts of any room ("vacum the floor in here": the room)
   # which way, never who: "take me back", "walk us through" (engine/understand/command.py _unknown_led)
   ways: [back, through, along, out, over, up, down, round, around, inside, outside, across, home,
-         there, here, way]
+         there, here, way, ahead, behind, forward, first, slowly, safely, carefully]
   time_words: [later, now, soon, today, tonight, tomorrow, first, afterwards, again, asap, please]
   room_surfaces: [floor, floors, carpet, carpets, rug, rugs, ground, tiles, mess, dust, dirt]
   # furniture with doors of its own, which the robot cannot open (it opens the house's doors, and

@@ -574,3 +574,34 @@ def test_a_wish_said_of_something_else_is_not_the_request(text, household):
     ("scoot the chair out of my way", "Pushing")])
 def test_this_way_is_toward_the_speaker_and_out_of_my_way_is_away(text, task, household):
     assert _read(text, household, "guest").task_category == task
+
+
+@pytest.mark.parametrize(("text", "task", "who"), [
+    ("I want to give the kids a snack, so find my daughter and tell me where she is.", "Searching",
+     "daughter"),
+    ("I'd love to put my feet up. Would you pull the chair closer?", "Pulling", ""),
+    ("I need to finish my book, so bring me the coke", "Carrying", "")])
+def test_what_the_speaker_will_do_is_why_not_what_is_asked(text, task, who, household):
+    q = _read(split_commands(text)[0], household, "mother")
+    assert (q.task_category, q.person) == (task, who) and q.obj in ("", "chair", "coke")
+
+
+@pytest.mark.parametrize("text", ["I want to go to the kitchen, show me the way",
+                                  "I'd like to go to the kitchen. Would you lead the way?"])
+def test_where_the_speaker_wants_to_go_is_where_they_are_led(text, household):
+    q = _read(text, household, "daughter")
+    assert (q.task_category, q.target) == ("Guiding", "kitchen")
+
+
+@pytest.mark.parametrize("text", ["I wonder if you could tell me where my granddaughter is?",
+                                  "let me know where my granddaughter is",
+                                  "show me where my granddaughter is"])
+def test_tell_me_where_is_a_search(text, household):
+    q = _read(text, household, "grandmother")
+    assert (q.task_category, q.person) == ("Searching", "daughter")
+
+
+def test_a_clause_opened_by_a_subordinator_is_never_the_request(household):
+    q = _read("vacuum the kitchen up before it gets trodden in", household, "mother")
+    assert (q.task_category, q.target) == ("Vacuuming", "kitchen")
+    assert len(split_commands("Look for my son and tell me where he is.")) == 1

@@ -417,10 +417,17 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
             notes.extend(f"{w!r} left out: how things are, not what is asked" for w in wishes)
             return ", ".join(c for c in clauses if c not in wishes)
         return text
+    # what the speaker will do themselves ("I want to give the kids a snack, so find my
+    # daughter") is why, never the request, when another clause asks
+    plans = [i for i in requests if _own_plan(clauses[i])]
+    if not (plans and len(plans) < len(requests)):
+        plans = []
+    requests = [i for i in requests if i not in plans]
     asked = next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
     # a statement before the request that names a task ("that can of coke has gone flat",
     # "i can't see where my granddaughter has got to") keeps its words for the roles, not its verb
-    before = [_without_verbs(c, lex) if i in requests else c for i, c in enumerate(clauses[:asked])]
+    before = [_rooms_of(c, lex) if i in plans else _without_verbs(c, lex) if i in requests else c
+              for i, c in enumerate(clauses[:asked])]  # a plan of the speaker's: only where they go
     # a statement before the request says where things are, never where they go ("the book's
     # on the table, could you put it back on the shelf": onto the shelf, from the table)
     before = [_where_it_is(c, lex) if _statement(c, lex) else c for c in before]
@@ -433,24 +440,48 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     kept = [*before, clauses[asked]]
     dropped: list[str] = []
     verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
-    for c in clauses[asked + 1:]:
+    for j, c in enumerate(clauses[asked + 1:], asked + 1):
+        if j in plans:
+            dropped.append(c)
+            continue
         first = normalise(c).split()[:1]
         words = normalise(c).split()
         named = _senses_named(c, lex)
         statement = bool(first) and (first[0] in lex.words_of("statement_openers") or (
             not named and any(w in lex.words_of("copulas") for w in words)))
         wish = bool(verb_named) and named == {"frames"}  # "..., i want a snack": why, not what
-        if statement or wish or (first and (first[0] in openers or first[0] in subordinators)
-                                 and not named):  # "it's rather close in here": a statement
+        why = bool(first) and first[0] in subordinators  # "... before it gets trodden in"
+        if statement or wish or why or (first and first[0] in openers and not named) \
+                or _own_plan(c):  # "it's rather close in here": a statement
             dropped.append(c)
         else:
             kept.append(c)
+    kept = [k for k in kept if k.strip()]
     if not dropped and kept == clauses[:len(kept)]:
         return text
     notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
     notes.extend(f"{c!r}: says how things are; its task word is not the request"
-                 for c, k in zip(clauses[:asked], stripped, strict=True) if c != k)
+                 for c, k in zip(clauses[:asked], stripped, strict=True) if c != k and k)
+    notes.extend(f"{clauses[i]!r}: what the speaker will do, not what is asked" for i in plans)
     return ", ".join(kept)
+
+
+_OWN_PLAN = re.compile(r"\b(?:i|we)\s*(?:want|wanna|need|would like|'d like|d like|would love|'d love|"
+                       r"d love|have got|have|am going|'m going|m going|gotta|plan)\s+to\s+(?!you\b|the\b)\w",
+                       re.I)
+
+
+def _rooms_of(clause: str, lex: Lexicon) -> str:
+    """The rooms `clause` names, as where someone goes ("I want to go to the kitchen": to the
+    kitchen); "" when it names none."""
+    tokens = normalise(clause).split()
+    rooms = [m.text for m in _mentions(tokens, lex) if m.sense("rooms")]
+    return " ".join(f"to the {r}" for r in rooms)
+
+
+def _own_plan(clause: str) -> bool:
+    """ "I want to give the kids a snack", "I'd love to put my feet up": what the speaker will do."""
+    return bool(_OWN_PLAN.search(clause.replace("’", "'")))
 
 
 def _reason_clauses(text: str, lex: Lexicon) -> list[str]:
@@ -1032,6 +1063,8 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
     out: list[str] = []
     for part in parts:
         prev = out[-1] if out else None
+        if prev is not None and _SAME_ONE.search(part) and _same_task(prev, part, lex):
+            continue  # "look for my son and tell me where he is": one search
         if prev is not None and _BACK.search(part):
             try:
                 first: Query | None = understand(prev, Context(), lex)
@@ -1048,6 +1081,19 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
                 continue
         out.append(part)
     return out
+
+
+_SAME_ONE = re.compile(r"\b(it|them|him|her|he|she|they)\b", re.I)
+
+
+def _same_task(first: str, later: str, lex: Lexicon) -> bool:
+    """Both parts read as the same task, the later one naming nothing new (a pronoun for the
+    first one's thing or person)."""
+    try:
+        a, b = understand(first, Context(), lex), understand(later, Context(), lex)
+    except IdroError:
+        return False
+    return a.task_category == b.task_category and not (b.obj or b.person)
 
 
 def _names_task(part: str, lex: Lexicon) -> bool:
