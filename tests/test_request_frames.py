@@ -605,3 +605,14 @@ def test_a_clause_opened_by_a_subordinator_is_never_the_request(household):
     q = _read("vacuum the kitchen up before it gets trodden in", household, "mother")
     assert (q.task_category, q.target) == ("Vacuuming", "kitchen")
     assert len(split_commands("Look for my son and tell me where he is.")) == 1
+
+
+@pytest.mark.parametrize(("text", "task"), [
+    ("I'm sorry, I moved the book - could it go back on the bookshelf?", "PuttingAway"),
+    ("Sorry, I was reading the book - where does it go? Could you put it away?", "PuttingAway"),
+    ("I dropped the cup - where is it? Would you throw it away?", "Throwing"),
+    ("Sorry, I borrowed the novel and left it on the coffee table. Could you put it back on the shelf?",
+     "PuttingAway")])
+def test_what_was_done_and_a_question_before_the_request_are_not_the_request(text, task, household):
+    q = _read(text, household, "guest")
+    assert q.task_category == task and q.destination in ("", "shelf", "wastebasket")

@@ -423,7 +423,18 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     if not (plans and len(plans) < len(requests)):
         plans = []
     requests = [i for i in requests if i not in plans]
-    asked = next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
+    others = [i for i, c in enumerate(clauses) if i not in requests and not _statement(c, lex)
+              and _names_roles(c, lex)]
+    if all(_done_said(clauses[i]) for i in requests) and others:
+        # "I moved the book - could it go back on the bookshelf?": what was done is said, the
+        # request names its task by where the thing goes
+        notes.append("the task verb is in what the speaker says was done, not in the request")
+        return ", ".join(_without_verbs(c, lex) if i in requests else c for i, c in enumerate(clauses))
+    # of several clauses naming a task, the one put as a request ("where does it go? Could you
+    # put it away?") is what is asked; else the first that is no statement
+    put = [i for i in requests if _put_as_request(clauses[i], lex)]
+    asked = put[0] if len(requests) > 1 and put else \
+        next((i for i in requests if not _statement(clauses[i], lex)), requests[0])
     # a statement before the request that names a task ("that can of coke has gone flat",
     # "i can't see where my granddaughter has got to") keeps its words for the roles, not its verb
     before = [_rooms_of(c, lex) if i in plans else _without_verbs(c, lex) if i in requests else c
@@ -509,6 +520,8 @@ def _statement(clause: str, lex: Lexicon) -> bool:
     auxiliary or a copula ("that can of coke has gone flat", "my cup is in the kitchen")."""
     if _IS_SAID.search(clause):  # "the book's on the table", "the coke's gone flat"
         return True
+    if _done_said(clause):
+        return True  # "I moved the book", "we finished the coke": what was done
     words = normalise(clause).split()
     if not words or not (words[0] in lex.words_of("sentence_openers") or words[0] in _DETERMINERS
                          or words[0] in lex.words_of("statement_openers")):
@@ -523,6 +536,20 @@ _IS_SAID = re.compile(r"^\W*(?:the|my|our|that|this|your)?\s*\w+(?:\s\w+)?['’]
                       r"dirty|there|here|over)\b", re.I)
 
 
+def _put_as_request(clause: str, lex: Lexicon) -> bool:
+    """The clause opens with a request phrase (`word_classes` requests: "could you", "please")."""
+    words = normalise(clause).split()
+    return any(" ".join(words[:n]) in lex.words_of("requests") for n in (1, 2, 3))
+
+
+def _done_said(clause: str) -> bool:
+    """A subject, then a verb in the past: what was done ("I moved the book")."""
+    words = normalise(clause).split()
+    return len(words) > 1 and words[0] in _SUBJECTS and words[1].endswith("ed") \
+        and lemma(words[1]) != words[1] and is_english(words[1])
+
+
+_SUBJECTS = frozenset({"i", "we", "he", "she", "they", "you", "someone", "somebody"})
 _SPEAKER_SAYS = frozenset({"i", "im", "ive", "id", "ill"})  # "I'm thirsty": the speaker's own wish
 _PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
 
