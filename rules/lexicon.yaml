@@ -234,6 +234,11 @@ word_classes:
                   until, till, otherwise, or else]
   # never the name of an unknown thing or room said after the verb: when the task is done
   # ("vacuum in here later"), and the parts of any room ("vacum the floor in here": the room)
+  # a correction said after a request ("bring me the cup, no wait, the water"): what follows
+  # replaces the request, or the thing, room or person it names (engine/understand/command.py
+  # corrected); longest first
+  corrections: [no wait, actually no, sorry i mean, i mean, i meant, or rather, scratch that,
+                make that, no sorry, "no", actually, rather]
   # which way, never who: "take me back", "walk us through" (engine/understand/command.py _unknown_led)
   ways: [back, through, along, out, over, up, down, round, around, inside, outside, across, home,
          there, here, way, ahead, behind, forward, first, slowly, safely, carefully]

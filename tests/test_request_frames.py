@@ -616,3 +616,33 @@ def test_a_clause_opened_by_a_subordinator_is_never_the_request(household):
 def test_what_was_done_and_a_question_before_the_request_are_not_the_request(text, task, household):
     q = _read(text, household, "guest")
     assert q.task_category == task and q.destination in ("", "shelf", "wastebasket")
+
+
+# ---- corpus F's class (fixed after it was measured once): a correction after the request ------
+
+@pytest.mark.parametrize(("text", "task", "what"), [
+    ("bring me the cup, no wait, the water", "Carrying", "water"),
+    ("take the water to my son, no, the coke, he hates plain water", "Carrying", "coke"),
+    ("Throw the cup away, no, sorry, the coke can. Keep the cup.", "Throwing", "coke"),
+    ("put the cup away, no, the book, the cup's still in use", "PuttingAway", "book"),
+    ("Push the chair over, no, don't, push the book away instead", "Pushing", "book"),
+    ("Vacuum the bedroom, sorry, I mean the living room", "Vacuuming", "living_room"),
+    ("could you vacuum the kitchen, no, the living room. kitchen's fine", "Vacuuming", "living_room"),
+    ("lead me to the kitchen, no, to the bedroom, I want a nap", "Guiding", "bedroom"),
+    ("bring the coke to my sister, actually no, to grandma", "Carrying", "grandmother")])
+def test_a_correction_after_the_request_replaces_what_it_names(text, task, what, household):
+    from engine.understand.lexicon import Lexicon
+    from engine.understand.reading import read_command
+    steps = read_command(text, Lexicon.load()).steps
+    assert len(steps) == 1
+    q = _read(steps[0].text, household, "son")
+    assert q.task_category == task and what in (q.obj, q.target, q.person)
+
+
+@pytest.mark.parametrize("text", ["there's no coke left, bring me the water", "bring me the coke. no rush",
+                                  "bring me the coke, no ice"])
+def test_no_that_corrects_nothing_changes_nothing(text, household):
+    from engine.understand.lexicon import Lexicon
+    from engine.understand.reading import read_command
+    q = _read(read_command(text, Lexicon.load()).steps[0].text, household, "father")
+    assert q.task_category == "Carrying" and q.obj == ("water" if "water" in text else "coke")

@@ -448,6 +448,12 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     # bedroom": nobody's husband; "my granddaughter has got lost, would you look for her")
     if asked > 0 and not set(normalise(clauses[asked]).split()) & _PERSON_ANAPHORS:
         before = [_without_people(c, lex) for c in before]
+    # ... and a thing named before it is what it acts on only when the request names none
+    # ("there's no coke left, bring me the water": the water)
+    if asked > 0 and any(m.sense("objects") and not (m.sense("states") or m.sense("places")
+                                                     or m.sense("tasks"))  # not "the can"
+                         for m in _mentions(normalise(clauses[asked]).split(), lex)):
+        before = [_without_kind(c, lex, ("objects", "states")) for c in before]
     kept = [*before, clauses[asked]]
     dropped: list[str] = []
     verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
@@ -556,11 +562,16 @@ _PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
 
 def _without_people(clause: str, lex: Lexicon) -> str:
     """`clause` less the people it names (and the "my" before them)."""
+    return _without_kind(clause, lex, ("persons", "kinship", "descriptions"))
+
+
+def _without_kind(clause: str, lex: Lexicon, kind: tuple[str, ...]) -> str:
+    """`clause` less its mentions of `kind` (and a "my" before one)."""
     tokens = normalise(clause).split()
     mentions = _mentions(tokens, lex)
     drop: set[int] = set()
     for i, m in enumerate(mentions):
-        if _is_person(m) and not m.sense("pronouns"):
+        if any(m.sense(s) for s in kind) and not m.sense("pronouns"):
             drop |= set(range(m.pos, m.pos + len(m.text.split())))
             if i > 0 and mentions[i - 1].sense("possessives"):
                 drop.add(mentions[i - 1].pos)
@@ -1033,6 +1044,61 @@ def taught_verbs(cases: Mapping[str, Case], lexicon: Lexicon) -> dict[str, set[s
 
 
 _JOINERS = re.compile(r"\s*(?:,\s*and then|,\s*then|\band then\b|\bthen\b|,\s*and\b|\band\b|;)\s*", re.I)
+
+
+_ROLE_KINDS = (("objects", "states"), ("rooms",), ("persons", "kinship", "descriptions"), ("places",))
+
+
+def corrected(text: str, lexicon: Lexicon | None = None) -> tuple[str, str]:
+    """ "bring me the cup, no wait, the water" -> ("bring me the water", note): a correction
+    after a request (`word_classes` corrections, after a comma or a stop) replaces the request
+    when it names a task of its own ("push the chair, no, don't, push the book away"), else
+    the thing, room or person of the kind it names; what is said after the correction's first
+    part ("kitchen's fine", "keep the cup") is left out. (text, "") when there is none."""
+    lex = lexicon or Lexicon.load()
+    markers = sorted(lex.words_of("corrections"), key=lambda m: -len(m))
+    if not markers:
+        return text, ""
+    found = re.search(r"[,.;!?\u2013-]\s*(?:" + "|".join(re.escape(m) for m in markers) + r")\b[,.!]?\s*",
+                      text, re.I)
+    if found is None or not text[:found.start()].strip():
+        return text, ""
+    head, rest = text[:found.start()], text[found.end():]
+    for part in (p.strip() for p in re.split(r"[,.;!?]+", rest)):
+        tokens = normalise(part).split()
+        if not tokens:
+            continue
+        if _names_task(part, lex) and tokens[0] not in ("dont", "not"):
+            return part, f"{found.group(0).strip(' ,.')!r}: the request is {part!r}"
+        mentions = [m for m in _mentions(tokens, lex) if not (m.sense("fillers") or m.sense("polite"))]
+        kind = next((k for k in _ROLE_KINDS for m in mentions if any(m.sense(s) for s in k)), None)
+        if kind is None:
+            continue
+        said = [m for m in mentions if any(m.sense(s) for s in kind)]
+        new = " ".join(m.text for m in said[:2])
+        swapped = _swap(head, kind, new, lex)
+        if swapped is not None:
+            return swapped, f"{found.group(0).strip(' ,.')!r}: {new!r} instead"
+        return text, ""
+    return text, ""
+
+
+def _swap(head: str, kind: tuple[str, ...], new: str, lex: Lexicon) -> str | None:
+    """`head` with its first mention of `kind` (and a "my" before it) said as `new`."""
+    tokens = normalise(head).split()
+    mentions = _mentions(tokens, lex)
+    for i, m in enumerate(mentions):
+        if any(m.sense(s) for s in kind) and not m.sense("tasks"):
+            start = mentions[i - 1].pos if i > 0 and mentions[i - 1].sense("possessives") else m.pos
+            if kind[0] == "objects":  # "the water bottle": the whole thing named
+                j = i
+                while j + 1 < len(mentions) and any(mentions[j + 1].sense(s) for s in kind):
+                    j += 1
+                end = mentions[j].pos + len(mentions[j].text.split())
+            else:
+                end = m.pos + len(m.text.split())
+            return " ".join([*tokens[:start], new, *tokens[end:]])
+    return None
 
 
 def split_commands(text: str, lexicon: Lexicon | None = None) -> list[str]:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from engine.understand.command import Negation, conjunction, negation, split_commands
+from engine.understand.command import Negation, conjunction, corrected, negation, split_commands
 from engine.understand.lexicon import Lexicon
 
 TEACH_PREFIX = "teach:"
@@ -38,6 +38,7 @@ class Reading:
     parts: tuple[str, ...] = ()  # the commands said, before things joined by "and" are split
     doors: tuple[tuple[str, str], ...] = ()  # (door, the state the task acts on) of "close both doors"
     teach: str | None = None  # "teach: water the plant" -> "water the plant" ("" when none named)
+    correction: str = ""  # how a correction said after the request changed it ("" none)
 
     @property
     def several(self) -> bool:
@@ -50,7 +51,8 @@ def read_command(text: str, lexicon: Lexicon) -> Reading:
     if stripped.lower().startswith(TEACH_PREFIX):
         task = stripped[len(TEACH_PREFIX):].strip()
         return Reading(text, (Step(stripped),), (stripped,), teach=task)
-    parts = tuple(split_commands(text, lexicon) or [text])
+    said, correction = corrected(text, lexicon)  # "bring me the cup, no wait, the water"
+    parts = tuple(split_commands(said, lexicon) or [said])
     steps: list[Step] = []
     doors: list[tuple[str, str]] = []
     for part in parts:
@@ -60,4 +62,4 @@ def read_command(text: str, lexicon: Lexicon) -> Reading:
             continue
         steps += [Step(p, things.note() if j == 0 else "") for j, p in enumerate(things.parts)]
         doors += [(d, things.door_state) for d in things.doors]
-    return Reading(text, tuple(steps), parts, tuple(doors))
+    return Reading(text, tuple(steps), parts, tuple(doors), correction=correction)
