@@ -168,6 +168,8 @@ class OracleUser:
                 return False
             if said and not want and table in ("objects",) and e["effect"] not in ("found",):
                 return False
+            if said and not want and table == "people" and e["effect"] not in ("handed", "guided", "found"):
+                return False  # "Shall I take the grandmother to the bedroom?" for a door to close
         return True
 
     def _option(self, options: Sequence[str]) -> str | None:

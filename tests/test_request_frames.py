@@ -646,3 +646,9 @@ def test_no_that_corrects_nothing_changes_nothing(text, household):
     from engine.understand.reading import read_command
     q = _read(read_command(text, Lexicon.load()).steps[0].text, household, "father")
     assert q.task_category == "Carrying" and q.obj == ("water" if "water" in text else "coke")
+
+
+def test_a_wish_said_of_it_is_not_the_request_either(household):
+    from engine.understand.command import UnclearTask
+    with pytest.raises(UnclearTask):
+        _read("Could you water the plant? It looks thirsty.", household, "guest")

@@ -407,7 +407,7 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     # the plant) is never the request; the speaker's own ("I'm thirsty") is
     def about_it(c: str) -> bool:
         first = normalise(c).split()[:1]
-        return bool(first) and first[0] in lex.words_of("statement_openers") \
+        return bool(first) and (first[0] in lex.words_of("statement_openers") or first[0] in _OTHERS) \
             and first[0] not in _SPEAKER_SAYS and _senses_named(c, lex) == {"frames"}
 
     requests = [i for i, c in enumerate(clauses) if _names_task(c, lex) and not about_it(c)]
@@ -555,6 +555,7 @@ def _done_said(clause: str) -> bool:
         and lemma(words[1]) != words[1] and is_english(words[1])
 
 
+_OTHERS = frozenset({"it", "this", "that", "they", "he", "she"})  # "it looks thirsty": not the speaker
 _SUBJECTS = frozenset({"i", "we", "he", "she", "they", "you", "someone", "somebody"})
 _SPEAKER_SAYS = frozenset({"i", "im", "ive", "id", "ill"})  # "I'm thirsty": the speaker's own wish
 _PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
