@@ -425,7 +425,7 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
     requests = [i for i in requests if i not in plans]
     others = [i for i, c in enumerate(clauses) if i not in requests and not _statement(c, lex)
               and _names_roles(c, lex)]
-    if all(_done_said(clauses[i]) for i in requests) and others:
+    if all(_done_said(clauses[i], lex) for i in requests) and others:
         # "I moved the book - could it go back on the bookshelf?": what was done is said, the
         # request names its task by where the thing goes
         notes.append("the task verb is in what the speaker says was done, not in the request")
@@ -526,7 +526,7 @@ def _statement(clause: str, lex: Lexicon) -> bool:
     auxiliary or a copula ("that can of coke has gone flat", "my cup is in the kitchen")."""
     if _IS_SAID.search(clause):  # "the book's on the table", "the coke's gone flat"
         return True
-    if _done_said(clause):
+    if _done_said(clause, lex):
         return True  # "I moved the book", "we finished the coke": what was done
     words = normalise(clause).split()
     if not words or not (words[0] in lex.words_of("sentence_openers") or words[0] in _DETERMINERS
@@ -539,7 +539,7 @@ def _statement(clause: str, lex: Lexicon) -> bool:
 # "X's" standing for "X is": before where or how it is ("the book's on the table")
 _IS_SAID = re.compile(r"^\W*(?:the|my|our|that|this|your)?\s*\w+(?:\s\w+)?['’]s\s+(?:on|in|at|by|under|"
                       r"over|next|near|still|not|empty|gone|ready|done|been|finished|broken|cold|"
-                      r"dirty|there|here|over)\b", re.I)
+                      r"dirty|there|here)\b", re.I)
 
 
 def _put_as_request(clause: str, lex: Lexicon) -> bool:
@@ -548,15 +548,14 @@ def _put_as_request(clause: str, lex: Lexicon) -> bool:
     return any(" ".join(words[:n]) in lex.words_of("requests") for n in (1, 2, 3))
 
 
-def _done_said(clause: str) -> bool:
+def _done_said(clause: str, lex: Lexicon) -> bool:
     """A subject, then a verb in the past: what was done ("I moved the book")."""
     words = normalise(clause).split()
-    return len(words) > 1 and words[0] in _SUBJECTS and words[1].endswith("ed") \
+    return len(words) > 1 and words[0] in lex.words_of("personal_pronouns") and words[1].endswith("ed") \
         and lemma(words[1]) != words[1] and is_english(words[1])
 
 
 _OTHERS = frozenset({"it", "this", "that", "they", "he", "she"})  # "it looks thirsty": not the speaker
-_SUBJECTS = frozenset({"i", "we", "he", "she", "they", "you", "someone", "somebody"})
 _SPEAKER_SAYS = frozenset({"i", "im", "ive", "id", "ill"})  # "I'm thirsty": the speaker's own wish
 _PERSON_ANAPHORS = frozenset({"him", "her", "them", "he", "she", "they"})
 
@@ -680,12 +679,17 @@ def _placed(mentions: list[_Mention], lex: Lexicon, task: TaskSpec) -> TaskSpec:
     named by a place too: a verb the household taught as putting away, said with the bin)."""
     if _recipient(mentions):
         return task
-    by_place = {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
+    by_place = _by_place(lex)
     for m in mentions:
         placed = by_place.get(m.sense("places") or "")
         if placed is not None and _role(m, mentions) in ("destination", "at"):
             return placed
     return task
+
+
+def _by_place(lex: Lexicon) -> dict[str, TaskSpec]:
+    """The place each task is named by (`named_by_place`: the wastebasket throws away)."""
+    return {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
 
 
 def _framed(mentions: list[_Mention], lex: Lexicon, notes: list[str]) -> TaskSpec | None:
@@ -704,7 +708,7 @@ def _framed(mentions: list[_Mention], lex: Lexicon, notes: list[str]) -> TaskSpe
     # "into", "back on" say where it goes
     goes = [m for i, m in enumerate(mentions) if _role(m, mentions) == "destination" or (
         _role(m, mentions) == "at" and any(p.text == "back" for p in mentions[max(0, i - 4):i]))]
-    by_place = {t.named_by_place: t for t in lex.tasks.values() if t.named_by_place}
+    by_place = _by_place(lex)
     placed = next((by_place[m.sense("places")] for m in goes if m.sense("places") in by_place), _NO_TASK) \
         if not _recipient(mentions) else _NO_TASK
     said = f" {' '.join(m.text for m in mentions)} "
@@ -1153,26 +1157,24 @@ _BACK = re.compile(r"\b(it|them)\b", re.I)
 def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
     """ "get the book and hand it to mum", "find the cup and bring it to me", "grab the can and
     throw it away": a part that fetches or finds a thing, followed by one that does something
-    with "it", is one task: the second, on the first one's thing."""
+    with "it", is one task: the second, on the first one's thing. A part that is the same task
+    again on a pronoun ("look for my son and tell me where he is") is the first one's."""
     out: list[str] = []
     for part in parts:
         prev = out[-1] if out else None
-        if prev is not None and _SAME_ONE.search(part) and _same_task(prev, part, lex):
-            continue  # "look for my son and tell me where he is": one search
-        if prev is not None and _BACK.search(part):
-            try:
-                first: Query | None = understand(prev, Context(), lex)
-            except UnclearTask as exc:  # "pick up the cup and bring it to me"
-                first = exc.partial
-            except IdroError:
-                first = None
-            if first is not None and first.obj and first.task_category in ("", *lex.tasks_with("acquires")) \
-                    and not first.person:
-                thing = first.obj.replace("_", " ")
-                if first.state and first.state != first.obj:
-                    thing = f"{first.state} of {thing}"
-                out[-1] = _BACK.sub(f"the {thing}", part, count=1)
-                continue
+        if prev is None or not _SAME_ONE.search(part):
+            out.append(part)
+            continue
+        first, understood = _reading_of(prev, lex)
+        if understood and first is not None and _repeats(first, part, lex):
+            continue  # one search, said twice
+        if first is not None and _BACK.search(part) and first.obj and not first.person \
+                and first.task_category in ("", *lex.tasks_with("acquires")):
+            thing = first.obj.replace("_", " ")
+            if first.state and first.state != first.obj:
+                thing = f"{first.state} of {thing}"
+            out[-1] = _BACK.sub(f"the {thing}", part, count=1)
+            continue
         out.append(part)
     return out
 
@@ -1180,14 +1182,24 @@ def _one_task(parts: list[str], lex: Lexicon) -> list[str]:
 _SAME_ONE = re.compile(r"\b(it|them|him|her|he|she|they)\b", re.I)
 
 
-def _same_task(first: str, later: str, lex: Lexicon) -> bool:
-    """Both parts read as the same task, the later one naming nothing new (a pronoun for the
-    first one's thing or person)."""
+def _reading_of(part: str, lex: Lexicon) -> tuple[Query | None, bool]:
+    """`part` understood (True), or only what it names ("pick up the cup": False), or None."""
     try:
-        a, b = understand(first, Context(), lex), understand(later, Context(), lex)
+        return understand(part, Context(), lex), True
+    except UnclearTask as exc:
+        return exc.partial, False
+    except IdroError:
+        return None, False
+
+
+def _repeats(first: Query, later: str, lex: Lexicon) -> bool:
+    """`later` is `first`'s task again and names nothing of its own (a pronoun for its thing or
+    person)."""
+    try:
+        b = understand(later, Context(), lex)
     except IdroError:
         return False
-    return a.task_category == b.task_category and not (b.obj or b.person)
+    return first.task_category == b.task_category and not (b.obj or b.person)
 
 
 def _names_task(part: str, lex: Lexicon) -> bool:
