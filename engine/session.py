@@ -35,7 +35,7 @@ from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
 from engine.understand.reading import Step, read_command
-from engine.understand.readings import readings
+from engine.understand.readings import confirmations, readings
 from engine.understand.referents import Clarification, pending, reading, referents, spaced
 from engine.world import WorldModel
 
@@ -49,6 +49,9 @@ THING_KEY = "thing:"  # a learned name of a thing: thing:fizzy drink -> coke
 # What a phrasing does not mean, as a user preference: declined:water the plant -> "Carrying,
 # Searching, teach" (the readings the speaker said no to; "teach": they cancelled teaching it)
 DECLINED_KEY = "declined:"
+# a phrasing whose reading someone confirmed, although its words also named something else:
+# confirmed:i spilled tea over the book throw it away -> throw the book away
+CONFIRMED_KEY = "confirmed:"
 TEACH_DECLINED = "teach"
 
 
@@ -258,6 +261,10 @@ class Session:
             self.emit(ev.Reply(f"I did not understand {stripped[:60]!r}."
                                + (f" Did you mean: {hint}?" if hint else "")))
             return ev.Done("failed", f"not understood: {proposal.problem}")
+        if query.also_named:
+            checked = self._confirm(stripped, query, context, world)
+            if checked is not None:
+                return checked
         self.emit(ev.Understood(query.features() | {"Destination": query.destination,
                                                     "Person": query.person},
                                 tuple(query.notes)))
@@ -439,6 +446,39 @@ class Session:
         before = " (you told me before it is none of what I offered)" if declined - {TEACH_DECLINED} else ""
         return ev.Done("refused", f"I did not know what {verb} asks me to do{before}, so I did nothing; "
                                   f"say it another way, or teach me: 'teach: {text[:60]}'")
+
+    def _confirm(self, text: str, query: Query, context: Context, world: WorldFacts) -> ev.Done | None:
+        """The words also name a thing, room or person the reading does not use ("the kitchen
+        floor is dirty, could you vacuum it?" read as the speaker's room): ask before moving,
+        naming the reading ("Shall I vacuum the living room?"), then the others it could be.
+        None: the reading as read is meant, so the run goes on. A yes to another runs that; a
+        no to each does nothing and says so. What a yes picked is remembered for these words
+        (for the household), and done again without asking."""
+        options = confirmations(query, world, self.lexicon)
+        if not options:
+            return None
+        meant = self._words(CONFIRMED_KEY).get(_phrasing(text))
+        known = next((o for o in options if o.command == meant), None)
+        if known is not None:
+            self.emit(ev.Reply(f"You told me before that this means: {known.command}."))
+            return None if known.as_read else self._command(Step(known.command))
+        named = ", ".join(f"the {spaced(v)}" for _, v in query.also_named)
+        self.emit(ev.Reply(f"You also named {named}: I want to be sure what you mean."))
+        for option in options[:MAX_READINGS + 1]:
+            question = ev.Question(f"confirm:{option.task}", f"Shall I {option.offer}?", "interaction",
+                                   "confirm-a-reading-whose-words-name-more", ("yes", "no"))
+            got = self.conversation.ask_until_clear(question, self.yes, MAX_UNCLEAR_ANSWERS)
+            if got is None:
+                return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
+            if got[1] is None:
+                return ev.Done("refused", f"I did not understand the answer to {question.text!r}; "
+                                          "I did nothing")
+            if got[1]:
+                self.users.set_preference(context.user, CONFIRMED_KEY + _phrasing(text), option.command,
+                                          f"confirmed: {text[:60]!r} means {option.command!r}")
+                return None if option.as_read else self._command(Step(option.command))
+        return ev.Done("refused", f"I did nothing: {text[:60]!r} is none of what I offered; "
+                                  "say it another way, naming what to act on")
 
     def sightings_now(self) -> dict[str, tuple[str, float]]:
         """Where vision last saw each kind, and how many seconds ago (sim time)."""

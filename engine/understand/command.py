@@ -143,7 +143,12 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         target = destination = world.people.get(went_to, "")  # where that person is
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
+    # "tea all over that mug ... throw it away": a container is used only when what it holds is here
+    held = world is None or obj in {o.kind for o in world.objects}
+    used = {obj, state if held else "", person, target, destination, Target.parse(destination).room,
+            context.location, context.user}
     return Query(
+        also_named=_also_named(said.kept, task, used, lex, world, context.user, household),
         at_person=at_person,
         text=clean,
         task_category=task.name,
@@ -159,6 +164,33 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: WorldFacts | None,
+                speaker: str, household: Household | None) -> tuple[tuple[str, str], ...]:
+    """The things, rooms and people of the house that the whole command names (the remarks
+    around the request too: "the kitchen floor is dirty, could you vacuum it?") and that could
+    fill one of `task`'s roles, but that the reading (`used`) does not use."""
+    if world is None:
+        return ()
+    mentions = _mentions(_correct(normalise(_COMMAS.sub(" and ", kept)).split(), lex, []), lex)
+    kinds = {o.kind for o in world.objects}
+    if task.door_state:  # "the door between the kitchen and the living room": both rooms it joins
+        used = used | {r for d in world.doors if d.id in used or set(d.rooms) & used for r in d.rooms}
+    roles = {"object": task.has("on_thing"), "person": task.has("on_person") or task.has("delivers"),
+             "room": task.has("on_room") or bool(task.door_state)}
+    out: list[tuple[str, str]] = []
+    for i, m in enumerate(mentions):
+        if m.sense("tasks") or m.sense("ambiguous"):
+            continue
+        obj, room = m.sense("objects"), m.sense("rooms")
+        person = _person_at(mentions, i, lex, speaker, household, []) if roles["person"] else None
+        named = (("object", obj) if roles["object"] and obj in kinds else
+                 ("room", room) if roles["room"] and room in world.rooms else
+                 ("person", person) if person in world.people else None)
+        if named is not None and named[1] not in used and named not in out:
+            out.append(named)
+    return tuple(out)
 
 
 def _led_is_speaker(mentions: list[_Mention], verb: _Mention) -> bool:
@@ -1224,44 +1256,54 @@ def _person(mentions: list[_Mention], lex: Lexicon, speaker: str, household: Hou
     """The person the command names: a household name ("grandma"), kinship relative to the
     speaker ("my wife": engine/understand/kinship.py), or a description ("the young man").
     Kinship the household does not have is kept as said ("my uncle"), and so refused."""
-    for i, m in enumerate(mentions):
-        name, kin, desc = m.sense("persons"), m.sense("kinship"), m.sense("descriptions")
-        if not (name or kin or desc) or m.sense("tasks"):
-            continue
-        mine = _possessor(mentions, i, lex)
-        if (kin or desc) and not (name or mine) and _addressed(mentions, i, lex):
-            notes.append(f"{m.text!r}: said to me, not about anyone")
-            continue  # "hoover the kitchen, bro", "pass me the mug bro": said to the robot
-        owned = _of_whom(mentions, i, lex, speaker, household, notes)
-        if owned:
-            return owned  # "the children's father": the father of the children
-        if kin and (mine or not name) and household is not None and speaker:
-            found = household.relative(speaker, lex.kin[kin])
-            said = f"{mine} {m.text}".strip()
-            if not found:
-                notes.append(f"{said!r}: the {speaker} has no {kin.replace('_', ' ')} in this household")
-                return kin
-            if len(found) > 1:
-                notes.append(f"{said!r} could be the {' or the '.join(found)}: read as the {found[0]}")
-            else:
-                notes.append(f"{said!r} read as the {found[0]} (said by the {speaker})")
-            return found[0]
-        if name:
-            return name
-        if desc and household is not None:
-            head = any(x.sense("head_of_house") for x in mentions[i + 1:i + 2])
-            described = lex.descriptions[desc]
-            age = mentions[i - 1].text if i > 0 else ""
-            if age in lex.words_of("older_words") or age in lex.words_of("younger_words"):
-                described = replace(described, pick="oldest" if age in lex.words_of("older_words")
-                                    else "youngest")  # "the older lady": the oldest woman
-            found = household.described(speaker, described, head)
-            if len(found) == 1:
-                notes.append(f"{m.text!r} read as the {found[0]}")
-                return found[0]
-            if found:
-                notes.append(f"{m.text!r} could be the {' or the '.join(found)}{_SEVERAL}")
+    for i in range(len(mentions)):
+        found = _person_at(mentions, i, lex, speaker, household, notes)
+        if found is not None:
+            return found
     return ""
+
+
+def _person_at(mentions: list[_Mention], i: int, lex: Lexicon, speaker: str,
+               household: Household | None, notes: list[str]) -> str | None:
+    """The person mentions[i] names (None: it names nobody, or nobody alone)."""
+    m = mentions[i]
+    name, kin, desc = m.sense("persons"), m.sense("kinship"), m.sense("descriptions")
+    if not (name or kin or desc) or m.sense("tasks"):
+        return None
+    mine = _possessor(mentions, i, lex)
+    if (kin or desc) and not (name or mine) and _addressed(mentions, i, lex):
+        notes.append(f"{m.text!r}: said to me, not about anyone")
+        return None  # "hoover the kitchen, bro", "pass me the mug bro": said to the robot
+    owned = _of_whom(mentions, i, lex, speaker, household, notes)
+    if owned:
+        return owned  # "the children's father": the father of the children
+    if kin and (mine or not name) and household is not None and speaker:
+        found = household.relative(speaker, lex.kin[kin])
+        said = f"{mine} {m.text}".strip()
+        if not found:
+            notes.append(f"{said!r}: the {speaker} has no {kin.replace('_', ' ')} in this household")
+            return kin
+        if len(found) > 1:
+            notes.append(f"{said!r} could be the {' or the '.join(found)}: read as the {found[0]}")
+        else:
+            notes.append(f"{said!r} read as the {found[0]} (said by the {speaker})")
+        return found[0]
+    if name:
+        return name
+    if desc and household is not None:
+        head = any(x.sense("head_of_house") for x in mentions[i + 1:i + 2])
+        described = lex.descriptions[desc]
+        age = mentions[i - 1].text if i > 0 else ""
+        if age in lex.words_of("older_words") or age in lex.words_of("younger_words"):
+            described = replace(described, pick="oldest" if age in lex.words_of("older_words")
+                                else "youngest")  # "the older lady": the oldest woman
+        found = household.described(speaker, described, head)
+        if len(found) == 1:
+            notes.append(f"{m.text!r} read as the {found[0]}")
+            return found[0]
+        if found:
+            notes.append(f"{m.text!r} could be the {' or the '.join(found)}{_SEVERAL}")
+    return None
 
 
 def _addressed(mentions: list[_Mention], i: int, lex: Lexicon) -> bool:

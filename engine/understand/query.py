@@ -49,6 +49,11 @@ class Query:
     # a task done to a person ("push my brother off the chair", "throw the can at my son"): the
     # person, and the cycle refuses before the robot moves (rules/lexicon.yaml never_at_people)
     at_person: str = ""
+    # what the words name that the reading does not use, as (role, value): ("room", "kitchen")
+    # of "the kitchen floor is dirty, could you vacuum it?" read as the speaker's room. The
+    # session confirms such a reading before the robot moves (a wrong action is worse than a
+    # question), and offers these instead on a no
+    also_named: tuple[tuple[str, str], ...] = ()
 
     def features(self) -> dict[str, str]:
         """The query's values for the feature model (cases/features.yaml)."""

@@ -10,7 +10,7 @@ nearest cases to the partial query, engine/session.py passes them), then the lex
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from engine.robot import WorldFacts
 from engine.target import Target
@@ -23,6 +23,7 @@ class Reading:
     task: str
     offer: str  # "bring you the book": what the question names
     command: str  # "bring me the book": what runs on a yes
+    as_read: bool = False  # the command's own reading (confirmations), not another it could be
 
 
 def _spaced(value: str) -> str:
@@ -66,18 +67,66 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
     else:
         return []
     order = [t for t in ranked if t in fits] + [t for t in fits if t not in ranked]
-    speaker = partial.context.user
     out = []
     for task in order:
         spec = lexicon.tasks.get(task)
         if spec is None or not spec.asks:
             continue
-        person = partial.person or speaker
         if spec.has("leads") and not partial.target:  # led where?
             continue
-        slots = {"object": _spaced(obj or partial.person), "room": _spaced(partial.target),
-                 "door": _spaced(wanted.room or partial.target)}
-        offer = spec.asks.format(person="you" if person == speaker else f"the {_spaced(person)}", **slots)
-        command = spec.asks.format(person="me" if person == speaker else _spaced(person), **slots)
-        out.append(Reading(task, offer, command))
+        out.append(offer(task, lexicon, partial.context.user, obj=obj or partial.person,
+                         person=partial.person, room=partial.target, door=wanted.room or partial.target))
     return out
+
+
+def offer(task: str, lexicon: Lexicon, speaker: str, *, obj: str = "", person: str = "", room: str = "",
+          door: str = "") -> Reading:
+    """`task` on these roles as the robot offers it ("bring you the book") and as the command
+    it runs on a yes ("bring me the book"), from the task's `asks` (rules/lexicon.yaml)."""
+    spec = lexicon.tasks[task]
+    person = person or speaker
+    slots = {"object": _spaced(obj), "room": _spaced(room), "door": _spaced(door)}
+    said = spec.asks.format(person="you" if person == speaker else f"the {_spaced(person)}", **slots)
+    command = spec.asks.format(person="me" if person == speaker else _spaced(person), **slots)
+    return Reading(task, said, command)
+
+
+def confirmations(query: Query, world: WorldFacts, lexicon: Lexicon) -> list[Reading]:
+    """What to offer, in order, for a reading whose words also name another thing, room or
+    person of the house (`Query.also_named`): the reading itself, then each of the others in
+    the role it could fill; the reading last when what it acts on is not in the house ("I
+    spilled tea over the book, throw it away": the book before the tea)."""
+    spec = lexicon.tasks.get(query.task_category)
+    if spec is None or not spec.asks:
+        return []
+    speaker = query.context.user
+    wanted = Target.parse(query.destination)
+    door = wanted.room if wanted.is_door else ""
+    roles = {"obj": query.obj or (query.person if spec.has("searches") else ""),
+             "person": query.person if not spec.has("searches") or query.obj else "",
+             "room": query.destination or query.target, "door": door or query.target}
+    own = replace(offer(query.task_category, lexicon, speaker, **roles), as_read=True)
+    others = []
+    for role, value in query.also_named:
+        changed = dict(roles)
+        if role == "object" or (role == "person" and spec.has("searches")):
+            changed["obj"] = value
+        elif role == "person":
+            changed["person"] = value
+        elif spec.door_state:
+            changed["door"] = _door_to(value, speaker_room=query.context.location, world=world)
+        else:
+            changed["room"] = value
+        others.append(offer(query.task_category, lexicon, speaker, **changed))
+    kinds = {o.kind for o in world.objects} | set(world.people)
+    absent = bool(query.obj) and query.obj not in kinds
+    if "{object}" in spec.asks and not roles["obj"]:  # "pull it nearer": it is one of the others
+        return others
+    out = [*others, own] if absent else [own, *others]
+    return list({r.command: r for r in out}.values())
+
+
+def _door_to(room: str, *, speaker_room: str, world: WorldFacts) -> str:
+    """The door a room names from where the speaker is: the one between them, else the room's."""
+    between = [d.id for d in world.doors if set(d.rooms) == {room, speaker_room}]
+    return between[0] if len(between) == 1 else room

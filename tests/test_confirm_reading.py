@@ -1,0 +1,144 @@
+"""A reading whose words also name something else of the house (issue 23: a wrong action is
+worse than a question). "The kitchen floor is dirty, could you vacuum it?", "I spilled tea on
+the book, throw it away", "I want to look at the watering can, pull it nearer": the remark
+around the request names a thing, a room or a person that could fill one of the task's roles
+and that the reading does not use. The robot asks before it moves, naming the reading in words,
+then the others; a yes is remembered for those words; a no to each does nothing.
+
+Grids over remarks, requests, speakers and rooms, read without the sim; two sim runs check
+what is done.
+"""
+from __future__ import annotations
+
+import itertools
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from engine import events as ev
+from engine.reuse.users import UserStore
+from engine.robot import DoorFact, ObjectFact, WorldFacts
+from engine.scenario import Answer, ScriptedInteraction
+from engine.understand.command import understand
+from engine.understand.kinship import Household
+from engine.understand.lexicon import Lexicon
+from engine.understand.query import Context
+from engine.understand.readings import confirmations
+
+WORLD = WorldFacts(("living_room", "kitchen", "bedroom"),
+                   (ObjectFact("coke", "coke", "can", "cylinder", "kitchen", 0.3),
+                    ObjectFact("cup", "cup", "cup", "cylinder", "kitchen", 0.2),
+                    ObjectFact("book", "book", "box", "box", "living_room", 0.4),
+                    ObjectFact("watering_can", "watering_can", "can", "cylinder", "kitchen", 0.8)),
+                   (DoorFact("bedroom", ("living_room", "bedroom"), True),
+                    DoorFact("kitchen", ("living_room", "kitchen"), True)),
+                   {"father": "bedroom", "mother": "living_room", "son": "bedroom",
+                    "daughter": "bedroom", "grandmother": "living_room"}, "living_room")
+SPEAKERS = {"father": "bedroom", "mother": "kitchen", "grandmother": "living_room", "son": "bedroom"}
+THINGS = {"the book": "book", "that mug": "cup", "the coke": "coke", "the watering can": "watering_can"}
+
+
+@pytest.fixture(scope="module")
+def household() -> Household:
+    users = UserStore(learned_path=Path(tempfile.mkdtemp()) / "preferences.yaml")
+    return Household.of(users.get(u) for u in users.ids())
+
+
+def _read(text: str, speaker: str, household: Household):
+    return understand(text, Context(user=speaker, location=SPEAKERS[speaker]), world=WORLD,
+                      household=household)
+
+
+REMARKS = ["I'd like to have a look at {t}, the handle seems loose.", "Oh dear, {t} is all sticky.",
+           "{t} - I need it for a minute."]
+PRONOUN_REQUESTS = {"could you pull it a little nearer?": "Pulling", "push it away, please": "Pushing",
+                    "put it away, would you?": "PuttingAway"}
+
+
+@pytest.mark.parametrize(("remark", "thing", "asked", "speaker"),
+                         itertools.product(REMARKS, THINGS, PRONOUN_REQUESTS, SPEAKERS))
+def test_a_thing_named_in_the_remark_is_offered_for_it(remark, thing, asked, speaker, household):
+    q = _read(f"{remark.format(t=thing)} {asked}", speaker, household)
+    assert q.task_category == PRONOUN_REQUESTS[asked]
+    if q.obj == THINGS[thing]:
+        return  # read as meant: nothing to ask
+    offers = confirmations(q, WORLD, Lexicon.load())
+    assert ("object", THINGS[thing]) in q.also_named
+    assert offers and THINGS[thing].replace("_", " ") in offers[0].offer  # the thing named, first
+
+
+@pytest.mark.parametrize(("thing", "speaker"), itertools.product(THINGS, SPEAKERS))
+def test_a_thing_the_house_lacks_is_offered_after_the_one_it_has(thing, speaker, household):
+    q = _read(f"I spilled tea all over {thing} and it's ruined. Throw it away, dear.", speaker, household)
+    assert q.task_category == "Throwing"
+    if q.obj == THINGS[thing]:
+        return
+    offers = confirmations(q, WORLD, Lexicon.load())
+    assert offers[0].offer == f"throw the {THINGS[thing].replace('_', ' ')} away"
+
+
+@pytest.mark.parametrize(("room", "speaker"), itertools.product(["kitchen", "bedroom", "living room"],
+                                                                 SPEAKERS))
+def test_a_room_named_in_the_remark_is_not_left_for_the_speakers(room, speaker, household):
+    q = _read(f"The {room} floor is filthy. Could you vacuum it?", speaker, household)
+    canon = room.replace(" ", "_")
+    assert q.task_category == "Vacuuming"
+    assert q.target == canon or ("room", canon) in q.also_named
+
+
+@pytest.mark.parametrize(("text", "speaker"), itertools.product(
+    ["bring me the coke", "vacuum the kitchen", "close the door between the kitchen and the living room",
+     "take me to the bedroom, I'm tired", "throw the cup away, it's chipped", "find the book"],
+    SPEAKERS))
+def test_a_command_that_uses_all_it_names_asks_nothing(text, speaker, household):
+    assert _read(text, speaker, household).also_named == ()
+
+
+def test_the_reading_itself_is_offered_first_when_the_house_has_what_it_acts_on(household):
+    q = _read("Bring me the watering can, the coke is for later.", "mother", household)
+    assert q.obj == "watering_can" and ("object", "coke") in q.also_named
+    offers = confirmations(q, WORLD, Lexicon.load())
+    assert [o.as_read for o in offers] == [True, False]
+    assert offers[0].offer == "bring you the watering can"
+
+
+# ---- in the sim: asked before moving, remembered, nothing done on a no ----------------------------
+
+
+def _session(robot, tmp_path, turns, user="grandmother", location="kitchen"):
+    from engine.session import Session
+
+    session = Session(robot, cases_dir=tmp_path / "cases", interaction=ScriptedInteraction(turns),
+                      context=Context(user=user, location=location, time="10:00"), world="default")
+    events: list[ev.Event] = []
+    session.subscribe(events.append)
+    return session, events
+
+
+TEXT = "I'd like to have a look at that watering can, the spout seems bent. Could you pull it nearer?"
+
+
+def test_the_thing_offered_is_what_moves_and_a_yes_is_remembered(robot, tmp_path):
+    session, events = _session(robot, tmp_path, [Answer("yes")])
+    done = session.command(TEXT)
+    asked = [e for e in events if isinstance(e, ev.Question)]
+    assert done.outcome == "success", done.reason
+    assert [q.text for q in asked] == ["Shall I pull the watering can closer?"]
+    understood = [e for e in events if isinstance(e, ev.Understood)]
+    assert understood and understood[-1].query["Object"] == "watering_can"
+    assert any(isinstance(e, ev.ActionEvent) and e.action == "PullWithArm" and e.status == "completed"
+               for e in events)
+    # the same words again, by anyone in the household: done without asking
+    again, later = _session(robot, tmp_path, [], user="mother")
+    again.reset_world("default")
+    assert again.command(TEXT).outcome == "success"
+    assert not [e for e in later if isinstance(e, ev.Question)]
+
+
+def test_a_no_to_each_offer_does_nothing(robot, tmp_path):
+    session, events = _session(robot, tmp_path, [Answer("no")])
+    done = session.command(TEXT)
+    assert [e.text for e in events if isinstance(e, ev.Question)] == ["Shall I pull the watering can closer?"]
+    assert done.outcome == "refused" and "I did nothing" in done.reason
+    assert not [e for e in events if isinstance(e, ev.ActionEvent)]
