@@ -83,3 +83,24 @@ def test_the_door_form_of_a_target_is_built_and_split_by_target_alone() -> None:
     assert DOOR_FORM.search('if st.target.startswith("door:"):')  # the scan sees the old way
     assert DOOR_FORM.search('return f"door:{room}" if room else "door"')
     assert DOOR_FORM.search('target = obj if st.target.startswith("far-side:") else st.target')
+
+
+MAX_FUNCTION_LINES = 80  # issue 22: no function outside data tables is longer
+CODE_DIRS = ("engine", "sim", "idro_tui", "sweeps")
+
+
+def _long_functions_in(source: str, rel: str) -> set[tuple[str, str, int]]:
+    return {(rel, node.name, node.end_lineno - node.lineno + 1) for node in ast.walk(ast.parse(source))
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)
+            and node.end_lineno - node.lineno + 1 > MAX_FUNCTION_LINES}
+
+
+def test_no_function_is_longer_than_80_lines() -> None:
+    long = set().union(*(_long_functions_in(p.read_text(encoding="utf-8"), p.relative_to(REPO).as_posix())
+                         for d in CODE_DIRS for p in (REPO / d).rglob("*.py")))
+    assert not long, f"split these (file, function, lines): {sorted(long)}"
+
+
+def test_the_length_scan_sees_a_long_function() -> None:
+    body = "\n".join(f"    x{i} = {i}" for i in range(MAX_FUNCTION_LINES))
+    assert _long_functions_in(f"def f():\n{body}\n", "m.py") == {("m.py", "f", MAX_FUNCTION_LINES + 1)}

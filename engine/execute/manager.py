@@ -187,18 +187,9 @@ class TaskManager:
                 st = plan.subtasks[si]
                 self._at = si
                 if entered != st.id:
-                    if ai == 0 and self.models.watches(st.name):  # only a sub-task a rule watches
-                        self.handle(self.models.before_subtask(st.frozen(), plan=_now(plan), done=si),
-                                    plan, result)
-                        if not any(x is st for x in plan.subtasks):  # the models removed it
-                            self.emit(ev.SubtaskEvent(st.id, st.name, "skipped", st.target, st.obj,
-                                                      len(plan.subtasks)))
-                            continue
-                        if plan.subtasks[si] is not st:  # the models inserted one before it
-                            continue
+                    if not self._enter(plan, st, si, ai, result):
+                        continue  # the models removed it or inserted one before it
                     entered = st.id
-                    self.emit(ev.SubtaskEvent(st.id, st.name, "started", st.target, st.obj,
-                                              len(plan.subtasks)))
                 if ai >= len(st.actions):
                     self.emit(ev.SubtaskEvent(st.id, st.name, "completed", st.target, st.obj,
                                               len(plan.subtasks)))
@@ -252,6 +243,19 @@ class TaskManager:
             except Stop:
                 pass
         return result
+
+    def _enter(self, plan: Plan, st: PlanSubtask, si: int, ai: int, result: RunResult) -> bool:
+        """Start the sub-task `st` (plan.subtasks[si]); a rule that watches it is asked first
+        (only from its first action). False: the models removed it or inserted one before it."""
+        if ai == 0 and self.models.watches(st.name):  # only a sub-task a rule watches
+            self.handle(self.models.before_subtask(st.frozen(), plan=_now(plan), done=si), plan, result)
+            if not any(x is st for x in plan.subtasks):  # the models removed it
+                self.emit(ev.SubtaskEvent(st.id, st.name, "skipped", st.target, st.obj, len(plan.subtasks)))
+                return False
+            if plan.subtasks[si] is not st:  # the models inserted one before it
+                return False
+        self.emit(ev.SubtaskEvent(st.id, st.name, "started", st.target, st.obj, len(plan.subtasks)))
+        return True
 
     def _make_safe(self) -> None:
         held = self.robot.status().holding

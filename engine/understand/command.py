@@ -78,17 +78,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     tokens = _correct(tokens, lex, notes)
     mentions = _mentions(tokens, lex)
 
-    task = _task(mentions, lex)
-    if task is None:
-        task = _framed(mentions, lex, notes)  # "stick the coke on the shelf", "pul the mug closer"
-    if task is None:
-        known = ", ".join(lex.tasks)
-        message = (f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
-                   f"open, guide, find, ...); known tasks: {known}")
-        partial = _partial(clean, mentions, lex, context, household, notes)
-        if partial is not None:  # it names what to act on: the session asks what to do with it
-            raise UnclearTask(message, partial, _unknown_verb(mentions, lex))
-        raise IdroError(message)
+    task = _the_task(clean, shown, mentions, lex, context, household, notes)
 
     verb = _verb_of(mentions, task)
     unnamed = ""
@@ -103,32 +93,13 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if task.needs == "none" and obj and obj != "door":  # "lead me to the kitchen, the coffee's ready"
         notes.append(f"the {obj.replace('_', ' ')} is not what the task acts on")
         obj = state = ""
-    person = _person(mentions, lex, context.user, household, notes)
-    if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
-        person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
-    if person and task.has("leads") and verb is not None and _led_is_speaker(mentions, verb):
-        notes.append(f"the {person} is said before the verb: not who is led")
-        person = ""  # "my late husband used to walk me to bed": the speaker is led
-    if not person and task.has("leads") and verb is not None:
-        person = _unknown_led(mentions, verb, lex, notes)  # "take teddy to the kitchen": not the speaker
-    person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
-    pronoun = "" if person or went_to else _pronoun(mentions, verb, task)
-    if not (person or went_to or pronoun) and any(n.endswith(_SEVERAL) for n in notes):
-        # "bring the book to the lady" (the mother or the grandmother): asked who, never the speaker
-        pronoun = next(m.text for m in mentions if m.sense("descriptions") and f"{m.text!r} could be" in
-                       " ".join(notes))
-    if pronoun:
-        notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
+    person, went_to, pronoun = _who(clean, mentions, task, verb, lex, context.user, household, notes)
     at_person = _done_to(mentions, verb, task, person or pronoun)  # "push my brother off the chair"
     if not obj and not at_person and not (task.needs == "object_or_person" and (person or pronoun)):
         obj = _said_thing(tokens, mentions, task, shown, notes, lex)  # "find dad": the person
 
-    if world is not None and obj and state and obj != state and state in {o.kind for o in world.objects} \
-            and obj not in {o.kind for o in world.objects} and _said_before(mentions, obj, state):
-        notes.append(f"the {obj.replace('_', ' ')} {state}: the {state}")  # "the coffee mug": a mug
-        obj = state
     if world is not None and obj:
-        obj, state = _in_world(obj, state, world, notes)
+        obj, state = _in_house(obj, state, mentions, world, notes)
     if not obj and task.needs in ("object", "object_or_person") and not (person or pronoun):
         unnamed = _unnamed(mentions, verb, lex)
     target, destination = _places(mentions, task)
@@ -164,6 +135,45 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _the_task(clean: str, shown: str, mentions: list[_Mention], lex: Lexicon, context: Context,
+              household: Household | None, notes: list[str]) -> TaskSpec:
+    """The task the words name, by a verb or by a frame ("stick the coke on the shelf", "pul
+    the mug closer"); UnclearTask when they name only what to act on, IdroError when not even that."""
+    task = _task(mentions, lex) or _framed(mentions, lex, notes)
+    if task is not None:
+        return task
+    known = ", ".join(lex.tasks)
+    message = (f"I don't know how to {shown!r}: no known task verb (bring, throw, vacuum, "
+               f"open, guide, find, ...); known tasks: {known}")
+    partial = _partial(clean, mentions, lex, context, household, notes)
+    if partial is not None:  # it names what to act on: the session asks what to do with it
+        raise UnclearTask(message, partial, _unknown_verb(mentions, lex))
+    raise IdroError(message)
+
+
+def _who(clean: str, mentions: list[_Mention], task: TaskSpec, verb: _Mention | None, lex: Lexicon,
+         speaker: str, household: Household | None, notes: list[str]) -> tuple[str, str, str]:
+    """The person the task is for or acts on, the person whose room a guide goes to ("take me
+    to mummy"), and a pronoun said where the person goes ("bring her the book")."""
+    person = _person(mentions, lex, speaker, household, notes)
+    if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
+        person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
+    if person and task.has("leads") and verb is not None and _led_is_speaker(mentions, verb):
+        notes.append(f"the {person} is said before the verb: not who is led")
+        person = ""  # "my late husband used to walk me to bed": the speaker is led
+    if not person and task.has("leads") and verb is not None:
+        person = _unknown_led(mentions, verb, lex, notes)  # "take teddy to the kitchen": not the speaker
+    person, went_to = _led_to(person, mentions, task, verb, notes)  # "take me to mummy"
+    pronoun = "" if person or went_to else _pronoun(mentions, verb, task)
+    if not (person or went_to or pronoun) and any(n.endswith(_SEVERAL) for n in notes):
+        # "bring the book to the lady" (the mother or the grandmother): asked who, never the speaker
+        pronoun = next(m.text for m in mentions if m.sense("descriptions") and f"{m.text!r} could be" in
+                       " ".join(notes))
+    if pronoun:
+        notes.append(f"{pronoun!r} is a person: the one named before, else ask who")
+    return person, went_to, pronoun
 
 
 def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: WorldFacts | None,
@@ -486,7 +496,23 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
                                                      or m.sense("tasks"))  # not "the can"
                          for m in _mentions(normalise(clauses[asked]).split(), lex)):
         before = [_without_kind(c, lex, ("objects", "states")) for c in before]
-    kept = [*before, clauses[asked]]
+    after, dropped = _after_request(clauses, asked, plans, lex)
+    kept = [k for k in [*before, clauses[asked], *after] if k.strip()]
+    if not dropped and kept == clauses[:len(kept)]:
+        return text
+    notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
+    notes.extend(f"{c!r}: says how things are; its task word is not the request"
+                 for c, k in zip(clauses[:asked], stripped, strict=True) if c != k and k)
+    notes.extend(f"{clauses[i]!r}: what the speaker will do, not what is asked" for i in plans)
+    return ", ".join(kept)
+
+
+def _after_request(clauses: list[str], asked: int, plans: list[int],
+                   lex: Lexicon) -> tuple[list[str], list[str]]:
+    """The clauses after the request, kept and left out: a statement, a wish after a verb's
+    request, a subordinate clause, a remark or the speaker's own plan says why, not what."""
+    openers, subordinators = lex.words_of("reason_openers"), lex.words_of("subordinators")
+    kept: list[str] = []
     dropped: list[str] = []
     verb_named = _senses_named(clauses[asked], lex) & {"tasks", "ambiguous"}
     for j, c in enumerate(clauses[asked + 1:], asked + 1):
@@ -505,14 +531,7 @@ def _without_reasons(text: str, lex: Lexicon, notes: list[str]) -> str:
             dropped.append(c)
         else:
             kept.append(c)
-    kept = [k for k in kept if k.strip()]
-    if not dropped and kept == clauses[:len(kept)]:
-        return text
-    notes.extend(f"{d!r} left out: why it is asked, not what" for d in dropped)
-    notes.extend(f"{c!r}: says how things are; its task word is not the request"
-                 for c, k in zip(clauses[:asked], stripped, strict=True) if c != k and k)
-    notes.extend(f"{clauses[i]!r}: what the speaker will do, not what is asked" for i in plans)
-    return ", ".join(kept)
+    return kept, dropped
 
 
 _OWN_PLAN = re.compile(r"\b(?:i|we)\s*(?:want|wanna|need|would like|'d like|d like|would love|'d love|"
@@ -1024,6 +1043,17 @@ def _said_before(mentions: list[_Mention], obj: str, state: str) -> bool:
     container ("coffee mug"), not "a cup of tea"."""
     return any(a.sense("objects") == obj and (b.sense("states") == state or b.sense("objects") == state)
                for a, b in zip(mentions, mentions[1:], strict=False))
+
+
+def _in_house(obj: str, state: str, mentions: list[_Mention], world: WorldFacts,
+              notes: list[str]) -> tuple[str, str]:
+    """The thing and its container as the house has them: "the coffee mug" is the mug when the
+    house has no coffee; "the can" the one object in a can (`_in_world`)."""
+    kinds = {o.kind for o in world.objects}
+    if state and obj != state and state in kinds and obj not in kinds and _said_before(mentions, obj, state):
+        notes.append(f"the {obj.replace('_', ' ')} {state}: the {state}")  # "the coffee mug": a mug
+        obj = state
+    return _in_world(obj, state, world, notes)
 
 
 def _in_world(obj: str, state: str, world: WorldFacts, notes: list[str]) -> tuple[str, str]:
