@@ -35,6 +35,7 @@ from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon, lemma
 from engine.understand.query import Context, Query
 from engine.understand.reading import Step, read_command
+from engine.understand.readings import Reading as Offer
 from engine.understand.readings import confirmations, readings
 from engine.understand.referents import Clarification, pending, reading, referents, spaced
 from engine.world import WorldModel
@@ -423,17 +424,12 @@ class Session:
         # only after the ones it can do ("pull the chair closer")
         options.sort(key=lambda o: bool(self._refusal(o.command, context, world)))
         for option in options[:MAX_READINGS]:
-            question = ev.Question(f"reading:{option.task}", f"Shall I {option.offer}?", "interaction",
-                                   "ask-the-task-when-the-verb-is-unknown", ("yes", "no"))
-            got = self.conversation.ask_until_clear(question, self.yes, MAX_UNCLEAR_ANSWERS)
-            if got is None:
-                return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
-            if got[1] is None:
-                return ev.Done("refused", f"I did not understand the answer to {question.text!r}; "
-                                          "I did nothing")
-            if not got[1]:
+            got = self._offer(option, "reading", "ask-the-task-when-the-verb-is-unknown")
+            if isinstance(got, ev.Done):
+                return got
+            if not got:
                 self._decline(text, option.task, f"said no to {option.offer!r}")
-            if got[1]:
+            if got:
                 if proposal.verb:
                     self.users.set_preference(context.user, WORD_KEY + proposal.verb, option.task,
                                               f"confirmed: {text[:60]!r} means {option.command!r}")
@@ -446,6 +442,17 @@ class Session:
         before = " (you told me before it is none of what I offered)" if declined - {TEACH_DECLINED} else ""
         return ev.Done("refused", f"I did not know what {verb} asks me to do{before}, so I did nothing; "
                                   f"say it another way, or teach me: 'teach: {text[:60]}'")
+
+    def _offer(self, option: Offer, kind: str, rule: str) -> bool | ev.Done:
+        """Ask "Shall I <offer>?": the yes or no, or how the asking ended without one."""
+        question = ev.Question(f"{kind}:{option.task}", f"Shall I {option.offer}?", "interaction", rule,
+                               ("yes", "no"))
+        got = self.conversation.ask_until_clear(question, self.yes, MAX_UNCLEAR_ANSWERS)
+        if got is None:
+            return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
+        if got[1] is None:
+            return ev.Done("refused", f"I did not understand the answer to {question.text!r}; I did nothing")
+        return got[1]
 
     def _confirm(self, text: str, query: Query, context: Context, world: WorldFacts) -> ev.Done | None:
         """The words also name a thing, room or person the reading does not use ("the kitchen
@@ -465,15 +472,10 @@ class Session:
         named = ", ".join(f"the {spaced(v)}" for _, v in query.also_named)
         self.emit(ev.Reply(f"You also named {named}: I want to be sure what you mean."))
         for option in options[:MAX_READINGS + 1]:
-            question = ev.Question(f"confirm:{option.task}", f"Shall I {option.offer}?", "interaction",
-                                   "confirm-a-reading-whose-words-name-more", ("yes", "no"))
-            got = self.conversation.ask_until_clear(question, self.yes, MAX_UNCLEAR_ANSWERS)
-            if got is None:
-                return ev.Done("aborted", f"the robot asked {question.text!r} and got no answer")
-            if got[1] is None:
-                return ev.Done("refused", f"I did not understand the answer to {question.text!r}; "
-                                          "I did nothing")
-            if got[1]:
+            got = self._offer(option, "confirm", "confirm-a-reading-whose-words-name-more")
+            if isinstance(got, ev.Done):
+                return got
+            if got:
                 self.users.set_preference(context.user, CONFIRMED_KEY + _phrasing(text), option.command,
                                           f"confirmed: {text[:60]!r} means {option.command!r}")
                 return None if option.as_read else self._command(Step(option.command))
