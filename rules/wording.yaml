@@ -25,6 +25,7 @@ preferences:
   word: "by '{1}' you mean: {value}"
   thing: "by '{1}' you mean the {value}"
   declined: "by '{1}' you do not mean: {value} (you said no)"
+  confirmed: "by '{1}' you mean: {value} (you said yes when I asked)"
 
 # What the user can do after a run that did not succeed: the first entry whose `when` (a regular
 # expression, case-insensitive) is found in the reason; `outcome` limits an entry to one outcome.

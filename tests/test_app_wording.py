@@ -42,6 +42,8 @@ def test_a_spelling_note_follows_the_sentence() -> None:
     ("accept-state:coke:glass", "can", "you accept a can when you ask for a glass of coke"),
     ("consent:late-vacuuming:living_room", "yes", "you agree to late-vacuuming in the living room"),
     ("word:ditch", "Throwing", "by 'ditch' you mean: Throwing"),
+    ("confirmed:pull it nearer", "pull the watering can closer",
+     "by 'pull it nearer' you mean: pull the watering can closer (you said yes when I asked)"),
     ("odd-key", "x", "odd-key: x"),
 ])
 def test_preferences_are_said_in_words(key: str, value: str, words: str) -> None:
