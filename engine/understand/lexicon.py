@@ -29,9 +29,17 @@ _PUNCT = re.compile(r"[^\w\s]")
 _SPACE = re.compile(r"\s+")
 
 
+# "she'd", "we'll", "we're" would run together into other words ("shed", "well", "were"): a
+# pronoun's contraction is spelt out first ("I'd", "it's" keep their run-together forms)
+_CONTRACTED = re.compile(r"\b(she|he|we|they|you)['\u2019](d|ll|re)\b")
+_SPELT_OUT = {"d": "would", "ll": "will", "re": "are"}
+
+
 def normalise(text: str) -> str:
-    """Lower case, NFKC, '-' and '_' as spaces, apostrophes dropped, other punctuation a space."""
+    """Lower case, NFKC, '-' and '_' as spaces, a pronoun's contraction spelt out, other
+    apostrophes dropped, other punctuation a space."""
     text = unicodedata.normalize("NFKC", text).lower()
+    text = _CONTRACTED.sub(lambda m: f"{m.group(1)} {_SPELT_OUT[m.group(2)]}", text)
     text = text.replace("'", "").replace("\u2019", "").replace("-", " ").replace("_", " ")
     return _SPACE.sub(" ", _PUNCT.sub(" ", text)).strip()
 
