@@ -197,6 +197,19 @@
                      "I cannot get to its far side to push it toward " ?you " from there."))
     (key ?n) (priority 30))))
 
+;;; What this body cannot do at all (its failure kind "unsupported", engine/robot.py: a thing on
+;;; a top above what the camera sees or the arm reaches, a door that stands where no spot lets
+;;; the arm swing it): trying again changes nothing, so the robot says why and stops.
+(defrule refuse-what-the-body-cannot-do
+  (declare (salience 30))
+  (failure (n ?n) (kind "unsupported") (reason ?r))
+  (not (decision (rule "refuse-what-the-body-cannot-do")))
+  =>
+  (assert (repairing (n ?n)))
+  (assert (decision (model "needs") (rule "refuse-what-the-body-cannot-do") (kind "refuse")
+    (change (str-cat "I cannot do that: " ?r "."))
+    (key ?n) (priority 30))))
+
 ;;; Introspect capability (Fig. 7, step 12): a generic Grasp needs a multi-fingered hand;
 ;;; IDRO's two grippers perform a grasp typed by the object's shape.
 (defrule typed-grasp-for-two-grippers

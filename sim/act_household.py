@@ -9,7 +9,9 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
+from sim.approach import plan_to
 from sim.core import ActionFailed, Sim, wrap
+from sim.door_pull import on_pull_side, pull_past
 from sim.planning import TIGHT_CELL
 from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
@@ -329,6 +331,7 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         # Already as asked (the hinge angle says so): nothing to swing, nothing to fail.
         return {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5,
                 "already": True}
+    drawn = _draw_shut(sim, t.id) if not want_open else {}
     handle = handle_point(sim, t.id)
     yaw, q = solve_at(sim, handle)
     q["wrist_roll"] = math.pi / 2  # fingers one above the other: none pokes the panel from a slant
@@ -349,12 +352,29 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.ctrl(joint, angle)
     stow(sim)
     done = abs(angle) > math.radians(60) if want_open else abs(angle) < math.radians(10)
-    info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5}
+    info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5, **drawn}
     if not done:
         if abs(angle - start) < math.radians(5):
             raise ActionFailed("door stuck", "stuck", **info)
         raise ActionFailed(f"door {t.id} did not {'open' if want_open else 'close'} fully", "stuck", **info)
     return info
+
+
+DRAWS = 3  # times an open panel no spot lets the arm push is drawn toward the robot, at most
+
+
+def _draw_shut(sim: Sim, door: str) -> dict[str, Any]:
+    """A panel open toward where the robot stands (nowhere behind it to push from): drawn past
+    the robot's bearing, from the spot nearest the wall that holds it, until a spot to push it
+    shut from is free (sim/door_pull.py); {} when the robot stands where it pushes."""
+    drawn: dict[str, Any] = {}
+    for _ in range(DRAWS):
+        if not on_pull_side(sim, door):
+            break
+        drawn = pull_past(sim, door)
+        path, yaw = plan_to(sim, resolve(sim, ActionRequest("SwingDoor", target=f"door:{door}")))
+        sim.drive(path, final_yaw=yaw)
+    return drawn
 
 
 def _nearest_door(sim: Sim) -> str:

@@ -14,6 +14,7 @@ from sim.planning import astar, line_free, path_length, reachable
 from sim.reach import stow
 from sim.registry import handler, number
 from sim.targets import Target, resolve
+from sim.too_high import out_of_reach
 
 
 # ---- planning and driving ---------------------------------------------------------------
@@ -22,13 +23,17 @@ def invoke_path_planner(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     target = resolve(sim, req, object_in_room=True)
     if target.kind == "object":
         sim.belief.located = target.id
-    sim.people.made_way = []
+        if (why := out_of_reach(sim, target.id)) is not None:  # refused before the robot moves
+            raise ActionFailed(why, "unsupported")
+    sim.people.made_way, sim.route.swung = [], []
     path, yaw = plan_to(sim, target)
     sim.route.waypoints, sim.route.goal, sim.route.target = path, (*path[-1], yaw), target.id
     out = {"target": target.id, "kind": target.kind, "length": round(path_length(path), 2),
            "waypoints": len(path), "goal": [round(path[-1][0], 2), round(path[-1][1], 2)]}
     if sim.people.made_way:  # "excuse me": who stepped aside to let the robot by
         out["made_way"] = list(sim.people.made_way)
+    if sim.route.swung:  # open doors whose panels stood in the way, now open into their other room
+        out["swung_aside"] = list(sim.route.swung)
     return out
 
 

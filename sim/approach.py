@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from sim.core import ActionFailed, Sim
+from sim.door_aside import swing_aside
 from sim.house import PERSON_HAND
 from sim.make_way import make_way, spared
 from sim.planning import CELL, HAND_LOW, INFLATE, TIGHT_CELL, TIGHT_INFLATE, Grid, astar, line_free, reachable
@@ -18,6 +19,21 @@ from sim.targets import Target, stand_spots, top_spot
 
 
 def plan_to(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
+    """The way to the target (_plan); when there is none with the doors as they stand, an open
+    door whose panel is in the way is swung to its other side first (sim/door_aside.py)."""
+    try:
+        return _plan(sim, target)
+    except ActionFailed as exc:
+        if exc.failure != "no-path":
+            raise
+        swung = swing_aside(sim, lambda: _plan(sim, target) is not None, lambda t: _plan(sim, t),
+                            avoid=target.id if target.kind == "door" else "")
+        if swung is None:
+            raise
+    return _plan(sim, target)
+
+
+def _plan(sim: Sim, target: Target) -> tuple[list[tuple[float, float]], float]:
     """A path from the robot to an approach point for the target, and the final heading. Tried
     on the comfortable grid, then on the tight one (TIGHT_INFLATE: past furniture the base fits
     by, never nearer people); with no way past the people standing about, those in the way are

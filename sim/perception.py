@@ -17,6 +17,7 @@ from sim.core import ActionFailed, Sim
 from sim.planning import astar, line_free, path_length
 from sim.registry import handler
 from sim.targets import Target, choose_object, in_base_frame, person_id
+from sim.too_high import out_of_view
 
 FAR_RANGE = 6.0
 NEAR_RANGE = 1.0
@@ -112,6 +113,9 @@ def find_from_vision(sim: Sim, req: ActionRequest) -> dict[str, Any]:
             raise ActionFailed(f"{kind} not visible, and no way to where the {room.replace('_', ' ')} "
                                "can be looked into", "no-path", found=False)
     if found is None:
+        high = next((why for c in cands if (why := out_of_view(sim, c))), None)
+        if high is not None:  # where it stands is no surface the camera can look at
+            raise ActionFailed(high, "unsupported", found=False)
         where = f" in the {room.replace('_', ' ')}" if looked else ""
         unseen = surveyed.get("surfaces_unseen") or []
         if unseen:

@@ -37,6 +37,7 @@ class Route:
     waypoints: list[Point2] | None = None
     goal: tuple[float, float, float] | None = None  # x, y, final yaw
     target: str = ""
+    swung: list[str] = field(default_factory=list)  # open doors swung to their other side on the way
 
     def clear(self) -> None:
         self.waypoints = None

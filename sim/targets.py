@@ -8,6 +8,7 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim.core import ActionFailed, Sim
+from sim.door_pull import pull_spots
 from sim.planning import TIGHT_CELL, TIGHT_INFLATE
 from sim.world import Furniture
 
@@ -346,6 +347,8 @@ def door_spots(sim: Sim, door_id: str) -> tuple[tuple[tuple[float, float], ...],
                         and _round_the_end_clear(sim, door_id, spot):
                     ring.append(spot)
         rings.append(tuple(ring))
+    # last: an open panel no spot lets the arm push shut is pulled shut (sim/door_pull.py)
+    rings.extend(tuple(s for s in ring if ours(s)) for ring in pull_spots(sim, door_id))
     first = door_approach(sim, door_id)
     clear = ours(first) and _clear_of_swing(sim, door_id, first)
     return ((first,),) + tuple(rings) if clear else tuple(rings)
