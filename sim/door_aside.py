@@ -3,9 +3,10 @@ would: shut from the side it stands in, then pushed open into the other room.
 
 A door is movable: in a narrow passage an open panel may stand in front of another doorway, or
 close off the corner behind it. When no way exists with the doors as they stand, the planner
-asks whether swinging one open door (never the one the task is about, never one that is stuck,
-never with something in the hand) to its other side would give one; that is judged on the real
-model with the panel set there for a moment, then done with the arm (SwingDoor). The door stays
+asks whether swinging one open door (never the one the task is about, nor a stuck one, nor with
+something in the hand or someone led behind) to its other side would give one, judged on the real
+model with the panel set there for a moment, then done with the arm (SwingDoor; drawn shut
+when nothing fits behind the panel to push it: sim/door_pull.py). The door stays
 open, so it is left as found: open; only its panel stands in the other room (the house's rule
 that nothing stands within a door-width of the hinge on either side keeps that side free).
 """
@@ -104,7 +105,7 @@ def swing_aside(sim: Sim, works: Callable[[], bool], plan: Callable[[Target], tu
                 avoid: str = "") -> str | None:
     """Swing the first open door whose panel, standing in its other room, lets `works()` hold;
     its id, or None when no door does (nothing moved). `plan` plans the way to a door."""
-    if sim.arm.holding:
+    if sim.arm.holding or sim.people.follower:  # a held thing, or someone led close behind
         return None
     for door in _movable(sim, avoid):
         if _would_work(sim, door, works):

@@ -309,12 +309,14 @@ def _reach(world: World) -> Iterator[Problem]:
     panels = {d.id: panel_rect(d, world, door_geometry(d, world)["sign"] * math.pi / 2)
               for d in world.doors if d.open and shared_wall(world, d) is not None}
 
-    def grid_without(gone: str | None) -> Grid:
+    def grid_without(gone: str | None, flipped: bool = False) -> Grid:
         grid = Grid(bounds(world), cell=TIGHT_CELL)
         for cx, cy, hx, hy in _walls(world):
             grid.mark_box(cx - hx, cy - hy, cx + hx, cy + hy, TIGHT_INFLATE)
+        moved = {d.id: panel_rect(d, world, -door_geometry(d, world)["sign"] * math.pi / 2)
+                 for d in world.doors if d.id == gone and flipped}
         for rect in [*(f.rect for f in world.furniture), *(_place_rect(p) for p in world.places),
-                     *world.blocked, *(r for d, r in panels.items() if d != gone)]:
+                     *world.blocked, *(r for d, r in panels.items() if d != gone), *moved.values()]:
             grid.mark_box(*rect, TIGHT_INFLATE)
         for p in world.people:
             grid.mark_box(*_box(*p.position, PERSON_RADIUS), INFLATE)
@@ -339,6 +341,8 @@ def _reach(world: World) -> Iterator[Problem]:
             continue
         culprit = next((d for d in world.doors if d.id in panels
                         and reached(reachable(grid_without(d.id), start), room)), None)
+        if culprit is not None and reached(reachable(grid_without(culprit.id, flipped=True), start), room):
+            continue  # the robot swings that panel into the other room on its way (sim/door_aside.py)
         if culprit is not None:
             into, other = culprit.rooms[1], culprit.rooms[0]
             yield Problem(("doors", culprit.id, "between"),

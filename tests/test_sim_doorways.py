@@ -1,9 +1,9 @@
 """Doorways: `idro worlds validate` and the path planner agree, from one fact (sim/planning.py
 DOORWAY_MIN, the tight grid's clearance TIGHT_INFLATE and the open panel, sim/house.py): a
 doorway the validator accepts the base really drives through, a narrower one the validator
-rejects at its line, and an open panel that closes off a doorway is named by both (the held-out
-narrow cottage, set D: its passage door, open into a 1.2 m passage, stands in front of the
-0.75 m bedroom doorway)."""
+rejects at its line, and an open panel in front of another doorway (the held-out narrow cottage,
+set D: its passage door, open into a 1.2 m passage, stands in front of the 0.75 m bedroom
+doorway) is swung into its other room by the robot on its way, so the validator accepts it."""
 from __future__ import annotations
 
 import pytest
@@ -73,27 +73,26 @@ def cottage(between: list[str]) -> dict:
             "robot": {"position": [2.6, 1.8], "yaw": 90}}
 
 
-def test_an_open_panel_in_front_of_a_doorway_is_named_by_the_validator_and_the_planner(robot, tmp_path):
-    world = cottage(["parlour", "passage"])  # open into the passage, across the bedroom doorway
-    path, text = write(tmp_path, world)
-    report = validate(path)
-    line = next(n for n, t in enumerate(text.splitlines(), 1) if "between: [parlour, passage]" in t)
-    assert len(report.lines) == 1 and report.lines[0].startswith(
-        f"{path}:{line}: doors[passage].between: open, the passage door's panel stands in the passage"), \
-        report.lines
-    assert "closes off the way to the bedroom" in report.lines[0]
-    assert "between: [passage, parlour]" in report.lines[0]
-    moved = drive_to(robot, world, "bedroom")
-    assert not moved.ok
-    assert "the bedroom doorway is blocked by the passage door's open panel" in moved.reason
-    # swung into the parlour instead, as the validator says: valid, and the bedroom is reached
-    # through its 0.75 m doorway
-    world = cottage(["passage", "parlour"])
+def test_an_open_panel_in_front_of_a_doorway_is_swung_into_its_other_room_on_the_way(robot, tmp_path):
+    # open into the passage, across the bedroom doorway: valid (the robot moves the panel), and the
+    # planner draws it shut from the passage (nothing fits behind it, nor beyond its free end, to
+    # push it), pushes it open into the parlour and goes on through the 0.75 m bedroom doorway; the
+    # door stays open, as found
+    import math
+
+    world = cottage(["parlour", "passage"])
     report = validate(write(tmp_path, world)[0])
     assert report.ok, report.lines
-    moved = drive_to(robot, world, "bedroom")
+    robot.load_world(world)
+    planned = robot.execute(req("InvokePathPlanner", "bedroom"))
+    assert planned.ok, planned.reason
+    assert planned.percepts["swung_aside"] == ["passage"]
+    moved = robot.execute(req("Navigation", "bedroom"))
     assert moved.ok, moved.reason
     assert robot.inspect(lambda sim: sim.robot_room()) == "bedroom"
+    angle = robot.inspect(lambda sim: sim.q("door_passage"))
+    assert abs(angle) > math.radians(60)  # open, into the parlour now
+    assert robot.inspect(lambda sim: sim.world.room_at(*sim.site_pos("handle_passage")[:2])) == "parlour"
 
 
 def test_a_door_open_by_a_wall_is_shut_from_a_room_it_joins_not_through_the_wall(robot):
