@@ -339,10 +339,11 @@ def _reach(world: World) -> Iterator[Problem]:
     for room in world.rooms:
         if reached(reach, room):
             continue
-        culprit = next((d for d in world.doors if d.id in panels
-                        and reached(reachable(grid_without(d.id), start), room)), None)
-        if culprit is not None and reached(reachable(grid_without(culprit.id, flipped=True), start), room):
-            continue  # the robot swings that panel into the other room on its way (sim/door_aside.py)
+        culprits = [d for d in world.doors
+                    if d.id in panels and reached(reachable(grid_without(d.id), start), room)]
+        if any(reached(reachable(grid_without(d.id, flipped=True), start), room) for d in culprits):
+            continue  # the robot swings that panel into its other room on its way (sim/door_aside.py)
+        culprit = culprits[0] if culprits else None
         if culprit is not None:
             into, other = culprit.rooms[1], culprit.rooms[0]
             yield Problem(("doors", culprit.id, "between"),
