@@ -54,7 +54,8 @@ def test_a_door_open_toward_the_only_spot_to_stand_is_drawn_shut(robot):
     # so it is drawn shut from the passage, then pushed the rest of the way
     robot.load_world(str(REPO / "bench" / "houses" / "set_d" / "narrow_cottage.yaml"))
     for action in ("InvokePathPlanner", "Navigation", "InvokeArmMotionPlanner", "SwingDoor"):
-        out = robot.execute(req(action, "door:passage", "close" if action == "SwingDoor" else "", "Close_door"))
+        value = "close" if action == "SwingDoor" else ""
+        out = robot.execute(req(action, "door:passage", value, "Close_door"))
         assert out.ok, (action, out.reason)
     assert out.percepts.get("drawn_to_deg") is not None
     assert abs(robot.inspect(lambda sim: sim.q("door_passage"))) < math.radians(10)
