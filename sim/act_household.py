@@ -67,6 +67,8 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     contact = math.hypot(pos[0] - x, pos[1] - y) - depth - FINGERTIP
     least = LOW_FORWARD if height < LOW_HAND else HIGH_FORWARD
     back = max(0.0, least - (contact - PUSH_GAP))
+    if not back and arm.solve(contact + 0.02, height) is None:  # deep on a table: step in first
+        back = -_step_in(sim, obj, yaw, contact + 0.02 - _farthest(height) + 0.03)
     pre, contact = contact - PUSH_GAP + back, contact + back
     q_pre = arm.solve(pre, height)
     if q_pre is None or arm.solve(contact + 0.02, height) is None:
@@ -83,9 +85,30 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     return Push(obj, yaw, height, pre, contact, back, q_pre, distance)
 
 
+STEP_IN = 0.35  # m: the farthest the base steps straight in toward what it pushes
+STEP_IN_CLEAR = 0.28  # m from everything the base centre keeps there (its radius and a margin)
+
+
+def _farthest(height: float) -> float:
+    """How far ahead of the base centre the grasp point reaches at `height`."""
+    return next((f / 100 for f in range(90, 20, -1) if arm.solve(f / 100, height) is not None), 0.0)
+
+
+def _step_in(sim: Sim, obj: str, yaw: float, short: float) -> float:
+    """How far the base can step straight in toward `obj` (facing `yaw`) to bring it `short` m
+    nearer, on free floor STEP_IN_CLEAR from everything; 0 when it cannot."""
+    if short <= 0 or short > STEP_IN:
+        return 0.0
+    x, y, _ = sim.base_pose()
+    grid = sim.grid((obj,), inflate=STEP_IN_CLEAR, cell=TIGHT_CELL)
+    steps = [short * k / 6 for k in range(1, 7)]
+    ok = all(grid.free(x + d * math.cos(yaw), y + d * math.sin(yaw)) for d in steps)
+    return short if ok else 0.0
+
+
 def approach_push(sim: Sim, push: Push) -> None:
     """Back off as the push needs, close the fingers, and bring them to the near face."""
-    if push.back > 0.01:
+    if abs(push.back) > 0.01:  # back off (or, deep on a table, step in)
         stow(sim)
         x, y, _ = sim.base_pose()
         goal = (x - push.back * math.cos(push.yaw), y - push.back * math.sin(push.yaw))
@@ -94,8 +117,8 @@ def approach_push(sim: Sim, push: Push) -> None:
             sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
                       speed=0.25)
         except ActionFailed:
-            raise ActionFailed(f"no room behind the robot to back off {push.back:.2f} m for the "
-                               f"push") from None
+            raise ActionFailed(f"no room to {'back off' if push.back > 0 else 'step in'} "
+                               f"{abs(push.back):.2f} m for the push") from None
     sim.set_fingers(0.0, 0.2)
     above = arm.solve(push.pre, push.height + HAND_CLEAR)
     if above is None:
