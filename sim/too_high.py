@@ -44,7 +44,8 @@ def highest_reach(forward: float) -> float:
 
 def out_of_reach(sim: Sim, obj: str) -> str | None:
     """Why the arm cannot take the object from the floor, or None: its centre stands higher than
-    the arm reaches from the base against its support's nearest side."""
+    the arm reaches from the base against its support's nearest side (or so far in from every
+    side that the arm reaches no height there)."""
     f = support(sim, obj)
     if f is None:
         return None
@@ -54,8 +55,11 @@ def out_of_reach(sim: Sim, obj: str) -> str | None:
     top = highest_reach(inset + BASE_FRONT)
     if float(p[2]) <= top:
         return None
-    kind = sim.objects[obj].kind.replace("_", " ")
-    return (f"the {kind} is on top of the {f.id.replace('_', ' ')}, {f.height:.2f} m up: my arm reaches "
+    kind, where = sim.objects[obj].kind.replace("_", " "), f.id.replace("_", " ")
+    if top <= 0:  # deep in the middle of a wide top: beyond the arm's length from any side
+        return (f"the {kind} stands {inset:.2f} m in from the nearest edge of the {where}, farther than "
+                f"my arm reaches from beside it")
+    return (f"the {kind} is on top of the {where}, {f.height:.2f} m up: my arm reaches "
             f"{top:.2f} m at most that far in, so I cannot take it from there")
 
 
