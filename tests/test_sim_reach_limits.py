@@ -59,3 +59,14 @@ def test_a_door_open_toward_the_only_spot_to_stand_is_drawn_shut(robot):
         assert out.ok, (action, out.reason)
     assert out.percepts.get("drawn_to_deg") is not None
     assert abs(robot.inspect(lambda sim: sim.q("door_passage"))) < math.radians(10)
+
+
+def test_the_arm_reaches_less_high_the_farther_in_a_thing_stands():
+    from sim import arm
+    from sim.too_high import highest_reach
+
+    heights = [highest_reach(f / 100) for f in range(30, 90, 5)]
+    assert heights == sorted(heights, reverse=True) and heights[0] > 1.8 > heights[-1]
+    for f, h in zip(range(30, 90, 5), heights, strict=True):
+        assert arm.solve(f / 100, h) is not None or arm.solve(f / 100, h, -1.5707963) is not None
+    assert highest_reach(1.1) == 0.0  # beyond the arm's length: no height at all
