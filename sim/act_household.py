@@ -9,7 +9,9 @@ import numpy as np
 
 from engine.robot import ActionRequest
 from sim import arm
+from sim.approach import plan_to
 from sim.core import ActionFailed, Sim, wrap
+from sim.door_pull import on_pull_side, pull_past
 from sim.planning import TIGHT_CELL
 from sim.reach import FOOTPRINT_MARGIN, extent_along, held_object, reach, solve_at, stow
 from sim.registry import handler, number
@@ -65,6 +67,8 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     contact = math.hypot(pos[0] - x, pos[1] - y) - depth - FINGERTIP
     least = LOW_FORWARD if height < LOW_HAND else HIGH_FORWARD
     back = max(0.0, least - (contact - PUSH_GAP))
+    if not back and arm.solve(contact + 0.02, height) is None:  # deep on a table: step in first
+        back = -_step_in(sim, obj, yaw, contact + 0.02 - _farthest(height) + 0.03)
     pre, contact = contact - PUSH_GAP + back, contact + back
     q_pre = arm.solve(pre, height)
     if q_pre is None or arm.solve(contact + 0.02, height) is None:
@@ -81,9 +85,30 @@ def plan_push(sim: Sim, obj: str, distance: float) -> Push:
     return Push(obj, yaw, height, pre, contact, back, q_pre, distance)
 
 
+STEP_IN = 0.35  # m: the farthest the base steps straight in toward what it pushes
+STEP_IN_CLEAR = 0.28  # m from everything the base centre keeps there (its radius and a margin)
+
+
+def _farthest(height: float) -> float:
+    """How far ahead of the base centre the grasp point reaches at `height`."""
+    return next((f / 100 for f in range(90, 20, -1) if arm.solve(f / 100, height) is not None), 0.0)
+
+
+def _step_in(sim: Sim, obj: str, yaw: float, short: float) -> float:
+    """How far the base can step straight in toward `obj` (facing `yaw`) to bring it `short` m
+    nearer, on free floor STEP_IN_CLEAR from everything; 0 when it cannot."""
+    if short <= 0 or short > STEP_IN:
+        return 0.0
+    x, y, _ = sim.base_pose()
+    grid = sim.grid((obj,), inflate=STEP_IN_CLEAR, cell=TIGHT_CELL)
+    steps = [short * k / 6 for k in range(1, 7)]
+    ok = all(grid.free(x + d * math.cos(yaw), y + d * math.sin(yaw)) for d in steps)
+    return short if ok else 0.0
+
+
 def approach_push(sim: Sim, push: Push) -> None:
     """Back off as the push needs, close the fingers, and bring them to the near face."""
-    if push.back > 0.01:
+    if abs(push.back) > 0.01:  # back off (or, deep on a table, step in)
         stow(sim)
         x, y, _ = sim.base_pose()
         goal = (x - push.back * math.cos(push.yaw), y - push.back * math.sin(push.yaw))
@@ -92,8 +117,8 @@ def approach_push(sim: Sim, push: Push) -> None:
             sim.drive([(sim.ctrl_of("base_x"), sim.ctrl_of("base_y")), goal], face_travel=False,
                       speed=0.25)
         except ActionFailed:
-            raise ActionFailed(f"no room behind the robot to back off {push.back:.2f} m for the "
-                               f"push") from None
+            raise ActionFailed(f"no room to {'back off' if push.back > 0 else 'step in'} "
+                               f"{abs(push.back):.2f} m for the push") from None
     sim.set_fingers(0.0, 0.2)
     above = arm.solve(push.pre, push.height + HAND_CLEAR)
     if above is None:
@@ -329,6 +354,7 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
         # Already as asked (the hinge angle says so): nothing to swing, nothing to fail.
         return {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5,
                 "already": True}
+    drawn = _draw_shut(sim, t.id) if not want_open else {}
     handle = handle_point(sim, t.id)
     yaw, q = solve_at(sim, handle)
     q["wrist_roll"] = math.pi / 2  # fingers one above the other: none pokes the panel from a slant
@@ -349,12 +375,29 @@ def swing_door(sim: Sim, req: ActionRequest) -> dict[str, Any]:
     sim.ctrl(joint, angle)
     stow(sim)
     done = abs(angle) > math.radians(60) if want_open else abs(angle) < math.radians(10)
-    info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5}
+    info = {"door": t.id, "angle_deg": round(math.degrees(angle), 1), "open": abs(angle) > 0.5, **drawn}
     if not done:
         if abs(angle - start) < math.radians(5):
             raise ActionFailed("door stuck", "stuck", **info)
         raise ActionFailed(f"door {t.id} did not {'open' if want_open else 'close'} fully", "stuck", **info)
     return info
+
+
+DRAWS = 3  # times an open panel no spot lets the arm push is drawn toward the robot, at most
+
+
+def _draw_shut(sim: Sim, door: str) -> dict[str, Any]:
+    """A panel open toward where the robot stands (nowhere behind it to push from): drawn past
+    the robot's bearing, from the spot nearest the wall that holds it, until a spot to push it
+    shut from is free (sim/door_pull.py); {} when the robot stands where it pushes."""
+    drawn: dict[str, Any] = {}
+    for _ in range(DRAWS):
+        if not on_pull_side(sim, door):
+            break
+        drawn = pull_past(sim, door)
+        path, yaw = plan_to(sim, resolve(sim, ActionRequest("SwingDoor", target=f"door:{door}")))
+        sim.drive(path, final_yaw=yaw)
+    return drawn
 
 
 def _nearest_door(sim: Sim) -> str:
