@@ -189,16 +189,6 @@
 (deffunction forget-plan ()
   (do-for-all-facts ((?p plan-subtask)) TRUE (retract ?p)))
 
-;;; The decisions asserted after fact index ?after, flat, for Python to read without holding
-;;; Fact objects (clipspy's retained facts leak CLIPS memory once retracted): per decision
-;;; index priority model rule kind change why, then the count and values of args and of options.
-(deffunction decisions-after (?after)
-  (bind ?out (create$))
-  (do-for-all-facts ((?d decision)) (> (fact-index ?d) ?after)
-    (bind ?out (create$ ?out (fact-index ?d) ?d:priority ?d:model ?d:rule ?d:kind ?d:change ?d:why
-                        (length$ ?d:args) ?d:args (length$ ?d:options) ?d:options)))
-  ?out)
-
 ;;; Every fact, flat, for CognitiveModels.facts(): per fact index relation slot-count, then per
 ;;; slot its name, 0 and the value, or 1, the count and the values of a multislot.
 (deffunction fact-rows ()

@@ -3,9 +3,9 @@
 One `CognitiveModels` per session: the rules (rules/*.clp) load once and the robot's
 capabilities are asserted once; each task run forgets the last run's facts (templates.clp's
 forget-run, a reset that keeps the capabilities) and asserts its own. Python only asserts
-facts, slot value by slot value through the C fact builder (what Template.assert_fact does),
-and reads `decision` facts back as engine/decisions.py values through CLIPS functions: user
-text and world names are string values, never rule text (tests/test_rules_safety.py).
+facts, slot value by slot value through the C fact builder, and reads `decision` facts back
+as engine/decisions.py values slot by slot (engine/reuse/facts.py): user text and world
+names are string values, never rule text (tests/test_rules_safety.py).
 """
 from __future__ import annotations
 
@@ -18,13 +18,12 @@ from typing import Any
 
 import clips
 import yaml
-from clips._clips import ffi, lib
-from clips.common import environment_builder
 
 from engine import paths
 from engine.clock import minutes_of
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.errors import IdroError
+from engine.reuse.facts import DecisionReader, FactWriter
 from engine.reuse.routes import RoomGraph, plan_legs, room_graph
 from engine.reuse.users import UserStore
 from engine.robot import Percepts, RobotStatus, WorldFacts
@@ -37,48 +36,6 @@ RULE_FILES = ("templates.clp", "task.clp", "interaction.clp", "needs.clp", "user
 REPAIR_RULES = "repair.clp"  # what the models do when recovery runs out; loaded when repairs are on
 _RUN_LIMIT = 10_000  # a run that fires this many rules is looping: a bug in the rules
 _TRUE, _FALSE = clips.Symbol("TRUE"), clips.Symbol("FALSE")
-
-
-class _Asserter:
-    """Asserts a template fact slot value by slot value, like Template.assert_fact.
-
-    Leaner than clipspy's wrapper (no Fact object is made, retained and released): start()
-    asserts some sixty facts per run and this halves its time. Values go through the C API
-    as typed values; nothing is parsed.
-    """
-
-    def __init__(self, env: clips.Environment) -> None:
-        self._env = env._env
-        self._builder = environment_builder(self._env, "fact")
-        self._names: dict[str, bytes] = {}
-        self._val = ffi.new("CLIPSValue *")  # FBPutSlot copies the value: one cell serves all
-
-    def __call__(self, template: str, **slots: str | float) -> None:
-        env, builder, names, val = self._env, self._builder, self._names, self._val
-        put, string = lib.FBPutSlot, lib.CreateString
-        name = names.get(template) or names.setdefault(template, template.encode())
-        if lib.FBSetDeftemplate(builder, name) != lib.FBE_NO_ERROR:
-            raise clips.CLIPSError(env)
-        for slot, value in slots.items():
-            name = names.get(slot) or names.setdefault(slot, slot.encode())
-            kind = type(value)
-            if kind is str:
-                val.value = string(env, value.encode())
-            elif isinstance(value, clips.Symbol):
-                val.value = lib.CreateSymbol(env, value.encode())
-            elif isinstance(value, str):
-                val.value = string(env, value.encode())
-            elif isinstance(value, bool) or not isinstance(value, int | float):
-                raise TypeError(f"slot {slot}: {value!r} is not a string or a number")
-            elif isinstance(value, int):
-                val.value = lib.CreateInteger(env, value)
-            else:
-                val.value = lib.CreateFloat(env, value)
-            if put(builder, name, val) != 0:
-                lib.FBAbort(builder)
-                raise ValueError(f"cannot put {value!r} in slot {slot} of {template}")
-        if lib.FBAssert(builder) == ffi.NULL and lib.FBError(env) != lib.FBE_NO_ERROR:
-            raise clips.CLIPSError(env)
 
 
 def load_capabilities(path: Path) -> dict[str, Any]:
@@ -147,6 +104,16 @@ def watched_subtasks(texts: Iterable[str]) -> frozenset[str] | None:
 
 # the percepts a `percept` fact (rules/templates.clp) is made of, besides the object's id
 PERCEPT_SLOTS = ("found", "kind", "state", "shape")
+# the slots start() fills, in the order of its rows (rules/templates.clp)
+QUERY_SLOTS = ("text", "category", "obj", "state", "container", "target", "destination", "person",
+               "unnamed")
+CONTEXT_SLOTS = ("user", "location", "time", "minutes", "noise")
+SUBTASK_SLOTS = ("id", "name", "target", "obj", "case-ref")
+ACTION_SLOTS = ("subtask", "id", "name", "value")
+USER_SLOTS = ("id", "name", "age", "relation", "manner")
+THING_SLOTS = ("id", "kind", "state", "shape", "room", "mass", "hot", "held", "width", "fits-gripper")
+DOOR_SLOTS = ("id", "room-a", "room-b", "open")
+PLAN_SUBTASK_SLOTS = ("n", "id", "pos", "name", "target", "obj", "done")
 
 class CognitiveModels:
     def __init__(self, rules_dir: Path | None = None, users: UserStore | None = None,
@@ -166,8 +133,8 @@ class CognitiveModels:
         for name in files:
             self._env.load(str(self.rules_dir / name))
         self._watched = watched_subtasks((self.rules_dir / n).read_text(encoding="utf-8") for n in files)
-        self._put = _Asserter(self._env)
-        self._decisions_after = self._env.find_function("decisions-after")
+        self._put = FactWriter(self._env)
+        self._decisions = DecisionReader(self._env)
         self._fact_rows = self._env.find_function("fact-rows")
         self._forget_run = self._env.find_function("forget-run")
         self._forget_plan = self._env.find_function("forget-plan")
@@ -202,8 +169,6 @@ class CognitiveModels:
 
     def start(self, query: Query, case: Case, world: WorldFacts, *,
               memory: Mapping[str, tuple[str, float]] | None = None) -> list[Decision]:
-        profile = self.users.get(query.context.user)
-        put = self._put
         self._forget_run()
         self._seen = 0  # the last decision's fact index returned in this run
         self._failures.clear()
@@ -212,53 +177,65 @@ class CognitiveModels:
         self._shown = None
         self._query, self._case, self._world = query, case, world
         self.rules_fired = 0
+        put = self._put
         c = query.context
-        put("query", text=query.text, category=query.task_category, obj=query.obj,
-                               state=query.state, container=query.container, target=query.target,
-                               destination=query.destination, person=query.person,
-                               unnamed=query.unnamed)
-        put("context", user=c.user, location=c.location, time=c.time,
-                                 minutes=minutes_of(c.time), noise=c.noise)
-        put("case", id=case.id, category=case.task_category, obj=case.obj,
-                              state=case.object_state, container=case.container)
-        for f in case.context:
-            put("case-feature", name=f.name, value=f.value)
+        put.many("query", QUERY_SLOTS, ((query.text, query.task_category, query.obj, query.state,
+                                         query.container, query.target, query.destination,
+                                         query.person, query.unnamed),))
+        put.many("context", CONTEXT_SLOTS, ((c.user, c.location, c.time, minutes_of(c.time), c.noise),))
+        self._put_case(case)
+        self._put_user(query)
+        self._put_world(query, case, world)
+        put.many("memory", ("kind", "room", "age"),
+                 [(kind, room, float(age)) for kind, (room, age) in sorted((memory or {}).items())])
+        return self._run()
+
+    def _put_case(self, case: Case) -> None:
+        """The retrieved case, roles bound: its features, sub-tasks and actions, in plan order."""
+        put = self._put
+        put.many("case", ("id", "category", "obj", "state", "container"),
+                 ((case.id, case.task_category, case.obj, case.object_state, case.container),))
+        put.many("case-feature", ("name", "value"), [(f.name, f.value) for f in case.context])
         for st in case.subtasks:
-            put("subtask", id=st.id, name=st.name, target=st.target, obj=st.obj,
-                                     **{"case-ref": st.case_ref or ""})
-            for a in st.actions:
-                put("action", subtask=st.id, id=a.id, name=a.name, value=a.value)
-        put("plan-object", kind=case.obj, state=case.object_state)
+            put.many("subtask", SUBTASK_SLOTS, ((st.id, st.name, st.target, st.obj, st.case_ref or ""),))
+            put.many("action", ACTION_SLOTS, [(st.id, a.id, a.name, a.value) for a in st.actions])
+        put.many("plan-object", ("kind", "state"), ((case.obj, case.object_state),))
+
+    def _put_user(self, query: Query) -> None:
+        """The speaker's profile, the recipient's when the command names another member, and
+        the speaker's preferences."""
+        profile = self.users.get(query.context.user)
         recipient = profile
         if query.person and query.person != profile.id and query.person in self.users.ids():
             recipient = self.users.get(query.person)
-        for p in (profile,) if recipient is profile else (profile, recipient):  # speaker, receiver
-            put("user", id=p.id, name=p.name, age=-1 if p.age is None else p.age,
-                relation=p.relation, manner=p.manner or "")
-        put("recipient", id=recipient.id)
-        for key, value in sorted(profile.preferences.items()):
-            put("preference", user=profile.id, key=key, value=value)
+        people = (profile,) if recipient is profile else (profile, recipient)  # speaker, receiver
+        put = self._put
+        put.many("user", USER_SLOTS, [(p.id, p.name, -1 if p.age is None else p.age, p.relation,
+                                       p.manner or "") for p in people])
+        put.many("recipient", ("id",), ((recipient.id,),))
+        put.many("preference", ("user", "key", "value"),
+                 [(profile.id, key, value) for key, value in sorted(profile.preferences.items())])
+
+    def _put_world(self, query: Query, case: Case, world: WorldFacts) -> None:
+        """The part of the world model the rules reason about (_relevant) and the case's legs
+        (engine/reuse/routes.py: each leg's rooms and doors, computed once)."""
+        put = self._put
+        c = query.context
         objects, doors, rooms = _relevant(world, query, case, self._similar)
-        for room in rooms:
-            put("room", id=room)
-        for o in objects:
-            put("thing", id=o.id, kind=o.kind, state=o.state, shape=o.shape, room=o.room,
-                mass=float(o.mass), hot=_TRUE if o.hot else _FALSE, held=_TRUE if o.held else _FALSE,
-                width=float(o.width), **{"fits-gripper": _TRUE if o.fits_gripper else _FALSE})
-        for d in doors:
-            put("door", id=d.id, **{"room-a": d.rooms[0], "room-b": d.rooms[1]},
-                                  open=_TRUE if d.open else _FALSE)
-        for person, room in sorted(world.people.items()):
-            put("person", id=person, room=room)
-        put("robot", room=world.robot_room)
+        put.many("room", ("id",), [(room,) for room in rooms])
+        put.many("thing", THING_SLOTS, [
+            (o.id, o.kind, o.state, o.shape, o.room, float(o.mass), _TRUE if o.hot else _FALSE,
+             _TRUE if o.held else _FALSE, float(o.width), _TRUE if o.fits_gripper else _FALSE)
+            for o in objects])
+        put.many("door", DOOR_SLOTS, [(d.id, d.rooms[0], d.rooms[1], _TRUE if d.open else _FALSE)
+                                      for d in doors])
+        put.many("person", ("id", "room"), sorted(world.people.items()))
+        put.many("robot", ("room",), ((world.robot_room,),))
         for leg in plan_legs(case.subtasks, world, obj=case.obj, state=case.object_state,
                              speaker=c.user, speaker_room=c.location):
-            put("leg", subtask=leg.subtask, **{"from": leg.start, "to": leg.goal})
-            for hop, door in enumerate(leg.doors, 1):
-                put("leg-door", subtask=leg.subtask, door=door, hop=hop)
-        for kind, (room, age) in sorted((memory or {}).items()):
-            put("memory", kind=kind, room=room, age=float(age))
-        return self._run()
+            put.many("leg", ("subtask", "from", "to"), ((leg.subtask, leg.start, leg.goal),))
+            put.many("leg-door", ("subtask", "door", "hop"),
+                     [(leg.subtask, door, hop) for hop, door in enumerate(leg.doors, 1)])
 
     def before_subtask(self, subtask: SubTask, *, plan: Sequence[SubTask] | None = None,
                        done: int = 0) -> list[Decision]:
@@ -272,11 +249,10 @@ class CognitiveModels:
         # holds leaves CLIPS garbage that is reported when the environment is destroyed.
         self._turn += 1
         put = self._put
-        put("current", subtask=subtask.id, name=subtask.name, target=subtask.target,
-                                 obj=subtask.obj, turn=self._turn)
-        for a in subtask.actions:
-            put("current-action", subtask=subtask.id, id=a.id, name=a.name,
-                                            value=a.value, turn=self._turn)
+        put.many("current", ("subtask", "name", "target", "obj", "turn"),
+                 ((subtask.id, subtask.name, subtask.target, subtask.obj, self._turn),))
+        put.many("current-action", ("subtask", "id", "name", "value", "turn"),
+                 [(subtask.id, a.id, a.name, a.value, self._turn) for a in subtask.actions])
         return self._run()
 
     def watches(self, name: str) -> bool:
@@ -418,9 +394,9 @@ class CognitiveModels:
         if self._shown is not None:  # start's forget-run left none
             self._forget_plan()
         self._shown = shown
-        for pos, (sid, name, target, obj) in enumerate(shown[2]):
-            self._put("plan-subtask", n=n, id=sid, pos=pos, name=name, target=target, obj=obj,
-                      done=_TRUE if pos < done else _FALSE)
+        self._put.many("plan-subtask", PLAN_SUBTASK_SLOTS, [
+            (n, sid, pos, name, target, obj, _TRUE if pos < done else _FALSE)
+            for pos, (sid, name, target, obj) in enumerate(shown[2])])
 
     # ---- reading decisions back -----------------------------------------------------------
 
@@ -435,11 +411,12 @@ class CognitiveModels:
         self.rules_fired += fired
         if not fired:  # only a rule asserts a decision
             return []
-        rows = _rows(self._decisions_after(self._seen))
+        rows = self._decisions.after(self._seen)
         if rows:
             self._seen = max(r[0] for r in rows)
         rows.sort(key=lambda r: (-r[1], r[3], r[0]))  # salience, rule name, fact index
-        return [_decision(*r[2:]) for r in rows]
+        return [_decision(str(model), str(rule), str(kind), str(change), str(why), args, options)
+                for _, _, model, rule, kind, change, why, args, options in rows]
 
 
 def _clips_text(value: object) -> str:
@@ -447,22 +424,6 @@ def _clips_text(value: object) -> str:
     if isinstance(value, clips.Symbol) or not isinstance(value, str):
         return str(value)
     return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-def _rows(flat: Iterable[object]) -> list[tuple]:
-    """decisions-after's flat multifield -> (index, priority, model, rule, kind, change, why,
-    args, options) tuples."""
-    flat, rows, i = list(flat), [], 0
-    while i < len(flat):
-        index, priority, model, rule, kind, change, why, n = flat[i:i + 8]
-        args = tuple(flat[i + 8:i + 8 + n])
-        i += 8 + n
-        m = flat[i]
-        options = tuple(flat[i + 1:i + 1 + m])
-        i += 1 + m
-        rows.append((index, priority, str(model), str(rule), str(kind), str(change), str(why),
-                     args, options))
-    return rows
 
 
 def _decision(model: str, rule: str, kind: str, change: str, why: str, pairs: tuple,
