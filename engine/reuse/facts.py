@@ -4,7 +4,9 @@ text and world names are only ever string data (tests/test_rules_safety.py).
 
 A planning call asserts some sixty facts; every Python->C crossing counts, so facts of one
 template go in one `many` call: the template is set once (the builder keeps it and resets
-the slots to their defaults after each assert) and the slot names are encoded once.
+the slots to their defaults after each assert), the slot names are encoded once, and a value
+equal to its slot's static default (rules/templates.clp: most are "") is left to the
+default: the fact is the same.
 """
 from __future__ import annotations
 
@@ -23,6 +25,7 @@ class FactWriter:
         self._env = env._env
         self._builder = environment_builder(self._env, "fact")
         self._names: dict[str, bytes] = {}
+        self._defaults: dict[str, dict[bytes, Value]] = {}  # template -> slot -> static default
         self._val = ffi.new("CLIPSValue *")  # FBPutSlot copies the value: one cell serves all
 
     def __call__(self, template: str, **slots: Value) -> None:
@@ -36,10 +39,16 @@ class FactWriter:
         names = [self._name(s) for s in slots]
         if lib.FBSetDeftemplate(builder, self._name(template)) != lib.FBE_NO_ERROR:
             raise clips.CLIPSError(env)
+        defaults = self._defaults.get(template)
+        if defaults is None:
+            defaults = self._defaults[template] = _static_defaults(env, template)
         for row in rows:
             try:
                 for name, value in zip(names, row, strict=True):
                     kind = type(value)
+                    default = defaults.get(name, _NONE)
+                    if type(default) is kind and default == value:
+                        continue  # the builder holds the default already
                     if kind is str:
                         val.value = string(env, value.encode())
                     elif kind is clips.Symbol:
@@ -63,6 +72,29 @@ class FactWriter:
         if encoded is None:
             encoded = self._names[name] = name.encode()
         return encoded
+
+
+_NONE = object()
+
+
+def _static_defaults(env: object, template: str) -> dict[bytes, Value]:
+    """The slots of `template` with a static default, and the default (a string, symbol or
+    integer; floats, multislots and dynamic defaults are left out: their values always go in)."""
+    tmpl = lib.FindDeftemplate(env, template.encode())
+    if tmpl == ffi.NULL:
+        raise clips.CLIPSError(env, f"no deftemplate {template}")
+    names, value, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *"), {}
+    lib.DeftemplateSlotNames(tmpl, names)
+    for slot in python_value(env, names):
+        name = str(slot).encode()
+        if lib.DeftemplateSlotDefaultP(tmpl, name) != lib.STATIC_DEFAULT or \
+                lib.DeftemplateSlotMultiP(tmpl, name):
+            continue
+        if lib.DeftemplateSlotDefaultValue(tmpl, name, value):
+            default = python_value(env, value)
+            if type(default) in (str, clips.Symbol, int):  # a float's -0.0 is not its 0.0
+                out[name] = default
+    return out
 
 
 def _other(env: object, slot: bytes, value: object) -> object:

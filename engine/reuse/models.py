@@ -24,6 +24,7 @@ from engine.clock import minutes_of
 from engine.decisions import Adaptation, Ask, Decision, GiveUp, Refuse
 from engine.errors import IdroError
 from engine.reuse.facts import DecisionReader, FactWriter
+from engine.reuse.reads import RuleReads
 from engine.reuse.routes import RoomGraph, plan_legs, room_graph
 from engine.reuse.users import UserStore
 from engine.robot import Percepts, RobotStatus, WorldFacts
@@ -108,6 +109,7 @@ PERCEPT_SLOTS = ("found", "kind", "state", "shape")
 QUERY_SLOTS = ("text", "category", "obj", "state", "container", "target", "destination", "person",
                "unnamed")
 CONTEXT_SLOTS = ("user", "location", "time", "minutes", "noise")
+CASE_SLOTS = ("id", "category", "obj", "state", "container")
 SUBTASK_SLOTS = ("id", "name", "target", "obj", "case-ref")
 ACTION_SLOTS = ("subtask", "id", "name", "value")
 USER_SLOTS = ("id", "name", "age", "relation", "manner")
@@ -132,7 +134,9 @@ class CognitiveModels:
         files = RULE_FILES + ((REPAIR_RULES,) if repairs else ())
         for name in files:
             self._env.load(str(self.rules_dir / name))
-        self._watched = watched_subtasks((self.rules_dir / n).read_text(encoding="utf-8") for n in files)
+        texts = [(self.rules_dir / n).read_text(encoding="utf-8") for n in files]
+        self._watched = watched_subtasks(texts)
+        self._reads = RuleReads(texts)  # the case's and the world's facts a rule can match
         self._put = FactWriter(self._env)
         self._decisions = DecisionReader(self._env)
         self._fact_rows = self._env.find_function("fact-rows")
@@ -190,16 +194,20 @@ class CognitiveModels:
                  [(kind, room, float(age)) for kind, (room, age) in sorted((memory or {}).items())])
         return self._run()
 
+    def _put_read(self, template: str, slots: tuple[str, ...], rows: Iterable[Sequence[object]]) -> None:
+        """The rows a rule pattern can match (RuleReads: no rule reads a Navigation action)."""
+        self._put.many(template, slots, self._reads.matched(template, slots, rows))
+
     def _put_case(self, case: Case) -> None:
         """The retrieved case, roles bound: its features, sub-tasks and actions, in plan order."""
-        put = self._put
-        put.many("case", ("id", "category", "obj", "state", "container"),
-                 ((case.id, case.task_category, case.obj, case.object_state, case.container),))
-        put.many("case-feature", ("name", "value"), [(f.name, f.value) for f in case.context])
+        put = self._put_read
+        put("case", CASE_SLOTS, ((case.id, case.task_category, case.obj, case.object_state,
+                                  case.container),))
+        put("case-feature", ("name", "value"), [(f.name, f.value) for f in case.context])
         for st in case.subtasks:
-            put.many("subtask", SUBTASK_SLOTS, ((st.id, st.name, st.target, st.obj, st.case_ref or ""),))
-            put.many("action", ACTION_SLOTS, [(st.id, a.id, a.name, a.value) for a in st.actions])
-        put.many("plan-object", ("kind", "state"), ((case.obj, case.object_state),))
+            put("subtask", SUBTASK_SLOTS, ((st.id, st.name, st.target, st.obj, st.case_ref or ""),))
+            put("action", ACTION_SLOTS, [(st.id, a.id, a.name, a.value) for a in st.actions])
+        put("plan-object", ("kind", "state"), ((case.obj, case.object_state),))
 
     def _put_user(self, query: Query) -> None:
         """The speaker's profile, the recipient's when the command names another member, and
@@ -219,23 +227,23 @@ class CognitiveModels:
     def _put_world(self, query: Query, case: Case, world: WorldFacts) -> None:
         """The part of the world model the rules reason about (_relevant) and the case's legs
         (engine/reuse/routes.py: each leg's rooms and doors, computed once)."""
-        put = self._put
+        put = self._put_read
         c = query.context
         objects, doors, rooms = _relevant(world, query, case, self._similar)
-        put.many("room", ("id",), [(room,) for room in rooms])
-        put.many("thing", THING_SLOTS, [
+        put("room", ("id",), [(room,) for room in rooms])
+        put("thing", THING_SLOTS, [
             (o.id, o.kind, o.state, o.shape, o.room, float(o.mass), _TRUE if o.hot else _FALSE,
              _TRUE if o.held else _FALSE, float(o.width), _TRUE if o.fits_gripper else _FALSE)
             for o in objects])
-        put.many("door", DOOR_SLOTS, [(d.id, d.rooms[0], d.rooms[1], _TRUE if d.open else _FALSE)
-                                      for d in doors])
-        put.many("person", ("id", "room"), sorted(world.people.items()))
-        put.many("robot", ("room",), ((world.robot_room,),))
+        put("door", DOOR_SLOTS, [(d.id, d.rooms[0], d.rooms[1], _TRUE if d.open else _FALSE)
+                                 for d in doors])
+        put("person", ("id", "room"), sorted(world.people.items()))
+        put("robot", ("room",), ((world.robot_room,),))
         for leg in plan_legs(case.subtasks, world, obj=case.obj, state=case.object_state,
                              speaker=c.user, speaker_room=c.location):
-            put.many("leg", ("subtask", "from", "to"), ((leg.subtask, leg.start, leg.goal),))
-            put.many("leg-door", ("subtask", "door", "hop"),
-                     [(leg.subtask, door, hop) for hop, door in enumerate(leg.doors, 1)])
+            put("leg", ("subtask", "from", "to"), ((leg.subtask, leg.start, leg.goal),))
+            put("leg-door", ("subtask", "door", "hop"),
+                [(leg.subtask, door, hop) for hop, door in enumerate(leg.doors, 1)])
 
     def before_subtask(self, subtask: SubTask, *, plan: Sequence[SubTask] | None = None,
                        done: int = 0) -> list[Decision]:

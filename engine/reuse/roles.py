@@ -20,7 +20,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
 from engine.robot import WorldFacts
-from engine.rtdl.model import Case, ContextFeature
+from engine.rtdl.model import Case, ContextFeature, SubTask
 from engine.target import SPEAKER, Target  # SPEAKER: the STARGET/VALUE "user"
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
@@ -136,10 +136,7 @@ def _a_door(wire: str) -> bool:
 
 def rebind_case(case: Case, b: Binding) -> Case:
     names = {"state": {}, "door": {b.old: b.new}}.get(b.role, token_map(b.old, b.new))
-    subtasks = tuple(
-        replace(st, target=names.get(st.target, st.target), obj=names.get(st.obj, st.obj),
-                actions=tuple(replace(a, value=rebind_value(a.value, names)) for a in st.actions))
-        for st in case.subtasks)
+    subtasks = tuple(_rebind_subtask(st, names) for st in case.subtasks)
     described = rebind_value(case.description, token_map(b.old, b.new), prose=True)
     changes: dict[str, object] = {"subtasks": subtasks, "description": described}
     if b.role == "object":
@@ -152,6 +149,18 @@ def rebind_case(case: Case, b: Binding) -> Case:
         changes["context"] = tuple(ContextFeature(f.name, f.type, b.new) if f.name.lower() == "target" else f
                                    for f in case.context)
     return replace(case, **changes)
+
+
+def _rebind_subtask(st: SubTask, names: Mapping[str, str]) -> SubTask:
+    """The sub-task with `names` bound into its target, object and action values; the same
+    (frozen) value where nothing names a role: a case's sub-tasks are copied only where they change."""
+    actions = tuple(a if (value := rebind_value(a.value, names)) == a.value else replace(a, value=value)
+                    for a in st.actions)
+    target, obj = names.get(st.target, st.target), names.get(st.obj, st.obj)
+    same = all(x is y for x, y in zip(actions, st.actions, strict=True))
+    if same and target == st.target and obj == st.obj:
+        return st
+    return replace(st, target=target, obj=obj, actions=actions)
 
 
 def token_map(old: str, new: str) -> dict[str, str]:
