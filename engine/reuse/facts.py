@@ -25,28 +25,26 @@ class FactWriter:
         self._env = env._env
         self._builder = environment_builder(self._env, "fact")
         self._names: dict[str, bytes] = {}
-        self._defaults: dict[str, dict[bytes, Value]] = {}  # template -> slot -> static default
+        self._columns: dict[tuple[str, tuple[str, ...]], list[tuple[bytes, object]]] = {}
         self._val = ffi.new("CLIPSValue *")  # FBPutSlot copies the value: one cell serves all
 
     def __call__(self, template: str, **slots: Value) -> None:
         """One fact: put("door", id="kitchen", open=TRUE)."""
         self.many(template, tuple(slots), (tuple(slots.values()),))
 
-    def many(self, template: str, slots: Sequence[str], rows: Iterable[Sequence[Value]]) -> None:
+    def many(self, template: str, slots: tuple[str, ...], rows: Iterable[Sequence[Value]]) -> None:
         """A fact of `template` per row, each row's values in the order of `slots`."""
         env, builder, val = self._env, self._builder, self._val
         put, string, symbol = lib.FBPutSlot, lib.CreateString, lib.CreateSymbol
-        names = [self._name(s) for s in slots]
+        columns = self._columns.get((template, slots))
+        if columns is None:
+            columns = self._columns[(template, slots)] = self._columns_of(template, slots)
         if lib.FBSetDeftemplate(builder, self._name(template)) != lib.FBE_NO_ERROR:
             raise clips.CLIPSError(env)
-        defaults = self._defaults.get(template)
-        if defaults is None:
-            defaults = self._defaults[template] = _static_defaults(env, template)
         for row in rows:
             try:
-                for name, value in zip(names, row, strict=True):
+                for (name, default), value in zip(columns, row, strict=True):
                     kind = type(value)
-                    default = defaults.get(name, _NONE)
                     if type(default) is kind and default == value:
                         continue  # the builder holds the default already
                     if kind is str:
@@ -66,6 +64,11 @@ class FactWriter:
                 raise
             if lib.FBAssert(builder) == ffi.NULL and lib.FBError(env) != lib.FBE_NO_ERROR:
                 raise clips.CLIPSError(env)
+
+    def _columns_of(self, template: str, slots: tuple[str, ...]) -> list[tuple[bytes, object]]:
+        """Per slot, its encoded name and its static default (_NONE: none to leave to)."""
+        defaults = _static_defaults(self._env, template)
+        return [(name, defaults.get(name, _NONE)) for name in map(self._name, slots)]
 
     def _name(self, name: str) -> bytes:
         encoded = self._names.get(name)

@@ -26,6 +26,7 @@ from engine.errors import IdroError
 from engine.reuse.facts import DecisionReader, FactWriter
 from engine.reuse.reads import RuleReads
 from engine.reuse.routes import RoomGraph, plan_legs, room_graph
+from engine.reuse.things import things
 from engine.reuse.users import UserStore
 from engine.robot import Percepts, RobotStatus, WorldFacts
 from engine.rtdl.model import AtomicAction, Case, SubTask
@@ -458,8 +459,9 @@ def _relevant(world: WorldFacts, query: Query, case: Case,
     """
     kinds = {k for k in (query.obj, case.obj) if k}
     alike = set().union(*((similar or {}).get(k, set()) for k in kinds)) - kinds
-    objects = [o for o in world.objects if o.kind in kinds or o.held]
-    objects += [o for o in world.objects if o.kind in alike and not o.held]
+    index = things(world)
+    objects = index.of(kinds, held=True)
+    objects += [o for o in index.of(alike) if not o.held]
     if len(world.doors) <= 8:
         return objects, list(world.doors), list(world.rooms)
     graph = room_graph(world)

@@ -19,6 +19,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
+from engine.reuse.things import things
 from engine.robot import WorldFacts
 from engine.rtdl.model import Case, ContextFeature, SubTask
 from engine.target import SPEAKER, Target  # SPEAKER: the STARGET/VALUE "user"
@@ -68,7 +69,7 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     state = query.state
     if obj and obj != case.obj and not state:
         # the case's state belonged to its object; the world tells the state of this one
-        states = {o.state for o in world.objects if o.kind == obj}
+        states = {o.state for o in things(world).of((obj,))}
         state = states.pop() if len(states) == 1 else ""
     speaker = query.context.user
     if person == speaker:
@@ -92,7 +93,7 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
 def where_it_is(kind: str, state: str, world: WorldFacts) -> str:
     """The room the world model has a free thing of `kind` in (of several rooms, the first by
     name, as the cycle's Target does); "" when it knows none."""
-    rooms = sorted({o.room for o in world.objects if o.kind == kind and not o.held
+    rooms = sorted({o.room for o in things(world).of((kind,)) if not o.held
                     and (not state or o.state == state)} - {""})
     return rooms[0] if rooms else ""
 

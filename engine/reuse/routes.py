@@ -13,6 +13,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from engine.errors import IdroError
+from engine.reuse.things import things
 from engine.robot import DoorFact, WorldFacts
 from engine.rtdl.model import SubTask
 from engine.target import Target
@@ -198,7 +199,7 @@ def _room_of(target: Target, world: WorldFacts, *, obj: str, state: str, speaker
         return world.people.get(speaker, "") or speaker_room
     if name in world.people:
         return world.people[name]
-    things = [o for o in world.objects if o.kind == name and not o.held]
+    free = [o for o in things(world).of((name,)) if not o.held]
     if name == obj and state:
-        things = [o for o in things if o.state == state] or things
-    return things[0].room if things else ""
+        free = [o for o in free if o.state == state] or free
+    return free[0].room if free else ""
