@@ -467,7 +467,7 @@ def _relevant(world: WorldFacts, query: Query, case: Case,
     graph = room_graph(world)
     stops = [world.robot_room, *sorted({o.room for o in objects})]
     person = world.people.get(query.person or query.context.user)
-    stops += [r for r in (person, query.target, query.destination) if r in graph.rooms]
+    stops += [r for r in (person, query.target, query.destination) if r and graph.has(r)]
     on_route: set[str] = set()
     rooms: set[str] = set(stops)
     try:
@@ -477,7 +477,7 @@ def _relevant(world: WorldFacts, query: Query, case: Case,
             on_route.update(d.id for d in graph.doors_on(leg))
     except IdroError:
         return objects, list(world.doors), list(world.rooms)
-    rooms.update(st.target for st in case.subtasks if st.target in graph.rooms)
+    rooms.update(st.target for st in case.subtasks if graph.has(st.target))
     return (objects, [d for d in world.doors if d.id in on_route],
             [r for r in world.rooms if r in rooms])
 

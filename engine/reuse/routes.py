@@ -43,11 +43,16 @@ class RoomGraph:
                 adjacency[a].add(b)
                 adjacency[b].add(a)
         self._adjacency = {room: tuple(sorted(n)) for room, n in adjacency.items()}
+        self._rooms = tuple(self._adjacency)
         self._trees: dict[str, dict[str, str | None]] = {}
+        self.legs: dict[tuple, tuple[Leg, ...]] = {}  # plan_legs' answers on this world
 
     @property
     def rooms(self) -> tuple[str, ...]:
-        return tuple(self._adjacency)
+        return self._rooms
+
+    def has(self, room: str) -> bool:
+        return room in self._adjacency
 
     def neighbours(self, room: str) -> tuple[str, ...]:
         self._check(room)
@@ -150,13 +155,29 @@ def plan_legs(subtasks: Iterable[SubTask], world: WorldFacts, *, obj: str, state
     given to CLIPS as facts (the task model decides what a closed door on a leg means). A
     target resolves to a room: a room, "user" (the speaker), a person, the plan's object (in
     its state when the world has it so), another object kind, an object's far side from a
-    person (its room). Unresolvable or unreachable legs
-    are left out."""
+    person (its room). Unresolvable or unreachable legs are left out. Remembered on the
+    world's RoomGraph: the models' start and the plan's route ask for the same legs."""
     graph = room_graph(world)
-    legs: list[Leg] = []
+    subtasks = tuple(subtasks)
+    key = (tuple((st.id, st.name, st.target, st.obj, _searches_room(st, world)) for st in subtasks),
+           obj, state, speaker, speaker_room)
+    legs = graph.legs.get(key)
+    if legs is None:
+        if len(graph.legs) >= _LEGS_KEPT:
+            graph.legs.clear()
+        legs = graph.legs[key] = tuple(_legs(subtasks, world, graph, key[0], obj=obj, state=state,
+                                             speaker=speaker, speaker_room=speaker_room))
+    return list(legs)
+
+
+_LEGS_KEPT = 64  # plans' legs remembered per world (the world is never changed once made)
+
+
+def _legs(subtasks: tuple[SubTask, ...], world: WorldFacts, graph: RoomGraph, shapes: tuple, *,
+          obj: str, state: str, speaker: str, speaker_room: str) -> Iterable[Leg]:
     here = world.robot_room
-    for st in subtasks:
-        if st.name != "Move_to_location" and not _searches_room(st, world):
+    for st, (_, _, _, _, searches) in zip(subtasks, shapes, strict=True):
+        if st.name != "Move_to_location" and not searches:
             continue
         target = Target.parse(st.target)
         if target.is_far_side:  # where a push toward a person starts is in the object's room
@@ -164,19 +185,18 @@ def plan_legs(subtasks: Iterable[SubTask], world: WorldFacts, *, obj: str, state
         goal = _room_of(target, world, obj=obj, state=state, speaker=speaker, speaker_room=speaker_room)
         if target.is_door:  # a door is reached from the side nearer the robot
             door = next((d for d in world.doors if d.id == target.name), None)
-            sides = [r for r in (door.rooms if door else ()) if r in graph.rooms and here in graph.rooms]
+            sides = [r for r in (door.rooms if door else ()) if graph.has(r) and graph.has(here)]
             if sides:
                 goal = min(sides, key=lambda r: (len(graph.route(here, r)), r))
-        if not goal or goal not in graph.rooms or here not in graph.rooms:
+        if not goal or not graph.has(goal) or not graph.has(here):
             continue
         try:
             rooms = graph.route(here, goal)
             doors = tuple(d.id for d in graph.doors_on(rooms))
         except IdroError:
             continue
-        legs.append(Leg(st.id, here, goal, doors))
+        yield Leg(st.id, here, goal, doors)
         here = goal
-    return legs
 
 
 def _searches_room(st: SubTask, world: WorldFacts) -> bool:
