@@ -160,7 +160,7 @@ def plan_legs(subtasks: Iterable[SubTask], world: WorldFacts, *, obj: str, state
     graph = room_graph(world)
     subtasks = tuple(subtasks)
     key = (tuple((st.id, st.name, st.target, st.obj, _searches_room(st, world)) for st in subtasks),
-           obj, state, speaker, speaker_room)
+           obj, state, speaker, speaker_room, tuple(world.people.items()))  # people: a dict
     legs = graph.legs.get(key)
     if legs is None:
         if len(graph.legs) >= _LEGS_KEPT:
