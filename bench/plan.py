@@ -2,6 +2,10 @@
 
 Median over many commands with a case base of 1,000 cases made by varying the shipped
 library's contexts. Run: `.venv/bin/python bench/plan.py [--cases N] [--repeat R]`.
+
+Each call is timed from the command text to the adapted, routed plan (Previewer.preview), in
+wall time and in the calling thread's CPU time: on a machine other jobs share, wall time
+also counts the time the process waited for a core.
 """
 from __future__ import annotations
 
@@ -82,18 +86,20 @@ def main() -> None:
     for text in COMMANDS:
         ctx = Context(user="son", location="bedroom", time="01:00", noise="calm")
         planner.preview(text, ctx, world)  # warm
-        times = []
+        wall, cpu = [], []
         for _ in range(args.repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             plan = planner.preview(text, ctx, world)
-            times.append((time.perf_counter() - t0) * 1000)
-        rows.append((text, plan.case_id, len(plan.steps), statistics.median(times)))
+            cpu.append((time.thread_time() - c0) * 1000)
+            wall.append((time.perf_counter() - t0) * 1000)
+        rows.append((text, plan.case_id, len(plan.steps), statistics.median(wall), statistics.median(cpu)))
     print(f"planning time, {len(cases)} cases, median of {args.repeat} runs per command")
-    print(f"{'command':<40} {'case':<34} {'steps':>5} {'ms':>7}")
-    for text, cid, n, ms in rows:
-        print(f"{text:<40} {cid:<34} {n:>5} {ms:>7.2f}")
+    print(f"{'command':<40} {'case':<34} {'steps':>5} {'ms':>7} {'cpu ms':>7}")
+    for text, cid, n, ms, cpu_ms in rows:
+        print(f"{text:<40} {cid:<34} {n:>5} {ms:>7.2f} {cpu_ms:>7.2f}")
     overall = statistics.median(r[3] for r in rows)
-    print(f"{'median over commands':<81} {overall:>7.2f}  (target <= 5 ms)")
+    overall_cpu = statistics.median(r[4] for r in rows)
+    print(f"{'median over commands':<81} {overall:>7.2f} {overall_cpu:>7.2f}  (target <= 2 ms, issue 22)")
 
 
 if __name__ == "__main__":
