@@ -179,11 +179,17 @@
 
 ;;; A new task run forgets the last one (engine/reuse/models.py calls this instead of reset): the
 ;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
+;;; The templates it forgets are every deftemplate but those kept, listed at the first run (all
+;;; of rules/*.clp is loaded by then, and no rule asserts an ordered fact): one fact-set query
+;;; then visits only their facts, not every kept fact too.
+(defglobal ?*run-templates* = (create$))
 (deffunction forget-run ()
-  (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
-                       retry-offer subtask-says initial-fact))
-  (progn$ (?f (get-fact-list))
-    (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
+  (if (= (length$ ?*run-templates*) 0) then
+    (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
+                         retry-offer subtask-says initial-fact))
+    (progn$ (?t (get-deftemplate-list))
+      (if (not (member$ ?t ?keep)) then (bind ?*run-templates* (create$ ?*run-templates* ?t)))))
+  (do-for-all-facts ((?f (expand$ ?*run-templates*))) TRUE (retract ?f)))
 
 ;;; The plan's facts go before the plan as it stands now is asserted (engine/reuse/models.py).
 (deffunction forget-plan ()

@@ -43,6 +43,13 @@ def test_a_template_no_rule_names_is_never_read_and_a_query_reads_in_full() -> N
     assert r.tests("tag") is ALL and r.tests("door") is ALL
 
 
+def test_a_function_only_python_calls_reads_nothing() -> None:
+    r = reads("(deffunction forget () (do-for-all-facts ((?n note)) TRUE (retract ?n)))\n"
+              "(deffunction dump () (progn$ (?f (get-fact-list)) (printout t ?f)))\n"
+              '(defrule w (door (id "a")) => (printout t x))')
+    assert r.tests("note") == [] and r.tests("door") == [{"id": "a"}]
+
+
 def test_a_rule_walking_every_fact_reads_every_template() -> None:
     r = reads("(deffunction walk () (progn$ (?f (get-fact-list)) (printout t ?f)))\n"
               '(defrule w (door (id "a")) => (walk))')

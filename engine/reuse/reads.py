@@ -4,10 +4,11 @@ A fact no rule pattern or fact-set query can see changes no decision, and assert
 a Python->C crossing per slot and a trip through the Rete network: `RuleReads` lets the fact
 writer leave it out. A template is read in full when some pattern of it tests no slot
 against a string constant, or when a fact-set query (any-factp, find-fact, do-for-all-facts
-...) names it; otherwise only facts that agree with one of its patterns' string constants can
-match (rules/needs.clp reads `action` facts only as PushWithArm or PullWithArm). A template
-no rule names at all (case-feature, kept for the explanation of a case) is never asserted.
-Conservative by construction: whatever the reader cannot place reads everything.
+...) in a rule or a function a rule calls names it; otherwise only facts that agree with one
+of its patterns' string constants can match (rules/needs.clp reads `action` facts only as
+PushWithArm or PullWithArm). A template no rule names at all (case-feature, kept for the
+explanation of a case) is never asserted. Conservative by construction: whatever the reader
+cannot place reads everything.
 """
 from __future__ import annotations
 
@@ -70,16 +71,17 @@ class RuleReads:
         self._patterns: dict[str, list[dict[str, str]]] = {}
         self._whole: set[str] = set()
         self._compiled: dict[tuple[str, tuple[str, ...]], list | None] = {}
-        for form in forms:
-            if isinstance(form, list) and form[:1] == ["defrule"]:
-                lhs, rhs = _sides(form)
-                for ce in lhs:
-                    self._ce(ce)
-                self._queries(rhs)
-            elif isinstance(form, list) and form[:1] != ["deftemplate"]:
-                self._queries(form)
-        if _walks_all_facts(forms):
-            self._whole.update(self.templates)
+        rules = [f for f in forms if isinstance(f, list) and f[:1] == ["defrule"]]
+        called = _called(rules, forms)
+        for rule in rules:
+            lhs, rhs = _sides(rule)
+            for ce in lhs:
+                self._ce(ce)
+            self._queries(rhs)
+        for function in called:
+            self._queries(function)
+        if any(_mentions(f, {"get-fact-list"}) for f in rules + called):
+            self._whole.update(self.templates)  # facts reached without naming their template
 
     def tests(self, template: str) -> list[dict[str, str]] | None:
         """The constant tests of the patterns of `template`: [] when nothing reads it, ALL
@@ -147,21 +149,19 @@ def _agrees(row: Sequence[object], conditions: list[tuple[tuple[int, str], ...]]
     return False
 
 
-def _walks_all_facts(forms: list[Form]) -> bool:
-    """Whether a rule may see facts through get-fact-list (not naming their template): the
-    rules use it, or a function they call does. forget-run and fact-rows, which only Python
-    calls, do not count."""
-    walkers = {f[1] for f in forms if isinstance(f, list) and f[:1] == ["deffunction"]
-               and _mentions(f, {"get-fact-list"})}
-    for form in forms:
-        if not isinstance(form, list) or form[:1] == ["deftemplate"]:
-            continue
-        own = {form[1]} if form[:1] == ["deffunction"] else set()
-        if form[:1] == ["defrule"] and _mentions(form, {"get-fact-list"}):
-            return True
-        if _mentions(form, walkers - own):
-            return True
-    return False
+def _called(rules: list[list], forms: list[Form]) -> list[list]:
+    """The deffunctions a rule calls, directly or through another: only what rules run can see
+    facts (forget-run and fact-rows, which only Python calls, do not count)."""
+    functions = {f[1]: f for f in forms if isinstance(f, list) and f[:1] == ["deffunction"]}
+    called: dict[str, list] = {}
+    todo = list(rules)
+    while todo:
+        form = todo.pop()
+        for name, function in functions.items():
+            if name not in called and _mentions(form, {name}):
+                called[name] = function
+                todo.append(function)
+    return list(called.values())
 
 
 def _mentions(form: Form, names: set[str]) -> bool:
