@@ -179,25 +179,21 @@
 
 ;;; A new task run forgets the last one (engine/reuse/models.py calls this instead of reset): the
 ;;; robot's capabilities and the models' tables (deffacts) stay, so they are asserted once.
+;;; The templates it forgets are every deftemplate but those kept, listed at the first run (all
+;;; of rules/*.clp is loaded by then, and no rule asserts an ordered fact): one fact-set query
+;;; then visits only their facts, not every kept fact too.
+(defglobal ?*run-templates* = (create$))
 (deffunction forget-run ()
-  (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
-                       retry-offer subtask-says initial-fact))
-  (progn$ (?f (get-fact-list))
-    (if (not (member$ (fact-relation ?f) ?keep)) then (retract ?f))))
+  (if (= (length$ ?*run-templates*) 0) then
+    (bind ?keep (create$ capability limit grasp-type similar-kind handles-object subtask-needs
+                         retry-offer subtask-says initial-fact))
+    (progn$ (?t (get-deftemplate-list))
+      (if (not (member$ ?t ?keep)) then (bind ?*run-templates* (create$ ?*run-templates* ?t)))))
+  (do-for-all-facts ((?f (expand$ ?*run-templates*))) TRUE (retract ?f)))
 
 ;;; The plan's facts go before the plan as it stands now is asserted (engine/reuse/models.py).
 (deffunction forget-plan ()
   (do-for-all-facts ((?p plan-subtask)) TRUE (retract ?p)))
-
-;;; The decisions asserted after fact index ?after, flat, for Python to read without holding
-;;; Fact objects (clipspy's retained facts leak CLIPS memory once retracted): per decision
-;;; index priority model rule kind change why, then the count and values of args and of options.
-(deffunction decisions-after (?after)
-  (bind ?out (create$))
-  (do-for-all-facts ((?d decision)) (> (fact-index ?d) ?after)
-    (bind ?out (create$ ?out (fact-index ?d) ?d:priority ?d:model ?d:rule ?d:kind ?d:change ?d:why
-                        (length$ ?d:args) ?d:args (length$ ?d:options) ?d:options)))
-  ?out)
 
 ;;; Every fact, flat, for CognitiveModels.facts(): per fact index relation slot-count, then per
 ;;; slot its name, 0 and the value, or 1, the count and the values of a multislot.

@@ -19,8 +19,9 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
+from engine.reuse.things import things
 from engine.robot import WorldFacts
-from engine.rtdl.model import Case, ContextFeature
+from engine.rtdl.model import Case, ContextFeature, SubTask
 from engine.target import SPEAKER, Target  # SPEAKER: the STARGET/VALUE "user"
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Query
@@ -68,7 +69,7 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
     state = query.state
     if obj and obj != case.obj and not state:
         # the case's state belonged to its object; the world tells the state of this one
-        states = {o.state for o in world.objects if o.kind == obj}
+        states = {o.state for o in things(world).of((obj,))}
         state = states.pop() if len(states) == 1 else ""
     speaker = query.context.user
     if person == speaker:
@@ -92,7 +93,7 @@ def query_roles(query: Query, case: Case, world: WorldFacts) -> dict[str, str]:
 def where_it_is(kind: str, state: str, world: WorldFacts) -> str:
     """The room the world model has a free thing of `kind` in (of several rooms, the first by
     name, as the cycle's Target does); "" when it knows none."""
-    rooms = sorted({o.room for o in world.objects if o.kind == kind and not o.held
+    rooms = sorted({o.room for o in things(world).of((kind,)) if not o.held
                     and (not state or o.state == state)} - {""})
     return rooms[0] if rooms else ""
 
@@ -136,10 +137,7 @@ def _a_door(wire: str) -> bool:
 
 def rebind_case(case: Case, b: Binding) -> Case:
     names = {"state": {}, "door": {b.old: b.new}}.get(b.role, token_map(b.old, b.new))
-    subtasks = tuple(
-        replace(st, target=names.get(st.target, st.target), obj=names.get(st.obj, st.obj),
-                actions=tuple(replace(a, value=rebind_value(a.value, names)) for a in st.actions))
-        for st in case.subtasks)
+    subtasks = tuple(_rebind_subtask(st, names) for st in case.subtasks)
     described = rebind_value(case.description, token_map(b.old, b.new), prose=True)
     changes: dict[str, object] = {"subtasks": subtasks, "description": described}
     if b.role == "object":
@@ -152,6 +150,18 @@ def rebind_case(case: Case, b: Binding) -> Case:
         changes["context"] = tuple(ContextFeature(f.name, f.type, b.new) if f.name.lower() == "target" else f
                                    for f in case.context)
     return replace(case, **changes)
+
+
+def _rebind_subtask(st: SubTask, names: Mapping[str, str]) -> SubTask:
+    """The sub-task with `names` bound into its target, object and action values; the same
+    (frozen) value where nothing names a role: a case's sub-tasks are copied only where they change."""
+    actions = tuple(a if (value := rebind_value(a.value, names)) == a.value else replace(a, value=value)
+                    for a in st.actions)
+    target, obj = names.get(st.target, st.target), names.get(st.obj, st.obj)
+    same = all(x is y for x, y in zip(actions, st.actions, strict=True))
+    if same and target == st.target and obj == st.obj:
+        return st
+    return replace(st, target=target, obj=obj, actions=actions)
 
 
 def token_map(old: str, new: str) -> dict[str, str]:
