@@ -257,6 +257,8 @@ word_classes:
   # a modal next to a personal pronoun is the verb, not the container ("can u vacuum", "i can")
   modals: [can, could, will, would, shall, should, may, might, must]
   personal_pronouns: [i, u, you, ya, we, he, she, they, someone, somebody, anyone, anybody]
+  # pronouns of nobody in particular: the robot asks who, never takes the person named before
+  indefinite_people: [whoever, whoevers]
   # before a description, which end of the ages it means: "the older lady" is the oldest woman
   older_words: [older, oldest, elder, eldest, elderly]
   younger_words: [younger, youngest, little, small]
@@ -304,6 +306,10 @@ pronouns:
   him: [father, son, grandfather, brother, uncle]
   he: [father, son, grandfather, brother, uncle]
   them: []
+  # said of nobody in particular ("get the coke to whoever's visiting"): never the person
+  # named before; the robot asks who (word_classes indefinite_people)
+  whoever: []
+  whoevers: []
 
 # Object kinds (CHANDLINGOBJECT). A container named alone ("throw this can") is both the
 # object and its state: object `can`, state `can` -- which drink it held is unknowable.

@@ -142,3 +142,31 @@ def test_a_no_to_each_offer_does_nothing(robot, tmp_path):
     assert [e.text for e in events if isinstance(e, ev.Question)] == ["Shall I pull the watering can closer?"]
     assert done.outcome == "refused" and "I did nothing" in done.reason
     assert not [e for e in events if isinstance(e, ev.ActionEvent)]
+
+
+FIRST_PERSON = ["can i have {t}", "I want {t}", "bring me {t}", "could I get {t}"]
+NAMED_AFTER = ["{p} said yes", "{p} says it's fine", "{p} wants it later", "{p}"]
+PEOPLE = {"mummy": "mother", "grandma": "grandmother", "dad": "father"}
+
+
+@pytest.mark.parametrize(("ask", "after", "who"), itertools.product(FIRST_PERSON, NAMED_AFTER, PEOPLE))
+def test_a_person_named_after_the_thing_of_a_first_person_request_is_confirmed(ask, after, who, household):
+    """ "can i have the coke mommy sed yes": the coke is for the speaker, and the robot asks first."""
+    q = _read(f"{ask.format(t='the coke')} {after.format(p=who)}", "son", household)
+    assert q.task_category == "Carrying" and q.person in ("", "son")
+    assert ("person", PEOPLE[who]) in q.also_named
+    assert confirmations(q, WORLD, Lexicon.load())[0].offer == "bring you the coke"
+
+
+@pytest.mark.parametrize(("ask", "who"), itertools.product(
+    ["can i have the coke for {p}", "bring the coke to {p}", "give {p} the coke"], PEOPLE))
+def test_a_person_named_as_who_gets_it_still_gets_it(ask, who, household):
+    q = _read(ask.format(p=who), "son", household)
+    assert (q.person, q.also_named) == (PEOPLE[who], ())
+
+
+@pytest.mark.parametrize("said", ["get the coke to whoever's visiting", "take the cup to whoever wants it",
+                                  "bring a coke for whoever's thirsty"])
+def test_nobody_in_particular_is_asked_who_never_the_speaker(said, household):
+    q = _read(said, "son", household)
+    assert q.task_category == "Carrying" and not q.person and q.pronoun.startswith("whoever")

@@ -158,6 +158,9 @@ def _who(clean: str, mentions: list[_Mention], task: TaskSpec, verb: _Mention | 
     """The person the task is for or acts on, the person whose room a guide goes to ("take me
     to mummy"), and a pronoun said where the person goes ("bring her the book")."""
     person = _person(mentions, lex, speaker, household, notes)
+    if person and task.has("delivers") and _speaker_receives(mentions, lex):
+        notes.append(f"the {person} is named after the thing, and not as who gets it: it is for you")
+        person = ""  # "can i have the coke mommy sed yes": for the speaker (the session confirms)
     if not person and any(task.has(t) for t in ("delivers", "leads", "searches")):
         person = _unknown_name(clean, mentions, notes)  # "take Alice to the kitchen"
     if person and task.has("leads") and verb is not None and _led_is_speaker(mentions, verb):
@@ -176,6 +179,24 @@ def _who(clean: str, mentions: list[_Mention], task: TaskSpec, verb: _Mention | 
     return person, went_to, pronoun
 
 
+def _speaker_receives(mentions: list[_Mention], lex: Lexicon) -> bool:
+    """The speaker says the thing is for them ("can i have", "i want", "bring me"), and the
+    person named stands after the thing with no "to" or "for" before it ("can i have the coke
+    mommy said yes"): who is named is not who receives it."""
+    first = any(m.sense("frames") and set(m.text.split()) & {"i", "we", "me", "us"} for m in mentions) or \
+        any(m.text in ("me", "us") for m in mentions)
+    thing = next((i for i, m in enumerate(mentions) if m.sense("objects") or m.sense("states")), None)
+    if not first or thing is None:
+        return False
+    for i, m in enumerate(mentions):
+        if _is_person(m) and not m.sense("pronouns"):
+            before = next((x for x in reversed(mentions[:i]) if not (x.sense("fillers") or x.sense("polite"))),
+                          None)
+            told = before is not None and (before.sense("prep:destination") or before.text == "for")
+            return i > thing and not told
+    return False
+
+
 def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: WorldFacts | None,
                 speaker: str, household: Household | None) -> tuple[tuple[str, str], ...]:
     """The things, rooms and people of the house that the whole command names (the remarks
@@ -185,6 +206,7 @@ def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: 
         return ()
     mentions = _mentions(_correct(normalise(_COMMAS.sub(" and ", kept)).split(), lex, []), lex)
     kinds = {o.kind for o in world.objects}
+    people = set(world.people) | (set(household.members) if household is not None else set())
     if task.door_state:  # "the door between the kitchen and the living room": both rooms it joins
         used = used | {r for d in world.doors if d.id in used or set(d.rooms) & used for r in d.rooms}
     roles = {"object": task.has("on_thing"), "person": task.has("on_person") or task.has("delivers"),
@@ -197,7 +219,7 @@ def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: 
         person = _person_at(mentions, i, lex, speaker, household, []) if roles["person"] else None
         named = (("object", obj) if roles["object"] and obj in kinds else
                  ("room", room) if roles["room"] and room in world.rooms else
-                 ("person", person) if person in world.people else None)
+                 ("person", person) if person in people else None)
         if named is not None and named[1] not in used and named not in out:
             out.append(named)
     return tuple(out)

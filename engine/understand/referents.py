@@ -42,8 +42,11 @@ def referents(named: Sequence[str], relations: Mapping[str, str], lexicon: Lexic
     their id or relation (rules/users.yaml) is in the pronoun's list (rules/lexicon.yaml
     `pronouns`), the list is empty, or no pronoun lists either (a guest agrees with any)."""
     gendered = {a for agrees in lexicon.pronouns.values() for a in agrees}
+    nobody = lexicon.words_of("indefinite_people")  # "whoever's visiting": asked, never carried over
     out: dict[str, str] = {}
     for word, agrees in lexicon.pronouns.items():
+        if word in nobody:
+            continue
         for who in named:
             said = {who, relations.get(who, "")} - {""}
             if not agrees or said & set(agrees) or not said & gendered:
