@@ -190,8 +190,8 @@ def _speaker_receives(mentions: list[_Mention], lex: Lexicon) -> bool:
         return False
     for i, m in enumerate(mentions):
         if _is_person(m) and not m.sense("pronouns"):
-            before = next((x for x in reversed(mentions[:i]) if not (x.sense("fillers") or x.sense("polite"))),
-                          None)
+            said = [x for x in mentions[:i] if not (x.sense("fillers") or x.sense("polite"))]
+            before = said[-1] if said else None
             told = before is not None and (before.sense("prep:destination") or before.text == "for")
             return i > thing and not told
     return False
