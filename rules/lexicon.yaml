@@ -229,6 +229,13 @@ word_classes:
   # its words ("open the bedroom door, it's rather close in here")
   statement_openers: [its, thats, theres, hes, shes, im, ive]
   copulas: [is, are, was, were, am, isnt, arent, wasnt, werent]
+  # a task's word said after a copula (and any of `state_adverbs`) says how a thing is, not what
+  # to do ("both doors are closed", "the coke is all gone"); after one of these only a state's
+  # word does ("the kitchen door has blown shut"; "I haven't seen our visitor" still asks)
+  perfect_auxiliaries: [has, have, had, hasnt, havent, hadnt]
+  state_adverbs: [all, still, again, already, just, now, completely, fully, wide, been, got, left,
+                  blown, slammed, banged, swung, fallen, being, always, never, quite, so, really,
+                  totally, half]
   subjects: [she, he, they, we]  # ... also split a clause with no comma: "... kitchen she wants cookies"
   subordinators: [because, cause, cos, coz, since, before, after, while, so that, as soon as,
                   until, till, otherwise, or else]
@@ -237,6 +244,9 @@ word_classes:
   # a correction said after a request ("bring me the cup, no wait, the water"): what follows
   # replaces the request, or the thing, room or person it names (engine/understand/command.py
   # corrected); longest first
+  # a clause that starts with one of these and names no task, beside one that does, says what to
+  # leave as it is ("open the kitchen door, leave the bedroom one"): it is left out
+  leave_words: [leave, keep]
   corrections: [no wait, actually no, sorry i mean, i mean, i meant, or rather, scratch that,
                 make that, no sorry, "no", actually, rather]
   # which way, never who: "take me back", "walk us through" (engine/understand/command.py _unknown_led)

@@ -170,3 +170,35 @@ def test_a_person_named_as_who_gets_it_still_gets_it(ask, who, household):
 def test_nobody_in_particular_is_asked_who_never_the_speaker(said, household):
     q = _read(said, "son", household)
     assert q.task_category == "Carrying" and not q.person and q.pronoun.startswith("whoever")
+
+
+STATES = ["the {d} door is shut", "the {d} door's closed again", "the {d} door has blown shut",
+          "both doors are closed", "the {d} door is still open"]
+ASKS = {"bring me the coke": ("Carrying", "coke"), "could you throw the cup away": ("Throwing", "cup"),
+        "lead me to the kitchen": ("Guiding", "")}
+
+
+@pytest.mark.parametrize(("state", "door", "asked"), itertools.product(STATES, ["kitchen", "bedroom"], ASKS))
+def test_how_a_door_is_said_to_be_is_no_task(state, door, asked, household):
+    """ "Kitchen door's shut again, I know. Still, bring me the coke": it brings the coke."""
+    q = _read(f"{state.format(d=door)}, I know. Still, {asked}.", "father", household)
+    assert (q.task_category, q.obj) == ASKS[asked]
+
+
+@pytest.mark.parametrize(("door", "other"), [("kitchen", "bedroom"), ("bedroom", "kitchen")])
+@pytest.mark.parametrize("leave", ["leave the {o} one", "leave the {o} door", "keep the {o} one open"])
+def test_a_clause_saying_what_to_leave_as_it_is_is_left_out(door, other, leave, household):
+    from engine.understand.command import split_commands
+    from engine.understand.reading import read_command
+
+    said = f"Open the {door} door, {leave.format(o=other)}."
+    steps = read_command(said, Lexicon.load()).steps
+    assert len(steps) == 1 and other not in split_commands(steps[0].text)[0].split(",")[0]
+    q = _read(steps[0].text, "mother", household)
+    assert (q.task_category, q.target) == ("OpeningDoor", door)
+
+
+@pytest.mark.parametrize("said", ["the coke is all gone, can u put it in the trash",
+                                  "that coke's finished, throw it away", "the can is empty now, bin it"])
+def test_a_thing_said_to_be_gone_is_thrown_when_that_is_asked(said, household):
+    assert _read(said, "son", household).task_category == "Throwing"

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -66,7 +66,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     can when it is the only can; with two candidates the object is left for a question)."""
     lex = house_lexicon(lexicon or Lexicon.load(), world)  # the house's own words too
     notes: list[str] = []
-    clean = _sanitise(text, lex.max_command_chars, notes)
+    clean = spelt_out(_sanitise(text, lex.max_command_chars, notes), lex)
     shown = clean[:60] + ("..." if len(clean) > 60 else "")
     said = _clauses(clean, lex)
     if said.negation is not None:
@@ -90,6 +90,13 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         kinds = ", ".join(_kinds(mentions, items))
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
+    # "kitchen door's shut again. still, bring me the coke" (or "take me to the kitchen"): a door
+    # said before the verb of another task is not what it acts on ("get the door" still is)
+    others = [m for m in mentions if m.sense("objects") != "door"]
+    before_verb = verb is not None and bool(verb.sense("tasks")) and any(
+        m.sense("objects") == "door" and m.pos < verb.pos for m in mentions)
+    if obj == "door" and not task.door_state and (before_verb or any(m.sense("objects") for m in others)):
+        obj, state = _object_and_state(others, verb)
     if task.needs == "none" and obj and obj != "door":  # "lead me to the kitchen, the coffee's ready"
         notes.append(f"the {obj.replace('_', ' ')} is not what the task acts on")
         obj = state = ""
@@ -325,6 +332,23 @@ def _unnamed(mentions: list[_Mention], verb: _Mention | None, lex: Lexicon) -> s
     return " ".join(words[:3]) if words and all(is_english(w) for w in words) else ""
 
 
+_IS_CONTRACTED = re.compile(r"(\w)['\u2019]s\s+(\w+)")
+
+
+def spelt_out(text: str, lex: Lexicon) -> str:
+    """ "the door's shut", "coke's all gone": "'s" before a state adverb, a state's or a task's
+    word is "is" ("grandma's book" stays a possessive), so the state is read as one (`_stative`)."""
+    adverbs = lex.words_of("state_adverbs")
+
+    def one(m: re.Match[str]) -> str:
+        word = m.group(2).lower()
+        senses = {s for s, _ in lex.phrases.get((word,), ())}
+        said = word in adverbs or bool(senses & {"tasks", "ambiguous", "states"}) or \
+            _verb_stem(word, lex) is not None
+        return f"{m.group(1)} is {m.group(2)}" if said else m.group(0)
+    return _IS_CONTRACTED.sub(one, text)
+
+
 def _sanitise(text: str, cap: int, notes: list[str]) -> str:
     """Cut to `cap` characters; drop control and format characters."""
     if not isinstance(text, str):
@@ -409,6 +433,8 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
             if senses is not None:
                 if n == 1 and _modal(tokens, i, lex):  # "can u vacuum", "i can": not a can
                     senses = [("polite", toks[0])]
+                elif _stative(tokens, i, senses, lex):  # "the door is shut": how it is, no task
+                    senses = [x for x in senses if x[0] not in ("tasks", "ambiguous", "states")]
                 out.append(_Mention(i, " ".join(toks), tuple(senses)))
                 i += n
                 break
@@ -422,6 +448,19 @@ def _scan_mentions(tokens: list[str], lex: Lexicon) -> list[_Mention]:
             out.append(_Mention(i, tokens[i], ()))
             i += 1
     return out
+
+
+def _stative(tokens: list[str], i: int, senses: Sequence[tuple[str, str]], lex: Lexicon) -> bool:
+    """tokens[i] follows a copula, or is a state's word after a perfect's auxiliary (adverbs
+    between): it says how something is ("the coke is all gone", "the kitchen door has blown
+    shut"), not what to do."""
+    j = i - 1
+    while j >= 0 and tokens[j] in lex.words_of("state_adverbs") and i - j <= 3:
+        j -= 1
+    if j < 0:
+        return False
+    return tokens[j] in lex.words_of("copulas") or (
+        tokens[j] in lex.words_of("perfect_auxiliaries") and any(s == "states" for s, _ in senses))
 
 
 def _split_phrasal(tokens: list[str], i: int, lex: Lexicon) -> tuple[tuple[str, str], ...] | None:
@@ -1690,6 +1729,12 @@ def _scan_clauses(clean: str, lex: Lexicon) -> _Said:
         while doing and (doing[-1],) in lex.polite_phrases:
             doing = doing[:-1]
         read.append((words, True, Negation(" ".join(hit), said_verb, " ".join(doing)[:80])))
+    leaving = lex.words_of("leave_words")
+    if leaving and any(task and n is None and w[0] not in leaving for w, task, n in read):
+        # "open the kitchen door, leave the bedroom one", "close the bedroom door, keep the
+        # kitchen one open": a clause that says what to leave as it is, beside one that asks,
+        # is said not to be done
+        read = [(w, t, Negation(w[0], "", "") if n is None and w[0] in leaving else n) for w, t, n in read]
     if not any(n for _, _, n in read):
         return _Said(clean)
     if any(task and n is None for _, task, n in read):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from engine.understand.command import Negation, conjunction, corrected, negation, split_commands
+from engine.understand.command import Negation, conjunction, corrected, negation, spelt_out, split_commands
 from engine.understand.lexicon import Lexicon
 
 TEACH_PREFIX = "teach:"
@@ -51,7 +51,7 @@ def read_command(text: str, lexicon: Lexicon) -> Reading:
     if stripped.lower().startswith(TEACH_PREFIX):
         task = stripped[len(TEACH_PREFIX):].strip()
         return Reading(text, (Step(stripped),), (stripped,), teach=task)
-    said, correction = corrected(text, lexicon)  # "bring me the cup, no wait, the water"
+    said, correction = corrected(spelt_out(text, lexicon), lexicon)  # "bring me the cup, no wait, the water"
     parts = tuple(split_commands(said, lexicon) or [said])
     steps: list[Step] = []
     doors: list[tuple[str, str]] = []
