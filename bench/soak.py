@@ -15,10 +15,13 @@ Measured:
                (the same slot of the cycle), and the first two cycles' median against the last two's
   start        Enter -> the robot's first atomic action starts (the engine's read, retrieval, plan)
   worst gap    the longest interval between ticks of a 60 Hz UI-thread timer (event-loop lag), over
-               the whole session, and its 99th percentile; apart, the worst during commands and
-               the worst at the resize + Ctrl+W between cycles; and, from the UI thread's
-               schedstat read at each tick, how long it ran and how long it waited for a CPU in
-               the worst gap (a busy box shows as waiting), and the most it ran between two ticks
+               the whole session, and its 99th percentile; apart, during the commands and at the
+               resize + Ctrl+W between cycles. At each tick the UI thread's schedstat (its time
+               on a CPU, its wait for one) and the process's CPU time are read: for the worst
+               gap, what the UI thread ran, waited and what all our threads ran; and the worst
+               "own" gap, what a gap would be with a free CPU whenever one of ours is ready to
+               run (`Ticks.own`: the box's other jobs only add to the rest). With the 1-minute
+               load average at each command (min, median, max)
   idle CPU     after the last command and a resize to 80x24, `--idle` seconds with no input: the
                process's CPU time and the UI thread's, as a share of one core
   stuck        a command whose run has not ended after STUCK_SECONDS (then Escape), and each
@@ -96,6 +99,7 @@ class Ticks:
     def __init__(self) -> None:
         self.times: list[float] = []
         self.sched: list[tuple[int, int]] | None = None  # (ran, waited) ns per tick (`--slow`)
+        self.process: list[int] = []  # the whole process's CPU ns at each tick (every thread)
         self._stat: Path | None = None
 
     def track_cpu(self) -> None:
@@ -108,28 +112,56 @@ class Ticks:
     def __call__(self) -> None:
         self.times.append(time.perf_counter())
         if self.sched is not None:
+            self.process.append(time.process_time_ns())
             try:
                 ran, waited, _ = self._stat.read_text().split()
                 self.sched.append((int(ran), int(waited)))
             except (OSError, ValueError):
                 self.sched.append(self.sched[-1] if self.sched else (0, 0))
 
-    def cpu_in_gaps(self, over: float = 0.1) -> dict[str, float]:
-        """The UI thread's own time on a CPU, and its wait for one, between two ticks: in the
-        worst gap, and the most it ran in any one gap (what a gap would be on an idle box)."""
-        t, cpu = self.times, self.sched or []
-        if len(cpu) != len(t) or len(t) < 2:
+    def spans(self, windows: list[tuple[float, float]] | None = None) -> list[tuple[float, int, int, int]]:
+        """(gap s, the UI thread's ns on a CPU in it, its ns waiting for one, the process's CPU
+        ns in it) per tick interval that ends inside one of `windows` (all of them by default)."""
+        t, cpu, proc = self.times, self.sched or [], self.process
+        if not len(cpu) == len(proc) == len(t):
+            return []
+        inside = (lambda x: any(a < x <= b for a, b in windows)) if windows else (lambda x: True)
+        return [(t[i] - t[i - 1], cpu[i][0] - cpu[i - 1][0], cpu[i][1] - cpu[i - 1][1], proc[i] - proc[i - 1])
+                for i in range(1, len(t)) if inside(t[i])]
+
+    @staticmethod
+    def own(span: tuple[float, int, int, int]) -> float:
+        """What a gap would be with a CPU free whenever one of ours is ready to run (seconds): at
+        most the gap less the UI thread's wait for a CPU, and at most a tick's period plus the
+        CPU all our threads used in it (the GIL lets one run Python at a time, and a thread
+        holding it may itself be waiting for a CPU). An upper bound: some of it ran in parallel."""
+        gap, _ran, waited, process = span
+        return min(gap - waited / 1e9, 1 / 60 + process / 1e9)
+
+    def cpu_in_gaps(self, over: float = 0.1, windows: list[tuple[float, float]] | None = None,
+                    prefix: str = "") -> dict[str, float]:
+        """The worst gap with the UI thread's own time on a CPU and its wait for one in it; the
+        worst gap less that wait (the gap had the thread had a CPU whenever it was ready to run:
+        its own work, and its waits on the GIL and on calls); and the most it ran in one gap."""
+        spans = self.spans(windows)
+        if not spans:
             return {}
-        spans = [(t[i] - t[i - 1], cpu[i][0] - cpu[i - 1][0], cpu[i][1] - cpu[i - 1][1])
-                 for i in range(1, len(t))]
-        gap, ran, waited = max(spans)
+        gap, ran, waited, process = max(spans)
+        own = max(spans, key=self.own)
         late = [s for s in spans if s[0] > over]
-        return {"worst_gap_ui_ran_ms": ran / 1e6, "worst_gap_ui_waited_ms": waited / 1e6,
-                "most_ui_cpu_between_ticks_ms": max(s[1] for s in spans) / 1e6,
-                "gaps_over_100ms": len(late),
-                "gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1]),
+        return {f"{prefix}worst_gap_ms": 1000 * gap,
+                f"{prefix}worst_gap_ui_ran_ms": ran / 1e6, f"{prefix}worst_gap_ui_waited_ms": waited / 1e6,
+                f"{prefix}worst_gap_process_cpu_ms": process / 1e6,
+                f"{prefix}worst_own_gap_ms": 1000 * self.own(own),
+                f"{prefix}worst_own_gap_wall_ms": 1000 * own[0],
+                f"{prefix}worst_own_gap_ui_ran_ms": own[1] / 1e6,
+                f"{prefix}worst_own_gap_process_cpu_ms": own[3] / 1e6,
+                f"{prefix}most_ui_cpu_between_ticks_ms": max(s[1] for s in spans) / 1e6,
+                f"{prefix}gaps_over_100ms": len(late),
+                f"{prefix}gaps_over_100ms_mostly_waiting": sum(1 for s in late if s[2] > s[1]),
                 # late on an idle box too: the UI thread itself ran that long between two ticks
-                "gaps_ui_ran_over_100ms": sum(1 for s in spans if s[1] > over * 1e9)}
+                f"{prefix}gaps_ui_ran_over_100ms": sum(1 for s in spans if s[1] > over * 1e9),
+                f"{prefix}own_gaps_over_100ms": sum(1 for s in spans if self.own(s) > over)}
 
     def gaps(self, since: float = 0.0) -> list[float]:
         t = [x for x in self.times if x >= since]
@@ -414,7 +446,9 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
     first_action: list[float] = []
     engine: dict[str, float] = {}
     runs: list[Run] = []
-    between: list[float] = []  # the worst gap of each resize + Ctrl+W between cycles
+    between: list[tuple[float, float]] = []  # each resize + Ctrl+W between cycles: (from, to)
+    commanded: list[tuple[float, float]] = []  # each command: Enter -> its end shown
+    loads: list[float] = []  # the 1-minute load average at each command: the box's other work
 
     def seen(ev: events.Event) -> None:  # on the engine's thread
         if isinstance(ev, events.ActionEvent) and ev.status == "started" and not first_action:
@@ -453,10 +487,13 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
                 await pilot.resize_terminal(*SIZES[(cycle // 2) % 2])
                 await pilot.press("ctrl+w")
                 await until(pilot, lambda: not main.running, 60)
-                await asyncio.sleep(0.3)  # the reset's World pane and snapshot shown
-                between.append(max(ticks.gaps(t_reset), default=0.0))
+                await asyncio.sleep(0.6)  # the reset's World pane, snapshot, collection
+                between.append((t_reset, time.perf_counter()))
             run = Run(n, user, text)
+            loads.append(os.getloadavg()[0])
+            t_command = time.perf_counter()
             await one_command(pilot, run, location, ticks, first_action, engine)
+            commanded.append((t_command, time.perf_counter()))
             runs.append(run)
             print(f"{n:4d} {user:12s} {text:28s} {run.outcome:8s} {run.seconds:6.2f} s "
                   f"(engine {run.engine or 0:6.2f} s, start {run.start or 0:5.2f} s, "
@@ -470,7 +507,9 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
         idle_stats = await measure_idle(pilot, idle)
         idle_stats["idle_worst_gap_ms"] = 1000 * max(ticks.gaps(idle_from), default=0.0)
         idle_stats.update(rss, rss_mb_end=_rss_mb())
-        idle_stats["load_average_1min"] = os.getloadavg()[0]  # the box's other work: it lags the loop too
+        idle_stats["load_average_1min_at_idle"] = os.getloadavg()[0]
+        idle_stats.update(load_average_1min_min=min(loads), load_average_1min_median=statistics.median(loads),
+                          load_average_1min_max=max(loads))
     if blame:
         blame.stop.set()
         blame.thread.join()
@@ -481,8 +520,8 @@ async def soak_app(commands: int, idle: float, cases: Path, why: bool = False,
     gaps = ticks.gaps()
     idle_stats["worst_gap_ms"] = 1000 * max(gaps, default=0.0)
     idle_stats.update(ticks.cpu_in_gaps())
-    idle_stats["worst_gap_in_commands_ms"] = 1000 * max((r.worst_gap for r in runs), default=0.0)
-    idle_stats["worst_gap_at_resize_and_reset_ms"] = 1000 * max(between, default=0.0)
+    idle_stats.update(ticks.cpu_in_gaps(windows=commanded, prefix="commands_"))
+    idle_stats.update(ticks.cpu_in_gaps(windows=between, prefix="resize_and_reset_"))
     idle_stats["p99_gap_ms"] = 1000 * statistics.quantiles(gaps, n=100)[98] if len(gaps) > 100 else 0.0
     return runs, idle_stats
 

@@ -62,9 +62,10 @@ class SessionFailed(Message):
 class RunFinished(Message):
     """A command, a world reset or a snapshot ended (`done` is None when it raised)."""
 
-    def __init__(self, done: events.Done | None, error: str = "") -> None:
+    def __init__(self, done: events.Done | None, error: str = "", reset: bool = False) -> None:
         self.done = done
         self.error = error
+        self.reset = reset  # the world was reset
         super().__init__()
 
 

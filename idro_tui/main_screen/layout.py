@@ -52,12 +52,25 @@ class PaneLayout(ScreenPart):
             # every node under it, 60-170 ms of the UI loop per switch (bench/soak.py --slow).
             self.set_class(compact, "-compact", update=False)
             self.app.stylesheet.update_nodes(self._compact_styled(), animate=False)
-        self.query_one(Footer).compact = compact
         roomy = size.width >= ROOMY_FOOTER
         if compact != self.compact or roomy != self.roomy:
             self.compact, self.roomy = compact, roomy
+            self._footer_compact(compact)
             self.refresh_bindings()
         self.show_pane(self.pane)
+
+    def _footer_compact(self, compact: bool) -> None:
+        """The footer's style. Its keys are rebuilt for the new bindings right after (the footer
+        recomposes when the app has the focus): setting `compact` restyled each old key first,
+        ~30 ms of the UI loop per switch (bench/soak.py --slow)."""
+        footer = self.query_one(Footer)
+        if footer.compact == compact:
+            return
+        if self.app.app_focus:
+            footer.set_reactive(Footer.compact, compact)
+            footer.set_class(compact, "-compact", update=False)  # its rules style only its keys
+        else:
+            footer.compact = compact
 
     def _compact_styled(self) -> list[DOMNode]:
         nodes: list[DOMNode] = [self]

@@ -6,6 +6,7 @@ post messages (idro_tui/messages.py).
 from __future__ import annotations
 
 import gc
+from functools import partial
 
 from textual import on, work
 from textual.worker import Worker, WorkerState
@@ -70,7 +71,7 @@ class Runs(ScreenPart):
         self.interaction.abort()
         self._command_in_teach = None
         self.mode = InputMode.COMMAND
-        self.set_timer(0.3, self._collect_garbage)
+        self.set_timer(0.3, partial(self._collect_garbage, young=msg.reset))
         if self.session is not None:
             self._say_refused_write(self.session)
             self._refresh_world(self.session)
@@ -79,14 +80,16 @@ class Runs(ScreenPart):
                 self._echo("user", text)
                 self._start(self.session, text)
 
-    def _collect_garbage(self) -> None:
+    def _collect_garbage(self, young: bool = False) -> None:
         """The cycles a command left, collected while no run goes; what outlives the command
         (the chat's lines, the trace, cases retained) is then frozen out of later passes. Without
         it each full pass walked everything the session had made: 40-70 ms at command 40, 115-190
         ms later, every thread stopped (bench/soak.py --slow). A cycle among frozen objects that
-        dies later is not reclaimed; the soak's RSS row shows what that costs."""
+        dies later is not reclaimed; the soak's RSS row shows what that costs. After a world
+        reset only the young generations are collected: what the reset built is the new house,
+        which lives on, and a full pass over it stopped the UI loop 70-90 ms."""
         if not self.running:
-            gc.collect()
+            gc.collect(1 if young else 2)
             gc.freeze()
 
     def _say_refused_write(self, session: AppSession) -> None:

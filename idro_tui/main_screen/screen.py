@@ -19,7 +19,7 @@ from typing import Any
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.widgets import Footer, Header, Tab, Tabs
+from textual.widgets import Header, Tab, Tabs
 
 from engine import events
 from engine.robot import WorldFacts
@@ -37,6 +37,7 @@ from idro_tui.session_api import AppSession
 from idro_tui.widgets.case_browser import CaseBrowser
 from idro_tui.widgets.chat import ChatPane
 from idro_tui.widgets.context_bar import ContextBar
+from idro_tui.widgets.keys_footer import KeysFooter
 from idro_tui.widgets.retrieval import RetrievalPane
 from idro_tui.widgets.snapshot import SnapshotPane
 from idro_tui.widgets.trace import TracePane
@@ -122,7 +123,7 @@ class MainScreen(PaneLayout, StartUp, Conversation, Runs, Household, WorldView):
                 yield SnapshotPane(id="snapshot")
                 yield WorldPane(id="world")
                 yield RetrievalPane(id="retrieval")
-        yield Footer()
+        yield KeysFooter()
 
     def on_mount(self) -> None:
         self.chat.input.focus()

@@ -108,4 +108,4 @@ class WorldView(ScreenPart):
         with self._session_calls:
             session.reset_world(self.world)
         session.snapshot("the world reset")  # emitted: the pane shows the house as it is now
-        self.post_message(RunFinished(events.Done("success", "world reset")))
+        self.post_message(RunFinished(events.Done("success", "world reset"), reset=True))

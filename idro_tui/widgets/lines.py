@@ -7,11 +7,19 @@ layout for that, only its scrollbar moved; one is done when the scrollbar appear
 """
 from __future__ import annotations
 
+from functools import partial
+
 from rich.console import RenderableType
 from textual import events
 from textual.geometry import Size
 from textual.scroll_view import ScrollView
 from textual.strip import Strip
+
+# When the width changes, the log wraps at once the items that fill NOW screens from its end,
+# then CHUNK older items every FILL_EVERY seconds.
+NOW = 2
+CHUNK = 20
+FILL_EVERY = 0.03
 
 
 class FixedScrollView(ScrollView):
@@ -42,9 +50,11 @@ class LineLog(FixedScrollView, can_focus=True):
         super().__init__(id=id)
         self.keep = keep
         self._items: list[RenderableType] = []
-        self._spans: list[int] = []  # how many lines each item has
+        self._spans: list[int] = []  # how many lines each item has (0: not wrapped yet)
         self.lines: list[Strip] = []
         self._width = 0
+        self._pending = 0  # the items before this one are not wrapped at this width yet
+        self._generation = 0  # one per re-wrap: a later one stops an earlier one's fill
 
     def write(self, item: RenderableType) -> None:
         follow = self.scroll_y >= self.max_scroll_y
@@ -54,6 +64,7 @@ class LineLog(FixedScrollView, can_focus=True):
             del self._items[:drop]
             del self.lines[: sum(self._spans[:drop])]
             del self._spans[:drop]
+            self._pending = max(0, self._pending - drop)
         if self._width:
             strips = self._render(item)
             self._spans.append(len(strips))
@@ -66,6 +77,7 @@ class LineLog(FixedScrollView, can_focus=True):
             self._spans.append(0)
 
     def clear(self) -> None:
+        self._pending = 0
         self._items.clear()
         self._spans.clear()
         self.lines.clear()
@@ -82,14 +94,54 @@ class LineLog(FixedScrollView, can_focus=True):
         width = self.scrollable_content_region.width
         if width and width != self._width:
             self._width = width
-            self.lines, self._spans = [], []
-            for item in self._items:
-                strips = self._render(item)
-                self._spans.append(len(strips))
-                self.lines.extend(strips)
-            self.virtual_size = Size(width, len(self.lines))
+            self._rewrap()
+
+    def _rewrap(self) -> None:
+        """The items wrapped at the new width: from the end back until NOW screens are filled,
+        the older ones a CHUNK at a time between frames (`_fill`). Re-wrapping a long chat at
+        once held the UI loop 50-70 ms per resize (bench/soak.py --slow)."""
+        self._generation += 1
+        self.lines, self._spans = [], [0] * len(self._items)
+        want = NOW * max(1, self.scrollable_content_region.height)
+        newest: list[list[Strip]] = []
+        first, count = len(self._items), 0
+        while first > 0 and count < want:
+            first -= 1
+            strips = self._render(self._items[first])
+            self._spans[first] = len(strips)
+            newest.append(strips)
+            count += len(strips)
+        for strips in reversed(newest):
+            self.lines.extend(strips)
+        self._pending = first
+        self.virtual_size = Size(self._width, len(self.lines))
+        self.scroll_end(animate=False, immediate=False, x_axis=False)
+        self.refresh()
+        if first:
+            self.set_timer(FILL_EVERY, partial(self._fill, self._generation))
+
+    def _fill(self, generation: int) -> None:
+        """Wrap the CHUNK items before the oldest wrapped one; the view stays on what it shows."""
+        if generation != self._generation or not self._pending:
+            return  # the width changed again: that re-wrap fills
+        end = self._pending
+        start = max(0, end - CHUNK)
+        older: list[Strip] = []
+        for i in range(start, end):
+            strips = self._render(self._items[i])
+            self._spans[i] = len(strips)
+            older.extend(strips)
+        follow = self.scroll_y >= self.max_scroll_y
+        self.lines[0:0] = older
+        self._pending = start
+        self.grow(Size(self._width, len(self.lines)))
+        if follow:
             self.scroll_end(animate=False, immediate=False, x_axis=False)
-            self.refresh()
+        else:
+            self.scroll_to(y=self.scroll_y + len(older), animate=False, immediate=True)
+        self.refresh()
+        if start:
+            self.set_timer(FILL_EVERY, partial(self._fill, generation))
 
     def render_line(self, y: int) -> Strip:
         line = y + self.scroll_offset.y

@@ -19,9 +19,11 @@ from typing import Any
 
 from rich.segment import Segment
 from rich.style import Style
+from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.geometry import Size
+from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 from textual.widgets import Label
@@ -174,7 +176,27 @@ class SnapshotPane(Vertical):
         h, w = frame.shape[:2]
         self.query_one("#snapshot-label", Label).update(f"{label}  ({w}×{h})", layout=False)
 
+    class Redrawn(Message):
+        """The shown frame's lines for a new size, made off the UI thread."""
+
+        def __init__(self, frame: Any, strips: list[Strip], cells: tuple[int, int]) -> None:
+            self.frame = frame
+            self.strips = strips
+            self.cells = cells
+            super().__init__()
+
     def on_resize(self) -> None:
         view = self.query_one("#snapshot-image")
         if self._frame is not None and isinstance(view, FrameView):  # redraw at the new size
-            view.set_strips(halfcell_strips(self._frame, *view.cells))
+            self._redraw(self._frame, view.cells)
+
+    @work(thread=True, exclusive=True, exit_on_error=False, group="redraw")
+    def _redraw(self, frame: Any, cells: tuple[int, int]) -> None:
+        self.post_message(self.Redrawn(frame, halfcell_strips(frame, *cells), cells))
+
+    @on(Redrawn)
+    def _redrawn(self, msg: Redrawn) -> None:
+        view = self.query_one("#snapshot-image")
+        # not resized again, nor a newer frame shown, since
+        if isinstance(view, FrameView) and view.cells == msg.cells and msg.frame is self._frame:
+            view.set_strips(msg.strips)
