@@ -10,6 +10,8 @@ from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
 import yaml  # noqa: E402
+from textual import events  # noqa: E402
+from textual.geometry import Size  # noqa: E402
 from textual.widgets import Input, Select  # noqa: E402
 
 from engine.paths import rules_dir  # noqa: E402
@@ -507,3 +509,33 @@ async def test_80x24_shows_one_pane_at_a_time_and_a_question_brings_the_chat_bac
         assert log.scroll_y == log.max_scroll_y > 0  # scrolled to the question
         app.main.interaction.abort()
         await finished(pilot)
+
+
+async def test_resizing_between_the_layouts_settles_on_the_last_size_shown_whole(make_app) -> None:
+    """Wide -> compact -> wide, and two switches in quick succession: the screen ends laid out
+    for the size the terminal has last, every pane of the wide layout shown, the footer's keys
+    in the layout's style (the switch is laid out and painted a turn of the loop later)."""
+    from textual.widgets._footer import FooterKey
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await started(pilot)
+        main = app.main
+        panes = ("#cases", "#chat", "#trace", "#snapshot", "#world", "#retrieval")
+
+        def laid_out(compact: bool) -> bool:
+            keys = [k for k in app.query(FooterKey) if not k.has_class("-command-palette")]
+            shown = [p for p in panes if app.query_one(p).region.height > 0]
+            return (main.compact is compact and bool(keys)
+                    and all(k.has_class("-compact") is compact for k in keys)
+                    and (shown == ["#chat"] if compact else shown == list(panes)))
+
+        await pilot.resize_terminal(80, 24)
+        await until(pilot, lambda: laid_out(True), 10)
+        await pilot.resize_terminal(*SIZE)
+        await until(pilot, lambda: laid_out(False), 10)
+        assert app.query_one("#chat").region.right <= SIZE[0] and app.screen.size == SIZE
+        # two switches before the first is laid out (the terminal is at SIZE): the last wins
+        main.post_message(events.Resize(Size(80, 24), Size(80, 24)))
+        main.post_message(events.Resize(Size(*SIZE), Size(*SIZE)))
+        await until(pilot, lambda: app.screen.size == SIZE and laid_out(False), 10)

@@ -185,3 +185,37 @@ async def test_trace_shows_a_repair_with_its_rule_why_and_the_plans_diff() -> No
         assert row[0] == "⟳ repair" and row[1] == "1.2" and row[6] == "task·search-nearest-unsearched-room"
         assert "search the bedroom for the coke" in pane.detail()
         assert "1 Find_object target kitchen -> bedroom" in pane.detail()
+
+
+def _texts(strips) -> list[str]:  # noqa: ANN001 - textual Strips
+    return ["".join(seg.text for seg in strip).rstrip() for strip in strips]
+
+
+async def test_chat_log_rewrapped_after_a_resize_is_whole_and_in_order() -> None:
+    """A resize wraps the newest lines at once and the older ones between frames: once done,
+    the log is what wrapping every message at the new width gives, lines written meanwhile
+    included, the oldest dropped past its limit, and the view still at the end."""
+    from idro_tui.widgets.chat import SHOWN, ChatPane
+
+    pane = ChatPane()
+    async with Host(pane).run_test(size=(120, 30)) as pilot:
+        await pilot.pause()
+        for n in range(SHOWN - 20):
+            pane.add("note" if n % 3 else "robot", f"message {n} " + "word " * (n % 17))
+        await pilot.pause()
+        log = pane.log_view
+        await pilot.resize_terminal(70, 30)
+        await pilot.pause()
+        assert log.lines and log.scroll_y == log.max_scroll_y
+        for n in range(SHOWN - 20, SHOWN + 30):  # written while the older lines are wrapped
+            pane.add("note", f"message {n} " + "word " * (n % 17))
+        for _ in range(200):
+            if not log._pending:
+                break
+            await pilot.pause(0.02)
+        assert not log._pending
+        whole = [strip for item in log._items for strip in log._render(item)]
+        assert _texts(log.lines) == _texts(whole)
+        assert len(log._items) == SHOWN and "message 30 " in _texts(log.lines)[0]
+        await pilot.pause()  # the scroll to the end is done after the next refresh
+        assert log.scroll_y == log.max_scroll_y

@@ -4,10 +4,13 @@ narrow or low, and typing that reaches the chat wherever the focus is.
 
 from __future__ import annotations
 
+from functools import partial
+
 from textual import events as keys
 from textual import on
 from textual.dom import DOMNode
 from textual.geometry import Size
+from textual.screen import Screen
 from textual.widgets import Footer, Input, Select, Tabs
 
 from idro_tui.main_screen.base import ScreenPart
@@ -30,8 +33,9 @@ ROOMY_FOOTER = 150
 _ROOMY_FOOTER_ONLY = frozenset({"snapshot", "replay"})
 
 
-# The nodes app.tcss's `.-compact ...` rules select (besides #context's children).
-_COMPACT_STYLED = ("#panes", "Header", "#context", *_BOXES, *(f"#{pane}" for pane in PANES))
+# The nodes app.tcss's `.-compact ...` rules select: only they are restyled on a switch.
+_COMPACT_STYLED = ("#panes", "Header", "#context .ctx-label", "#context Select", "#ctx-time",
+                   *_BOXES, *(f"#{pane}" for pane in PANES))
 
 
 class PaneLayout(ScreenPart):
@@ -40,13 +44,45 @@ class PaneLayout(ScreenPart):
     compact: bool
     roomy: bool
     pane: str
+    _laid_out_at: Size | None = None  # the size Textual last laid the screen out at
 
     def on_resize(self, event: keys.Resize) -> None:
-        self._layout(event.size)
+        """A switch between the layouts restyles their nodes now and lets Textual lay out and
+        paint the screen at the new size on the next turns of the loop, nothing painted between:
+        done in one turn, restyle, layout and full repaint held the UI loop 150-250 ms on the
+        loaded box (bench/soak.py), and the loop's timers and input wait no longer than a part."""
+        if event.size == self._laid_out_at:
+            # The screen's own layout posts it a Resize of the size it was just laid out at:
+            # Textual laid it out and painted it again, 40-150 ms (not a layout of the panes).
+            event.prevent_default()
+        elif self.is_current and self._switches(event.size):
+            event.prevent_default()  # Screen._on_resize: below, after this turn
+            self.app._begin_batch()  # no layout or paint of the half-switched screen meanwhile
+            self._layout(event.size)
+            # a timer, not call_later: the screen's queued messages run without the loop turning
+            self.set_timer(0.005, partial(self._resized, event))
+        else:
+            self._layout(event.size)
+            self._laid_out_at = event.size
+
+    async def _resized(self, event: keys.Resize) -> None:
+        try:
+            if event.size == self.app.size:  # else a later Resize laid the screen out already
+                await Screen._on_resize(self, event)
+                self._laid_out_at = event.size
+        finally:
+            self.app._end_batch()
+
+    def _switches(self, size: Size) -> bool:
+        return self._compact_at(size) != self.has_class("-compact")
+
+    @staticmethod
+    def _compact_at(size: Size) -> bool:
+        return size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
 
     def _layout(self, size: Size) -> None:
         """Wide: every pane at once. Narrow or low: the chat or one other pane, as tabs."""
-        compact = size.width < COMPACT_BELOW.width or size.height < COMPACT_BELOW.height
+        compact = self._compact_at(size)
         if self.has_class("-compact") != compact:
             # Restyle only what app.tcss's `.-compact` rules select: the screen's class restyled
             # every node under it, 60-170 ms of the UI loop per switch (bench/soak.py --slow).
@@ -76,7 +112,6 @@ class PaneLayout(ScreenPart):
         nodes: list[DOMNode] = [self]
         for selector in _COMPACT_STYLED:
             nodes.extend(self.query(selector))
-        nodes.extend(self.query_one("#context").walk_children())  # its labels, Selects, time
         return nodes
 
     def show_pane(self, pane: str) -> None:

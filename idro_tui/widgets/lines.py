@@ -53,18 +53,15 @@ class LineLog(FixedScrollView, can_focus=True):
         self._spans: list[int] = []  # how many lines each item has (0: not wrapped yet)
         self.lines: list[Strip] = []
         self._width = 0
-        self._pending = 0  # the items before this one are not wrapped at this width yet
+        self._pending = 0  # the items before this one are not in `lines` yet (a re-wrap goes on)
+        self._next = 0  # the items before this one are not wrapped at this width yet
+        self._older: list[Strip] = []  # the lines of the items from `_next` to `_pending`
         self._generation = 0  # one per re-wrap: a later one stops an earlier one's fill
 
     def write(self, item: RenderableType) -> None:
         follow = self.scroll_y >= self.max_scroll_y
         self._items.append(item)
-        if len(self._items) > self.keep:
-            drop = len(self._items) - self.keep
-            del self._items[:drop]
-            del self.lines[: sum(self._spans[:drop])]
-            del self._spans[:drop]
-            self._pending = max(0, self._pending - drop)
+        self._trim()
         if self._width:
             strips = self._render(item)
             self._spans.append(len(strips))
@@ -76,8 +73,19 @@ class LineLog(FixedScrollView, can_focus=True):
         else:
             self._spans.append(0)
 
+    def _trim(self) -> None:
+        """Keep the last `keep` items (not while a re-wrap's older lines are still being made)."""
+        if self._pending or len(self._items) <= self.keep:
+            return
+        drop = len(self._items) - self.keep
+        del self._items[:drop]
+        del self.lines[: sum(self._spans[:drop])]
+        del self._spans[:drop]
+
     def clear(self) -> None:
-        self._pending = 0
+        self._generation += 1
+        self._pending = self._next = 0
+        self._older = []
         self._items.clear()
         self._spans.clear()
         self.lines.clear()
@@ -98,10 +106,11 @@ class LineLog(FixedScrollView, can_focus=True):
 
     def _rewrap(self) -> None:
         """The items wrapped at the new width: from the end back until NOW screens are filled,
-        the older ones a CHUNK at a time between frames (`_fill`). Re-wrapping a long chat at
-        once held the UI loop 50-70 ms per resize (bench/soak.py --slow)."""
+        the older ones a CHUNK at a time between frames (`_fill`), shown together when all are
+        made. Re-wrapping a long chat at once held the UI loop 50-70 ms per resize, and adding
+        each chunk as made repainted the log and its scrollbar each time (bench/soak.py --slow)."""
         self._generation += 1
-        self.lines, self._spans = [], [0] * len(self._items)
+        self.lines, self._spans, self._older = [], [0] * len(self._items), []
         want = NOW * max(1, self.scrollable_content_region.height)
         newest: list[list[Strip]] = []
         first, count = len(self._items), 0
@@ -113,7 +122,7 @@ class LineLog(FixedScrollView, can_focus=True):
             count += len(strips)
         for strips in reversed(newest):
             self.lines.extend(strips)
-        self._pending = first
+        self._pending = self._next = first
         self.virtual_size = Size(self._width, len(self.lines))
         self.scroll_end(animate=False, immediate=False, x_axis=False)
         self.refresh()
@@ -121,27 +130,31 @@ class LineLog(FixedScrollView, can_focus=True):
             self.set_timer(FILL_EVERY, partial(self._fill, self._generation))
 
     def _fill(self, generation: int) -> None:
-        """Wrap the CHUNK items before the oldest wrapped one; the view stays on what it shows."""
+        """Wrap the CHUNK items before the oldest wrapped one; when none is left, show them."""
         if generation != self._generation or not self._pending:
-            return  # the width changed again: that re-wrap fills
-        end = self._pending
-        start = max(0, end - CHUNK)
+            return  # the width changed again (or the log was cleared): that re-wrap fills
+        start = max(0, self._next - CHUNK)
         older: list[Strip] = []
-        for i in range(start, end):
+        for i in range(start, self._next):
             strips = self._render(self._items[i])
             self._spans[i] = len(strips)
             older.extend(strips)
+        self._older[0:0] = older
+        self._next = start
+        if start:
+            self.set_timer(FILL_EVERY, partial(self._fill, generation))
+            return
         follow = self.scroll_y >= self.max_scroll_y
-        self.lines[0:0] = older
-        self._pending = start
+        before = len(self.lines)
+        self.lines[0:0] = self._older
+        self._older, self._pending = [], 0
+        self._trim()
         self.grow(Size(self._width, len(self.lines)))
         if follow:
             self.scroll_end(animate=False, immediate=False, x_axis=False)
-        else:
-            self.scroll_to(y=self.scroll_y + len(older), animate=False, immediate=True)
+        else:  # the view stays on the lines it shows
+            self.scroll_to(y=self.scroll_y + len(self.lines) - before, animate=False, immediate=True)
         self.refresh()
-        if start:
-            self.set_timer(FILL_EVERY, partial(self._fill, generation))
 
     def render_line(self, y: int) -> Strip:
         line = y + self.scroll_offset.y

@@ -28,6 +28,7 @@ class RetrievalPane(Vertical):
         self.border_title = "Retrieval (Fig. 4)"
         self.case_id: str | None = None
         self._shown: Retrieved | None = None
+        self._width = 0  # the pane's width when the table was last built
 
     def compose(self) -> ComposeResult:
         yield Label("no case retrieved yet", id="retrieval-summary")
@@ -57,8 +58,10 @@ class RetrievalPane(Vertical):
             table.add_column(col, key=col, width=width)
 
     def on_resize(self) -> None:
-        if self._shown is not None:
-            self.show(self._shown)  # the columns fit the new width
+        # the columns fit the new width; a pane shown again at its width (the compact layout
+        # hid it) is as it was: rebuilding the table there cost a layout of the screen
+        if self._shown is not None and self.size.width != self._width:
+            self.show(self._shown)
 
     def rows(self) -> list[tuple[str, ...]]:
         table = self.query_one("#retrieval-table", DataTable)
@@ -67,6 +70,7 @@ class RetrievalPane(Vertical):
     def show(self, ev: Retrieved) -> None:
         self.case_id = ev.case_id
         self._shown = ev
+        self._width = self.size.width
         self.query_one("#retrieval-summary", Label).update(
             Text.assemble((ev.case_id, "bold"), ("  distance ", "dim"),
                           (f"{ev.distance:.3f}", "bold cyan")), layout=False)  # one line (app.tcss)
