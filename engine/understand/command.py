@@ -90,13 +90,8 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         kinds = ", ".join(_kinds(mentions, items))
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
-    # "kitchen door's shut again. still, bring me the coke" (or "take me to the kitchen"): a door
-    # said before the verb of another task is not what it acts on ("get the door" still is)
-    others = [m for m in mentions if m.sense("objects") != "door"]
-    before_verb = verb is not None and bool(verb.sense("tasks")) and any(
-        m.sense("objects") == "door" and m.pos < verb.pos for m in mentions)
-    if obj == "door" and not task.door_state and (before_verb or any(m.sense("objects") for m in others)):
-        obj, state = _object_and_state(others, verb)
+    if obj == "door" and not task.door_state:
+        obj, state = _not_the_door(obj, state, mentions, verb)
     if task.needs == "none" and obj and obj != "door":  # "lead me to the kitchen, the coffee's ready"
         notes.append(f"the {obj.replace('_', ' ')} is not what the task acts on")
         obj = state = ""
@@ -142,6 +137,18 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         rooms=tuple(dict.fromkeys(m.sense("rooms") for m in mentions if m.sense("rooms"))),
         unnamed=unnamed if not obj else "",
     )
+
+
+def _not_the_door(obj: str, state: str, mentions: list[_Mention],
+                  verb: _Mention | None) -> tuple[str, str]:
+    """ "kitchen door's shut again. still, bring me the coke": a door said before the verb of
+    another task, or beside another thing, is not what that task acts on ("get the door" is)."""
+    others = [m for m in mentions if m.sense("objects") != "door"]
+    before_verb = verb is not None and bool(verb.sense("tasks")) and any(
+        m.sense("objects") == "door" and m.pos < verb.pos for m in mentions)
+    if before_verb or any(m.sense("objects") for m in others):
+        return _object_and_state(others, verb)
+    return obj, state
 
 
 def _the_task(clean: str, shown: str, mentions: list[_Mention], lex: Lexicon, context: Context,
