@@ -202,3 +202,18 @@ def test_a_clause_saying_what_to_leave_as_it_is_is_left_out(door, other, leave, 
                                   "that coke's finished, throw it away", "the can is empty now, bin it"])
 def test_a_thing_said_to_be_gone_is_thrown_when_that_is_asked(said, household):
     assert _read(said, "son", household).task_category == "Throwing"
+
+
+@pytest.mark.parametrize(("thing", "place", "task"), itertools.product(
+    ["book's lying about", "that mug. again", "the coke, honestly"],
+    [("shelf", "PuttingAway"), ("bookshelf", "PuttingAway"), ("bin", "Throwing"), ("wastebasket", "Throwing")],
+    [". {p}.", ". {p}. now.", ", {p} please"]))
+def test_a_tasks_place_said_alone_after_the_thing_is_where_it_goes(thing, place, task, household):
+    """ "book's lying about. shelf.": put away; "that mug. bin. now.": thrown away."""
+    q = _read(thing + task.format(p=place[0]), "father", household)
+    assert q.task_category == place[1]
+
+
+@pytest.mark.parametrize("said", ["the coke from the shelf", "the cup from the bookshelf please"])
+def test_a_place_said_as_where_it_comes_from_names_no_task(said, household):
+    assert _read(said, "father", household).task_category == "Carrying"

@@ -958,6 +958,11 @@ def _task_from_roles(mentions: list[_Mention], lex: Lexicon) -> TaskSpec | None:
                    if prev.sense("prep:destination") is not None
                    or (known_lead and prev.sense("prep:at") is not None)}
         said = next((t for t in by_place if t.named_by_place in goes_to), None)
+    tail = [m for m in content if m.text not in lex.words_of("time_words")]
+    last = tail[-1] if tail else None
+    bare = last is not None and not (len(tail) > 1 and any(s.startswith("prep:") for s, _ in tail[-2].senses))
+    if said is None and has_object and bare:  # "book's lying about. shelf.": a task's place said
+        said = next((t for t in by_place if last.sense("places") == t.named_by_place), None)  # last, alone
     if said is not None:
         return said
     first = content[0]
