@@ -469,8 +469,10 @@ class Session:
         if known is not None:
             self.emit(ev.Reply(f"You told me before that this means: {known.command}."))
             return None if known.as_read else self._command(Step(known.command))
-        named = ", ".join(f"the {spaced(v)}" for _, v in query.also_named)
-        self.emit(ev.Reply(f"You also named {named}: I want to be sure what you mean."))
+        named = ", ".join(f"the {spaced(v)}" for r, v in query.also_named if r != "owner")
+        owners = [v for r, v in query.also_named if r == "owner"]
+        said = f"You also named {named}" if named else f"It is the {spaced(owners[0])}'s"
+        self.emit(ev.Reply(f"{said}: I want to be sure what you mean."))
         for option in options[:MAX_READINGS + 1]:
             got = self._offer(option, "confirm", "confirm-a-reading-whose-words-name-more")
             if isinstance(got, ev.Done):

@@ -65,6 +65,7 @@ task_traits:
   on_thing: "offered when a command names only a thing ('ferry the book over')"
   on_room: "offered when a command names only a room"
   on_person: "offered when a command names only a person"
+  others_things: "a thing said to be another member's ('my sister's book') is done only once the speaker confirms"
   never_at_people: "said of a person ('push my brother off the chair', 'throw the can at my son'), it is refused: the robot never does it to anyone"
 tasks:
   Carrying:
@@ -86,7 +87,7 @@ tasks:
     target: source
     in_means: target
   Throwing:
-    traits: [on_thing, never_at_people]
+    traits: [on_thing, never_at_people, others_things]
     named_by_place: wastebasket
     id_template: "throw [{state} of] {object} [into {destination}]"
     asks: "throw the {object} away"

@@ -206,7 +206,8 @@ def test_a_thing_said_to_be_gone_is_thrown_when_that_is_asked(said, household):
 
 @pytest.mark.parametrize(("thing", "place", "task"), itertools.product(
     ["book's lying about", "that mug. again", "the coke, honestly"],
-    [("shelf", "PuttingAway"), ("bookshelf", "PuttingAway"), ("bin", "Throwing"), ("wastebasket", "Throwing")],
+    [("shelf", "PuttingAway"), ("bookshelf", "PuttingAway"), ("bin", "Throwing"),
+     ("wastebasket", "Throwing")],
     [". {p}.", ". {p}. now.", ", {p} please"]))
 def test_a_tasks_place_said_alone_after_the_thing_is_where_it_goes(thing, place, task, household):
     """ "book's lying about. shelf.": put away; "that mug. bin. now.": thrown away."""
@@ -217,3 +218,25 @@ def test_a_tasks_place_said_alone_after_the_thing_is_where_it_goes(thing, place,
 @pytest.mark.parametrize("said", ["the coke from the shelf", "the cup from the bookshelf please"])
 def test_a_place_said_as_where_it_comes_from_names_no_task(said, household):
     assert _read(said, "father", household).task_category == "Carrying"
+
+
+OWNED = [("throw my sisters book away", "daughter"), ("bin dads cup", "father"),
+         ("chuck grandmas book in the bin", "grandmother")]
+
+
+@pytest.mark.parametrize(("said", "owner"), OWNED)
+def test_anothers_thing_is_thrown_away_only_once_the_speaker_confirms(said, owner, household):
+    q = _read(said, "son", household)
+    assert q.task_category == "Throwing" and ("owner", owner) in q.also_named
+    assert [o.as_read for o in confirmations(q, WORLD, Lexicon.load())] == [True]
+
+
+def test_ones_own_thing_is_thrown_away_without_asking(household):
+    assert _read("throw my book away", "son", household).also_named == ()
+
+
+@pytest.mark.parametrize("said", ["could you get the door for me?", "get the kitchen door please",
+                                  "grab the door", "can you get the bedroom door, my hands are full"])
+def test_a_fetching_verb_on_a_door_opens_it(said, household):
+    q = _read(said, "mother", household)
+    assert (q.task_category, q.obj) == ("OpeningDoor", "door")

@@ -91,7 +91,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
         notes.append(f"{len(items.spans)} things named ({kinds}): read as the first; "
                      "each is a command of its own")
     if obj == "door" and not task.door_state:
-        obj, state = _not_the_door(obj, state, mentions, verb)
+        obj, state, task = _not_the_door(obj, state, task, mentions, verb, lex)
     if task.needs == "none" and obj and obj != "door":  # "lead me to the kitchen, the coffee's ready"
         notes.append(f"the {obj.replace('_', ' ')} is not what the task acts on")
         obj = state = ""
@@ -139,16 +139,19 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     )
 
 
-def _not_the_door(obj: str, state: str, mentions: list[_Mention],
-                  verb: _Mention | None) -> tuple[str, str]:
+def _not_the_door(obj: str, state: str, task: TaskSpec, mentions: list[_Mention], verb: _Mention | None,
+                  lex: Lexicon) -> tuple[str, str, TaskSpec]:
     """ "kitchen door's shut again. still, bring me the coke": a door said before the verb of
-    another task, or beside another thing, is not what that task acts on ("get the door" is)."""
+    another task, or beside another thing, is not what that task acts on; "could you get the
+    door for me?" (a fetching verb, the door its thing) opens it."""
     others = [m for m in mentions if m.sense("objects") != "door"]
     before_verb = verb is not None and bool(verb.sense("tasks")) and any(
         m.sense("objects") == "door" and m.pos < verb.pos for m in mentions)
     if before_verb or any(m.sense("objects") for m in others):
-        return _object_and_state(others, verb)
-    return obj, state
+        return (*_object_and_state(others, verb), task)
+    if task.has("acquires"):
+        task = next((lex.tasks[t] for t in lex.door_tasks() if lex.tasks[t].door_state == "closed"), task)
+    return obj, state, task
 
 
 def _the_task(clean: str, shown: str, mentions: list[_Mention], lex: Lexicon, context: Context,
@@ -236,7 +239,20 @@ def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: 
                  ("person", person) if person in people else None)
         if named is not None and named[1] not in used and named not in out:
             out.append(named)
+        owner = _owner(mentions, i, lex, speaker, household) if task.has("others_things") else ""
+        if owner and ("owner", owner) not in out:  # "throw my sister's book away": hers, so ask
+            out.append(("owner", owner))
     return tuple(out)
+
+
+def _owner(mentions: list[_Mention], i: int, lex: Lexicon, speaker: str,
+           household: Household | None) -> str:
+    """The member mentions[i] says owns the thing named right after it ("my sisters book", "dads
+    cup": the apostrophe is gone), when that is not the speaker; "" otherwise."""
+    if i + 1 >= len(mentions) or not mentions[i].text.endswith("s") or not mentions[i + 1].sense("objects"):
+        return ""
+    who = _person_at(mentions, i, lex, speaker, household, [])
+    return who if who and who != speaker and household is not None and who in household.members else ""
 
 
 def _led_is_speaker(mentions: list[_Mention], verb: _Mention) -> bool:

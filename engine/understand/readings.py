@@ -108,6 +108,8 @@ def confirmations(query: Query, world: WorldFacts, lexicon: Lexicon) -> list[Rea
     own = replace(offer(query.task_category, lexicon, speaker, **roles), as_read=True)
     others = []
     for role, value in query.also_named:
+        if role == "owner":  # "throw my sister's book away": the reading itself, asked first
+            continue
         changed = dict(roles)
         if role == "object" or (role == "person" and spec.has("searches")):
             changed["obj"] = value
