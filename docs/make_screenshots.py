@@ -199,8 +199,27 @@ async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path
     return shots
 
 
+async def confirm(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
+    """A reading whose words name more than it uses is confirmed before the robot moves: "pull
+    it nearer" after a remark about the watering can asks "Shall I pull the watering can closer?"."""
+    app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
+    async with app.run_test(size=size) as pilot:
+        await ready(app, pilot)
+        await say(app, "I'd like to have a look at that watering can, the spout seems bent. "
+                       "Could you pull it nearer?")
+        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
+        await pilot.pause(0.3)
+        shots = [Path(app.save_screenshot(f"confirm-{size[0]}x{size[1]}.svg", str(out)))]
+        await say(app, "yes")
+        await until(pilot, lambda: not app.main.running)
+        await app.workers.wait_for_complete()
+        await pilot.pause(0.3)
+        shots.append(Path(app.save_screenshot(f"confirm-done-{size[0]}x{size[1]}.svg", str(out))))
+    return shots
+
+
 FLOWS = {"mid-run": mid_run, "teach": teach, "second-coke": second_coke, "camera": camera,
-         "repair": repair, "which-door": which_door}
+         "repair": repair, "which-door": which_door, "confirm": confirm}
 
 
 def main() -> int:

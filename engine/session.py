@@ -471,7 +471,12 @@ class Session:
             return None if known.as_read else self._command(Step(known.command))
         named = ", ".join(f"the {spaced(v)}" for r, v in query.also_named if r != "owner")
         owners = [v for r, v in query.also_named if r == "owner"]
-        said = f"You also named {named}" if named else f"It is the {spaced(owners[0])}'s"
+        if not named:
+            said = f"It is the {spaced(owners[0])}'s"
+        elif any(o.as_read for o in options):
+            said = f"You also named {named}"
+        else:  # "... that watering can ... pull it nearer": what "it" is
+            said = f"You named {named} before"
         self.emit(ev.Reply(f"{said}: I want to be sure what you mean."))
         for option in options[:MAX_READINGS + 1]:
             got = self._offer(option, "confirm", "confirm-a-reading-whose-words-name-more")
