@@ -177,6 +177,21 @@ async def repair(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
         return [Path(app.save_screenshot(f"repair-{size[0]}x{size[1]}.svg", str(out)))]
 
 
+async def asked_and_answered(app: IdroApp, pilot, said: str, answer: str, name: str, out: Path,
+                             size: tuple[int, int]) -> list[Path]:
+    """Say `said`, shoot the question it asks (NAME-COLSxROWS), answer, shoot the end (NAME-done-...)."""
+    await say(app, said)
+    await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
+    await pilot.pause(0.3)
+    shots = [Path(app.save_screenshot(f"{name}-{size[0]}x{size[1]}.svg", str(out)))]
+    await say(app, answer)
+    await until(pilot, lambda: not app.main.running)
+    await app.workers.wait_for_complete()
+    await pilot.pause(0.3)
+    shots.append(Path(app.save_screenshot(f"{name}-done-{size[0]}x{size[1]}.svg", str(out))))
+    return shots
+
+
 async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     """What the words leave open is asked before a case is retrieved: "close the door" said in
     the living room, which has two doors; "the kitchen one" closes the kitchen door."""
@@ -187,16 +202,8 @@ async def which_door(out: Path, size: tuple[int, int], cases: Path) -> list[Path
             "mother": {"room": "living_room", "position": [3.5, 1.6], "yaw": 0}}})
         app.main.switch_user("mother")  # as the context bar does: the house says where she is
         await until(pilot, lambda: app.main.context.location == "living_room")
-        await say(app, "Close the door")
-        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
-        await pilot.pause(0.3)
-        shots = [Path(app.save_screenshot(f"which-door-{size[0]}x{size[1]}.svg", str(out)))]
-        await say(app, "the kitchen one")
-        await until(pilot, lambda: not app.main.running)
-        await app.workers.wait_for_complete()
-        await pilot.pause(0.3)
-        shots.append(Path(app.save_screenshot(f"which-door-done-{size[0]}x{size[1]}.svg", str(out))))
-    return shots
+        return await asked_and_answered(app, pilot, "Close the door", "the kitchen one", "which-door", out,
+                                        size)
 
 
 async def confirm(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
@@ -205,17 +212,8 @@ async def confirm(out: Path, size: tuple[int, int], cases: Path) -> list[Path]:
     app = IdroApp(cases_dir=cases, clock=lambda: "12:00")
     async with app.run_test(size=size) as pilot:
         await ready(app, pilot)
-        await say(app, "I'd like to have a look at that watering can, the spout seems bent. "
-                       "Could you pull it nearer?")
-        await until(pilot, lambda: isinstance(app.main.interaction.pending, Asked))
-        await pilot.pause(0.3)
-        shots = [Path(app.save_screenshot(f"confirm-{size[0]}x{size[1]}.svg", str(out)))]
-        await say(app, "yes")
-        await until(pilot, lambda: not app.main.running)
-        await app.workers.wait_for_complete()
-        await pilot.pause(0.3)
-        shots.append(Path(app.save_screenshot(f"confirm-done-{size[0]}x{size[1]}.svg", str(out))))
-    return shots
+        return await asked_and_answered(app, pilot, "I'd like to have a look at that watering can, the spout "
+                                        "seems bent. Could you pull it nearer?", "yes", "confirm", out, size)
 
 
 FLOWS = {"mid-run": mid_run, "teach": teach, "second-coke": second_coke, "camera": camera,

@@ -204,7 +204,7 @@ def _missing(case: Case, query: Query, world: WorldFacts, household: set[str]) -
         return ("refuse-person-not-in-the-household",
                 f"I know no {query.person.replace('_', ' ')} in this household "
                 f"({', '.join(sorted(household))})")
-    kinds = {o.kind for o in world.objects}
+    kinds = world.kinds
     acted_on = {st.target for st in case.subtasks} - {case.obj}  # "water the plants": a place
     if query.obj and query.obj not in ("door", *kinds, *household, *acted_on):
         known = ", ".join(sorted(kinds))

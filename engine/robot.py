@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Protocol
 
 
@@ -91,6 +92,11 @@ class WorldFacts:
     furniture: Mapping[str, str] = field(default_factory=dict)
     places: Mapping[str, str] = field(default_factory=dict)
     synonyms: Mapping[str, str] = field(default_factory=dict)  # word -> the name it stands for
+
+    @cached_property
+    def kinds(self) -> frozenset[str]:
+        """The kinds of the objects the world holds (worked out once per WorldFacts)."""
+        return frozenset(o.kind for o in self.objects)
 
 
 @dataclass(frozen=True)

@@ -19,12 +19,13 @@ import pytest
 from engine import events as ev
 from engine.reuse.users import UserStore
 from engine.robot import DoorFact, ObjectFact, WorldFacts
-from engine.scenario import Answer, ScriptedInteraction
+from engine.scenario import Answer
 from engine.understand.command import understand
 from engine.understand.kinship import Household
 from engine.understand.lexicon import Lexicon
 from engine.understand.query import Context
 from engine.understand.readings import confirmations
+from tests.test_readings import _session as session_of
 
 WORLD = WorldFacts(("living_room", "kitchen", "bedroom"),
                    (ObjectFact("coke", "coke", "can", "cylinder", "kitchen", 0.3),
@@ -107,13 +108,7 @@ def test_the_reading_itself_is_offered_first_when_the_house_has_what_it_acts_on(
 
 
 def _session(robot, tmp_path, turns, user="grandmother", location="kitchen"):
-    from engine.session import Session
-
-    session = Session(robot, cases_dir=tmp_path / "cases", interaction=ScriptedInteraction(turns),
-                      context=Context(user=user, location=location, time="10:00"), world="default")
-    events: list[ev.Event] = []
-    session.subscribe(events.append)
-    return session, events
+    return session_of(robot, tmp_path, turns, user=user, location=location)
 
 
 TEXT = "I'd like to have a look at that watering can, the spout seems bent. Could you pull it nearer?"

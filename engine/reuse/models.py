@@ -302,7 +302,7 @@ class CognitiveModels:
         self._require_run()
         self._show_plan(plan, done)
         if ask.topic == "which-object":
-            vocabulary = {o.kind for o in self._world.objects}
+            vocabulary = set(self._world.kinds)
             vocabulary |= {self._case.obj, self._query.obj}
         else:  # the states the world has, and those the question is about ("a glass please")
             vocabulary = {o.state for o in self._world.objects} | set(ask.options)

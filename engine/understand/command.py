@@ -117,7 +117,7 @@ def understand(text: str, context: Context, lexicon: Lexicon | None = None, *,
     if not (target or destination) and task.needs == "none" and not task.destination_template:
         target = _unknown_object(tokens, mentions, notes, lex)  # "vacuum the snug": a room it does not know
     # "tea all over that mug ... throw it away": a container is used only when what it holds is here
-    held = world is None or obj in {o.kind for o in world.objects}
+    held = world is None or obj in world.kinds
     used = {obj, state if held else "", person, target, destination, Target.parse(destination).room,
             context.location, context.user}
     return Query(
@@ -222,7 +222,7 @@ def _also_named(kept: str, task: TaskSpec, used: set[str], lex: Lexicon, world: 
     if world is None:
         return ()
     mentions = _mentions(_correct(normalise(_COMMAS.sub(" and ", kept)).split(), lex, []), lex)
-    kinds = {o.kind for o in world.objects}
+    kinds = world.kinds
     people = set(world.people) | (set(household.members) if household is not None else set())
     if task.door_state:  # "the door between the kitchen and the living room": both rooms it joins
         used = used | {r for d in world.doors if d.id in used or set(d.rooms) & used for r in d.rooms}
@@ -1138,7 +1138,7 @@ def _in_house(obj: str, state: str, mentions: list[_Mention], world: WorldFacts,
               notes: list[str]) -> tuple[str, str]:
     """The thing and its container as the house has them: "the coffee mug" is the mug when the
     house has no coffee; "the can" the one object in a can (`_in_world`)."""
-    kinds = {o.kind for o in world.objects}
+    kinds = world.kinds
     if state and obj != state and state in kinds and obj not in kinds and _said_before(mentions, obj, state):
         notes.append(f"the {obj.replace('_', ' ')} {state}: the {state}")  # "the coffee mug": a mug
         obj = state
@@ -1147,7 +1147,7 @@ def _in_house(obj: str, state: str, mentions: list[_Mention], world: WorldFacts,
 
 def _in_world(obj: str, state: str, world: WorldFacts, notes: list[str]) -> tuple[str, str]:
     """A container named alone ("the can") is the one object of the world in that container."""
-    kinds = {o.kind for o in world.objects}
+    kinds = world.kinds
     if obj in kinds or obj != state:
         return obj, state
     holders = sorted({o.kind for o in world.objects if o.state == obj})

@@ -47,7 +47,7 @@ def readings(partial: Query, world: WorldFacts, lexicon: Lexicon,
     """The task readings of `partial` (a Query with no task category), best first: hinted by the
     words (`hints`), then as `ranked` (the case base's nearest), then the lexicon's order."""
     ranked = [*hints(verb, partial.text, lexicon), *ranked]
-    kinds = {o.kind for o in world.objects}
+    kinds = world.kinds
     obj = partial.obj if partial.obj in kinds else ""
     wanted = Target.parse(partial.destination)
     if wanted.is_door:
@@ -120,7 +120,7 @@ def confirmations(query: Query, world: WorldFacts, lexicon: Lexicon) -> list[Rea
         else:
             changed["room"] = value
         others.append(offer(query.task_category, lexicon, speaker, **changed))
-    kinds = {o.kind for o in world.objects} | set(world.people)
+    kinds = world.kinds | set(world.people)
     absent = bool(query.obj) and query.obj not in kinds
     if "{object}" in spec.asks and not roles["obj"]:  # "pull it nearer": it is one of the others
         return others
